@@ -1,0 +1,38 @@
+#pragma once
+// Small helpers over toml11 that turn every wrong key, type or value into an InputError naming
+// the file, the dotted key and the value.
+#include "cases/input_error.h"
+
+#include <toml.hpp>
+
+#include <set>
+#include <string>
+#include <vector>
+
+namespace tribo::cases {
+
+// A parsed TOML document together with its file name, for error messages.
+struct TomlDocument {
+    std::string path;
+    toml::value root;
+};
+
+TomlDocument parse_toml_file(const std::string& path);
+
+// The value as written in the file, for error messages.
+std::string toml_text(const toml::value& v);
+
+// A number (TOML integer or float) at `key` of table `t`; `where` is the dotted path of t.
+double require_number(const TomlDocument& doc, const toml::value& t, const std::string& where, const std::string& key);
+std::string require_string(const TomlDocument& doc, const toml::value& t, const std::string& where, const std::string& key);
+const toml::value& require_table(const TomlDocument& doc, const toml::value& t, const std::string& where,
+                                 const std::string& key);
+bool has_key(const toml::value& t, const std::string& key);
+// Keys of a table in sorted order (toml11 tables are unordered).
+std::vector<std::string> sorted_keys(const toml::value& t);
+// Throws for any key of t outside `allowed`.
+void reject_unknown_keys(const TomlDocument& doc, const toml::value& t, const std::string& where,
+                         const std::set<std::string>& allowed);
+std::string join_key(const std::string& where, const std::string& key);
+
+}  // namespace tribo::cases

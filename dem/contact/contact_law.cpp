@@ -1,0 +1,82 @@
+#include "dem/contact/contact_law.h"
+
+namespace tribo::contact {
+
+PairParameters particle_pair(const Material& mi, double ri, const Material& mj, double rj,
+                             double friction, double restitution) {
+    PairParameters p;
+    p.r_eff = effective_radius(ri, rj);                                                  // Eq. 3
+    p.m_eff = effective_mass(sphere_mass(ri, mi.density_kg_m3), sphere_mass(rj, mj.density_kg_m3));  // Eq. 8
+    p.Y_eff = effective_youngs_modulus(mi, mj);                                          // Eq. 4
+    p.G_eff = effective_shear_modulus(mi, mj);                                           // Eq. 10
+    p.friction = friction;
+    p.beta = damping_ratio_from_restitution(restitution);
+    return p;
+}
+
+PairParameters particle_wall(const Material& mi, double ri, const Material& wall, double friction,
+                             double restitution) {
+    PairParameters p;
+    p.r_eff = effective_radius_wall(ri);                              // Eq. 3
+    p.m_eff = effective_mass_wall(sphere_mass(ri, mi.density_kg_m3));  // Eq. 8
+    p.Y_eff = effective_youngs_modulus(mi, wall);                     // Eq. 4
+    p.G_eff = effective_shear_modulus(mi, wall);                      // Eq. 10
+    p.friction = friction;
+    p.beta = damping_ratio_from_restitution(restitution);
+    return p;
+}
+
+ContactForces evaluate_contact(const PairParameters& p, const ContactKinematics& k, ContactHistory& h,
+                               const ContactOptions& options) {
+    const Vec3& n = k.normal;
+    // 1. Hertz normal force, Eq. 2.
+    const double f_hertz = hertz_normal_force(p.Y_eff, p.r_eff, k.overlap);
+
+    // 2. Shear spring, Eqs. 6 then 5. The stiffness is taken at the mid-step overlap, so the
+    //    increment integrates S_t du over the step to second order.
+    const Vec3 du_t = k.slip_displacement - k.slip_displacement.dot(n) * n;
+    const double st_mid = mindlin_shear_stiffness(p.G_eff, p.r_eff, 0.5 * (k.overlap + k.overlap_before));
+    const ShearSpringUpdate spring =
+        update_shear_spring(rotate_into_plane(h.shear_spring, n), st_mid, du_t, p.friction, f_hertz);
+
+    // 3. Normal dashpot, Eq. 7: F = -c_n v_n, with v_n the normal relative velocity.
+    const double v_n = k.relative_velocity.dot(n);
+    const double c_n = dashpot_coefficient(p.beta, p.m_eff, hertz_normal_stiffness(p.Y_eff, p.r_eff, k.overlap));
+    double f_damp_n = -c_n * v_n;
+
+    // 4. Shear dashpot, Eq. 9, active according to the chosen reading.
+    const Vec3 v_t = k.relative_velocity - v_n * n;
+    bool shear_dashpot_on = false;
+    switch (options.shear_dashpot) {
+        case ShearDashpot::while_sticking: shear_dashpot_on = !spring.sliding; break;
+        case ShearDashpot::while_slipping: shear_dashpot_on = spring.sliding; break;
+        case ShearDashpot::always: shear_dashpot_on = true; break;
+        case ShearDashpot::never: shear_dashpot_on = false; break;
+    }
+    const double c_t = shear_dashpot_on
+                           ? dashpot_coefficient(p.beta, p.m_eff, mindlin_shear_stiffness(p.G_eff, p.r_eff, k.overlap))
+                           : 0.0;
+    Vec3 f_tangential = spring.force - c_t * v_t;
+
+    double f_normal = f_hertz + f_damp_n;
+    if (options.contact_end == ContactEnd::no_tension && f_normal < 0.0) {
+        // No tension: a contact that would pull carries no force at all.
+        f_normal = 0.0;
+        f_damp_n = -f_hertz;
+        f_tangential.setZero();
+    }
+
+    h.shear_spring = spring.force;
+    h.overlap = k.overlap;
+
+    ContactForces out;
+    out.on_i = f_normal * n + f_tangential;
+    out.normal_hertz = f_hertz;
+    out.normal_damping = f_damp_n;
+    out.tangential = f_tangential;
+    out.sliding = spring.sliding;
+    out.damping_power = -(f_damp_n * v_n + (f_tangential - spring.force).dot(v_t));
+    return out;
+}
+
+}  // namespace tribo::contact

@@ -1,0 +1,58 @@
+#pragma once
+// One contact evaluated inside a velocity Verlet step (step 4 of Fig. 1), the same for the DEM
+// engine and for verify/'s two-body stepper: geometry, the contact law, the torques, and the
+// contact-area bookkeeping A = pi r* delta, dA = max(0, A(t+dt) - A(t)) (Section 2.2).
+#include "dem/contact/kinematics.h"
+#include "dem/engine/verlet.h"
+
+namespace tribo::engine {
+
+struct ContactStepResult {
+    contact::ContactForces forces;
+    Vec3 torque_i = Vec3::Zero();  // [N m]
+    Vec3 torque_j = Vec3::Zero();
+    double overlap = 0.0;          // [m]
+    double area = 0.0;             // A(t + dt) [m^2]
+    double area_increase = 0.0;    // dA of this step [m^2]
+};
+
+// Kinematics of a body while it holds v(t + dt/2) and a(t) (between steps 3 and 5 of Fig. 1).
+inline contact::BodyKinematics body_kinematics(const SphereMotion& s, double radius, double dt,
+                                               contact::DashpotVelocity mode) {
+    return {s.position,
+            s.velocity,
+            s.angular_velocity,
+            dashpot_velocity(s, dt, mode),
+            dashpot_angular_velocity(s, dt, mode),
+            radius};
+}
+
+inline ContactStepResult finish_contact(const contact::ContactGeometry& g, const contact::PairParameters& p,
+                                        contact::ContactHistory& h, const contact::ContactOptions& options) {
+    ContactStepResult r;
+    const double area_before = contact::contact_area(p.r_eff, h.overlap);
+    r.forces = contact::evaluate_contact(p, g.kinematics, h, options);
+    r.overlap = g.kinematics.overlap;
+    r.area = contact::contact_area(p.r_eff, r.overlap);
+    r.area_increase = contact::contact_area_increase(area_before, r.area);
+    r.torque_i = g.lever_i.cross(r.forces.tangential);
+    r.torque_j = g.lever_j.cross(-r.forces.tangential);
+    return r;
+}
+
+// Sphere i on sphere j; call only while they overlap.
+inline ContactStepResult sphere_sphere_contact(const contact::BodyKinematics& i, const contact::BodyKinematics& j,
+                                               const contact::PairParameters& p, contact::ContactHistory& h,
+                                               const contact::ContactOptions& options, double dt) {
+    return finish_contact(contact::sphere_sphere_geometry(i, j, h.overlap, dt), p, h, options);
+}
+
+// Sphere i on a static wall (closest wall point and outward normal); call only while they overlap.
+inline ContactStepResult sphere_wall_contact(const contact::BodyKinematics& i, const Vec3& wall_point,
+                                             const Vec3& wall_normal, const contact::PairParameters& p,
+                                             contact::ContactHistory& h, const contact::ContactOptions& options,
+                                             double dt) {
+    return finish_contact(contact::sphere_wall_geometry(i, wall_point, wall_normal, h.overlap, dt), p, h, options);
+}
+
+}  // namespace tribo::engine
