@@ -1,0 +1,144 @@
+#include "verify/apparatus.h"
+
+#include "cases/input_error.h"
+#include "cases/material_library.h"
+#include "verify/convergence.h"
+#include "verify/oblique_impact.h"
+
+#include "dem/contact/contact_law.h"
+
+#include <cmath>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+
+namespace tribo::verify {
+
+using namespace tribo::contact;
+
+namespace {
+
+double surface(double r) { return 4.0 * std::numbers::pi * r * r; }
+
+ApparatusRow run_row(const std::string& kind, const std::string& material, double radius, double partner_radius,
+                     const StepperCollisionInput& base, const ApparatusSettings& s) {
+    StepperCollisionInput c = base;
+    c.options = s.options;
+    c.dashpot_velocity = s.dashpot_velocity;
+    const CollisionReference ref = cvode_reference(c);
+    c.dt = s.dt_s > 0.0 ? s.dt_s : largest_safe_dt(c).dt_s;
+    c.phase = 0.5;
+    const StepperCollisionResult st = verlet_collision(c);
+    ApparatusRow row;
+    row.contact = kind;
+    row.material = material;
+    row.radius_m = radius;
+    row.partner_radius_m = partner_radius;
+    row.normal_speed_m_s = c.normal_speed;
+    row.tangential_speed_m_s = c.tangential_speed;
+    row.dt_s = c.dt;
+    row.max_overlap_m = ref.max_overlap_m;
+    row.delta_area_cvode_m2 = ref.delta_area_m2;
+    row.delta_area_stepper_m2 = st.delta_area_sum_m2;
+    row.kappa_ratio_stepper_over_cvode = ref.delta_area_m2 / st.delta_area_sum_m2;  // kappa ~ 1/dA (Eqs. 16-18)
+    row.kappa_eq19_cvode = surface(radius) / ref.delta_area_m2;                      // Eq. 19
+    row.kappa_eq19_stepper = surface(radius) / st.delta_area_sum_m2;                 // Eq. 19
+    return row;
+}
+
+StepperCollisionInput wall_drop(const cases::MaterialLibrary& lib, const std::string& mat, double r,
+                                const ApparatusSettings& s) {
+    const Material& m = lib.material(mat);
+    const auto pp = lib.pair(mat, "Aluminium");
+    StepperCollisionInput c;
+    c.pair = particle_wall(m, r, lib.material("Aluminium"), pp.friction, pp.restitution);
+    c.radius_i = r, c.mass_i = sphere_mass(r, m.density_kg_m3);
+    c.wall = true;
+    const double v = std::sqrt(2.0 * s.gravity_m_s2 * s.pw_drop_height_m);  // free fall from rest
+    const double a = s.pw_plate_angle_deg * std::numbers::pi / 180.0;      // plate inclination = incidence angle
+    c.normal_speed = v * std::cos(a);
+    c.tangential_speed = v * std::sin(a);
+    return c;
+}
+
+StepperCollisionInput particle_drop(const cases::MaterialLibrary& lib, const std::string& mat, double r_i, double r_j,
+                                    const ApparatusSettings& s) {
+    const Material& m = lib.material(mat);
+    const auto pp = lib.pair(mat, mat);
+    StepperCollisionInput c;
+    c.pair = particle_pair(m, r_i, m, r_j, pp.friction, pp.restitution);
+    c.radius_i = r_i, c.mass_i = sphere_mass(r_i, m.density_kg_m3);
+    c.wall = false;
+    c.radius_j = r_j, c.mass_j = sphere_mass(r_j, m.density_kg_m3);
+    const double v = std::sqrt(2.0 * s.gravity_m_s2 * s.pp_drop_height_m);
+    const double a = s.pp_impact_angle_deg * std::numbers::pi / 180.0;
+    c.normal_speed = v * std::cos(a);
+    c.tangential_speed = v * std::sin(a);
+    return c;
+}
+
+}  // namespace
+
+std::vector<ApparatusRow> apparatus_table(const cases::MaterialLibrary& lib, const std::vector<std::string>& materials,
+                                          const ApparatusSettings& s) {
+    std::vector<ApparatusRow> rows;
+    for (const std::string& mat : materials) {
+        for (double r : s.pw_radii_m) rows.push_back(run_row("PW", mat, r, 0.0, wall_drop(lib, mat, r, s), s));
+        rows.push_back(run_row("PP", mat, s.target_radius_m, s.impactor_radius_m,
+                               particle_drop(lib, mat, s.impactor_radius_m, s.target_radius_m, s), s));
+    }
+    return rows;
+}
+
+std::vector<Table3Row> table3_comparison(const cases::MaterialLibrary& lib, const std::string& csv_path,
+                                         const ApparatusSettings& s) {
+    std::ifstream in(csv_path);
+    if (!in) throw tribo::InputError(csv_path, "(file)", csv_path, "cannot be opened for reading");
+    std::string line;
+    std::vector<std::string> header;
+    std::vector<Table3Row> rows;
+    int line_no = 0;
+    while (std::getline(in, line)) {
+        ++line_no;
+        if (line.empty() || line[0] == '#') continue;
+        std::vector<std::string> f;
+        std::stringstream ss(line);
+        std::string cell;
+        while (std::getline(ss, cell, ',')) f.push_back(cell);
+        if (header.empty()) {
+            header = f;
+            continue;
+        }
+        auto col = [&](const std::string& name) -> const std::string& {
+            for (std::size_t i = 0; i < header.size(); ++i)
+                if (header[i] == name && i < f.size()) return f[i];
+            throw tribo::InputError(csv_path, "line " + std::to_string(line_no) + " column " + name, line, "missing column");
+        };
+        auto number = [&](const std::string& name) {
+            const std::string& v = col(name);
+            try {
+                return std::stod(v);
+            } catch (...) {
+                throw tribo::InputError(csv_path, "line " + std::to_string(line_no) + " column " + name, v, "is not a number");
+            }
+        };
+        Table3Row r;
+        r.material = col("material");
+        r.radius_m = number("radius_mm") * 1e-3;
+        r.kappa_pp_min = number("kappa_pp_self_min");
+        r.kappa_pp_avg = number("kappa_pp_self_avg");
+        r.kappa_pp_max = number("kappa_pp_self_max");
+        const double S = surface(r.radius_m);
+        r.implied_delta_area_avg_m2 = S / r.kappa_pp_avg;  // Eq. 19
+        r.implied_delta_area_range_m2[0] = S / r.kappa_pp_max;
+        r.implied_delta_area_range_m2[1] = S / r.kappa_pp_min;
+        StepperCollisionInput c = particle_drop(lib, r.material, r.radius_m, r.radius_m, s);
+        c.options = s.options;
+        r.computed_delta_area_m2 = cvode_reference(c).delta_area_m2;
+        r.ratio_computed_over_implied = r.computed_delta_area_m2 / r.implied_delta_area_avg_m2;
+        rows.push_back(r);
+    }
+    return rows;
+}
+
+}  // namespace tribo::verify

@@ -1,0 +1,89 @@
+#include "verify/cvode_solver.h"
+
+#include <cvode/cvode.h>
+#include <nvector/nvector_serial.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+
+#include <stdexcept>
+#include <string>
+
+namespace tribo::verify {
+
+namespace {
+void check(int flag, const char* what) {
+    if (flag < 0) throw std::runtime_error(std::string("CVODE: ") + what + " failed with flag " + std::to_string(flag));
+}
+}  // namespace
+
+CvodeSolver::CvodeSolver(int n, Rhs rhs, Roots roots, std::vector<int> root_directions, double rtol,
+                         const std::vector<double>& atol)
+    : n_(n), nroots_(static_cast<int>(root_directions.size())), rhs_(std::move(rhs)), roots_(std::move(roots)),
+      directions_(std::move(root_directions)), rtol_(rtol), atol_(atol) {
+    if (static_cast<int>(atol_.size()) != n_) throw std::invalid_argument("CvodeSolver: one atol per component");
+    y_ = N_VNew_Serial(n_, context_);
+    atol_vec_ = N_VNew_Serial(n_, context_);
+    for (int i = 0; i < n_; ++i) NV_Ith_S(atol_vec_, i) = atol_[i];
+    mem_ = CVodeCreate(CV_ADAMS, context_);
+    if (!y_ || !atol_vec_ || !mem_) throw std::runtime_error("CVODE: allocation failed");
+}
+
+CvodeSolver::~CvodeSolver() {
+    if (mem_) CVodeFree(&mem_);
+    if (solver_) SUNLinSolFree(solver_);
+    if (matrix_) SUNMatDestroy(matrix_);
+    if (atol_vec_) N_VDestroy(atol_vec_);
+    if (y_) N_VDestroy(y_);
+}
+
+int CvodeSolver::rhs_callback(double t, N_Vector y, N_Vector ydot, void* user) {
+    auto* self = static_cast<CvodeSolver*>(user);
+    self->rhs_(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
+    return 0;
+}
+
+int CvodeSolver::root_callback(double t, N_Vector y, double* g, void* user) {
+    auto* self = static_cast<CvodeSolver*>(user);
+    self->roots_(t, N_VGetArrayPointer(y), g);
+    return 0;
+}
+
+void CvodeSolver::start(double t0, const std::vector<double>& y0) {
+    for (int i = 0; i < n_; ++i) NV_Ith_S(y_, i) = y0[i];
+    if (!initialised_) {
+        check(CVodeInit(mem_, rhs_callback, t0, y_), "CVodeInit");
+        check(CVodeSVtolerances(mem_, rtol_, atol_vec_), "CVodeSVtolerances");
+        check(CVodeSetUserData(mem_, this), "CVodeSetUserData");
+        matrix_ = SUNDenseMatrix(n_, n_, context_);
+        solver_ = SUNLinSol_Dense(y_, matrix_, context_);
+        check(CVodeSetLinearSolver(mem_, solver_, matrix_), "CVodeSetLinearSolver");
+        check(CVodeSetMaxNumSteps(mem_, 1000000), "CVodeSetMaxNumSteps");
+        if (nroots_ > 0) {
+            check(CVodeRootInit(mem_, nroots_, root_callback), "CVodeRootInit");
+            check(CVodeSetRootDirection(mem_, directions_.data()), "CVodeSetRootDirection");
+        }
+        initialised_ = true;
+    } else {
+        check(CVodeReInit(mem_, t0, y_), "CVodeReInit");
+    }
+}
+
+void CvodeSolver::set_max_step(double h) { check(CVodeSetMaxStep(mem_, h), "CVodeSetMaxStep"); }
+
+CvodeSolver::Step CvodeSolver::step(double t_out, std::vector<double>& y) {
+    double t = 0.0;
+    const int flag = CVode(mem_, t_out, y_, &t, CV_ONE_STEP);
+    check(flag, "CVode");
+    Step s{t, flag == CV_ROOT_RETURN, std::vector<int>(nroots_, 0)};
+    if (s.root) check(CVodeGetRootInfo(mem_, s.roots_found.data()), "CVodeGetRootInfo");
+    y.assign(N_VGetArrayPointer(y_), N_VGetArrayPointer(y_) + n_);
+    return s;
+}
+
+long CvodeSolver::steps_taken() const {
+    long n = 0;
+    CVodeGetNumSteps(mem_, &n);
+    return n;
+}
+
+}  // namespace tribo::verify
