@@ -1,0 +1,14 @@
+# The tribo program: subcommand parsing and wiring only.
+add_library(tribo_app STATIC
+  output.cpp
+  collision_setup.cpp
+  verify_tables.cpp
+  cli_verify.cpp
+  cli_paper.cpp
+)
+target_include_directories(tribo_app PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(tribo_app PUBLIC tribo_verify tribo_cases CLI11::CLI11 fmt::fmt)
+
+add_executable(tribo main.cpp)
+target_link_libraries(tribo PRIVATE tribo_app)
+target_compile_definitions(tribo PRIVATE TRIBO_VERSION="${PROJECT_VERSION}")

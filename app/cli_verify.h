@@ -1,0 +1,11 @@
+#pragma once
+#include "app/context.h"
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+
+namespace tribo::app {
+// Adds `verify normal|oblique|convergence|timestep|apparatus`; returns the action to run after parsing.
+void add_verify_commands(CLI::App& app, const Context& ctx, std::function<void()>& action);
+}

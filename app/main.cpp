@@ -1,0 +1,47 @@
+// tribo: command-line entry. Parses the subcommand and runs it; every error of input ends here,
+// printed once with the file or option, the key and the value, and a non-zero exit code.
+#include "app/cli_paper.h"
+#include "app/cli_verify.h"
+#include "app/context.h"
+#include "cases/input_error.h"
+
+#include <CLI/CLI.hpp>
+
+#include <cstdlib>
+#include <iostream>
+
+namespace tribo::app {
+std::string program_version() { return TRIBO_VERSION; }
+}  // namespace tribo::app
+
+int main(int argc, char** argv) {
+    using namespace tribo::app;
+    Context ctx;
+    const char* env = std::getenv("TRIBO_CASES");
+    ctx.cases_dir = env ? env : TRIBO_DEFAULT_CASES_DIR;
+    for (int i = 0; i < argc; ++i) ctx.command_line += (i ? " " : "") + std::string(argv[i]);
+
+    CLI::App app{"tribo: DEM tribocharger design suite (after Rasera et al.). SI units inside; units in option names."};
+    app.require_subcommand(1);
+    app.fallthrough();
+    app.set_version_flag("--version", TRIBO_VERSION);
+    app.add_option("--cases", ctx.cases_dir, "folder holding materials.toml and paper/ (default: env TRIBO_CASES or the source tree)");
+    app.add_option("--materials", ctx.materials_file, "materials file (default: CASES/materials.toml)");
+
+    std::function<void()> action;
+    add_verify_commands(app, ctx, action);
+    add_paper_command(app, ctx, action);
+    try {
+        app.parse(argc, argv);
+        if (action) action();
+    } catch (const CLI::ParseError& e) {
+        return app.exit(e);
+    } catch (const tribo::InputError& e) {
+        std::cerr << "tribo: error: " << e.what() << "\n";
+        return 2;
+    } catch (const std::exception& e) {
+        std::cerr << "tribo: error: " << e.what() << "\n";
+        return 1;
+    }
+    return 0;
+}

@@ -1,0 +1,42 @@
+#pragma once
+// The tables that `tribo verify ...` prints and `tribo paper` puts in its report: each is built
+// once, as text for the terminal and Markdown, and as CSV with units in the column names.
+#include "app/collision_setup.h"
+#include "app/output.h"
+#include "verify/apparatus.h"
+
+#include <string>
+#include <vector>
+
+namespace tribo::app {
+
+struct Table {
+    std::string title;
+    TextTable text;
+    CsvTable csv;
+    std::vector<std::string> notes;  // findings printed under the table
+};
+
+Table pair_parameters_table(const verify::StepperCollisionInput& c);
+// dt <= 0: the largest safe dt of this collision.
+Table normal_table(const verify::StepperCollisionInput& c, double dt);
+Table oblique_table(const verify::StepperCollisionInput& c, double dt);
+Table convergence_table(const verify::StepperCollisionInput& c, double dt0, int levels, double phase);
+
+struct TimestepSettings {
+    double radius_m = 0.794e-3;  // the smallest particle of the paper's samples
+    double speed_m_s = 2.0;      // bound on impact speeds in the charger (see docs)
+    double tolerance = 0.01;
+    std::vector<std::string> materials{"PTFE", "PA66", "PVC"};
+};
+Table timestep_table(const cases::MaterialLibrary& lib, const TimestepSettings& s);
+
+Table apparatus_rows_table(const cases::MaterialLibrary& lib, const std::vector<std::string>& materials,
+                           const verify::ApparatusSettings& s);
+Table table3_table(const cases::MaterialLibrary& lib, const std::string& species_params_csv,
+                   const verify::ApparatusSettings& s);
+
+std::string print(const Table& t);     // title, aligned table, notes
+std::string markdown(const Table& t);  // ### title, Markdown table, notes
+
+}  // namespace tribo::app

@@ -1,0 +1,34 @@
+# Boost.Test executables; one ctest entry per suite (--run_test=SUITE) for readable reports.
+function(tribo_test_executable name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;SUITES" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} Boost::unit_test_framework)
+  # GCC 12 reports a false -Wrestrict inside std::string's operator+ when it inlines
+  # BOOST_DATA_TEST_CASE's name generation (GCC bug 105329); nothing of ours is involved.
+  target_compile_options(${name} PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
+  target_compile_definitions(${name} PRIVATE
+    TRIBO_TEST_CASES_DIR="${PROJECT_SOURCE_DIR}/cases"
+    TRIBO_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    TRIBO_EXECUTABLE="$<TARGET_FILE:tribo>")
+  foreach(suite ${T_SUITES})
+    add_test(NAME ${name}.${suite} COMMAND ${name} --run_test=${suite} --log_level=message)
+  endforeach()
+endfunction()
+
+tribo_test_executable(test_contact
+  SOURCES test_contact_kernels.cpp
+  LIBS tribo_dem tribo_verify GSL::gsl
+  SUITES effective_properties hertz_kernels damping_kernels tangential_kernels contact_law)
+
+tribo_test_executable(test_verify
+  SOURCES test_verify.cpp
+  LIBS tribo_verify GSL::gsl
+  SUITES undamped_hertz damped_restitution energy verlet_order oblique_sliding apparatus)
+
+tribo_test_executable(test_inputs
+  SOURCES test_inputs.cpp
+  LIBS tribo_cases
+  SUITES material_file command_line)
+add_dependencies(test_inputs tribo)
+
+add_subdirectory(geometry)

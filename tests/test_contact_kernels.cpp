@@ -1,0 +1,208 @@
+// Unit tests of the pure contact kernels (dem/contact) against closed forms and identities.
+#define BOOST_TEST_MODULE contact_kernels
+#include <boost/test/unit_test.hpp>
+
+#include "dem/contact/contact_law.h"
+#include "dem/contact/kinematics.h"
+
+#include <cmath>
+
+using namespace tribo::contact;
+namespace tt = boost::test_tools;
+
+namespace {
+const Material ptfe{"PTFE", 0.5e9, 0.46, 2200.0};
+const Material alu{"Aluminium", 70e9, 0.33, 2700.0};
+}  // namespace
+
+BOOST_AUTO_TEST_SUITE(effective_properties)
+
+BOOST_AUTO_TEST_CASE(equal_spheres_halve_radius_and_mass) {
+    // Eqs. 3 and 8 for two equal bodies give exactly half; 1e-15 is round-off of one division.
+    BOOST_TEST(effective_radius(2e-3, 2e-3) == 1e-3, tt::tolerance(1e-15));
+    BOOST_TEST(effective_mass(4e-6, 4e-6) == 2e-6, tt::tolerance(1e-15));
+}
+
+BOOST_AUTO_TEST_CASE(a_huge_sphere_acts_as_a_wall) {
+    // r* -> r_i as r_j -> infinity: r_i r_j/(r_i + r_j) = r_i (1 - r_i/r_j + ...), so the relative
+    // difference is r_i/r_j = 1e-9 here.
+    BOOST_TEST(effective_radius(1e-3, 1e6) == effective_radius_wall(1e-3), tt::tolerance(2e-9));
+}
+
+BOOST_AUTO_TEST_CASE(moduli_of_identical_materials) {
+    // Eq. 4 with (1-nu)/(2G) = (1-nu^2)/Y: Y* = Y / (2 (1 - nu^2)); Eq. 10: G* = G / (2 (2 - nu)).
+    BOOST_TEST(effective_youngs_modulus(ptfe, ptfe) == ptfe.youngs_modulus_Pa / (2 * (1 - 0.46 * 0.46)), tt::tolerance(1e-14));
+    BOOST_TEST(effective_shear_modulus(ptfe, ptfe) == ptfe.shear_modulus_Pa() / (2 * (2 - 0.46)), tt::tolerance(1e-14));
+}
+
+BOOST_AUTO_TEST_CASE(rigid_wall_contributes_no_compliance) {
+    const Material rigid = rigid_material();
+    BOOST_TEST(effective_youngs_modulus(ptfe, rigid) == ptfe.youngs_modulus_Pa / (1 - 0.46 * 0.46), tt::tolerance(1e-14));
+    // Aluminium is 140x stiffer than PTFE: Y* lies between the rigid-wall value and 1% below it.
+    const double y_al = effective_youngs_modulus(ptfe, alu), y_rigid = effective_youngs_modulus(ptfe, rigid);
+    BOOST_TEST(y_al < y_rigid);
+    BOOST_TEST(y_al > 0.99 * y_rigid);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(hertz_kernels)
+
+BOOST_AUTO_TEST_CASE(stiffness_is_the_derivative_of_the_force) {
+    // Central difference with step h has truncation error ~ h^2 F'''/6; at delta = 1e-5, h = 1e-9
+    // that is ~1e-9 relative, round-off ~1e-16 F/h ~ 1e-12: 1e-7 is a safe bound.
+    const double Y = 3e8, r = 1e-3, d = 1e-5, h = 1e-9;
+    const double fd = (hertz_normal_force(Y, r, d + h) - hertz_normal_force(Y, r, d - h)) / (2 * h);
+    BOOST_TEST(hertz_normal_stiffness(Y, r, d) == fd, tt::tolerance(1e-7));
+}
+
+BOOST_AUTO_TEST_CASE(force_is_the_derivative_of_the_energy) {
+    const double Y = 3e8, r = 1e-3, d = 1e-5, h = 1e-9;
+    const double fd = (hertz_elastic_energy(Y, r, d + h) - hertz_elastic_energy(Y, r, d - h)) / (2 * h);
+    BOOST_TEST(hertz_normal_force(Y, r, d) == fd, tt::tolerance(1e-7));  // same bound as above
+}
+
+BOOST_AUTO_TEST_CASE(no_overlap_no_force_no_area) {
+    BOOST_TEST(hertz_normal_force(3e8, 1e-3, -1e-6) == 0.0);
+    BOOST_TEST(contact_area(1e-3, -1e-6) == 0.0);
+    BOOST_TEST(contact_area_increase(2e-9, 1e-9) == 0.0);  // a shrinking area moves no charge
+    BOOST_TEST(contact_area_increase(1e-9, 3e-9) == 2e-9, tt::tolerance(1e-15));
+}
+
+BOOST_AUTO_TEST_CASE(contact_area_is_pi_r_delta) {
+    BOOST_TEST(contact_area(2e-3, 1e-5) == M_PI * 2e-3 * 1e-5, tt::tolerance(1e-15));
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(damping_kernels)
+
+BOOST_AUTO_TEST_CASE(beta_and_restitution_are_inverse) {
+    // Both directions are closed forms; 1e-13 allows for log/exp round-off.
+    for (double e : {0.05, 0.1, 0.3, 0.5, 0.7, 0.9, 0.99}) {
+        const double beta = damping_ratio_from_restitution(e);
+        BOOST_TEST(beta > 0.0);
+        BOOST_TEST(restitution_from_damping_ratio(beta) == e, tt::tolerance(1e-13));
+    }
+    BOOST_TEST(damping_ratio_from_restitution(1.0) == 0.0);
+}
+
+BOOST_AUTO_TEST_CASE(beta_decreases_with_restitution) {
+    double previous = 1.0;
+    for (double e = 0.05; e < 1.0; e += 0.05) {
+        const double beta = damping_ratio_from_restitution(e);
+        BOOST_TEST(beta < previous);
+        previous = beta;
+    }
+}
+
+BOOST_AUTO_TEST_CASE(restitution_outside_0_1_is_rejected) {
+    BOOST_CHECK_THROW(damping_ratio_from_restitution(0.0), std::domain_error);
+    BOOST_CHECK_THROW(damping_ratio_from_restitution(1.2), std::domain_error);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(tangential_kernels)
+
+BOOST_AUTO_TEST_CASE(rotation_keeps_magnitude_and_lies_in_plane) {
+    const Vec3 f(3.0, -1.0, 2.0);
+    const Vec3 n = Vec3(1.0, 2.0, 0.5).normalized();
+    const Vec3 r = rotate_into_plane(f, n);
+    BOOST_TEST(r.norm() == f.norm(), tt::tolerance(1e-14));      // magnitude kept, round-off only
+    BOOST_TEST(std::abs(r.dot(n)) < 1e-14 * f.norm());           // in the contact plane
+}
+
+BOOST_AUTO_TEST_CASE(sticking_spring_is_the_trial_force) {
+    const Vec3 du(1e-8, 0.0, 0.0);
+    const ShearSpringUpdate u = update_shear_spring(Vec3::Zero(), 1e5, du, 0.5, 1.0);
+    BOOST_TEST(!u.sliding);
+    BOOST_TEST(u.force.x() == -1e-3, tt::tolerance(1e-14));  // Eq. 6: -S_t du
+}
+
+BOOST_AUTO_TEST_CASE(sliding_spring_sits_on_the_coulomb_limit) {
+    const Vec3 du(1e-4, 2e-4, 0.0);
+    const ShearSpringUpdate u = update_shear_spring(Vec3::Zero(), 1e5, du, 0.3, 2.0);
+    BOOST_TEST(u.sliding);
+    BOOST_TEST(u.force.norm() == 0.3 * 2.0, tt::tolerance(1e-14));  // Eq. 5: |F_s| = mu F_n
+    BOOST_TEST(u.force.normalized().dot(-du.normalized()) == 1.0, tt::tolerance(1e-14));  // opposes the slip
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(contact_law)
+
+BOOST_AUTO_TEST_CASE(normal_force_pushes_i_away_and_dashpot_resists_approach) {
+    const PairParameters p = particle_wall(ptfe, 1e-3, alu, 0.1, 0.5);
+    ContactKinematics k;
+    k.normal = Vec3::UnitZ();
+    k.overlap = 1e-6;
+    k.overlap_before = 0.5e-6;
+    k.slip_displacement = Vec3::Zero();
+    k.relative_velocity = Vec3(0, 0, -0.5);  // approaching
+    ContactHistory h;
+    const ContactForces f = evaluate_contact(p, k, h, ContactOptions{});
+    BOOST_TEST(f.normal_hertz == hertz_normal_force(p.Y_eff, p.r_eff, 1e-6), tt::tolerance(1e-15));
+    BOOST_TEST(f.normal_damping > 0.0);           // opposes approach
+    BOOST_TEST(f.on_i.z() == f.normal_hertz + f.normal_damping, tt::tolerance(1e-15));
+    // Eq. 7 power: c v_n^2 >= 0 taken out of the motion.
+    BOOST_TEST(f.damping_power == f.normal_damping * 0.5, tt::tolerance(1e-14));
+}
+
+BOOST_AUTO_TEST_CASE(no_tension_rule_clips_attraction) {
+    const PairParameters p = particle_wall(ptfe, 1e-3, alu, 0.1, 0.2);
+    ContactKinematics k;
+    k.normal = Vec3::UnitZ();
+    k.overlap = 1e-9;  // nearly separated, moving apart fast: the dashpot would pull
+    k.overlap_before = 2e-9;
+    k.slip_displacement = Vec3::Zero();
+    k.relative_velocity = Vec3(0, 0, 1.0);
+    ContactHistory h;
+    ContactOptions attract, no_tension;
+    no_tension.contact_end = ContactEnd::no_tension;
+    BOOST_TEST(evaluate_contact(p, k, h, attract).on_i.z() < 0.0);
+    BOOST_TEST(evaluate_contact(p, k, h, no_tension).on_i.z() == 0.0);
+}
+
+BOOST_AUTO_TEST_CASE(shear_dashpot_readings) {
+    const PairParameters p = particle_wall(ptfe, 1e-3, alu, 0.1, 0.5);
+    ContactKinematics k;
+    k.normal = Vec3::UnitZ();
+    k.overlap = 1e-6;
+    k.overlap_before = 1e-6;
+    k.relative_velocity = Vec3(0.01, 0, 0);
+    ContactOptions sticking, slipping;
+    slipping.shear_dashpot = ShearDashpot::while_slipping;
+    // A small slip sticks: default adds the dashpot, the printed reading does not.
+    k.slip_displacement = Vec3(1e-12, 0, 0);
+    ContactHistory h1, h2;
+    const ContactForces a = evaluate_contact(p, k, h1, sticking), b = evaluate_contact(p, k, h2, slipping);
+    BOOST_TEST(!a.sliding);
+    BOOST_TEST(std::abs(a.tangential.x()) > std::abs(b.tangential.x()));
+    // A large slip slides: the default keeps |F_t| = mu F_n^h exactly.
+    k.slip_displacement = Vec3(1e-5, 0, 0);
+    ContactHistory h3;
+    const ContactForces c = evaluate_contact(p, k, h3, sticking);
+    BOOST_TEST(c.sliding);
+    BOOST_TEST(c.tangential.norm() == 0.1 * c.normal_hertz, tt::tolerance(1e-14));
+}
+
+BOOST_AUTO_TEST_CASE(sphere_sphere_and_wall_share_the_law) {
+    // A sphere on a sphere of (practically) infinite radius and mass gives the wall's force.
+    const double r = 1e-3;
+    BodyKinematics i{Vec3(0, 0, r - 1e-6), Vec3(0, 0, -0.1), Vec3::Zero(), Vec3(0, 0, -0.1), Vec3::Zero(), r};
+    const double big = 1e3;
+    BodyKinematics j{Vec3(0, 0, -big), Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), big};
+    const PairParameters pw = particle_wall(ptfe, r, alu, 0.1, 0.5);
+    PairParameters pp = pw;
+    pp.r_eff = effective_radius(r, big);
+    ContactHistory h1, h2;
+    const auto gw = sphere_wall_geometry(i, Vec3::Zero(), Vec3::UnitZ(), 0.0, 1e-7);
+    const auto gs = sphere_sphere_geometry(i, j, 0.0, 1e-7);
+    const double fw = evaluate_contact(pw, gw.kinematics, h1, {}).on_i.z();
+    const double fs = evaluate_contact(pp, gs.kinematics, h2, {}).on_i.z();
+    // r*/r = 1 - 1e-6 here: force ~ sqrt(r*) and dashpot ~ r*^(1/4) differ by < 1e-6 relative.
+    BOOST_TEST(fs == fw, tt::tolerance(1e-6));
+}
+
+BOOST_AUTO_TEST_SUITE_END()
