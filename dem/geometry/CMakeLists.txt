@@ -1,0 +1,13 @@
+# tribo_geometry: charger walls (tube, helicoid baffle, plane, disc) and closest-point queries;
+# triangle meshes of the walls and their ASCII STL output. Pure geometry, SI units.
+add_library(tribo_geometry
+  helicoid_baffle.cpp
+  helicoid_closest_point.cpp
+  tube.cpp
+  plane.cpp
+  baffle_mesh.cpp
+  tube_mesh.cpp
+  stl_writer.cpp
+)
+target_include_directories(tribo_geometry PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(tribo_geometry PUBLIC Eigen3::Eigen)

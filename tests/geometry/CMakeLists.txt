@@ -1,0 +1,13 @@
+# Tests of dem/geometry: one executable, one ctest entry per Boost.Test suite.
+add_executable(test_geometry test_geometry.cpp)
+target_link_libraries(test_geometry PRIVATE tribo_geometry Boost::unit_test_framework)
+
+foreach(suite IN ITEMS
+    helicoid_bruteforce
+    helicoid_analytic
+    helicoid_edges
+    helicoid_inputs
+    tube_plane_disc
+    stl_output)
+  add_test(NAME geometry.${suite} COMMAND test_geometry --run_test=${suite})
+endforeach()
