@@ -5,9 +5,13 @@ add_library(tribo_app STATIC
   verify_tables.cpp
   cli_verify.cpp
   cli_paper.cpp
+  cli_dem.cpp
+  dem_job.cpp
+  interrupt.cpp
+  progress.cpp
 )
 target_include_directories(tribo_app PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(tribo_app PUBLIC tribo_verify tribo_cases CLI11::CLI11 fmt::fmt)
+target_link_libraries(tribo_app PUBLIC tribo_records tribo_run tribo_verify tribo_cases CLI11::CLI11 fmt::fmt)
 
 add_executable(tribo main.cpp)
 target_link_libraries(tribo PRIVATE tribo_app)

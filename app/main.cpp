@@ -1,5 +1,6 @@
 // tribo: command-line entry. Parses the subcommand and runs it; every error of input ends here,
 // printed once with the file or option, the key and the value, and a non-zero exit code.
+#include "app/cli_dem.h"
 #include "app/cli_paper.h"
 #include "app/cli_verify.h"
 #include "app/context.h"
@@ -30,6 +31,7 @@ int main(int argc, char** argv) {
 
     std::function<void()> action;
     add_verify_commands(app, ctx, action);
+    add_dem_commands(app, ctx, action);
     add_paper_command(app, ctx, action);
     try {
         app.parse(argc, argv);

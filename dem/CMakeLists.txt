@@ -1,7 +1,13 @@
-# tribo_dem: the contact core (pure kernels) and, later, the DEM engine.
+# tribo_dem: the contact core (pure kernels, dem/contact) and the DEM engine (dem/engine).
+add_subdirectory(geometry)
+
 add_library(tribo_dem
   contact/contact_law.cpp
+  engine/walls.cpp
+  engine/neighbour_list.cpp
+  engine/engine.cpp
 )
 target_include_directories(tribo_dem PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(tribo_dem PUBLIC Eigen3::Eigen)
-add_subdirectory(geometry)
+target_link_libraries(tribo_dem PUBLIC tribo_geometry Eigen3::Eigen)
+add_subdirectory(records)
+add_subdirectory(run)

@@ -32,3 +32,8 @@ tribo_test_executable(test_inputs
 add_dependencies(test_inputs tribo)
 
 add_subdirectory(geometry)
+
+tribo_test_executable(test_engine
+  SOURCES test_engine.cpp
+  LIBS tribo_run tribo_records tribo_verify
+  SUITES engine_physics charger_run case_validation)

@@ -113,6 +113,7 @@ StepperCollisionResult verlet_collision(const StepperCollisionInput& in) {
     r.delta_area_interp_m2 = contact_area(p.r_eff, r.max_overlap_m);
 
     const Vec3 v_after = bi.velocity - bj.velocity;
+    for (int d = 0; d < 3; ++d) r.relative_velocity_after[d] = v_after[d];
     const Vec3 n = normal_end;
     const Vec3 tdir = Vec3::UnitY().cross(n);
     const double vn = v_after.dot(n);

@@ -39,6 +39,7 @@ struct StepperCollisionResult {
     double delta_area_sum_m2 = 0.0;      // sum over steps of dA = max(0, A(t+dt) - A(t)): what the DEM charges with
     double delta_area_interp_m2 = 0.0;   // pi r* max_overlap_m
     long steps_in_contact = 0;
+    double relative_velocity_after[3] = {0, 0, 0};  // v_i - v_j after the contact [m/s]
     std::vector<StepSample> samples;
 };
 

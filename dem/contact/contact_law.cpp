@@ -36,8 +36,8 @@ ContactForces evaluate_contact(const PairParameters& p, const ContactKinematics&
     //    increment integrates S_t du over the step to second order.
     const Vec3 du_t = k.slip_displacement - k.slip_displacement.dot(n) * n;
     const double st_mid = mindlin_shear_stiffness(p.G_eff, p.r_eff, 0.5 * (k.overlap + k.overlap_before));
-    const ShearSpringUpdate spring =
-        update_shear_spring(rotate_into_plane(h.shear_spring, n), st_mid, du_t, p.friction, f_hertz);
+    const Vec3 rotated = rotate_into_plane(h.shear_spring, n);
+    const ShearSpringUpdate spring = update_shear_spring(rotated, st_mid, du_t, p.friction, f_hertz);
 
     // 3. Normal dashpot, Eq. 7: F = -c_n v_n, with v_n the normal relative velocity.
     const double v_n = k.relative_velocity.dot(n);
@@ -76,6 +76,19 @@ ContactForces evaluate_contact(const PairParameters& p, const ContactKinematics&
     out.tangential = f_tangential;
     out.sliding = spring.sliding;
     out.damping_power = -(f_damp_n * v_n + (f_tangential - spring.force).dot(v_t));
+    // Energy of the shear spring over the step, U = |F_s|^2 / (2 S). The bodies do the work
+    // -(F_s,0 + F_s)/2 . du_t on it (the trapezoid that velocity Verlet applies); at S_mid it
+    // stores (|F_s|^2 - |F_s,0|^2) / (2 S_mid) of that, and Coulomb slip dissipates the rest
+    // (zero while sticking). Moving the stiffness from S(delta_before) to S_mid at the old force,
+    // and from S_mid to S(delta) at the new one, changes U without any work: stiffness_work.
+    const double st_before = mindlin_shear_stiffness(p.G_eff, p.r_eff, k.overlap_before);
+    const double st_now = mindlin_shear_stiffness(p.G_eff, p.r_eff, k.overlap);
+    const double f_old_sq = rotated.squaredNorm(), f_new_sq = spring.force.squaredNorm();
+    auto inv = [](double x) { return x > 0.0 ? 1.0 / x : 0.0; };
+    out.friction_work = spring.sliding ? -0.5 * (rotated + spring.force).dot(du_t) - 0.5 * (f_new_sq - f_old_sq) * inv(st_mid)
+                                       : 0.0;
+    out.stiffness_work = 0.5 * f_old_sq * (inv(st_mid) - inv(st_before)) + 0.5 * f_new_sq * (inv(st_now) - inv(st_mid));
+    out.spring_energy = 0.5 * f_new_sq * inv(st_now);
     return out;
 }
 

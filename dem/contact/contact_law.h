@@ -49,6 +49,12 @@ struct ContactForces {
     Vec3 tangential;         // shear spring + shear dashpot [N]
     bool sliding;
     double damping_power;    // power taken out by the two dashpots at this instant [W]
+    double friction_work;    // energy dissipated by Coulomb slip during this step [J]
+    double spring_energy;    // energy stored in the shear spring, |F_s|^2 / (2 S_t) [J]
+    // Energy the spring's stored energy |F_s|^2 / (2 S_t) gains when S_t changes with the
+    // overlap at a fixed force: the incremental Mindlin spring of Eq. 6 is not conservative,
+    // and energy balances must count this term [J] (either sign).
+    double stiffness_work;
 };
 
 // Evaluates the law and updates the contact history in place.

@@ -42,4 +42,21 @@ inline double hertz_max_overlap(double m_eff, double Y_eff, double r_eff, double
     return std::pow(15.0 * m_eff * speed * speed / (16.0 * Y_eff * std::sqrt(r_eff)), 0.4);
 }
 
+// Largest overlap that energy allows an undamped Hertz contact reached at relative speed v while
+// a constant load F presses along the normal: (8/15) Y* sqrt(r*) d^(5/2) = m* v^2 / 2 + F d.
+// Newton from above the root (the left side is convex in d, so the iterates fall monotonically).
+inline double hertz_max_overlap_with_load(double m_eff, double Y_eff, double r_eff, double speed, double load) {
+    const double c = 8.0 / 15.0 * Y_eff * std::sqrt(r_eff);
+    const double e = 0.5 * m_eff * speed * speed;
+    double d = hertz_max_overlap(m_eff, Y_eff, r_eff, speed) + std::pow(load / c, 2.0 / 3.0);
+    for (int k = 0; k < 60; ++k) {
+        const double f = c * d * d * std::sqrt(d) - load * d - e;
+        const double df = 2.5 * c * d * std::sqrt(d) - load;
+        const double step = f / df;
+        d -= step;
+        if (std::abs(step) <= 1e-14 * d) break;
+    }
+    return d;
+}
+
 }  // namespace tribo::contact

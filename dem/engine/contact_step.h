@@ -14,6 +14,9 @@ struct ContactStepResult {
     double overlap = 0.0;          // [m]
     double area = 0.0;             // A(t + dt) [m^2]
     double area_increase = 0.0;    // dA of this step [m^2]
+    Vec3 normal = Vec3::UnitZ();   // from j (or the wall) towards i
+    double approach_speed = 0.0;   // -v_rel . n, > 0 while approaching [m/s]
+    double relative_speed = 0.0;   // |v_rel| [m/s]
 };
 
 // Kinematics of a body while it holds v(t + dt/2) and a(t) (between steps 3 and 5 of Fig. 1).
@@ -37,6 +40,9 @@ inline ContactStepResult finish_contact(const contact::ContactGeometry& g, const
     r.area_increase = contact::contact_area_increase(area_before, r.area);
     r.torque_i = g.lever_i.cross(r.forces.tangential);
     r.torque_j = g.lever_j.cross(-r.forces.tangential);
+    r.normal = g.kinematics.normal;
+    r.approach_speed = -g.kinematics.relative_velocity.dot(g.kinematics.normal);
+    r.relative_speed = g.kinematics.relative_velocity.norm();
     return r;
 }
 

@@ -1,0 +1,89 @@
+#include "app/cli_dem.h"
+
+#include "app/dem_job.h"
+#include "app/interrupt.h"
+#include "cases/input_error.h"
+#include "dem/geometry/stl_writer.h"
+
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <numbers>
+
+namespace tribo::app {
+
+namespace {
+struct DemOptions {
+    std::string case_file;
+    DemJobOptions job;
+    long seed = -1;
+};
+struct GeometryOptions {
+    std::string stl;
+    double pitch_deg = 270.0;
+    double thickness_mm = 1.0;
+    double step_deg = 3.0;
+};
+}  // namespace
+
+void add_dem_commands(CLI::App& app, const Context& ctx, std::function<void()>& action) {
+    auto o = std::make_shared<DemOptions>();
+    CLI::App* dem = app.add_subcommand("dem", "run the 3D DEM charger on a case file and write its records");
+    dem->add_option("case", o->case_file, "case file (TOML), e.g. cases/dem/ptfe-1.59-mechanics.toml")->required();
+    dem->add_option("--out", o->job.out, "result folder (written under a temporary name, renamed when complete)")
+        ->required();
+    dem->add_flag("--quiet", o->job.quiet, "no progress on stderr");
+    dem->add_option("--seed", o->seed, "override the case's seed");
+    dem->add_option("--vtk-every", o->job.vtk_every, "write a VTK snapshot every N steps (0: none)");
+    dem->add_option("--dt-s", o->job.dt_s, "override the time step [s]");
+    dem->callback([o, &ctx, &action] {
+        action = [o, &ctx] {
+            cases::DemCase c = cases::load_dem_case(o->case_file);
+            if (o->seed >= 0) c.seed = static_cast<std::uint64_t>(o->seed);
+            if (o->job.dt_s == 0.0 || (o->job.dt_s < 0.0 && o->job.dt_s != -1.0))
+                throw InputError("command line", "--dt-s", fmt::format("{}", o->job.dt_s), "must be positive");
+            DemJobOptions job = o->job;
+            job.command_line = ctx.command_line;
+            job.stop = &install_interrupt_handler();
+            const DemJobResult r = run_dem_job(c, job);
+            std::cout << records::summary_text(r.summary, r.run);
+            std::cout << "wrote " << job.out << "\n";
+            if (r.run.interrupted) std::cout << "(interrupted: the folder holds what was computed so far)\n";
+        };
+    });
+
+    auto g = std::make_shared<GeometryOptions>();
+    CLI::App* geo = app.add_subcommand("geometry", "write the baffle and the tube as ASCII STL (metres)");
+    geo->add_option("--stl", g->stl, "output file for the baffle; the tube goes to FILE with -tube before .stl")->required();
+    geo->add_option("--pitch", g->pitch_deg, "pitch angle: twist of the 45 mm baffle [deg]")->capture_default_str();
+    geo->add_option("--thickness-mm", g->thickness_mm, "baffle thickness [mm]")->capture_default_str();
+    geo->add_option("--angle-step-deg", g->step_deg, "mesh resolution: twist per slice [deg]")->capture_default_str();
+    geo->callback([g, &action] {
+        action = [g] {
+            if (g->pitch_deg == 0.0) throw InputError("command line", "--pitch", "0", "the baffle needs a nonzero twist");
+            if (!(g->thickness_mm > 0.0 && g->thickness_mm < 9.5))
+                throw InputError("command line", "--thickness-mm", fmt::format("{}", g->thickness_mm), "must lie in (0, 9.5)");
+            if (!(g->step_deg > 0.0 && g->step_deg <= 90.0))
+                throw InputError("command line", "--angle-step-deg", fmt::format("{}", g->step_deg), "must lie in (0, 90]");
+            geometry::HelicoidBaffleParams p;
+            p.twist = g->pitch_deg * std::numbers::pi / 180.0;
+            p.thickness = g->thickness_mm * 1e-3;
+            const geometry::HelicoidBaffle baffle(p);
+            geometry::BaffleMeshOptions mesh;
+            mesh.angle_step_deg = g->step_deg;
+            try {
+                geometry::write_baffle_stl(g->stl, baffle, mesh);
+                std::filesystem::path tube = g->stl;
+                tube.replace_filename(tube.stem().string() + "-tube.stl");
+                geometry::write_tube_stl(tube, geometry::Tube(9.5e-3, 0.0, 75e-3), g->step_deg);
+                std::cout << "wrote " << g->stl << " and " << tube.string() << "\n";
+            } catch (const std::runtime_error& e) {
+                throw InputError(g->stl, "--stl", g->stl, e.what());
+            }
+        };
+    });
+}
+
+}  // namespace tribo::app

@@ -1,0 +1,97 @@
+#include "app/dem_job.h"
+
+#include "app/context.h"
+#include "app/output.h"
+#include "app/progress.h"
+#include "dem/geometry/stl_writer.h"
+#include "dem/records/event_log.h"
+#include "dem/records/vtk_writer.h"
+#include "dem/run/charger_setup.h"
+
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+namespace tribo::app {
+
+namespace fs = std::filesystem;
+
+DemJobResult run_dem_job(const cases::DemCase& c, const DemJobOptions& o) {
+    const cases::MaterialLibrary lib = cases::MaterialLibrary::load(c.materials_path);
+    const run::ChargerModel model = run::build_charger(c, lib);
+    engine::EngineSettings settings;
+    DemJobResult result;
+    const double dt_case = o.dt_s >= 0.0 ? o.dt_s : c.run.dt_s;
+    if (dt_case > 0.0) {
+        settings.dt_s = dt_case;
+        result.dt_rule = "given";
+    } else {
+        const run::TimeStepChoice t =
+            run::default_time_step(model, c.run.impact_speed_bound_m_s, settings.contact, settings.dashpot_velocity);
+        settings.dt_s = t.dt_s;
+        result.dt_rule = fmt::format("default: min(0.2 Rayleigh = {:.4e} s, contact-area rule = {:.4e} s), set by {}",
+                                     t.rayleigh_limit_s, t.contact_limit_s, t.binding);
+    }
+    if (!o.quiet)
+        std::cerr << fmt::format("{}{}: dt = {:.4e} s ({}), {} particles, seed {}\n", o.progress_label, c.name,
+                                 settings.dt_s, result.dt_rule, c.total_particles(), c.seed);
+
+    std::unique_ptr<StagedDirectory> dir;
+    std::unique_ptr<records::EventLog> events;
+    std::vector<std::string> names;
+    for (const auto& s : model.species) names.push_back(s.name);
+    if (!o.out.empty()) {
+        dir = std::make_unique<StagedDirectory>(o.out);
+        events = std::make_unique<records::EventLog>(dir->file("events.csv").string(), names, &model.walls);
+    }
+    run::RunOptions ro;
+    ro.seed = c.seed;
+    ro.stop = o.stop;
+    if (!o.quiet) {
+        const std::string label = o.progress_label;
+        ro.progress = [label](const run::RunProgress& p) {
+            std::cerr << label
+                      << progress_line(double(p.exited) / std::max(1, p.total), p.wall_seconds,
+                                       fmt::format("{}/{} out, t = {:.3f} s", p.exited, p.total, p.sim_time_s))
+                      << std::flush;
+        };
+    }
+    const long vtk_every = o.vtk_every >= 0 ? o.vtk_every : c.run.vtk_every_steps;
+    if (dir && vtk_every > 0) {
+        fs::create_directories(dir->file("vtk"));
+        ro.snapshot_every = vtk_every;
+        const fs::path vtk = dir->file("vtk");
+        ro.snapshot = [vtk](const engine::Engine& e) {
+            records::write_vtk_particles((vtk / fmt::format("particles_{:09d}.vtk", e.steps())).string(), e);
+        };
+        if (model.walls.baffle) geometry::write_baffle_stl(dir->file("baffle.stl"), *model.walls.baffle);
+        geometry::write_tube_stl(dir->file("tube.stl"), *model.walls.tube);
+    }
+    result.run = run::run_charger(c, model, settings, events.get(), ro);
+    if (!o.quiet) std::cerr << "\n";
+    result.summary = records::summarize(result.run);
+    if (dir) {
+        events->flush();
+        dir->write("particles.csv", records::particles_csv(result.run, names));
+        dir->write("holdup.csv", records::holdup_csv(result.run));
+        dir->write("summary.csv", records::summary_csv(result.summary, result.run));
+        dir->write("summary.txt", records::summary_text(result.summary, result.run));
+        dir->write("case.toml", c.resolved_toml());
+        std::ifstream mats(c.materials_path);
+        std::stringstream ms;
+        ms << mats.rdbuf();
+        dir->write("materials.toml", ms.str());
+        dir->write("run.toml", fmt::format("# provenance\nprogram = \"tribo\"\nversion = \"{}\"\ncommand_line = \"{}\"\n"
+                                           "seed = {}\ndt_s = {:.9e}\ndt_rule = \"{}\"\ninterrupted = {}\n",
+                                           program_version(), o.command_line, c.seed, settings.dt_s, result.dt_rule,
+                                           result.run.interrupted));
+        dir->commit();
+    }
+    return result;
+}
+
+}  // namespace tribo::app

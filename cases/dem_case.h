@@ -1,0 +1,67 @@
+#pragma once
+// A DEM case file (TOML): species and counts, the charger, the feed and the run settings.
+// Lengths are millimetres in the file (named *_mm) and metres here. Validated once, at load:
+// every error names the file, the key and the value.
+#include "cases/material_library.h"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace tribo::cases {
+
+struct SpeciesSpec {
+    std::string name;
+    std::string material;
+    double radius_m = 0.0;
+    int count = 0;
+};
+
+struct ChargerSpec {
+    bool baffle = true;                     // false: the same tube without the baffle
+    double pitch_angle_deg = 270.0;         // twist of the baffle over its height (Section 3.2)
+    double baffle_height_m = 45e-3;         // Section 3.1
+    double baffle_thickness_m = 1e-3;       // not published: 1 mm (reading notes)
+    double tube_inner_diameter_m = 19e-3;   // Section 3.1
+    double tube_length_below_baffle_m = 0;  // not published: the tube ends at the baffle's bottom
+    double inlet_height_above_baffle_m = 10e-3;   // Section 3.2
+    double collar_height_above_inlet_m = 20e-3;   // not published (reading notes)
+    std::string wall_material = "Aluminium";
+};
+
+struct FeedSpec {
+    double rate_per_s = 50.0;      // particles per second
+    double inlet_speed_m_s = 0.08; // downwards (Section 3.2)
+};
+
+struct RunSpec {
+    double dt_s = 0.0;               // 0: the default (Rayleigh time and the verify 1% rule)
+    double max_time_s = 60.0;        // simulated time limit
+    double holdup_interval_s = 1e-3; // sampling of the hold-up
+    long vtk_every_steps = 0;        // 0: no VTK snapshots
+    double impact_speed_bound_m_s = 2.0;  // speed at which the default dt keeps dA within 1%
+};
+
+struct DemCase {
+    std::string path;
+    std::string name;
+    std::uint64_t seed = 1;
+    std::string materials_path;  // resolved (relative paths are relative to the case file)
+    std::vector<SpeciesSpec> species;
+    ChargerSpec charger;
+    FeedSpec feed;
+    RunSpec run;
+
+    int total_particles() const;
+    // The case with every default filled in, as TOML (written beside every result).
+    std::string resolved_toml() const;
+};
+
+// Loads and validates; `lib` is loaded from the case's materials file by the caller's choice:
+// load_dem_case reads it itself to check material names.
+DemCase load_dem_case(const std::string& path);
+
+// Checks that do not depend on the file syntax (also used for cases built in code).
+void validate(const DemCase& c, const MaterialLibrary& lib);
+
+}  // namespace tribo::cases

@@ -1,0 +1,44 @@
+#pragma once
+// A contact event runs from first touch to separation. Its state lives with the interaction
+// (a pair entry of the neighbour list, or a particle's wall slot); when it ends, the engine
+// hands a record to its observer.
+#include "dem/contact/contact_law.h"
+
+namespace tribo::engine {
+
+struct ContactState {
+    contact::ContactHistory history;  // shear spring, last overlap (the per-contact history)
+    bool touching = false;
+    double t_start = 0.0;       // [s]
+    double area_sum = 0.0;      // accumulated dA over the event [m^2]
+    double area_max = 0.0;      // largest A = pi r* delta [m^2]
+    double impact_speed = 0.0;  // normal approach speed at first touch [m/s]
+    double relative_speed = 0.0;  // full speed of the contact points relative to each other then [m/s]
+    double overlap_max = 0.0;   // [m]
+};
+
+struct ContactEventRecord {
+    bool wall;          // particle-wall (true) or particle-particle
+    int particle_i;     // particle id
+    int particle_j;     // particle id, or -1 for a wall
+    int species_i, species_j;  // species index (-1 for a wall)
+    int wall_index;     // -1 for particle-particle
+    int wall_part;      // part code at first touch
+    double t_start_s, t_end_s, area_sum_m2, area_max_m2, impact_speed_m_s;
+};
+
+// Observers of the loop (records, charging, diagnostics) see these calls; the engine knows
+// nothing of what they do with them.
+class EngineObserver {
+public:
+    virtual ~EngineObserver() = default;
+    virtual void on_contact_end(const ContactEventRecord&) {}
+    // Called for every contact whose area grew this step (dA > 0), after the forces.
+    // j_slot < 0 means a wall (wall_index >= 0). normal points from j (or the wall) to i.
+    virtual void on_area_increase(int /*i_slot*/, int /*j_slot*/, int /*wall_index*/, double /*dA*/,
+                                  const Eigen::Vector3d& /*normal*/) {}
+    virtual void on_insert(int /*slot*/) {}
+    virtual void on_exit(int /*slot*/) {}
+};
+
+}  // namespace tribo::engine

@@ -1,0 +1,289 @@
+#include "dem/engine/engine.h"
+
+#include "dem/engine/contact_step.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace tribo::engine {
+
+using contact::PairParameters;
+
+Engine::Engine(std::vector<Species> species, std::vector<PairParameters> pair_table,
+               std::vector<PairParameters> wall_table, WallSet walls, EngineSettings settings)
+    : species_(std::move(species)), pair_table_(std::move(pair_table)), wall_table_(std::move(wall_table)),
+      walls_(std::move(walls)), settings_(settings), nlist_(0.0) {
+    const std::size_t n = species_.size();
+    if (n == 0) throw std::invalid_argument("engine: no species");
+    if (pair_table_.size() != n * n || wall_table_.size() != n)
+        throw std::invalid_argument("engine: pair tables do not match the species");
+    if (!(settings_.dt_s > 0.0)) throw std::invalid_argument("engine: dt must be positive");
+    double r_min = species_[0].radius_m;
+    for (const Species& s : species_) {
+        max_radius_ = std::max(max_radius_, s.radius_m);
+        r_min = std::min(r_min, s.radius_m);
+    }
+    if (settings_.skin_m <= 0.0) settings_.skin_m = 0.5 * r_min;
+    if (settings_.wall_horizon_m <= 0.0) settings_.wall_horizon_m = max_radius_;
+    nlist_ = NeighbourList(settings_.skin_m);
+    n_walls_ = walls_.count();
+}
+
+double Engine::kinetic_and_potential(int s) const {
+    const SphereMotion& m = p_.motion[s];
+    const double mass = 1.0 / p_.inv_mass[s], inertia = 1.0 / p_.inv_inertia[s];
+    return 0.5 * mass * m.velocity.squaredNorm() + 0.5 * inertia * m.angular_velocity.squaredNorm() -
+           mass * settings_.gravity.dot(m.position);
+}
+
+int Engine::insert(int species, int id, const Vec3& x, const Vec3& v, const Vec3& w) {
+    if (species < 0 || species >= static_cast<int>(species_.size())) throw std::out_of_range("engine: bad species");
+    int s;
+    if (!p_.free_slots.empty()) {
+        s = p_.free_slots.back();
+        p_.free_slots.pop_back();
+    } else {
+        s = p_.size();
+        p_.motion.emplace_back();
+        p_.force.emplace_back(Vec3::Zero());
+        p_.torque.emplace_back(Vec3::Zero());
+        p_.species.push_back(0);
+        p_.radius.push_back(0.0);
+        p_.inv_mass.push_back(0.0);
+        p_.inv_inertia.push_back(0.0);
+        p_.position_at_build.emplace_back(Vec3::Zero());
+        p_.wall_contact.emplace_back(n_walls_);
+        p_.wall_check_position.resize(p_.wall_check_position.size() + n_walls_, Vec3::Zero());
+        p_.wall_clearance.resize(p_.wall_clearance.size() + n_walls_, -1.0);
+        wall_part_at_touch_.resize(wall_part_at_touch_.size() + n_walls_, 0);
+        p_.stats.emplace_back();
+        p_.active.push_back(0);
+    }
+    const Species& sp = species_[species];
+    SphereMotion& m = p_.motion[s];
+    m = SphereMotion{};
+    m.position = x;
+    m.velocity = v;
+    m.angular_velocity = w;
+    m.acceleration = settings_.gravity;  // free flight until its first contact
+    p_.species[s] = species;
+    p_.radius[s] = sp.radius_m;
+    p_.inv_mass[s] = 1.0 / sp.mass_kg;
+    p_.inv_inertia[s] = 1.0 / sp.inertia_kg_m2;
+    for (int w2 = 0; w2 < n_walls_; ++w2) {
+        p_.wall_contact[s][w2] = ContactState{};
+        p_.wall_clearance[s * n_walls_ + w2] = -1.0;  // query at the first step
+    }
+    p_.stats[s] = ParticleStats{};
+    p_.stats[s].id = id;
+    p_.stats[s].species = species;
+    p_.stats[s].t_insert = time_;
+    p_.active[s] = 1;
+    p_.active_slots.insert(std::lower_bound(p_.active_slots.begin(), p_.active_slots.end(), s), s);
+    rebuild_ = true;
+    inflow_ += kinetic_and_potential(s);
+    if (observer_) observer_->on_insert(s);
+    return s;
+}
+
+bool Engine::overlaps(int species, const Vec3& x) const {
+    const double r = species_.at(species).radius_m;
+    for (int s : p_.active_slots) {
+        const double reach = r + p_.radius[s];
+        if ((p_.motion[s].position - x).squaredNorm() < reach * reach) return true;
+    }
+    for (int w = 0; w < n_walls_; ++w)
+        if (walls_.query(w, x, r).surface_distance < r) return true;
+    return false;
+}
+
+void Engine::end_event(ContactState& st, int i, int j, int wall, int part) {
+    if (observer_) {
+        ContactEventRecord rec;
+        rec.wall = wall >= 0;
+        rec.particle_i = p_.stats[i].id;
+        rec.particle_j = j >= 0 ? p_.stats[j].id : -1;
+        rec.species_i = p_.species[i];
+        rec.species_j = j >= 0 ? p_.species[j] : -1;
+        rec.wall_index = wall;
+        rec.wall_part = part;
+        rec.t_start_s = st.t_start;
+        rec.t_end_s = time_;
+        rec.area_sum_m2 = st.area_sum;
+        rec.area_max_m2 = st.area_max;
+        rec.impact_speed_m_s = st.impact_speed;
+        observer_->on_contact_end(rec);
+    }
+    st = ContactState{};
+}
+
+void Engine::remove(int s) {
+    if (s < 0 || s >= p_.size() || !p_.active[s]) throw std::out_of_range("engine: removing an inactive slot");
+    for (PairEntry& e : nlist_.entries())
+        if ((e.i == s || e.j == s) && e.state.touching) end_event(e.state, e.i, e.j, -1, 0);
+    for (int w = 0; w < n_walls_; ++w)
+        if (p_.wall_contact[s][w].touching) end_event(p_.wall_contact[s][w], s, -1, w, wall_part_at_touch_[s * n_walls_ + w]);
+    outflow_ += kinetic_and_potential(s);
+    p_.stats[s].t_exit = time_;
+    if (observer_) observer_->on_exit(s);
+    p_.active[s] = 0;
+    p_.active_slots.erase(std::lower_bound(p_.active_slots.begin(), p_.active_slots.end(), s));
+    p_.free_slots.push_back(s);
+    rebuild_ = true;
+}
+
+void Engine::begin_or_continue(ContactState& st, const ContactStepResult& c, ParticleStats& si, ParticleStats* sj,
+                               bool wall) {
+    if (!st.touching) {
+        st.touching = true;
+        st.t_start = time_;
+        st.impact_speed = c.approach_speed;
+        st.relative_speed = c.relative_speed;
+        if (wall) {
+            ++si.n_wall_contacts;
+        } else {
+            ++si.n_particle_contacts;
+            ++sj->n_particle_contacts;
+        }
+        si.max_impact_speed = std::max(si.max_impact_speed, c.approach_speed);
+        if (sj) sj->max_impact_speed = std::max(sj->max_impact_speed, c.approach_speed);
+    }
+    st.area_sum += c.area_increase;
+    st.area_max = std::max(st.area_max, c.area);
+    st.overlap_max = std::max(st.overlap_max, c.overlap);
+    if (wall) {
+        si.area_wall += c.area_increase;
+    } else {
+        si.area_particle += c.area_increase;
+        sj->area_particle += c.area_increase;
+    }
+    damping_work_ += c.forces.damping_power * settings_.dt_s;
+    friction_work_ += c.forces.friction_work;
+    stiffness_work_ += c.forces.stiffness_work;
+}
+
+void Engine::track_overlap(const ContactState& st, double overlap, const PairParameters& p, double load) {
+    // Energy bound: all the relative kinetic energy at first touch, plus the work of a load of
+    // one particle weight along the normal, stored elastically (no damping).
+    const double ref = contact::hertz_max_overlap_with_load(p.m_eff, p.Y_eff, p.r_eff, st.relative_speed, load);
+    worst_overlap_ratio_ = std::max(worst_overlap_ratio_, overlap / ref);
+}
+
+void Engine::pair_contacts() {
+    const double dt = settings_.dt_s;
+    const int ns = static_cast<int>(species_.size());
+    for (PairEntry& e : nlist_.entries()) {
+        const int i = e.i, j = e.j;
+        const Vec3 d = p_.motion[i].position - p_.motion[j].position;
+        const double reach = p_.radius[i] + p_.radius[j];
+        if (d.squaredNorm() >= reach * reach) {
+            if (e.state.touching) end_event(e.state, i, j, -1, 0);
+            continue;
+        }
+        ++contact_evaluations_;
+        const PairParameters& pp = pair_table_[p_.species[i] * ns + p_.species[j]];
+        const ContactStepResult c = sphere_sphere_contact(
+            body_kinematics(p_.motion[i], p_.radius[i], dt, settings_.dashpot_velocity),
+            body_kinematics(p_.motion[j], p_.radius[j], dt, settings_.dashpot_velocity), pp, e.state.history,
+            settings_.contact, dt);
+        p_.force[i] += c.forces.on_i;
+        p_.force[j] -= c.forces.on_i;
+        p_.torque[i] += c.torque_i;
+        p_.torque[j] += c.torque_j;
+        begin_or_continue(e.state, c, p_.stats[i], &p_.stats[j], false);
+        track_overlap(e.state, c.overlap, pp,
+                      settings_.gravity.norm() / std::min(p_.inv_mass[i], p_.inv_mass[j]));
+        if (observer_ && c.area_increase > 0.0) observer_->on_area_increase(i, j, -1, c.area_increase, c.normal);
+    }
+}
+
+void Engine::wall_contacts() {
+    const double dt = settings_.dt_s;
+    const double horizon_extra = settings_.wall_horizon_m;
+    for (int s : p_.active_slots) {
+        const Vec3& x = p_.motion[s].position;
+        const double r = p_.radius[s];
+        for (int w = 0; w < n_walls_; ++w) {
+            const int k = s * n_walls_ + w;
+            ContactState& st = p_.wall_contact[s][w];
+            // The distance to a surface changes no faster than the centre moves (it is
+            // 1-Lipschitz): a particle that has moved less than its clearance cannot touch.
+            if (!st.touching && p_.wall_clearance[k] > 0.0 &&
+                (x - p_.wall_check_position[k]).squaredNorm() < p_.wall_clearance[k] * p_.wall_clearance[k])
+                continue;
+            ++wall_queries_;
+            const WallQuery q = walls_.query(w, x, r + horizon_extra);
+            const double overlap = r - q.surface_distance;
+            if (overlap <= 0.0) {
+                if (st.touching) end_event(st, s, -1, w, wall_part_at_touch_[k]);
+                p_.wall_check_position[k] = x;
+                p_.wall_clearance[k] = -overlap;
+                continue;
+            }
+            ++contact_evaluations_;
+            const PairParameters& pw = wall_table_[p_.species[s]];
+            const ContactStepResult c =
+                sphere_wall_contact(body_kinematics(p_.motion[s], r, dt, settings_.dashpot_velocity), q.point,
+                                    q.normal, pw, st.history, settings_.contact, dt);
+            p_.force[s] += c.forces.on_i;
+            p_.torque[s] += c.torque_i;
+            if (!st.touching) wall_part_at_touch_[k] = q.part;
+            begin_or_continue(st, c, p_.stats[s], nullptr, true);
+            track_overlap(st, c.overlap, pw, settings_.gravity.norm() / p_.inv_mass[s]);
+            if (observer_ && c.area_increase > 0.0) observer_->on_area_increase(s, -1, w, c.area_increase, c.normal);
+        }
+    }
+}
+
+void Engine::step() {
+    const double dt = settings_.dt_s;
+    // 1. Move: Fig. 1 steps 2-3.
+    for (int s : p_.active_slots) drift_and_half_kick(p_.motion[s], dt);
+    time_ += dt;
+    // 2. Find contacts.
+    if (rebuild_ || nlist_.needs_rebuild(p_)) {
+        nlist_.build(p_, max_radius_);
+        rebuild_ = false;
+    }
+    for (int s : p_.active_slots) {
+        p_.force[s] = settings_.gravity / p_.inv_mass[s];
+        p_.torque[s].setZero();
+    }
+    // 3. Overlaps, area changes and forces (Fig. 1 step 4).
+    pair_contacts();
+    wall_contacts();
+    // 4. Second half kick (Fig. 1 step 5).
+    for (int s : p_.active_slots)
+        set_acceleration_and_half_kick(p_.motion[s], p_.force[s] * p_.inv_mass[s], p_.torque[s] * p_.inv_inertia[s], dt);
+    ++steps_;
+}
+
+EnergyAccount Engine::energy() const {
+    EnergyAccount e;
+    for (int s : p_.active_slots) {
+        const SphereMotion& m = p_.motion[s];
+        const double mass = 1.0 / p_.inv_mass[s];
+        e.kinetic += 0.5 * mass * m.velocity.squaredNorm() + 0.5 / p_.inv_inertia[s] * m.angular_velocity.squaredNorm();
+        e.potential -= mass * settings_.gravity.dot(m.position);
+    }
+    const int ns = static_cast<int>(species_.size());
+    auto elastic = [&](const ContactState& st, const PairParameters& p) {
+        if (!st.touching) return;
+        const double d = st.history.overlap;
+        e.elastic_normal += contact::hertz_elastic_energy(p.Y_eff, p.r_eff, d);
+        const double kt = contact::mindlin_shear_stiffness(p.G_eff, p.r_eff, d);
+        if (kt > 0.0) e.elastic_shear += st.history.shear_spring.squaredNorm() / (2.0 * kt);
+    };
+    for (const PairEntry& pe : nlist_.entries()) elastic(pe.state, pair_table_[p_.species[pe.i] * ns + p_.species[pe.j]]);
+    for (int s : p_.active_slots)
+        for (int w = 0; w < n_walls_; ++w) elastic(p_.wall_contact[s][w], wall_table_[p_.species[s]]);
+    e.damping_work = damping_work_;
+    e.friction_work = friction_work_;
+    e.stiffness_work = stiffness_work_;
+    e.inflow = inflow_;
+    e.outflow = outflow_;
+    return e;
+}
+
+}  // namespace tribo::engine

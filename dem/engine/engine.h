@@ -1,0 +1,98 @@
+#pragma once
+// The DEM time-step loop: spheres of several species, static walls, velocity Verlet with rotation
+// (Fig. 1), the Hertz-Mindlin contact law for particle-particle and particle-wall contacts, and
+// the contact-area bookkeeping. The loop reads like the paper's algorithm (Section 2.3):
+//   1. move (drift and first half kick)       2. find contacts (neighbour list, wall queries)
+//   3. overlaps and area changes, contact forces; observers see each dA > 0 (charging slots in)
+//   4. second half kick.
+// Insertion and exit are the caller's (see charger_run.h). Single-threaded and deterministic:
+// every loop runs in slot order.
+#include "dem/contact/contact_law.h"
+#include "dem/engine/neighbour_list.h"
+#include "dem/engine/species.h"
+#include "dem/engine/walls.h"
+
+#include <vector>
+
+namespace tribo::engine {
+
+struct EngineSettings {
+    double dt_s = 1e-6;
+    Vec3 gravity{0.0, 0.0, -9.81};
+    contact::ContactOptions contact;
+    contact::DashpotVelocity dashpot_velocity = contact::DashpotVelocity::full_step_estimate;
+    double skin_m = 0.0;          // neighbour-list skin; 0: half the smallest radius
+    double wall_horizon_m = 0.0;  // walls farther than this are re-queried only after moving as far; 0: largest radius
+};
+
+struct EnergyAccount {
+    double kinetic = 0.0, potential = 0.0, elastic_normal = 0.0, elastic_shear = 0.0;  // [J]
+    double damping_work = 0.0, friction_work = 0.0;  // dissipated since the start [J]
+    double stiffness_work = 0.0;  // put into shear springs by their overlap-dependent stiffness [J]
+    double inflow = 0.0, outflow = 0.0;              // carried in by insertions, out by removals [J]
+    double mechanical() const { return kinetic + potential + elastic_normal + elastic_shear; }
+    // Constant in a closed system: mechanical + dissipated - stiffness work.
+    double balance() const { return mechanical() + damping_work + friction_work - stiffness_work + outflow - inflow; }
+};
+
+class Engine {
+public:
+    // pair_table[si * n + sj]: particle-particle parameters; wall_table[si]: particle-wall.
+    Engine(std::vector<Species> species, std::vector<contact::PairParameters> pair_table,
+           std::vector<contact::PairParameters> wall_table, WallSet walls, EngineSettings settings);
+
+    void set_observer(EngineObserver* observer) { observer_ = observer; }
+
+    // Adds a particle (id chosen by the caller) at rest or moving; returns its slot.
+    int insert(int species, int id, const Vec3& position, const Vec3& velocity,
+               const Vec3& angular_velocity = Vec3::Zero());
+    // True if a sphere of this species at `position` would overlap a particle or a wall.
+    bool overlaps(int species, const Vec3& position) const;
+    // Removes a particle (ends its open contacts as events). Its stats stay readable.
+    void remove(int slot);
+    void step();
+
+    double time() const { return time_; }
+    long steps() const { return steps_; }
+    double dt() const { return settings_.dt_s; }
+    const ParticleStore& particles() const { return p_; }
+    const std::vector<Species>& species() const { return species_; }
+    const WallSet& walls() const { return walls_; }
+    const EngineSettings& settings() const { return settings_; }
+    int active_count() const { return static_cast<int>(p_.active_slots.size()); }
+    EnergyAccount energy() const;
+    long contact_evaluations() const { return contact_evaluations_; }
+    long neighbour_builds() const { return nlist_.builds(); }
+    long wall_queries() const { return wall_queries_; }
+    // The largest overlap divided by the deepest overlap that energy allows the contact (its
+    // relative speed at first touch, plus one particle weight pressing), over all contacts.
+    double worst_overlap_ratio() const { return worst_overlap_ratio_; }
+
+private:
+    void pair_contacts();
+    void wall_contacts();
+    void begin_or_continue(ContactState& st, const struct ContactStepResult& c, ParticleStats& si, ParticleStats* sj,
+                           bool wall);
+    void end_event(ContactState& st, int i, int j, int wall, int part);
+    double kinetic_and_potential(int slot) const;
+    void track_overlap(const ContactState& st, double overlap, const contact::PairParameters& p, double load);
+
+    std::vector<Species> species_;
+    std::vector<contact::PairParameters> pair_table_, wall_table_;
+    WallSet walls_;
+    EngineSettings settings_;
+    ParticleStore p_;
+    NeighbourList nlist_;
+    EngineObserver* observer_ = nullptr;
+    double time_ = 0.0;
+    long steps_ = 0;
+    double max_radius_ = 0.0;
+    bool rebuild_ = true;
+    int n_walls_ = 0;
+    std::vector<int> wall_part_at_touch_;  // [slot * walls + w]
+    long contact_evaluations_ = 0, wall_queries_ = 0;
+    double damping_work_ = 0.0, friction_work_ = 0.0, stiffness_work_ = 0.0, inflow_ = 0.0, outflow_ = 0.0;
+    double worst_overlap_ratio_ = 0.0;
+};
+
+}  // namespace tribo::engine

@@ -1,0 +1,90 @@
+#include "dem/engine/neighbour_list.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tribo::engine {
+
+bool NeighbourList::needs_rebuild(const ParticleStore& p) const {
+    const double limit_sq = 0.25 * skin_ * skin_;
+    for (int s : p.active_slots)
+        if ((p.motion[s].position - p.position_at_build[s]).squaredNorm() > limit_sq) return true;
+    return false;
+}
+
+void NeighbourList::build(ParticleStore& p, double max_radius) {
+    ++builds_;
+    std::swap(previous_, entries_);
+    entries_.clear();
+    const std::vector<int>& act = p.active_slots;
+    for (int s : act) p.position_at_build[s] = p.motion[s].position;
+    if (act.size() >= 2) {
+        // Uniform grid: cells at least one interaction range wide, so neighbours are in the 27
+        // surrounding cells; at most 128 cells per axis (a far-flung particle widens the cells).
+        Vec3 lo = p.motion[act[0]].position, hi = lo;
+        for (int s : act) {
+            lo = lo.cwiseMin(p.motion[s].position);
+            hi = hi.cwiseMax(p.motion[s].position);
+        }
+        const double range = 2.0 * max_radius + skin_;
+        double h = range;
+        const Vec3 extent = hi - lo;
+        for (int d = 0; d < 3; ++d) h = std::max(h, extent[d] / 128.0);
+        int n[3];
+        for (int d = 0; d < 3; ++d) n[d] = std::max(1, static_cast<int>(std::floor(extent[d] / h)) + 1);
+        const int cells = n[0] * n[1] * n[2];
+        auto cell_of = [&](const Vec3& x, int c[3]) {
+            for (int d = 0; d < 3; ++d) c[d] = std::min(n[d] - 1, static_cast<int>((x[d] - lo[d]) / h));
+        };
+        cell_start_.assign(cells + 1, 0);
+        particle_cell_.assign(act.size(), 0);
+        for (std::size_t k = 0; k < act.size(); ++k) {
+            int c[3];
+            cell_of(p.motion[act[k]].position, c);
+            particle_cell_[k] = (c[2] * n[1] + c[1]) * n[0] + c[0];
+            ++cell_start_[particle_cell_[k] + 1];
+        }
+        for (int c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
+        cell_particles_.assign(act.size(), 0);
+        std::vector<int> fill(cell_start_.begin(), cell_start_.end() - 1);
+        for (std::size_t k = 0; k < act.size(); ++k) cell_particles_[fill[particle_cell_[k]]++] = act[k];
+
+        for (std::size_t k = 0; k < act.size(); ++k) {
+            const int i = act[k];
+            const Vec3& xi = p.motion[i].position;
+            int c[3];
+            cell_of(xi, c);
+            const std::size_t first = entries_.size();
+            for (int dz = -1; dz <= 1; ++dz) {
+                const int cz = c[2] + dz;
+                if (cz < 0 || cz >= n[2]) continue;
+                for (int dy = -1; dy <= 1; ++dy) {
+                    const int cy = c[1] + dy;
+                    if (cy < 0 || cy >= n[1]) continue;
+                    for (int dx = -1; dx <= 1; ++dx) {
+                        const int cx = c[0] + dx;
+                        if (cx < 0 || cx >= n[0]) continue;
+                        const int cell = (cz * n[1] + cy) * n[0] + cx;
+                        for (int m = cell_start_[cell]; m < cell_start_[cell + 1]; ++m) {
+                            const int j = cell_particles_[m];
+                            if (j <= i) continue;
+                            const double reach = p.radius[i] + p.radius[j] + skin_;
+                            if ((p.motion[j].position - xi).squaredNorm() < reach * reach)
+                                entries_.push_back(PairEntry{i, j, ContactState{}});
+                        }
+                    }
+                }
+            }
+            std::sort(entries_.begin() + first, entries_.end(),
+                      [](const PairEntry& a, const PairEntry& b) { return a.j < b.j; });
+        }
+    }
+    // Carry the contact states over: both lists are sorted by (i, j).
+    std::size_t o = 0;
+    for (PairEntry& e : entries_) {
+        while (o < previous_.size() && (previous_[o].i < e.i || (previous_[o].i == e.i && previous_[o].j < e.j))) ++o;
+        if (o < previous_.size() && previous_[o].i == e.i && previous_[o].j == e.j) e.state = previous_[o].state;
+    }
+}
+
+}  // namespace tribo::engine

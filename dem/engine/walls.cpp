@@ -1,0 +1,44 @@
+#include "dem/engine/walls.h"
+
+#include <cmath>
+
+namespace tribo::engine {
+
+WallQuery WallSet::query(int w, const Vec3& p, double horizon) const {
+    int index = w;
+    if (tube) {
+        if (index == 0) {
+            const geometry::TubeClosestPoint c = tube->closest_point(p);
+            // Inside the tube the contact surface is the cylinder; beyond its ends, the rim circle.
+            const double d = c.part == geometry::TubePart::Wall ? c.radial_gap : c.distance;
+            return {d, c.point, c.normal, static_cast<int>(c.part), true};
+        }
+        --index;
+    }
+    if (index < static_cast<int>(planes.size())) {
+        const geometry::Plane& pl = planes[index];
+        const double s = pl.signed_distance(p);
+        return {s, Vec3(p - s * pl.normal()), pl.normal(), 0, true};
+    }
+    // The baffle: the solid is within t/2 of the mid-surface, so its surface lies t/2 closer.
+    const double half_t = 0.5 * baffle->thickness();
+    const geometry::BaffleClosestPoint c = baffle->closest_point(p, horizon + half_t);
+    const bool exact = c.distance <= horizon + half_t;
+    return {exact ? c.distance - half_t : horizon, Vec3(c.point + half_t * c.normal), c.normal,
+            static_cast<int>(c.part), exact};
+}
+
+std::string WallSet::part_name(int w, int part) const {
+    int index = w;
+    if (tube) {
+        if (index == 0) return part == static_cast<int>(geometry::TubePart::Wall) ? "tube" : "tube-rim";
+        --index;
+    }
+    if (index < static_cast<int>(planes.size())) return "plane" + std::to_string(index);
+    std::string name = std::string("baffle-") + geometry::to_string(static_cast<geometry::BafflePart>(part));
+    for (char& ch : name)
+        if (ch == ' ') ch = '-';
+    return name;
+}
+
+}  // namespace tribo::engine

@@ -1,0 +1,42 @@
+#pragma once
+// The static walls of a DEM run, all of one material: an optional tube (the charger's tube and
+// collar), any number of planes, and an optional helicoid baffle. Each wall answers one query:
+// where is its contact surface nearest to a sphere centre.
+#include "dem/geometry/helicoid_baffle.h"
+#include "dem/geometry/plane.h"
+#include "dem/geometry/tube.h"
+
+#include <Eigen/Core>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace tribo::engine {
+
+using Vec3 = Eigen::Vector3d;
+
+struct WallQuery {
+    double surface_distance;  // from the centre to the wall's contact surface; overlap = r - this [m]
+    Vec3 point;               // nearest point of the contact surface [m]
+    Vec3 normal;              // unit, from the wall towards the centre
+    int part;                 // wall part code (see WallSet::part_name)
+    bool exact;               // false: the wall is farther than the query's horizon (a lower bound)
+};
+
+class WallSet {
+public:
+    std::optional<geometry::Tube> tube;
+    std::vector<geometry::Plane> planes;
+    std::optional<geometry::HelicoidBaffle> baffle;
+
+    int count() const { return (tube ? 1 : 0) + static_cast<int>(planes.size()) + (baffle ? 1 : 0); }
+    // Nearest contact surface of wall w to centre p; beyond `horizon` (distance from the
+    // surface) the answer may be approximate but its surface_distance is then a lower bound.
+    WallQuery query(int w, const Vec3& p, double horizon) const;
+    // "tube", "tube-rim", "plane", "baffle-face", "baffle-top-edge", ...
+    std::string part_name(int w, int part) const;
+    bool is_baffle(int w) const { return baffle && w == count() - 1; }
+};
+
+}  // namespace tribo::engine

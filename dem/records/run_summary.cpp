@@ -1,0 +1,123 @@
+#include "dem/records/run_summary.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace tribo::records {
+
+RunSummary summarize(const run::RunResult& r) {
+    RunSummary s;
+    std::vector<double> pw, pp, res, npw, npp;
+    for (const engine::ParticleStats& p : r.particles) {
+        if (p.t_exit < 0.0) continue;
+        const double t = p.t_exit - p.t_insert;
+        if (!(t > 0.0)) continue;
+        res.push_back(t);
+        pw.push_back(p.area_wall / t);
+        pp.push_back(p.area_particle / t);
+        npw.push_back(p.n_wall_contacts / t);
+        npp.push_back(p.n_particle_contacts / t);
+    }
+    s.particles = static_cast<int>(res.size());
+    s.pw_area_rate_m2_s = mean_ci95(pw);
+    s.pp_area_rate_m2_s = mean_ci95(pp);
+    s.pw_over_pp = s.pp_area_rate_m2_s.mean > 0 ? s.pw_area_rate_m2_s.mean / s.pp_area_rate_m2_s.mean : INFINITY;
+    s.residence_s = mean_ci95(res);
+    s.pw_contacts_per_s = mean_ci95(npw);
+    s.pp_contacts_per_s = mean_ci95(npp);
+    double sum = 0.0;
+    for (const run::HoldupSample& h : r.holdup) {
+        sum += h.particles;
+        s.max_holdup = std::max(s.max_holdup, h.particles);
+    }
+    s.mean_holdup = r.holdup.empty() ? 0.0 : sum / r.holdup.size();
+    const engine::EnergyAccount& a = r.energy_start;
+    const engine::EnergyAccount& b = r.energy_end;
+    const double balance = b.balance() - a.balance();
+    const double scale = std::max(b.inflow, a.mechanical());
+    s.energy_residual = scale > 0 ? balance / scale : 0.0;
+    return s;
+}
+
+namespace {
+std::string ci(const MeanCI& m, const char* fmtspec = "{:.4e}") {
+    return fmt::format(fmt::runtime(fmtspec), m.mean) + " +- " + fmt::format(fmt::runtime(fmtspec), m.half_width);
+}
+}  // namespace
+
+std::string summary_csv(const RunSummary& s, const run::RunResult& r) {
+    std::string o = "# run summary: means over particles that left through the bottom, +- 95% CI half-widths\nkey,value\n";
+    auto kv = [&](const std::string& k, double v) { o += fmt::format("{},{:.9g}\n", k, v); };
+    kv("particles_inserted", r.inserted);
+    kv("particles_exited", r.exited);
+    kv("particles_escaped", r.escaped);
+    kv("pw_area_rate_mean_m2_s", s.pw_area_rate_m2_s.mean);
+    kv("pw_area_rate_ci95_m2_s", s.pw_area_rate_m2_s.half_width);
+    kv("pp_area_rate_mean_m2_s", s.pp_area_rate_m2_s.mean);
+    kv("pp_area_rate_ci95_m2_s", s.pp_area_rate_m2_s.half_width);
+    kv("pw_over_pp", s.pw_over_pp);
+    kv("residence_mean_s", s.residence_s.mean);
+    kv("residence_ci95_s", s.residence_s.half_width);
+    kv("pw_contacts_per_s_mean", s.pw_contacts_per_s.mean);
+    kv("pp_contacts_per_s_mean", s.pp_contacts_per_s.mean);
+    kv("holdup_mean", s.mean_holdup);
+    kv("holdup_max", s.max_holdup);
+    kv("energy_residual_relative", s.energy_residual);
+    kv("energy_damping_work_J", r.energy_end.damping_work);
+    kv("energy_friction_work_J", r.energy_end.friction_work);
+    kv("energy_inflow_J", r.energy_end.inflow);
+    kv("energy_outflow_J", r.energy_end.outflow);
+    kv("dt_s", r.dt_s);
+    kv("steps", static_cast<double>(r.steps));
+    kv("simulated_time_s", r.sim_time_s);
+    kv("wall_time_s", r.wall_seconds);
+    kv("contact_evaluations", static_cast<double>(r.contact_evaluations));
+    kv("worst_overlap_over_energy_bound", r.worst_overlap_ratio);
+    kv("energy_stiffness_work_J", r.energy_end.stiffness_work);
+    kv("delayed_insertions", static_cast<double>(r.delayed_insertions));
+    kv("interrupted", r.interrupted ? 1 : 0);
+    kv("time_limit_reached", r.time_limit_reached ? 1 : 0);
+    return o;
+}
+
+std::string summary_text(const RunSummary& s, const run::RunResult& r) {
+    std::string o;
+    o += fmt::format("particles: {} inserted, {} left through the bottom, {} escaped{}{}\n", r.inserted, r.exited,
+                     r.escaped, r.interrupted ? " (INTERRUPTED)" : "", r.time_limit_reached ? " (TIME LIMIT)" : "");
+    o += fmt::format("contact area per particle per second of residence (mean +- 95% CI):\n");
+    o += fmt::format("  particle-wall      {} m^2/s\n", ci(s.pw_area_rate_m2_s));
+    o += fmt::format("  particle-particle  {} m^2/s\n", ci(s.pp_area_rate_m2_s));
+    o += fmt::format("  PW / PP            {:.3f}\n", s.pw_over_pp);
+    o += fmt::format("residence time       {} s\n", ci(s.residence_s, "{:.4f}"));
+    o += fmt::format("contacts per second  PW {:.2f}, PP {:.2f}\n", s.pw_contacts_per_s.mean, s.pp_contacts_per_s.mean);
+    o += fmt::format("hold-up              mean {:.1f}, max {}\n", s.mean_holdup, s.max_holdup);
+    o += fmt::format("energy balance       residual {:.2e} of the energy fed in (damping {:.3e} J, friction {:.3e} J)\n",
+                     s.energy_residual, r.energy_end.damping_work, r.energy_end.friction_work);
+    o += fmt::format("run                  dt {:.4e} s, {} steps, {:.3f} s simulated, {:.2f} s wall, worst overlap / "
+                     "energy bound {:.3f}\n",
+                     r.dt_s, r.steps, r.sim_time_s, r.wall_seconds, r.worst_overlap_ratio);
+    return o;
+}
+
+std::string particles_csv(const run::RunResult& r, const std::vector<std::string>& names) {
+    std::string o = "# one line per particle; t_exit_s empty for a particle still inside; SI units\n"
+                    "id,species,t_insert_s,t_exit_s,residence_s,n_pw_contacts,n_pp_contacts,dA_pw_m2,dA_pp_m2,"
+                    "max_impact_speed_m_s\n";
+    for (const engine::ParticleStats& p : r.particles) {
+        const bool out = p.t_exit >= 0.0;
+        o += fmt::format("{},{},{:.9e},{},{},{},{},{:.6e},{:.6e},{:.6e}\n", p.id, names[p.species], p.t_insert,
+                         out ? fmt::format("{:.9e}", p.t_exit) : "", out ? fmt::format("{:.9e}", p.t_exit - p.t_insert) : "",
+                         p.n_wall_contacts, p.n_particle_contacts, p.area_wall, p.area_particle, p.max_impact_speed);
+    }
+    return o;
+}
+
+std::string holdup_csv(const run::RunResult& r) {
+    std::string o = "# particles in the charger over time\nt_s,particles\n";
+    for (const run::HoldupSample& h : r.holdup) o += fmt::format("{:.6e},{}\n", h.t_s, h.particles);
+    return o;
+}
+
+}  // namespace tribo::records

@@ -1,0 +1,136 @@
+#include "dem/run/charger_run.h"
+
+#include <gsl/gsl_randist.h>
+#include <gsl/gsl_rng.h>
+
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <numbers>
+
+namespace tribo::run {
+
+namespace {
+struct RngDeleter {
+    void operator()(gsl_rng* r) const { gsl_rng_free(r); }
+};
+using Rng = std::unique_ptr<gsl_rng, RngDeleter>;
+
+// Uniform over the disc of radius `radius`: rho = radius sqrt(u1), theta = 2 pi u2.
+Eigen::Vector2d uniform_in_disc(gsl_rng* rng, double radius) {
+    const double rho = radius * std::sqrt(gsl_rng_uniform(rng));
+    const double theta = 2.0 * std::numbers::pi * gsl_rng_uniform(rng);
+    return {rho * std::cos(theta), rho * std::sin(theta)};
+}
+}  // namespace
+
+RunResult run_charger(const cases::DemCase& c, const ChargerModel& m, const engine::EngineSettings& settings,
+                      engine::EngineObserver* observer, const RunOptions& options) {
+    using clock = std::chrono::steady_clock;
+    const auto start = clock::now();
+    engine::Engine eng(m.species, m.pair_table, m.wall_table, m.walls, settings);
+    eng.set_observer(observer);
+
+    Rng rng(gsl_rng_alloc(gsl_rng_mt19937));
+    gsl_rng_set(rng.get(), options.seed);
+    // The feeding order mixes the species at random (reproducible from the seed).
+    std::vector<int> order;
+    for (std::size_t s = 0; s < c.species.size(); ++s) order.insert(order.end(), c.species[s].count, static_cast<int>(s));
+    if (order.size() > 1) gsl_ran_shuffle(rng.get(), order.data(), order.size(), sizeof(int));
+
+    RunResult r;
+    r.dt_s = eng.dt();
+    const int total = static_cast<int>(order.size());
+    r.particles.resize(total);
+    std::vector<int> slot_of_id(total, -1);
+    const Eigen::Vector3d inlet_velocity(0.0, 0.0, -c.feed.inlet_speed_m_s);
+    double next_holdup = 0.0;
+    auto last_report = start;
+    r.energy_start = eng.energy();
+
+    int next = 0;
+    std::vector<int> leaving;
+    for (;;) {
+        // Feed: particle k is due at t = k / rate; it waits while the inlet has no room for it.
+        while (next < total && eng.time() + 1e-12 >= next / c.feed.rate_per_s) {
+            const int sp = order[next];
+            const double free_radius = m.tube_radius - m.species[sp].radius_m - 1e-9;
+            bool placed = false;
+            for (int attempt = 0; attempt < 50 && !placed; ++attempt) {
+                const Eigen::Vector2d xy = uniform_in_disc(rng.get(), free_radius);
+                const Eigen::Vector3d x(xy.x(), xy.y(), m.z_inlet);
+                if (eng.overlaps(sp, x)) continue;
+                slot_of_id[next] = eng.insert(sp, next, x, inlet_velocity);
+                placed = true;
+            }
+            if (!placed) {
+                ++r.delayed_insertions;
+                break;
+            }
+            ++next;
+            ++r.inserted;
+        }
+
+        eng.step();
+
+        // Exit through the open bottom (the residence time ends there), or escape.
+        leaving.clear();
+        for (int s : eng.particles().active_slots) {
+            const Eigen::Vector3d& x = eng.particles().motion[s].position;
+            const double rad = eng.particles().radius[s];
+            if (x.z() + rad < m.z_exit) {
+                leaving.push_back(s);
+            } else if (x.z() - rad > m.z_top + 0.1 || std::hypot(x.x(), x.y()) > m.tube_radius + rad) {
+                leaving.push_back(-1 - s);
+            }
+        }
+        for (int code : leaving) {
+            const int s = code >= 0 ? code : -1 - code;
+            eng.remove(s);
+            const engine::ParticleStats& st = eng.particles().stats[s];
+            r.particles[st.id] = st;
+            slot_of_id[st.id] = -1;
+            if (code >= 0) ++r.exited;
+            else ++r.escaped;
+        }
+
+        if (eng.time() >= next_holdup) {
+            r.holdup.push_back({eng.time(), eng.active_count()});
+            next_holdup += c.run.holdup_interval_s;
+        }
+        if (options.snapshot && options.snapshot_every > 0 && eng.steps() % options.snapshot_every == 0)
+            options.snapshot(eng);
+        if ((eng.steps() & 1023) == 0 && options.progress) {
+            const auto now = clock::now();
+            if (std::chrono::duration<double>(now - last_report).count() > 0.5) {
+                last_report = now;
+                options.progress({eng.time(), r.inserted, r.exited + r.escaped, total,
+                                  std::chrono::duration<double>(now - start).count()});
+            }
+        }
+        if (next == total && eng.active_count() == 0) break;
+        if (eng.time() >= c.run.max_time_s) {
+            r.time_limit_reached = true;
+            break;
+        }
+        if (options.stop && options.stop->load(std::memory_order_relaxed)) {
+            r.interrupted = true;
+            break;
+        }
+    }
+    for (int id = 0; id < total; ++id)
+        if (slot_of_id[id] >= 0) r.particles[id] = eng.particles().stats[slot_of_id[id]];  // still inside
+    r.particles.resize(r.inserted);
+    r.energy_end = eng.energy();
+    r.steps = eng.steps();
+    r.sim_time_s = eng.time();
+    r.contact_evaluations = eng.contact_evaluations();
+    r.wall_queries = eng.wall_queries();
+    r.neighbour_builds = eng.neighbour_builds();
+    r.worst_overlap_ratio = eng.worst_overlap_ratio();
+    r.wall_seconds = std::chrono::duration<double>(clock::now() - start).count();
+    if (options.progress) options.progress({eng.time(), r.inserted, r.exited + r.escaped, total, r.wall_seconds});
+    return r;
+}
+
+}  // namespace tribo::run

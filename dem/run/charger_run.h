@@ -1,0 +1,52 @@
+#pragma once
+// One charger run: particles fed at the inlet at the case's rate (random, non-overlapping
+// positions over the cross-section, moving down at the inlet speed), the engine stepped until
+// every particle has dropped out of the tube's open bottom (or the time limit), with the hold-up
+// sampled and progress reported. Deterministic for a given seed.
+#include "dem/engine/engine.h"
+#include "dem/run/charger_setup.h"
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace tribo::run {
+
+struct HoldupSample {
+    double t_s;
+    int particles;
+};
+
+struct RunProgress {
+    double sim_time_s;
+    int inserted, exited, total;
+    double wall_seconds;
+};
+
+struct RunOptions {
+    std::uint64_t seed = 1;
+    const std::atomic<bool>* stop = nullptr;                // set (e.g. by SIGINT) to end the run early
+    std::function<void(const RunProgress&)> progress;        // called about twice a second
+    std::function<void(const engine::Engine&)> snapshot;     // called every `snapshot_every` steps
+    long snapshot_every = 0;
+};
+
+struct RunResult {
+    std::vector<engine::ParticleStats> particles;  // every inserted particle, by id
+    std::vector<HoldupSample> holdup;
+    engine::EnergyAccount energy_start, energy_end;
+    long steps = 0;
+    double dt_s = 0.0, sim_time_s = 0.0, wall_seconds = 0.0;
+    int inserted = 0, exited = 0, escaped = 0;  // escaped: left other than through the bottom
+    long delayed_insertions = 0;                // insertions that waited for room at the inlet
+    bool interrupted = false, time_limit_reached = false;
+    long contact_evaluations = 0, wall_queries = 0, neighbour_builds = 0;
+    double worst_overlap_ratio = 0.0;
+};
+
+RunResult run_charger(const cases::DemCase& c, const ChargerModel& m, const engine::EngineSettings& settings,
+                      engine::EngineObserver* observer, const RunOptions& options);
+
+}  // namespace tribo::run

@@ -1,0 +1,286 @@
+// The DEM engine: closed forms, agreement with the verify stepper, conservation of mass and
+// energy, determinism, and the charger's walls holding their particles.
+#define BOOST_TEST_MODULE engine
+#include <boost/test/unit_test.hpp>
+
+#include "cases/dem_case.h"
+#include "cases/input_error.h"
+#include "dem/engine/engine.h"
+#include "dem/records/run_summary.h"
+#include "dem/run/charger_run.h"
+#include "dem/run/charger_setup.h"
+#include "verify/verlet_collision.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+using namespace tribo;
+using namespace tribo::engine;
+using contact::Material;
+namespace tt = boost::test_tools;
+
+namespace {
+const Material ptfe{"PTFE", 0.5e9, 0.46, 2200.0};
+const Material alu{"Aluminium", 70e9, 0.33, 2700.0};
+
+Species species_of(const Material& m, double r) {
+    Species s;
+    s.name = m.name;
+    s.material = m.name;
+    s.radius_m = r;
+    s.mass_kg = contact::sphere_mass(r, m.density_kg_m3);
+    s.inertia_kg_m2 = contact::sphere_inertia(s.mass_kg, r);
+    return s;
+}
+
+const std::string cases_dir = TRIBO_TEST_CASES_DIR;
+
+std::string write_temp(const std::string& name, const std::string& text) {
+    const auto p = std::filesystem::temp_directory_path() / ("tribo-engine-" + std::to_string(::getpid()) + "-" + name);
+    std::ofstream(p) << text;
+    return p.string();
+}
+}  // namespace
+
+BOOST_AUTO_TEST_SUITE(engine_physics)
+
+BOOST_AUTO_TEST_CASE(sphere_settles_at_the_hertz_static_overlap) {
+    const double r = 1.59e-3;
+    const Species sp = species_of(ptfe, r);
+    WallSet walls;
+    walls.planes.emplace_back(Vec3::Zero(), Vec3::UnitZ());
+    EngineSettings s;
+    s.dt_s = 2e-6;
+    Engine e({sp}, {contact::particle_pair(ptfe, r, ptfe, r, 0.1, 0.2)}, {contact::particle_wall(ptfe, r, alu, 0.1, 0.2)},
+             walls, s);
+    e.insert(0, 0, Vec3(0, 0, r + 1e-5), Vec3::Zero());
+    for (int k = 0; k < 100000; ++k) e.step();  // 0.2 s: thousands of contact periods at e = 0.2
+    const double m = sp.mass_kg, g = 9.81;
+    const double Y = contact::effective_youngs_modulus(ptfe, alu);
+    const double expected = std::pow(3.0 * m * g / (4.0 * Y * std::sqrt(r)), 2.0 / 3.0);
+    const double overlap = r - e.particles().motion[0].position.z();
+    // Closed form of the static Hertz contact; the residual oscillation has decayed by
+    // exp(-beta omega t) < 1e-30, and Verlet's static equilibrium is exact: 1e-6 is round-off
+    // of positions ~1e-3 m against an overlap ~1e-8 m (1e-16 * 1e-3 / 1e-8 ~ 1e-11, with margin).
+    BOOST_TEST(overlap == expected, tt::tolerance(1e-6));
+}
+
+BOOST_AUTO_TEST_CASE(two_body_collision_equals_the_verify_stepper) {
+    const double r = 1.59e-3, v = 0.7, vt = 0.3, dt = 1e-6;
+    const Species sp = species_of(ptfe, r);
+    const auto pp = contact::particle_pair(ptfe, r, ptfe, r, 0.1, 0.5);
+    verify::StepperCollisionInput c;
+    c.pair = pp;
+    c.radius_i = c.radius_j = r;
+    c.mass_i = c.mass_j = sp.mass_kg;
+    c.wall = false;
+    c.normal_speed = v;
+    c.tangential_speed = vt;
+    c.dt = dt;
+    c.phase = 0.3;
+    const verify::StepperCollisionResult ref = verify::verlet_collision(c);
+
+    EngineSettings s;
+    s.dt_s = dt;
+    s.gravity = Vec3::Zero();
+    Engine e({sp}, {pp}, {contact::particle_wall(ptfe, r, alu, 0.1, 0.5)}, WallSet{}, s);
+    // The stepper's set-up: i above j, touching after phase * dt; the centre of mass at rest.
+    const Vec3 v_rel(vt, 0.0, -v);
+    const int i = e.insert(0, 0, Vec3(0, 0, 2 * r + c.phase * dt * v), 0.5 * v_rel);
+    const int j = e.insert(0, 1, Vec3::Zero(), -0.5 * v_rel);
+    for (int k = 0; k < 200000; ++k) {
+        e.step();
+        if (e.particles().stats[i].n_particle_contacts > 0 &&
+            (e.particles().motion[i].position - e.particles().motion[j].position).norm() > 2 * r + 1e-5)
+            break;
+    }
+    const Vec3 dv = e.particles().motion[i].velocity - e.particles().motion[j].velocity;
+    // The same kernels in the same order: equal to round-off (1e-12 relative; the engine
+    // multiplies by 1/m where the stepper divides by m).
+    BOOST_TEST(e.particles().stats[i].area_particle == ref.delta_area_sum_m2, tt::tolerance(1e-12));
+    for (int d : {0, 2}) BOOST_TEST(dv[d] == ref.relative_velocity_after[d], tt::tolerance(1e-12));
+}
+
+BOOST_AUTO_TEST_CASE(wall_collision_equals_the_verify_stepper) {
+    const double r = 0.794e-3, v = 1.2, dt = 5e-7;
+    const Species sp = species_of(ptfe, r);
+    const auto pw = contact::particle_wall(ptfe, r, alu, 0.1, 0.5);
+    verify::StepperCollisionInput c;
+    c.pair = pw;
+    c.radius_i = r;
+    c.mass_i = sp.mass_kg;
+    c.normal_speed = v;
+    c.tangential_speed = 0.4;
+    c.dt = dt;
+    c.phase = 0.7;
+    const verify::StepperCollisionResult ref = verify::verlet_collision(c);
+    EngineSettings s;
+    s.dt_s = dt;
+    s.gravity = Vec3::Zero();
+    WallSet walls;
+    walls.planes.emplace_back(Vec3::Zero(), Vec3::UnitZ());
+    Engine e({sp}, {contact::particle_pair(ptfe, r, ptfe, r, 0.1, 0.5)}, {pw}, walls, s);
+    const int i = e.insert(0, 0, Vec3(0, 0, r + c.phase * dt * v), Vec3(0.4, 0, -v));
+    for (int k = 0; k < 100000 && !(e.particles().stats[i].n_wall_contacts > 0 && e.particles().motion[i].position.z() > r + 1e-6); ++k)
+        e.step();
+    // Equal to round-off: the same contact step, only a multiplication by 1/m instead of a division.
+    BOOST_TEST(e.particles().stats[i].area_wall == ref.delta_area_sum_m2, tt::tolerance(1e-12));
+    BOOST_TEST(e.particles().motion[i].velocity.z() / v == ref.normal_restitution, tt::tolerance(1e-12));
+    BOOST_TEST(e.particles().motion[i].angular_velocity.y() == ref.rebound_spin_i, tt::tolerance(1e-12));
+}
+
+BOOST_AUTO_TEST_CASE(energy_balance_closes_in_a_closed_box) {
+    // 40 spheres dropped into a closed tube (tube wall, floor, lid) lose their energy to the
+    // dashpots and to friction; kinetic + potential + elastic + dissipated stays constant.
+    const double r = 1.59e-3;
+    const Species sp = species_of(ptfe, r);
+    WallSet walls;
+    walls.tube.emplace(9.5e-3, 0.0, 0.05);
+    walls.planes.emplace_back(Vec3::Zero(), Vec3::UnitZ());
+    walls.planes.emplace_back(Vec3(0, 0, 0.05), -Vec3::UnitZ());
+    EngineSettings s;
+    s.dt_s = 5e-7;
+    Engine e({sp}, {contact::particle_pair(ptfe, r, ptfe, r, 0.3, 0.5)}, {contact::particle_wall(ptfe, r, alu, 0.3, 0.5)},
+             walls, s);
+    int id = 0;
+    for (int layer = 0; layer < 8; ++layer)
+        for (int k = 0; k < 5; ++k) {
+            const double a = 2.0 * M_PI * k / 5 + layer;
+            e.insert(0, id++, Vec3(5e-3 * std::cos(a), 5e-3 * std::sin(a), 0.005 + 0.005 * layer),
+                     Vec3(0.1 * std::sin(a), 0.05, -0.2));
+        }
+    const EnergyAccount start = e.energy();
+    for (int k = 0; k < 200000; ++k) e.step();  // 0.1 s: the pile forms, many contacts end and start
+    const EnergyAccount end = e.energy();
+    const double residual = end.balance() - start.balance();
+    BOOST_TEST_MESSAGE("energy: start " << start.mechanical() << " J, damping " << end.damping_work << " J, friction "
+                                        << end.friction_work << " J, shear-stiffness work " << end.stiffness_work
+                                        << " J, residual " << residual << " J");
+    BOOST_TEST(end.damping_work > 0.2 * start.mechanical());  // both mechanisms take a real share:
+    BOOST_TEST(end.friction_work > 0.1 * start.mechanical()); // the balance is not vacuous
+    // Velocity Verlet keeps the energy to O(dt^2) and the dissipation sums converge at second
+    // order (measured: 4.7e-4, 1.1e-4, 2.8e-5 of the energy at dt = 1e-6, 5e-7, 2.5e-7 s);
+    // 1e-3 is the issue's bound.
+    BOOST_TEST(std::abs(residual) < 1e-3 * start.mechanical());
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(charger_run)
+
+namespace {
+struct CountingObserver : EngineObserver {
+    long inserts = 0, exits = 0;
+    void on_insert(int) override { ++inserts; }
+    void on_exit(int) override { ++exits; }
+};
+cases::DemCase small_case(double pitch_deg, int count, std::uint64_t seed) {
+    cases::DemCase c = cases::load_dem_case(cases_dir + "/dem/ptfe-1.59-mechanics.toml");
+    c.species[0].count = count;
+    c.charger.pitch_angle_deg = pitch_deg;
+    c.seed = seed;
+    return c;
+}
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(mass_balance_walls_hold_and_overlaps_are_bounded) {
+    const cases::DemCase c = small_case(270.0, 60, 3);
+    const auto lib = cases::MaterialLibrary::load(c.materials_path);
+    const run::ChargerModel m = run::build_charger(c, lib);
+    EngineSettings s;
+    s.dt_s = 2.3e-6;
+    CountingObserver counter;
+    run::RunOptions o;
+    o.seed = c.seed;
+    long checks = 0, violations = 0;
+    o.snapshot_every = 1;
+    o.snapshot = [&](const Engine& e) {
+        ++checks;
+        if (e.active_count() != counter.inserts - counter.exits) ++violations;
+        // No particle inside the baffle: the overlap with it stays a small fraction of r.
+        const auto& p = e.particles();
+        for (int slot : p.active_slots) {
+            const auto q = m.walls.baffle->closest_point(p.motion[slot].position, 0.01);
+            if (q.distance < m.walls.baffle->thickness() / 2 + 0.9 * p.radius[slot]) ++violations;
+        }
+    };
+    const run::RunResult r = run::run_charger(c, m, s, &counter, o);
+    BOOST_TEST(checks > 10000);
+    BOOST_TEST(violations == 0);  // mass balance at every step; nobody in the baffle
+    BOOST_TEST(r.inserted == 60);
+    BOOST_TEST(r.exited == 60);   // all left through the bottom ...
+    BOOST_TEST(r.escaped == 0);   // ... none sideways or over the collar
+    // Energy bound of each contact: its relative speed at first touch plus one weight pressing;
+    // 1.05 allows for the few-percent Verlet error of the overlap at this dt.
+    BOOST_TEST(r.worst_overlap_ratio <= 1.05);
+}
+
+BOOST_AUTO_TEST_CASE(same_seed_same_result_bit_for_bit) {
+    const cases::DemCase c = small_case(360.0, 30, 11);
+    const auto lib = cases::MaterialLibrary::load(c.materials_path);
+    const run::ChargerModel m = run::build_charger(c, lib);
+    EngineSettings s;
+    s.dt_s = 2.3e-6;
+    run::RunOptions o;
+    o.seed = c.seed;
+    const run::RunResult a = run::run_charger(c, m, s, nullptr, o);
+    const run::RunResult b = run::run_charger(c, m, s, nullptr, o);
+    BOOST_REQUIRE_EQUAL(a.particles.size(), b.particles.size());
+    for (std::size_t k = 0; k < a.particles.size(); ++k) {
+        BOOST_TEST(a.particles[k].t_exit == b.particles[k].t_exit);  // exact equality on purpose
+        BOOST_TEST(a.particles[k].area_wall == b.particles[k].area_wall);
+        BOOST_TEST(a.particles[k].area_particle == b.particles[k].area_particle);
+    }
+    o.seed = c.seed + 1;
+    const run::RunResult d = run::run_charger(c, m, s, nullptr, o);
+    BOOST_TEST(d.particles[0].t_exit != a.particles[0].t_exit);  // the seed matters
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(case_validation)
+
+namespace {
+std::string case_error(const std::string& body) {
+    const std::string path = write_temp("case.toml", "[case]\nname = \"t\"\nseed = 1\nmaterials = \"" + cases_dir +
+                                                         "/materials.toml\"\n" + body);
+    try {
+        cases::load_dem_case(path);
+    } catch (const InputError& e) {
+        std::filesystem::remove(path);
+        return e.what();
+    }
+    std::filesystem::remove(path);
+    return "";
+}
+const std::string one_species = "[[species]]\nmaterial = \"PTFE\"\nradius_mm = 1.59\ncount = 10\n";
+bool has(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(good_case_loads) { BOOST_TEST(case_error(one_species).empty()); }
+
+BOOST_AUTO_TEST_CASE(particle_larger_than_the_half_channel) {
+    const std::string msg = case_error("[[species]]\nmaterial = \"PTFE\"\nradius_mm = 4.76\ncount = 10\n");
+    BOOST_TEST(has(msg, "species[0].radius_mm"));
+    BOOST_TEST(has(msg, "4.76"));
+}
+
+BOOST_AUTO_TEST_CASE(negative_feed_rate) {
+    const std::string msg = case_error(one_species + "[feed]\nrate_per_s = -5\n");
+    BOOST_TEST(has(msg, "feed.rate_per_s"));
+    BOOST_TEST(has(msg, "-5"));
+}
+
+BOOST_AUTO_TEST_CASE(zero_pitch_angle) {
+    const std::string msg = case_error(one_species + "[charger]\npitch_angle_deg = 0\n");
+    BOOST_TEST(has(msg, "charger.pitch_angle_deg"));
+}
+
+BOOST_AUTO_TEST_CASE(unknown_key_and_unknown_material) {
+    BOOST_TEST(has(case_error(one_species + "[charger]\ncolour = 3\n"), "charger.colour"));
+    BOOST_TEST(has(case_error("[[species]]\nmaterial = \"Gold\"\nradius_mm = 1\ncount = 1\n"), "Gold"));
+    BOOST_TEST(has(case_error("[[species]]\nmaterial = \"PTFE\"\nradius_mm = 1\ncount = -3\n"), "count"));
+}
+
+BOOST_AUTO_TEST_SUITE_END()
