@@ -9,9 +9,12 @@ add_library(tribo_app STATIC
   dem_job.cpp
   interrupt.cpp
   progress.cpp
+  sweep.cpp
+  cli_sweep.cpp
 )
 target_include_directories(tribo_app PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(tribo_app PUBLIC tribo_records tribo_run tribo_verify tribo_cases CLI11::CLI11 fmt::fmt)
+find_package(Threads REQUIRED)
+target_link_libraries(tribo_app PUBLIC Threads::Threads tribo_records tribo_run tribo_verify tribo_cases CLI11::CLI11 fmt::fmt)
 
 add_executable(tribo main.cpp)
 target_link_libraries(tribo PRIVATE tribo_app)

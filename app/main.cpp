@@ -2,6 +2,7 @@
 // printed once with the file or option, the key and the value, and a non-zero exit code.
 #include "app/cli_dem.h"
 #include "app/cli_paper.h"
+#include "app/cli_sweep.h"
 #include "app/cli_verify.h"
 #include "app/context.h"
 #include "cases/input_error.h"
@@ -32,6 +33,7 @@ int main(int argc, char** argv) {
     std::function<void()> action;
     add_verify_commands(app, ctx, action);
     add_dem_commands(app, ctx, action);
+    add_sweep_command(app, ctx, action);
     add_paper_command(app, ctx, action);
     try {
         app.parse(argc, argv);

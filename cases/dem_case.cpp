@@ -67,6 +67,7 @@ void validate(const DemCase& c, const MaterialLibrary& lib) {
     positive(c.run.max_time_s, "run.max_time_s", "[s]");
     positive(c.run.holdup_interval_s, "run.holdup_interval_s", "[s]");
     positive(c.run.impact_speed_bound_m_s, "run.impact_speed_bound_m_s", "[m/s]");
+    positive(c.run.stall_time_s, "run.stall_time_s", "[s]");
     if (c.run.vtk_every_steps < 0) throw InputError(f, "run.vtk_every_steps", num(c.run.vtk_every_steps), "must be >= 0");
     // The channel between the baffle's face and the tube is R - t/2 wide: a particle must fit.
     const double channel = ch.baffle ? ch.tube_inner_diameter_m / 2 - ch.baffle_thickness_m / 2 : ch.tube_inner_diameter_m;
@@ -144,12 +145,14 @@ DemCase load_dem_case(const std::string& path) {
     }
     if (has_key(doc.root, "run")) {
         const toml::value& t = require_table(doc, doc.root, "", "run");
-        reject_unknown_keys(doc, t, "run", {"dt_s", "max_time_s", "holdup_interval_s", "vtk_every_steps", "impact_speed_bound_m_s"});
+        reject_unknown_keys(doc, t, "run", {"dt_s", "max_time_s", "holdup_interval_s", "vtk_every_steps", "impact_speed_bound_m_s",
+                                            "stall_time_s"});
         c.run.dt_s = optional_number(doc, t, "run", "dt_s", c.run.dt_s);
         c.run.max_time_s = optional_number(doc, t, "run", "max_time_s", c.run.max_time_s);
         c.run.holdup_interval_s = optional_number(doc, t, "run", "holdup_interval_s", c.run.holdup_interval_s);
         c.run.vtk_every_steps = static_cast<long>(optional_number(doc, t, "run", "vtk_every_steps", 0));
         c.run.impact_speed_bound_m_s = optional_number(doc, t, "run", "impact_speed_bound_m_s", c.run.impact_speed_bound_m_s);
+        c.run.stall_time_s = optional_number(doc, t, "run", "stall_time_s", c.run.stall_time_s);
     }
     const MaterialLibrary lib = MaterialLibrary::load(c.materials_path);
     validate(c, lib);
@@ -172,8 +175,9 @@ std::string DemCase::resolved_toml() const {
                      c.inlet_height_above_baffle_m * 1e3, c.collar_height_above_inlet_m * 1e3, c.wall_material);
     s += fmt::format("[feed]\nrate_per_s = {}\ninlet_speed_m_s = {}\n\n", feed.rate_per_s, feed.inlet_speed_m_s);
     s += fmt::format("[run]\ndt_s = {}\nmax_time_s = {}\nholdup_interval_s = {}\nvtk_every_steps = {}\n"
-                     "impact_speed_bound_m_s = {}\n",
-                     run.dt_s, run.max_time_s, run.holdup_interval_s, run.vtk_every_steps, run.impact_speed_bound_m_s);
+                     "impact_speed_bound_m_s = {}\nstall_time_s = {}\n",
+                     run.dt_s, run.max_time_s, run.holdup_interval_s, run.vtk_every_steps, run.impact_speed_bound_m_s,
+                     run.stall_time_s);
     return s;
 }
 

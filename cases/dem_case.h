@@ -40,6 +40,7 @@ struct RunSpec {
     double holdup_interval_s = 1e-3; // sampling of the hold-up
     long vtk_every_steps = 0;        // 0: no VTK snapshots
     double impact_speed_bound_m_s = 2.0;  // speed at which the default dt keeps dA within 1%
+    double stall_time_s = 2.0;       // particles inside but none left for this long: the charger clogged
 };
 
 struct DemCase {

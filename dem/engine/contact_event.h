@@ -15,6 +15,7 @@ struct ContactState {
     double impact_speed = 0.0;  // normal approach speed at first touch [m/s]
     double relative_speed = 0.0;  // full speed of the contact points relative to each other then [m/s]
     double overlap_max = 0.0;   // [m]
+    bool isolated = true;       // neither body touched anything else during the event
 };
 
 struct ContactEventRecord {
@@ -24,7 +25,7 @@ struct ContactEventRecord {
     int species_i, species_j;  // species index (-1 for a wall)
     int wall_index;     // -1 for particle-particle
     int wall_part;      // part code at first touch
-    double t_start_s, t_end_s, area_sum_m2, area_max_m2, impact_speed_m_s;
+    double t_start_s, t_end_s, area_sum_m2, area_max_m2, impact_speed_m_s, relative_speed_m_s;
 };
 
 // Observers of the loop (records, charging, diagnostics) see these calls; the engine knows

@@ -58,6 +58,7 @@ int Engine::insert(int species, int id, const Vec3& x, const Vec3& v, const Vec3
         p_.wall_clearance.resize(p_.wall_clearance.size() + n_walls_, -1.0);
         wall_part_at_touch_.resize(wall_part_at_touch_.size() + n_walls_, 0);
         p_.stats.emplace_back();
+        p_.contacts_now.push_back(0);
         p_.active.push_back(0);
     }
     const Species& sp = species_[species];
@@ -76,6 +77,7 @@ int Engine::insert(int species, int id, const Vec3& x, const Vec3& v, const Vec3
         p_.wall_clearance[s * n_walls_ + w2] = -1.0;  // query at the first step
     }
     p_.stats[s] = ParticleStats{};
+    p_.contacts_now[s] = 0;
     p_.stats[s].id = id;
     p_.stats[s].species = species;
     p_.stats[s].t_insert = time_;
@@ -99,6 +101,21 @@ bool Engine::overlaps(int species, const Vec3& x) const {
 }
 
 void Engine::end_event(ContactState& st, int i, int j, int wall, int part) {
+    --p_.contacts_now[i];
+    if (j >= 0) --p_.contacts_now[j];
+    if (st.isolated) {
+        // Energy bound of an isolated contact: the relative kinetic energy at first touch plus
+        // the work of one particle weight along the normal, stored elastically (no damping).
+        const double g = settings_.gravity.norm();
+        const PairParameters& p = j >= 0 ? pair_table_[p_.species[i] * species_.size() + p_.species[j]]
+                                         : wall_table_[p_.species[i]];
+        const double load = g / (j >= 0 ? std::min(p_.inv_mass[i], p_.inv_mass[j]) : p_.inv_mass[i]);
+        const double bound = contact::hertz_max_overlap_with_load(p.m_eff, p.Y_eff, p.r_eff, st.relative_speed, load);
+        worst_overlap_ratio_ = std::max(worst_overlap_ratio_, st.overlap_max / bound);
+        ++isolated_contacts_;
+    } else {
+        ++shared_contacts_;
+    }
     if (observer_) {
         ContactEventRecord rec;
         rec.wall = wall >= 0;
@@ -113,6 +130,7 @@ void Engine::end_event(ContactState& st, int i, int j, int wall, int part) {
         rec.area_sum_m2 = st.area_sum;
         rec.area_max_m2 = st.area_max;
         rec.impact_speed_m_s = st.impact_speed;
+        rec.relative_speed_m_s = st.relative_speed;
         observer_->on_contact_end(rec);
     }
     st = ContactState{};
@@ -140,6 +158,8 @@ void Engine::begin_or_continue(ContactState& st, const ContactStepResult& c, Par
         st.t_start = time_;
         st.impact_speed = c.approach_speed;
         st.relative_speed = c.relative_speed;
+        ++p_.contacts_now[&si - p_.stats.data()];
+        if (sj) ++p_.contacts_now[sj - p_.stats.data()];
         if (wall) {
             ++si.n_wall_contacts;
         } else {
@@ -149,6 +169,8 @@ void Engine::begin_or_continue(ContactState& st, const ContactStepResult& c, Par
         si.max_impact_speed = std::max(si.max_impact_speed, c.approach_speed);
         if (sj) sj->max_impact_speed = std::max(sj->max_impact_speed, c.approach_speed);
     }
+    if (p_.contacts_now[&si - p_.stats.data()] > 1 || (sj && p_.contacts_now[sj - p_.stats.data()] > 1))
+        st.isolated = false;
     st.area_sum += c.area_increase;
     st.area_max = std::max(st.area_max, c.area);
     st.overlap_max = std::max(st.overlap_max, c.overlap);
@@ -161,13 +183,6 @@ void Engine::begin_or_continue(ContactState& st, const ContactStepResult& c, Par
     damping_work_ += c.forces.damping_power * settings_.dt_s;
     friction_work_ += c.forces.friction_work;
     stiffness_work_ += c.forces.stiffness_work;
-}
-
-void Engine::track_overlap(const ContactState& st, double overlap, const PairParameters& p, double load) {
-    // Energy bound: all the relative kinetic energy at first touch, plus the work of a load of
-    // one particle weight along the normal, stored elastically (no damping).
-    const double ref = contact::hertz_max_overlap_with_load(p.m_eff, p.Y_eff, p.r_eff, st.relative_speed, load);
-    worst_overlap_ratio_ = std::max(worst_overlap_ratio_, overlap / ref);
 }
 
 void Engine::pair_contacts() {
@@ -192,8 +207,6 @@ void Engine::pair_contacts() {
         p_.torque[i] += c.torque_i;
         p_.torque[j] += c.torque_j;
         begin_or_continue(e.state, c, p_.stats[i], &p_.stats[j], false);
-        track_overlap(e.state, c.overlap, pp,
-                      settings_.gravity.norm() / std::min(p_.inv_mass[i], p_.inv_mass[j]));
         if (observer_ && c.area_increase > 0.0) observer_->on_area_increase(i, j, -1, c.area_increase, c.normal);
     }
 }
@@ -230,7 +243,6 @@ void Engine::wall_contacts() {
             p_.torque[s] += c.torque_i;
             if (!st.touching) wall_part_at_touch_[k] = q.part;
             begin_or_continue(st, c, p_.stats[s], nullptr, true);
-            track_overlap(st, c.overlap, pw, settings_.gravity.norm() / p_.inv_mass[s]);
             if (observer_ && c.area_increase > 0.0) observer_->on_area_increase(s, -1, w, c.area_increase, c.normal);
         }
     }

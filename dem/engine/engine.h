@@ -64,9 +64,12 @@ public:
     long contact_evaluations() const { return contact_evaluations_; }
     long neighbour_builds() const { return nlist_.builds(); }
     long wall_queries() const { return wall_queries_; }
-    // The largest overlap divided by the deepest overlap that energy allows the contact (its
-    // relative speed at first touch, plus one particle weight pressing), over all contacts.
+    // Over the ended contacts during which neither body touched anything else: the largest
+    // overlap divided by the deepest that energy allows (relative speed at first touch, plus one
+    // particle weight pressing). Contacts shared with a third body have no such bound.
     double worst_overlap_ratio() const { return worst_overlap_ratio_; }
+    long isolated_contacts() const { return isolated_contacts_; }
+    long shared_contacts() const { return shared_contacts_; }
 
 private:
     void pair_contacts();
@@ -75,7 +78,6 @@ private:
                            bool wall);
     void end_event(ContactState& st, int i, int j, int wall, int part);
     double kinetic_and_potential(int slot) const;
-    void track_overlap(const ContactState& st, double overlap, const contact::PairParameters& p, double load);
 
     std::vector<Species> species_;
     std::vector<contact::PairParameters> pair_table_, wall_table_;
@@ -93,6 +95,7 @@ private:
     long contact_evaluations_ = 0, wall_queries_ = 0;
     double damping_work_ = 0.0, friction_work_ = 0.0, stiffness_work_ = 0.0, inflow_ = 0.0, outflow_ = 0.0;
     double worst_overlap_ratio_ = 0.0;
+    long isolated_contacts_ = 0, shared_contacts_ = 0;
 };
 
 }  // namespace tribo::engine

@@ -27,6 +27,7 @@ struct ParticleStore {
     std::vector<Vec3> wall_check_position;      // per slot and wall, flattened [slot * walls + w]
     std::vector<double> wall_clearance;         // free distance at that check [m]
     std::vector<ParticleStats> stats;
+    std::vector<int> contacts_now;              // contacts touching now
     std::vector<char> active;
     std::vector<int> active_slots;              // ascending slot order (deterministic loops)
     std::vector<int> free_slots;

@@ -134,14 +134,16 @@ Sample core_minimum(const Query& q, double a, double b, Sample cur) {
         }
         double next;
         if (cur.dg > 0.0) {
-            // Newton step dz_N = -g / g'. Converged when it is below tolerance (tested before the
+            // Converged when the Newton step |g / g'| is below tolerance (tested before the
             // bracket check: a tiny step may land on the bracket end that z has just become).
-            const double newton = -cur.g / cur.dg;
-            if (std::abs(newton) <= kStepTolerance) return cur;
-            // Halley step -2 g g' / (2 g'^2 - g g'') = dz_N / (1 + r), r = dz_N g'' / (2 g'), used
-            // only while |r| <= 1/2: far from the root it can shrink the step without converging.
-            const double r = 0.5 * newton * cur.d2g / cur.dg;
-            next = cur.z + (std::abs(r) <= 0.5 ? newton / (1.0 + r) : newton);
+            if (std::abs(cur.g) <= kStepTolerance * cur.dg) return cur;
+            // Halley step -2 g g' / (2 g'^2 - g g'') = (Newton step) / (1 - g g'' / (2 g'^2)),
+            // used only while |g g''| <= g'^2 (factor in [2/3, 2]): far from the root it can
+            // shrink the step without converging. Otherwise the Newton step -g / g'.
+            const double g_d2g = cur.g * cur.d2g;
+            const double dg2 = cur.dg * cur.dg;
+            next = cur.z + (std::abs(g_d2g) <= dg2 ? -2.0 * cur.g * cur.dg / (2.0 * dg2 - g_d2g)
+                                                   : -cur.g / cur.dg);
         } else {
             next = cur.g < 0.0 ? hi : lo;
         }
@@ -249,7 +251,7 @@ BaffleClosestPoint HelicoidBaffle::closest_point(const Eigen::Vector3d& p, doubl
     out.point = Eigen::Vector3d(best.s_c * best.cos_phi, best.s_c * best.sin_phi, best.z);
     const Eigen::Vector3d diff = p - out.point;
     out.distance = diff.norm();
-    out.normal = out.distance > kTinyDistance ? Eigen::Vector3d(diff / out.distance)
+    out.normal = out.distance > kTinyDistance ? Eigen::Vector3d(diff * (1.0 / out.distance))
                                               : face_normal(out.s, out.z);
     const bool side = std::abs(best.s_proj) >= R;
     const bool end = best.z <= 0.0 || best.z >= H;

@@ -1,7 +1,7 @@
 #pragma once
 // The contact-event log: one CSV line per contact event, from first touch to separation.
 // Format (docs/formats.md): kind,particle_i,species_i,particle_j,species_j,wall_part,
-//   t_start_s,t_end_s,dA_sum_m2,A_max_m2,impact_speed_m_s
+//   t_start_s,t_end_s,dA_sum_m2,A_max_m2,impact_speed_m_s,relative_speed_m_s
 // kind is PW (particle-wall) or PP; particle_j and species_j are -1 for PW, wall_part is "-" for PP.
 #include "dem/engine/engine.h"
 

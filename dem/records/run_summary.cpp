@@ -21,6 +21,7 @@ RunSummary summarize(const run::RunResult& r) {
         npp.push_back(p.n_particle_contacts / t);
     }
     s.particles = static_cast<int>(res.size());
+    s.clogged = r.clogged;
     s.pw_area_rate_m2_s = mean_ci95(pw);
     s.pp_area_rate_m2_s = mean_ci95(pp);
     s.pw_over_pp = s.pp_area_rate_m2_s.mean > 0 ? s.pw_area_rate_m2_s.mean / s.pp_area_rate_m2_s.mean : INFINITY;
@@ -75,17 +76,24 @@ std::string summary_csv(const RunSummary& s, const run::RunResult& r) {
     kv("wall_time_s", r.wall_seconds);
     kv("contact_evaluations", static_cast<double>(r.contact_evaluations));
     kv("worst_overlap_over_energy_bound", r.worst_overlap_ratio);
+    kv("isolated_contacts", static_cast<double>(r.isolated_contacts));
+    kv("shared_contacts", static_cast<double>(r.shared_contacts));
     kv("energy_stiffness_work_J", r.energy_end.stiffness_work);
     kv("delayed_insertions", static_cast<double>(r.delayed_insertions));
     kv("interrupted", r.interrupted ? 1 : 0);
     kv("time_limit_reached", r.time_limit_reached ? 1 : 0);
+    kv("clogged", r.clogged ? 1 : 0);
+    kv("particles_left_inside", r.inserted - r.exited - r.escaped);
     return o;
 }
 
 std::string summary_text(const RunSummary& s, const run::RunResult& r) {
     std::string o;
-    o += fmt::format("particles: {} inserted, {} left through the bottom, {} escaped{}{}\n", r.inserted, r.exited,
-                     r.escaped, r.interrupted ? " (INTERRUPTED)" : "", r.time_limit_reached ? " (TIME LIMIT)" : "");
+    o += fmt::format("particles: {} inserted, {} left through the bottom, {} escaped{}{}{}\n", r.inserted, r.exited,
+                     r.escaped, r.interrupted ? " (INTERRUPTED)" : "", r.time_limit_reached ? " (TIME LIMIT)" : "",
+                     r.clogged ? fmt::format(" (CLOGGED: {} particles stuck, none left for the stall time)",
+                                             r.inserted - r.exited - r.escaped)
+                               : "");
     o += fmt::format("contact area per particle per second of residence (mean +- 95% CI):\n");
     o += fmt::format("  particle-wall      {} m^2/s\n", ci(s.pw_area_rate_m2_s));
     o += fmt::format("  particle-particle  {} m^2/s\n", ci(s.pp_area_rate_m2_s));
@@ -96,8 +104,9 @@ std::string summary_text(const RunSummary& s, const run::RunResult& r) {
     o += fmt::format("energy balance       residual {:.2e} of the energy fed in (damping {:.3e} J, friction {:.3e} J)\n",
                      s.energy_residual, r.energy_end.damping_work, r.energy_end.friction_work);
     o += fmt::format("run                  dt {:.4e} s, {} steps, {:.3f} s simulated, {:.2f} s wall, worst overlap / "
-                     "energy bound {:.3f}\n",
-                     r.dt_s, r.steps, r.sim_time_s, r.wall_seconds, r.worst_overlap_ratio);
+                     "energy bound {:.3f} (over {} isolated contacts; {} shared with a third body)\n",
+                     r.dt_s, r.steps, r.sim_time_s, r.wall_seconds, r.worst_overlap_ratio, r.isolated_contacts,
+                     r.shared_contacts);
     return o;
 }
 

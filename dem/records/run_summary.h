@@ -20,6 +20,7 @@ struct RunSummary {
     double mean_holdup = 0.0;     // time average over the samples
     int max_holdup = 0;
     double energy_residual = 0.0; // (E_end + dissipated + outflow - inflow - E_start) / inflow
+    bool clogged = false;
 };
 
 RunSummary summarize(const run::RunResult& r);

@@ -50,6 +50,7 @@ RunResult run_charger(const cases::DemCase& c, const ChargerModel& m, const engi
 
     int next = 0;
     std::vector<int> leaving;
+    double last_exit = 0.0;
     for (;;) {
         // Feed: particle k is due at t = k / rate; it waits while the inlet has no room for it.
         while (next < total && eng.time() + 1e-12 >= next / c.feed.rate_per_s) {
@@ -92,7 +93,9 @@ RunResult run_charger(const cases::DemCase& c, const ChargerModel& m, const engi
             slot_of_id[st.id] = -1;
             if (code >= 0) ++r.exited;
             else ++r.escaped;
+            last_exit = eng.time();
         }
+        if (eng.active_count() == 0) last_exit = eng.time();
 
         if (eng.time() >= next_holdup) {
             r.holdup.push_back({eng.time(), eng.active_count()});
@@ -109,6 +112,10 @@ RunResult run_charger(const cases::DemCase& c, const ChargerModel& m, const engi
             }
         }
         if (next == total && eng.active_count() == 0) break;
+        if (eng.time() - last_exit > c.run.stall_time_s) {
+            r.clogged = true;
+            break;
+        }
         if (eng.time() >= c.run.max_time_s) {
             r.time_limit_reached = true;
             break;
@@ -128,6 +135,8 @@ RunResult run_charger(const cases::DemCase& c, const ChargerModel& m, const engi
     r.wall_queries = eng.wall_queries();
     r.neighbour_builds = eng.neighbour_builds();
     r.worst_overlap_ratio = eng.worst_overlap_ratio();
+    r.isolated_contacts = eng.isolated_contacts();
+    r.shared_contacts = eng.shared_contacts();
     r.wall_seconds = std::chrono::duration<double>(clock::now() - start).count();
     if (options.progress) options.progress({eng.time(), r.inserted, r.exited + r.escaped, total, r.wall_seconds});
     return r;

@@ -42,8 +42,10 @@ struct RunResult {
     int inserted = 0, exited = 0, escaped = 0;  // escaped: left other than through the bottom
     long delayed_insertions = 0;                // insertions that waited for room at the inlet
     bool interrupted = false, time_limit_reached = false;
+    bool clogged = false;  // particles inside, none left for the case's stall time
     long contact_evaluations = 0, wall_queries = 0, neighbour_builds = 0;
-    double worst_overlap_ratio = 0.0;
+    double worst_overlap_ratio = 0.0;        // over isolated contacts (see Engine)
+    long isolated_contacts = 0, shared_contacts = 0;
 };
 
 RunResult run_charger(const cases::DemCase& c, const ChargerModel& m, const engine::EngineSettings& settings,

@@ -9,5 +9,5 @@ foreach(suite IN ITEMS
     helicoid_inputs
     tube_plane_disc
     stl_output)
-  add_test(NAME geometry.${suite} COMMAND test_geometry --run_test=${suite})
+  add_test(NAME geometry.${suite} COMMAND test_geometry --run_test=${suite} --log_level=message)
 endforeach()

@@ -70,7 +70,7 @@ struct BruteForce {
 // Brute force over the rectangle (s, z) in [-R, R] x [0, H], with no use of the helicoid's
 // structure: a dense grid of |p - X|^2, every discrete local minimum of the grid (up to the 12
 // lowest) as a seed, then zooming 13 x 13 sub-grids (spacing halved per level, 46 levels, down
-// to ~1e-16 m) around each seed, all samples clamped to the rectangle.
+// to ~1e-18 m, below rounding) around each seed, all samples clamped to the rectangle.
 BruteForce brute_force_closest(const HelicoidBaffleParams& prm, const Vector3d& p) {
     constexpr int ns = 200;
     constexpr int nz = 1200;
@@ -192,7 +192,7 @@ BOOST_AUTO_TEST_CASE(matches_brute_force_search) {
             BOOST_TEST_CONTEXT("twist " << twist_deg << " deg, p = (" << p.transpose() << ")") {
                 check_consistent(baffle, p, q);
                 // Tolerance 1e-9 m (the requirement; 1e-6 of a particle radius): the brute force
-                // resolves the distance to ~1e-12 m (zoom to 1e-16 m in s, z; the distance is
+                // resolves the distance to ~1e-12 m (zoom below 1e-17 m in s, z; the distance is
                 // quadratic in the location error at a minimum).
                 BOOST_TEST(std::abs(q.distance - bf.distance) <= 1e-9);
                 // The query is exact, the brute force samples real surface points, so the query

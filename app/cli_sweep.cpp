@@ -1,0 +1,62 @@
+#include "app/cli_sweep.h"
+
+#include "app/interrupt.h"
+#include "app/output.h"
+#include "app/sweep.h"
+#include "cases/input_error.h"
+
+#include <fmt/format.h>
+
+#include <iostream>
+#include <memory>
+
+namespace tribo::app {
+
+void add_sweep_command(CLI::App& app, const Context& ctx, std::function<void()>& action) {
+    struct Options {
+        std::string case_file;
+        SweepSettings s;
+    };
+    auto o = std::make_shared<Options>();
+    CLI::App* cmd = app.add_subcommand("sweep", "the pitch sweep (Fig. 6): five pitch angles, replicate seeds, Welch tests");
+    cmd->add_option("--case", o->case_file, "base case (default: CASES/sweep/ptfe-3.18.toml)");
+    cmd->add_option("--pitches", o->s.pitches_deg, "pitch angles [deg]")->capture_default_str();
+    cmd->add_option("--replicates", o->s.replicates, "seeds per design")->capture_default_str()->check(CLI::Range(2, 1000));
+    cmd->add_option("--jobs", o->s.jobs, "worker threads (default: all cores)");
+    cmd->add_option("--out", o->s.out, "result folder (sweep.csv, welch.csv, sweep.txt, runs/...)");
+    cmd->add_flag("--quiet", o->s.quiet, "no progress on stderr");
+    cmd->callback([o, &ctx, &action] {
+        action = [o, &ctx] {
+            const std::string path = o->case_file.empty() ? ctx.cases_dir + "/sweep/ptfe-3.18.toml" : o->case_file;
+            const cases::DemCase base = cases::load_dem_case(path);
+            for (double p : o->s.pitches_deg)
+                if (p == 0.0) throw InputError("command line", "--pitches", "0", "a pitch angle must be nonzero");
+            if (o->s.jobs < 0) throw InputError("command line", "--jobs", std::to_string(o->s.jobs), "must be >= 0");
+            SweepSettings s = o->s;
+            s.command_line = ctx.command_line;
+            std::unique_ptr<StagedDirectory> dir;
+            if (!s.out.empty()) {
+                dir = std::make_unique<StagedDirectory>(s.out);
+                s.out = dir->file("").string();
+                if (!s.out.empty() && s.out.back() == '/') s.out.pop_back();
+            }
+            const auto results = run_sweep(base, s, &install_interrupt_handler());
+            const std::string report = sweep_report(results);
+            std::cout << report;
+            if (dir) {
+                dir->write("sweep.txt", report);
+                dir->write("sweep.csv", sweep_csv(results));
+                dir->write("welch.csv", welch_csv(results));
+                dir->write("case.toml", base.resolved_toml());
+                dir->write("run.toml", fmt::format("program = \"tribo\"\nversion = \"{}\"\ncommand_line = \"{}\"\n"
+                                                   "seeds = \"{} to {}\"\n",
+                                                   program_version(), ctx.command_line, base.seed,
+                                                   base.seed + s.replicates - 1));
+                dir->commit();
+                std::cout << "wrote " << dir->final_path().string() << "\n";
+            }
+        };
+    });
+}
+
+}  // namespace tribo::app

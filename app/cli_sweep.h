@@ -1,0 +1,11 @@
+#pragma once
+#include "app/context.h"
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+
+namespace tribo::app {
+// `sweep`: the pitch sweep of Section 3.3 (Fig. 6), replicate seeds run in parallel.
+void add_sweep_command(CLI::App& app, const Context& ctx, std::function<void()>& action);
+}
