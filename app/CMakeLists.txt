@@ -1,5 +1,6 @@
 # The tribo program: subcommand parsing and wiring only.
 add_library(tribo_app STATIC
+  context.cpp
   output.cpp
   collision_setup.cpp
   verify_tables.cpp
@@ -11,6 +12,7 @@ add_library(tribo_app STATIC
   progress.cpp
   sweep.cpp
   cli_sweep.cpp
+  bench_dem.cpp
 )
 target_include_directories(tribo_app PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(Threads REQUIRED)
@@ -19,3 +21,4 @@ target_link_libraries(tribo_app PUBLIC Threads::Threads tribo_records tribo_run 
 add_executable(tribo main.cpp)
 target_link_libraries(tribo PRIVATE tribo_app)
 target_compile_definitions(tribo PRIVATE TRIBO_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(tribo_app PUBLIC TRIBO_VERSION="${PROJECT_VERSION}")

@@ -1,5 +1,6 @@
 // tribo: command-line entry. Parses the subcommand and runs it; every error of input ends here,
 // printed once with the file or option, the key and the value, and a non-zero exit code.
+#include "app/bench_dem.h"
 #include "app/cli_dem.h"
 #include "app/cli_paper.h"
 #include "app/cli_sweep.h"
@@ -11,10 +12,6 @@
 
 #include <cstdlib>
 #include <iostream>
-
-namespace tribo::app {
-std::string program_version() { return TRIBO_VERSION; }
-}  // namespace tribo::app
 
 int main(int argc, char** argv) {
     using namespace tribo::app;
@@ -34,6 +31,7 @@ int main(int argc, char** argv) {
     add_verify_commands(app, ctx, action);
     add_dem_commands(app, ctx, action);
     add_sweep_command(app, ctx, action);
+    add_bench_commands(app, ctx, action);
     add_paper_command(app, ctx, action);
     try {
         app.parse(argc, argv);

@@ -35,5 +35,5 @@ add_subdirectory(geometry)
 
 tribo_test_executable(test_engine
   SOURCES test_engine.cpp
-  LIBS tribo_run tribo_records tribo_verify
-  SUITES engine_physics charger_run case_validation)
+  LIBS tribo_app tribo_run tribo_records tribo_verify
+  SUITES engine_physics charger_run case_validation parallel_runs)

@@ -190,15 +190,18 @@ BOOST_AUTO_TEST_CASE(shear_dashpot_readings) {
 BOOST_AUTO_TEST_CASE(sphere_sphere_and_wall_share_the_law) {
     // A sphere on a sphere of (practically) infinite radius and mass gives the wall's force.
     const double r = 1e-3;
-    BodyKinematics i{Vec3(0, 0, r - 1e-6), Vec3(0, 0, -0.1), Vec3::Zero(), Vec3(0, 0, -0.1), Vec3::Zero(), r};
+    const Vec3 xi(0, 0, r - 1e-6), vi(0, 0, -0.1), zero = Vec3::Zero();
     const double big = 1e3;
-    BodyKinematics j{Vec3(0, 0, -big), Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), big};
+    const Vec3 xj(0, 0, -big);
+    const BodyKinematics i{xi, vi, zero, zero, zero, r};
+    const BodyKinematics j{xj, zero, zero, zero, zero, big};
     const PairParameters pw = particle_wall(ptfe, r, alu, 0.1, 0.5);
     PairParameters pp = pw;
     pp.r_eff = effective_radius(r, big);
+    pp = with_coefficients(pp);
     ContactHistory h1, h2;
-    const auto gw = sphere_wall_geometry(i, Vec3::Zero(), Vec3::UnitZ(), 0.0, 1e-7);
-    const auto gs = sphere_sphere_geometry(i, j, 0.0, 1e-7);
+    const auto gw = sphere_wall_geometry(i, Vec3::Zero(), Vec3::UnitZ(), 0.0, 1e-7, DashpotVelocity::half_step);
+    const auto gs = sphere_sphere_geometry(i, j, 0.0, 1e-7, DashpotVelocity::half_step);
     const double fw = evaluate_contact(pw, gw.kinematics, h1, {}).on_i.z();
     const double fs = evaluate_contact(pp, gs.kinematics, h2, {}).on_i.z();
     // r*/r = 1 - 1e-6 here: force ~ sqrt(r*) and dashpot ~ r*^(1/4) differ by < 1e-6 relative.

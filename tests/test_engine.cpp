@@ -284,3 +284,40 @@ BOOST_AUTO_TEST_CASE(unknown_key_and_unknown_material) {
 }
 
 BOOST_AUTO_TEST_SUITE_END()
+
+#include "app/sweep.h"
+
+BOOST_AUTO_TEST_SUITE(parallel_runs)
+
+BOOST_AUTO_TEST_CASE(thread_count_does_not_change_the_sweep) {
+    // Runs are independent and each is deterministic: one worker or two give identical figures.
+    cases::DemCase base = cases::load_dem_case(cases_dir + "/sweep/ptfe-3.18.toml");
+    base.species[0].count = 12;
+    app::SweepSettings s;
+    s.pitches_deg = {180, 360};
+    s.replicates = 2;
+    s.quiet = true;
+    s.jobs = 1;
+    const auto one = app::run_sweep(base, s, nullptr);
+    s.jobs = 2;
+    const auto two = app::run_sweep(base, s, nullptr);
+    BOOST_TEST(app::sweep_csv(one).find("nan") == std::string::npos);
+    // Exact equality of every printed number (the wall times aside).
+    auto strip_wall = [](std::string csv) {
+        std::string out;
+        std::size_t pos = 0;
+        while (pos < csv.size()) {
+            std::size_t nl = csv.find('\n', pos);
+            std::string line = csv.substr(pos, nl - pos);
+            const std::size_t last = line.rfind(','), before = line.rfind(',', last - 1);
+            if (line[0] != '#' && before != std::string::npos) line.erase(before, last - before);
+            out += line + "\n";
+            pos = nl == std::string::npos ? csv.size() : nl + 1;
+        }
+        return out;
+    };
+    BOOST_TEST(strip_wall(app::sweep_csv(one)) == strip_wall(app::sweep_csv(two)));
+    BOOST_TEST(app::welch_csv(one) == app::welch_csv(two));
+}
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -55,16 +55,17 @@ StepperCollisionResult verlet_collision(const StepperCollisionInput& in) {
         drift_and_half_kick(bi, in.dt);
         if (!in.wall) drift_and_half_kick(bj, in.dt);
 
-        const BodyKinematics ki = body_kinematics(bi, in.radius_i, in.dt, in.dashpot_velocity);
+        const BodyKinematics ki = body_kinematics(bi, in.radius_i);
         double overlap = in.wall ? in.radius_i - bi.position.z()
                                  : in.radius_i + in.radius_j - (bi.position - bj.position).norm();
         Vec3 force = Vec3::Zero(), torque_i = Vec3::Zero(), torque_j = Vec3::Zero();
         double normal_force = 0.0;
         if (overlap > 0.0) {
             ContactStepResult c =
-                in.wall ? sphere_wall_contact(ki, wall_point, wall_normal, p, history, in.options, in.dt)
-                        : sphere_sphere_contact(ki, body_kinematics(bj, in.radius_j, in.dt, in.dashpot_velocity), p,
-                                                history, in.options, in.dt);
+                in.wall ? sphere_wall_contact(ki, wall_point, wall_normal, p, history, in.options, in.dt,
+                                              in.dashpot_velocity)
+                        : sphere_sphere_contact(ki, body_kinematics(bj, in.radius_j), p, history, in.options, in.dt,
+                                                in.dashpot_velocity);
             force = c.forces.on_i;
             torque_i = c.torque_i;
             torque_j = c.torque_j;

@@ -11,7 +11,7 @@ PairParameters particle_pair(const Material& mi, double ri, const Material& mj, 
     p.G_eff = effective_shear_modulus(mi, mj);                                           // Eq. 10
     p.friction = friction;
     p.beta = damping_ratio_from_restitution(restitution);
-    return p;
+    return with_coefficients(p);
 }
 
 PairParameters particle_wall(const Material& mi, double ri, const Material& wall, double friction,
@@ -23,26 +23,36 @@ PairParameters particle_wall(const Material& mi, double ri, const Material& wall
     p.G_eff = effective_shear_modulus(mi, wall);                      // Eq. 10
     p.friction = friction;
     p.beta = damping_ratio_from_restitution(restitution);
+    return with_coefficients(p);
+}
+
+PairParameters with_coefficients(PairParameters p) {
+    const double sr = std::sqrt(p.r_eff);
+    p.hertz_k = 4.0 / 3.0 * p.Y_eff * sr;                          // Eq. 2
+    p.shear_k = 8.0 * p.G_eff * sr;                                // Eq. 6 (S_t = 8 G* sqrt(r* delta))
+    p.normal_c = dashpot_coefficient(p.beta, p.m_eff, 2.0 * p.Y_eff * sr);  // Eq. 7 at delta = 1
+    p.shear_c = dashpot_coefficient(p.beta, p.m_eff, p.shear_k);             // Eq. 9 at delta = 1
     return p;
 }
 
 ContactForces evaluate_contact(const PairParameters& p, const ContactKinematics& k, ContactHistory& h,
                                const ContactOptions& options) {
     const Vec3& n = k.normal;
-    // 1. Hertz normal force, Eq. 2.
-    const double f_hertz = hertz_normal_force(p.Y_eff, p.r_eff, k.overlap);
+    const double d = k.overlap;
+    const double sqrt_d = std::sqrt(d), fourth_d = std::sqrt(sqrt_d);
+    // 1. Hertz normal force, Eq. 2: (4/3) Y* sqrt(r*) delta^(3/2).
+    const double f_hertz = p.hertz_k * d * sqrt_d;
 
     // 2. Shear spring, Eqs. 6 then 5. The stiffness is taken at the mid-step overlap, so the
     //    increment integrates S_t du over the step to second order.
     const Vec3 du_t = k.slip_displacement - k.slip_displacement.dot(n) * n;
-    const double st_mid = mindlin_shear_stiffness(p.G_eff, p.r_eff, 0.5 * (k.overlap + k.overlap_before));
+    const double st_mid = p.shear_k * std::sqrt(0.5 * (d + k.overlap_before));
     const Vec3 rotated = rotate_into_plane(h.shear_spring, n);
     const ShearSpringUpdate spring = update_shear_spring(rotated, st_mid, du_t, p.friction, f_hertz);
 
-    // 3. Normal dashpot, Eq. 7: F = -c_n v_n, with v_n the normal relative velocity.
+    // 3. Normal dashpot, Eq. 7: F = -c_n v_n with c_n = 2 sqrt(5/6) beta sqrt(m* S_n).
     const double v_n = k.relative_velocity.dot(n);
-    const double c_n = dashpot_coefficient(p.beta, p.m_eff, hertz_normal_stiffness(p.Y_eff, p.r_eff, k.overlap));
-    double f_damp_n = -c_n * v_n;
+    double f_damp_n = -p.normal_c * fourth_d * v_n;
 
     // 4. Shear dashpot, Eq. 9, active according to the chosen reading.
     const Vec3 v_t = k.relative_velocity - v_n * n;
@@ -53,9 +63,7 @@ ContactForces evaluate_contact(const PairParameters& p, const ContactKinematics&
         case ShearDashpot::always: shear_dashpot_on = true; break;
         case ShearDashpot::never: shear_dashpot_on = false; break;
     }
-    const double c_t = shear_dashpot_on
-                           ? dashpot_coefficient(p.beta, p.m_eff, mindlin_shear_stiffness(p.G_eff, p.r_eff, k.overlap))
-                           : 0.0;
+    const double c_t = shear_dashpot_on ? p.shear_c * fourth_d : 0.0;
     Vec3 f_tangential = spring.force - c_t * v_t;
 
     double f_normal = f_hertz + f_damp_n;
@@ -65,9 +73,6 @@ ContactForces evaluate_contact(const PairParameters& p, const ContactKinematics&
         f_damp_n = -f_hertz;
         f_tangential.setZero();
     }
-
-    h.shear_spring = spring.force;
-    h.overlap = k.overlap;
 
     ContactForces out;
     out.on_i = f_normal * n + f_tangential;
@@ -81,14 +86,16 @@ ContactForces evaluate_contact(const PairParameters& p, const ContactKinematics&
     // stores (|F_s|^2 - |F_s,0|^2) / (2 S_mid) of that, and Coulomb slip dissipates the rest
     // (zero while sticking). Moving the stiffness from S(delta_before) to S_mid at the old force,
     // and from S_mid to S(delta) at the new one, changes U without any work: stiffness_work.
-    const double st_before = mindlin_shear_stiffness(p.G_eff, p.r_eff, k.overlap_before);
-    const double st_now = mindlin_shear_stiffness(p.G_eff, p.r_eff, k.overlap);
+    const double st_now = p.shear_k * sqrt_d;
+    const double inv_mid = st_mid > 0.0 ? 1.0 / st_mid : 0.0, inv_now = st_now > 0.0 ? 1.0 / st_now : 0.0;
     const double f_old_sq = rotated.squaredNorm(), f_new_sq = spring.force.squaredNorm();
-    auto inv = [](double x) { return x > 0.0 ? 1.0 / x : 0.0; };
-    out.friction_work = spring.sliding ? -0.5 * (rotated + spring.force).dot(du_t) - 0.5 * (f_new_sq - f_old_sq) * inv(st_mid)
+    out.friction_work = spring.sliding ? -0.5 * (rotated + spring.force).dot(du_t) - 0.5 * (f_new_sq - f_old_sq) * inv_mid
                                        : 0.0;
-    out.stiffness_work = 0.5 * f_old_sq * (inv(st_mid) - inv(st_before)) + 0.5 * f_new_sq * (inv(st_now) - inv(st_mid));
-    out.spring_energy = 0.5 * f_new_sq * inv(st_now);
+    out.stiffness_work = 0.5 * f_old_sq * (inv_mid - h.shear_compliance) + 0.5 * f_new_sq * (inv_now - inv_mid);
+
+    h.shear_spring = spring.force;
+    h.overlap = d;
+    h.shear_compliance = inv_now;
     return out;
 }
 

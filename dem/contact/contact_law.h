@@ -19,7 +19,15 @@ struct PairParameters {
     double G_eff = 0.0;     // G*, Eq. 10 [Pa]
     double friction = 0.0;  // mu of Eq. 5 [-]
     double beta = 0.0;      // damping ratio of Eqs. 7, 9 [-]
+    // Derived once by with_coefficients(), so that a contact costs two square roots:
+    double hertz_k = 0.0;   // (4/3) Y* sqrt(r*):        F_n^h = hertz_k delta^(3/2)      (Eq. 2)
+    double shear_k = 0.0;   // 8 G* sqrt(r*):            S_t = shear_k delta^(1/2)        (Eq. 6)
+    double normal_c = 0.0;  // 2 sqrt(5/6) beta sqrt(2 m* Y* sqrt(r*)): c_n = normal_c delta^(1/4) (Eq. 7)
+    double shear_c = 0.0;   // 2 sqrt(5/6) beta sqrt(8 m* G* sqrt(r*)): c_t = shear_c delta^(1/4)  (Eq. 9)
 };
+
+// Fills the derived coefficients from the physical ones (call after changing any of them).
+PairParameters with_coefficients(PairParameters p);
 
 // Pair parameters of two spheres (i, j) or of sphere i on a wall of material `wall`.
 PairParameters particle_pair(const Material& mi, double ri, const Material& mj, double rj,
@@ -40,6 +48,7 @@ struct ContactKinematics {
 struct ContactHistory {
     Vec3 shear_spring = Vec3::Zero();  // F_s^h of Eq. 5 [N], on body i
     double overlap = 0.0;              // overlap at the last evaluation [m]
+    double shear_compliance = 0.0;     // 1 / S_t at the last evaluation (0 before the first) [m/N]
 };
 
 struct ContactForces {
@@ -50,7 +59,6 @@ struct ContactForces {
     bool sliding;
     double damping_power;    // power taken out by the two dashpots at this instant [W]
     double friction_work;    // energy dissipated by Coulomb slip during this step [J]
-    double spring_energy;    // energy stored in the shear spring, |F_s|^2 / (2 S_t) [J]
     // Energy the spring's stored energy |F_s|^2 / (2 S_t) gains when S_t changes with the
     // overlap at a fixed force: the incremental Mindlin spring of Eq. 6 is not conservative,
     // and energy balances must count this term [J] (either sign).

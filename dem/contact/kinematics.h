@@ -3,6 +3,7 @@
 // The contact point is taken in the middle of the overlap, at a distance r - delta/2 from each
 // centre along the normal (the lever arm of the contact force's torque).
 #include "dem/contact/contact_law.h"
+#include "dem/contact/options.h"
 
 namespace tribo::contact {
 
@@ -11,13 +12,15 @@ inline Vec3 point_velocity(const Vec3& v_centre, const Vec3& omega, const Vec3& 
     return v_centre + omega.cross(lever);
 }
 
+// A body in the middle of a velocity Verlet step (between steps 3 and 5 of Fig. 1): it holds
+// x(t + dt), v(t + dt/2) and a(t). A view on the integrator's state, not a copy.
 struct BodyKinematics {
-    Vec3 position;                 // centre at t + dt [m]
-    Vec3 velocity_half;            // v(t + dt/2), for the shear spring increment [m/s]
-    Vec3 angular_velocity_half;    // [rad/s]
-    Vec3 velocity_damping;         // the velocity the dashpots see [m/s]
-    Vec3 angular_velocity_damping; // [rad/s]
-    double radius;                 // [m]
+    const Vec3& position;              // [m]
+    const Vec3& velocity_half;         // v(t + dt/2) [m/s]
+    const Vec3& angular_velocity_half; // [rad/s]
+    const Vec3& acceleration;          // a(t) [m/s^2]
+    const Vec3& angular_acceleration;  // [rad/s^2]
+    double radius;                     // [m]
 };
 
 struct ContactGeometry {
@@ -26,9 +29,17 @@ struct ContactGeometry {
     Vec3 lever_j;  // from j's centre to the contact point (zero for a wall) [m]
 };
 
+// The dashpots see v(t + dt/2) (Fig. 1) or the full-step estimate v(t) + a(t) dt =
+// v(t + dt/2) + a(t) dt/2 (options.h); the shear spring's increment always uses v(t + dt/2) dt.
+inline void set_velocities(ContactKinematics& k, const Vec3& v_half_rel, const Vec3& a_rel, double dt,
+                           DashpotVelocity mode) {
+    k.slip_displacement = dt * v_half_rel;
+    k.relative_velocity = mode == DashpotVelocity::half_step ? v_half_rel : Vec3(v_half_rel + 0.5 * dt * a_rel);
+}
+
 // Sphere i against sphere j. Only meaningful when the centres are closer than r_i + r_j.
 inline ContactGeometry sphere_sphere_geometry(const BodyKinematics& i, const BodyKinematics& j, double overlap_before,
-                                              double dt) {
+                                              double dt, DashpotVelocity mode) {
     ContactGeometry g;
     const Vec3 d = i.position - j.position;
     const double dist = d.norm();
@@ -36,19 +47,27 @@ inline ContactGeometry sphere_sphere_geometry(const BodyKinematics& i, const Bod
     k.normal = d / dist;
     k.overlap = i.radius + j.radius - dist;
     k.overlap_before = overlap_before;
-    g.lever_i = -(i.radius - 0.5 * k.overlap) * k.normal;
-    g.lever_j = (j.radius - 0.5 * k.overlap) * k.normal;
-    k.slip_displacement = dt * (point_velocity(i.velocity_half, i.angular_velocity_half, g.lever_i) -
-                                point_velocity(j.velocity_half, j.angular_velocity_half, g.lever_j));
-    k.relative_velocity = point_velocity(i.velocity_damping, i.angular_velocity_damping, g.lever_i) -
-                          point_velocity(j.velocity_damping, j.angular_velocity_damping, g.lever_j);
+    const double li = -(i.radius - 0.5 * k.overlap), lj = j.radius - 0.5 * k.overlap;
+    g.lever_i = li * k.normal;
+    g.lever_j = lj * k.normal;
+    // Both levers lie along n: v_i + w_i x (l_i n) - v_j - w_j x (l_j n) = v_i - v_j + (l_i w_i - l_j w_j) x n.
+    const Vec3 v_half = i.velocity_half - j.velocity_half +
+                        (li * i.angular_velocity_half - lj * j.angular_velocity_half).cross(k.normal);
+    if (mode == DashpotVelocity::half_step) {
+        k.slip_displacement = dt * v_half;
+        k.relative_velocity = v_half;
+    } else {
+        const Vec3 a_rel = i.acceleration - j.acceleration +
+                           (li * i.angular_acceleration - lj * j.angular_acceleration).cross(k.normal);
+        set_velocities(k, v_half, a_rel, dt, mode);
+    }
     return g;
 }
 
 // Sphere i against a static wall whose closest point to i's centre is `wall_point` (the wall
 // surface, or the surface of a rounded edge) and whose outward normal there is `wall_normal`.
 inline ContactGeometry sphere_wall_geometry(const BodyKinematics& i, const Vec3& wall_point, const Vec3& wall_normal,
-                                            double overlap_before, double dt) {
+                                            double overlap_before, double dt, DashpotVelocity mode) {
     ContactGeometry g;
     ContactKinematics& k = g.kinematics;
     k.normal = wall_normal;
@@ -56,8 +75,8 @@ inline ContactGeometry sphere_wall_geometry(const BodyKinematics& i, const Vec3&
     k.overlap_before = overlap_before;
     g.lever_i = -(i.radius - 0.5 * k.overlap) * k.normal;
     g.lever_j = Vec3::Zero();
-    k.slip_displacement = dt * point_velocity(i.velocity_half, i.angular_velocity_half, g.lever_i);
-    k.relative_velocity = point_velocity(i.velocity_damping, i.angular_velocity_damping, g.lever_i);
+    set_velocities(k, point_velocity(i.velocity_half, i.angular_velocity_half, g.lever_i),
+                   point_velocity(i.acceleration, i.angular_acceleration, g.lever_i), dt, mode);
     return g;
 }
 

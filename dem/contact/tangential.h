@@ -3,6 +3,7 @@
 // the increment is -S_t times the tangential displacement increment, after rotating the stored
 // force into the current contact plane). Pure functions on Eigen vectors, SI units.
 #include <Eigen/Core>
+#include <cmath>
 #include <Eigen/Geometry>
 
 namespace tribo::contact {
@@ -32,10 +33,9 @@ inline ShearSpringUpdate update_shear_spring(const Vec3& rotated_previous, doubl
                                              double hertz_normal_force) {
     const Vec3 trial = rotated_previous - shear_stiffness * tangential_displacement;  // Eq. 6
     const double limit = friction * hertz_normal_force;
-    const double trial_norm = trial.norm();
-    if (trial_norm <= limit) return {trial, false};                                  // Eq. 5, stick
-    if (trial_norm == 0.0) return {Vec3::Zero(), true};
-    return {trial * (limit / trial_norm), true};                                     // Eq. 5, slip
+    const double trial_sq = trial.squaredNorm();
+    if (trial_sq <= limit * limit) return {trial, false};                           // Eq. 5, stick
+    return {trial * (limit / std::sqrt(trial_sq)), true};                            // Eq. 5, slip
 }
 
 }  // namespace tribo::contact

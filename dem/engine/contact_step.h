@@ -20,14 +20,8 @@ struct ContactStepResult {
 };
 
 // Kinematics of a body while it holds v(t + dt/2) and a(t) (between steps 3 and 5 of Fig. 1).
-inline contact::BodyKinematics body_kinematics(const SphereMotion& s, double radius, double dt,
-                                               contact::DashpotVelocity mode) {
-    return {s.position,
-            s.velocity,
-            s.angular_velocity,
-            dashpot_velocity(s, dt, mode),
-            dashpot_angular_velocity(s, dt, mode),
-            radius};
+inline contact::BodyKinematics body_kinematics(const SphereMotion& s, double radius) {
+    return {s.position, s.velocity, s.angular_velocity, s.acceleration, s.angular_acceleration, radius};
 }
 
 inline ContactStepResult finish_contact(const contact::ContactGeometry& g, const contact::PairParameters& p,
@@ -38,8 +32,10 @@ inline ContactStepResult finish_contact(const contact::ContactGeometry& g, const
     r.overlap = g.kinematics.overlap;
     r.area = contact::contact_area(p.r_eff, r.overlap);
     r.area_increase = contact::contact_area_increase(area_before, r.area);
-    r.torque_i = g.lever_i.cross(r.forces.tangential);
-    r.torque_j = g.lever_j.cross(-r.forces.tangential);
+    // Levers along n: l_i n x F_t and l_j n x (-F_t).
+    const Vec3 n_cross_f = g.kinematics.normal.cross(r.forces.tangential);
+    r.torque_i = g.lever_i.dot(g.kinematics.normal) * n_cross_f;
+    r.torque_j = -g.lever_j.dot(g.kinematics.normal) * n_cross_f;
     r.normal = g.kinematics.normal;
     r.approach_speed = -g.kinematics.relative_velocity.dot(g.kinematics.normal);
     r.relative_speed = g.kinematics.relative_velocity.norm();
@@ -49,16 +45,17 @@ inline ContactStepResult finish_contact(const contact::ContactGeometry& g, const
 // Sphere i on sphere j; call only while they overlap.
 inline ContactStepResult sphere_sphere_contact(const contact::BodyKinematics& i, const contact::BodyKinematics& j,
                                                const contact::PairParameters& p, contact::ContactHistory& h,
-                                               const contact::ContactOptions& options, double dt) {
-    return finish_contact(contact::sphere_sphere_geometry(i, j, h.overlap, dt), p, h, options);
+                                               const contact::ContactOptions& options, double dt,
+                                               contact::DashpotVelocity mode) {
+    return finish_contact(contact::sphere_sphere_geometry(i, j, h.overlap, dt, mode), p, h, options);
 }
 
 // Sphere i on a static wall (closest wall point and outward normal); call only while they overlap.
 inline ContactStepResult sphere_wall_contact(const contact::BodyKinematics& i, const Vec3& wall_point,
                                              const Vec3& wall_normal, const contact::PairParameters& p,
                                              contact::ContactHistory& h, const contact::ContactOptions& options,
-                                             double dt) {
-    return finish_contact(contact::sphere_wall_geometry(i, wall_point, wall_normal, h.overlap, dt), p, h, options);
+                                             double dt, contact::DashpotVelocity mode) {
+    return finish_contact(contact::sphere_wall_geometry(i, wall_point, wall_normal, h.overlap, dt, mode), p, h, options);
 }
 
 }  // namespace tribo::engine

@@ -138,8 +138,10 @@ void Engine::end_event(ContactState& st, int i, int j, int wall, int part) {
 
 void Engine::remove(int s) {
     if (s < 0 || s >= p_.size() || !p_.active[s]) throw std::out_of_range("engine: removing an inactive slot");
-    for (PairEntry& e : nlist_.entries())
-        if ((e.i == s || e.j == s) && e.state.touching) end_event(e.state, e.i, e.j, -1, 0);
+    const auto& pairs = nlist_.pairs();
+    for (std::size_t k = 0; k < pairs.size(); ++k)
+        if ((pairs[k].i == s || pairs[k].j == s) && nlist_.states()[k].touching)
+            end_event(nlist_.states()[k], pairs[k].i, pairs[k].j, -1, 0);
     for (int w = 0; w < n_walls_; ++w)
         if (p_.wall_contact[s][w].touching) end_event(p_.wall_contact[s][w], s, -1, w, wall_part_at_touch_[s * n_walls_ + w]);
     outflow_ += kinetic_and_potential(s);
@@ -188,25 +190,27 @@ void Engine::begin_or_continue(ContactState& st, const ContactStepResult& c, Par
 void Engine::pair_contacts() {
     const double dt = settings_.dt_s;
     const int ns = static_cast<int>(species_.size());
-    for (PairEntry& e : nlist_.entries()) {
-        const int i = e.i, j = e.j;
+    const std::vector<PairIndex>& pairs = nlist_.pairs();
+    std::vector<ContactState>& states = nlist_.states();
+    for (std::size_t k = 0; k < pairs.size(); ++k) {
+        const int i = pairs[k].i, j = pairs[k].j;
         const Vec3 d = p_.motion[i].position - p_.motion[j].position;
         const double reach = p_.radius[i] + p_.radius[j];
+        ContactState& state = states[k];
         if (d.squaredNorm() >= reach * reach) {
-            if (e.state.touching) end_event(e.state, i, j, -1, 0);
+            if (state.touching) end_event(state, i, j, -1, 0);
             continue;
         }
         ++contact_evaluations_;
         const PairParameters& pp = pair_table_[p_.species[i] * ns + p_.species[j]];
-        const ContactStepResult c = sphere_sphere_contact(
-            body_kinematics(p_.motion[i], p_.radius[i], dt, settings_.dashpot_velocity),
-            body_kinematics(p_.motion[j], p_.radius[j], dt, settings_.dashpot_velocity), pp, e.state.history,
-            settings_.contact, dt);
+        const ContactStepResult c =
+            sphere_sphere_contact(body_kinematics(p_.motion[i], p_.radius[i]), body_kinematics(p_.motion[j], p_.radius[j]),
+                                  pp, state.history, settings_.contact, dt, settings_.dashpot_velocity);
         p_.force[i] += c.forces.on_i;
         p_.force[j] -= c.forces.on_i;
         p_.torque[i] += c.torque_i;
         p_.torque[j] += c.torque_j;
-        begin_or_continue(e.state, c, p_.stats[i], &p_.stats[j], false);
+        begin_or_continue(state, c, p_.stats[i], &p_.stats[j], false);
         if (observer_ && c.area_increase > 0.0) observer_->on_area_increase(i, j, -1, c.area_increase, c.normal);
     }
 }
@@ -236,9 +240,8 @@ void Engine::wall_contacts() {
             }
             ++contact_evaluations_;
             const PairParameters& pw = wall_table_[p_.species[s]];
-            const ContactStepResult c =
-                sphere_wall_contact(body_kinematics(p_.motion[s], r, dt, settings_.dashpot_velocity), q.point,
-                                    q.normal, pw, st.history, settings_.contact, dt);
+            const ContactStepResult c = sphere_wall_contact(body_kinematics(p_.motion[s], r), q.point, q.normal, pw,
+                                                            st.history, settings_.contact, dt, settings_.dashpot_velocity);
             p_.force[s] += c.forces.on_i;
             p_.torque[s] += c.torque_i;
             if (!st.touching) wall_part_at_touch_[k] = q.part;
@@ -287,7 +290,10 @@ EnergyAccount Engine::energy() const {
         const double kt = contact::mindlin_shear_stiffness(p.G_eff, p.r_eff, d);
         if (kt > 0.0) e.elastic_shear += st.history.shear_spring.squaredNorm() / (2.0 * kt);
     };
-    for (const PairEntry& pe : nlist_.entries()) elastic(pe.state, pair_table_[p_.species[pe.i] * ns + p_.species[pe.j]]);
+    for (std::size_t k = 0; k < nlist_.pairs().size(); ++k) {
+        const PairIndex& pe = nlist_.pairs()[k];
+        elastic(nlist_.states()[k], pair_table_[p_.species[pe.i] * ns + p_.species[pe.j]]);
+    }
     for (int s : p_.active_slots)
         for (int w = 0; w < n_walls_; ++w) elastic(p_.wall_contact[s][w], wall_table_[p_.species[s]]);
     e.damping_work = damping_work_;

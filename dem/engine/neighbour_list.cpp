@@ -14,8 +14,9 @@ bool NeighbourList::needs_rebuild(const ParticleStore& p) const {
 
 void NeighbourList::build(ParticleStore& p, double max_radius) {
     ++builds_;
-    std::swap(previous_, entries_);
-    entries_.clear();
+    std::swap(previous_pairs_, pairs_);
+    std::swap(previous_states_, states_);
+    pairs_.clear();
     const std::vector<int>& act = p.active_slots;
     for (int s : act) p.position_at_build[s] = p.motion[s].position;
     if (act.size() >= 2) {
@@ -54,7 +55,7 @@ void NeighbourList::build(ParticleStore& p, double max_radius) {
             const Vec3& xi = p.motion[i].position;
             int c[3];
             cell_of(xi, c);
-            const std::size_t first = entries_.size();
+            const std::size_t first = pairs_.size();
             for (int dz = -1; dz <= 1; ++dz) {
                 const int cz = c[2] + dz;
                 if (cz < 0 || cz >= n[2]) continue;
@@ -70,20 +71,23 @@ void NeighbourList::build(ParticleStore& p, double max_radius) {
                             if (j <= i) continue;
                             const double reach = p.radius[i] + p.radius[j] + skin_;
                             if ((p.motion[j].position - xi).squaredNorm() < reach * reach)
-                                entries_.push_back(PairEntry{i, j, ContactState{}});
+                                pairs_.push_back(PairIndex{i, j});
                         }
                     }
                 }
             }
-            std::sort(entries_.begin() + first, entries_.end(),
-                      [](const PairEntry& a, const PairEntry& b) { return a.j < b.j; });
+            std::sort(pairs_.begin() + first, pairs_.end(), [](const PairIndex& a, const PairIndex& b) { return a.j < b.j; });
         }
     }
-    // Carry the contact states over: both lists are sorted by (i, j).
+    // Carry the contact states over (both lists are sorted by (i, j)); only touching pairs have one.
+    states_.assign(pairs_.size(), ContactState{});
     std::size_t o = 0;
-    for (PairEntry& e : entries_) {
-        while (o < previous_.size() && (previous_[o].i < e.i || (previous_[o].i == e.i && previous_[o].j < e.j))) ++o;
-        if (o < previous_.size() && previous_[o].i == e.i && previous_[o].j == e.j) e.state = previous_[o].state;
+    for (std::size_t k = 0; k < pairs_.size(); ++k) {
+        const PairIndex& e = pairs_[k];
+        const auto& prev = previous_pairs_;
+        while (o < prev.size() && (prev[o].i < e.i || (prev[o].i == e.i && prev[o].j < e.j))) ++o;
+        if (o < prev.size() && prev[o].i == e.i && prev[o].j == e.j && previous_states_[o].touching)
+            states_[k] = previous_states_[o];
     }
 }
 

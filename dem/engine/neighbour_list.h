@@ -8,9 +8,8 @@
 
 namespace tribo::engine {
 
-struct PairEntry {
+struct PairIndex {
     int i, j;  // slots, i < j
-    ContactState state;
 };
 
 class NeighbourList {
@@ -20,14 +19,17 @@ public:
     void build(ParticleStore& particles, double max_radius);
     // True when some particle moved more than skin/2 since the last build.
     bool needs_rebuild(const ParticleStore& particles) const;
-    std::vector<PairEntry>& entries() { return entries_; }
-    const std::vector<PairEntry>& entries() const { return entries_; }
+    // Pair k: its slots, and its contact state (kept apart so the scan over all pairs stays small).
+    const std::vector<PairIndex>& pairs() const { return pairs_; }
+    std::vector<ContactState>& states() { return states_; }
+    const std::vector<ContactState>& states() const { return states_; }
     long builds() const { return builds_; }
     double skin() const { return skin_; }
 
 private:
     double skin_;
-    std::vector<PairEntry> entries_, previous_;
+    std::vector<PairIndex> pairs_, previous_pairs_;
+    std::vector<ContactState> states_, previous_states_;
     std::vector<int> cell_start_, cell_particles_, particle_cell_;
     long builds_ = 0;
 };

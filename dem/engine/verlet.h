@@ -30,17 +30,6 @@ inline void drift_and_half_kick(SphereMotion& s, double dt) {
     s.angular_velocity += 0.5 * dt * s.angular_acceleration;
 }
 
-// The velocity a dashpot sees during step 4, while s holds v(t + dt/2) and a(t).
-// half_step: v(t + dt/2) as in Fig. 1; full_step_estimate: v(t) + a(t) dt, which approximates
-// v(t + dt) to O(dt^2) and so keeps velocity-dependent forces second order.
-inline Vec3 dashpot_velocity(const SphereMotion& s, double dt, contact::DashpotVelocity mode) {
-    return mode == contact::DashpotVelocity::half_step ? s.velocity : Vec3(s.velocity + 0.5 * dt * s.acceleration);
-}
-inline Vec3 dashpot_angular_velocity(const SphereMotion& s, double dt, contact::DashpotVelocity mode) {
-    return mode == contact::DashpotVelocity::half_step ? s.angular_velocity
-                                                       : Vec3(s.angular_velocity + 0.5 * dt * s.angular_acceleration);
-}
-
 // Step 5: store a(t+dt) and give the second half kick.
 inline void set_acceleration_and_half_kick(SphereMotion& s, const Vec3& acceleration, const Vec3& angular_acceleration,
                                            double dt) {

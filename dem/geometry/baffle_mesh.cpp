@@ -142,7 +142,9 @@ BaffleMeshResolution baffle_mesh_resolution(const HelicoidBaffle& baffle,
     BaffleMeshResolution res;
     res.z_slices = segment_count("angle_step_deg", rad_to_deg(std::abs(baffle.twist())),
                                  options.angle_step_deg, 1);
-    res.s_segments = segment_count("angle_step_deg", normal_turn_deg, options.angle_step_deg, 2);
+    const double face_step = options.face_step_deg > 0.0 ? options.face_step_deg : options.angle_step_deg;
+    if (!(face_step <= 90.0)) reject("face_step_deg", options.face_step_deg, "in (0, 90] [deg], or 0");
+    res.s_segments = segment_count("face_step_deg", normal_turn_deg, face_step, 2);
     res.edge_segments = segment_count("edge_step_deg", 180.0, options.edge_step_deg, 1);
     res.cap_rings = segment_count("edge_step_deg", 90.0, options.edge_step_deg, 1);
     return res;

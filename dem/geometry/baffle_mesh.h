@@ -11,6 +11,8 @@ struct BaffleMeshOptions {
                                   // s segment across the strip [deg], in (0, 90]
     double edge_step_deg = 30.0;  // angular step around the rounded edges and corners [deg], in
                                   // (0, 180]; 180 gives flat side strips and a two-plane top roof
+    double face_step_deg = 0.0;   // max turn of the face normal per s segment [deg], in (0, 90];
+                                  // 0: angle_step_deg
 };
 
 // Resolution chosen for given options:
