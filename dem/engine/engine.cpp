@@ -189,28 +189,38 @@ void Engine::begin_or_continue(ContactState& st, const ContactStepResult& c, Par
 
 void Engine::pair_contacts() {
     const double dt = settings_.dt_s;
-    const int ns = static_cast<int>(species_.size());
-    const std::vector<PairIndex>& pairs = nlist_.pairs();
-    std::vector<ContactState>& states = nlist_.states();
-    for (std::size_t k = 0; k < pairs.size(); ++k) {
+    const std::size_t ns = species_.size();
+    const std::size_t n_pairs = nlist_.pairs().size();
+    // Raw views of the arrays the loop reads and writes (nothing resizes them here), so that
+    // the compiler need not reload each vector's data pointer after every store.
+    const PairIndex* pairs = nlist_.pairs().data();
+    ContactState* states = nlist_.states().data();
+    const SphereMotion* motion = p_.motion.data();
+    const double* radius = p_.radius.data();
+    const int* species = p_.species.data();
+    Vec3* force = p_.force.data();
+    Vec3* torque = p_.torque.data();
+    ParticleStats* stats = p_.stats.data();
+    const PairParameters* table = pair_table_.data();
+    for (std::size_t k = 0; k < n_pairs; ++k) {
         const int i = pairs[k].i, j = pairs[k].j;
-        const Vec3 d = p_.motion[i].position - p_.motion[j].position;
-        const double reach = p_.radius[i] + p_.radius[j];
+        const Vec3 d = motion[i].position - motion[j].position;
+        const double reach = radius[i] + radius[j];
         ContactState& state = states[k];
         if (d.squaredNorm() >= reach * reach) {
             if (state.touching) end_event(state, i, j, -1, 0);
             continue;
         }
         ++contact_evaluations_;
-        const PairParameters& pp = pair_table_[p_.species[i] * ns + p_.species[j]];
+        const PairParameters& pp = table[species[i] * ns + species[j]];
         const ContactStepResult c =
-            sphere_sphere_contact(body_kinematics(p_.motion[i], p_.radius[i]), body_kinematics(p_.motion[j], p_.radius[j]),
-                                  pp, state.history, settings_.contact, dt, settings_.dashpot_velocity);
-        p_.force[i] += c.forces.on_i;
-        p_.force[j] -= c.forces.on_i;
-        p_.torque[i] += c.torque_i;
-        p_.torque[j] += c.torque_j;
-        begin_or_continue(state, c, p_.stats[i], &p_.stats[j], false);
+            sphere_sphere_contact(body_kinematics(motion[i], radius[i]), body_kinematics(motion[j], radius[j]), pp,
+                                  state.history, settings_.contact, dt, settings_.dashpot_velocity);
+        force[i] += c.forces.on_i;
+        force[j] -= c.forces.on_i;
+        torque[i] += c.torque_i;
+        torque[j] += c.torque_j;
+        begin_or_continue(state, c, stats[i], &stats[j], false);
         if (observer_ && c.area_increase > 0.0) observer_->on_area_increase(i, j, -1, c.area_increase, c.normal);
     }
 }
