@@ -75,40 +75,30 @@ void add_verify_commands(CLI::App& app, const Context& ctx, std::function<void()
     CLI::App* verify = app.add_subcommand("verify", "single-contact checks of the Hertz-Mindlin core: CVODE against the DEM stepper");
     verify->require_subcommand(1);
 
+    // `normal` and `oblique`: one collision, CVODE beside the stepper; they differ in their table.
+    using ImpactTable = Table (*)(const verify::StepperCollisionInput&, double);
+    auto add_impact = [&](const char* name, const char* help, bool oblique, ImpactTable table) {
+        auto o = std::make_shared<VerifyOptions>();
+        if (oblique) o->collision.angle_deg = 45.0;
+        CLI::App* cmd = verify->add_subcommand(name, help);
+        add_collision_options(cmd, *o, oblique);
+        cmd->add_option("--dt-s", o->dt_s, "stepper time step [s] (default: the largest safe dt)");
+        add_csv_option(cmd, *o);
+        cmd->callback([o, &ctx, &action, table] {
+            action = [o, &ctx, table] {
+                const auto lib = cases::MaterialLibrary::load(ctx.materials_path());
+                const CollisionChoice ch = resolved(*o);
+                const auto c = make_collision(lib, ch);
+                if (o->dt_s != 0.0) require_positive(o->dt_s, "--dt-s");
+                std::cout << describe(ch) << "\n\n";
+                emit({pair_parameters_table(c), table(c, o->dt_s)}, o->csv);
+            };
+        });
+    };
+    add_impact("normal", "normal impact: delta_max, F_max, t_c, e_n, dA (CVODE and stepper)", false, normal_table);
+    add_impact("oblique", "oblique impact with stick/slip events: e_t, spin, rebound angle, dA", true, oblique_table);
+
     auto o = std::make_shared<VerifyOptions>();
-    CLI::App* normal = verify->add_subcommand("normal", "normal impact: delta_max, F_max, t_c, e_n, dA (CVODE and stepper)");
-    add_collision_options(normal, *o, false);
-    normal->add_option("--dt-s", o->dt_s, "stepper time step [s] (default: the largest safe dt)");
-    add_csv_option(normal, *o);
-    normal->callback([o, &ctx, &action] {
-        action = [o, &ctx] {
-            const auto lib = cases::MaterialLibrary::load(ctx.materials_path());
-            const CollisionChoice ch = resolved(*o);
-            const auto c = make_collision(lib, ch);
-            if (o->dt_s != 0.0) require_positive(o->dt_s, "--dt-s");
-            std::cout << describe(ch) << "\n\n";
-            emit({pair_parameters_table(c), normal_table(c, o->dt_s)}, o->csv);
-        };
-    });
-
-    o = std::make_shared<VerifyOptions>();
-    o->collision.angle_deg = 45.0;
-    CLI::App* oblique = verify->add_subcommand("oblique", "oblique impact with stick/slip events: e_t, spin, rebound angle, dA");
-    add_collision_options(oblique, *o, true);
-    oblique->add_option("--dt-s", o->dt_s, "stepper time step [s] (default: the largest safe dt)");
-    add_csv_option(oblique, *o);
-    oblique->callback([o, &ctx, &action] {
-        action = [o, &ctx] {
-            const auto lib = cases::MaterialLibrary::load(ctx.materials_path());
-            const CollisionChoice ch = resolved(*o);
-            const auto c = make_collision(lib, ch);
-            if (o->dt_s != 0.0) require_positive(o->dt_s, "--dt-s");
-            std::cout << describe(ch) << "\n\n";
-            emit({pair_parameters_table(c), oblique_table(c, o->dt_s)}, o->csv);
-        };
-    });
-
-    o = std::make_shared<VerifyOptions>();
     o->collision.radius_mm = 0.794;
     o->collision.speed_m_s = 2.0;
     CLI::App* conv = verify->add_subcommand("convergence", "errors of the DEM stepper against CVODE over successive halvings of dt");
