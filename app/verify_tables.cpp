@@ -144,7 +144,7 @@ Table convergence_table(const StepperCollisionInput& c0, double dt0, int levels,
 
 Table timestep_table(const cases::MaterialLibrary& lib, const TimestepSettings& s) {
     Table t;
-    t.title = fmt::format("Largest safe time step: summed dA within {:.0f}% of CVODE for every phase, r = {} mm, "
+    t.title = fmt::format("Largest safe time step: summed dA within {:.0f}% of CVODE for every phase, r = {:.3f} mm, "
                           "impact speed {} m/s",
                           100 * s.tolerance, s.radius_m * 1e3, s.speed_m_s);
     t.text.header = {"material", "contact", "t_c [s]", "safe dt half-step [s]", "safe dt full-step [s]",

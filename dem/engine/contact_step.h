@@ -16,7 +16,7 @@ struct ContactStepResult {
     double area_increase = 0.0;    // dA of this step [m^2]
     Vec3 normal = Vec3::UnitZ();   // from j (or the wall) towards i
     double approach_speed = 0.0;   // -v_rel . n, > 0 while approaching [m/s]
-    double relative_speed = 0.0;   // |v_rel| [m/s]
+    Vec3 relative_velocity = Vec3::Zero();  // of i's contact point relative to j's [m/s]
 };
 
 // Kinematics of a body while it holds v(t + dt/2) and a(t) (between steps 3 and 5 of Fig. 1).
@@ -38,7 +38,7 @@ inline ContactStepResult finish_contact(const contact::ContactGeometry& g, const
     r.torque_j = -g.lever_j.dot(g.kinematics.normal) * n_cross_f;
     r.normal = g.kinematics.normal;
     r.approach_speed = -g.kinematics.relative_velocity.dot(g.kinematics.normal);
-    r.relative_speed = g.kinematics.relative_velocity.norm();
+    r.relative_velocity = g.kinematics.relative_velocity;
     return r;
 }
 

@@ -159,7 +159,7 @@ void Engine::begin_or_continue(ContactState& st, const ContactStepResult& c, Par
         st.touching = true;
         st.t_start = time_;
         st.impact_speed = c.approach_speed;
-        st.relative_speed = c.relative_speed;
+        st.relative_speed = c.relative_velocity.norm();
         ++p_.contacts_now[&si - p_.stats.data()];
         if (sj) ++p_.contacts_now[sj - p_.stats.data()];
         if (wall) {
