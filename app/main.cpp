@@ -1,6 +1,7 @@
 // tribo: command-line entry. Parses the subcommand and runs it; every error of input ends here,
 // printed once with the file or option, the key and the value, and a non-zero exit code.
 #include "app/bench_dem.h"
+#include "app/cli_calibrate.h"
 #include "app/cli_dem.h"
 #include "app/cli_paper.h"
 #include "app/cli_sweep.h"
@@ -31,6 +32,7 @@ int main(int argc, char** argv) {
     add_verify_commands(app, ctx, action);
     add_dem_commands(app, ctx, action);
     add_sweep_command(app, ctx, action);
+    add_calibrate_command(app, ctx, action);
     add_bench_commands(app, ctx, action);
     add_paper_command(app, ctx, action);
     try {

@@ -127,6 +127,18 @@ std::string TextTable::markdown() const {
     return s;
 }
 
+std::string print(const Table& t) {
+    std::string s = t.title + "\n" + t.text.str();
+    for (const auto& n : t.notes) s += "  " + n + "\n";
+    return s;
+}
+
+std::string markdown(const Table& t) {
+    std::string s = "### " + t.title + "\n\n" + t.text.markdown() + "\n";
+    for (const auto& n : t.notes) s += n + "\n\n";
+    return s;
+}
+
 std::string sci(double v, int digits) { return std::isnan(v) ? "nan" : fmt::format("{:.{}e}", v, digits); }
 std::string fixed(double v, int digits) { return std::isnan(v) ? "nan" : fmt::format("{:.{}f}", v, digits); }
 

@@ -45,6 +45,16 @@ struct TextTable {
     std::string markdown() const;  // | a | b |
 };
 
+// A titled table as text, Markdown and CSV, with findings printed under it.
+struct Table {
+    std::string title;
+    TextTable text;
+    CsvTable csv;
+    std::vector<std::string> notes;
+};
+std::string print(const Table& t);     // title, aligned table, notes
+std::string markdown(const Table& t);  // ### title, Markdown table, notes
+
 std::string sci(double v, int digits = 4);  // 1.2345e-05
 std::string fixed(double v, int digits = 3);
 

@@ -244,16 +244,4 @@ Table table3_table(const cases::MaterialLibrary& lib, const std::string& csv, co
     return t;
 }
 
-std::string print(const Table& t) {
-    std::string s = t.title + "\n" + t.text.str();
-    for (const auto& n : t.notes) s += "  " + n + "\n";
-    return s;
-}
-
-std::string markdown(const Table& t) {
-    std::string s = "### " + t.title + "\n\n" + t.text.markdown() + "\n";
-    for (const auto& n : t.notes) s += n + "\n\n";
-    return s;
-}
-
 }  // namespace tribo::app

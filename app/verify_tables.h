@@ -10,13 +10,6 @@
 
 namespace tribo::app {
 
-struct Table {
-    std::string title;
-    TextTable text;
-    CsvTable csv;
-    std::vector<std::string> notes;  // findings printed under the table
-};
-
 Table pair_parameters_table(const verify::StepperCollisionInput& c);
 // dt <= 0: the largest safe dt of this collision.
 Table normal_table(const verify::StepperCollisionInput& c, double dt);
@@ -35,8 +28,5 @@ Table apparatus_rows_table(const cases::MaterialLibrary& lib, const std::vector<
                            const verify::ApparatusSettings& s);
 Table table3_table(const cases::MaterialLibrary& lib, const std::string& species_params_csv,
                    const verify::ApparatusSettings& s);
-
-std::string print(const Table& t);     // title, aligned table, notes
-std::string markdown(const Table& t);  // ### title, Markdown table, notes
 
 }  // namespace tribo::app

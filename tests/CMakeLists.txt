@@ -37,3 +37,8 @@ tribo_test_executable(test_engine
   SOURCES test_engine.cpp
   LIBS tribo_app tribo_run tribo_records tribo_verify
   SUITES engine_physics charger_run case_validation parallel_runs)
+
+tribo_test_executable(test_calibration
+  SOURCES test_calibration.cpp
+  LIBS tribo_app tribo_charging
+  SUITES eq15_fit paper_tables)

@@ -1,5 +1,6 @@
 #include "verify/apparatus.h"
 
+#include "cases/csv_table.h"
 #include "cases/input_error.h"
 #include "cases/material_library.h"
 #include "verify/convergence.h"
@@ -8,9 +9,7 @@
 #include "dem/contact/contact_law.h"
 
 #include <cmath>
-#include <fstream>
 #include <numbers>
-#include <sstream>
 
 namespace tribo::verify {
 
@@ -92,42 +91,15 @@ std::vector<ApparatusRow> apparatus_table(const cases::MaterialLibrary& lib, con
 
 std::vector<Table3Row> table3_comparison(const cases::MaterialLibrary& lib, const std::string& csv_path,
                                          const ApparatusSettings& s) {
-    std::ifstream in(csv_path);
-    if (!in) throw tribo::InputError(csv_path, "(file)", csv_path, "cannot be opened for reading");
-    std::string line;
-    std::vector<std::string> header;
+    const cases::CsvTable t = cases::CsvTable::load(csv_path);
     std::vector<Table3Row> rows;
-    int line_no = 0;
-    while (std::getline(in, line)) {
-        ++line_no;
-        if (line.empty() || line[0] == '#') continue;
-        std::vector<std::string> f;
-        std::stringstream ss(line);
-        std::string cell;
-        while (std::getline(ss, cell, ',')) f.push_back(cell);
-        if (header.empty()) {
-            header = f;
-            continue;
-        }
-        auto col = [&](const std::string& name) -> const std::string& {
-            for (std::size_t i = 0; i < header.size(); ++i)
-                if (header[i] == name && i < f.size()) return f[i];
-            throw tribo::InputError(csv_path, "line " + std::to_string(line_no) + " column " + name, line, "missing column");
-        };
-        auto number = [&](const std::string& name) {
-            const std::string& v = col(name);
-            try {
-                return std::stod(v);
-            } catch (...) {
-                throw tribo::InputError(csv_path, "line " + std::to_string(line_no) + " column " + name, v, "is not a number");
-            }
-        };
+    for (std::size_t k = 0; k < t.rows(); ++k) {
         Table3Row r;
-        r.material = col("material");
-        r.radius_m = number("radius_mm") * 1e-3;
-        r.kappa_pp_min = number("kappa_pp_self_min");
-        r.kappa_pp_avg = number("kappa_pp_self_avg");
-        r.kappa_pp_max = number("kappa_pp_self_max");
+        r.material = t.text(k, "material");
+        r.radius_m = t.number(k, "radius_mm") * 1e-3;
+        r.kappa_pp_min = t.number(k, "kappa_pp_self_min");
+        r.kappa_pp_avg = t.number(k, "kappa_pp_self_avg");
+        r.kappa_pp_max = t.number(k, "kappa_pp_self_max");
         const double S = surface(r.radius_m);
         r.implied_delta_area_avg_m2 = S / r.kappa_pp_avg;  // Eq. 19
         r.implied_delta_area_range_m2[0] = S / r.kappa_pp_max;

@@ -1,0 +1,6 @@
+# tribo_charging: the tribocharging model's parameters and kernels (Eqs. 11-19).
+add_library(tribo_charging
+  calibration.cpp
+)
+target_include_directories(tribo_charging PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(tribo_charging PUBLIC tribo_cases)
