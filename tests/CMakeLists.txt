@@ -42,3 +42,8 @@ tribo_test_executable(test_calibration
   SOURCES test_calibration.cpp
   LIBS tribo_app tribo_charging
   SUITES eq15_fit paper_tables)
+
+tribo_test_executable(test_charging
+  SOURCES test_charging.cpp
+  LIBS tribo_charging tribo_dem
+  SUITES transfer_kernels charging_in_the_dem)

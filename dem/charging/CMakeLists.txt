@@ -1,6 +1,7 @@
 # tribo_charging: the tribocharging model's parameters and kernels (Eqs. 11-19).
 add_library(tribo_charging
   calibration.cpp
+  charge_tracker.cpp
 )
 target_include_directories(tribo_charging PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(tribo_charging PUBLIC tribo_cases)
+target_link_libraries(tribo_charging PUBLIC tribo_cases tribo_dem)

@@ -28,11 +28,15 @@ struct ContactEventRecord {
     double t_start_s, t_end_s, area_sum_m2, area_max_m2, impact_speed_m_s, relative_speed_m_s;
 };
 
+class Engine;
+
 // Observers of the loop (records, charging, diagnostics) see these calls; the engine knows
 // nothing of what they do with them.
 class EngineObserver {
 public:
     virtual ~EngineObserver() = default;
+    // Called once when the observer is set on an engine (to read its particles later).
+    virtual void attach(const Engine&) {}
     virtual void on_contact_end(const ContactEventRecord&) {}
     // Called for every contact whose area grew this step (dA > 0), after the forces.
     // j_slot < 0 means a wall (wall_index >= 0). normal points from j (or the wall) to i.

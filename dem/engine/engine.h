@@ -41,7 +41,10 @@ public:
     Engine(std::vector<Species> species, std::vector<contact::PairParameters> pair_table,
            std::vector<contact::PairParameters> wall_table, WallSet walls, EngineSettings settings);
 
-    void set_observer(EngineObserver* observer) { observer_ = observer; }
+    void set_observer(EngineObserver* observer) {
+        observer_ = observer;
+        if (observer_) observer_->attach(*this);
+    }
 
     // Adds a particle (id chosen by the caller) at rest or moving; returns its slot.
     int insert(int species, int id, const Vec3& position, const Vec3& velocity,

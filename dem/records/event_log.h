@@ -32,6 +32,9 @@ private:
 class ObserverList : public engine::EngineObserver {
 public:
     void add(engine::EngineObserver* o) { list_.push_back(o); }
+    void attach(const engine::Engine& e) override {
+        for (auto* o : list_) o->attach(e);
+    }
     void on_contact_end(const engine::ContactEventRecord& r) override {
         for (auto* o : list_) o->on_contact_end(r);
     }

@@ -1,0 +1,82 @@
+#include "dem/charging/charge_tracker.h"
+
+#include "dem/charging/transfer.h"
+
+#include <limits>
+#include <stdexcept>
+
+namespace tribo::charging {
+
+ChargeTracker::ChargeTracker(std::vector<ChargeChannel> channels, bool walls_charge)
+    : channels_(std::move(channels)), walls_charge_(walls_charge), q_(channels_.size()), exit_(channels_.size()) {
+    if (channels_.empty()) throw std::invalid_argument("charge tracker: no channel");
+}
+
+void ChargeTracker::attach(const engine::Engine& e) {
+    engine_ = &e;
+    const std::size_t n = e.species().size();
+    for (const ChargeChannel& c : channels_)
+        if (c.species.size() != n || c.pairs.size() != n * n)
+            throw std::invalid_argument("charge tracker: channel " + c.name + " does not match the engine's species");
+}
+
+void ChargeTracker::on_insert(int slot) {
+    const auto& p = engine_->particles();
+    const int sp = p.species[slot];
+    const int id = p.stats[slot].id;
+    for (std::size_t c = 0; c < channels_.size(); ++c) {
+        if (static_cast<int>(q_[c].size()) <= slot) q_[c].resize(slot + 1, 0.0);
+        q_[c][slot] = channels_[c].species[sp].initial_charge;
+        if (static_cast<int>(exit_[c].size()) <= id) exit_[c].resize(id + 1, std::numeric_limits<double>::quiet_NaN());
+    }
+}
+
+void ChargeTracker::on_exit(int slot) {
+    const int id = engine_->particles().stats[slot].id;
+    for (std::size_t c = 0; c < channels_.size(); ++c) exit_[c][id] = q_[c][slot];
+}
+
+void ChargeTracker::on_area_increase(int i, int j, int wall, double dA, const Eigen::Vector3d& /*normal*/) {
+    const auto& p = engine_->particles();
+    const int si = p.species[i];
+    const double Si = sphere_surface(p.radius[i]);
+    ++transfers_;
+    if (j < 0) {
+        (void)wall;
+        if (!walls_charge_) return;
+        for (std::size_t c = 0; c < channels_.size(); ++c) {
+            const SpeciesCharging& s = channels_[c].species[si];
+            q_[c][i] += wall_transfer(q_[c][i], Si, s.sigma_sat_pw, 0.0, s.kappa_pw, dA);  // Eqs. 12, 13, 16
+        }
+        return;
+    }
+    const int sj = p.species[j];
+    const double Sj = sphere_surface(p.radius[j]);
+    const std::size_t n = engine_->species().size();
+    for (std::size_t c = 0; c < channels_.size(); ++c) {
+        const ChargeChannel& ch = channels_[c];
+        double kappa, eps0_gamma;
+        if (si == sj) {
+            kappa = ch.species[si].kappa_pp_self;  // Eq. 18, Gamma = 0
+            eps0_gamma = 0.0;
+        } else {
+            kappa = ch.pairs[si * n + sj].kappa_pp;  // Eqs. 14, 17
+            eps0_gamma = ch.pairs[si * n + sj].eps0_gamma;
+        }
+        const double dq = pair_transfer(q_[c][i], Si, q_[c][j], Sj, eps0_gamma, 0.0, kappa, dA);
+        q_[c][i] += dq;
+        q_[c][j] -= dq;  // conserved exactly: the same number added and taken
+    }
+}
+
+double ChargeTracker::charge_inside(int channel) const {
+    double sum = 0.0;
+    for (int s : engine_->particles().active_slots) sum += q_[channel][s];
+    return sum;
+}
+
+double ChargeTracker::exit_charge(int channel, int id) const {
+    return id < static_cast<int>(exit_[channel].size()) ? exit_[channel][id] : std::numeric_limits<double>::quiet_NaN();
+}
+
+}  // namespace tribo::charging

@@ -1,0 +1,64 @@
+#pragma once
+// Surface-state tribocharging in the DEM loop (paper Section 2.2): an observer of the engine
+// that, for every contact whose area grew in a step, moves charge by the exact per-step
+// relaxation of transfer.h, in one or several parameter channels (the paper's min, avg and max
+// sets). Channels do not act back on the mechanics, so several ride on one mechanical run;
+// with electrostatic forces on, a run carries one channel.
+// The near field E_near of Eq. 22 is not computed yet: E_contact is the self field E_ij of
+// Eq. 21, which transfer.h contains.
+#include "dem/engine/engine.h"
+
+#include <string>
+#include <vector>
+
+namespace tribo::charging {
+
+struct SpeciesCharging {
+    double kappa_pw = 0.0;       // kappa_c,PW (Eq. 16) [-]
+    double sigma_sat_pw = 0.0;   // eps0 Gamma_PW (Eq. 13) [C/m^2]
+    double kappa_pp_self = 0.0;  // kappa_c,PP between two particles of this species (Eq. 18) [-]
+    double initial_charge = 0.0; // q0 per particle [C]
+};
+
+struct PairCharging {
+    double kappa_pp = 0.0;    // kappa_c,PP (Eq. 17) [-]
+    double eps0_gamma = 0.0;  // eps0 Gamma_ab of species a relative to b (Eq. 14) [C/m^2]
+};
+
+struct ChargeChannel {
+    std::string name;                     // "min", "avg", "max"
+    std::vector<SpeciesCharging> species; // [s]
+    std::vector<PairCharging> pairs;      // [a * n + b]; a == b is ignored (kappa_pp_self, Gamma = 0)
+};
+
+class ChargeTracker : public engine::EngineObserver {
+public:
+    // walls_charge = false: walls take no charge (for checks of particle-particle exchange).
+    explicit ChargeTracker(std::vector<ChargeChannel> channels, bool walls_charge = true);
+
+    void attach(const engine::Engine& e) override;
+    void on_insert(int slot) override;
+    void on_area_increase(int i, int j, int wall, double dA, const Eigen::Vector3d& normal) override;
+    void on_exit(int slot) override;
+
+    int channels() const { return static_cast<int>(channels_.size()); }
+    const ChargeChannel& channel(int c) const { return channels_[c]; }
+    double charge(int channel, int slot) const { return q_[channel][slot]; }
+    // Overrides the charge of a particle (e.g. a distribution of initial charges) [C].
+    void set_charge(int channel, int slot, double q) { q_[channel][slot] = q; }
+    // Sum over the particles in the charger [C].
+    double charge_inside(int channel) const;
+    // Charge of particle `id` when it left (NaN while inside) [C].
+    double exit_charge(int channel, int id) const;
+    long transfers() const { return transfers_; }
+
+private:
+    std::vector<ChargeChannel> channels_;
+    bool walls_charge_;
+    const engine::Engine* engine_ = nullptr;
+    std::vector<std::vector<double>> q_;     // [channel][slot]
+    std::vector<std::vector<double>> exit_;  // [channel][particle id]
+    long transfers_ = 0;
+};
+
+}  // namespace tribo::charging
