@@ -48,7 +48,7 @@ void add_dem_commands(CLI::App& app, const Context& ctx, std::function<void()>& 
             job.command_line = ctx.command_line;
             job.stop = &install_interrupt_handler();
             const DemJobResult r = run_dem_job(c, job);
-            std::cout << records::summary_text(r.summary, r.run);
+            std::cout << records::summary_text(r.summary, r.run) << charge_text(c, r);
             std::cout << "wrote " << job.out << "\n";
             if (r.run.interrupted) std::cout << "(interrupted: the folder holds what was computed so far)\n";
         };

@@ -3,6 +3,7 @@
 #include "app/context.h"
 #include "app/output.h"
 #include "app/progress.h"
+#include "dem/charging/charging_setup.h"
 #include "dem/geometry/stl_writer.h"
 #include "dem/records/event_log.h"
 #include "dem/records/vtk_writer.h"
@@ -10,6 +11,7 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -71,12 +73,43 @@ DemJobResult run_dem_job(const cases::DemCase& c, const DemJobOptions& o) {
         if (model.walls.baffle) geometry::write_baffle_stl(dir->file("baffle.stl"), *model.walls.baffle);
         geometry::write_tube_stl(dir->file("tube.stl"), *model.walls.tube);
     }
-    result.run = run::run_charger(c, model, settings, events.get(), ro);
+    std::unique_ptr<charging::ChargeTracker> tracker;
+    if (c.charging.enabled) tracker = std::make_unique<charging::ChargeTracker>(charging::load_channels(c));
+    records::ObserverList observers;
+    if (events) observers.add(events.get());
+    if (tracker) observers.add(tracker.get());
+    result.run = run::run_charger(c, model, settings, &observers, ro);
+    if (tracker) {
+        for (int ch = 0; ch < tracker->channels(); ++ch) {
+            ChargeResult cr;
+            cr.channel = tracker->channel(ch).name;
+            std::vector<double> sum(c.species.size(), 0.0);
+            std::vector<int> count(c.species.size(), 0);
+            for (const engine::ParticleStats& p : result.run.particles) {
+                const double q = tracker->exit_charge(ch, p.id);
+                cr.exit_C.push_back(q);
+                if (std::isnan(q)) continue;
+                cr.bulk_exit_C += q;
+                sum[p.species] += q;
+                ++count[p.species];
+            }
+            for (std::size_t s2 = 0; s2 < sum.size(); ++s2)
+                cr.species_mean_exit_C.push_back(count[s2] ? sum[s2] / count[s2] : std::nan(""));
+            result.charges.push_back(cr);
+        }
+    }
     if (!o.quiet) std::cerr << "\n";
     result.summary = records::summarize(result.run);
     if (dir) {
         events->flush();
-        dir->write("particles.csv", records::particles_csv(result.run, names));
+        std::vector<std::string> extra_names;
+        std::vector<std::vector<double>> extra;
+        for (const ChargeResult& cr : result.charges) {
+            extra_names.push_back("q_exit_" + cr.channel + "_C");
+            extra.push_back(cr.exit_C);
+        }
+        dir->write("particles.csv", records::particles_csv(result.run, names, extra_names, extra));
+        if (!result.charges.empty()) dir->write("charge.txt", charge_text(c, result));
         dir->write("holdup.csv", records::holdup_csv(result.run));
         dir->write("summary.csv", records::summary_csv(result.summary, result.run));
         dir->write("summary.txt", records::summary_text(result.summary, result.run));
@@ -92,6 +125,19 @@ DemJobResult run_dem_job(const cases::DemCase& c, const DemJobOptions& o) {
         dir->commit();
     }
     return result;
+}
+
+std::string charge_text(const cases::DemCase& c, const DemJobResult& r) {
+    if (r.charges.empty()) return "";
+    std::string s = "bulk charge at the exit (particles that left), per parameter set:\n";
+    for (const ChargeResult& cr : r.charges) {
+        s += fmt::format("  {:3}  {:.4e} C", cr.channel, cr.bulk_exit_C);
+        for (std::size_t k = 0; k < c.species.size(); ++k)
+            s += fmt::format("   {} mean {:.4e} C", c.species[k].name, cr.species_mean_exit_C[k]);
+        s += "\n";
+    }
+    s += "(near field E_near not included yet: E_contact is the self field of Eq. 21)\n";
+    return s;
 }
 
 }  // namespace tribo::app

@@ -18,11 +18,22 @@ struct DemJobOptions {
     std::string progress_label;   // prefix of the progress line
 };
 
+struct ChargeResult {
+    std::string channel;                    // min, avg, max
+    double bulk_exit_C = 0.0;               // sum of the charges of the particles that left
+    std::vector<double> species_mean_exit_C;  // mean exit charge per species
+    std::vector<double> exit_C;             // per particle id (NaN if still inside)
+};
+
 struct DemJobResult {
     run::RunResult run;
     records::RunSummary summary;
     std::string dt_rule;
+    std::vector<ChargeResult> charges;      // empty without a [charging] section
 };
+
+// Text block of the charge results (bulk and per-species, per channel).
+std::string charge_text(const cases::DemCase& c, const DemJobResult& r);
 
 DemJobResult run_dem_job(const cases::DemCase& c, const DemJobOptions& o);
 

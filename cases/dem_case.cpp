@@ -92,7 +92,7 @@ DemCase load_dem_case(const std::string& path) {
     const TomlDocument doc = parse_toml_file(path);
     DemCase c;
     c.path = path;
-    reject_unknown_keys(doc, doc.root, "", {"case", "species", "charger", "feed", "run"});
+    reject_unknown_keys(doc, doc.root, "", {"case", "species", "charger", "feed", "run", "charging"});
     const toml::value& k = require_table(doc, doc.root, "", "case");
     reject_unknown_keys(doc, k, "case", {"name", "seed", "materials", "description"});
     c.name = require_string(doc, k, "case", "name");
@@ -109,12 +109,16 @@ DemCase load_dem_case(const std::string& path) {
     for (std::size_t i = 0; i < arr.size(); ++i) {
         const std::string where = fmt::format("species[{}]", i);
         const toml::value& t = arr[i];
-        reject_unknown_keys(doc, t, where, {"name", "material", "radius_mm", "count"});
+        reject_unknown_keys(doc, t, where, {"name", "material", "radius_mm", "count", "initial_charge_C"});
         SpeciesSpec s;
         s.material = require_string(doc, t, where, "material");
         s.radius_m = require_number(doc, t, where, "radius_mm") * 1e-3;
         s.count = require_count(doc, t, where, "count");
         s.name = has_key(t, "name") ? require_string(doc, t, where, "name") : fmt::format("{}-{}", s.material, s.radius_m * 1e3);
+        if (has_key(t, "initial_charge_C")) {
+            s.has_initial_charge = true;
+            s.initial_charge_C = require_number(doc, t, where, "initial_charge_C");
+        }
         c.species.push_back(s);
     }
     if (has_key(doc.root, "charger")) {
@@ -154,6 +158,30 @@ DemCase load_dem_case(const std::string& path) {
         c.run.impact_speed_bound_m_s = optional_number(doc, t, "run", "impact_speed_bound_m_s", c.run.impact_speed_bound_m_s);
         c.run.stall_time_s = optional_number(doc, t, "run", "stall_time_s", c.run.stall_time_s);
     }
+    if (has_key(doc.root, "charging")) {
+        const toml::value& t = require_table(doc, doc.root, "", "charging");
+        reject_unknown_keys(doc, t, "charging", {"species_parameters", "pair_parameters", "channels"});
+        auto resolve = [&](const std::string& key) {
+            const std::string v = require_string(doc, t, "charging", key);
+            const fs::path p = fs::path(v).is_absolute() ? fs::path(v) : fs::path(path).parent_path() / v;
+            return p.lexically_normal().string();
+        };
+        c.charging.enabled = true;
+        c.charging.species_parameters = resolve("species_parameters");
+        c.charging.pair_parameters = has_key(t, "pair_parameters") ? resolve("pair_parameters") : "";
+        if (has_key(t, "channels")) {
+            const toml::value& ch = t.at("channels");
+            if (!ch.is_array() || ch.as_array().empty())
+                throw InputError(path, "charging.channels", toml_text(ch), "must list channels, e.g. [\"min\", \"avg\", \"max\"]");
+            c.charging.channels.clear();
+            for (const toml::value& v : ch.as_array()) {
+                const std::string name = v.is_string() ? v.as_string().str : toml_text(v);
+                if (name != "min" && name != "avg" && name != "max")
+                    throw InputError(path, "charging.channels", name, "expected min, avg or max");
+                c.charging.channels.push_back(name);
+            }
+        }
+    }
     const MaterialLibrary lib = MaterialLibrary::load(c.materials_path);
     validate(c, lib);
     return c;
@@ -164,8 +192,9 @@ std::string DemCase::resolved_toml() const {
     s += fmt::format("[case]\nname = \"{}\"\nseed = {}\nsource_file = \"{}\"\nmaterials = \"{}\"\n\n", name, seed, path,
                      materials_path);
     for (const SpeciesSpec& sp : species)
-        s += fmt::format("[[species]]\nname = \"{}\"\nmaterial = \"{}\"\nradius_mm = {}\ncount = {}\n\n", sp.name,
-                         sp.material, sp.radius_m * 1e3, sp.count);
+        s += fmt::format("[[species]]\nname = \"{}\"\nmaterial = \"{}\"\nradius_mm = {}\ncount = {}\n{}\n", sp.name,
+                         sp.material, sp.radius_m * 1e3, sp.count,
+                         sp.has_initial_charge ? fmt::format("initial_charge_C = {}\n", sp.initial_charge_C) : "");
     const ChargerSpec& c = charger;
     s += fmt::format("[charger]\nbaffle = {}\npitch_angle_deg = {}\nbaffle_height_mm = {}\nbaffle_thickness_mm = {}\n"
                      "tube_inner_diameter_mm = {}\ntube_length_below_baffle_mm = {}\ninlet_height_above_baffle_mm = {}\n"
@@ -174,6 +203,12 @@ std::string DemCase::resolved_toml() const {
                      c.tube_inner_diameter_m * 1e3, c.tube_length_below_baffle_m * 1e3,
                      c.inlet_height_above_baffle_m * 1e3, c.collar_height_above_inlet_m * 1e3, c.wall_material);
     s += fmt::format("[feed]\nrate_per_s = {}\ninlet_speed_m_s = {}\n\n", feed.rate_per_s, feed.inlet_speed_m_s);
+    if (charging.enabled) {
+        s += fmt::format("[charging]\nspecies_parameters = \"{}\"\npair_parameters = \"{}\"\nchannels = [", charging.species_parameters,
+                         charging.pair_parameters);
+        for (std::size_t k = 0; k < charging.channels.size(); ++k) s += (k ? ", \"" : "\"") + charging.channels[k] + "\"";
+        s += "]\n\n";
+    }
     s += fmt::format("[run]\ndt_s = {}\nmax_time_s = {}\nholdup_interval_s = {}\nvtk_every_steps = {}\n"
                      "impact_speed_bound_m_s = {}\nstall_time_s = {}\n",
                      run.dt_s, run.max_time_s, run.holdup_interval_s, run.vtk_every_steps, run.impact_speed_bound_m_s,

@@ -15,6 +15,17 @@ struct SpeciesSpec {
     std::string material;
     double radius_m = 0.0;
     int count = 0;
+    bool has_initial_charge = false;  // initial_charge_C given in the case (else the parameter table's q0)
+    double initial_charge_C = 0.0;
+};
+
+// Charging (Eqs. 12-19): the parameter tables are referenced, not copied (a user changes a value
+// in one place). Each species is looked up by material and radius.
+struct ChargingSpec {
+    bool enabled = false;
+    std::string species_parameters;  // Table 3 format (species_params.csv), resolved path
+    std::string pair_parameters;     // Tables 4-6 format (pair_params.csv), resolved path
+    std::vector<std::string> channels{"min", "avg", "max"};
 };
 
 struct ChargerSpec {
@@ -52,6 +63,7 @@ struct DemCase {
     ChargerSpec charger;
     FeedSpec feed;
     RunSpec run;
+    ChargingSpec charging;
 
     int total_particles() const;
     // The case with every default filled in, as TOML (written beside every result).

@@ -110,15 +110,21 @@ std::string summary_text(const RunSummary& s, const run::RunResult& r) {
     return o;
 }
 
-std::string particles_csv(const run::RunResult& r, const std::vector<std::string>& names) {
+std::string particles_csv(const run::RunResult& r, const std::vector<std::string>& names,
+                          const std::vector<std::string>& extra_columns, const std::vector<std::vector<double>>& extra) {
     std::string o = "# one line per particle; t_exit_s empty for a particle still inside; SI units\n"
                     "id,species,t_insert_s,t_exit_s,residence_s,n_pw_contacts,n_pp_contacts,dA_pw_m2,dA_pp_m2,"
-                    "max_impact_speed_m_s\n";
-    for (const engine::ParticleStats& p : r.particles) {
+                    "max_impact_speed_m_s";
+    for (const auto& c : extra_columns) o += "," + c;
+    o += "\n";
+    for (std::size_t k = 0; k < r.particles.size(); ++k) {
+        const engine::ParticleStats& p = r.particles[k];
         const bool out = p.t_exit >= 0.0;
-        o += fmt::format("{},{},{:.9e},{},{},{},{},{:.6e},{:.6e},{:.6e}\n", p.id, names[p.species], p.t_insert,
+        o += fmt::format("{},{},{:.9e},{},{},{},{},{:.6e},{:.6e},{:.6e}", p.id, names[p.species], p.t_insert,
                          out ? fmt::format("{:.9e}", p.t_exit) : "", out ? fmt::format("{:.9e}", p.t_exit - p.t_insert) : "",
                          p.n_wall_contacts, p.n_particle_contacts, p.area_wall, p.area_particle, p.max_impact_speed);
+        for (const auto& col : extra) o += std::isnan(col[k]) ? std::string(",") : fmt::format(",{:.9e}", col[k]);
+        o += "\n";
     }
     return o;
 }

@@ -31,7 +31,10 @@ std::string summary_csv(const RunSummary& s, const run::RunResult& r);
 std::string summary_text(const RunSummary& s, const run::RunResult& r);
 
 // CSV of the per-particle records (columns documented in docs/formats.md).
-std::string particles_csv(const run::RunResult& r, const std::vector<std::string>& species_names);
+// extra_columns[k] is filled from extra_values[k][particle index] (e.g. exit charges per channel).
+std::string particles_csv(const run::RunResult& r, const std::vector<std::string>& species_names,
+                          const std::vector<std::string>& extra_columns = {},
+                          const std::vector<std::vector<double>>& extra_values = {});
 std::string holdup_csv(const run::RunResult& r);
 
 }  // namespace tribo::records

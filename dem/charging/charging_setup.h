@@ -1,0 +1,14 @@
+#pragma once
+// The charge channels of a case, from the parameter tables it references (Table 3 per species,
+// Tables 4-6 per pair of species), looked up by material and radius.
+#include "cases/dem_case.h"
+#include "dem/charging/charge_tracker.h"
+
+#include <vector>
+
+namespace tribo::charging {
+
+// Throws InputError naming the table, the species (or pair) and the case when a lookup fails.
+std::vector<ChargeChannel> load_channels(const cases::DemCase& c);
+
+}  // namespace tribo::charging
