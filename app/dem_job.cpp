@@ -74,7 +74,13 @@ DemJobResult run_dem_job(const cases::DemCase& c, const DemJobOptions& o) {
         geometry::write_tube_stl(dir->file("tube.stl"), *model.walls.tube);
     }
     std::unique_ptr<charging::ChargeTracker> tracker;
-    if (c.charging.enabled) tracker = std::make_unique<charging::ChargeTracker>(charging::load_channels(c));
+    if (c.charging.enabled) {
+        charging::NearFieldSettings nf;
+        nf.enabled = c.charging.near_field;
+        nf.cutoff_m = c.charging.near_field_cutoff_m;
+        nf.baffle_images = c.charging.baffle_images;
+        tracker = std::make_unique<charging::ChargeTracker>(charging::load_channels(c), true, nf);
+    }
     records::ObserverList observers;
     if (events) observers.add(events.get());
     if (tracker) observers.add(tracker.get());
@@ -97,6 +103,8 @@ DemJobResult run_dem_job(const cases::DemCase& c, const DemJobOptions& o) {
                 cr.species_mean_exit_C.push_back(count[s2] ? sum[s2] / count[s2] : std::nan(""));
             result.charges.push_back(cr);
         }
+        result.max_force_to_weight = tracker->max_force_to_weight();
+        result.near_field = c.charging.near_field;
     }
     if (!o.quiet) std::cerr << "\n";
     result.summary = records::summarize(result.run);
@@ -136,7 +144,11 @@ std::string charge_text(const cases::DemCase& c, const DemJobResult& r) {
             s += fmt::format("   {} mean {:.4e} C", c.species[k].name, cr.species_mean_exit_C[k]);
         s += "\n";
     }
-    s += "(near field E_near not included yet: E_contact is the self field of Eq. 21)\n";
+    s += r.near_field ? fmt::format("near field (Eq. 22, modified direct truncation with baffle screening and images) "
+                                    "included; largest |q E_near| / weight at a contact: {:.3e} (electrostatic forces "
+                                    "are not applied to the motion)\n",
+                                    r.max_force_to_weight)
+                      : "near field off: E_contact is the self field of Eq. 21\n";
     return s;
 }
 

@@ -30,6 +30,8 @@ struct DemJobResult {
     records::RunSummary summary;
     std::string dt_rule;
     std::vector<ChargeResult> charges;      // empty without a [charging] section
+    bool near_field = false;
+    double max_force_to_weight = 0.0;       // largest |q E_near| / (m g) at a contact evaluation
 };
 
 // Text block of the charge results (bulk and per-species, per channel).

@@ -160,7 +160,15 @@ DemCase load_dem_case(const std::string& path) {
     }
     if (has_key(doc.root, "charging")) {
         const toml::value& t = require_table(doc, doc.root, "", "charging");
-        reject_unknown_keys(doc, t, "charging", {"species_parameters", "pair_parameters", "channels"});
+        reject_unknown_keys(doc, t, "charging", {"species_parameters", "pair_parameters", "channels", "near_field",
+                                                 "near_field_cutoff_mm", "baffle_images"});
+        c.charging.near_field = optional_bool(doc, t, "charging", "near_field", true);
+        c.charging.baffle_images = optional_bool(doc, t, "charging", "baffle_images", true);
+        c.charging.near_field_cutoff_m =
+            optional_number(doc, t, "charging", "near_field_cutoff_mm", c.charging.near_field_cutoff_m * 1e3) * 1e-3;
+        if (!(c.charging.near_field_cutoff_m > 0.0))
+            throw InputError(path, "charging.near_field_cutoff_mm", fmt::format("{}", c.charging.near_field_cutoff_m * 1e3),
+                             "must be positive");
         auto resolve = [&](const std::string& key) {
             const std::string v = require_string(doc, t, "charging", key);
             const fs::path p = fs::path(v).is_absolute() ? fs::path(v) : fs::path(path).parent_path() / v;
@@ -207,7 +215,8 @@ std::string DemCase::resolved_toml() const {
         s += fmt::format("[charging]\nspecies_parameters = \"{}\"\npair_parameters = \"{}\"\nchannels = [", charging.species_parameters,
                          charging.pair_parameters);
         for (std::size_t k = 0; k < charging.channels.size(); ++k) s += (k ? ", \"" : "\"") + charging.channels[k] + "\"";
-        s += "]\n\n";
+        s += fmt::format("]\nnear_field = {}\nnear_field_cutoff_mm = {}\nbaffle_images = {}\n\n", charging.near_field,
+                         charging.near_field_cutoff_m * 1e3, charging.baffle_images);
     }
     s += fmt::format("[run]\ndt_s = {}\nmax_time_s = {}\nholdup_interval_s = {}\nvtk_every_steps = {}\n"
                      "impact_speed_bound_m_s = {}\nstall_time_s = {}\n",

@@ -26,6 +26,9 @@ struct ChargingSpec {
     std::string species_parameters;  // Table 3 format (species_params.csv), resolved path
     std::string pair_parameters;     // Tables 4-6 format (pair_params.csv), resolved path
     std::vector<std::string> channels{"min", "avg", "max"};
+    bool near_field = true;               // E_near of Eq. 22 in the transfer (Eq. 20)
+    double near_field_cutoff_m = 0.045 / 4;  // 1/4 of the baffle length (Section 2.3)
+    bool baffle_images = true;
 };
 
 struct ChargerSpec {

@@ -46,4 +46,4 @@ tribo_test_executable(test_calibration
 tribo_test_executable(test_charging
   SOURCES test_charging.cpp
   LIBS tribo_charging tribo_dem
-  SUITES transfer_kernels charging_in_the_dem)
+  SUITES transfer_kernels charging_in_the_dem near_field_suite)

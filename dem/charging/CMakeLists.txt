@@ -3,6 +3,7 @@ add_library(tribo_charging
   calibration.cpp
   charge_tracker.cpp
   charging_setup.cpp
+  near_field.cpp
 )
 target_include_directories(tribo_charging PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(tribo_charging PUBLIC tribo_cases tribo_dem fmt::fmt)
+target_link_libraries(tribo_charging PUBLIC tribo_cases tribo_dem tribo_geometry fmt::fmt)

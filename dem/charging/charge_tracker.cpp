@@ -1,5 +1,6 @@
 #include "dem/charging/charge_tracker.h"
 
+#include "dem/charging/calibration.h"
 #include "dem/charging/transfer.h"
 
 #include <limits>
@@ -7,8 +8,9 @@
 
 namespace tribo::charging {
 
-ChargeTracker::ChargeTracker(std::vector<ChargeChannel> channels, bool walls_charge)
-    : channels_(std::move(channels)), walls_charge_(walls_charge), q_(channels_.size()), exit_(channels_.size()) {
+ChargeTracker::ChargeTracker(std::vector<ChargeChannel> channels, bool walls_charge, NearFieldSettings near_field)
+    : channels_(std::move(channels)), walls_charge_(walls_charge), q_(channels_.size()), exit_(channels_.size()),
+      near_(near_field) {
     if (channels_.empty()) throw std::invalid_argument("charge tracker: no channel");
 }
 
@@ -36,17 +38,42 @@ void ChargeTracker::on_exit(int slot) {
     for (std::size_t c = 0; c < channels_.size(); ++c) exit_[c][id] = q_[c][slot];
 }
 
-void ChargeTracker::on_area_increase(int i, int j, int wall, double dA, const Eigen::Vector3d& /*normal*/) {
+Vec3 ChargeTracker::field_at(int channel, int slot, int partner_slot) {
+    const auto& p = engine_->particles();
+    const geometry::HelicoidBaffle* baffle = engine_->walls().baffle ? &*engine_->walls().baffle : nullptr;
+    int self = -1, partner = -1;
+    charges_.clear();
+    for (std::size_t k = 0; k < slots_.size(); ++k) {
+        charges_.push_back(q_[channel][slots_[k]]);
+        if (slots_[k] == slot) self = static_cast<int>(k);
+        if (slots_[k] == partner_slot) partner = static_cast<int>(k);
+    }
+    const Vec3 e = near_field(p.motion[slot].position, positions_, charges_, self, partner, baffle, near_);
+    if (channel == 0) {
+        const double weight = engine_->settings().gravity.norm() * engine_->species()[p.species[slot]].mass_kg;
+        max_force_to_weight_ = std::max(max_force_to_weight_, std::abs(q_[0][slot]) * e.norm() / weight);
+    }
+    return e;
+}
+
+void ChargeTracker::on_area_increase(int i, int j, int wall, double dA, const Eigen::Vector3d& normal) {
     const auto& p = engine_->particles();
     const int si = p.species[i];
     const double Si = sphere_surface(p.radius[i]);
     ++transfers_;
+    if (near_.enabled) {
+        slots_ = p.active_slots;
+        positions_.clear();
+        for (int s : slots_) positions_.push_back(p.motion[s].position);
+    }
     if (j < 0) {
         (void)wall;
         if (!walls_charge_) return;
         for (std::size_t c = 0; c < channels_.size(); ++c) {
             const SpeciesCharging& s = channels_[c].species[si];
-            q_[c][i] += wall_transfer(q_[c][i], Si, s.sigma_sat_pw, 0.0, s.kappa_pw, dA);  // Eqs. 12, 13, 16
+            // eps0 E_near . n_iw, with n_iw from the particle towards the wall (= -normal).
+            const double e0en = near_.enabled ? -epsilon0 * field_at(static_cast<int>(c), i, -1).dot(normal) : 0.0;
+            q_[c][i] += wall_transfer(q_[c][i], Si, s.sigma_sat_pw, e0en, s.kappa_pw, dA);  // Eqs. 12, 13, 16, 20
         }
         return;
     }
@@ -63,7 +90,15 @@ void ChargeTracker::on_area_increase(int i, int j, int wall, double dA, const Ei
             kappa = ch.pairs[si * n + sj].kappa_pp;  // Eqs. 14, 17
             eps0_gamma = ch.pairs[si * n + sj].eps0_gamma;
         }
-        const double dq = pair_transfer(q_[c][i], Si, q_[c][j], Sj, eps0_gamma, 0.0, kappa, dA);
+        double e0en = 0.0;
+        if (near_.enabled) {
+            // Section 2.3 step 4: the near fields at the two centres, interpolated to the contact
+            // point, which lies r_i of the way from i to j (n_ij = -normal points from i to j).
+            const Vec3 ei = field_at(static_cast<int>(c), i, j), ej = field_at(static_cast<int>(c), j, i);
+            const double w = p.radius[i] / (p.radius[i] + p.radius[j]);
+            e0en = -epsilon0 * (ei + w * (ej - ei)).dot(normal);
+        }
+        const double dq = pair_transfer(q_[c][i], Si, q_[c][j], Sj, eps0_gamma, e0en, kappa, dA);
         q_[c][i] += dq;
         q_[c][j] -= dq;  // conserved exactly: the same number added and taken
     }

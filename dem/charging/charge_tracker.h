@@ -4,8 +4,10 @@
 // relaxation of transfer.h, in one or several parameter channels (the paper's min, avg and max
 // sets). Channels do not act back on the mechanics, so several ride on one mechanical run;
 // with electrostatic forces on, a run carries one channel.
-// The near field E_near of Eq. 22 is not computed yet: E_contact is the self field E_ij of
-// Eq. 21, which transfer.h contains.
+// E_contact = E_ij (Eq. 21, inside transfer.h) + E_near (Eq. 22, near_field.h) when enabled:
+// at a particle-wall contact the near field at the centre, at a particle-particle contact the
+// near fields at the two centres interpolated linearly to the contact point (Section 2.3, step 4).
+#include "dem/charging/near_field.h"
 #include "dem/engine/engine.h"
 
 #include <string>
@@ -34,7 +36,8 @@ struct ChargeChannel {
 class ChargeTracker : public engine::EngineObserver {
 public:
     // walls_charge = false: walls take no charge (for checks of particle-particle exchange).
-    explicit ChargeTracker(std::vector<ChargeChannel> channels, bool walls_charge = true);
+    explicit ChargeTracker(std::vector<ChargeChannel> channels, bool walls_charge = true,
+                           NearFieldSettings near_field = NearFieldSettings{false});
 
     void attach(const engine::Engine& e) override;
     void on_insert(int slot) override;
@@ -51,6 +54,9 @@ public:
     // Charge of particle `id` when it left (NaN while inside) [C].
     double exit_charge(int channel, int id) const;
     long transfers() const { return transfers_; }
+    // Largest |q E_near| / (m g) seen at the contact evaluations (first channel): whether the
+    // electrostatic forces, which tribo does not apply, could matter.
+    double max_force_to_weight() const { return max_force_to_weight_; }
 
 private:
     std::vector<ChargeChannel> channels_;
@@ -59,6 +65,12 @@ private:
     std::vector<std::vector<double>> q_;     // [channel][slot]
     std::vector<std::vector<double>> exit_;  // [channel][particle id]
     long transfers_ = 0;
+    NearFieldSettings near_;
+    double max_force_to_weight_ = 0.0;
+    std::vector<Vec3> positions_;  // scratch: active particles' centres
+    std::vector<int> slots_;
+    std::vector<double> charges_;
+    Vec3 field_at(int channel, int slot, int partner_slot);
 };
 
 }  // namespace tribo::charging
