@@ -10,6 +10,8 @@ add_library(tribo_app STATIC
   dem_job.cpp
   interrupt.cpp
   progress.cpp
+  parallel.cpp
+  dem_all.cpp
   sweep.cpp
   cli_sweep.cpp
   bench_dem.cpp

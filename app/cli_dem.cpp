@@ -1,12 +1,16 @@
 #include "app/cli_dem.h"
 
+#include "app/dem_all.h"
 #include "app/dem_job.h"
+#include "app/output.h"
+#include "app/parallel.h"
 #include "app/interrupt.h"
 #include "cases/input_error.h"
 #include "dem/geometry/stl_writer.h"
 
 #include <fmt/format.h>
 
+#include <chrono>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -19,6 +23,8 @@ struct DemOptions {
     std::string case_file;
     DemJobOptions job;
     long seed = -1;
+    bool all = false;
+    int jobs = 0;
 };
 struct GeometryOptions {
     std::string stl;
@@ -31,15 +37,46 @@ struct GeometryOptions {
 void add_dem_commands(CLI::App& app, const Context& ctx, std::function<void()>& action) {
     auto o = std::make_shared<DemOptions>();
     CLI::App* dem = app.add_subcommand("dem", "run the 3D DEM charger on a case file and write its records");
-    dem->add_option("case", o->case_file, "case file (TOML), e.g. cases/dem/ptfe-1.59-mechanics.toml")->required();
+    dem->add_option("case", o->case_file, "case file (TOML), e.g. cases/dem/ptfe-1.59-mechanics.toml");
     dem->add_option("--out", o->job.out, "result folder (written under a temporary name, renamed when complete)")
         ->required();
+    dem->add_flag("--all", o->all, "every sample of cases/samples in parallel, beside the experiments");
+    dem->add_option("--jobs", o->jobs, "worker threads for --all (default: all cores)");
     dem->add_flag("--quiet", o->job.quiet, "no progress on stderr");
     dem->add_option("--seed", o->seed, "override the case's seed");
     dem->add_option("--vtk-every", o->job.vtk_every, "write a VTK snapshot every N steps (0: none)");
     dem->add_option("--dt-s", o->job.dt_s, "override the time step [s]");
     dem->callback([o, &ctx, &action] {
         action = [o, &ctx] {
+            if (o->all) {
+                if (!o->case_file.empty())
+                    throw InputError("command line", "case", o->case_file, "give a case file or --all, not both");
+                StagedDirectory dir(o->job.out);
+                AllOptions ao;
+                ao.out = dir.file("").string();
+                if (!ao.out.empty() && ao.out.back() == '/') ao.out.pop_back();
+                ao.jobs = o->jobs;
+                ao.quiet = o->job.quiet;
+                ao.command_line = ctx.command_line;
+                const auto t0 = std::chrono::steady_clock::now();
+                const auto results = run_all_samples(ctx.cases_dir, ao, &install_interrupt_handler());
+                const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+                const Table t = comparison_table(results);
+                double worst_ratio = 0.0;
+                for (const auto& r : results) worst_ratio = std::max(worst_ratio, r.r.max_force_to_weight);
+                std::string text = print(t) + fmt::format("Largest electrostatic force / weight at a contact: {:.3e}. "
+                                                          "Wall time of --all: {:.1f} s on {} threads.\n"
+                                                          "Predictor-only: cases/predictor/five-part.toml (no particle-"
+                                                          "particle parameters for most pairs).\n",
+                                                          worst_ratio, wall, worker_count(o->jobs));
+                std::cout << text;
+                dir.write("comparison.txt", text);
+                dir.write("comparison.csv", t.csv.str());
+                dir.commit();
+                std::cout << "wrote " << dir.final_path().string() << "\n";
+                return;
+            }
+            if (o->case_file.empty()) throw InputError("command line", "case", "", "give a case file (or --all)");
             cases::DemCase c = cases::load_dem_case(o->case_file);
             if (o->seed >= 0) c.seed = static_cast<std::uint64_t>(o->seed);
             if (o->job.dt_s == 0.0 || (o->job.dt_s < 0.0 && o->job.dt_s != -1.0))

@@ -1,6 +1,7 @@
 #include "app/sweep.h"
 
 #include "app/output.h"
+#include "app/parallel.h"
 #include "dem/records/statistics.h"
 
 #include <fmt/format.h>
@@ -8,8 +9,6 @@
 #include <algorithm>
 #include <atomic>
 #include <iostream>
-#include <mutex>
-#include <thread>
 
 namespace tribo::app {
 
@@ -48,15 +47,10 @@ std::vector<DesignResult> run_sweep(const cases::DemCase& base, const SweepSetti
         out[d].wall_seconds.resize(s.replicates);
         for (int r = 0; r < s.replicates; ++r) jobs.push_back({d, r});
     }
-    std::atomic<std::size_t> next{0};
-    std::atomic<int> done{0};
-    std::mutex io;
-    std::exception_ptr failure;
-    const int threads = std::max(1, s.jobs > 0 ? s.jobs : static_cast<int>(std::thread::hardware_concurrency()));
-    auto worker = [&] {
-        for (;;) {
-            const std::size_t k = next++;
-            if (k >= jobs.size() || (stop && stop->load())) return;
+    const int threads = worker_count(s.jobs);
+    parallel_for(
+        jobs.size(), s.jobs,
+        [&](std::size_t k) {
             const Job& j = jobs[k];
             cases::DemCase c = base;
             c.charger.pitch_angle_deg = s.pitches_deg[j.design];
@@ -67,28 +61,15 @@ std::vector<DesignResult> run_sweep(const cases::DemCase& base, const SweepSetti
             o.stop = stop;
             o.command_line = s.command_line;
             if (!s.out.empty()) o.out = fmt::format("{}/runs/pitch-{}-seed-{}", s.out, c.charger.pitch_angle_deg, c.seed);
-            try {
-                const DemJobResult r = run_dem_job(c, o);
-                out[j.design].runs[j.replicate] = r.summary;
-                out[j.design].wall_seconds[j.replicate] = r.run.wall_seconds;
-            } catch (...) {
-                std::lock_guard<std::mutex> lock(io);
-                if (!failure) failure = std::current_exception();
-                next = jobs.size();
-                return;
-            }
-            const int n = ++done;
-            if (!s.quiet) {
-                std::lock_guard<std::mutex> lock(io);
-                std::cerr << fmt::format("\r  sweep: {}/{} runs done ({} threads)   ", n, jobs.size(), threads) << std::flush;
-            }
-        }
-    };
-    std::vector<std::thread> pool;
-    for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
-    for (auto& t : pool) t.join();
+            const DemJobResult r = run_dem_job(c, o);
+            out[j.design].runs[j.replicate] = r.summary;
+            out[j.design].wall_seconds[j.replicate] = r.run.wall_seconds;
+        },
+        stop,
+        [&](std::size_t done, std::size_t n) {
+            if (!s.quiet) std::cerr << fmt::format("\r  sweep: {}/{} runs done ({} threads)   ", done, n, threads) << std::flush;
+        });
     if (!s.quiet) std::cerr << "\n";
-    if (failure) std::rethrow_exception(failure);
     return out;
 }
 

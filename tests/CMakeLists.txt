@@ -47,3 +47,8 @@ tribo_test_executable(test_charging
   SOURCES test_charging.cpp
   LIBS tribo_charging tribo_dem
   SUITES transfer_kernels charging_in_the_dem near_field_suite)
+
+tribo_test_executable(test_samples
+  SOURCES test_samples.cpp
+  LIBS tribo_app tribo_charging
+  SUITES sample_cases comparison)
