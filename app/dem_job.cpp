@@ -5,6 +5,7 @@
 #include "app/progress.h"
 #include "dem/charging/charging_setup.h"
 #include "dem/geometry/stl_writer.h"
+#include "dem/records/contact_stats.h"
 #include "dem/records/event_log.h"
 #include "dem/records/vtk_writer.h"
 #include "dem/run/charger_setup.h"
@@ -82,7 +83,9 @@ DemJobResult run_dem_job(const cases::DemCase& c, const DemJobOptions& o) {
         tracker = std::make_unique<charging::ChargeTracker>(charging::load_channels(c), true, nf);
     }
     records::ObserverList observers;
+    records::EventCollector collected;
     if (events) observers.add(events.get());
+    if (dir) observers.add(&collected);
     if (tracker) observers.add(tracker.get());
     result.run = run::run_charger(c, model, settings, &observers, ro);
     if (tracker) {
@@ -119,6 +122,7 @@ DemJobResult run_dem_job(const cases::DemCase& c, const DemJobOptions& o) {
         dir->write("particles.csv", records::particles_csv(result.run, names, extra_names, extra));
         if (!result.charges.empty()) dir->write("charge.txt", charge_text(c, result));
         dir->write("holdup.csv", records::holdup_csv(result.run));
+        dir->write("contact_stats.csv", records::contact_stats_csv(result.run, collected.events, names));
         dir->write("summary.csv", records::summary_csv(result.summary, result.run));
         dir->write("summary.txt", records::summary_text(result.summary, result.run));
         dir->write("case.toml", c.resolved_toml());

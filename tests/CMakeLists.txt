@@ -36,7 +36,7 @@ add_subdirectory(geometry)
 tribo_test_executable(test_engine
   SOURCES test_engine.cpp
   LIBS tribo_app tribo_run tribo_records tribo_verify
-  SUITES engine_physics charger_run case_validation parallel_runs)
+  SUITES engine_physics charger_run case_validation parallel_runs contact_statistics)
 
 tribo_test_executable(test_calibration
   SOURCES test_calibration.cpp

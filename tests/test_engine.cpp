@@ -321,3 +321,48 @@ BOOST_AUTO_TEST_CASE(thread_count_does_not_change_the_sweep) {
 }
 
 BOOST_AUTO_TEST_SUITE_END()
+
+#include "dem/records/contact_stats.h"
+
+#include <sstream>
+
+BOOST_AUTO_TEST_SUITE(contact_statistics)
+
+BOOST_AUTO_TEST_CASE(counts_and_exposure_add_up) {
+    // Every event of a particle that left is counted once in its time bin and once in the
+    // all-times row, and the exposure of the all-times row is the summed residence time.
+    const cases::DemCase c = charger_run::small_case(270.0, 40, 5);
+    const auto lib = cases::MaterialLibrary::load(c.materials_path);
+    const run::ChargerModel m = run::build_charger(c, lib);
+    EngineSettings s;
+    s.dt_s = 2.3e-6;
+    records::EventCollector events;
+    run::RunOptions o;
+    o.seed = c.seed;
+    const run::RunResult r = run::run_charger(c, m, s, &events, o);
+    const std::string csv = records::contact_stats_csv(r, events.events, {"PTFE-1.59"}, 0.02);
+    long pw_binned = 0, pw_all = 0;
+    double exposure_all = 0.0;
+    std::istringstream in(csv);
+    std::string line;
+    while (std::getline(in, line)) {
+        if (line.empty() || line[0] == '#' || line.rfind("species", 0) == 0) continue;
+        std::vector<std::string> f;
+        std::stringstream ss(line);
+        std::string cell;
+        while (std::getline(ss, cell, ',')) f.push_back(cell);
+        if (f[1] != "wall") continue;
+        if (f[3] == "inf") pw_all += std::stol(f[5]), exposure_all = std::stod(f[4]);
+        else pw_binned += std::stol(f[5]);
+    }
+    long pw_events = 0;
+    for (const auto& e : events.events) pw_events += e.wall ? 1 : 0;
+    double residence = 0.0;
+    for (const auto& p : r.particles) residence += p.t_exit - p.t_insert;
+    BOOST_TEST(r.exited == 40);
+    BOOST_TEST(pw_all == pw_events);  // every particle left, so every event counts
+    BOOST_TEST(pw_binned == pw_all);
+    BOOST_TEST(exposure_all == residence, tt::tolerance(1e-6));  // printed with 7 digits
+}
+
+BOOST_AUTO_TEST_SUITE_END()

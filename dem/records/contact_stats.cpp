@@ -1,0 +1,80 @@
+#include "dem/records/contact_stats.h"
+
+#include <fmt/format.h>
+#include <gsl/gsl_sort.h>
+#include <gsl/gsl_statistics_double.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+namespace tribo::records {
+
+std::string contact_stats_csv(const run::RunResult& run, const std::vector<engine::ContactEventRecord>& events,
+                              const std::vector<std::string>& names, double bin_s) {
+    const int ns = static_cast<int>(names.size());
+    // Residence of every particle that left; events of particles still inside are left out.
+    std::vector<double> residence(run.particles.size(), -1.0), entry(run.particles.size(), 0.0);
+    std::vector<int> species(run.particles.size(), 0);
+    double longest = 0.0;
+    for (const auto& p : run.particles) {
+        if (p.id < 0 || p.id >= static_cast<int>(residence.size())) continue;
+        species[p.id] = p.species;
+        entry[p.id] = p.t_insert;
+        if (p.t_exit >= 0.0) residence[p.id] = p.t_exit - p.t_insert, longest = std::max(longest, p.t_exit - p.t_insert);
+    }
+    const int bins = std::max(1, static_cast<int>(std::ceil(longest / bin_s)));
+    // partner index: 0 = wall, 1 + s = species s.
+    const int np = ns + 1;
+    std::map<std::pair<int, int>, std::vector<std::vector<double>>> dA;  // (species, partner) -> [bin] samples
+    auto add = [&](int id, int partner, double t_start, double area) {
+        if (id < 0 || id >= static_cast<int>(residence.size()) || residence[id] < 0.0) return;
+        auto& v = dA[{species[id], partner}];
+        if (v.empty()) v.resize(bins + 1);
+        const int b = std::min(bins - 1, static_cast<int>((t_start - entry[id]) / bin_s));
+        v[std::max(0, b)].push_back(area);
+        v[bins].push_back(area);  // all times
+    };
+    for (const auto& e : events) {
+        if (e.wall) {
+            add(e.particle_i, 0, e.t_start_s, e.area_sum_m2);
+        } else {
+            add(e.particle_i, 1 + e.species_j, e.t_start_s, e.area_sum_m2);
+            add(e.particle_j, 1 + e.species_i, e.t_start_s, e.area_sum_m2);
+        }
+    }
+    // Exposure: particle-seconds spent at each time since entry, per species.
+    std::vector<std::vector<double>> exposure(ns, std::vector<double>(bins + 1, 0.0));
+    for (std::size_t id = 0; id < residence.size(); ++id) {
+        if (residence[id] < 0.0) continue;
+        for (int b = 0; b < bins; ++b) exposure[species[id]][b] += std::max(0.0, std::min((b + 1) * bin_s, residence[id]) - b * bin_s);
+        exposure[species[id]][bins] += residence[id];
+    }
+    std::string s = "# contact statistics per species and partner: events per second of residence and dA per event,\n"
+                    "# in bins of time since entry (last row of each group: all times, t_hi_s = inf); SI units\n"
+                    "species,partner,t_since_entry_lo_s,t_since_entry_hi_s,exposure_particle_s,events,rate_per_s,"
+                    "dA_mean_m2,dA_p05_m2,dA_p25_m2,dA_p50_m2,dA_p75_m2,dA_p95_m2\n";
+    for (int sp = 0; sp < ns; ++sp)
+        for (int partner = 0; partner < np; ++partner) {
+            auto it = dA.find({sp, partner});
+            std::vector<std::vector<double>> none(bins + 1);
+            auto& samples = it == dA.end() ? none : it->second;
+            for (int b = 0; b <= bins; ++b) {
+                std::vector<double>& v = samples[b];
+                std::sort(v.begin(), v.end());
+                const double exp = exposure[sp][b];
+                auto q = [&](double f) {
+                    return v.empty() ? std::string("") : fmt::format("{:.6e}", gsl_stats_quantile_from_sorted_data(v.data(), 1, v.size(), f));
+                };
+                const std::string mean = v.empty() ? "" : fmt::format("{:.6e}", gsl_stats_mean(v.data(), 1, v.size()));
+                s += fmt::format("{},{},{:.4f},{},{:.6e},{},{},{},{},{},{},{},{}\n", names[sp],
+                                 partner == 0 ? "wall" : names[partner - 1], b < bins ? b * bin_s : 0.0,
+                                 b < bins ? fmt::format("{:.4f}", (b + 1) * bin_s) : "inf", exp, v.size(),
+                                 exp > 0 ? fmt::format("{:.6e}", v.size() / exp) : "", mean, q(0.05), q(0.25), q(0.5), q(0.75),
+                                 q(0.95));
+            }
+        }
+    return s;
+}
+
+}  // namespace tribo::records

@@ -1,0 +1,25 @@
+#pragma once
+// Contact statistics for the reduced model: per species and per partner (the wall, or a
+// species), the contact events per second of residence and the distribution of the area change
+// dA per event, in bins of time since entry, plus an all-times row. Built from the run's event
+// records and per-particle residence times. Format: docs/formats.md (contact_stats.csv).
+#include "dem/engine/contact_event.h"
+#include "dem/run/charger_run.h"
+
+#include <string>
+#include <vector>
+
+namespace tribo::records {
+
+// Keeps every contact-event record in memory (a run has thousands, not millions).
+class EventCollector : public engine::EngineObserver {
+public:
+    void on_contact_end(const engine::ContactEventRecord& r) override { events.push_back(r); }
+    std::vector<engine::ContactEventRecord> events;
+};
+
+// bin_s: width of the time-since-entry bins [s].
+std::string contact_stats_csv(const run::RunResult& run, const std::vector<engine::ContactEventRecord>& events,
+                              const std::vector<std::string>& species_names, double bin_s = 0.02);
+
+}  // namespace tribo::records
