@@ -80,7 +80,9 @@ DemJobResult run_dem_job(const cases::DemCase& c, const DemJobOptions& o) {
         nf.enabled = c.charging.near_field;
         nf.cutoff_m = c.charging.near_field_cutoff_m;
         nf.baffle_images = c.charging.baffle_images;
+        nf.tube_images = c.charging.tube_images;
         tracker = std::make_unique<charging::ChargeTracker>(charging::load_channels(c), true, nf);
+        if (c.charging.electrostatic_forces) tracker->enable_forces(c.charging.force_update_steps);
     }
     records::ObserverList observers;
     records::EventCollector collected;
@@ -107,7 +109,8 @@ DemJobResult run_dem_job(const cases::DemCase& c, const DemJobOptions& o) {
             result.charges.push_back(cr);
         }
         result.max_force_to_weight = tracker->max_force_to_weight();
-        result.near_field = c.charging.near_field;
+        result.near_field = c.charging.near_field || c.charging.electrostatic_forces;
+        result.forces_applied = c.charging.electrostatic_forces;
     }
     if (!o.quiet) std::cerr << "\n";
     result.summary = records::summarize(result.run);
@@ -150,8 +153,9 @@ std::string charge_text(const cases::DemCase& c, const DemJobResult& r) {
     }
     s += r.near_field ? fmt::format("near field (Eq. 22, modified direct truncation with baffle screening and images) "
                                     "included; largest |q E_near| / weight at a contact: {:.3e} (electrostatic forces "
-                                    "are not applied to the motion)\n",
-                                    r.max_force_to_weight)
+                                    "{})\n",
+                                    r.max_force_to_weight,
+                                    r.forces_applied ? "act on the motion" : "are not applied to the motion")
                       : "near field off: E_contact is the self field of Eq. 21\n";
     return s;
 }

@@ -31,6 +31,7 @@ struct DemJobResult {
     std::string dt_rule;
     std::vector<ChargeResult> charges;      // empty without a [charging] section
     bool near_field = false;
+    bool forces_applied = false;
     double max_force_to_weight = 0.0;       // largest |q E_near| / (m g) at a contact evaluation
 };
 

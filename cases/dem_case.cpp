@@ -161,7 +161,14 @@ DemCase load_dem_case(const std::string& path) {
     if (has_key(doc.root, "charging")) {
         const toml::value& t = require_table(doc, doc.root, "", "charging");
         reject_unknown_keys(doc, t, "charging", {"species_parameters", "pair_parameters", "channels", "near_field",
-                                                 "near_field_cutoff_mm", "baffle_images"});
+                                                 "near_field_cutoff_mm", "baffle_images", "tube_images",
+                                                 "electrostatic_forces", "force_update_steps"});
+        c.charging.tube_images = optional_bool(doc, t, "charging", "tube_images", false);
+        c.charging.electrostatic_forces = optional_bool(doc, t, "charging", "electrostatic_forces", false);
+        const double fu = optional_number(doc, t, "charging", "force_update_steps", 50);
+        if (!(fu >= 1) || fu != std::floor(fu))
+            throw InputError(path, "charging.force_update_steps", fmt::format("{}", fu), "must be a whole number >= 1");
+        c.charging.force_update_steps = static_cast<long>(fu);
         c.charging.near_field = optional_bool(doc, t, "charging", "near_field", true);
         c.charging.baffle_images = optional_bool(doc, t, "charging", "baffle_images", true);
         c.charging.near_field_cutoff_m =
@@ -189,6 +196,9 @@ DemCase load_dem_case(const std::string& path) {
                 c.charging.channels.push_back(name);
             }
         }
+        if (c.charging.electrostatic_forces && c.charging.channels.size() != 1)
+            throw InputError(path, "charging.channels", std::to_string(c.charging.channels.size()) + " channels",
+                             "with electrostatic_forces = true the charges act on the motion: give exactly one channel");
     }
     const MaterialLibrary lib = MaterialLibrary::load(c.materials_path);
     validate(c, lib);
@@ -215,8 +225,10 @@ std::string DemCase::resolved_toml() const {
         s += fmt::format("[charging]\nspecies_parameters = \"{}\"\npair_parameters = \"{}\"\nchannels = [", charging.species_parameters,
                          charging.pair_parameters);
         for (std::size_t k = 0; k < charging.channels.size(); ++k) s += (k ? ", \"" : "\"") + charging.channels[k] + "\"";
-        s += fmt::format("]\nnear_field = {}\nnear_field_cutoff_mm = {}\nbaffle_images = {}\n\n", charging.near_field,
-                         charging.near_field_cutoff_m * 1e3, charging.baffle_images);
+        s += fmt::format("]\nnear_field = {}\nnear_field_cutoff_mm = {}\nbaffle_images = {}\ntube_images = {}\n"
+                         "electrostatic_forces = {}\nforce_update_steps = {}\n\n",
+                         charging.near_field, charging.near_field_cutoff_m * 1e3, charging.baffle_images,
+                         charging.tube_images, charging.electrostatic_forces, charging.force_update_steps);
     }
     s += fmt::format("[run]\ndt_s = {}\nmax_time_s = {}\nholdup_interval_s = {}\nvtk_every_steps = {}\n"
                      "impact_speed_bound_m_s = {}\nstall_time_s = {}\n",

@@ -29,6 +29,9 @@ struct ChargingSpec {
     bool near_field = true;               // E_near of Eq. 22 in the transfer (Eq. 20)
     double near_field_cutoff_m = 0.045 / 4;  // 1/4 of the baffle length (Section 2.3)
     bool baffle_images = true;
+    bool tube_images = false;             // option, off by default (issue text, reading notes)
+    bool electrostatic_forces = false;    // q E_near on the motion; then exactly one channel
+    long force_update_steps = 50;         // the forces are recomputed every this many steps
 };
 
 struct ChargerSpec {

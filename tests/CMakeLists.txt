@@ -46,7 +46,7 @@ tribo_test_executable(test_calibration
 tribo_test_executable(test_charging
   SOURCES test_charging.cpp
   LIBS tribo_charging tribo_dem
-  SUITES transfer_kernels charging_in_the_dem near_field_suite)
+  SUITES transfer_kernels charging_in_the_dem near_field_suite electrostatic_forces)
 
 tribo_test_executable(test_samples
   SOURCES test_samples.cpp

@@ -208,3 +208,39 @@ BOOST_AUTO_TEST_CASE(point_charge_near_a_grounded_plane_has_the_image_field) {
 }
 
 BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(electrostatic_forces)
+
+BOOST_AUTO_TEST_CASE(two_like_charges_repel_with_coulombs_law) {
+    // Two equal charges q at distance d in free space (no gravity, no walls): each accelerates at
+    // a = q^2 / (4 pi eps0 d^2 m) away from the other. Over a time t with a t^2 << d the gap grows
+    // by 2 (a t^2 / 2); the change of d during t alters a by 2 (a t^2)/d < 1e-4, so 1e-3 bounds it.
+    const double r = 1.59e-3, q = 5e-11, d = 6e-3, dt = 1e-5;
+    engine::EngineSettings s;
+    s.dt_s = dt;
+    s.gravity = Vec3::Zero();
+    const engine::Species sp = species_of(r);
+    engine::Engine e({sp}, {contact::particle_pair(ptfe, r, ptfe, r, 0.1, 0.9)},
+                     {contact::particle_wall(ptfe, r, alu, 0.1, 0.9)}, engine::WallSet{}, s);
+    NearFieldSettings nf;
+    nf.cutoff_m = 0.05;
+    ChargeTracker tracker({channel(10.0, -1e6, 2700.0, q)}, true, nf);
+    tracker.enable_forces(1);
+    e.set_observer(&tracker);
+    e.insert(0, 0, Vec3(-d / 2, 0, 0), Vec3::Zero());
+    e.insert(0, 1, Vec3(d / 2, 0, 0), Vec3::Zero());
+    const int steps = 200;
+    for (int k = 0; k < steps; ++k) e.step();
+    const double t = steps * dt;
+    const double a = q * q / (4 * M_PI * 8.8541878128e-12 * d * d * sp.mass_kg);
+    const double gap = e.particles().motion[1].position.x() - e.particles().motion[0].position.x();
+    BOOST_TEST(a * t * t < 1e-4 * d);  // the premise of the tolerance
+    // Velocity Verlet from a(0) = 0 (a particle's first force is evaluated in its first step)
+    // moves each particle by (1/2) a dt^2 n (n - 1) after n steps of constant a.
+    BOOST_TEST(gap - d == a * dt * dt * steps * (steps - 1), tt::tolerance(1e-3));
+    // With one channel only: forces need the charges of the motion's own parameter set.
+    ChargeTracker three({channel(1, 1, 1, 0, "min"), channel(1, 1, 1, 0, "avg"), channel(1, 1, 1, 0, "max")});
+    BOOST_CHECK_THROW(three.enable_forces(1), std::invalid_argument);
+}
+
+BOOST_AUTO_TEST_SUITE_END()

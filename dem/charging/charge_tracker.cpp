@@ -29,6 +29,7 @@ void ChargeTracker::on_insert(int slot) {
     for (std::size_t c = 0; c < channels_.size(); ++c) {
         if (static_cast<int>(q_[c].size()) <= slot) q_[c].resize(slot + 1, 0.0);
         q_[c][slot] = channels_[c].species[sp].initial_charge;
+        if (slot < static_cast<int>(cached_force_.size())) cached_force_[slot] = Vec3::Zero();  // a reused slot
         if (static_cast<int>(exit_[c].size()) <= id) exit_[c].resize(id + 1, std::numeric_limits<double>::quiet_NaN());
     }
 }
@@ -48,7 +49,8 @@ Vec3 ChargeTracker::field_at(int channel, int slot, int partner_slot) {
         if (slots_[k] == slot) self = static_cast<int>(k);
         if (slots_[k] == partner_slot) partner = static_cast<int>(k);
     }
-    const Vec3 e = near_field(p.motion[slot].position, positions_, charges_, self, partner, baffle, near_);
+    const geometry::Tube* tube = engine_->walls().tube ? &*engine_->walls().tube : nullptr;
+    const Vec3 e = near_field(p.motion[slot].position, positions_, charges_, self, partner, baffle, near_, tube);
     if (channel == 0) {
         const double weight = engine_->settings().gravity.norm() * engine_->species()[p.species[slot]].mass_kg;
         max_force_to_weight_ = std::max(max_force_to_weight_, std::abs(q_[0][slot]) * e.norm() / weight);
@@ -61,11 +63,7 @@ void ChargeTracker::on_area_increase(int i, int j, int wall, double dA, const Ei
     const int si = p.species[i];
     const double Si = sphere_surface(p.radius[i]);
     ++transfers_;
-    if (near_.enabled) {
-        slots_ = p.active_slots;
-        positions_.clear();
-        for (int s : slots_) positions_.push_back(p.motion[s].position);
-    }
+    if (near_.enabled) gather_positions();
     if (j < 0) {
         (void)wall;
         if (!walls_charge_) return;
@@ -102,6 +100,33 @@ void ChargeTracker::on_area_increase(int i, int j, int wall, double dA, const Ei
         q_[c][i] += dq;
         q_[c][j] -= dq;  // conserved exactly: the same number added and taken
     }
+}
+
+void ChargeTracker::gather_positions() {
+    const auto& p = engine_->particles();
+    slots_ = p.active_slots;
+    positions_.clear();
+    for (int s : slots_) positions_.push_back(p.motion[s].position);
+}
+
+void ChargeTracker::enable_forces(long interval_steps) {
+    if (channels_.size() != 1)
+        throw std::invalid_argument("charge tracker: electrostatic forces act on the motion, so they need exactly one channel");
+    if (interval_steps < 1) throw std::invalid_argument("charge tracker: the force interval must be at least one step");
+    force_interval_ = interval_steps;
+    near_.enabled = true;
+}
+
+void ChargeTracker::add_forces(std::vector<Eigen::Vector3d>& force) {
+    if (force_interval_ == 0) return;
+    const auto& p = engine_->particles();
+    if (force_calls_++ % force_interval_ == 0) {
+        gather_positions();
+        cached_force_.assign(p.size(), Vec3::Zero());
+        for (int s : slots_) cached_force_[s] = q_[0][s] * field_at(0, s, -1);  // F = q E_near (Eq. 22)
+    }
+    for (int s : p.active_slots)
+        if (s < static_cast<int>(cached_force_.size())) force[s] += cached_force_[s];
 }
 
 double ChargeTracker::charge_inside(int channel) const {

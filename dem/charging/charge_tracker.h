@@ -38,6 +38,10 @@ public:
     // walls_charge = false: walls take no charge (for checks of particle-particle exchange).
     explicit ChargeTracker(std::vector<ChargeChannel> channels, bool walls_charge = true,
                            NearFieldSettings near_field = NearFieldSettings{false});
+    // Electrostatic forces q E_near on every particle, recomputed every `interval_steps` steps and
+    // held in between; they act on the motion, so the tracker must then carry a single channel.
+    void enable_forces(long interval_steps);
+    void add_forces(std::vector<Eigen::Vector3d>& force) override;
 
     void attach(const engine::Engine& e) override;
     void on_insert(int slot) override;
@@ -71,6 +75,9 @@ private:
     std::vector<int> slots_;
     std::vector<double> charges_;
     Vec3 field_at(int channel, int slot, int partner_slot);
+    void gather_positions();
+    long force_interval_ = 0, force_calls_ = 0;
+    std::vector<Vec3> cached_force_;  // [slot]
 };
 
 }  // namespace tribo::charging

@@ -58,8 +58,16 @@ Vec3 baffle_image(const geometry::HelicoidBaffle& b, const Vec3& s) {
     return s - 2.0 * d * c.normal;
 }
 
+Vec3 tube_image(const geometry::Tube& tube, const Vec3& s) {
+    const double rho = std::hypot(s.x(), s.y());
+    if (rho == 0.0) return s + Vec3(2.0 * tube.radius(), 0.0, 0.0);
+    const Vec3 radial(s.x() / rho, s.y() / rho, 0.0);
+    return s + 2.0 * (tube.radius() - rho) * radial;
+}
+
 Vec3 near_field(const Vec3& x, const std::vector<Vec3>& pos, const std::vector<double>& q, int skip_self,
-                int skip_partner, const geometry::HelicoidBaffle* baffle, const NearFieldSettings& s) {
+                int skip_partner, const geometry::HelicoidBaffle* baffle, const NearFieldSettings& s,
+                const geometry::Tube* tube) {
     Vec3 e = Vec3::Zero();
     if (!s.enabled) return e;
     const double cut2 = s.cutoff_m * s.cutoff_m;
@@ -71,6 +79,7 @@ Vec3 near_field(const Vec3& x, const std::vector<Vec3>& pos, const std::vector<d
                 e += point_charge_field(x, pos[k], q[k]);  // Eq. 22
         }
         if (baffle && s.baffle_images) e += point_charge_field(x, baffle_image(*baffle, pos[k]), -q[k]);
+        if (tube && s.tube_images) e += point_charge_field(x, tube_image(*tube, pos[k]), -q[k]);
     }
     return e;
 }

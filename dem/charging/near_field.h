@@ -5,6 +5,7 @@
 // in the baffle's local tangent plane. A particle's own charge and own image are never part of
 // its near field (reading notes). Pure functions, SI units.
 #include "dem/geometry/helicoid_baffle.h"
+#include "dem/geometry/tube.h"
 
 #include <Eigen/Core>
 
@@ -19,6 +20,7 @@ struct NearFieldSettings {
     double cutoff_m = 0.045 / 4.0;  // 1/4 of the baffle length (Section 2.3)
     bool baffle_screening = true;
     bool baffle_images = true;
+    bool tube_images = false;  // images in the tube wall's local tangent plane (an option, off by default)
 };
 
 // Coulomb field at x of a point charge q at s: q (x - s) / (4 pi eps0 |x - s|^3) [V/m] (Eq. 22).
@@ -32,9 +34,13 @@ bool segment_crosses_baffle(const geometry::HelicoidBaffle& baffle, const Vec3& 
 // Image of a charge at s in the tangent plane of the baffle's face nearest to it.
 Vec3 baffle_image(const geometry::HelicoidBaffle& baffle, const Vec3& s);
 
-// Near field at x: sources k (positions, charges) except the indices skip_a and skip_b; images of
-// all sources except skip_self. baffle may be null (no screening, no images).
+// Image of a charge at s in the tangent plane of the tube wall nearest to it: s + 2 (R - rho) rho_hat.
+Vec3 tube_image(const geometry::Tube& tube, const Vec3& s);
+
+// Near field at x: sources k (positions, charges) except skip_self and skip_partner (whose field
+// is E_ij); images of all sources except skip_self. baffle and tube may be null.
 Vec3 near_field(const Vec3& x, const std::vector<Vec3>& positions, const std::vector<double>& charges, int skip_self,
-                int skip_partner, const geometry::HelicoidBaffle* baffle, const NearFieldSettings& s);
+                int skip_partner, const geometry::HelicoidBaffle* baffle, const NearFieldSettings& s,
+                const geometry::Tube* tube = nullptr);
 
 }  // namespace tribo::charging

@@ -4,6 +4,8 @@
 // hands a record to its observer.
 #include "dem/contact/contact_law.h"
 
+#include <vector>
+
 namespace tribo::engine {
 
 struct ContactState {
@@ -42,6 +44,9 @@ public:
     // j_slot < 0 means a wall (wall_index >= 0). normal points from j (or the wall) to i.
     virtual void on_area_increase(int /*i_slot*/, int /*j_slot*/, int /*wall_index*/, double /*dA*/,
                                   const Eigen::Vector3d& /*normal*/) {}
+    // Adds body forces (e.g. electrostatic) to `force` [N] per slot, after gravity and before the
+    // contacts of a step, with the particles at x(t + dt).
+    virtual void add_forces(std::vector<Eigen::Vector3d>& /*force*/) {}
     virtual void on_insert(int /*slot*/) {}
     virtual void on_exit(int /*slot*/) {}
 };

@@ -275,6 +275,7 @@ void Engine::step() {
         p_.force[s] = settings_.gravity / p_.inv_mass[s];
         p_.torque[s].setZero();
     }
+    if (observer_) observer_->add_forces(p_.force);
     // 3. Overlaps, area changes and forces (Fig. 1 step 4).
     pair_contacts();
     wall_contacts();

@@ -44,6 +44,9 @@ public:
     void on_insert(int s) override {
         for (auto* o : list_) o->on_insert(s);
     }
+    void add_forces(std::vector<Eigen::Vector3d>& f) override {
+        for (auto* o : list_) o->add_forces(f);
+    }
     void on_exit(int s) override {
         for (auto* o : list_) o->on_exit(s);
     }
