@@ -52,3 +52,8 @@ tribo_test_executable(test_samples
   SOURCES test_samples.cpp
   LIBS tribo_app tribo_charging
   SUITES sample_cases comparison)
+
+tribo_test_executable(test_reduced
+  SOURCES test_reduced.cpp
+  LIBS tribo_reduced GSL::gsl
+  SUITES moment_equations monte_carlo predictor)

@@ -80,6 +80,13 @@ CvodeSolver::Step CvodeSolver::step(double t_out, std::vector<double>& y) {
     return s;
 }
 
+void CvodeSolver::advance_to(double t_out, std::vector<double>& y) {
+    check(CVodeSetStopTime(mem_, t_out), "CVodeSetStopTime");
+    double t = 0.0;
+    check(CVode(mem_, t_out, y_, &t, CV_NORMAL), "CVode");
+    y.assign(N_VGetArrayPointer(y_), N_VGetArrayPointer(y_) + n_);
+}
+
 long CvodeSolver::steps_taken() const {
     long n = 0;
     CVodeGetNumSteps(mem_, &n);

@@ -38,6 +38,9 @@ public:
     // One internal step towards t_out (CV_ONE_STEP); y receives the state at the returned time.
     Step step(double t_out, std::vector<double>& y);
 
+    // Integrates to exactly t_out (CV_NORMAL with a stop time); for models without roots.
+    void advance_to(double t_out, std::vector<double>& y);
+
     long steps_taken() const;
 
 private:
