@@ -56,4 +56,4 @@ tribo_test_executable(test_samples
 tribo_test_executable(test_reduced
   SOURCES test_reduced.cpp
   LIBS tribo_reduced GSL::gsl
-  SUITES moment_equations monte_carlo predictor)
+  SUITES moment_equations monte_carlo predictor population)

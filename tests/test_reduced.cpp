@@ -105,3 +105,102 @@ BOOST_AUTO_TEST_CASE(paper_worked_example) {
 }
 
 BOOST_AUTO_TEST_SUITE_END()
+
+#include "reduced/population.h"
+
+#include <limits>
+
+BOOST_AUTO_TEST_SUITE(population)
+
+namespace {
+SpeciesStatistics stats(double r, double wall_rate, std::vector<double> pair_rates) {
+    SpeciesStatistics s;
+    s.radius_m = r;
+    s.residence_s = {0.12, 0.15, 0.18};
+    s.wall_rate_per_s = {wall_rate};
+    s.wall_dA = {5e-9, 1e-8, 3e-8};
+    for (double pr : pair_rates) {
+        s.pair_rate_per_s.push_back({pr});
+        s.pair_dA.push_back({4e-9, 8e-9});
+    }
+    return s;
+}
+charging::ChargeChannel two_species_channel() {
+    charging::ChargeChannel c;
+    c.name = "avg";
+    c.species = {charging::SpeciesCharging{14.0, 8.854e-12 * -1.9e6, 2700.0, -2e-12},
+                 charging::SpeciesCharging{17.0, 8.854e-12 * 3.7e5, 5000.0, 5e-13}};
+    c.pairs = {charging::PairCharging{}, charging::PairCharging{2.6, 8.854e-12 * -2.6e7},
+               charging::PairCharging{2.6, 8.854e-12 * 2.6e7}, charging::PairCharging{}};
+    return c;
+}
+PopulationInput feed(const std::vector<SpeciesStatistics>& sp, int n, double rate) {
+    PopulationInput in;
+    in.species = sp;
+    for (int k = 0; k < n; ++k) {
+        in.feed_species.push_back(k % static_cast<int>(sp.size()));
+        in.feed_time_s.push_back(k / rate);
+    }
+    return in;
+}
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(exchanges_conserve_charge) {
+    // Walls off: exchanges add to one particle what they take from the other, so the total is
+    // kept up to the rounding of the additions (a random walk, bounded at 5 sqrt(N) eps max|q|).
+    const auto in = feed({stats(1.59e-3, 100.0, {8.0, 6.0}), stats(1.59e-3, 90.0, {6.0, 8.0})}, 300, 46.0);
+    const auto ch = two_species_channel();
+    const PopulationResult r = run_population(in, ch, 3, /*walls_charge=*/false);
+    double before = 0.0, after = 0.0;
+    for (std::size_t k = 0; k < in.feed_species.size(); ++k) {
+        before += ch.species[in.feed_species[k]].initial_charge;
+        after += r.exit_charge_C[k];
+    }
+    BOOST_REQUIRE(r.pair_events > 100);
+    BOOST_TEST(std::abs(after - before) <=
+               5.0 * std::sqrt(double(r.pair_events)) * std::numeric_limits<double>::epsilon() * r.max_abs_charge_C);
+}
+
+BOOST_AUTO_TEST_CASE(one_species_with_no_gamma_keeps_its_mean) {
+    // One species, Gamma = 0, walls off, charges of both signs at entry: exchanges only spread
+    // charge towards the mean, which stays where it was (to round-off: 1e-12 relative), while the
+    // spread shrinks.
+    PopulationInput in = feed({stats(1.59e-3, 100.0, {30.0})}, 200, 46.0);
+    double mean0 = 0.0, spread0 = 0.0;
+    for (int k = 0; k < 200; ++k) {
+        in.initial_charge_C.push_back((k % 2 ? 1.0 : -3.0) * 1e-12);
+        mean0 += in.initial_charge_C.back() / 200.0;
+    }
+    for (double q0 : in.initial_charge_C) spread0 = std::max(spread0, std::abs(q0 - mean0));
+    charging::ChargeChannel ch;
+    ch.species = {charging::SpeciesCharging{14.0, -1.7e-5, 2700.0, 0.0}};
+    ch.pairs = {charging::PairCharging{}};
+    const PopulationResult r = run_population(in, ch, 5, false);
+    double mean = 0.0, spread = 0.0;
+    for (double q : r.exit_charge_C) mean += q / r.exit_charge_C.size();
+    for (double q : r.exit_charge_C) spread = std::max(spread, std::abs(q - mean));
+    BOOST_REQUIRE(r.pair_events > 100);
+    BOOST_TEST(mean == mean0, tt::tolerance(1e-12));
+    BOOST_TEST(spread < spread0);
+}
+
+BOOST_AUTO_TEST_CASE(wall_only_limit_matches_the_closed_form) {
+    // No particle events, one residence time T, one dA: the exit charges have the closed-form mean
+    // at t = T (3 standard errors; the clock step 1e-4 s adds a relative O(lambda dt) ~ 1e-2 to
+    // the event count's timing, well inside the statistical bound at this n).
+    SpeciesStatistics s = stats(1.59e-3, 120.0, {});
+    s.residence_s = {0.1};
+    s.wall_dA = {1e-6};
+    const PopulationInput in = feed({s}, 4000, 1000.0);
+    charging::ChargeChannel ch;
+    ch.species = {charging::SpeciesCharging{14.265, 8.8541878128e-12 * -1.88e6, 2700.0, -2e-12}};
+    ch.pairs = {charging::PairCharging{}};
+    const PopulationResult r = run_population(in, ch, 11);
+    const double S = charging::sphere_surface(1.59e-3), q_sat = S * 8.8541878128e-12 * -1.88e6;
+    const double k = 1.0 - std::exp(-14.265 * 1e-6 / S);
+    const double mean = gsl_stats_mean(r.exit_charge_C.data(), 1, r.exit_charge_C.size());
+    const double se = gsl_stats_sd(r.exit_charge_C.data(), 1, r.exit_charge_C.size()) / std::sqrt(4000.0);
+    BOOST_TEST(std::abs(mean - wall_only_mean(-2e-12, q_sat, k, 120.0, 0.1)) <= 3.0 * se);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
