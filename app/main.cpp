@@ -4,6 +4,7 @@
 #include "app/cli_calibrate.h"
 #include "app/cli_dem.h"
 #include "app/cli_paper.h"
+#include "app/cli_reduced.h"
 #include "app/cli_sweep.h"
 #include "app/cli_verify.h"
 #include "app/context.h"
@@ -33,6 +34,7 @@ int main(int argc, char** argv) {
     add_dem_commands(app, ctx, action);
     add_sweep_command(app, ctx, action);
     add_calibrate_command(app, ctx, action);
+    add_reduced_command(app, ctx, action);
     add_bench_commands(app, ctx, action);
     add_paper_command(app, ctx, action);
     try {

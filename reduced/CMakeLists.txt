@@ -4,6 +4,7 @@ add_library(tribo_reduced
   monte_carlo.cpp
   predictor.cpp
   population.cpp
+  dem_statistics.cpp
 )
 target_include_directories(tribo_reduced PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tribo_reduced PUBLIC tribo_verify tribo_charging GSL::gsl)

@@ -55,5 +55,5 @@ tribo_test_executable(test_samples
 
 tribo_test_executable(test_reduced
   SOURCES test_reduced.cpp
-  LIBS tribo_reduced GSL::gsl
-  SUITES moment_equations monte_carlo predictor population)
+  LIBS tribo_reduced tribo_cases GSL::gsl
+  SUITES moment_equations monte_carlo predictor population dem_statistics)

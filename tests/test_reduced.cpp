@@ -204,3 +204,37 @@ BOOST_AUTO_TEST_CASE(wall_only_limit_matches_the_closed_form) {
 }
 
 BOOST_AUTO_TEST_SUITE_END()
+
+#include "cases/input_error.h"
+#include "reduced/dem_statistics.h"
+
+#include <filesystem>
+#include <fstream>
+
+BOOST_AUTO_TEST_SUITE(dem_statistics)
+
+BOOST_AUTO_TEST_CASE(missing_or_malformed_statistics_are_clear_errors) {
+    const cases::DemCase c = cases::load_dem_case(std::string(TRIBO_TEST_CASES_DIR) + "/samples/ssss-ptfe-1.59.toml");
+    const auto dir = std::filesystem::temp_directory_path() / ("tribo-stats-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    try {
+        read_dem_statistics(dir.string(), c);
+        BOOST_FAIL("no files: must throw");
+    } catch (const InputError& e) {
+        BOOST_TEST(std::string(e.what()).find("particles.csv") != std::string::npos);
+    }
+    std::ofstream(dir / "particles.csv") << "id,species,t_insert_s,t_exit_s,residence_s\n0,PTFE-1.59,0,0.1,0.1\n";
+    std::ofstream(dir / "events.csv") << "kind,particle_i,species_i,particle_j,species_j,wall_part,t_start_s,t_end_s,"
+                                         "dA_sum_m2,A_max_m2,impact_speed_m_s,relative_speed_m_s\n"
+                                         "XX,0,PTFE-1.59,-1,-,tube,0.01,0.011,1e-9,1e-9,0.1,0.1\n";
+    try {
+        read_dem_statistics(dir.string(), c);
+        BOOST_FAIL("a bad event kind: must throw");
+    } catch (const InputError& e) {
+        BOOST_TEST(std::string(e.what()).find("events.csv") != std::string::npos);
+        BOOST_TEST(std::string(e.what()).find("XX") != std::string::npos);
+    }
+    std::filesystem::remove_all(dir);
+}
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -1,0 +1,21 @@
+#pragma once
+// The reduced model's inputs read from a DEM result folder (tribo dem --out DIR): residence
+// times and feed order from particles.csv, and from events.csv the wall and particle event rates
+// per second of residence in bins of time since entry, and the dA of every event, per species
+// and partner species. Missing or malformed files are InputErrors naming the file.
+#include "cases/dem_case.h"
+#include "reduced/population.h"
+
+#include <string>
+
+namespace tribo::reduced {
+
+struct DemBulk {
+    std::vector<std::string> channels;  // from the q_exit_<channel>_C columns
+    std::vector<double> bulk_exit_C;    // sum over the particles that left
+};
+
+PopulationInput read_dem_statistics(const std::string& dir, const cases::DemCase& c, double bin_s = 0.02);
+DemBulk read_dem_bulk(const std::string& dir);
+
+}  // namespace tribo::reduced
