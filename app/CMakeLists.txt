@@ -18,6 +18,7 @@ add_library(tribo_app STATIC
   calibrate_tables.cpp
   cli_calibrate.cpp
   cli_reduced.cpp
+  reduced_all.cpp
 )
 target_include_directories(tribo_app PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(Threads REQUIRED)

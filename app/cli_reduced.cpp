@@ -1,6 +1,7 @@
 #include "app/cli_reduced.h"
 
 #include "app/output.h"
+#include "app/reduced_all.h"
 #include "cases/csv_table.h"
 #include "cases/input_error.h"
 #include "dem/charging/charging_setup.h"
@@ -21,17 +22,29 @@ void add_reduced_command(CLI::App& app, const Context& ctx, std::function<void()
         std::string case_file, dem_dir;
         long seed = 1;
         int replicates = 8;
+        bool all = false;
     };
     auto o = std::make_shared<Options>();
     CLI::App* cmd = app.add_subcommand("reduced", "population balance from a DEM run's contact statistics, beside the DEM and the experiment");
-    cmd->add_option("case", o->case_file, "the sample's case file (species, parameters)")->required();
-    cmd->add_option("--dem", o->dem_dir, "the DEM result folder of that case (tribo dem CASE --out DIR)")->required();
+    cmd->add_option("case", o->case_file, "the sample's case file (species, parameters)");
+    cmd->add_option("--dem", o->dem_dir, "the DEM result folder of that case (with --all: the folder of tribo dem --all)")
+        ->required();
+    cmd->add_flag("--all", o->all, "every sample, beside the DEM, and the linear-combination predictor for the mixtures");
     cmd->add_option("--seed", o->seed, "first seed of the Monte Carlo replicates")->capture_default_str();
     cmd->add_option("--replicates", o->replicates, "Monte Carlo replicates (for the standard error)")
         ->capture_default_str()
         ->check(CLI::Range(2, 10000));
     cmd->callback([o, &ctx, &action] {
         action = [o, &ctx] {
+            if (o->all) {
+                const ReducedAllResult r = reduced_all(ctx.cases_dir, o->dem_dir, o->replicates, o->seed);
+                std::cout << print(r.surrogate) << "\n" << print(r.predictor);
+                std::cout << fmt::format("Surrogate: {:.2f} s for {} samples x 3 sets (one replicate each, one thread); "
+                                         "the DEM's recorded wall time for them: {:.1f} s; ratio {:.0f}.\n",
+                                         r.surrogate_wall_s, r.samples, r.dem_wall_s, r.dem_wall_s / r.surrogate_wall_s);
+                return;
+            }
+            if (o->case_file.empty()) throw InputError("command line", "case", "", "give a case file (or --all)");
             const auto t0 = std::chrono::steady_clock::now();
             const cases::DemCase c = cases::load_dem_case(o->case_file);
             if (!c.charging.enabled) throw InputError(c.path, "charging", "", "the case has no [charging] section");
