@@ -69,12 +69,7 @@ Table normal_table(const StepperCollisionInput& c0, double dt) {
 
 Table oblique_table(const StepperCollisionInput& c0, double dt) {
     StepperCollisionInput c = c0;
-    ObliqueImpactInput o;
-    o.pair = c.pair;
-    o.radius_i = c.radius_i, o.mass_i = c.mass_i, o.wall = c.wall, o.radius_j = c.radius_j, o.mass_j = c.mass_j;
-    o.normal_speed = c.normal_speed, o.tangential_speed = c.tangential_speed;
-    o.options = c.options;
-    const ObliqueImpactResult r = cvode_oblique_impact(o);
+    const ObliqueImpactResult r = cvode_oblique_impact(oblique_input(c));
     c.dt = chosen_dt(c, dt);
     const StepperCollisionResult s = verlet_collision(c);
     Table t;

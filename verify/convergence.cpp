@@ -19,7 +19,7 @@ double rel(double value, double reference) {
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 }  // namespace
 
-CollisionReference cvode_reference(const StepperCollisionInput& c) {
+ObliqueImpactInput oblique_input(const StepperCollisionInput& c) {
     ObliqueImpactInput o;
     o.pair = c.pair;
     o.radius_i = c.radius_i, o.mass_i = c.mass_i;
@@ -27,7 +27,11 @@ CollisionReference cvode_reference(const StepperCollisionInput& c) {
     o.normal_speed = c.normal_speed, o.tangential_speed = c.tangential_speed;
     o.options = c.options;
     o.rtol = 1e-12;
-    const ObliqueImpactResult r = cvode_oblique_impact(o);
+    return o;
+}
+
+CollisionReference cvode_reference(const StepperCollisionInput& c) {
+    const ObliqueImpactResult r = cvode_oblique_impact(oblique_input(c));
     return {r.max_overlap_m, r.contact_time_s, r.normal_restitution, r.tangential_restitution, r.rebound_spin_i,
             r.delta_area_m2};
 }

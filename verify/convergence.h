@@ -2,6 +2,7 @@
 // Convergence of the DEM stepper towards CVODE over successive halvings of dt, and the largest
 // dt that keeps the DEM's contact-area change within a tolerance for every phase of the impact
 // relative to the step grid.
+#include "verify/oblique_impact.h"
 #include "verify/verlet_collision.h"
 
 #include <string>
@@ -14,6 +15,9 @@ struct CollisionReference {
     double max_overlap_m, contact_time_s, normal_restitution, tangential_restitution, rebound_spin_i, delta_area_m2;
 };
 CollisionReference cvode_reference(const StepperCollisionInput& collision);
+
+// The same collision as an input of the CVODE oblique model (rtol 1e-12).
+ObliqueImpactInput oblique_input(const StepperCollisionInput& collision);
 
 struct ConvergenceLevel {
     double dt_s;
