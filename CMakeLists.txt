@@ -28,6 +28,7 @@ add_subdirectory(cases)
 add_subdirectory(dem)
 add_subdirectory(verify)
 add_subdirectory(reduced)
+add_subdirectory(plots)
 add_subdirectory(app)
 
 include(CTest)

@@ -32,6 +32,7 @@ tribo_test_executable(test_inputs
 add_dependencies(test_inputs tribo)
 
 add_subdirectory(geometry)
+add_subdirectory(plots)
 
 tribo_test_executable(test_engine
   SOURCES test_engine.cpp

@@ -1,0 +1,24 @@
+#pragma once
+// Text pieces shared by the CSV and the script writers: numbers that read back exactly, and
+// strings quoted for gnuplot, CSV and the shell.
+#include <string>
+
+namespace tribo::plots::detail {
+
+// The shortest text that reads back to the same double ("0.1", "1e-05"); "NaN" for NaN.
+std::string number(double v);
+
+// A gnuplot double-quoted string: backslash and '"' escaped, newline as \n, other control
+// characters as spaces.
+std::string gnuplot_string(const std::string& s);
+
+// A CSV field, always quoted, '"' doubled; newlines become spaces.
+std::string csv_field(const std::string& s);
+
+// One line of a '#' comment: newlines and other control characters become spaces.
+std::string one_line(const std::string& s);
+
+// A single-quoted word for /bin/sh.
+std::string shell_word(const std::string& s);
+
+}  // namespace tribo::plots::detail
