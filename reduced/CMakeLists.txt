@@ -3,7 +3,12 @@ add_library(tribo_reduced
   moments.cpp
   monte_carlo.cpp
   predictor.cpp
+  distribution.cpp
+  population_events.cpp
   population.cpp
+  sample_prediction.cpp
+  parameter_sampling.cpp
+  feed_rate.cpp
   dem_statistics.cpp
 )
 target_include_directories(tribo_reduced PUBLIC ${PROJECT_SOURCE_DIR})

@@ -1,104 +1,97 @@
+// Pass 2 of the population balance (population.h): charge moved for one parameter set.
 #include "reduced/population.h"
 
 #include "dem/charging/transfer.h"
 
-#include <gsl/gsl_randist.h>
-#include <gsl/gsl_rng.h>
-
 #include <algorithm>
 #include <cmath>
-#include <memory>
+#include <limits>
 #include <stdexcept>
 
 namespace tribo::reduced {
 
 namespace {
-double rate_at(const std::vector<double>& rates, double bin_s, double tau) {
-    if (rates.empty()) return 0.0;
-    return rates[std::min(rates.size() - 1, static_cast<std::size_t>(std::max(0.0, tau) / bin_s))];
-}
+// One particle's progress through its own wall events.
+struct ParticleState {
+    double q = 0.0;
+    std::size_t next_wall = 0;   // index into the event arrays
+    std::size_t next_record = 0; // index into the record times
+};
 }  // namespace
 
-PopulationResult run_population(const PopulationInput& in, const charging::ChargeChannel& ch, std::uint64_t seed,
-                                bool walls_charge) {
+PopulationResult replay_population(const PopulationInput& in, const PopulationEvents& ev, const charging::ChargeChannel& ch,
+                                   const PopulationOptions& opt) {
     const std::size_t ns = in.species.size(), n = in.feed_species.size();
-    if (in.feed_time_s.size() != n || ch.species.size() != ns || ch.pairs.size() != ns * ns)
-        throw std::invalid_argument("population: inputs do not match");
-    std::unique_ptr<gsl_rng, void (*)(gsl_rng*)> rng(gsl_rng_alloc(gsl_rng_mt19937), gsl_rng_free);
-    gsl_rng_set(rng.get(), seed);
-
+    if (ch.species.size() != ns || ch.pairs.size() != ns * ns || ev.residence_s.size() != n || ev.wall_begin.size() != n + 1)
+        throw std::invalid_argument("population: inputs, events and parameter set do not match");
+    if (!std::is_sorted(opt.record_tau_s.begin(), opt.record_tau_s.end()))
+        throw std::invalid_argument("population: record times must increase");
     PopulationResult r;
-    r.exit_charge_C.assign(n, 0.0);
-    r.residence_s.assign(n, 0.0);
-    std::vector<double> q(n, 0.0), leave(n, 0.0);
+    r.residence_s = ev.residence_s;
+    r.charge_at_tau_C.assign(opt.record_tau_s.size(), std::vector<double>(n, std::numeric_limits<double>::quiet_NaN()));
+    std::vector<double> surface(ns);
+    for (std::size_t s = 0; s < ns; ++s) surface[s] = charging::sphere_surface(in.species[s].radius_m);
+
+    std::vector<ParticleState> state(n);
     for (std::size_t k = 0; k < n; ++k) {
-        const SpeciesStatistics& s = in.species[in.feed_species[k]];
-        if (s.residence_s.empty()) throw std::invalid_argument("population: a species without residence times");
-        r.residence_s[k] = s.residence_s[gsl_rng_uniform_int(rng.get(), s.residence_s.size())];
-        leave[k] = in.feed_time_s[k] + r.residence_s[k];
-        q[k] = in.initial_charge_C.empty() ? ch.species[in.feed_species[k]].initial_charge : in.initial_charge_C.at(k);
+        state[k].q = in.initial_charge_C.empty() ? ch.species[in.feed_species[k]].initial_charge : in.initial_charge_C.at(k);
+        state[k].next_wall = ev.wall_begin[k];
     }
-    std::vector<std::vector<std::size_t>> inside(ns);  // particles inside, per species
-    std::size_t next = 0;
-    const double t_end = *std::max_element(leave.begin(), leave.end());
-    for (double t = 0.0; t <= t_end + in.dt_s; t += in.dt_s) {
-        while (next < n && in.feed_time_s[next] <= t) inside[in.feed_species[next]].push_back(next), ++next;
-        for (std::size_t s = 0; s < ns; ++s) {
-            auto& list = inside[s];
-            for (std::size_t idx = 0; idx < list.size();) {
-                const std::size_t k = list[idx];
-                if (leave[k] <= t) {
-                    r.exit_charge_C[k] = q[k];
-                    list[idx] = list.back();
-                    list.pop_back();
-                    continue;
-                }
-                ++idx;
+    // Exact relaxation towards q* = S sigma_sat over a summed area increase (Eqs. 13, 16).
+    auto relax = [&](std::size_t k, double dA_sum) {
+        if (!opt.walls_charge || dA_sum == 0.0) return;
+        const int s = in.feed_species[k];
+        state[k].q += charging::wall_transfer(state[k].q, surface[s], ch.species[s].sigma_sat_pw, 0.0, ch.species[s].kappa_pw, dA_sum);
+    };
+    // Bring particle k to time tau since its entry: its wall events up to tau, recording on the way.
+    auto advance = [&](std::size_t k, double tau) {
+        ParticleState& p = state[k];
+        const std::size_t end = ev.wall_begin[k + 1];
+        double pending = 0.0;
+        for (;;) {
+            const double t_wall = p.next_wall < end ? ev.wall_tau_s[p.next_wall] : std::numeric_limits<double>::infinity();
+            const double t_rec = p.next_record < opt.record_tau_s.size() ? opt.record_tau_s[p.next_record]
+                                                                          : std::numeric_limits<double>::infinity();
+            if (t_wall <= t_rec) {
+                if (t_wall > tau) break;
+                pending += ev.wall_dA_m2[p.next_wall++];
+            } else {
+                if (t_rec > tau) break;
+                relax(k, pending);
+                pending = 0.0;
+                r.charge_at_tau_C[p.next_record++][k] = p.q;
             }
         }
-        for (std::size_t s = 0; s < ns; ++s) {
-            const SpeciesStatistics& st = in.species[s];
-            const double Si = charging::sphere_surface(st.radius_m);
-            for (std::size_t idx = 0; idx < inside[s].size(); ++idx) {
-                const std::size_t k = inside[s][idx];
-                const double tau = t - in.feed_time_s[k];
-                // Wall events: the exact relaxation of Eqs. 12, 13, 16.
-                const unsigned nw = gsl_ran_poisson(rng.get(), rate_at(st.wall_rate_per_s, st.bin_s, tau) * in.dt_s);
-                for (unsigned e = 0; e < nw && !st.wall_dA.empty(); ++e) {
-                    ++r.wall_events;
-                    if (!walls_charge) continue;
-                    const double dA = st.wall_dA[gsl_rng_uniform_int(rng.get(), st.wall_dA.size())];
-                    q[k] += charging::wall_transfer(q[k], Si, ch.species[s].sigma_sat_pw, 0.0, ch.species[s].kappa_pw, dA);
-                }
-                // Particle events: species s starts the events with species p >= s (half the rate
-                // for p == s, since both particles of such an event count it), so every particle
-                // meets its partners at the DEM's rates on average.
-                for (std::size_t p = s; p < ns; ++p) {
-                    if (p >= st.pair_rate_per_s.size() || st.pair_dA[p].empty()) continue;
-                    const double lambda = rate_at(st.pair_rate_per_s[p], st.bin_s, tau) * (p == s ? 0.5 : 1.0);
-                    const unsigned np = gsl_ran_poisson(rng.get(), lambda * in.dt_s);
-                    for (unsigned e = 0; e < np; ++e) {
-                        const auto& partners = inside[p];
-                        if (partners.size() < (p == s ? 2u : 1u)) break;
-                        std::size_t j;
-                        do {
-                            j = partners[gsl_rng_uniform_int(rng.get(), partners.size())];
-                        } while (j == k);
-                        const double dA = st.pair_dA[p][gsl_rng_uniform_int(rng.get(), st.pair_dA[p].size())];
-                        const double Sj = charging::sphere_surface(in.species[p].radius_m);
-                        const double kappa = p == s ? ch.species[s].kappa_pp_self : ch.pairs[s * ns + p].kappa_pp;
-                        const double e0g = p == s ? 0.0 : ch.pairs[s * ns + p].eps0_gamma;
-                        const double dq = charging::pair_transfer(q[k], Si, q[j], Sj, e0g, 0.0, kappa, dA);  // Eqs. 14, 17, 18
-                        q[k] += dq;
-                        q[j] -= dq;
-                        ++r.pair_events;
-                    }
-                }
-                r.max_abs_charge_C = std::max(r.max_abs_charge_C, std::abs(q[k]));
-            }
-        }
+        relax(k, pending);
+    };
+
+    for (const PairEvent& e : ev.pairs) {
+        advance(e.i, e.t_s - in.feed_time_s[e.i]);
+        advance(e.j, e.t_s - in.feed_time_s[e.j]);
+        const int a = in.feed_species[e.i], b = in.feed_species[e.j];
+        const double kappa = a == b ? ch.species[a].kappa_pp_self : ch.pairs[a * ns + b].kappa_pp;
+        const double e0g = a == b ? 0.0 : ch.pairs[a * ns + b].eps0_gamma;
+        const double dq = charging::pair_transfer(state[e.i].q, surface[a], state[e.j].q, surface[b], e0g, 0.0, kappa, e.dA_m2);  // Eqs. 14, 17, 18
+        state[e.i].q += dq;
+        state[e.j].q -= dq;
+        r.max_abs_charge_C = std::max({r.max_abs_charge_C, std::abs(state[e.i].q), std::abs(state[e.j].q)});
     }
+    r.exit_charge_C.resize(n);
+    for (std::size_t k = 0; k < n; ++k) {
+        advance(k, ev.residence_s[k]);
+        r.exit_charge_C[k] = state[k].q;
+        r.max_abs_charge_C = std::max(r.max_abs_charge_C, std::abs(state[k].q));
+    }
+    r.wall_events = static_cast<long>(ev.wall_tau_s.size());
+    r.pair_events = static_cast<long>(ev.pairs.size());
     return r;
+}
+
+PopulationResult run_population(const PopulationInput& in, const charging::ChargeChannel& channel, std::uint64_t seed,
+                                bool walls_charge) {
+    PopulationOptions opt;
+    opt.walls_charge = walls_charge;
+    return replay_population(in, generate_population_events(in, seed), channel, opt);
 }
 
 }  // namespace tribo::reduced

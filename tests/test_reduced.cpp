@@ -118,10 +118,10 @@ SpeciesStatistics stats(double r, double wall_rate, std::vector<double> pair_rat
     s.radius_m = r;
     s.residence_s = {0.12, 0.15, 0.18};
     s.wall_rate_per_s = {wall_rate};
-    s.wall_dA = {5e-9, 1e-8, 3e-8};
+    s.wall_dA = EmpiricalDistribution::from_samples({5e-9, 1e-8, 3e-8});
     for (double pr : pair_rates) {
         s.pair_rate_per_s.push_back({pr});
-        s.pair_dA.push_back({4e-9, 8e-9});
+        s.pair_dA.push_back(EmpiricalDistribution::from_samples({4e-9, 8e-9}));
     }
     return s;
 }
@@ -186,11 +186,12 @@ BOOST_AUTO_TEST_CASE(one_species_with_no_gamma_keeps_its_mean) {
 
 BOOST_AUTO_TEST_CASE(wall_only_limit_matches_the_closed_form) {
     // No particle events, one residence time T, one dA: the exit charges have the closed-form mean
-    // at t = T (3 standard errors; the clock step 1e-4 s adds a relative O(lambda dt) ~ 1e-2 to
-    // the event count's timing, well inside the statistical bound at this n).
+    // at t = T (3 standard errors) and the closed-form variance (within 4 standard errors of the
+    // sample variance, se(s^2) = sqrt((m4 - s^4) / n) from the sample's fourth central moment: the
+    // exit charge q* + (q0 - q*)(1-k)^N, N ~ Poisson, is far from normal, so no normal-theory bound).
     SpeciesStatistics s = stats(1.59e-3, 120.0, {});
     s.residence_s = {0.1};
-    s.wall_dA = {1e-6};
+    s.wall_dA = EmpiricalDistribution::from_quantiles({1e-6});
     const PopulationInput in = feed({s}, 4000, 1000.0);
     charging::ChargeChannel ch;
     ch.species = {charging::SpeciesCharging{14.265, 8.8541878128e-12 * -1.88e6, 2700.0, -2e-12}};
@@ -201,6 +202,54 @@ BOOST_AUTO_TEST_CASE(wall_only_limit_matches_the_closed_form) {
     const double mean = gsl_stats_mean(r.exit_charge_C.data(), 1, r.exit_charge_C.size());
     const double se = gsl_stats_sd(r.exit_charge_C.data(), 1, r.exit_charge_C.size()) / std::sqrt(4000.0);
     BOOST_TEST(std::abs(mean - wall_only_mean(-2e-12, q_sat, k, 120.0, 0.1)) <= 3.0 * se);
+    const double var = gsl_stats_variance(r.exit_charge_C.data(), 1, r.exit_charge_C.size());
+    const double var_exact = wall_only_variance(-2e-12, q_sat, k, 120.0, 0.1);
+    double m4 = 0.0;
+    for (double q : r.exit_charge_C) m4 += std::pow(q - mean, 4) / r.exit_charge_C.size();
+    BOOST_TEST(std::abs(var - var_exact) <= 4.0 * std::sqrt((m4 - var * var) / 4000.0));
+}
+
+BOOST_AUTO_TEST_CASE(same_seed_same_charges_and_common_events_across_sets) {
+    // Bit-for-bit reproducible for a seed; and two parameter sets replayed on one event draw see
+    // the same residence times and event counts (common random numbers), so set differences are
+    // not sampling noise.
+    const auto in = feed({stats(1.59e-3, 100.0, {8.0, 6.0}), stats(0.794e-3, 90.0, {6.0, 8.0})}, 300, 46.0);
+    auto ch = two_species_channel();
+    const PopulationResult a = run_population(in, ch, 9), b = run_population(in, ch, 9);
+    BOOST_TEST(a.exit_charge_C == b.exit_charge_C, tt::per_element());
+    const PopulationEvents ev = generate_population_events(in, 9);
+    auto ch2 = ch;
+    for (auto& sp : ch2.species) sp.kappa_pw *= 2.0;
+    const PopulationResult c = replay_population(in, ev, ch), d = replay_population(in, ev, ch2);
+    BOOST_TEST(c.exit_charge_C == a.exit_charge_C, tt::per_element());
+    BOOST_TEST(c.residence_s == d.residence_s, tt::per_element());
+    BOOST_TEST(c.pair_events == d.pair_events);
+    BOOST_TEST(c.exit_charge_C != d.exit_charge_C);
+}
+
+BOOST_AUTO_TEST_CASE(recorded_charges_end_at_the_exit_charge) {
+    // A record point at each particle's own residence time would equal its exit charge; with a
+    // grid, a record at tau <= residence is the charge at tau, and NaN after the exit. Checked
+    // here: the last record before the exit lies between q0 and the exit charge for a wall-only
+    // population (monotone relaxation towards q*, Eq. 16).
+    SpeciesStatistics s = stats(1.59e-3, 120.0, {});
+    const PopulationInput in = feed({s}, 50, 100.0);
+    charging::ChargeChannel ch;
+    ch.species = {charging::SpeciesCharging{14.265, 8.8541878128e-12 * -1.88e6, 2700.0, -2e-12}};
+    ch.pairs = {charging::PairCharging{}};
+    PopulationOptions opt;
+    for (int g = 0; g <= 20; ++g) opt.record_tau_s.push_back(0.01 * g);
+    const PopulationResult r = replay_population(in, generate_population_events(in, 4), ch, opt);
+    for (std::size_t k = 0; k < 50; ++k)
+        for (std::size_t g = 0; g < opt.record_tau_s.size(); ++g) {
+            const double q = r.charge_at_tau_C[g][k];
+            if (opt.record_tau_s[g] > r.residence_s[k]) {
+                BOOST_TEST(std::isnan(q));
+            } else {
+                BOOST_TEST(q <= -2e-12 * (1.0 - 1e-12));   // moving from q0 towards the more negative q*
+                BOOST_TEST(q >= r.exit_charge_C[k] * (1.0 + 1e-12));
+            }
+        }
 }
 
 BOOST_AUTO_TEST_SUITE_END()
@@ -224,15 +273,31 @@ BOOST_AUTO_TEST_CASE(missing_or_malformed_statistics_are_clear_errors) {
         BOOST_TEST(std::string(e.what()).find("particles.csv") != std::string::npos);
     }
     std::ofstream(dir / "particles.csv") << "id,species,t_insert_s,t_exit_s,residence_s\n0,PTFE-1.59,0,0.1,0.1\n";
-    std::ofstream(dir / "events.csv") << "kind,particle_i,species_i,particle_j,species_j,wall_part,t_start_s,t_end_s,"
-                                         "dA_sum_m2,A_max_m2,impact_speed_m_s,relative_speed_m_s\n"
-                                         "XX,0,PTFE-1.59,-1,-,tube,0.01,0.011,1e-9,1e-9,0.1,0.1\n";
     try {
         read_dem_statistics(dir.string(), c);
-        BOOST_FAIL("a bad event kind: must throw");
+        BOOST_FAIL("no contact_stats.csv: must throw");
     } catch (const InputError& e) {
-        BOOST_TEST(std::string(e.what()).find("events.csv") != std::string::npos);
-        BOOST_TEST(std::string(e.what()).find("XX") != std::string::npos);
+        BOOST_TEST(std::string(e.what()).find("contact_stats.csv") != std::string::npos);
+    }
+    std::ofstream(dir / "contact_stats.csv") << "species,partner,t_since_entry_lo_s,t_since_entry_hi_s,exposure_particle_s,"
+                                                "events,rate_per_s\nPTFE-1.59,wall,0.0,0.02,1.0,3,-3.0\n";
+    std::ofstream(dir / "dA_distribution.csv") << "species,partner,events,level,dA_m2\nPTFE-1.59,wall,3,0,1e-9\n";
+    try {
+        read_dem_statistics(dir.string(), c);
+        BOOST_FAIL("a negative rate: must throw");
+    } catch (const InputError& e) {
+        BOOST_TEST(std::string(e.what()).find("contact_stats.csv") != std::string::npos);
+        BOOST_TEST(std::string(e.what()).find("-3.0") != std::string::npos);
+    }
+    std::ofstream(dir / "contact_stats.csv") << "species,partner,t_since_entry_lo_s,t_since_entry_hi_s,exposure_particle_s,"
+                                                "events,rate_per_s\nPTFE-1.59,wall,0.0,0.02,1.0,3,3.0\n";
+    std::ofstream(dir / "dA_distribution.csv") << "species,partner,events,level,dA_m2\nPTFE-2,wall,3,0,1e-9\n";
+    try {
+        read_dem_statistics(dir.string(), c);
+        BOOST_FAIL("an unknown species: must throw");
+    } catch (const InputError& e) {
+        BOOST_TEST(std::string(e.what()).find("dA_distribution.csv") != std::string::npos);
+        BOOST_TEST(std::string(e.what()).find("PTFE-2") != std::string::npos);
     }
     std::filesystem::remove_all(dir);
 }

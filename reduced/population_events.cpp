@@ -1,0 +1,124 @@
+// Pass 1 of the population balance (population.h): every random draw, independent of charge.
+#include "reduced/population.h"
+
+#include <gsl/gsl_randist.h>
+#include <gsl/gsl_rng.h>
+
+#include <algorithm>
+#include <limits>
+#include <memory>
+#include <numeric>
+#include <stdexcept>
+
+namespace tribo::reduced {
+
+namespace {
+using Rng = std::unique_ptr<gsl_rng, void (*)(gsl_rng*)>;
+
+// Event times in [0, T) of a Poisson process whose rate is rates[b] on [b bin, (b+1) bin) (the
+// last rate beyond): per bin a Poisson count, then that many times uniform in the bin, sorted
+// (the order statistics of a Poisson process given its count; exact, and no logarithm per event).
+template <class Emit>
+void poisson_times(gsl_rng* rng, const std::vector<double>& rates, double bin_s, double scale, double T, Emit emit) {
+    if (rates.empty()) return;
+    double times[64];
+    std::vector<double> many;
+    for (std::size_t b = 0; b * bin_s < T; ++b) {
+        const double lambda = scale * rates[std::min(b, rates.size() - 1)];
+        const bool last = b + 1 >= rates.size();
+        const double lo = b * bin_s, hi = last ? T : std::min(T, (b + 1) * bin_s);
+        const unsigned n = lambda > 0.0 ? gsl_ran_poisson(rng, lambda * (hi - lo)) : 0u;
+        double* t = times;
+        if (n > 64) many.resize(n), t = many.data();
+        for (unsigned k = 0; k < n; ++k) t[k] = lo + (hi - lo) * gsl_rng_uniform(rng);
+        std::sort(t, t + n);
+        for (unsigned k = 0; k < n; ++k) emit(t[k]);
+        if (last) break;
+    }
+}
+
+struct Candidate {
+    double t_s;
+    std::uint32_t i;
+    int partner_species;
+    double dA_m2;
+};
+}  // namespace
+
+PopulationEvents generate_population_events(const PopulationInput& in, std::uint64_t seed) {
+    const std::size_t ns = in.species.size(), n = in.feed_species.size();
+    if (in.feed_time_s.size() != n) throw std::invalid_argument("population: feed times and species differ in length");
+    Rng rng(gsl_rng_alloc(gsl_rng_mt19937), gsl_rng_free);
+    gsl_rng_set(rng.get(), seed);
+
+    PopulationEvents ev;
+    ev.residence_s.resize(n);
+    ev.wall_begin.assign(1, 0);
+    std::vector<Candidate> candidates;
+    for (std::size_t k = 0; k < n; ++k) {
+        const int s = in.feed_species[k];
+        if (s < 0 || static_cast<std::size_t>(s) >= ns) throw std::invalid_argument("population: a species index out of range");
+        const SpeciesStatistics& st = in.species[s];
+        if (st.residence_s.empty()) throw std::invalid_argument("population: a species without residence times");
+        const double T = ev.residence_s[k] = st.residence_s[gsl_rng_uniform_int(rng.get(), st.residence_s.size())];
+        if (!st.wall_dA.empty())
+            poisson_times(rng.get(), st.wall_rate_per_s, st.bin_s, 1.0, T, [&](double tau) {
+                ev.wall_tau_s.push_back(tau);
+                ev.wall_dA_m2.push_back(st.wall_dA.quantile(gsl_rng_uniform(rng.get())));
+            });
+        ev.wall_begin.push_back(ev.wall_tau_s.size());
+        // Species s starts the events with species p >= s, at half the rate for p == s (both
+        // particles of such an event count it), so every particle meets partners at the DEM's rates.
+        for (std::size_t p = s; p < ns && p < st.pair_rate_per_s.size(); ++p) {
+            if (p >= st.pair_dA.size() || st.pair_dA[p].empty()) continue;
+            poisson_times(rng.get(), st.pair_rate_per_s[p], st.bin_s, p == std::size_t(s) ? 0.5 : 1.0, T, [&](double tau) {
+                candidates.push_back({in.feed_time_s[k] + tau, static_cast<std::uint32_t>(k), static_cast<int>(p),
+                                      st.pair_dA[p].quantile(gsl_rng_uniform(rng.get()))});
+            });
+        }
+    }
+    std::sort(candidates.begin(), candidates.end(),
+              [](const Candidate& a, const Candidate& b) { return a.t_s < b.t_s || (a.t_s == b.t_s && a.i < b.i); });
+
+    // Sweep entries and exits in time order to know who is inside at each candidate's time.
+    std::vector<std::size_t> by_entry(n), by_exit(n);
+    std::iota(by_entry.begin(), by_entry.end(), 0);
+    std::iota(by_exit.begin(), by_exit.end(), 0);
+    auto leave = [&](std::size_t k) { return in.feed_time_s[k] + ev.residence_s[k]; };
+    std::stable_sort(by_entry.begin(), by_entry.end(), [&](auto a, auto b) { return in.feed_time_s[a] < in.feed_time_s[b]; });
+    std::stable_sort(by_exit.begin(), by_exit.end(), [&](auto a, auto b) { return leave(a) < leave(b); });
+    std::vector<std::vector<std::uint32_t>> inside(ns);
+    std::vector<std::size_t> slot(n, std::numeric_limits<std::size_t>::max());
+    std::size_t next_in = 0, next_out = 0;
+    for (const Candidate& c : candidates) {
+        while (next_in < n && in.feed_time_s[by_entry[next_in]] <= c.t_s) {
+            const std::size_t k = by_entry[next_in++];
+            auto& list = inside[in.feed_species[k]];
+            slot[k] = list.size();
+            list.push_back(static_cast<std::uint32_t>(k));
+        }
+        while (next_out < n && leave(by_exit[next_out]) <= c.t_s) {
+            const std::size_t k = by_exit[next_out++];
+            if (slot[k] == std::numeric_limits<std::size_t>::max()) continue;
+            auto& list = inside[in.feed_species[k]];
+            slot[list.back()] = slot[k];
+            list[slot[k]] = list.back();
+            list.pop_back();
+            slot[k] = std::numeric_limits<std::size_t>::max();
+        }
+        const auto& partners = inside[c.partner_species];
+        const bool self = c.partner_species == in.feed_species[c.i];
+        if (partners.size() < (self ? 2u : 1u)) {
+            ++ev.unmatched_pair_events;
+            continue;
+        }
+        std::uint32_t j;
+        do {
+            j = partners[gsl_rng_uniform_int(rng.get(), partners.size())];
+        } while (j == c.i);
+        ev.pairs.push_back({c.t_s, c.i, j, c.dA_m2});
+    }
+    return ev;
+}
+
+}  // namespace tribo::reduced
