@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <map>
 
 namespace tribo::reduced {
 
@@ -17,80 +18,68 @@ int species_index(const cases::DemCase& c, const std::string& name, const std::s
 }
 }  // namespace
 
-PopulationInput read_dem_statistics(const std::string& dir, const cases::DemCase& c, double bin_s) {
-    const std::string pfile = dir + "/particles.csv", efile = dir + "/events.csv";
+PopulationInput read_dem_statistics(const std::string& dir, const cases::DemCase& c) {
+    const std::string pfile = dir + "/particles.csv", sfile = dir + "/contact_stats.csv",
+                      dfile = dir + "/dA_distribution.csv";
     const cases::CsvTable parts = cases::CsvTable::load(pfile);
-    const cases::CsvTable events = cases::CsvTable::load(efile);
+    const cases::CsvTable stats = cases::CsvTable::load(sfile);
+    const cases::CsvTable dist = cases::CsvTable::load(dfile);
     const std::size_t ns = c.species.size();
     PopulationInput in;
     in.species.resize(ns);
-    std::vector<double> entry(parts.rows(), 0.0), residence(parts.rows(), -1.0);
-    std::vector<int> species(parts.rows(), 0);
-    double longest = 0.0;
-    for (std::size_t k = 0; k < parts.rows(); ++k) {
-        const int id = static_cast<int>(parts.number(k, "id"));
-        if (id < 0 || id >= static_cast<int>(parts.rows())) throw InputError(pfile, "id", std::to_string(id), "out of range");
-        species[id] = species_index(c, parts.text(k, "species"), pfile);
-        entry[id] = parts.number(k, "t_insert_s");
-        if (!parts.text(k, "residence_s").empty()) {
-            residence[id] = parts.number(k, "residence_s");
-            longest = std::max(longest, residence[id]);
-            in.species[species[id]].residence_s.push_back(residence[id]);
-        }
-    }
-    for (std::size_t id = 0; id < parts.rows(); ++id) {
-        in.feed_species.push_back(species[id]);
-        in.feed_time_s.push_back(entry[id]);
-    }
-    const std::size_t bins = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(longest / bin_s)));
-    std::vector<std::vector<double>> exposure(ns, std::vector<double>(bins, 0.0));
-    for (std::size_t id = 0; id < residence.size(); ++id)
-        for (std::size_t b = 0; b < bins && residence[id] > 0; ++b)
-            exposure[species[id]][b] += std::max(0.0, std::min((b + 1) * bin_s, residence[id]) - b * bin_s);
-    std::vector<std::vector<double>> wall_count(ns, std::vector<double>(bins, 0.0));
-    std::vector<std::vector<std::vector<double>>> pair_count(ns, std::vector<std::vector<double>>(ns, std::vector<double>(bins, 0.0)));
     for (std::size_t s = 0; s < ns; ++s) {
         in.species[s].radius_m = c.species[s].radius_m;
-        in.species[s].bin_s = bin_s;
+        in.species[s].pair_rate_per_s.assign(ns, {});
         in.species[s].pair_dA.assign(ns, {});
     }
-    auto bin_of = [&](int id, double t) {
-        return std::min(bins - 1, static_cast<std::size_t>(std::max(0.0, t - entry[id]) / bin_s));
+    // Feed order, entry times and the residence-time sample (particles that left).
+    std::vector<std::pair<double, int>> feed;
+    for (std::size_t k = 0; k < parts.rows(); ++k) {
+        const int s = species_index(c, parts.text(k, "species"), pfile);
+        feed.push_back({parts.number(k, "t_insert_s"), s});
+        if (!parts.text(k, "residence_s").empty()) in.species[s].residence_s.push_back(parts.number(k, "residence_s"));
+    }
+    std::stable_sort(feed.begin(), feed.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (const auto& [t, s] : feed) in.feed_time_s.push_back(t), in.feed_species.push_back(s);
+    // Event rates per bin of time since entry (the all-times rows, t_hi = inf, are skipped).
+    auto partner_index = [&](const std::string& name, const std::string& file) {
+        return name == "wall" ? -1 : species_index(c, name, file);
     };
-    for (std::size_t k = 0; k < events.rows(); ++k) {
-        const std::string kind = events.text(k, "kind");
-        const int i = static_cast<int>(events.number(k, "particle_i"));
-        const double t = events.number(k, "t_start_s"), dA = events.number(k, "dA_sum_m2");
-        if (i < 0 || i >= static_cast<int>(residence.size()))
-            throw InputError(efile, "particle_i", std::to_string(i), "not a particle of " + pfile);
-        if (kind == "PW") {
-            if (residence[i] < 0) continue;
-            wall_count[species[i]][bin_of(i, t)] += 1;
-            in.species[species[i]].wall_dA.push_back(dA);
-        } else if (kind == "PP") {
-            const int j = static_cast<int>(events.number(k, "particle_j"));
-            if (j < 0 || j >= static_cast<int>(residence.size()))
-                throw InputError(efile, "particle_j", std::to_string(j), "not a particle of " + pfile);
-            for (const auto& [a, b] : {std::pair{i, j}, std::pair{j, i}}) {
-                if (residence[a] < 0) continue;
-                pair_count[species[a]][species[b]][bin_of(a, t)] += 1;
-                in.species[species[a]].pair_dA[species[b]].push_back(dA);
-            }
-        } else {
-            throw InputError(efile, "kind", kind, "expected PW or PP");
-        }
-    }
-    for (std::size_t s = 0; s < ns; ++s) {
+    for (std::size_t k = 0; k < stats.rows(); ++k) {
+        if (stats.text(k, "t_since_entry_hi_s") == "inf") continue;
+        const int s = species_index(c, stats.text(k, "species"), sfile);
+        const int p = partner_index(stats.text(k, "partner"), sfile);
+        const double lo = stats.number(k, "t_since_entry_lo_s"), hi = stats.number(k, "t_since_entry_hi_s");
+        const double rate = stats.text(k, "rate_per_s").empty() ? 0.0 : stats.number(k, "rate_per_s");
+        if (!(hi > lo) || rate < 0.0)
+            throw InputError(sfile, "rate_per_s", stats.text(k, "rate_per_s"), "needs hi > lo and a rate >= 0");
         SpeciesStatistics& st = in.species[s];
-        st.wall_rate_per_s.assign(bins, 0.0);
-        st.pair_rate_per_s.assign(ns, std::vector<double>(bins, 0.0));
-        for (std::size_t b = 0; b < bins; ++b) {
-            if (exposure[s][b] <= 0.0) continue;
-            st.wall_rate_per_s[b] = wall_count[s][b] / exposure[s][b];
-            for (std::size_t p = 0; p < ns; ++p) st.pair_rate_per_s[p][b] = pair_count[s][p][b] / exposure[s][b];
-        }
-        if (st.residence_s.empty()) throw InputError(pfile, "residence_s", c.species[s].name, "no particle of this species left");
+        std::vector<double>& rates = p < 0 ? st.wall_rate_per_s : st.pair_rate_per_s[p];
+        const std::size_t bin = static_cast<std::size_t>(std::lround(lo / (hi - lo)));
+        if (rates.empty()) st.bin_s = hi - lo;
+        if (std::abs((hi - lo) - st.bin_s) > 1e-9 || bin != rates.size())
+            throw InputError(sfile, "t_since_entry_lo_s", stats.text(k, "t_since_entry_lo_s"),
+                             "bins must be of one width and in order");
+        rates.push_back(rate);
     }
+    // dA per event: the quantile function per species and partner.
+    std::map<std::pair<int, int>, std::vector<double>> quantiles;
+    for (std::size_t k = 0; k < dist.rows(); ++k) {
+        const int s = species_index(c, dist.text(k, "species"), dfile);
+        const int p = partner_index(dist.text(k, "partner"), dfile);
+        const double dA = dist.number(k, "dA_m2");
+        if (!(dA >= 0.0)) throw InputError(dfile, "dA_m2", dist.text(k, "dA_m2"), "must be >= 0");
+        quantiles[{s, p}].push_back(dA);
+    }
+    for (auto& [key, q] : quantiles) {
+        if (!std::is_sorted(q.begin(), q.end()))
+            throw InputError(dfile, "dA_m2", c.species[key.first].name, "quantiles must not decrease");
+        SpeciesStatistics& st = in.species[key.first];
+        (key.second < 0 ? st.wall_dA : st.pair_dA[key.second]) = EmpiricalDistribution::from_quantiles(std::move(q));
+    }
+    for (std::size_t s = 0; s < ns; ++s)
+        if (in.species[s].residence_s.empty())
+            throw InputError(pfile, "residence_s", c.species[s].name, "no particle of this species left");
     return in;
 }
 

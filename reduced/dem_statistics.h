@@ -1,8 +1,9 @@
 #pragma once
-// The reduced model's inputs read from a DEM result folder (tribo dem --out DIR): residence
-// times and feed order from particles.csv, and from events.csv the wall and particle event rates
-// per second of residence in bins of time since entry, and the dA of every event, per species
-// and partner species. Missing or malformed files are InputErrors naming the file.
+// The reduced model's inputs read from a DEM result folder (tribo dem --out DIR, or the shipped
+// cases/dem-results/): residence times and feed order from particles.csv, the wall and particle
+// event rates per second of residence in bins of time since entry from contact_stats.csv, and
+// the distribution of dA per event from dA_distribution.csv, per species and partner. Missing or
+// malformed files are InputErrors naming the file, the key and the value.
 #include "cases/dem_case.h"
 #include "reduced/population.h"
 
@@ -15,7 +16,7 @@ struct DemBulk {
     std::vector<double> bulk_exit_C;    // sum over the particles that left
 };
 
-PopulationInput read_dem_statistics(const std::string& dir, const cases::DemCase& c, double bin_s = 0.02);
+PopulationInput read_dem_statistics(const std::string& dir, const cases::DemCase& c);
 DemBulk read_dem_bulk(const std::string& dir);
 
 }  // namespace tribo::reduced

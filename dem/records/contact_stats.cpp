@@ -10,30 +10,36 @@
 
 namespace tribo::records {
 
-std::string contact_stats_csv(const run::RunResult& run, const std::vector<engine::ContactEventRecord>& events,
-                              const std::vector<std::string>& names, double bin_s) {
-    const int ns = static_cast<int>(names.size());
-    // Residence of every particle that left; events of particles still inside are left out.
-    std::vector<double> residence(run.particles.size(), -1.0), entry(run.particles.size(), 0.0);
-    std::vector<int> species(run.particles.size(), 0);
+namespace {
+// The dA of every event of the particles that left, per (species, partner) and per bin of time
+// since entry (index `bins`: all times); partner 0 = wall, 1 + s = species s.
+struct EventSamples {
+    std::vector<double> residence, entry;  // per particle id; residence < 0: still inside
+    std::vector<int> species;
+    int bins = 1;
+    std::map<std::pair<int, int>, std::vector<std::vector<double>>> dA;
+};
+
+EventSamples collect(const run::RunResult& run, const std::vector<engine::ContactEventRecord>& events, double bin_s) {
+    EventSamples es;
+    es.residence.assign(run.particles.size(), -1.0);
+    es.entry.assign(run.particles.size(), 0.0);
+    es.species.assign(run.particles.size(), 0);
     double longest = 0.0;
     for (const auto& p : run.particles) {
-        if (p.id < 0 || p.id >= static_cast<int>(residence.size())) continue;
-        species[p.id] = p.species;
-        entry[p.id] = p.t_insert;
-        if (p.t_exit >= 0.0) residence[p.id] = p.t_exit - p.t_insert, longest = std::max(longest, p.t_exit - p.t_insert);
+        if (p.id < 0 || p.id >= static_cast<int>(es.residence.size())) continue;
+        es.species[p.id] = p.species;
+        es.entry[p.id] = p.t_insert;
+        if (p.t_exit >= 0.0) es.residence[p.id] = p.t_exit - p.t_insert, longest = std::max(longest, p.t_exit - p.t_insert);
     }
-    const int bins = std::max(1, static_cast<int>(std::ceil(longest / bin_s)));
-    // partner index: 0 = wall, 1 + s = species s.
-    const int np = ns + 1;
-    std::map<std::pair<int, int>, std::vector<std::vector<double>>> dA;  // (species, partner) -> [bin] samples
+    es.bins = std::max(1, static_cast<int>(std::ceil(longest / bin_s)));
     auto add = [&](int id, int partner, double t_start, double area) {
-        if (id < 0 || id >= static_cast<int>(residence.size()) || residence[id] < 0.0) return;
-        auto& v = dA[{species[id], partner}];
-        if (v.empty()) v.resize(bins + 1);
-        const int b = std::min(bins - 1, static_cast<int>((t_start - entry[id]) / bin_s));
+        if (id < 0 || id >= static_cast<int>(es.residence.size()) || es.residence[id] < 0.0) return;
+        auto& v = es.dA[{es.species[id], partner}];
+        if (v.empty()) v.resize(es.bins + 1);
+        const int b = std::min(es.bins - 1, static_cast<int>((t_start - es.entry[id]) / bin_s));
         v[std::max(0, b)].push_back(area);
-        v[bins].push_back(area);  // all times
+        v[es.bins].push_back(area);  // all times
     };
     for (const auto& e : events) {
         if (e.wall) {
@@ -43,6 +49,19 @@ std::string contact_stats_csv(const run::RunResult& run, const std::vector<engin
             add(e.particle_j, 1 + e.species_i, e.t_start_s, e.area_sum_m2);
         }
     }
+    return es;
+}
+}  // namespace
+
+std::string contact_stats_csv(const run::RunResult& run, const std::vector<engine::ContactEventRecord>& events,
+                              const std::vector<std::string>& names, double bin_s) {
+    const int ns = static_cast<int>(names.size());
+    const int np = ns + 1;
+    EventSamples es = collect(run, events, bin_s);
+    const int bins = es.bins;
+    const auto& residence = es.residence;
+    const auto& species = es.species;
+    auto& dA = es.dA;
     // Exposure: particle-seconds spent at each time since entry, per species.
     std::vector<std::vector<double>> exposure(ns, std::vector<double>(bins + 1, 0.0));
     for (std::size_t id = 0; id < residence.size(); ++id) {
@@ -74,6 +93,31 @@ std::string contact_stats_csv(const run::RunResult& run, const std::vector<engin
                                  q(0.95));
             }
         }
+    return s;
+}
+
+}  // namespace tribo::records
+
+namespace tribo::records {
+
+std::string dA_distribution_csv(const run::RunResult& run, const std::vector<engine::ContactEventRecord>& events,
+                                const std::vector<std::string>& names, int levels) {
+    EventSamples es = collect(run, events, 1.0);
+    std::string s = fmt::format("# dA per contact event over all times, per species and partner (particles that left), as the\n"
+                                "# quantile function at {} evenly spaced levels (GSL quantiles of the sorted sample); SI units\n"
+                                "species,partner,events,level,dA_m2\n",
+                                levels);
+    for (auto& [key, samples] : es.dA) {
+        std::vector<double>& v = samples[es.bins];
+        if (v.empty()) continue;
+        std::sort(v.begin(), v.end());
+        const std::string partner = key.second == 0 ? "wall" : names[key.second - 1];
+        for (int k = 0; k < levels; ++k) {
+            const double level = double(k) / (levels - 1);
+            s += fmt::format("{},{},{},{:.2f},{:.6e}\n", names[key.first], partner, v.size(), level,
+                             gsl_stats_quantile_from_sorted_data(v.data(), 1, v.size(), level));
+        }
+    }
     return s;
 }
 

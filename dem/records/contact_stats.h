@@ -22,4 +22,9 @@ public:
 std::string contact_stats_csv(const run::RunResult& run, const std::vector<engine::ContactEventRecord>& events,
                               const std::vector<std::string>& species_names, double bin_s = 0.02);
 
+// The distribution of dA per event over all times, per species and partner, as its quantile
+// function at `levels` evenly spaced levels (dA_distribution.csv; the reduced model draws from it).
+std::string dA_distribution_csv(const run::RunResult& run, const std::vector<engine::ContactEventRecord>& events,
+                                const std::vector<std::string>& species_names, int levels = 101);
+
 }  // namespace tribo::records
