@@ -4,11 +4,8 @@
 #include "app/reduced_all.h"
 #include "cases/csv_table.h"
 #include "cases/input_error.h"
-#include "dem/charging/charging_setup.h"
-#include "reduced/dem_statistics.h"
 
 #include <fmt/format.h>
-#include <gsl/gsl_statistics_double.h>
 
 #include <chrono>
 #include <cmath>
@@ -17,75 +14,106 @@
 
 namespace tribo::app {
 
+namespace {
+struct Options {
+    std::string case_file, out;
+    ReducedAllOptions r;
+    bool all = false;
+};
+
+std::string resolved(const Options& o, const Context& ctx) {
+    return fmt::format("# resolved configuration of this result\nprogram = \"tribo\"\nversion = \"{}\"\ncommand_line = \"{}\"\n"
+                       "dem = \"{}\"\nseed = {}\nreplicates = {}\ninterval_draws = {}\ngrid_points = {}\n",
+                       TRIBO_VERSION, ctx.command_line, o.r.dem_dir, o.r.seed, o.r.replicates, o.r.interval_draws, o.r.grid_points);
+}
+
+Table sample_table(const SampleSurrogate& s, int replicates) {
+    Table t;
+    t.title = fmt::format("Bulk charge at the exit of {}: population balance ({} replicates, +- standard error) beside the "
+                          "DEM run in {} and the experiment",
+                          s.c.name, replicates, s.dem_dir);
+    t.text.header = {"set", "population balance [C]", "DEM [C]", "difference / SE", "experiment [C]"};
+    t.csv.columns = {"set", "population_mean_C", "population_se_C", "dem_C"};
+    const std::string e = s.experiment.has ? fmt::format("{:.3e} +- {:.2e}", s.experiment.value_C, s.experiment.ci95_C) : "not published";
+    for (std::size_t k = 0; k < s.prediction.sets.size(); ++k) {
+        const auto& set = s.prediction.sets[k];
+        double dem_value = std::nan("");
+        for (std::size_t c = 0; c < s.dem.channels.size(); ++c)
+            if (s.dem.channels[c] == set.channel) dem_value = s.dem.bulk_exit_C[c];
+        t.text.rows.push_back({set.channel, sci(set.bulk_mean_C, 4) + " +- " + sci(set.bulk_se_C, 2), sci(dem_value, 4),
+                               set.bulk_se_C > 0 ? fixed((set.bulk_mean_C - dem_value) / set.bulk_se_C, 1) : "-", e});
+        t.csv.rows.push_back({set.channel, fmt::format("{:.6e}", set.bulk_mean_C), fmt::format("{:.6e}", set.bulk_se_C),
+                              fmt::format("{:.6e}", dem_value)});
+    }
+    if (s.interval.draws > 0)
+        t.notes.push_back(fmt::format("95% prediction interval with the parameters drawn within their confidence intervals "
+                                      "({} draws): [{}, {}] C, median {} C.",
+                                      s.interval.draws, sci(s.interval.low_C, 3), sci(s.interval.high_C, 3), sci(s.interval.median_C, 3)));
+    for (std::size_t sp = 0; sp < s.c.species.size(); ++sp) {
+        const auto& avg = s.prediction.sets[s.prediction.sets.size() / 2];
+        const auto& q = avg.exit_quantile_C[sp];
+        t.notes.push_back(fmt::format("{} exit charge ({} set): mean {} C; 5/25/50/75/95% quantiles {} / {} / {} / {} / {} C.",
+                                      s.c.species[sp].name, avg.channel, sci(avg.exit_mean_C[sp], 3), sci(q[0], 3), sci(q[1], 3),
+                                      sci(q[2], 3), sci(q[3], 3), sci(q[4], 3)));
+    }
+    return t;
+}
+}  // namespace
+
 void add_reduced_command(CLI::App& app, const Context& ctx, std::function<void()>& action) {
-    struct Options {
-        std::string case_file, dem_dir;
-        long seed = 1;
-        int replicates = 8;
-        bool all = false;
-    };
     auto o = std::make_shared<Options>();
     CLI::App* cmd = app.add_subcommand("reduced", "population balance from a DEM run's contact statistics, beside the DEM and the experiment");
     cmd->add_option("case", o->case_file, "the sample's case file (species, parameters)");
-    cmd->add_option("--dem", o->dem_dir, "the DEM result folder of that case (with --all: the folder of tribo dem --all)")
+    cmd->add_option("--dem", o->r.dem_dir, "the DEM result folder of that case (with --all: the folder of tribo dem --all, "
+                                           "e.g. cases/dem-results/samples)")
         ->required();
     cmd->add_flag("--all", o->all, "every sample, beside the DEM, and the linear-combination predictor for the mixtures");
-    cmd->add_option("--seed", o->seed, "first seed of the Monte Carlo replicates")->capture_default_str();
-    cmd->add_option("--replicates", o->replicates, "Monte Carlo replicates (for the standard error)")
+    cmd->add_option("--out", o->out, "result folder for the CSVs (bulk, bands, intervals) and the resolved configuration");
+    cmd->add_option("--seed", o->r.seed, "first seed of the Monte Carlo replicates")->capture_default_str();
+    cmd->add_option("--replicates", o->r.replicates, "Monte Carlo replicates (for the standard error)")
         ->capture_default_str()
         ->check(CLI::Range(2, 10000));
+    cmd->add_option("--interval-draws", o->r.interval_draws, "parameter draws of the prediction interval (0: none)")
+        ->capture_default_str()
+        ->check(CLI::Range(0, 100000));
     cmd->callback([o, &ctx, &action] {
         action = [o, &ctx] {
+            o->r.cases_dir = ctx.cases_dir;
+            std::unique_ptr<StagedDirectory> dir;
+            if (!o->out.empty()) dir = std::make_unique<StagedDirectory>(o->out);
             if (o->all) {
-                const ReducedAllResult r = reduced_all(ctx.cases_dir, o->dem_dir, o->replicates, o->seed);
-                std::cout << print(r.surrogate) << "\n" << print(r.predictor);
-                std::cout << fmt::format("Surrogate: {:.2f} s for {} samples x 3 sets (one replicate each, one thread); "
+                const ReducedAllResult r = reduced_all(o->r);
+                std::cout << print(r.surrogate) << "\n" << print(r.interval) << "\n" << print(r.assumptions) << "\n" << print(r.predictor);
+                std::cout << fmt::format("Surrogate: {:.3f} s for {} samples x 3 sets (one replicate each, one thread); "
                                          "the DEM's recorded wall time for them: {:.1f} s; ratio {:.0f}.\n",
-                                         r.surrogate_wall_s, r.samples, r.dem_wall_s, r.dem_wall_s / r.surrogate_wall_s);
-                return;
-            }
-            if (o->case_file.empty()) throw InputError("command line", "case", "", "give a case file (or --all)");
-            const auto t0 = std::chrono::steady_clock::now();
-            const cases::DemCase c = cases::load_dem_case(o->case_file);
-            if (!c.charging.enabled) throw InputError(c.path, "charging", "", "the case has no [charging] section");
-            const auto channels = charging::load_channels(c);
-            const reduced::PopulationInput in = reduced::read_dem_statistics(o->dem_dir, c);
-            const reduced::DemBulk dem = reduced::read_dem_bulk(o->dem_dir);
-            const cases::CsvTable exp = cases::CsvTable::load(ctx.cases_dir + "/paper/experiments.csv");
-            std::string experiment = "not published";
-            for (std::size_t k = 0; k < exp.rows(); ++k)
-                if (exp.text(k, "case_id") == c.name && exp.text(k, "condition") == (c.charger.baffle ? "baffle" : "no-baffle"))
-                    experiment = fmt::format("{:.3e} +- {:.2e}", exp.number(k, "bulk_charge_C"), exp.number(k, "ci95_C"));
-            Table t;
-            t.title = fmt::format("Bulk charge at the exit of {}: population balance ({} replicates, +- standard error) "
-                                  "beside the DEM run in {} and the experiment",
-                                  c.name, o->replicates, o->dem_dir);
-            t.text.header = {"set", "population balance [C]", "DEM [C]", "difference / SE", "experiment [C]"};
-            t.csv.columns = {"set", "population_mean_C", "population_se_C", "dem_C"};
-            for (const auto& ch : channels) {
-                std::vector<double> bulk;
-                for (int r = 0; r < o->replicates; ++r) {
-                    const auto res = reduced::run_population(in, ch, static_cast<std::uint64_t>(o->seed + r));
-                    double sum = 0.0;
-                    for (double q : res.exit_charge_C) sum += q;
-                    bulk.push_back(sum);
+                                         r.surrogate_wall_s, r.samples.size(), r.dem_wall_s, r.dem_wall_s / r.surrogate_wall_s);
+                if (dir) {
+                    dir->write("surrogate.csv", r.surrogate.csv.str());
+                    dir->write("interval.csv", r.interval.csv.str());
+                    dir->write("assumptions.csv", r.assumptions.csv.str());
+                    dir->write("predictor.csv", r.predictor.csv.str());
+                    for (const auto& s : r.samples) dir->write("bands-" + s.c.name + ".csv", bands_csv(s).str());
                 }
-                const double mean = gsl_stats_mean(bulk.data(), 1, bulk.size());
-                const double se = gsl_stats_sd(bulk.data(), 1, bulk.size()) / std::sqrt(double(bulk.size()));
-                double dem_value = std::nan("");
-                for (std::size_t k = 0; k < dem.channels.size(); ++k)
-                    if (dem.channels[k] == ch.name) dem_value = dem.bulk_exit_C[k];
-                t.text.rows.push_back({ch.name, sci(mean, 4) + " +- " + sci(se, 2), sci(dem_value, 4),
-                                       se > 0 ? fixed((mean - dem_value) / se, 1) : "-", experiment});
-                t.csv.rows.push_back({ch.name, fmt::format("{:.6e}", mean), fmt::format("{:.6e}", se),
-                                      fmt::format("{:.6e}", dem_value)});
+            } else {
+                if (o->case_file.empty()) throw InputError("command line", "case", "", "give a case file (or --all)");
+                const auto t0 = std::chrono::steady_clock::now();
+                const cases::CsvTable exp = cases::CsvTable::load(ctx.cases_dir + "/paper/experiments.csv");
+                const SampleSurrogate s = reduce_sample(cases::load_dem_case(o->case_file), o->r.dem_dir, exp, o->r);
+                Table t = sample_table(s, o->r.replicates);
+                t.notes.push_back(fmt::format("Wall time {:.3f} s (reading, {} replicates of 3 sets, {} interval draws).",
+                                              std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
+                                              o->r.replicates, o->r.interval_draws));
+                std::cout << print(t);
+                if (dir) {
+                    dir->write("bulk.csv", t.csv.str());
+                    dir->write("bands.csv", bands_csv(s).str());
+                }
             }
-            const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-            t.notes.push_back(fmt::format("Wall time {:.2f} s for {} channels x {} replicates. The population balance draws "
-                                          "residence times, event rates (per bin of time since entry) and dA from this "
-                                          "DEM run; its partners are the particles inside at that moment.",
-                                          wall, channels.size(), o->replicates));
-            std::cout << print(t);
+            if (dir) {
+                dir->write("run.toml", resolved(*o, ctx));
+                dir->commit();
+                std::cout << "wrote " << dir->final_path().string() << "\n";
+            }
         };
     });
 }

@@ -3,8 +3,6 @@
 #include "cases/csv_table.h"
 #include "cases/input_error.h"
 #include "dem/charging/charging_setup.h"
-#include "reduced/dem_statistics.h"
-#include "reduced/predictor.h"
 
 #include <fmt/format.h>
 #include <gsl/gsl_statistics_double.h>
@@ -20,78 +18,184 @@ namespace tribo::app {
 namespace fs = std::filesystem;
 
 namespace {
-struct Experiment {
-    bool has = false;
-    double value = 0.0, ci = 0.0;
-};
-Experiment experiment_of(const cases::CsvTable& exp, const std::string& id) {
-    Experiment e;
-    for (std::size_t k = 0; k < exp.rows(); ++k)
-        if (exp.text(k, "case_id") == id && exp.text(k, "condition") == "baffle")
-            e = {true, exp.number(k, "bulk_charge_C"), exp.number(k, "ci95_C")};
-    return e;
-}
 double summary_value(const std::string& dir, const std::string& key) {
     const cases::CsvTable t = cases::CsvTable::load(dir + "/summary.csv");
     for (std::size_t k = 0; k < t.rows(); ++k)
         if (t.text(k, "key") == key) return t.number(k, "value");
     throw InputError(dir + "/summary.csv", key, "", "missing");
 }
-}  // namespace
 
-ReducedAllResult reduced_all(const std::string& cases_dir, const std::string& dem_dir, int replicates, long seed) {
-    const cases::CsvTable exp = cases::CsvTable::load(cases_dir + "/paper/experiments.csv");
+std::vector<std::string> case_files(const fs::path& dir) {
     std::vector<std::string> files;
-    for (const auto& f : fs::directory_iterator(fs::path(cases_dir) / "samples"))
+    for (const auto& f : fs::directory_iterator(dir))
         if (f.path().extension() == ".toml") files.push_back(f.path().string());
     std::sort(files.begin(), files.end());
-    ReducedAllResult out;
-    Table& t = out.surrogate;
-    t.title = fmt::format("Population balance (mean +- SE over {} seeds) against the DEM, bulk charge at the exit [C]", replicates);
-    t.text.header = {"sample", "set", "population [C]", "DEM [C]", "(pop - DEM)/SE", "experiment [C]"};
-    t.csv.columns = {"sample", "set", "population_mean_C", "population_se_C", "dem_C"};
-    // Per-particle charge change of each single species, single size sample (for the predictor).
-    std::map<std::pair<std::string, double>, std::array<double, 3>> change;
-    int beyond = 0, rows = 0;
-    for (const std::string& f : files) {
-        const cases::DemCase c = cases::load_dem_case(f);
-        const std::string dir = dem_dir + "/" + c.name + "-baffle";
-        const auto channels = charging::load_channels(c);
-        const reduced::PopulationInput in = reduced::read_dem_statistics(dir, c);
-        const reduced::DemBulk dem = reduced::read_dem_bulk(dir);
-        const Experiment e = experiment_of(exp, c.name);
-        out.dem_wall_s += summary_value(dir, "wall_time_s");
-        ++out.samples;
-        const auto t0 = std::chrono::steady_clock::now();
-        for (std::size_t ch = 0; ch < channels.size(); ++ch) {
-            std::vector<double> bulk;
-            for (int r = 0; r < replicates; ++r) {
-                double sum = 0.0;
-                for (double q : reduced::run_population(in, channels[ch], static_cast<std::uint64_t>(seed + r)).exit_charge_C) sum += q;
-                bulk.push_back(sum);
-            }
-            const double mean = gsl_stats_mean(bulk.data(), 1, bulk.size());
-            const double se = gsl_stats_sd(bulk.data(), 1, bulk.size()) / std::sqrt(double(bulk.size()));
-            const double d = dem.bulk_exit_C.at(ch);
-            const double z = se > 0 ? (mean - d) / se : 0.0;
-            beyond += std::abs(z) > 3.0;
-            ++rows;
-            t.text.rows.push_back({c.name, channels[ch].name, sci(mean, 3) + " +- " + sci(se, 1), sci(d, 3), fixed(z, 1),
-                                   e.has ? sci(e.value, 3) + " +- " + sci(e.ci, 1) : "not published"});
-            t.csv.rows.push_back({c.name, channels[ch].name, fmt::format("{:.6e}", mean), fmt::format("{:.6e}", se),
-                                  fmt::format("{:.6e}", d)});
-            if (c.species.size() == 1) {
-                const auto& s = c.species[0];
-                change[{s.material, s.radius_m}][ch] = d / s.count - channels[ch].species[0].initial_charge;
+    return files;
+}
+
+void mean_cv(const std::vector<double>& v, double& mean, double& cv) {
+    mean = v.empty() ? 0.0 : gsl_stats_mean(v.data(), 1, v.size());
+    cv = v.size() > 1 && mean != 0.0 ? gsl_stats_sd(v.data(), 1, v.size()) / mean : 0.0;
+}
+
+std::string range_text(double lo, double hi) { return "[" + sci(std::min(lo, hi), 3) + ", " + sci(std::max(lo, hi), 3) + "]"; }
+}  // namespace
+
+SampleSurrogate reduce_sample(const cases::DemCase& c, const std::string& dir, const cases::CsvTable& experiments,
+                              const ReducedAllOptions& o) {
+    if (!c.charging.enabled) throw InputError(c.path, "charging", "", "the case has no [charging] section");
+    SampleSurrogate s;
+    s.c = c;
+    s.dem_dir = dir;
+    const auto channels = charging::load_channels(c);
+    s.input = reduced::read_dem_statistics(dir, c);
+    s.dem = reduced::read_dem_bulk(dir);
+    s.experiment = find_experiment(experiments, c.name, c.charger.baffle ? "baffle" : "no-baffle");
+    s.dem_wall_s = summary_value(dir, "wall_time_s");
+    reduced::PredictionOptions po;
+    po.replicates = o.replicates;
+    po.seed = static_cast<std::uint64_t>(o.seed);
+    po.record_tau_s = reduced::residence_grid(s.input, o.grid_points);
+    s.prediction = reduced::predict_sample(s.input, channels, po);
+    if (o.interval_draws > 0 && channels.size() == 3)
+        s.interval = reduced::prediction_interval(s.input, channels, o.interval_draws, static_cast<std::uint64_t>(o.seed) + 7919);
+
+    // The DEM's particles (exit charges per channel, wall dA) and the surrogate's wall dA per particle.
+    const cases::CsvTable parts = cases::CsvTable::load(dir + "/particles.csv");
+    std::vector<double> dem_pw;
+    for (std::size_t k = 0; k < parts.rows(); ++k) {
+        if (parts.text(k, "residence_s").empty()) continue;
+        DemParticle p;
+        for (std::size_t q = 0; q < c.species.size(); ++q)
+            if (c.species[q].name == parts.text(k, "species")) p.species = static_cast<int>(q);
+        p.residence_s = parts.number(k, "residence_s");
+        for (const auto& ch : s.dem.channels) p.exit_C.push_back(parts.number(k, "q_exit_" + ch + "_C"));
+        s.dem_particles.push_back(p);
+        dem_pw.push_back(parts.number(k, "dA_pw_m2"));
+    }
+    const reduced::PopulationEvents ev = reduced::generate_population_events(s.input, po.seed);
+    std::vector<double> pop_pw(s.input.feed_species.size(), 0.0);
+    for (std::size_t k = 0; k < pop_pw.size(); ++k)
+        for (std::size_t e = ev.wall_begin[k]; e < ev.wall_begin[k + 1]; ++e) pop_pw[k] += ev.wall_dA_m2[e];
+    mean_cv(dem_pw, s.dem_pw_dA_mean, s.dem_pw_dA_cv);
+    mean_cv(pop_pw, s.pop_pw_dA_mean, s.pop_pw_dA_cv);
+    return s;
+}
+
+CsvTable bands_csv(const SampleSurrogate& s) {
+    CsvTable t;
+    t.comment = fmt::format("population balance of {}: charge versus time since entry per species and parameter set, "
+                            "over the particles still inside ({} replicates pooled); SI units",
+                            s.c.name, s.prediction.sets.empty() ? 0 : s.prediction.sets[0].bulk_C.size());
+    t.columns = {"species", "set", "tau_s", "particles", "mean_C", "q05_C", "q25_C", "q50_C", "q75_C", "q95_C"};
+    for (const auto& set : s.prediction.sets)
+        for (std::size_t sp = 0; sp < set.bands.size(); ++sp) {
+            const auto& b = set.bands[sp];
+            for (std::size_t g = 0; g < b.tau_s.size(); ++g) {
+                if (b.count[g] == 0) continue;
+                std::vector<std::string> row = {s.c.species[sp].name, set.channel, fmt::format("{:.6e}", b.tau_s[g]),
+                                                std::to_string(b.count[g]), fmt::format("{:.6e}", b.mean_C[g])};
+                for (double q : b.quantile_C[g]) row.push_back(fmt::format("{:.6e}", q));
+                t.rows.push_back(row);
             }
         }
-        out.surrogate_wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / replicates;
+    return t;
+}
+
+ReducedAllResult reduced_all(const ReducedAllOptions& o) {
+    const cases::CsvTable exp = cases::CsvTable::load(o.cases_dir + "/paper/experiments.csv");
+    const std::vector<std::string> files = case_files(fs::path(o.cases_dir) / "samples");
+    ReducedAllResult out;
+    Table& t = out.surrogate;
+    t.title = fmt::format("Population balance (mean +- SE over {} seeds) against the DEM, bulk charge at the exit [C]", o.replicates);
+    t.text.header = {"sample", "set", "population [C]", "DEM [C]", "(pop - DEM)/SE", "experiment [C]"};
+    t.csv.columns = {"sample", "set", "population_mean_C", "population_se_C", "dem_C", "experiment_C", "experiment_ci95_C"};
+    Table& iv = out.interval;
+    iv.title = "Prediction interval of the population balance with the parameters drawn within their 95% confidence intervals";
+    iv.text.header = {"sample", "min-max corners [C]", "95% prediction interval [C]", "median [C]", "experiment [C]", "avg inside"};
+    iv.csv.columns = {"sample", "interval_low_C", "interval_median_C", "interval_high_C", "draws"};
+    Table& as = out.assumptions;
+    as.title = "Assumption check: particle-wall dA summed over a particle's residence, DEM against the surrogate";
+    as.text.header = {"sample", "DEM mean [m^2]", "surrogate mean [m^2]", "ratio", "DEM CV", "surrogate CV", "CV ratio"};
+    as.csv.columns = {"sample", "dem_mean_m2", "population_mean_m2", "dem_cv", "population_cv"};
+    // Per-particle charge change of each single-species, single-size sample (for the predictor).
+    std::map<std::pair<std::string, double>, std::array<double, 3>> change;
+    std::string worst;
+    double worst_z = 0.0;
+    for (const std::string& f : files) {
+        const cases::DemCase c = cases::load_dem_case(f);
+        const std::string dir = o.dem_dir + "/" + c.name + "-baffle";
+        SampleSurrogate s = reduce_sample(c, dir, exp, o);
+        // Timing: one replicate of three sets (what the benchmark measures is in `tribo bench reduced`).
+        const auto t0 = std::chrono::steady_clock::now();
+        {
+            reduced::PredictionOptions po;
+            po.replicates = 1;
+            po.seed = static_cast<std::uint64_t>(o.seed);
+            (void)reduced::predict_sample(s.input, charging::load_channels(c), po);
+        }
+        out.surrogate_wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        out.dem_wall_s += s.dem_wall_s;
+        const Experiment& e = s.experiment;
+        const std::string e_text = e.has ? sci(e.value_C, 3) + " +- " + sci(e.ci95_C, 1) : "not published";
+        for (std::size_t ch = 0; ch < s.prediction.sets.size(); ++ch) {
+            const auto& set = s.prediction.sets[ch];
+            const double d = s.dem.bulk_exit_C.at(ch);
+            const double z = set.bulk_se_C > 0 ? (set.bulk_mean_C - d) / set.bulk_se_C : 0.0;
+            out.rows_beyond_3se += std::abs(z) > 3.0;
+            out.rows_smaller += std::abs(set.bulk_mean_C) < std::abs(d);
+            ++out.rows;
+            if (std::abs(z) > std::abs(worst_z)) worst_z = z, worst = c.name + " " + set.channel;
+            t.text.rows.push_back({c.name, set.channel, sci(set.bulk_mean_C, 3) + " +- " + sci(set.bulk_se_C, 1), sci(d, 3),
+                                   fixed(z, 1), e_text});
+            t.csv.rows.push_back({c.name, set.channel, fmt::format("{:.6e}", set.bulk_mean_C), fmt::format("{:.6e}", set.bulk_se_C),
+                                  fmt::format("{:.6e}", d), e.has ? fmt::format("{:.6e}", e.value_C) : "",
+                                  e.has ? fmt::format("{:.6e}", e.ci95_C) : ""});
+            if (c.species.size() == 1) {
+                const auto& sp = c.species[0];
+                change[{sp.material, sp.radius_m}][ch] = d / sp.count - sp.initial_charge_C;
+            }
+        }
+        if (s.interval.draws > 0) {
+            const auto& sets = s.prediction.sets;
+            const bool in = e.inside(s.interval.low_C, s.interval.high_C);
+            if (e.has) ++out.interval_with_experiment, out.interval_inside += in;
+            iv.text.rows.push_back({c.name, range_text(sets.front().bulk_mean_C, sets.back().bulk_mean_C),
+                                    range_text(s.interval.low_C, s.interval.high_C), sci(s.interval.median_C, 3), e_text,
+                                    e.has ? (in ? "yes" : "no") : "-"});
+            iv.csv.rows.push_back({c.name, fmt::format("{:.6e}", s.interval.low_C), fmt::format("{:.6e}", s.interval.median_C),
+                                   fmt::format("{:.6e}", s.interval.high_C), std::to_string(s.interval.draws)});
+        }
+        as.text.rows.push_back({c.name, sci(s.dem_pw_dA_mean, 3), sci(s.pop_pw_dA_mean, 3), fixed(s.pop_pw_dA_mean / s.dem_pw_dA_mean, 3),
+                                fixed(s.dem_pw_dA_cv, 2), fixed(s.pop_pw_dA_cv, 2), fixed(s.pop_pw_dA_cv / s.dem_pw_dA_cv, 2)});
+        as.csv.rows.push_back({c.name, fmt::format("{:.6e}", s.dem_pw_dA_mean), fmt::format("{:.6e}", s.pop_pw_dA_mean),
+                               fmt::format("{:.4f}", s.dem_pw_dA_cv), fmt::format("{:.4f}", s.pop_pw_dA_cv)});
+        out.samples.push_back(std::move(s));
     }
-    t.notes.push_back(fmt::format("{} of {} sample/set rows differ from the DEM by more than 3 standard errors. The "
-                                  "population balance takes the DEM's rates per bin of time since entry and picks partners "
-                                  "among co-resident particles; it does not carry the near field, which the DEM includes "
-                                  "(its effect on the bulk charge is below 0.1%).",
-                                  beyond, rows));
+    t.notes.push_back(fmt::format(
+        "{} of {} sample/set rows differ from the DEM by more than 3 standard errors (largest: {}, {:+.1f} SE). The SE is the "
+        "surrogate's own Monte Carlo error; the DEM value is one run, so the yardstick is generous to neither side.",
+        out.rows_beyond_3se, out.rows, worst, worst_z));
+    t.notes.push_back("The surrogate takes the DEM's rates per bin of time since entry, draws dA from the DEM's pooled "
+                      "distribution per kind of event, and picks partners at random among co-resident particles. It leaves "
+                      "out the near field (below 0.1% of the bulk charge in the DEM) and the DEM's correlations between "
+                      "events: see the assumption check.");
+    iv.notes.push_back(fmt::format("{} draws per sample, each parameter from a split normal fitted to its 95% CI (independent "
+                                   "parameters: the paper gives no covariances), new event seeds per draw. Experimental average "
+                                   "inside the interval: {} of {}.",
+                                   o.interval_draws, out.interval_inside, out.interval_with_experiment));
+    std::vector<double> cv_ratio;
+    for (const auto& smp : out.samples) cv_ratio.push_back(smp.pop_pw_dA_cv / smp.dem_pw_dA_cv);
+    std::sort(cv_ratio.begin(), cv_ratio.end());
+    as.notes.push_back(fmt::format(
+        "The surrogate reproduces the mean wall dA per particle by construction (rates x dA x residence), so the mean ratio "
+        "checks the bookkeeping. The spread does not follow: the CV ratio (surrogate / DEM) runs from {:.2f} to {:.2f}. "
+        "A ratio above 1 means the DEM's particles are more alike than independent Poisson events with independently drawn "
+        "residence times make them: in the DEM every particle meets the baffle edge, the faces and the tube in a similar "
+        "sequence, and a long stay comes with many contacts. This is the assumption that breaks. Since a wall contact "
+        "relaxes charge as 1 - e^(-kappa dA/S), concave in dA, more spread means less mean charge: the surrogate charges "
+        "less than the DEM in {} of {} rows.",
+        cv_ratio.front(), cv_ratio.back(), out.rows_smaller, out.rows));
 
     // Linear-combination predictor (Section 5.2): count x (q0 + per-particle change of the SSSS run).
     Table& p = out.predictor;
@@ -99,8 +203,7 @@ ReducedAllResult reduced_all(const std::string& cases_dir, const std::string& de
     p.text.header = {"mixture", "predicted min [C]", "predicted max [C]", "experiment [C]", "avg inside", "CI intersects"};
     p.csv.columns = {"mixture", "predicted_min_C", "predicted_avg_C", "predicted_max_C", "experiment_C", "experiment_ci95_C"};
     std::vector<std::string> mixtures = files;
-    mixtures.push_back((fs::path(cases_dir) / "predictor" / "five-part.toml").string());
-    int n = 0, inside = 0, cross = 0;
+    mixtures.push_back((fs::path(o.cases_dir) / "predictor" / "five-part.toml").string());
     for (const std::string& f : mixtures) {
         const cases::DemCase c = cases::load_dem_case(f);
         if (c.species.size() < 2 && c.name.rfind("ssms", 0) != 0) continue;  // SSSS: the inputs themselves
@@ -120,22 +223,24 @@ ReducedAllResult reduced_all(const std::string& cases_dir, const std::string& de
             terms.push_back(term);
         }
         if (!ok) continue;
-        const reduced::Prediction pr = reduced::predict_bulk_charge(terms);
-        const Experiment e = experiment_of(exp, c.name);
-        const bool in = e.has && e.value >= pr.low_C() && e.value <= pr.high_C();
-        const bool x = e.has && e.value + e.ci >= pr.low_C() && e.value - e.ci <= pr.high_C();
-        if (e.has) ++n, inside += in, cross += x;
-        p.text.rows.push_back({c.name, sci(pr.low_C(), 3), sci(pr.high_C(), 3),
-                               e.has ? sci(e.value, 3) + " +- " + sci(e.ci, 1) : "no published number",
+        MixturePrediction m{c.name, reduced::predict_bulk_charge(terms), find_experiment(exp, c.name)};
+        const Experiment& e = m.experiment;
+        const bool in = e.inside(m.prediction.low_C(), m.prediction.high_C());
+        const bool x = e.intersects(m.prediction.low_C(), m.prediction.high_C());
+        if (e.has) ++out.mixtures_with_experiment, out.mixtures_inside += in, out.mixtures_intersect += x;
+        p.text.rows.push_back({c.name, sci(m.prediction.low_C(), 3), sci(m.prediction.high_C(), 3),
+                               e.has ? sci(e.value_C, 3) + " +- " + sci(e.ci95_C, 1) : "no published number",
                                e.has ? (in ? "yes" : "no") : "-", e.has ? (x ? "yes" : "no") : "-"});
-        p.csv.rows.push_back({c.name, fmt::format("{:.6e}", pr.bulk_C[0]), fmt::format("{:.6e}", pr.bulk_C[1]),
-                              fmt::format("{:.6e}", pr.bulk_C[2]), e.has ? fmt::format("{:.6e}", e.value) : "",
-                              e.has ? fmt::format("{:.6e}", e.ci) : ""});
+        p.csv.rows.push_back({c.name, fmt::format("{:.6e}", m.prediction.bulk_C[0]), fmt::format("{:.6e}", m.prediction.bulk_C[1]),
+                              fmt::format("{:.6e}", m.prediction.bulk_C[2]), e.has ? fmt::format("{:.6e}", e.value_C) : "",
+                              e.has ? fmt::format("{:.6e}", e.ci95_C) : ""});
+        out.mixtures.push_back(std::move(m));
     }
     p.notes.push_back(fmt::format("Mixtures with a published number: {}. Experimental average inside the predicted range: "
                                   "{} of {}; experimental CI intersecting it: {} of {} (the paper: its predicted ranges "
                                   "intersect the experiments for all eight).",
-                                  n, inside, n, cross, n));
+                                  out.mixtures_with_experiment, out.mixtures_inside, out.mixtures_with_experiment,
+                                  out.mixtures_intersect, out.mixtures_with_experiment));
     return out;
 }
 
