@@ -15,10 +15,13 @@ add_library(tribo_app STATIC
   sweep.cpp
   cli_sweep.cpp
   bench_dem.cpp
+  bench_reduced.cpp
   calibrate_tables.cpp
   cli_calibrate.cpp
   cli_reduced.cpp
   reduced_all.cpp
+  feed_study.cpp
+  cli_feed.cpp
 )
 target_include_directories(tribo_app PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(Threads REQUIRED)

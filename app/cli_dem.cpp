@@ -23,6 +23,7 @@ struct DemOptions {
     std::string case_file;
     DemJobOptions job;
     long seed = -1;
+    double feed_rate = -1.0;
     bool all = false;
     int jobs = 0;
 };
@@ -44,6 +45,7 @@ void add_dem_commands(CLI::App& app, const Context& ctx, std::function<void()>& 
     dem->add_option("--jobs", o->jobs, "worker threads for --all (default: all cores)");
     dem->add_flag("--quiet", o->job.quiet, "no progress on stderr");
     dem->add_option("--seed", o->seed, "override the case's seed");
+    dem->add_option("--feed-rate", o->feed_rate, "override the case's feed rate [particles/s]");
     dem->add_option("--vtk-every", o->job.vtk_every, "write a VTK snapshot every N steps (0: none)");
     dem->add_option("--dt-s", o->job.dt_s, "override the time step [s]");
     dem->callback([o, &ctx, &action] {
@@ -79,6 +81,11 @@ void add_dem_commands(CLI::App& app, const Context& ctx, std::function<void()>& 
             if (o->case_file.empty()) throw InputError("command line", "case", "", "give a case file (or --all)");
             cases::DemCase c = cases::load_dem_case(o->case_file);
             if (o->seed >= 0) c.seed = static_cast<std::uint64_t>(o->seed);
+            if (o->feed_rate != -1.0) {
+                if (!(o->feed_rate > 0.0))
+                    throw InputError("command line", "--feed-rate", fmt::format("{}", o->feed_rate), "must be positive");
+                c.feed.rate_per_s = o->feed_rate;
+            }
             if (o->job.dt_s == 0.0 || (o->job.dt_s < 0.0 && o->job.dt_s != -1.0))
                 throw InputError("command line", "--dt-s", fmt::format("{}", o->job.dt_s), "must be positive");
             DemJobOptions job = o->job;

@@ -1,0 +1,108 @@
+#include "app/bench_reduced.h"
+
+#include "app/output.h"
+#include "cases/csv_table.h"
+#include "cases/dem_case.h"
+#include "cases/input_error.h"
+#include "dem/charging/charging_setup.h"
+#include "reduced/dem_statistics.h"
+#include "reduced/sample_prediction.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+namespace tribo::app {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+struct Sample {
+    std::string name;
+    reduced::PopulationInput input;
+    std::vector<charging::ChargeChannel> channels;
+    double dem_wall_s = 0.0;
+    long events = 0;
+    double surrogate_s = 0.0;
+};
+}  // namespace
+
+void add_bench_reduced_command(CLI::App* bench, const Context& ctx, std::function<void()>& action) {
+    struct Options {
+        std::string dem_dir;
+        int repeats = 20;
+    };
+    auto o = std::make_shared<Options>();
+    CLI::App* cmd = bench->add_subcommand("reduced", "population balance for all samples x 3 sets: wall time and ratio to the DEM");
+    cmd->add_option("--dem", o->dem_dir, "DEM results of tribo dem --all (default: CASES/dem-results/samples)");
+    cmd->add_option("--repeats", o->repeats, "timed repetitions (the median is reported)")->capture_default_str()->check(CLI::Range(1, 10000));
+    cmd->callback([o, &ctx, &action] {
+        action = [o, &ctx] {
+            const std::string dem = o->dem_dir.empty() ? ctx.cases_dir + "/dem-results/samples" : o->dem_dir;
+            std::vector<std::string> files;
+            for (const auto& f : std::filesystem::directory_iterator(ctx.cases_dir + "/samples"))
+                if (f.path().extension() == ".toml") files.push_back(f.path().string());
+            std::sort(files.begin(), files.end());
+            const auto t_read = Clock::now();
+            std::vector<Sample> samples;
+            for (const auto& f : files) {
+                const cases::DemCase c = cases::load_dem_case(f);
+                const std::string dir = dem + "/" + c.name + "-baffle";
+                Sample s;
+                s.name = c.name;
+                s.input = reduced::read_dem_statistics(dir, c);
+                s.channels = charging::load_channels(c);
+                const cases::CsvTable summary = cases::CsvTable::load(dir + "/summary.csv");
+                for (std::size_t k = 0; k < summary.rows(); ++k)
+                    if (summary.text(k, "key") == "wall_time_s") s.dem_wall_s = summary.number(k, "value");
+                samples.push_back(std::move(s));
+            }
+            const double read_s = seconds_since(t_read);
+            reduced::PredictionOptions po;
+            po.replicates = 1;
+            std::vector<double> totals;
+            for (int rep = 0; rep < o->repeats; ++rep) {
+                const auto t0 = Clock::now();
+                for (auto& s : samples) {
+                    const auto ts = Clock::now();
+                    po.seed = static_cast<std::uint64_t>(rep + 1);
+                    const auto p = reduced::predict_sample(s.input, s.channels, po);
+                    const double dt = seconds_since(ts);
+                    s.surrogate_s = rep == 0 ? dt : std::min(s.surrogate_s, dt);
+                    s.events = p.wall_events + p.pair_events;
+                }
+                totals.push_back(seconds_since(t0));
+            }
+            std::sort(totals.begin(), totals.end());
+            const double total = totals[totals.size() / 2];
+            Table t;
+            t.title = fmt::format("Population balance, one replicate of the min/avg/max sets per sample, one thread "
+                                  "(fastest of {} repetitions per sample), against the DEM's recorded wall time",
+                                  o->repeats);
+            t.text.header = {"sample", "events", "surrogate [ms]", "DEM [s]", "DEM / surrogate"};
+            double dem_total = 0.0, worst = 1e300;
+            long events = 0;
+            for (const auto& s : samples) {
+                const double ratio = s.dem_wall_s / s.surrogate_s;
+                worst = std::min(worst, ratio);
+                dem_total += s.dem_wall_s;
+                events += s.events;
+                t.text.rows.push_back({s.name, std::to_string(s.events), fixed(1e3 * s.surrogate_s, 3), fixed(s.dem_wall_s, 1),
+                                       fmt::format("{:.3g}", ratio)});
+            }
+            t.notes.push_back(fmt::format("All {} samples x 3 sets: {:.4f} s (median of {} repetitions; {:.3g} events/s), plus "
+                                          "{:.4f} s to read the statistics files. DEM for the same samples: {:.1f} s. Ratio of "
+                                          "the totals {:.3g}; smallest per-sample ratio {:.3g}. DEM results from {}.",
+                                          samples.size(), total, o->repeats, events / total, read_s, dem_total, dem_total / total,
+                                          worst, dem));
+            std::cout << print(t);
+        };
+    });
+}
+
+}  // namespace tribo::app

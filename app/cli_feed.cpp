@@ -1,0 +1,49 @@
+#include "app/cli_feed.h"
+
+#include "app/feed_study.h"
+#include "app/output.h"
+
+#include <fmt/format.h>
+
+#include <iostream>
+#include <memory>
+
+namespace tribo::app {
+
+void add_feed_command(CLI::App& app, const Context& ctx, std::function<void()>& action) {
+    struct Options {
+        std::string case_file, out;
+        FeedStudyOptions f;
+    };
+    auto o = std::make_shared<Options>();
+    o->f.feeds_per_s = {10, 20, 30, 46, 60, 80, 107, 130, 160, 200};
+    CLI::App* cmd = app.add_subcommand("feed", "bulk charge versus feed rate: the population balance on rates fitted to DEM runs at several feeds");
+    cmd->add_option("case", o->case_file, "the sample's case file, e.g. cases/samples/ssss-ptfe-0.794.toml")->required();
+    cmd->add_option("--dem", o->f.dem_dirs, "DEM result folders of that case at different feed rates "
+                                            "(tribo dem CASE --feed-rate F --out DIR; shipped: cases/dem-results/feed/*)")
+        ->required();
+    cmd->add_option("--feeds", o->f.feeds_per_s, "feed rates to predict [particles/s]")->capture_default_str();
+    cmd->add_option("--replicates", o->f.replicates, "Monte Carlo replicates")->capture_default_str()->check(CLI::Range(2, 10000));
+    cmd->add_option("--seed", o->f.seed, "first seed")->capture_default_str();
+    cmd->add_option("--out", o->out, "result folder for feed_runs.csv, feed_prediction.csv and run.toml");
+    cmd->callback([o, &ctx, &action] {
+        action = [o, &ctx] {
+            o->f.cases_dir = ctx.cases_dir;
+            const FeedStudyResult r = feed_study(o->case_file, o->f);
+            std::cout << print(r.runs_table) << "\n" << print(r.fit_table) << "\n" << print(r.prediction_table);
+            if (o->out.empty()) return;
+            StagedDirectory dir(o->out);
+            dir.write("feed_runs.csv", r.runs_table.csv.str());
+            dir.write("feed_prediction.csv", r.prediction_table.csv.str());
+            std::string dems;
+            for (const auto& d : o->f.dem_dirs) dems += (dems.empty() ? "\"" : ", \"") + d + "\"";
+            dir.write("run.toml", fmt::format("# resolved configuration\nprogram = \"tribo\"\ncommand_line = \"{}\"\ncase = \"{}\"\n"
+                                              "dem = [{}]\nseed = {}\nreplicates = {}\n",
+                                              ctx.command_line, o->case_file, dems, o->f.seed, o->f.replicates));
+            dir.commit();
+            std::cout << "wrote " << dir.final_path().string() << "\n";
+        };
+    });
+}
+
+}  // namespace tribo::app
