@@ -22,10 +22,15 @@ add_library(tribo_app STATIC
   reduced_all.cpp
   feed_study.cpp
   cli_feed.cpp
+  dem_results.cpp
+  paper_figures.cpp
+  report_figure.cpp
+  paper_verification.cpp
+  paper_report.cpp
 )
 target_include_directories(tribo_app PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(Threads REQUIRED)
-target_link_libraries(tribo_app PUBLIC Threads::Threads tribo_reduced tribo_charging tribo_records tribo_run tribo_verify tribo_cases CLI11::CLI11 fmt::fmt)
+target_link_libraries(tribo_app PUBLIC Threads::Threads tribo_plots tribo_reduced tribo_charging tribo_records tribo_run tribo_verify tribo_cases CLI11::CLI11 fmt::fmt)
 
 add_executable(tribo main.cpp)
 target_link_libraries(tribo PRIVATE tribo_app)

@@ -4,6 +4,7 @@
 #include "app/cli_calibrate.h"
 #include "app/cli_dem.h"
 #include "app/cli_feed.h"
+#include "app/dem_results.h"
 #include "app/cli_paper.h"
 #include "app/cli_reduced.h"
 #include "app/cli_sweep.h"
@@ -37,6 +38,7 @@ int main(int argc, char** argv) {
     add_calibrate_command(app, ctx, action);
     add_reduced_command(app, ctx, action);
     add_feed_command(app, ctx, action);
+    add_dem_results_command(app, ctx, action);
     add_bench_commands(app, ctx, action);
     add_paper_command(app, ctx, action);
     try {
