@@ -1,150 +1,40 @@
 #include "app/cli_paper.h"
 
-#include "app/collision_setup.h"
-#include "app/verify_tables.h"
-#include "verify/normal_impact.h"
+#include "app/interrupt.h"
+#include "app/paper_report.h"
 
 #include <fmt/format.h>
 
-#include <chrono>
-#include <fstream>
 #include <iostream>
 #include <memory>
-#include <sstream>
 
 namespace tribo::app {
 
-namespace {
-
-struct PaperOptions {
-    std::string out = "results";
-    bool quiet = false;
-};
-
-std::string read_text(const std::string& path) {
-    std::ifstream in(path);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
-// e in -> e out over materials and speeds (the Chrono-style acceptance sweep), both end rules.
-Table restitution_sweep(const cases::MaterialLibrary& lib) {
-    Table t;
-    t.title = "Restitution in against restitution out (CVODE), PTFE r = 1.59 mm on aluminium";
-    t.text.header = {"e input", "v [m/s]", "e_n (zero-overlap end)", "|e_n - e|", "e_n (no tension)"};
-    t.csv.columns = {"restitution_input", "speed_m_s", "restitution_zero_overlap_end", "restitution_no_tension"};
-    for (double e : {0.1, 0.3, 0.5, 0.7, 0.9}) {
-        for (double v : {0.1, 1.0, 5.0}) {
-            CollisionChoice ch;
-            ch.radius_mm = 1.59;
-            ch.restitution = e;
-            ch.speed_m_s = v;
-            const auto c = make_collision(lib, ch);
-            verify::NormalImpactInput in;
-            in.pair = c.pair;
-            in.speed = v;
-            const double e_zero = verify::cvode_normal_impact(in).restitution;
-            in.contact_end = contact::ContactEnd::no_tension;
-            const double e_nt = verify::cvode_normal_impact(in).restitution;
-            t.text.rows.push_back({fixed(e, 2), fixed(v, 2), fixed(e_zero, 9), sci(std::abs(e_zero - e), 2), fixed(e_nt, 6)});
-            t.csv.rows.push_back({fmt::format("{}", e), fmt::format("{}", v), fmt::format("{:.12f}", e_zero),
-                                  fmt::format("{:.12f}", e_nt)});
-        }
-    }
-    t.notes.push_back("With the contact ending at zero overlap the damped Hertz law returns the input restitution at "
-                      "every speed (Antypov & Elliott 2011); ending where the force vanishes (no tension) gives more.");
-    return t;
-}
-
-void run_paper(const PaperOptions& o, const Context& ctx) {
-    const auto start = std::chrono::steady_clock::now();
-    const auto lib = cases::MaterialLibrary::load(ctx.materials_path());
-    StagedDirectory dir(o.out);
-    struct Section {
-        std::string heading, csv;
-        std::function<std::vector<Table>()> make;
-    };
-    CollisionChoice normal;
-    normal.radius_mm = 0.794;
-    normal.speed_m_s = 2.0;
-    CollisionChoice oblique;
-    oblique.radius_mm = 1.59;
-    oblique.speed_m_s = 1.566;  // free fall from 12.5 cm
-    oblique.angle_deg = 45.0;
-    const verify::ApparatusSettings apparatus;
-    std::vector<Section> sections{
-        {"Normal impact", "verify_normal.csv",
-         [&] {
-             const auto c = make_collision(lib, normal);
-             return std::vector<Table>{pair_parameters_table(c), normal_table(c, 0.0)};
-         }},
-        {"Oblique impact", "verify_oblique.csv",
-         [&] {
-             const auto c = make_collision(lib, oblique);
-             return std::vector<Table>{pair_parameters_table(c), oblique_table(c, 0.0)};
-         }},
-        {"Restitution sweep", "verify_restitution.csv", [&] { return std::vector<Table>{restitution_sweep(lib)}; }},
-        {"Convergence of the DEM stepper", "verify_convergence.csv",
-         [&] {
-             CollisionChoice half = normal, full = normal;
-             half.dashpot_velocity = "half-step";
-             return std::vector<Table>{convergence_table(make_collision(lib, half), 0.0, 8, 0.5),
-                                       convergence_table(make_collision(lib, full), 0.0, 8, 0.5)};
-         }},
-        {"Largest safe time step", "verify_timestep.csv",
-         [&] { return std::vector<Table>{timestep_table(lib, TimestepSettings{})}; }},
-        {"Single-contact apparatus and kappa_c", "verify_apparatus.csv",
-         [&] {
-             return std::vector<Table>{table3_table(lib, ctx.paper_data("species_params.csv"), apparatus),
-                                       apparatus_rows_table(lib, {"PTFE", "PA66", "PVC"}, apparatus)};
-         }},
-    };
-
-    std::string report = "# tribo report\n\n";
-    report += fmt::format("Program version {}; command `{}`; materials from `{}` (copied beside this report).\n\n",
-                          program_version(), ctx.command_line, ctx.materials_path());
-    report += "## 1. Verification of the contact core\n\n"
-              "Single contacts integrated by SUNDIALS CVODE (Adams, rtol 1e-12, roots for maximum compression, "
-              "separation and stick/slip transitions) against the same contacts stepped by the DEM's velocity "
-              "Verlet (the paper's Fig. 1) with the contact functions the DEM calls. SI units.\n\n";
-    for (std::size_t k = 0; k < sections.size(); ++k) {
-        const Section& s = sections[k];
-        if (!o.quiet) {
-            const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-            std::cerr << fmt::format("[{}/{}] {} (elapsed {:.1f} s)\n", k + 1, sections.size(), s.heading, elapsed);
-        }
-        const std::vector<Table> tables = s.make();
-        report += "## 1." + std::to_string(k + 1) + " " + s.heading + "\n\n";
-        std::string csv;
-        for (const Table& t : tables) {
-            report += markdown(t);
-            CsvTable c = t.csv;
-            c.comment = t.title;
-            csv += c.str() + "\n";
-        }
-        report += fmt::format("Numbers: `{}`.\n\n", s.csv);
-        dir.write(s.csv, csv);
-    }
-    dir.write("report.md", report);
-    dir.write("materials.toml", read_text(ctx.materials_path()));
-    dir.write("run.toml", fmt::format("# provenance of this result folder\nprogram = \"tribo\"\nversion = \"{}\"\n"
-                                      "command_line = \"{}\"\nmaterials_file = \"{}\"\nseed = \"none (deterministic)\"\n",
-                                      program_version(), ctx.command_line, ctx.materials_path()));
-    dir.commit();
-    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::cout << fmt::format("wrote {}/report.md ({} sections, {:.1f} s)\n", dir.final_path().string(), sections.size(),
-                             elapsed);
-}
-
-}  // namespace
-
 void add_paper_command(CLI::App& app, const Context& ctx, std::function<void()>& action) {
     auto o = std::make_shared<PaperOptions>();
-    CLI::App* cmd = app.add_subcommand("paper", "the main job: run the verification suite and write DIR/report.md");
+    CLI::App* cmd = app.add_subcommand("paper", "the main job: verification, calibration, DEM results, reduced models, "
+                                                "predictor and feed study; writes DIR/report.md with figures and CSVs");
     cmd->add_option("--out", o->out, "result folder (replaced as a whole when complete)")->capture_default_str();
+    cmd->add_option("--dem-results", o->dem_results, "DEM results to read (default: CASES/dem-results)");
+    cmd->add_flag("--fresh", o->fresh, "rerun the DEM first (every sample, the sweep, the feed runs: minutes)");
+    cmd->add_option("--seed", o->seed, "seed of the population balance")->capture_default_str();
+    cmd->add_option("--replicates", o->replicates, "population-balance replicates")->capture_default_str()->check(CLI::Range(2, 10000));
+    cmd->add_option("--interval-draws", o->interval_draws, "parameter draws per prediction interval")
+        ->capture_default_str()
+        ->check(CLI::Range(2, 100000));
+    cmd->add_option("--jobs", o->jobs, "worker threads for --fresh (default: all cores)");
     cmd->add_flag("--quiet", o->quiet, "no progress on stderr");
-    cmd->callback([o, &ctx, &action] { action = [o, &ctx] { run_paper(*o, ctx); }; });
+    cmd->callback([o, &ctx, &action] {
+        action = [o, &ctx] {
+            const PaperSummary s = run_paper(*o, ctx, &install_interrupt_handler());
+            std::cout << fmt::format("wrote {}/report.md ({} figures, {:.1f} s). DEM: experiment inside {} of {}, CI "
+                                     "intersecting {} of {}; predictor: inside {} of {}, intersecting {} of {}; population "
+                                     "balance beyond 3 SE of the DEM: {} of {} rows; calibration checks {} of {}.\n",
+                                     o->out, s.figures, s.wall_s, s.dem_inside, s.dem_samples, s.dem_intersect, s.dem_samples,
+                                     s.predictor_inside, s.predictor_mixtures, s.predictor_intersect, s.predictor_mixtures,
+                                     s.surrogate_beyond_3se, s.surrogate_rows, s.calibration_pass, s.calibration_checks);
+        };
+    });
 }
 
 }  // namespace tribo::app

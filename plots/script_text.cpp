@@ -87,7 +87,7 @@ std::string settings(const Figure& f) {
     const bool pad_x = !f.log_x && f.x_tick_labels.empty(), pad_y = !f.log_y;
     s += fmt::format("set offsets {0}, {0}, {1}, {1}\n", pad_x ? "graph 0.03" : "0", pad_y ? "graph 0.05" : "0");
     s += "set grid xtics ytics lc rgb \"#c8c8c8\" lw 1 dt 3\n";
-    s += "set key outside right top vertical Left reverse samplen 2 spacing 1.2\n";
+    s += "set key outside center bottom horizontal Left reverse samplen 2 spacing 1.2 maxrows 2\n";
     s += "set errorbars 2\n";
     s += "set border lw 1.5\n";
     for (std::size_t k = 0; k < f.labels.size(); ++k)

@@ -57,4 +57,9 @@ tribo_test_executable(test_samples
 tribo_test_executable(test_reduced
   SOURCES test_reduced.cpp
   LIBS tribo_reduced tribo_cases GSL::gsl
-  SUITES moment_equations monte_carlo predictor population dem_statistics)
+  SUITES moment_equations monte_carlo predictor population dem_statistics feed_and_uncertainty)
+
+tribo_test_executable(test_paper
+  SOURCES test_paper.cpp
+  LIBS tribo_app tribo_plots GSL::gsl
+  SUITES paper_report paper_errors shipped_results)

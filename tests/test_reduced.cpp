@@ -303,3 +303,69 @@ BOOST_AUTO_TEST_CASE(missing_or_malformed_statistics_are_clear_errors) {
 }
 
 BOOST_AUTO_TEST_SUITE_END()
+
+#include "reduced/feed_rate.h"
+#include "reduced/parameter_sampling.h"
+
+#include <gsl/gsl_rng.h>
+
+#include <memory>
+
+BOOST_AUTO_TEST_SUITE(feed_and_uncertainty)
+
+BOOST_AUTO_TEST_CASE(little_law_hold_up_from_the_fitted_residence) {
+    // Runs whose residence is exactly tau = a + b H: the fit recovers a and b (to round-off) and the
+    // hold-up at feed F solves H = F tau(H), i.e. H = F a / (1 - F b); past F = 1/b no steady state.
+    const double a = 0.14, b = 2e-3;
+    std::vector<FeedRun> runs;
+    for (double H : {3.0, 6.0, 14.0}) {
+        FeedRun r;
+        r.holdup = H;
+        r.input.species.resize(1);
+        r.input.feed_species = {0, 0};
+        r.residence_mean_s = {a + b * H};
+        r.wall_rate_per_s = {110.0 + 0.5 * H};
+        r.pair_rate_per_s = {{0.3 * H}};
+        runs.push_back(r);
+    }
+    const FeedModel m = fit_feed_model(runs);
+    BOOST_TEST(m.residence_s[0].c0 == a, tt::tolerance(1e-12));
+    BOOST_TEST(m.residence_s[0].c1 == b, tt::tolerance(1e-9));
+    BOOST_TEST(m.pair_rate[0][0].c1 == 0.3, tt::tolerance(1e-12));
+    const double F = 107.0, H = holdup_at_feed(m, F);
+    BOOST_TEST(H == F * a / (1.0 - F * b), tt::tolerance(1e-12));
+    BOOST_TEST(H == F * m.residence_s[0].at(H), tt::tolerance(1e-12));
+    BOOST_TEST(std::isnan(holdup_at_feed(m, 1.0 / b + 1.0)));
+}
+
+BOOST_AUTO_TEST_CASE(parameter_draws_respect_the_confidence_bounds) {
+    // A split normal with each bound at 1.96 sigma: 2.5% of draws fall below the lower bound and
+    // 2.5% above the upper (asymmetric sides). 20000 draws: binomial SD sqrt(p(1-p)/n) = 1.1e-3,
+    // bound 4 SD. Equal bounds reproduce the avg set exactly.
+    auto one = [](double k_pw, double sig) {
+        charging::ChargeChannel c;
+        c.species = {charging::SpeciesCharging{k_pw, sig, 2700.0, -2e-12}};
+        c.pairs = {charging::PairCharging{}};
+        return c;
+    };
+    const auto lo = one(9.805, -1.11e-5), avg = one(14.265, -1.66e-5), hi = one(19.656, -2.22e-5);
+    std::unique_ptr<gsl_rng, void (*)(gsl_rng*)> rng(gsl_rng_alloc(gsl_rng_mt19937), gsl_rng_free);
+    gsl_rng_set(rng.get(), 21);
+    int below = 0, above = 0, sig_beyond = 0;
+    const int n = 20000;
+    for (int k = 0; k < n; ++k) {
+        const auto c = sample_parameter_set(lo, avg, hi, rng.get());
+        below += c.species[0].kappa_pw < 9.805;
+        above += c.species[0].kappa_pw > 19.656;
+        sig_beyond += c.species[0].sigma_sat_pw < -2.22e-5;
+    }
+    const double tol = 4.0 * std::sqrt(0.025 * 0.975 / n);
+    BOOST_TEST(std::abs(below / double(n) - 0.025) <= tol);
+    BOOST_TEST(std::abs(above / double(n) - 0.025) <= tol);
+    BOOST_TEST(std::abs(sig_beyond / double(n) - 0.025) <= tol);
+    const auto same = sample_parameter_set(avg, avg, avg, rng.get());
+    BOOST_TEST(same.species[0].kappa_pw == avg.species[0].kappa_pw);
+    BOOST_TEST(same.species[0].sigma_sat_pw == avg.species[0].sigma_sat_pw);
+}
+
+BOOST_AUTO_TEST_SUITE_END()

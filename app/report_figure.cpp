@@ -1,0 +1,18 @@
+#include "app/report_figure.h"
+
+#include <fmt/format.h>
+
+#include <filesystem>
+
+namespace tribo::app {
+
+std::string embed_figure(const plots::Figure& f, const StagedDirectory& dir) {
+    const std::filesystem::path figures = dir.file("figures");
+    std::filesystem::create_directories(figures);
+    plots::write_figure(f, figures);
+    return fmt::format("![{0}](figures/{1}.png)\n\n*{0}* (data `figures/{1}.csv`; vector `figures/{1}.svg`; script "
+                       "`figures/{1}.gp`)\n\n",
+                       f.title, f.name);
+}
+
+}  // namespace tribo::app
