@@ -65,8 +65,16 @@ void add_bench_reduced_command(CLI::App* bench, const Context& ctx, std::functio
             const double read_s = seconds_since(t_read);
             reduced::PredictionOptions po;
             po.replicates = 1;
-            std::vector<double> totals;
+            // The bulk charge per set is the prediction timed here; the per-species exit quantiles
+            // are timed separately below.
+            po.exit_distribution = false;
+            std::vector<double> totals, with_quantiles;
             for (int rep = 0; rep < o->repeats; ++rep) {
+                reduced::PredictionOptions pq = po;
+                pq.exit_distribution = true;
+                const auto tq = Clock::now();
+                for (auto& s : samples) (void)reduced::predict_sample(s.input, s.channels, pq);
+                with_quantiles.push_back(seconds_since(tq));
                 const auto t0 = Clock::now();
                 for (auto& s : samples) {
                     const auto ts = Clock::now();
@@ -79,7 +87,8 @@ void add_bench_reduced_command(CLI::App* bench, const Context& ctx, std::functio
                 totals.push_back(seconds_since(t0));
             }
             std::sort(totals.begin(), totals.end());
-            const double total = totals[totals.size() / 2];
+            std::sort(with_quantiles.begin(), with_quantiles.end());
+            const double total = totals[totals.size() / 2], total_q = with_quantiles[with_quantiles.size() / 2];
             Table t;
             t.title = fmt::format("Population balance, one replicate of the min/avg/max sets per sample, one thread "
                                   "(fastest of {} repetitions per sample), against the DEM's recorded wall time",
@@ -95,11 +104,12 @@ void add_bench_reduced_command(CLI::App* bench, const Context& ctx, std::functio
                 t.text.rows.push_back({s.name, std::to_string(s.events), fixed(1e3 * s.surrogate_s, 3), fixed(s.dem_wall_s, 1),
                                        fmt::format("{:.3g}", ratio)});
             }
-            t.notes.push_back(fmt::format("All {} samples x 3 sets: {:.4f} s (median of {} repetitions; {:.3g} events/s), plus "
-                                          "{:.4f} s to read the statistics files. DEM for the same samples: {:.1f} s. Ratio of "
-                                          "the totals {:.3g}; smallest per-sample ratio {:.3g}. DEM results from {}.",
-                                          samples.size(), total, o->repeats, events / total, read_s, dem_total, dem_total / total,
-                                          worst, dem));
+            t.notes.push_back(fmt::format("All {} samples x 3 sets, bulk charge: {:.4f} s (median of {} repetitions; {:.3g} "
+                                          "events/s); with the per-species exit-charge quantiles: {:.4f} s; reading the "
+                                          "statistics files: {:.4f} s. DEM for the same samples: {:.1f} s. Ratio of the totals "
+                                          "{:.3g}; smallest per-sample ratio {:.3g}. DEM results from {}.",
+                                          samples.size(), total, o->repeats, events / total, total_q, read_s, dem_total,
+                                          dem_total / total, worst, dem));
             std::cout << print(t);
         };
     });

@@ -96,7 +96,7 @@ std::string verification_section(const cases::MaterialLibrary& lib, const Contex
         const Section& s = sections[k];
         progress("verification: " + s.heading);
         const std::vector<Table> tables = s.make();
-        report += "## 1." + std::to_string(k + 1) + " " + s.heading + "\n\n";
+        report += "### 1." + std::to_string(k + 1) + " " + s.heading + "\n\n";
         std::string csv;
         for (const Table& t : tables) {
             report += markdown(t);
@@ -125,7 +125,7 @@ std::string verification_section(const cases::MaterialLibrary& lib, const Contex
     const double dt0 = cvode.contact_time_s / 10.0;  // as the convergence table above
     const auto conv_full = verify::convergence_study(make_collision(lib, normal), dt0, 8);
     const auto conv_half = verify::convergence_study(make_collision(lib, half), dt0, 8);
-    report += "## 1.7 Figures\n\n";
+    report += "### 1.7 Figures\n\n";
     for (const auto& f : {figures::contact_overlap(cvode, stepper, what), figures::contact_force(cvode, stepper, what),
                           figures::area_convergence({{"full-step dashpot velocity (DEM default)", conv_full},
                                                      {"half-step dashpot velocity", conv_half}})})

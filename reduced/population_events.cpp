@@ -48,7 +48,7 @@ struct Candidate {
 PopulationEvents generate_population_events(const PopulationInput& in, std::uint64_t seed) {
     const std::size_t ns = in.species.size(), n = in.feed_species.size();
     if (in.feed_time_s.size() != n) throw std::invalid_argument("population: feed times and species differ in length");
-    Rng rng(gsl_rng_alloc(gsl_rng_mt19937), gsl_rng_free);
+    Rng rng(gsl_rng_alloc(gsl_rng_taus2), gsl_rng_free);
     gsl_rng_set(rng.get(), seed);
 
     PopulationEvents ev;

@@ -46,7 +46,7 @@ SamplePrediction predict_sample(const PopulationInput& in, const std::vector<cha
             double bulk = 0.0;
             for (std::size_t k = 0; k < n; ++k) {
                 bulk += res.exit_charge_C[k];
-                exits[c][in.feed_species[k]].push_back(res.exit_charge_C[k]);
+                if (o.exit_distribution) exits[c][in.feed_species[k]].push_back(res.exit_charge_C[k]);
                 for (std::size_t g = 0; g < ng; ++g)
                     if (!std::isnan(res.charge_at_tau_C[g][k])) at[c][in.feed_species[k]][g].push_back(res.charge_at_tau_C[g][k]);
             }

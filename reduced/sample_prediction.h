@@ -40,6 +40,7 @@ struct PredictionOptions {
     int replicates = 8;
     std::uint64_t seed = 1;
     std::vector<double> record_tau_s;             // empty: no charge-versus-time bands
+    bool exit_distribution = true;                // false: bulk charge only (no per-species exit quantiles)
 };
 
 SamplePrediction predict_sample(const PopulationInput& in, const std::vector<charging::ChargeChannel>& channels,
