@@ -92,6 +92,7 @@ void add_reduced_command(CLI::App& app, const Context& ctx, std::function<void()
                     dir->write("interval.csv", r.interval.csv.str());
                     dir->write("assumptions.csv", r.assumptions.csv.str());
                     dir->write("predictor.csv", r.predictor.csv.str());
+                    dir->write("exit_charges.csv", exit_distribution_csv(r.samples).str());
                     for (const auto& s : r.samples) dir->write("bands-" + s.c.name + ".csv", bands_csv(s).str());
                 }
             } else {
@@ -107,6 +108,7 @@ void add_reduced_command(CLI::App& app, const Context& ctx, std::function<void()
                 if (dir) {
                     dir->write("bulk.csv", t.csv.str());
                     dir->write("bands.csv", bands_csv(s).str());
+                    dir->write("exit_charges.csv", exit_distribution_csv({s}).str());
                 }
             }
             if (dir) {

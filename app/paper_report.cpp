@@ -188,6 +188,7 @@ PaperSummary run_paper(const PaperOptions& o, const Context& ctx, const std::ato
     write_csv(dir, "assumptions.csv", red.assumptions);
     write_csv(dir, "predictor.csv", red.predictor);
     for (const auto& s : red.samples) dir.write("bands-" + s.c.name + ".csv", bands_csv(s).str());
+    dir.write("exit_charges.csv", exit_distribution_csv(red.samples).str());
 
     progress("figures: bulk charge against experiment (Figs. 10-15)");
     std::map<std::string, const MixturePrediction*> mixture;

@@ -57,6 +57,7 @@ SampleSurrogate reduce_sample(const cases::DemCase& c, const std::string& dir, c
     po.seed = static_cast<std::uint64_t>(o.seed);
     po.record_tau_s = reduced::residence_grid(s.input, o.grid_points);
     s.prediction = reduced::predict_sample(s.input, channels, po);
+    for (const auto& ch : channels) s.moments_bulk_C.push_back(reduced::exchange_moments(s.input, ch).bulk_C);
     if (o.interval_draws > 0 && channels.size() == 3)
         s.interval = reduced::prediction_interval(s.input, channels, o.interval_draws, static_cast<std::uint64_t>(o.seed) + 7919);
 
@@ -102,14 +103,28 @@ CsvTable bands_csv(const SampleSurrogate& s) {
     return t;
 }
 
+CsvTable exit_distribution_csv(const std::vector<SampleSurrogate>& samples) {
+    CsvTable t;
+    t.comment = "population balance: exit charge per particle, by sample, species and parameter set (replicates pooled); SI units";
+    t.columns = {"sample", "species", "set", "mean_C", "q05_C", "q25_C", "q50_C", "q75_C", "q95_C"};
+    for (const auto& s : samples)
+        for (const auto& set : s.prediction.sets)
+            for (std::size_t sp = 0; sp < s.c.species.size(); ++sp) {
+                std::vector<std::string> row = {s.c.name, s.c.species[sp].name, set.channel, fmt::format("{:.6e}", set.exit_mean_C[sp])};
+                for (double q : set.exit_quantile_C[sp]) row.push_back(fmt::format("{:.6e}", q));
+                t.rows.push_back(row);
+            }
+    return t;
+}
+
 ReducedAllResult reduced_all(const ReducedAllOptions& o) {
     const cases::CsvTable exp = cases::CsvTable::load(o.cases_dir + "/paper/experiments.csv");
     const std::vector<std::string> files = case_files(fs::path(o.cases_dir) / "samples");
     ReducedAllResult out;
     Table& t = out.surrogate;
     t.title = fmt::format("Population balance (mean +- SE over {} seeds) against the DEM, bulk charge at the exit [C]", o.replicates);
-    t.text.header = {"sample", "set", "population [C]", "DEM [C]", "(pop - DEM)/SE", "experiment [C]"};
-    t.csv.columns = {"sample", "set", "population_mean_C", "population_se_C", "dem_C", "experiment_C", "experiment_ci95_C"};
+    t.text.header = {"sample", "set", "population [C]", "moments [C]", "DEM [C]", "(pop - DEM)/SE", "experiment [C]"};
+    t.csv.columns = {"sample", "set", "population_mean_C", "population_se_C", "moments_C", "dem_C", "experiment_C", "experiment_ci95_C"};
     Table& iv = out.interval;
     iv.title = "Prediction interval of the population balance with the parameters drawn within their 95% confidence intervals";
     iv.text.header = {"sample", "min-max corners [C]", "95% prediction interval [C]", "median [C]", "experiment [C]", "avg inside"};
@@ -121,7 +136,7 @@ ReducedAllResult reduced_all(const ReducedAllOptions& o) {
     // Per-particle charge change of each single-species, single-size sample (for the predictor).
     std::map<std::pair<std::string, double>, std::array<double, 3>> change;
     std::string worst;
-    double worst_z = 0.0;
+    double worst_z = 0.0, worst_moment = 0.0;
     for (const std::string& f : files) {
         const cases::DemCase c = cases::load_dem_case(f);
         const std::string dir = o.dem_dir + "/" + c.name + "-baffle";
@@ -146,10 +161,12 @@ ReducedAllResult reduced_all(const ReducedAllOptions& o) {
             out.rows_smaller += std::abs(set.bulk_mean_C) < std::abs(d);
             ++out.rows;
             if (std::abs(z) > std::abs(worst_z)) worst_z = z, worst = c.name + " " + set.channel;
-            t.text.rows.push_back({c.name, set.channel, sci(set.bulk_mean_C, 3) + " +- " + sci(set.bulk_se_C, 1), sci(d, 3),
-                                   fixed(z, 1), e_text});
+            const double mom = s.moments_bulk_C.at(ch);
+            worst_moment = std::max(worst_moment, std::abs(mom - set.bulk_mean_C) / std::abs(set.bulk_mean_C));
+            t.text.rows.push_back({c.name, set.channel, sci(set.bulk_mean_C, 3) + " +- " + sci(set.bulk_se_C, 1), sci(mom, 3),
+                                   sci(d, 3), fixed(z, 1), e_text});
             t.csv.rows.push_back({c.name, set.channel, fmt::format("{:.6e}", set.bulk_mean_C), fmt::format("{:.6e}", set.bulk_se_C),
-                                  fmt::format("{:.6e}", d), e.has ? fmt::format("{:.6e}", e.value_C) : "",
+                                  fmt::format("{:.6e}", mom), fmt::format("{:.6e}", d), e.has ? fmt::format("{:.6e}", e.value_C) : "",
                                   e.has ? fmt::format("{:.6e}", e.ci95_C) : ""});
             if (c.species.size() == 1) {
                 const auto& sp = c.species[0];
@@ -176,6 +193,9 @@ ReducedAllResult reduced_all(const ReducedAllOptions& o) {
         "{} of {} sample/set rows differ from the DEM by more than 3 standard errors (largest: {}, {:+.1f} SE). The SE is the "
         "surrogate's own Monte Carlo error; the DEM value is one run, so the yardstick is generous to neither side.",
         out.rows_beyond_3se, out.rows, worst, worst_z));
+    t.notes.push_back(fmt::format("Moment equations (mean field with exchanges, CVODE; steady feeding): within {:.1f}% of the "
+                                  "Monte Carlo mean in every row.",
+                                  100.0 * worst_moment));
     t.notes.push_back("The surrogate takes the DEM's rates per bin of time since entry, draws dA from the DEM's pooled "
                       "distribution per kind of event, and picks partners at random among co-resident particles. It leaves "
                       "out the near field (below 0.1% of the bulk charge in the DEM) and the DEM's correlations between "

@@ -9,6 +9,7 @@
 #include "app/output.h"
 #include "cases/dem_case.h"
 #include "reduced/dem_statistics.h"
+#include "reduced/exchange_moments.h"
 #include "reduced/parameter_sampling.h"
 #include "reduced/predictor.h"
 #include "reduced/sample_prediction.h"
@@ -37,6 +38,7 @@ struct SampleSurrogate {
     std::string dem_dir;
     reduced::PopulationInput input;
     reduced::SamplePrediction prediction;   // min, avg, max
+    std::vector<double> moments_bulk_C;     // moment equations (mean field, CVODE), per set
     reduced::PredictionInterval interval;
     reduced::DemBulk dem;
     std::vector<DemParticle> dem_particles;
@@ -72,7 +74,9 @@ ReducedAllResult reduced_all(const ReducedAllOptions& o);
 SampleSurrogate reduce_sample(const cases::DemCase& c, const std::string& dem_dir, const cases::CsvTable& experiments,
                               const ReducedAllOptions& o);
 
-// The sample's charge-versus-residence bands and exit-charge quantiles as a CSV.
+// The sample's charge-versus-residence bands as a CSV.
 CsvTable bands_csv(const SampleSurrogate& s);
+// The distribution of exit charges per sample, species and set (mean and quantiles) as a CSV.
+CsvTable exit_distribution_csv(const std::vector<SampleSurrogate>& samples);
 
 }  // namespace tribo::app

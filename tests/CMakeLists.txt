@@ -57,7 +57,7 @@ tribo_test_executable(test_samples
 tribo_test_executable(test_reduced
   SOURCES test_reduced.cpp
   LIBS tribo_reduced tribo_cases GSL::gsl
-  SUITES moment_equations monte_carlo predictor population dem_statistics feed_and_uncertainty)
+  SUITES moment_equations monte_carlo predictor population dem_statistics feed_and_uncertainty exchange_moment_equations)
 
 tribo_test_executable(test_paper
   SOURCES test_paper.cpp

@@ -369,3 +369,61 @@ BOOST_AUTO_TEST_CASE(parameter_draws_respect_the_confidence_bounds) {
 }
 
 BOOST_AUTO_TEST_SUITE_END()
+
+#include "reduced/exchange_moments.h"
+
+BOOST_AUTO_TEST_SUITE(exchange_moment_equations)
+using population::stats;
+using population::feed;
+using population::two_species_channel;
+
+BOOST_AUTO_TEST_CASE(wall_only_limit_is_the_closed_form) {
+    // No particle events and one dA: the moment equations are exact, so they must reproduce
+    // the closed-form mean and variance of issue 5 at every age (CVODE rtol 1e-10; the
+    // quantile-midpoint expectation is exact for a point mass: 1e-8 relative).
+    SpeciesStatistics s = stats(1.59e-3, 120.0, {});
+    s.wall_dA = EmpiricalDistribution::from_quantiles({1e-6});
+    s.residence_s = {0.1};
+    const PopulationInput in = feed({s}, 100, 100.0);
+    charging::ChargeChannel ch;
+    ch.species = {charging::SpeciesCharging{14.265, 8.8541878128e-12 * -1.88e6, 2700.0, -2e-12}};
+    ch.pairs = {charging::PairCharging{}};
+    const ExchangeMoments m = exchange_moments(in, ch, 51);
+    const double S = charging::sphere_surface(1.59e-3), q_sat = S * 8.8541878128e-12 * -1.88e6;
+    const double k = 1.0 - std::exp(-14.265 * 1e-6 / S);
+    for (std::size_t g = 0; g < m.species[0].tau_s.size(); g += 10) {
+        const double t = m.species[0].tau_s[g];
+        BOOST_TEST(m.species[0].mean_C[g] == wall_only_mean(-2e-12, q_sat, k, 120.0, t), tt::tolerance(1e-8));
+        if (t > 0) BOOST_TEST(m.species[0].variance_C2[g] == wall_only_variance(-2e-12, q_sat, k, 120.0, t), tt::tolerance(1e-6));
+    }
+}
+
+BOOST_AUTO_TEST_CASE(with_exchanges_the_mean_field_matches_the_monte_carlo) {
+    // Two species with particle-particle exchanges (Gamma != 0): the moment equations' mean exit
+    // charge per species against the Monte Carlo's over 2000 particles x 4 seeds, within 4
+    // standard errors of the Monte Carlo plus 2% of the exchange-driven part for the mean field
+    // (partner charges taken independent of the particle's own) and the feed's start-up.
+    const auto in = feed({stats(1.59e-3, 100.0, {8.0, 6.0}), stats(1.59e-3, 90.0, {6.0, 8.0})}, 2000, 46.0);
+    const auto ch = two_species_channel();
+    const ExchangeMoments m = exchange_moments(in, ch);
+    auto walls_only = in;
+    for (auto& s : walls_only.species) s.pair_rate_per_s.clear();
+    const ExchangeMoments w = exchange_moments(walls_only, ch);
+    for (std::size_t s = 0; s < 2; ++s) {
+        std::vector<double> exits;
+        for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+            const PopulationResult r = run_population(in, ch, seed);
+            for (std::size_t k = 0; k < r.exit_charge_C.size(); ++k)
+                if (in.feed_species[k] == int(s)) exits.push_back(r.exit_charge_C[k]);
+        }
+        const double mc = gsl_stats_mean(exits.data(), 1, exits.size());
+        const double se = gsl_stats_sd(exits.data(), 1, exits.size()) / std::sqrt(double(exits.size()));
+        const double exchange_part = std::abs(m.exit_mean_C[s] - w.exit_mean_C[s]);
+        BOOST_TEST_MESSAGE("species " << s << ": moments " << m.exit_mean_C[s] << ", Monte Carlo " << mc << " +- " << se
+                                      << ", exchange part " << exchange_part);
+        BOOST_TEST(exchange_part > 10.0 * se);  // the exchanges matter here, so the check has teeth
+        BOOST_TEST(std::abs(m.exit_mean_C[s] - mc) <= 4.0 * se + 0.02 * exchange_part);
+    }
+}
+
+BOOST_AUTO_TEST_SUITE_END()
