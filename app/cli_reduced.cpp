@@ -32,18 +32,19 @@ Table sample_table(const SampleSurrogate& s, int replicates) {
     t.title = fmt::format("Bulk charge at the exit of {}: population balance ({} replicates, +- standard error) beside the "
                           "DEM run in {} and the experiment",
                           s.c.name, replicates, s.dem_dir);
-    t.text.header = {"set", "population balance [C]", "DEM [C]", "difference / SE", "experiment [C]"};
-    t.csv.columns = {"set", "population_mean_C", "population_se_C", "dem_C"};
+    t.text.header = {"set", "population balance [C]", "moment equations [C]", "DEM [C]", "difference / SE", "experiment [C]"};
+    t.csv.columns = {"set", "population_mean_C", "population_se_C", "moments_C", "dem_C"};
     const std::string e = s.experiment.has ? fmt::format("{:.3e} +- {:.2e}", s.experiment.value_C, s.experiment.ci95_C) : "not published";
     for (std::size_t k = 0; k < s.prediction.sets.size(); ++k) {
         const auto& set = s.prediction.sets[k];
         double dem_value = std::nan("");
         for (std::size_t c = 0; c < s.dem.channels.size(); ++c)
             if (s.dem.channels[c] == set.channel) dem_value = s.dem.bulk_exit_C[c];
-        t.text.rows.push_back({set.channel, sci(set.bulk_mean_C, 4) + " +- " + sci(set.bulk_se_C, 2), sci(dem_value, 4),
+        t.text.rows.push_back({set.channel, sci(set.bulk_mean_C, 4) + " +- " + sci(set.bulk_se_C, 2), sci(s.moments_bulk_C.at(k), 4),
+                               sci(dem_value, 4),
                                set.bulk_se_C > 0 ? fixed((set.bulk_mean_C - dem_value) / set.bulk_se_C, 1) : "-", e});
         t.csv.rows.push_back({set.channel, fmt::format("{:.6e}", set.bulk_mean_C), fmt::format("{:.6e}", set.bulk_se_C),
-                              fmt::format("{:.6e}", dem_value)});
+                              fmt::format("{:.6e}", s.moments_bulk_C.at(k)), fmt::format("{:.6e}", dem_value)});
     }
     if (s.interval.draws > 0)
         t.notes.push_back(fmt::format("95% prediction interval with the parameters drawn within their confidence intervals "
@@ -64,9 +65,8 @@ void add_reduced_command(CLI::App& app, const Context& ctx, std::function<void()
     auto o = std::make_shared<Options>();
     CLI::App* cmd = app.add_subcommand("reduced", "population balance from a DEM run's contact statistics, beside the DEM and the experiment");
     cmd->add_option("case", o->case_file, "the sample's case file (species, parameters)");
-    cmd->add_option("--dem", o->r.dem_dir, "the DEM result folder of that case (with --all: the folder of tribo dem --all, "
-                                           "e.g. cases/dem-results/samples)")
-        ->required();
+    cmd->add_option("--dem", o->r.dem_dir, "the DEM result folder of that case (with --all: the folder of tribo dem --all); "
+                                           "default: the shipped results in CASES/dem-results/samples");
     cmd->add_flag("--all", o->all, "every sample, beside the DEM, and the linear-combination predictor for the mixtures");
     cmd->add_option("--out", o->out, "result folder for the CSVs (bulk, bands, intervals) and the resolved configuration");
     cmd->add_option("--seed", o->r.seed, "first seed of the Monte Carlo replicates")->capture_default_str();
@@ -79,6 +79,8 @@ void add_reduced_command(CLI::App& app, const Context& ctx, std::function<void()
     cmd->callback([o, &ctx, &action] {
         action = [o, &ctx] {
             o->r.cases_dir = ctx.cases_dir;
+            const bool shipped = o->r.dem_dir.empty();
+            if (shipped) o->r.dem_dir = ctx.cases_dir + "/dem-results/samples";
             std::unique_ptr<StagedDirectory> dir;
             if (!o->out.empty()) dir = std::make_unique<StagedDirectory>(o->out);
             if (o->all) {
@@ -99,7 +101,9 @@ void add_reduced_command(CLI::App& app, const Context& ctx, std::function<void()
                 if (o->case_file.empty()) throw InputError("command line", "case", "", "give a case file (or --all)");
                 const auto t0 = std::chrono::steady_clock::now();
                 const cases::CsvTable exp = cases::CsvTable::load(ctx.cases_dir + "/paper/experiments.csv");
-                const SampleSurrogate s = reduce_sample(cases::load_dem_case(o->case_file), o->r.dem_dir, exp, o->r);
+                const cases::DemCase c = cases::load_dem_case(o->case_file);
+                if (shipped) o->r.dem_dir += "/" + c.name + (c.charger.baffle ? "-baffle" : "-no-baffle");
+                const SampleSurrogate s = reduce_sample(c, o->r.dem_dir, exp, o->r);
                 Table t = sample_table(s, o->r.replicates);
                 t.notes.push_back(fmt::format("Wall time {:.3f} s (reading, {} replicates of 3 sets, {} interval draws).",
                                               std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),

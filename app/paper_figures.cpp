@@ -29,31 +29,38 @@ void add_range(Series& s, double x, const std::array<double, 3>& v, double scale
 }
 }  // namespace
 
+namespace {
+// One quantity of an impact against time: CVODE's steps as a line, the stepper's as points.
+template <class Cvode, class Step>
+Figure contact_curve(const verify::NormalImpactResult& cvode, const verify::StepperCollisionResult& stepper, Cvode of_cvode,
+                     Step of_step) {
+    Figure f;
+    f.x_label = "time since first touch (µs)";
+    Series a = series("CVODE (rtol 1e-12)", Style::lines), b = series("DEM velocity Verlet", Style::points);
+    for (const auto& p : cvode.trajectory) a.x.push_back(p.t_s * 1e6), a.y.push_back(of_cvode(p));
+    for (const auto& p : stepper.samples) b.x.push_back(p.t_s * 1e6), b.y.push_back(of_step(p));
+    f.series = {a, b};
+    return f;
+}
+}  // namespace
+
 Figure contact_overlap(const verify::NormalImpactResult& cvode, const verify::StepperCollisionResult& stepper,
                        const std::string& what) {
-    Figure f;
+    Figure f = contact_curve(cvode, stepper, [](const auto& p) { return p.overlap_m * 1e6; },
+                             [](const auto& p) { return p.overlap_m * 1e6; });
     f.name = "contact-overlap";
     f.title = "Overlap during one normal impact: " + what;
-    f.x_label = "time since first touch (µs)";
     f.y_label = "overlap δ (µm)";
-    Series a = series("CVODE (rtol 1e-12)", Style::lines), b = series("DEM velocity Verlet", Style::points);
-    for (const auto& p : cvode.trajectory) a.x.push_back(p.t_s * 1e6), a.y.push_back(p.overlap_m * 1e6);
-    for (const auto& p : stepper.samples) b.x.push_back(p.t_s * 1e6), b.y.push_back(p.overlap_m * 1e6);
-    f.series = {a, b};
     return f;
 }
 
 Figure contact_force(const verify::NormalImpactResult& cvode, const verify::StepperCollisionResult& stepper,
                      const std::string& what) {
-    Figure f;
+    Figure f = contact_curve(cvode, stepper, [](const auto& p) { return p.normal_force_N; },
+                             [](const auto& p) { return p.normal_force_N; });
     f.name = "contact-force";
     f.title = "Normal force (Hertz + dashpot) during one normal impact: " + what;
-    f.x_label = "time since first touch (µs)";
     f.y_label = "normal force (N)";
-    Series a = series("CVODE (rtol 1e-12)", Style::lines), b = series("DEM velocity Verlet", Style::points);
-    for (const auto& p : cvode.trajectory) a.x.push_back(p.t_s * 1e6), a.y.push_back(p.normal_force_N);
-    for (const auto& p : stepper.samples) b.x.push_back(p.t_s * 1e6), b.y.push_back(p.normal_force_N);
-    f.series = {a, b};
     return f;
 }
 

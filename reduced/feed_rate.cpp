@@ -48,15 +48,9 @@ FeedRun read_feed_run(const std::string& dir, const cases::DemCase& c) {
     for (std::size_t k = 0; k < parts.rows(); ++k)
         if (!parts.text(k, "t_exit_s").empty()) entry.push_back(parts.number(k, "t_insert_s")), exit.push_back(parts.number(k, "t_exit_s"));
     r.holdup = steady_holdup(entry, exit);
-    for (const std::string ch : {"min", "avg", "max"}) {
-        const std::string col = "q_exit_" + ch + "_C";
-        if (!parts.has_column(col)) continue;
-        double sum = 0.0;
-        for (std::size_t k = 0; k < parts.rows(); ++k)
-            if (!parts.text(k, col).empty()) sum += parts.number(k, col);
-        r.channels.push_back(ch);
-        r.dem_bulk_C.push_back(sum);
-    }
+    const DemBulk bulk = read_dem_bulk(dir);
+    r.channels = bulk.channels;
+    r.dem_bulk_C = bulk.bulk_exit_C;
     for (const auto& s : r.input.species) r.residence_mean_s.push_back(gsl_stats_mean(s.residence_s.data(), 1, s.residence_s.size()));
     // The all-times rows (t_hi = inf) of contact_stats.csv: events per second of residence.
     r.wall_rate_per_s.assign(ns, 0.0);
