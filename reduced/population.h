@@ -8,7 +8,7 @@
 //
 // Event driven, in two passes:
 //  1. generate_population_events draws everything random (residence times, the event times as
-//     exponential gaps per rate bin, dA by inverse transform of the DEM's distribution, partners
+//     inversion of the cumulative rate, dA by inverse transform of the DEM's distribution, partners
 //     among the co-resident particles); none of it depends on the charging parameters.
 //  2. replay_population moves charge for one parameter set. Wall relaxations compose exactly:
 //     q* + (q - q*) e^(-kappa dA1/S) e^(-kappa dA2/S) = q* + (q - q*) e^(-kappa (dA1 + dA2)/S)

@@ -5,6 +5,7 @@
 #include <gsl/gsl_rng.h>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <memory>
 #include <numeric>
@@ -16,24 +17,30 @@ namespace {
 using Rng = std::unique_ptr<gsl_rng, void (*)(gsl_rng*)>;
 
 // Event times in [0, T) of a Poisson process whose rate is rates[b] on [b bin, (b+1) bin) (the
-// last rate beyond): per bin a Poisson count, then that many times uniform in the bin, sorted
-// (the order statistics of a Poisson process given its count; exact, and no logarithm per event).
+// last rate beyond), by inversion of the cumulative hazard: each gap is an Exp(1) draw E, and the
+// next event lies where the integral of the rate from the last one reaches E (walking the bins).
+// Exact for piecewise-constant rates, one logarithm per event and none per empty bin.
 template <class Emit>
 void poisson_times(gsl_rng* rng, const std::vector<double>& rates, double bin_s, double scale, double T, Emit emit) {
     if (rates.empty()) return;
-    double times[64];
-    std::vector<double> many;
-    for (std::size_t b = 0; b * bin_s < T; ++b) {
-        const double lambda = scale * rates[std::min(b, rates.size() - 1)];
+    std::size_t b = 0;
+    double t = 0.0;
+    double E = -std::log(gsl_rng_uniform_pos(rng));
+    while (t < T) {
         const bool last = b + 1 >= rates.size();
-        const double lo = b * bin_s, hi = last ? T : std::min(T, (b + 1) * bin_s);
-        const unsigned n = lambda > 0.0 ? gsl_ran_poisson(rng, lambda * (hi - lo)) : 0u;
-        double* t = times;
-        if (n > 64) many.resize(n), t = many.data();
-        for (unsigned k = 0; k < n; ++k) t[k] = lo + (hi - lo) * gsl_rng_uniform(rng);
-        std::sort(t, t + n);
-        for (unsigned k = 0; k < n; ++k) emit(t[k]);
+        const double lambda = scale * rates[std::min(b, rates.size() - 1)];
+        const double hi = last ? T : std::min(T, (b + 1) * bin_s);
+        const double hazard = lambda * (hi - t);  // integral of the rate to the bin's end
+        if (lambda > 0.0 && E < hazard) {
+            t += E / lambda;
+            emit(t);
+            E = -std::log(gsl_rng_uniform_pos(rng));
+            continue;
+        }
+        E -= hazard;
+        t = hi;
         if (last) break;
+        ++b;
     }
 }
 
