@@ -7,7 +7,7 @@
 // (dem/charging/transfer.h; Eqs. 12-18, charge conserved in exchanges).
 //
 // Event driven, in two passes:
-//  1. generate_population_events draws everything random (residence times, the event times as
+//  1. generate_population_events draws everything random (residence times, the event times by
 //     inversion of the cumulative rate, dA by inverse transform of the DEM's distribution, partners
 //     among the co-resident particles); none of it depends on the charging parameters.
 //  2. replay_population moves charge for one parameter set. Wall relaxations compose exactly:
