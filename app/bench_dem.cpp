@@ -10,6 +10,7 @@
 
 #include <array>
 #include <chrono>
+#include <cstdint>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -127,11 +128,51 @@ Workload bed_workload(bool quiet) {
     return w;
 }
 
+// Saves or loads a settled bed (binary doubles: n, then x, y, z, vx, vy, vz per particle), so
+// that quick iterations need not settle it again. Only a cache: delete it when the physics changes.
+void save_bed(const fs::path& file, const Workload& w) {
+    std::ofstream out(file, std::ios::binary);
+    const double n = static_cast<double>(w.positions.size());
+    out.write(reinterpret_cast<const char*>(&n), sizeof n);
+    for (std::size_t k = 0; k < w.positions.size(); ++k) {
+        out.write(reinterpret_cast<const char*>(w.positions[k].data()), 3 * sizeof(double));
+        out.write(reinterpret_cast<const char*>(w.velocities[k].data()), 3 * sizeof(double));
+    }
+    if (!out) throw InputError(file.string(), "--bed-cache", file.string(), "could not write the settled bed");
+}
+
+bool load_bed(const fs::path& file, Workload& w) {
+    std::ifstream in(file, std::ios::binary);
+    double n = 0.0;
+    if (!in.read(reinterpret_cast<char*>(&n), sizeof n) || n != 3000.0) return false;
+    w = Workload{"dense bed", std::vector<Vec3>(3000), std::vector<Vec3>(3000), false, 10000};
+    for (std::size_t k = 0; k < w.positions.size(); ++k) {
+        in.read(reinterpret_cast<char*>(w.positions[k].data()), 3 * sizeof(double));
+        in.read(reinterpret_cast<char*>(w.velocities[k].data()), 3 * sizeof(double));
+    }
+    return static_cast<bool>(in);
+}
+
 struct Timing {
     double seconds;
     double particle_steps_per_s;
     double contacts_per_s;
+    std::uint64_t digest;  // FNV-1a of the final positions, velocities and spins (determinism check)
 };
+
+std::uint64_t state_digest(const Engine& e) {
+    std::uint64_t h = 1469598103934665603ull;
+    auto add = [&h](const Vec3& v) {
+        const auto* b = reinterpret_cast<const unsigned char*>(v.data());
+        for (std::size_t k = 0; k < 3 * sizeof(double); ++k) h = (h ^ b[k]) * 1099511628211ull;
+    };
+    for (int s : e.particles().active_slots) {
+        add(e.particles().motion[s].position);
+        add(e.particles().motion[s].velocity);
+        add(e.particles().motion[s].angular_velocity);
+    }
+    return h;
+}
 
 Timing time_tribo(const Workload& w) {
     Engine e = w.baffle ? make_engine(true, -30e-3, 150e-3) : make_engine(false, 0.0, 1.0);
@@ -140,7 +181,7 @@ Timing time_tribo(const Workload& w) {
     const auto t0 = std::chrono::steady_clock::now();
     for (long k = 0; k < w.steps; ++k) e.step();
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    return {s, double(w.positions.size()) * w.steps / s, double(e.contact_evaluations() - c0) / s};
+    return {s, double(w.positions.size()) * w.steps / s, double(e.contact_evaluations() - c0) / s, state_digest(e)};
 }
 
 // LIGGGHTS 3.8 (Debian package `liggghts`): the same workload from a data file and a deck.
@@ -197,6 +238,7 @@ void add_bench_commands(CLI::App& app, const Context& ctx, std::function<void()>
         bool no_liggghts = false;
         std::string decks;
         bool quiet = false;
+        std::string bed_cache;
     };
     auto o = std::make_shared<Options>();
     CLI::App* bench = app.add_subcommand("bench", "benchmarks that print figures (never timing asserts)");
@@ -206,6 +248,8 @@ void add_bench_commands(CLI::App& app, const Context& ctx, std::function<void()>
     dem->add_flag("--no-liggghts", o->no_liggghts, "do not run LIGGGHTS even if it is installed");
     dem->add_option("--decks", o->decks, "folder with the LIGGGHTS decks (default: CASES/../bench/liggghts)");
     dem->add_flag("--quiet", o->quiet, "no progress on stderr");
+    dem->add_option("--bed-cache", o->bed_cache,
+                    "file for the settled bed: read if present, else written after settling (quick iterations)");
     dem->callback([o, &ctx, &action] {
         action = [o, &ctx] {
             if (o->workload != "charger" && o->workload != "bed" && o->workload != "all")
@@ -214,12 +258,22 @@ void add_bench_commands(CLI::App& app, const Context& ctx, std::function<void()>
             const std::string exe = o->no_liggghts ? "" : find_liggghts();
             std::vector<Workload> loads;
             if (o->workload != "bed") loads.push_back(charger_workload());
-            if (o->workload != "charger") loads.push_back(bed_workload(o->quiet));
+            if (o->workload != "charger") {
+                Workload bed;
+                if (o->bed_cache.empty() || !load_bed(o->bed_cache, bed)) {
+                    bed = bed_workload(o->quiet);
+                    if (!o->bed_cache.empty()) save_bed(o->bed_cache, bed);
+                } else if (!o->quiet) {
+                    std::cerr << "  settled bed read from " << o->bed_cache << "\n";
+                }
+                loads.push_back(bed);
+            }
             TextTable t;
             t.header = {"workload", "particles", "steps", "tribo [s]", "tribo particle-steps/s", "tribo contacts/s",
                         "LIGGGHTS [s]", "LIGGGHTS particle-steps/s", "tribo / LIGGGHTS"};
             fs::path work;
             std::size_t stl_triangles = 0;
+            std::vector<std::uint64_t> digests;
             if (!exe.empty()) {
                 work = fs::temp_directory_path() / fmt::format("tribo-bench-{}", static_cast<long>(::getpid()));
                 fs::create_directories(work);
@@ -241,6 +295,7 @@ void add_bench_commands(CLI::App& app, const Context& ctx, std::function<void()>
             for (const Workload& w : loads) {
                 if (!o->quiet) std::cerr << "  timing tribo: " << w.name << "\n";
                 const Timing tr = time_tribo(w);
+                digests.push_back(tr.digest);
                 std::vector<std::string> row{w.name, std::to_string(w.positions.size()), std::to_string(w.steps),
                                              fixed(tr.seconds, 2), sci(tr.particle_steps_per_s, 3), sci(tr.contacts_per_s, 3)};
                 if (!exe.empty()) {
@@ -262,6 +317,8 @@ void add_bench_commands(CLI::App& app, const Context& ctx, std::function<void()>
                 t.rows.push_back(row);
             }
             std::cout << "DEM benchmark, one core, dt = 3.76e-6 s (Release build)\n" << t.str();
+            for (std::size_t k = 0; k < loads.size(); ++k)
+                std::cout << fmt::format("tribo final state digest ({}): {:016x}\n", loads[k].name, digests[k]);
             if (exe.empty())
                 std::cout << "LIGGGHTS not found (Debian package `liggghts`): only tribo was timed. The decks are in "
                           << decks.string() << ".\n";
