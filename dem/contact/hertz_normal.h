@@ -1,6 +1,8 @@
 #pragma once
 // Hertz normal contact, paper Eq. 2, with the overlap delta > 0 while in contact
 // (the paper's contact gap delta_c is -delta). Pure functions, SI units.
+#include "dem/contact/lanes.h"
+
 #include <cmath>
 #include <numbers>
 
@@ -26,14 +28,19 @@ inline double mindlin_shear_stiffness(double G_eff, double r_eff, double overlap
     return overlap > 0.0 ? 8.0 * G_eff * std::sqrt(r_eff * overlap) : 0.0;
 }
 
-// Contact area A = pi r* delta [m^2] (Section 2.2, after Eq. 12).
-inline double contact_area(double r_eff, double overlap) {
-    return overlap > 0.0 ? std::numbers::pi * r_eff * overlap : 0.0;
+// Contact area A = pi r* delta [m^2] (Section 2.2, after Eq. 12); T: double or lanes (lanes.h).
+template <class T> inline T contact_area_lanes(const T& r_eff, const T& overlap) {
+    const T zero = broadcast<T>(0.0);
+    return select(less(zero, overlap), broadcast<T>(std::numbers::pi) * r_eff * overlap, zero);
 }
+inline double contact_area(double r_eff, double overlap) { return contact_area_lanes(r_eff, overlap); }
 
 // Area increase over one step, dA = max(0, A(t+dt) - A(t)) (reading notes, Charging).
+template <class T> inline T contact_area_increase_lanes(const T& area_before, const T& area_after) {
+    return select(less(area_before, area_after), area_after - area_before, broadcast<T>(0.0));
+}
 inline double contact_area_increase(double area_before, double area_after) {
-    return area_after > area_before ? area_after - area_before : 0.0;
+    return contact_area_increase_lanes(area_before, area_after);
 }
 
 // Closed forms of the undamped Hertz impact at approach speed v (used by tests and as scales):

@@ -37,31 +37,66 @@ inline void set_velocities(ContactKinematics& k, const Vec3& v_half_rel, const V
     k.relative_velocity = mode == DashpotVelocity::half_step ? v_half_rel : Vec3(v_half_rel + 0.5 * dt * a_rel);
 }
 
+// Bodies and geometry over lanes (lanes.h), one contact per lane; the Eigen views above and
+// below wrap them for one contact.
+template <class T> struct LaneBody {
+    V3<T> position, velocity_half, angular_velocity_half, acceleration, angular_acceleration;
+    T radius;
+};
+template <class T> struct LaneGeometry {
+    LaneKinematics<T> kinematics;
+    V3<T> lever_i, lever_j;
+};
+
 // Sphere i against sphere j. Only meaningful when the centres are closer than r_i + r_j.
-inline ContactGeometry sphere_sphere_geometry(const BodyKinematics& i, const BodyKinematics& j, double overlap_before,
-                                              double dt, DashpotVelocity mode) {
-    ContactGeometry g;
-    const Vec3 d = i.position - j.position;
-    const double dist = d.norm();
-    ContactKinematics& k = g.kinematics;
+template <class T>
+inline LaneGeometry<T> sphere_sphere_geometry_lanes(const LaneBody<T>& i, const LaneBody<T>& j, const T& overlap_before,
+                                                    double dt, DashpotVelocity mode) {
+    LaneGeometry<T> g;
+    const T half = broadcast<T>(0.5);
+    const V3<T> d = i.position - j.position;
+    const T dist = lane_sqrt(squared_norm(d));
+    LaneKinematics<T>& k = g.kinematics;
     k.normal = d / dist;
     k.overlap = i.radius + j.radius - dist;
     k.overlap_before = overlap_before;
-    const double li = -(i.radius - 0.5 * k.overlap), lj = j.radius - 0.5 * k.overlap;
+    const T li = -(i.radius - half * k.overlap), lj = j.radius - half * k.overlap;
     g.lever_i = li * k.normal;
     g.lever_j = lj * k.normal;
     // Both levers lie along n: v_i + w_i x (l_i n) - v_j - w_j x (l_j n) = v_i - v_j + (l_i w_i - l_j w_j) x n.
-    const Vec3 v_half = i.velocity_half - j.velocity_half +
-                        (li * i.angular_velocity_half - lj * j.angular_velocity_half).cross(k.normal);
+    const V3<T> v_half = i.velocity_half - j.velocity_half +
+                         cross(li * i.angular_velocity_half - lj * j.angular_velocity_half, k.normal);
+    k.slip_displacement = broadcast<T>(dt) * v_half;
     if (mode == DashpotVelocity::half_step) {
-        k.slip_displacement = dt * v_half;
         k.relative_velocity = v_half;
     } else {
-        const Vec3 a_rel = i.acceleration - j.acceleration +
-                           (li * i.angular_acceleration - lj * j.angular_acceleration).cross(k.normal);
-        set_velocities(k, v_half, a_rel, dt, mode);
+        // The full-step estimate v(t + dt/2) + a(t) dt/2 (set_velocities).
+        const V3<T> a_rel = i.acceleration - j.acceleration +
+                            cross(li * i.angular_acceleration - lj * j.angular_acceleration, k.normal);
+        k.relative_velocity = v_half + broadcast<T>(0.5 * dt) * a_rel;
     }
     return g;
+}
+
+inline LaneBody<double> lane_body(const BodyKinematics& b) {
+    return {to_lanes(b.position),     to_lanes(b.velocity_half),        to_lanes(b.angular_velocity_half),
+            to_lanes(b.acceleration), to_lanes(b.angular_acceleration), b.radius};
+}
+
+inline ContactKinematics to_eigen(const LaneKinematics<double>& k) {
+    ContactKinematics e;
+    e.normal = to_eigen(k.normal);
+    e.overlap = k.overlap;
+    e.overlap_before = k.overlap_before;
+    e.slip_displacement = to_eigen(k.slip_displacement);
+    e.relative_velocity = to_eigen(k.relative_velocity);
+    return e;
+}
+
+inline ContactGeometry sphere_sphere_geometry(const BodyKinematics& i, const BodyKinematics& j, double overlap_before,
+                                              double dt, DashpotVelocity mode) {
+    const LaneGeometry<double> g = sphere_sphere_geometry_lanes(lane_body(i), lane_body(j), overlap_before, dt, mode);
+    return {to_eigen(g.kinematics), to_eigen(g.lever_i), to_eigen(g.lever_j)};
 }
 
 // Sphere i against a static wall whose closest point to i's centre is `wall_point` (the wall

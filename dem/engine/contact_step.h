@@ -24,21 +24,62 @@ inline contact::BodyKinematics body_kinematics(const SphereMotion& s, double rad
     return {s.position, s.velocity, s.angular_velocity, s.acceleration, s.angular_acceleration, radius};
 }
 
+// One contact per lane (lanes.h); ContactStepResult is its Eigen view for one contact.
+template <class T> struct LaneStepResult {
+    contact::LaneForces<T> forces;
+    contact::V3<T> torque_i, torque_j;
+    T overlap, area, area_increase;
+    contact::V3<T> normal;
+    T approach_speed;
+    contact::V3<T> relative_velocity;
+};
+
+template <class T>
+inline LaneStepResult<T> finish_contact_lanes(const contact::LaneGeometry<T>& g, const contact::LaneCoefficients<T>& p,
+                                              contact::LaneHistory<T>& h, const contact::ContactOptions& options) {
+    using contact::dot;
+    LaneStepResult<T> r;
+    const T area_before = contact::contact_area_lanes(p.r_eff, h.overlap);
+    r.forces = contact::evaluate_contact_lanes(p, g.kinematics, h, options);
+    r.overlap = g.kinematics.overlap;
+    r.area = contact::contact_area_lanes(p.r_eff, r.overlap);
+    r.area_increase = contact::contact_area_increase_lanes(area_before, r.area);
+    // Levers along n: l_i n x F_t and l_j n x (-F_t).
+    const contact::V3<T> n_cross_f = contact::cross(g.kinematics.normal, r.forces.tangential);
+    r.torque_i = dot(g.lever_i, g.kinematics.normal) * n_cross_f;
+    r.torque_j = -dot(g.lever_j, g.kinematics.normal) * n_cross_f;
+    r.normal = g.kinematics.normal;
+    r.approach_speed = -dot(g.kinematics.relative_velocity, g.kinematics.normal);
+    r.relative_velocity = g.kinematics.relative_velocity;
+    return r;
+}
+
 inline ContactStepResult finish_contact(const contact::ContactGeometry& g, const contact::PairParameters& p,
                                         contact::ContactHistory& h, const contact::ContactOptions& options) {
+    using contact::to_eigen;
+    using contact::to_lanes;
+    const contact::LaneGeometry<double> gl{{to_lanes(g.kinematics.normal), g.kinematics.overlap,
+                                            g.kinematics.overlap_before, to_lanes(g.kinematics.slip_displacement),
+                                            to_lanes(g.kinematics.relative_velocity)},
+                                           to_lanes(g.lever_i),
+                                           to_lanes(g.lever_j)};
+    contact::LaneHistory<double> hl{to_lanes(h.shear_spring), h.overlap, h.shear_compliance};
+    const LaneStepResult<double> l = finish_contact_lanes(gl, contact::lane_coefficients(p), hl, options);
+    h.shear_spring = to_eigen(hl.shear_spring);
+    h.overlap = hl.overlap;
+    h.shear_compliance = hl.shear_compliance;
     ContactStepResult r;
-    const double area_before = contact::contact_area(p.r_eff, h.overlap);
-    r.forces = contact::evaluate_contact(p, g.kinematics, h, options);
-    r.overlap = g.kinematics.overlap;
-    r.area = contact::contact_area(p.r_eff, r.overlap);
-    r.area_increase = contact::contact_area_increase(area_before, r.area);
-    // Levers along n: l_i n x F_t and l_j n x (-F_t).
-    const Vec3 n_cross_f = g.kinematics.normal.cross(r.forces.tangential);
-    r.torque_i = g.lever_i.dot(g.kinematics.normal) * n_cross_f;
-    r.torque_j = -g.lever_j.dot(g.kinematics.normal) * n_cross_f;
-    r.normal = g.kinematics.normal;
-    r.approach_speed = -g.kinematics.relative_velocity.dot(g.kinematics.normal);
-    r.relative_velocity = g.kinematics.relative_velocity;
+    const contact::LaneForces<double>& f = l.forces;
+    r.forces = {to_eigen(f.on_i), f.normal_hertz,  f.normal_damping, to_eigen(f.tangential),
+                f.sliding,        f.damping_power, f.friction_work,  f.stiffness_work};
+    r.torque_i = to_eigen(l.torque_i);
+    r.torque_j = to_eigen(l.torque_j);
+    r.overlap = l.overlap;
+    r.area = l.area;
+    r.area_increase = l.area_increase;
+    r.normal = to_eigen(l.normal);
+    r.approach_speed = l.approach_speed;
+    r.relative_velocity = to_eigen(l.relative_velocity);
     return r;
 }
 

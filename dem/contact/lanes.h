@@ -1,0 +1,93 @@
+#pragma once
+// Lanes: the contact kernels are written once over a lane type T, either `double` (one contact),
+// `Lanes2` (two contacts side by side in one SSE2 register) or `Lanes4` (four in an AVX2
+// register; only inside functions compiled for AVX2, see engine/pair_batch.cpp), with the
+// GCC/Clang vector extension.
+// Every operation is the same IEEE operation in every lane and is evaluated in the order of
+// Eigen's scalar code for 3-vectors (dot products and squared norms left to right, the cross
+// product's usual terms), so a contact gives bit-identical results either way. Branches become
+// masks and selects: both sides are computed, and a masked-out side may hold inf or NaN.
+// No physics here.
+#include <cmath>
+#include <cstdint>
+#if defined(__x86_64__) || defined(__i386__)
+#include <immintrin.h>
+#endif
+
+namespace tribo::contact {
+
+using Lanes2 = double __attribute__((vector_size(16)));
+using Mask2 = std::int64_t __attribute__((vector_size(16)));  // all ones (true) or zero per lane
+using Lanes4 = double __attribute__((vector_size(32)));
+using Mask4 = std::int64_t __attribute__((vector_size(32)));
+#define TRIBO_AVX2 __attribute__((target("avx2")))
+
+// The mask type of a lane type: bool for double, Mask2 for Lanes2.
+template <class T> struct LaneTraits;
+template <> struct LaneTraits<double> { using Mask = bool; };
+template <> struct LaneTraits<Lanes2> { using Mask = Mask2; };
+template <> struct LaneTraits<Lanes4> { using Mask = Mask4; };
+template <class T> using MaskOf = typename LaneTraits<T>::Mask;
+
+template <class T> inline T broadcast(double x);
+template <> inline double broadcast<double>(double x) { return x; }
+template <> inline Lanes2 broadcast<Lanes2>(double x) { return Lanes2{x, x}; }
+template <> TRIBO_AVX2 inline Lanes4 broadcast<Lanes4>(double x) { return Lanes4{x, x, x, x}; }
+
+inline double lane_sqrt(double x) { return std::sqrt(x); }
+inline Lanes2 lane_sqrt(Lanes2 x) {
+#if defined(__SSE2__)
+    return _mm_sqrt_pd(x);
+#else
+    return Lanes2{std::sqrt(x[0]), std::sqrt(x[1])};
+#endif
+}
+#if defined(__x86_64__) || defined(__i386__)
+TRIBO_AVX2 inline Lanes4 lane_sqrt(Lanes4 x) { return _mm256_sqrt_pd(x); }
+#endif
+
+// select(m, a, b): a where m holds, else b.
+inline double select(bool m, double a, double b) { return m ? a : b; }
+inline Lanes2 select(Mask2 m, Lanes2 a, Lanes2 b) {
+    return reinterpret_cast<Lanes2>((reinterpret_cast<Mask2>(a) & m) | (reinterpret_cast<Mask2>(b) & ~m));
+}
+TRIBO_AVX2 inline Lanes4 select(Mask4 m, Lanes4 a, Lanes4 b) {
+    return reinterpret_cast<Lanes4>((reinterpret_cast<Mask4>(a) & m) | (reinterpret_cast<Mask4>(b) & ~m));
+}
+inline bool mask_not(bool m) { return !m; }
+TRIBO_AVX2 inline Mask4 mask_not(Mask4 m) { return ~m; }
+inline Mask2 mask_not(Mask2 m) { return ~m; }
+inline bool mask_and(bool a, bool b) { return a && b; }
+inline Mask2 mask_and(Mask2 a, Mask2 b) { return a & b; }
+TRIBO_AVX2 inline Mask4 mask_and(Mask4 a, Mask4 b) { return a & b; }
+// Comparisons written as functions, so that double and Lanes2 read alike.
+inline bool less(double a, double b) { return a < b; }
+inline Mask2 less(Lanes2 a, Lanes2 b) { return a < b; }
+TRIBO_AVX2 inline Mask4 less(Lanes4 a, Lanes4 b) { return a < b; }
+inline bool less_equal(double a, double b) { return a <= b; }
+inline Mask2 less_equal(Lanes2 a, Lanes2 b) { return a <= b; }
+TRIBO_AVX2 inline Mask4 less_equal(Lanes4 a, Lanes4 b) { return a <= b; }
+inline bool equal(double a, double b) { return a == b; }
+inline Mask2 equal(Lanes2 a, Lanes2 b) { return a == b; }
+TRIBO_AVX2 inline Mask4 equal(Lanes4 a, Lanes4 b) { return a == b; }
+
+// A 3-vector of lanes.
+template <class T> struct V3 {
+    T x, y, z;
+};
+template <class T> inline V3<T> operator+(const V3<T>& a, const V3<T>& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+template <class T> inline V3<T> operator-(const V3<T>& a, const V3<T>& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+template <class T> inline V3<T> operator-(const V3<T>& a) { return {-a.x, -a.y, -a.z}; }
+template <class T> inline V3<T> operator*(const T& s, const V3<T>& a) { return {s * a.x, s * a.y, s * a.z}; }
+template <class T> inline V3<T> operator*(const V3<T>& a, const T& s) { return {a.x * s, a.y * s, a.z * s}; }
+template <class T> inline V3<T> operator/(const V3<T>& a, const T& s) { return {a.x / s, a.y / s, a.z / s}; }
+template <class T> inline T dot(const V3<T>& a, const V3<T>& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+template <class T> inline T squared_norm(const V3<T>& a) { return a.x * a.x + a.y * a.y + a.z * a.z; }
+template <class T> inline V3<T> cross(const V3<T>& a, const V3<T>& b) {
+    return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+template <class T> inline V3<T> select(const MaskOf<T>& m, const V3<T>& a, const V3<T>& b) {
+    return {select(m, a.x, b.x), select(m, a.y, b.y), select(m, a.z, b.z)};
+}
+
+}  // namespace tribo::contact
