@@ -4,8 +4,13 @@
 
 #include "dem/contact/contact_law.h"
 #include "dem/contact/kinematics.h"
+#include "dem/engine/contact_step.h"
+#include "dem/engine/pair_batch.h"
 
 #include <cmath>
+#include <cstring>
+#include <random>
+#include <vector>
 
 using namespace tribo::contact;
 namespace tt = boost::test_tools;
@@ -206,6 +211,93 @@ BOOST_AUTO_TEST_CASE(sphere_sphere_and_wall_share_the_law) {
     const double fs = evaluate_contact(pp, gs.kinematics, h2, {}).on_i.z();
     // r*/r = 1 - 1e-6 here: force ~ sqrt(r*) and dashpot ~ r*^(1/4) differ by < 1e-6 relative.
     BOOST_TEST(fs == fw, tt::tolerance(1e-6));
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+// The engine evaluates sphere-sphere contacts in SIMD lanes (engine/pair_batch.h); every lane must
+// give exactly, bit for bit, what sphere_sphere_contact() gives for that contact alone.
+BOOST_AUTO_TEST_SUITE(lane_kernels)
+
+namespace {
+bool same(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+bool same(const Vec3& a, const Vec3& b) { return same(a.x(), b.x()) && same(a.y(), b.y()) && same(a.z(), b.z()); }
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(lanes_equal_one_contact_bit_for_bit) {
+    using namespace tribo::engine;
+    std::mt19937_64 rng(11);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    const double r = 1.59e-3;
+    const PairParameters pp[2] = {particle_pair(ptfe, r, ptfe, r, 0.3, 0.5), particle_pair(ptfe, r, alu, 0.8 * r, 0.1, 0.9)};
+    constexpr int n = 61;  // not a multiple of the lane width: the last lanes repeat a contact
+    std::vector<SphereMotion> motion(2 * n);
+    std::vector<double> radius(2 * n);
+    std::vector<ContactHistory> history(n);
+    auto vec = [&](double scale) -> Vec3 {
+        const double x = u(rng), y = u(rng), z = u(rng);  // in this order
+        return Vec3(x, y, z) * scale;
+    };
+    for (int c = 0; c < n; ++c) {
+        SphereMotion& a = motion[2 * c];
+        SphereMotion& b = motion[2 * c + 1];
+        radius[2 * c] = r;
+        radius[2 * c + 1] = c % 2 ? 0.8 * r : r;
+        a.position = vec(1e-2);
+        const double gap = radius[2 * c] + radius[2 * c + 1] - (c % 5 == 0 ? 1e-9 : 2e-5 * (1.0 + u(rng)));
+        const Vec3 direction = vec(1.0).normalized();
+        b.position = a.position - gap * direction;
+        for (SphereMotion* m : {&a, &b}) {
+            m->velocity = vec(0.1);
+            m->angular_velocity = vec(50.0);
+            m->acceleration = vec(10.0);
+            m->angular_acceleration = vec(1e4);
+        }
+        // Fresh contacts, sticking springs and springs beyond the Coulomb limit (sliding).
+        if (c % 3 == 1) history[c] = {vec(1e-3), 1e-5 * (1.0 + u(rng)), 1e-6};
+        if (c % 3 == 2) history[c] = {vec(1.0), 1e-5 * (1.0 + u(rng)), 1e-6};
+    }
+    ContactOptions slipping, no_tension;
+    slipping.shear_dashpot = ShearDashpot::while_slipping;
+    no_tension.contact_end = ContactEnd::no_tension;
+    for (const ContactOptions& options : {ContactOptions{}, slipping, no_tension})
+        for (const DashpotVelocity mode : {DashpotVelocity::full_step_estimate, DashpotVelocity::half_step})
+            for (const int lanes : {2, 4}) {
+                std::vector<ContactHistory> h_block = history, h_one = history;
+                PairBlock b;
+                b.n = n;
+                for (int c = 0; c < n; ++c) {
+                    b.i[c] = 2 * c;
+                    b.j[c] = 2 * c + 1;
+                    b.params[c] = &pp[c % 2];
+                    b.history[c] = &h_block[c];
+                }
+                const double dt = 3.76e-6;
+                evaluate_pair_block(b, pair_block_lanes(lanes), motion.data(), radius.data(), options, dt, mode);
+                int mismatches = 0, sliding = 0;
+                for (int c = 0; c < n; ++c) {
+                    const ContactStepResult one = sphere_sphere_contact(body_kinematics(motion[2 * c], radius[2 * c]),
+                                                                        body_kinematics(motion[2 * c + 1], radius[2 * c + 1]),
+                                                                        pp[c % 2], h_one[c], options, dt, mode);
+                    sliding += one.forces.sliding;
+                    const bool ok = same(b.force_on_i(c), one.forces.on_i) && same(b.torque_i(c), one.torque_i) &&
+                                    same(b.torque_j(c), one.torque_j) && same(b.normal(c), one.normal) &&
+                                    same(Vec3(b.vx[c], b.vy[c], b.vz[c]), one.relative_velocity) &&
+                                    same(b.overlap[c], one.overlap) && same(b.area[c], one.area) &&
+                                    same(b.area_increase[c], one.area_increase) &&
+                                    same(b.approach_speed[c], one.approach_speed) &&
+                                    same(b.damping_power[c], one.forces.damping_power) &&
+                                    same(b.friction_work[c], one.forces.friction_work) &&
+                                    same(b.stiffness_work[c], one.forces.stiffness_work) &&
+                                    same(h_block[c].shear_spring, h_one[c].shear_spring) &&
+                                    same(h_block[c].overlap, h_one[c].overlap) &&
+                                    same(h_block[c].shear_compliance, h_one[c].shear_compliance);
+                    mismatches += !ok;
+                }
+                BOOST_TEST(mismatches == 0);
+                BOOST_TEST(sliding > 0);      // both branches of Eq. 5 were exercised
+                BOOST_TEST(sliding < n);
+            }
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -1,6 +1,7 @@
 #include "dem/engine/engine.h"
 
 #include "dem/engine/contact_step.h"
+#include "dem/engine/pair_batch.h"
 
 #include <algorithm>
 #include <cmath>
@@ -27,6 +28,7 @@ Engine::Engine(std::vector<Species> species, std::vector<PairParameters> pair_ta
     if (settings_.skin_m <= 0.0) settings_.skin_m = 0.5 * r_min;
     if (settings_.wall_horizon_m <= 0.0) settings_.wall_horizon_m = max_radius_;
     nlist_ = NeighbourList(settings_.skin_m);
+    lanes_ = pair_block_lanes(settings_.lanes);
     n_walls_ = walls_.count();
 }
 
@@ -153,16 +155,18 @@ void Engine::remove(int s) {
     rebuild_ = true;
 }
 
-void Engine::begin_or_continue(ContactState& st, const ContactStepResult& c, ParticleStats& si, ParticleStats* sj,
-                               bool wall) {
+void Engine::begin_or_continue(ContactState& st, const ContactBooking& c, int i, int j) {
+    ParticleStats& si = p_.stats[i];
+    ParticleStats* sj = j >= 0 ? &p_.stats[j] : nullptr;
     if (!st.touching) {
         st.touching = true;
         st.t_start = time_;
         st.impact_speed = c.approach_speed;
-        st.relative_speed = c.relative_velocity.norm();
-        ++p_.contacts_now[&si - p_.stats.data()];
-        if (sj) ++p_.contacts_now[sj - p_.stats.data()];
-        if (wall) {
+        const std::ptrdiff_t e = c.relative_velocity_stride;
+        st.relative_speed = Vec3(c.relative_velocity[0], c.relative_velocity[e], c.relative_velocity[2 * e]).norm();
+        ++p_.contacts_now[i];
+        if (sj) ++p_.contacts_now[j];
+        if (!sj) {
             ++si.n_wall_contacts;
         } else {
             ++si.n_particle_contacts;
@@ -171,24 +175,22 @@ void Engine::begin_or_continue(ContactState& st, const ContactStepResult& c, Par
         si.max_impact_speed = std::max(si.max_impact_speed, c.approach_speed);
         if (sj) sj->max_impact_speed = std::max(sj->max_impact_speed, c.approach_speed);
     }
-    if (p_.contacts_now[&si - p_.stats.data()] > 1 || (sj && p_.contacts_now[sj - p_.stats.data()] > 1))
-        st.isolated = false;
+    if (p_.contacts_now[i] > 1 || (sj && p_.contacts_now[j] > 1)) st.isolated = false;
     st.area_sum += c.area_increase;
     st.area_max = std::max(st.area_max, c.area);
     st.overlap_max = std::max(st.overlap_max, c.overlap);
-    if (wall) {
+    if (!sj) {
         si.area_wall += c.area_increase;
     } else {
         si.area_particle += c.area_increase;
         sj->area_particle += c.area_increase;
     }
-    damping_work_ += c.forces.damping_power * settings_.dt_s;
-    friction_work_ += c.forces.friction_work;
-    stiffness_work_ += c.forces.stiffness_work;
+    damping_work_ += c.damping_power * settings_.dt_s;
+    friction_work_ += c.friction_work;
+    stiffness_work_ += c.stiffness_work;
 }
 
 void Engine::pair_contacts() {
-    const double dt = settings_.dt_s;
     const std::size_t ns = species_.size();
     const std::size_t n_pairs = nlist_.pairs().size();
     // Raw views of the arrays the loop reads and writes (nothing resizes them here), so that
@@ -200,32 +202,56 @@ void Engine::pair_contacts() {
     const int* species = p_.species.data();
     Vec3* force = p_.force.data();
     Vec3* torque = p_.torque.data();
-    ParticleStats* stats = p_.stats.data();
     const PairParameters* table = pair_table_.data();
-    for (std::size_t k = 0; k < n_pairs; ++k) {
-        const int i = pairs[k].i, j = pairs[k].j;
-        const Vec3 d = motion[i].position - motion[j].position;
-        const double reach = radius[i] + radius[j];
-        ContactState& state = states[k];
-        if (d.squaredNorm() >= reach * reach) {
-            if (state.touching) end_event(state, i, j, -1, 0);
-            continue;
+    // Blocks of pairs in pair order: the overlapping ones are evaluated together (pair_batch.h),
+    // then every pair that overlaps or stops touching is booked in order.
+    PairBlock& block = block_;
+    int booked[PairBlock::capacity];  // pair index, or -1 - index for a contact that ends
+    for (std::size_t k = 0; k < n_pairs;) {
+        int nb = 0;
+        block.n = 0;
+        for (; k < n_pairs && nb < PairBlock::capacity; ++k) {
+            const int i = pairs[k].i, j = pairs[k].j;
+            const Vec3 d = motion[i].position - motion[j].position;
+            const double reach = radius[i] + radius[j];
+            if (d.squaredNorm() >= reach * reach) {
+                if (states[k].touching) booked[nb++] = -1 - static_cast<int>(k);
+                continue;
+            }
+            booked[nb++] = static_cast<int>(k);
+            const int m = block.n++;
+            block.i[m] = i;
+            block.j[m] = j;
+            block.params[m] = &table[species[i] * ns + species[j]];
+            block.history[m] = &states[k].history;
         }
-        ++contact_evaluations_;
-        const PairParameters& pp = table[species[i] * ns + species[j]];
-        const ContactStepResult c =
-            sphere_sphere_contact(body_kinematics(motion[i], radius[i]), body_kinematics(motion[j], radius[j]), pp,
-                                  state.history, settings_.contact, dt, settings_.dashpot_velocity);
-        force[i] += c.forces.on_i;
-        force[j] -= c.forces.on_i;
-        torque[i] += c.torque_i;
-        torque[j] += c.torque_j;
-        begin_or_continue(state, c, stats[i], &stats[j], false);
-        if (observer_ && c.area_increase > 0.0) observer_->on_area_increase(i, j, -1, c.area_increase, c.normal);
+        evaluate_pair_block(block, lanes_, motion, radius, settings_.contact, settings_.dt_s, settings_.dashpot_velocity);
+        contact_evaluations_ += block.n;
+        for (int b = 0, m = 0; b < nb; ++b) {
+            const int kk = booked[b] < 0 ? -1 - booked[b] : booked[b];
+            const int i = pairs[kk].i, j = pairs[kk].j;
+            ContactState& state = states[kk];
+            if (booked[b] < 0) {
+                end_event(state, i, j, -1, 0);
+                continue;
+            }
+            const Vec3 on_i = block.force_on_i(m);
+            force[i] += on_i;
+            force[j] -= on_i;
+            torque[i] += block.torque_i(m);
+            torque[j] += block.torque_j(m);
+            const double v[3] = {block.vx[m], block.vy[m], block.vz[m]};
+            const ContactBooking c{block.overlap[m],       block.area[m],          block.area_increase[m],
+                                   block.approach_speed[m], v,                      1,
+                                   block.damping_power[m],  block.friction_work[m], block.stiffness_work[m]};
+            begin_or_continue(state, c, i, j);
+            if (observer_ && c.area_increase > 0.0) observer_->on_area_increase(i, j, -1, c.area_increase, block.normal(m));
+            ++m;
+        }
     }
 }
 
-void Engine::wall_contacts() {
+[[gnu::flatten]] void Engine::wall_contacts() {
     const double dt = settings_.dt_s;
     const double horizon_extra = settings_.wall_horizon_m;
     for (int s : p_.active_slots) {
@@ -255,7 +281,9 @@ void Engine::wall_contacts() {
             p_.force[s] += c.forces.on_i;
             p_.torque[s] += c.torque_i;
             if (!st.touching) wall_part_at_touch_[k] = q.part;
-            begin_or_continue(st, c, p_.stats[s], nullptr, true);
+            const ContactBooking b{c.overlap,        c.area,  c.area_increase, c.approach_speed, c.relative_velocity.data(), 1,
+                                   c.forces.damping_power, c.forces.friction_work, c.forces.stiffness_work};
+            begin_or_continue(st, b, s, -1);
             if (observer_ && c.area_increase > 0.0) observer_->on_area_increase(s, -1, w, c.area_increase, c.normal);
         }
     }

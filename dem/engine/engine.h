@@ -9,9 +9,11 @@
 // every loop runs in slot order.
 #include "dem/contact/contact_law.h"
 #include "dem/engine/neighbour_list.h"
+#include "dem/engine/pair_batch.h"
 #include "dem/engine/species.h"
 #include "dem/engine/walls.h"
 
+#include <cstddef>
 #include <vector>
 
 namespace tribo::engine {
@@ -23,6 +25,9 @@ struct EngineSettings {
     contact::DashpotVelocity dashpot_velocity = contact::DashpotVelocity::full_step_estimate;
     double skin_m = 0.0;          // neighbour-list skin; 0: half the smallest radius
     double wall_horizon_m = 0.0;  // walls farther than this are re-queried only after moving as far; 0: largest radius
+    // Sphere-sphere contacts evaluated per SIMD step (pair_batch.h): 0 picks 4 where the processor
+    // has AVX2, else 2; 2 forces SSE2. The results are bit-identical either way.
+    int lanes = 0;
 };
 
 struct EnergyAccount {
@@ -33,6 +38,15 @@ struct EnergyAccount {
     double mechanical() const { return kinetic + potential + elastic_normal + elastic_shear; }
     // Constant in a closed system: mechanical + dissipated - stiffness work.
     double balance() const { return mechanical() + damping_work + friction_work - stiffness_work + outflow - inflow; }
+};
+
+// What the event bookkeeping needs of one evaluated contact (from a ContactStepResult or a lane).
+struct ContactBooking {
+    double overlap, area, area_increase;             // [m], [m^2], [m^2]
+    double approach_speed;                           // [m/s]
+    const double* relative_velocity;                 // x, y, z [m/s], read at first touch only
+    std::ptrdiff_t relative_velocity_stride;         // between its components (in doubles)
+    double damping_power, friction_work, stiffness_work;  // [W], [J], [J]
 };
 
 class Engine {
@@ -77,8 +91,8 @@ public:
 private:
     void pair_contacts();
     void wall_contacts();
-    void begin_or_continue(ContactState& st, const struct ContactStepResult& c, ParticleStats& si, ParticleStats* sj,
-                           bool wall);
+    // A contact between slot i and slot j (j < 0: a wall) was evaluated this step.
+    void begin_or_continue(ContactState& st, const ContactBooking& c, int i, int j);
     void end_event(ContactState& st, int i, int j, int wall, int part);
     double kinetic_and_potential(int slot) const;
 
@@ -99,6 +113,8 @@ private:
     double damping_work_ = 0.0, friction_work_ = 0.0, stiffness_work_ = 0.0, inflow_ = 0.0, outflow_ = 0.0;
     double worst_overlap_ratio_ = 0.0;
     long isolated_contacts_ = 0, shared_contacts_ = 0;
+    int lanes_ = 2;
+    PairBlock block_;  // scratch of pair_contacts()
 };
 
 }  // namespace tribo::engine
