@@ -239,6 +239,7 @@ void add_bench_commands(CLI::App& app, const Context& ctx, std::function<void()>
         std::string decks;
         bool quiet = false;
         std::string bed_cache;
+        long steps = 0;
     };
     auto o = std::make_shared<Options>();
     CLI::App* bench = app.add_subcommand("bench", "benchmarks that print figures (never timing asserts)");
@@ -250,12 +251,14 @@ void add_bench_commands(CLI::App& app, const Context& ctx, std::function<void()>
     dem->add_flag("--quiet", o->quiet, "no progress on stderr");
     dem->add_option("--bed-cache", o->bed_cache,
                     "file for the settled bed: read if present, else written after settling (quick iterations)");
+    dem->add_option("--steps", o->steps, "time this many steps instead of the fixed count (quick iterations; no LIGGGHTS)")
+        ->check(CLI::PositiveNumber);
     dem->callback([o, &ctx, &action] {
         action = [o, &ctx] {
             if (o->workload != "charger" && o->workload != "bed" && o->workload != "all")
                 throw InputError("command line", "--workload", o->workload, "expected charger, bed or all");
             const fs::path decks = o->decks.empty() ? fs::path(ctx.cases_dir) / ".." / "bench" / "liggghts" : fs::path(o->decks);
-            const std::string exe = o->no_liggghts ? "" : find_liggghts();
+            const std::string exe = o->no_liggghts || o->steps > 0 ? "" : find_liggghts();
             std::vector<Workload> loads;
             if (o->workload != "bed") loads.push_back(charger_workload());
             if (o->workload != "charger") {
@@ -268,6 +271,8 @@ void add_bench_commands(CLI::App& app, const Context& ctx, std::function<void()>
                 }
                 loads.push_back(bed);
             }
+            if (o->steps > 0)
+                for (Workload& w : loads) w.steps = o->steps;
             TextTable t;
             t.header = {"workload", "particles", "steps", "tribo [s]", "tribo particle-steps/s", "tribo contacts/s",
                         "LIGGGHTS [s]", "LIGGGHTS particle-steps/s", "tribo / LIGGGHTS"};
