@@ -74,6 +74,9 @@ void add_dem_commands(CLI::App& app, const Context& ctx, std::function<void()>& 
                 std::cout << text;
                 dir.write("comparison.txt", text);
                 dir.write("comparison.csv", t.csv.str());
+                dir.write("run.toml", fmt::format("# provenance: every sample's own folder holds its resolved case and seed\n"
+                                                  "program = \"tribo\"\nversion = \"{}\"\ncommand_line = \"{}\"\n",
+                                                  program_version(), ctx.command_line));
                 dir.commit();
                 std::cout << "wrote " << dir.final_path().string() << "\n";
                 return;

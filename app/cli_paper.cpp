@@ -29,7 +29,7 @@ void add_paper_command(CLI::App& app, const Context& ctx, std::function<void()>&
             const PaperSummary s = run_paper(*o, ctx, &install_interrupt_handler());
             std::cout << fmt::format("wrote {}/report.md ({} figures, {:.1f} s). DEM: experiment inside {} of {}, CI "
                                      "intersecting {} of {}; predictor: inside {} of {}, intersecting {} of {}; population "
-                                     "balance beyond 3 SE of the DEM: {} of {} rows; calibration checks {} of {}.\n",
+                                     "balance beyond 3 sigma of the DEM: {} of {} rows; calibration checks {} of {}.\n",
                                      o->out, s.figures, s.wall_s, s.dem_inside, s.dem_samples, s.dem_intersect, s.dem_samples,
                                      s.predictor_inside, s.predictor_mixtures, s.predictor_intersect, s.predictor_mixtures,
                                      s.surrogate_beyond_3se, s.surrogate_rows, s.calibration_pass, s.calibration_checks);

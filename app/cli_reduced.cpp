@@ -32,20 +32,21 @@ Table sample_table(const SampleSurrogate& s, int replicates) {
     t.title = fmt::format("Bulk charge at the exit of {}: population balance ({} replicates, +- standard error) beside the "
                           "DEM run in {} and the experiment",
                           s.c.name, replicates, s.dem_dir);
-    t.text.header = {"set", "population balance [C]", "moment equations [C]", "DEM [C]", "difference / SE", "experiment [C]"};
+    t.text.header = {"set", "population balance [C]", "moment equations [C]", "DEM [C]", "difference / sigma", "experiment [C]"};
     t.csv.columns = {"set", "population_mean_C", "population_se_C", "moments_C", "dem_C"};
     const std::string e = s.experiment.has ? fmt::format("{:.3e} +- {:.2e}", s.experiment.value_C, s.experiment.ci95_C) : "not published";
     for (std::size_t k = 0; k < s.prediction.sets.size(); ++k) {
         const auto& set = s.prediction.sets[k];
-        double dem_value = std::nan("");
-        for (std::size_t c = 0; c < s.dem.channels.size(); ++c)
-            if (s.dem.channels[c] == set.channel) dem_value = s.dem.bulk_exit_C[c];
+        const double dem_value = s.dem.of(set.channel);
+        const double sigma = std::hypot(set.bulk_se_C, set.bulk_sd_C);
         t.text.rows.push_back({set.channel, sci(set.bulk_mean_C, 4) + " +- " + sci(set.bulk_se_C, 2), sci(s.moments_bulk_C.at(k), 4),
                                sci(dem_value, 4),
-                               set.bulk_se_C > 0 ? fixed((set.bulk_mean_C - dem_value) / set.bulk_se_C, 1) : "-", e});
+                               sigma > 0 ? fixed((set.bulk_mean_C - dem_value) / sigma, 1) : "-", e});
         t.csv.rows.push_back({set.channel, fmt::format("{:.6e}", set.bulk_mean_C), fmt::format("{:.6e}", set.bulk_se_C),
                               fmt::format("{:.6e}", s.moments_bulk_C.at(k)), fmt::format("{:.6e}", dem_value)});
     }
+    t.notes.push_back("sigma = sqrt(SE^2 + SD^2): the Monte Carlo standard error and one replicate's spread (the DEM value is one "
+                      "run, and the surrogate is driven by that run's statistics: an in-sample check).");
     if (s.interval.draws > 0)
         t.notes.push_back(fmt::format("95% prediction interval with the parameters drawn within their confidence intervals "
                                       "({} draws): [{}, {}] C, median {} C.",

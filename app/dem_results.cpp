@@ -9,8 +9,10 @@
 #include "cases/input_error.h"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 
@@ -24,8 +26,13 @@ const std::vector<std::string> kKept = {"particles.csv", "contact_stats.csv", "d
 
 void keep_compact(const fs::path& from, const fs::path& to) {
     fs::create_directories(to);
-    for (const auto& f : kKept)
-        if (fs::exists(from / f)) fs::copy_file(from / f, to / f, fs::copy_options::overwrite_existing);
+    for (const auto& f : kKept) {
+        if (!fs::exists(from / f)) {
+            if (f == "charge.txt") continue;  // only runs with a [charging] section write it
+            throw InputError((from / f).string(), "dem results", f, "the DEM run did not write it");
+        }
+        fs::copy_file(from / f, to / f, fs::copy_options::overwrite_existing);
+    }
 }
 }  // namespace
 
@@ -37,7 +44,12 @@ std::vector<std::string> feed_run_dirs(const std::string& results_dir) {
         const std::string name = d.path().filename().string();
         const auto at = name.rfind("-feed-");
         if (!d.is_directory() || at == std::string::npos) continue;
-        runs.push_back({std::stod(name.substr(at + 6)), d.path().string()});
+        char* end = nullptr;
+        const std::string number = name.substr(at + 6);
+        const double feed = std::strtod(number.c_str(), &end);
+        if (number.empty() || *end != '\0' || !(feed > 0.0))
+            throw InputError(d.path().string(), "feed folder", name, "expected ...-feed-<particles per second>");
+        runs.push_back({feed, d.path().string()});
     }
     std::sort(runs.begin(), runs.end());
     std::vector<std::string> dirs;
@@ -102,6 +114,9 @@ void produce_dem_results(const Context& ctx, const DemResultsOptions& o, const s
               "cases/samples/ssss-ptfe-0.794.toml --feed-rate F` for F in the feed/ folder names). Each run folder holds its "
               "resolved case (`case.toml`, with the seed) and `run.toml`. Formats: docs/formats.md. The raw event logs are "
               "left out; rerun a case with `tribo dem CASE --out DIR` to get them.\n");
+    dir.write("run.toml", fmt::format("# provenance: each run folder holds its resolved case (with the seed) and run.toml\n"
+                                      "program = \"tribo\"\nversion = \"{}\"\ncommand_line = \"{}\"\nfeeds_per_s = [{}]\n",
+                                      program_version(), ctx.command_line, fmt::join(o.feeds_per_s, ", ")));
     if (stop && stop->load()) throw std::runtime_error("interrupted: nothing was replaced");
     dir.commit();
 }

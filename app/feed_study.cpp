@@ -4,8 +4,10 @@
 #include "cases/csv_table.h"
 #include "cases/input_error.h"
 #include "dem/charging/charging_setup.h"
+#include "reduced/dem_statistics.h"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <cmath>
@@ -25,6 +27,12 @@ FeedStudyResult feed_study(const std::string& case_file, const FeedStudyOptions&
         throw InputError("command line", "--dem", o.dem_dirs.front(), e.what());
     }
     const auto channels = charging::load_channels(c);
+    {
+        std::vector<std::string> names;
+        for (const auto& ch : channels) names.push_back(ch.name);
+        if (!reduced::are_corners(names))
+            throw InputError(c.path, "charging.channels", fmt::format("{}", fmt::join(names, ",")), "the feed study needs min, avg, max");
+    }
     const Experiment e = find_experiment(cases::CsvTable::load(o.cases_dir + "/paper/experiments.csv"), c.name);
     r.has_experiment = e.has, r.experiment_C = e.value_C, r.experiment_ci95_C = e.ci95_C;
     r.measured_feed_per_s = c.feed.rate_per_s;
@@ -36,7 +44,8 @@ FeedStudyResult feed_study(const std::string& case_file, const FeedStudyOptions&
     for (const auto& run : r.runs) {
         double pair = 0.0;
         for (double x : run.pair_rate_per_s[0]) pair += x;
-        const double avg = run.dem_bulk_C.size() == 3 ? run.dem_bulk_C[1] : std::nan("");
+        const int k_avg = reduced::channel_index(run.channels, "avg");
+        const double avg = k_avg >= 0 ? run.dem_bulk_C[k_avg] : std::nan("");
         rt.text.rows.push_back({fixed(run.feed_rate_per_s, 0), fixed(run.holdup, 2), fixed(run.residence_mean_s[0], 4),
                                 fixed(run.wall_rate_per_s[0], 1), fixed(pair, 2), sci(avg, 4), run.dir});
         rt.csv.rows.push_back({fmt::format("{}", run.feed_rate_per_s), fmt::format("{:.6e}", run.holdup),
@@ -95,18 +104,23 @@ FeedStudyResult feed_study(const std::string& case_file, const FeedStudyOptions&
             if (p.feed_per_s == F && p.mean_C.size() == 3) return p;
         return FeedPoint{};
     };
-    const FeedPoint p46 = at(46.0), p107 = at(107.0);
-    if (!p46.mean_C.empty() && !p107.mean_C.empty())
+    const FeedPoint p46 = at(46.0), p107 = at(107.0), own = at(c.feed.rate_per_s);
+    if (!p46.mean_C.empty() && !p107.mean_C.empty()) {
+        const double change = p46.mean_C[1] / p107.mean_C[1] - 1.0;
         pt.notes.push_back(fmt::format(
-            "At 107 particles/s (the measured feed) the surrogate predicts {} C (avg set; min-max {} to {} C); at 46 "
-            "particles/s, {} C ({} to {} C): a change of {:+.1f}% (avg) while the hold-up goes from {:.1f} to {:.1f} "
-            "particles. The experiment at {}/s: {} C, {} the prediction at that feed. For one species (Gamma_PP = 0) "
-            "particle-particle events only share charge, so the bulk charge follows the wall events per particle, and "
-            "those change little with the hold-up here (fit above).",
+            "At 107 particles/s the surrogate predicts {} C (avg set; min-max {} to {} C); at 46 particles/s, {} C ({} to {} "
+            "C): a change of {:+.1f}% (avg) while the hold-up goes from {:.1f} to {:.1f} particles. The case's feed is {}/s; "
+            "the experiment: {} C{}.",
             sci(p107.mean_C[1], 3), sci(p107.mean_C[0], 3), sci(p107.mean_C[2], 3), sci(p46.mean_C[1], 3), sci(p46.mean_C[0], 3),
-            sci(p46.mean_C[2], 3), 100.0 * (p46.mean_C[1] / p107.mean_C[1] - 1.0), p107.holdup, p46.holdup,
-            fixed(c.feed.rate_per_s, 0), e.has ? sci(e.value_C, 3) : std::string("not published"),
-            e.has ? fmt::format("{:.2f} x", e.value_C / at(c.feed.rate_per_s).mean_C.at(1)) : std::string("-")));
+            sci(p46.mean_C[2], 3), 100.0 * change, p107.holdup, p46.holdup, fixed(c.feed.rate_per_s, 0),
+            e.has ? sci(e.value_C, 3) : std::string("not published"),
+            e.has && !own.mean_C.empty() ? fmt::format(", {:.2f} x the prediction at that feed", e.value_C / own.mean_C[1]) : ""));
+        const double wall_change = r.model.wall_rate[0].at(p107.holdup) / r.model.wall_rate[0].at(p46.holdup) - 1.0;
+        pt.notes.push_back(fmt::format(
+            "Particle-particle events only share charge within a species (Gamma_PP = 0), so a single species' bulk charge "
+            "follows its wall events per particle: the fitted wall rate changes by {:+.1f}% between these hold-ups.",
+            100.0 * wall_change));
+    }
     return r;
 }
 

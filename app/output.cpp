@@ -35,6 +35,19 @@ void write_file_atomically(const fs::path& path, const std::string& content) {
 
 StagedDirectory::StagedDirectory(fs::path final_path) : final_(std::move(final_path)) {
     if (final_.filename().empty()) final_ = final_.parent_path();
+    const std::string leaf = final_.filename().string();
+    if (leaf.empty() || leaf == "." || leaf == "..")
+        throw InputError(final_.string(), "--out", final_.string(), "name a result folder, not the current, parent or root folder");
+    // A result folder is replaced as a whole when complete: refuse to replace anything that is
+    // not one of ours (every tribo result folder holds a run.toml).
+    std::error_code probe;
+    if (fs::exists(final_, probe)) {
+        if (!fs::is_directory(final_, probe))
+            throw InputError(final_.string(), "--out", final_.string(), "exists and is not a folder");
+        if (!fs::is_empty(final_, probe) && !fs::exists(final_ / "run.toml", probe))
+            throw InputError(final_.string(), "--out", final_.string(),
+                             "exists, is not empty and holds no run.toml (not a tribo result folder): refusing to replace it");
+    }
     staging_ = final_.string() + fmt::format(".partial-{}", static_cast<long>(::getpid()));
     std::error_code ec;
     fs::remove_all(staging_, ec);

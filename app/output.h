@@ -12,6 +12,8 @@ namespace tribo::app {
 void write_file_atomically(const std::filesystem::path& path, const std::string& content);
 
 // A result folder: files are written into a staging folder; commit() replaces `final` with it.
+// An existing non-empty `final` must be a tribo result folder (it holds a run.toml), so that
+// `--out` can never wipe a folder of the user's; every result folder writes its run.toml.
 // If commit() is never called (an error), the staging folder is removed.
 class StagedDirectory {
 public:

@@ -151,7 +151,11 @@ Figure surface_density_change(const std::vector<DensityRow>& rows) {
 
 Figure residence_bands(const SampleSurrogate& s, std::size_t species) {
     const auto& sets = s.prediction.sets;
-    const std::size_t avg = sets.size() / 2;
+    std::vector<std::string> names;
+    for (const auto& set : sets) names.push_back(set.channel);
+    const int found = reduced::channel_index(names, "avg");
+    const std::size_t avg = found < 0 ? sets.size() / 2 : static_cast<std::size_t>(found);
+    const int dem_avg = reduced::channel_index(s.dem.channels, sets.at(avg).channel);
     const auto& band = sets.at(avg).bands.at(species);
     const std::string sp = s.c.species[species].name;
     Figure f;
@@ -171,8 +175,8 @@ Figure residence_bands(const SampleSurrogate& s, std::size_t species) {
         median.x.push_back(t), median.y.push_back(q[2] * kPico);
     }
     for (const auto& p : s.dem_particles)
-        if (p.species == static_cast<int>(species) && avg < p.exit_C.size())
-            dem.x.push_back(p.residence_s), dem.y.push_back(p.exit_C[avg] * kPico);
+        if (p.species == static_cast<int>(species) && dem_avg >= 0)
+            dem.x.push_back(p.residence_s), dem.y.push_back(p.exit_C[dem_avg] * kPico);
     for (Series* x : {&outer, &inner, &median, &dem})
         if (!x->x.empty()) f.series.push_back(*x);
     return f;
@@ -185,7 +189,7 @@ Figure feed_rate(const FeedStudyResult& r, const std::string& sample) {
     f.x_label = "feed rate (particles/s)";
     f.y_label = "bulk charge at the exit (nC)";
     Series band = series("population balance, min-max sets", Style::band), line = series("population balance, avg set", Style::lines),
-           dem = series("DEM runs (avg set)", Style::points), e = series("experiment ± 95% CI (at the measured feed)", Style::y_error_bars);
+           dem = series("DEM runs (avg set)", Style::points), e = series("experiment ± 95% CI (at the sample's feed)", Style::y_error_bars);
     for (const auto& p : r.points) {
         if (p.mean_C.size() != 3) continue;
         band.x.push_back(p.feed_per_s);
@@ -194,7 +198,8 @@ Figure feed_rate(const FeedStudyResult& r, const std::string& sample) {
         line.x.push_back(p.feed_per_s), line.y.push_back(p.mean_C[1] * kNano);
     }
     for (const auto& run : r.runs)
-        if (run.dem_bulk_C.size() == 3) dem.x.push_back(run.feed_rate_per_s), dem.y.push_back(run.dem_bulk_C[1] * kNano);
+        if (const int k = reduced::channel_index(run.channels, "avg"); k >= 0)
+            dem.x.push_back(run.feed_rate_per_s), dem.y.push_back(run.dem_bulk_C[k] * kNano);
     if (r.has_experiment) {
         const double v = r.experiment_C * kNano, c = r.experiment_ci95_C * kNano;
         e.x = {r.measured_feed_per_s}, e.y = {v}, e.y_low = {v - c}, e.y_high = {v + c};

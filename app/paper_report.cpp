@@ -179,7 +179,7 @@ PaperSummary run_paper(const PaperOptions& o, const Context& ctx, const std::ato
     sum.predictor_mixtures = red.mixtures_with_experiment, sum.predictor_inside = red.mixtures_inside;
     sum.predictor_intersect = red.mixtures_intersect;
     sum.interval_samples = red.interval_with_experiment, sum.interval_inside = red.interval_inside;
-    sum.surrogate_rows = red.rows, sum.surrogate_beyond_3se = red.rows_beyond_3se;
+    sum.surrogate_rows = red.rows, sum.surrogate_beyond_3se = red.rows_beyond_3sigma;
     body += "## 4. The reduced models\n\n### 4.1 Population balance against the DEM\n\n" +
             tables_markdown({&red.surrogate, &red.assumptions}) + "### 4.2 Prediction intervals\n\n" + markdown(red.interval) +
             "### 4.3 Linear-combination predictor (Section 5.2)\n\n" + markdown(red.predictor);
@@ -199,7 +199,9 @@ PaperSummary run_paper(const PaperOptions& o, const Context& ctx, const std::ato
         r.label = s.c.name;
         r.experiment = s.experiment;
         if (auto it = dem.baffle_range.find(s.c.name); it != dem.baffle_range.end()) r.has_dem = true, r.dem = it->second;
-        r.has_population = s.prediction.sets.size() == 3;
+        std::vector<std::string> names;
+        for (const auto& set : s.prediction.sets) names.push_back(set.channel);
+        r.has_population = reduced::are_corners(names);
         for (std::size_t k = 0; k < 3 && r.has_population; ++k) r.population[k] = s.prediction.sets[k].bulk_mean_C;
         if (auto it = mixture.find(s.c.name); it != mixture.end())
             r.has_predictor = true, r.predictor = to_array(it->second->prediction.bulk_C);
@@ -233,6 +235,7 @@ PaperSummary run_paper(const PaperOptions& o, const Context& ctx, const std::ato
         r.radius_m = sp.radius_m;
         if (auto it = dem.baffle_range.find(s.c.name); it != dem.baffle_range.end())
             for (int k = 0; k < 3; ++k) r.dem[k] = (it->second[k] / n - sp.initial_charge_C) / S;
+        if (s.prediction.sets.size() != 3) continue;  // the corners (checked above for the bulk figure)
         for (int k = 0; k < 3; ++k) r.population[k] = (s.prediction.sets[k].bulk_mean_C / n - sp.initial_charge_C) / S;
         if (s.experiment.has)
             r.has_experiment = true, r.experiment = (s.experiment.value_C / n - sp.initial_charge_C) / S,
@@ -241,8 +244,9 @@ PaperSummary run_paper(const PaperOptions& o, const Context& ctx, const std::ato
     }
     body += "### 4.5 Change in surface charge density (Fig. 11)\n\n";
     body += embed_figure(figures::surface_density_change(density), dir);
-    body += "### 4.6 Charge versus residence time\n\nPopulation balance (avg set, 8 replicates pooled): median and bands over "
-            "the particles still inside at each time since entry; points: the DEM's particles at their exit.\n\n";
+    body += fmt::format("### 4.6 Charge versus residence time\n\nPopulation balance (avg set, {} replicates pooled): median and "
+                        "bands over the particles still inside at each time since entry; points: the DEM's particles at their exit.\n\n",
+                        o.replicates);
     for (const auto& s : red.samples)
         if (s.c.name == "ssss-ptfe-0.794" || s.c.name == "ssss-ptfe-1.59" || s.c.name == "ssss-ptfe-1.98" ||
             s.c.name == "msss-ptfe-pvc-pa66")
@@ -278,7 +282,8 @@ PaperSummary run_paper(const PaperOptions& o, const Context& ctx, const std::ato
                         red.mixtures_with_experiment);
     head += fmt::format("| Population balance: experimental average inside its 95% prediction interval | {} of {} |\n",
                         red.interval_inside, red.interval_with_experiment);
-    head += fmt::format("| Population balance against the DEM: rows beyond 3 standard errors | {} of {} |\n", red.rows_beyond_3se, red.rows);
+    head += fmt::format("| Population balance against the DEM (in-sample): rows beyond 3 sigma (3 SE alone) | {} of {} ({} of {}) |\n",
+                        red.rows_beyond_3sigma, red.rows, red.rows_beyond_3se, red.rows);
     head += fmt::format("| Calibration checks within tolerance | {} of {} |\n\n", sum.calibration_pass, sum.calibration_checks);
     dir.write("report.md", head + body);
     dir.write("materials.toml", read_text(ctx.materials_path()));

@@ -38,6 +38,12 @@ void mean_cv(const std::vector<double>& v, double& mean, double& cv) {
     cv = v.size() > 1 && mean != 0.0 ? gsl_stats_sd(v.data(), 1, v.size()) / mean : 0.0;
 }
 
+std::vector<std::string> set_names(const SampleSurrogate& s) {
+    std::vector<std::string> names;
+    for (const auto& set : s.prediction.sets) names.push_back(set.channel);
+    return names;
+}
+
 std::string range_text(double lo, double hi) { return "[" + sci(std::min(lo, hi), 3) + ", " + sci(std::max(lo, hi), 3) + "]"; }
 }  // namespace
 
@@ -58,7 +64,9 @@ SampleSurrogate reduce_sample(const cases::DemCase& c, const std::string& dir, c
     po.record_tau_s = reduced::residence_grid(s.input, o.grid_points);
     s.prediction = reduced::predict_sample(s.input, channels, po);
     for (const auto& ch : channels) s.moments_bulk_C.push_back(reduced::exchange_moments(s.input, ch).bulk_C);
-    if (o.interval_draws > 0 && channels.size() == 3)
+    std::vector<std::string> names;
+    for (const auto& ch : channels) names.push_back(ch.name);
+    if (o.interval_draws > 0 && reduced::are_corners(names))
         s.interval = reduced::prediction_interval(s.input, channels, o.interval_draws, static_cast<std::uint64_t>(o.seed) + 7919);
 
     // The DEM's particles (exit charges per channel, wall dA) and the surrogate's wall dA per particle.
@@ -123,7 +131,7 @@ ReducedAllResult reduced_all(const ReducedAllOptions& o) {
     ReducedAllResult out;
     Table& t = out.surrogate;
     t.title = fmt::format("Population balance (mean +- SE over {} seeds) against the DEM, bulk charge at the exit [C]", o.replicates);
-    t.text.header = {"sample", "set", "population [C]", "moments [C]", "DEM [C]", "(pop - DEM)/SE", "experiment [C]"};
+    t.text.header = {"sample", "set", "population [C]", "moments [C]", "DEM [C]", "(pop - DEM)/sigma", "experiment [C]"};
     t.csv.columns = {"sample", "set", "population_mean_C", "population_se_C", "moments_C", "dem_C", "experiment_C", "experiment_ci95_C"};
     Table& iv = out.interval;
     iv.title = "Prediction interval of the population balance with the parameters drawn within their 95% confidence intervals";
@@ -139,7 +147,7 @@ ReducedAllResult reduced_all(const ReducedAllOptions& o) {
     double worst_z = 0.0, worst_moment = 0.0;
     for (const std::string& f : files) {
         const cases::DemCase c = cases::load_dem_case(f);
-        const std::string dir = o.dem_dir + "/" + c.name + "-baffle";
+        const std::string dir = o.dem_dir + "/" + c.name + (c.charger.baffle ? "-baffle" : "-no-baffle");
         SampleSurrogate s = reduce_sample(c, dir, exp, o);
         // Timing: one replicate of three sets (what the benchmark measures is in `tribo bench reduced`).
         const auto t0 = std::chrono::steady_clock::now();
@@ -155,20 +163,23 @@ ReducedAllResult reduced_all(const ReducedAllOptions& o) {
         const std::string e_text = e.has ? sci(e.value_C, 3) + " +- " + sci(e.ci95_C, 1) : "not published";
         for (std::size_t ch = 0; ch < s.prediction.sets.size(); ++ch) {
             const auto& set = s.prediction.sets[ch];
-            const double d = s.dem.bulk_exit_C.at(ch);
-            const double z = set.bulk_se_C > 0 ? (set.bulk_mean_C - d) / set.bulk_se_C : 0.0;
-            out.rows_beyond_3se += std::abs(z) > 3.0;
+            const double d = s.dem.of(set.channel);
+            // The DEM value is one run: compare with the surrogate's error and one run's spread.
+            const double sigma = std::hypot(set.bulk_se_C, set.bulk_sd_C);
+            const double z = sigma > 0 ? (set.bulk_mean_C - d) / sigma : 0.0;
+            out.rows_beyond_3sigma += std::abs(z) > 3.0;
+            out.rows_beyond_3se += set.bulk_se_C > 0 && std::abs(set.bulk_mean_C - d) > 3.0 * set.bulk_se_C;
             out.rows_smaller += std::abs(set.bulk_mean_C) < std::abs(d);
             ++out.rows;
             if (std::abs(z) > std::abs(worst_z)) worst_z = z, worst = c.name + " " + set.channel;
             const double mom = s.moments_bulk_C.at(ch);
-            worst_moment = std::max(worst_moment, std::abs(mom - set.bulk_mean_C) / std::abs(set.bulk_mean_C));
+            if (set.bulk_mean_C != 0.0) worst_moment = std::max(worst_moment, std::abs(mom - set.bulk_mean_C) / std::abs(set.bulk_mean_C));
             t.text.rows.push_back({c.name, set.channel, sci(set.bulk_mean_C, 3) + " +- " + sci(set.bulk_se_C, 1), sci(mom, 3),
                                    sci(d, 3), fixed(z, 1), e_text});
             t.csv.rows.push_back({c.name, set.channel, fmt::format("{:.6e}", set.bulk_mean_C), fmt::format("{:.6e}", set.bulk_se_C),
                                   fmt::format("{:.6e}", mom), fmt::format("{:.6e}", d), e.has ? fmt::format("{:.6e}", e.value_C) : "",
                                   e.has ? fmt::format("{:.6e}", e.ci95_C) : ""});
-            if (c.species.size() == 1) {
+            if (c.species.size() == 1 && ch < 3 && reduced::are_corners(set_names(s))) {
                 const auto& sp = c.species[0];
                 change[{sp.material, sp.radius_m}][ch] = d / sp.count - sp.initial_charge_C;
             }
@@ -190,15 +201,16 @@ ReducedAllResult reduced_all(const ReducedAllOptions& o) {
         out.samples.push_back(std::move(s));
     }
     t.notes.push_back(fmt::format(
-        "{} of {} sample/set rows differ from the DEM by more than 3 standard errors (largest: {}, {:+.1f} SE). The SE is the "
-        "surrogate's own Monte Carlo error; the DEM value is one run, so the yardstick is generous to neither side.",
-        out.rows_beyond_3se, out.rows, worst, worst_z));
+        "{} of {} sample/set rows differ from the DEM by more than 3 sigma (largest: {}, {:+.1f} sigma), sigma = sqrt(SE^2 + "
+        "SD^2): the surrogate's Monte Carlo standard error and the spread of one replicate, since the DEM value is one run. "
+        "Against the SE alone: {} of {}. The comparison is in-sample: the surrogate is driven by that same run's statistics.",
+        out.rows_beyond_3sigma, out.rows, worst, worst_z, out.rows_beyond_3se, out.rows));
     t.notes.push_back(fmt::format("Moment equations (mean field with exchanges, CVODE; steady feeding): within {:.1f}% of the "
                                   "Monte Carlo mean in every row.",
                                   100.0 * worst_moment));
     t.notes.push_back("The surrogate takes the DEM's rates per bin of time since entry, draws dA from the DEM's pooled "
-                      "distribution per kind of event, and picks partners at random among co-resident particles. It leaves "
-                      "out the near field (below 0.1% of the bulk charge in the DEM) and the DEM's correlations between "
+                      "distribution per kind of event, and picks partners at random among the co-resident particles, whatever "
+                      "their age. It leaves out the near field, which the DEM includes, and the DEM's correlations between "
                       "events: see the assumption check.");
     iv.notes.push_back(fmt::format("{} draws per sample, each parameter from a split normal fitted to its 95% CI (independent "
                                    "parameters: the paper gives no covariances), new event seeds per draw. Experimental average "
@@ -212,10 +224,13 @@ ReducedAllResult reduced_all(const ReducedAllOptions& o) {
         "checks the bookkeeping. The spread does not follow: the CV ratio (surrogate / DEM) runs from {:.2f} to {:.2f}. "
         "A ratio above 1 means the DEM's particles are more alike than independent Poisson events with independently drawn "
         "residence times make them: in the DEM every particle meets the baffle edge, the faces and the tube in a similar "
-        "sequence, and a long stay comes with many contacts. This is the assumption that breaks. Since a wall contact "
+        "sequence, and a long stay comes with many contacts. {} Since a wall contact "
         "relaxes charge as 1 - e^(-kappa dA/S), concave in dA, more spread means less mean charge: the surrogate charges "
         "less than the DEM in {} of {} rows.",
-        cv_ratio.front(), cv_ratio.back(), out.rows_smaller, out.rows));
+        cv_ratio.front(), cv_ratio.back(),
+        cv_ratio.front() > 1.1 ? "On every sample the DEM's particles are more alike: independence is the assumption that breaks."
+                               : "Not on every sample.",
+        out.rows_smaller, out.rows));
 
     // Linear-combination predictor (Section 5.2): count x (q0 + per-particle change of the SSSS run).
     Table& p = out.predictor;

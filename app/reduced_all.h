@@ -61,7 +61,7 @@ struct ReducedAllResult {
     Table interval;       // prediction intervals against the experiment
     Table assumptions;    // per-particle wall dA: DEM against surrogate
     Table predictor;      // linear combination against the experiment
-    int rows = 0, rows_beyond_3se = 0, rows_smaller = 0;  // smaller: |surrogate| < |DEM|
+    int rows = 0, rows_beyond_3sigma = 0, rows_beyond_3se = 0, rows_smaller = 0;  // smaller: |surrogate| < |DEM|
     int mixtures_with_experiment = 0, mixtures_inside = 0, mixtures_intersect = 0;
     int interval_with_experiment = 0, interval_inside = 0;
     double surrogate_wall_s = 0.0;   // all samples, three sets, one replicate each, one thread

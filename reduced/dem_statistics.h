@@ -14,7 +14,14 @@ namespace tribo::reduced {
 struct DemBulk {
     std::vector<std::string> channels;  // from the q_exit_<channel>_C columns
     std::vector<double> bulk_exit_C;    // sum over the particles that left
+    // The bulk charge of a parameter set by name; NaN if the run did not carry it.
+    double of(const std::string& channel) const;
 };
+
+// Position of `name` in `names`, or -1.
+int channel_index(const std::vector<std::string>& names, const std::string& name);
+// True when the names are exactly min, avg, max in that order (the paper's corners).
+bool are_corners(const std::vector<std::string>& names);
 
 PopulationInput read_dem_statistics(const std::string& dir, const cases::DemCase& c);
 DemBulk read_dem_bulk(const std::string& dir);

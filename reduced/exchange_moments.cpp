@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace tribo::reduced {
@@ -47,6 +48,7 @@ ExchangeMoments exchange_moments(const PopulationInput& in, const charging::Char
     const std::size_t ns = in.species.size();
     if (ch.species.size() != ns || ch.pairs.size() != ns * ns) throw std::invalid_argument("exchange moments: parameter set does not match");
     if (grid_points < 3) throw std::invalid_argument("exchange moments: at least 3 grid points");
+    check_population_input(in);
     // Ages, survival, hold-up shares.
     std::vector<std::vector<double>> residence(ns);
     std::vector<double> count(ns, 0.0), mean_res(ns, 0.0);
@@ -128,8 +130,13 @@ ExchangeMoments exchange_moments(const PopulationInput& in, const charging::Char
     ExchangeMoments out;
     out.species.assign(ns, MomentCurve{tau, std::vector<double>(grid_points), std::vector<double>(grid_points)});
     std::vector<std::vector<double>> m(ns, std::vector<double>(grid_points)), M(ns, std::vector<double>(grid_points));
-    double bin = in.species[0].bin_s;
-    for (const auto& st : in.species) bin = std::min(bin, st.bin_s);
+    // The right-hand side jumps at every species' bin edges: the next one after t.
+    auto next_edge = [&](double t) {
+        double e = std::numeric_limits<double>::infinity();
+        for (const auto& st : in.species) e = std::min(e, (std::floor(t / st.bin_s + 1e-9) + 1.0) * st.bin_s);
+        return e;
+    };
+    bool converged = false;
     for (int it = 0; it < 100; ++it) {
         out.iterations = it + 1;
         double t_now = 0.0;
@@ -159,8 +166,7 @@ ExchangeMoments exchange_moments(const PopulationInput& in, const charging::Char
         for (std::size_t s = 0; s < ns; ++s) m[s][0] = y[2 * s] * scale, M[s][0] = y[2 * s + 1] * scale * scale;
         for (int g = 1; g < grid_points; ++g) {
             while (t_now < tau[g]) {  // restart at the rate bins' edges (the right-hand side jumps there)
-                const double edge = (std::floor(t_now / bin + 1e-9) + 1.0) * bin;
-                const double stop = std::min(tau[g], edge);
+                const double stop = std::min(tau[g], next_edge(t_now));
                 solver.start(t_now, y);
                 solver.advance_to(stop, y);
                 t_now = stop;
@@ -173,8 +179,12 @@ ExchangeMoments exchange_moments(const PopulationInput& in, const charging::Char
             change = std::max(change, std::abs(q - Q[s]) / scale);
             Q[s] = q, Q2[s] = q2;
         }
-        if (change < 1e-12) break;
+        if (change < 1e-12) {
+            converged = true;
+            break;
+        }
     }
+    if (!converged) throw std::runtime_error("exchange moments: the partner moments did not converge in 100 iterations");
     for (std::size_t s = 0; s < ns; ++s) {
         out.species[s].mean_C = m[s];
         for (int g = 0; g < grid_points; ++g) out.species[s].variance_C2[g] = std::max(0.0, M[s][g] - m[s][g] * m[s][g]);

@@ -114,7 +114,9 @@ PopulationInput input_at_feed(const FeedModel& m, const FeedRun& base, double F)
     const std::size_t ns = in.species.size();
     auto ratio = [](const LinearFit& f, double H_new, double H_old) {
         const double old = f.at(H_old);
-        return old > 0.0 ? std::max(0.0, f.at(H_new)) / old : 0.0;
+        if (old == 0.0 && f.at(H_new) == 0.0) return 1.0;  // a process the runs never saw
+        if (!(old > 0.0)) throw std::invalid_argument("feed model: a fitted rate or residence is not positive at the base run's hold-up");
+        return std::max(0.0, f.at(H_new)) / old;
     };
     for (std::size_t s = 0; s < ns; ++s) {
         SpeciesStatistics& st = in.species[s];

@@ -16,6 +16,8 @@ constexpr double kZ95 = 1.959963984540054;  // standard normal 97.5% quantile
 
 double split_normal(double lo, double mode, double hi, gsl_rng* rng) {
     const double lower = std::min(lo, hi), upper = std::max(lo, hi);
+    if (!(lower <= mode && mode <= upper))
+        throw std::invalid_argument("parameter sampling: the avg value lies outside its min-max interval");
     const double z = gsl_ran_ugaussian(rng);
     return mode + z * (z < 0.0 ? mode - lower : upper - mode) / kZ95;
 }

@@ -54,8 +54,13 @@ struct PopulationEvents {
     std::vector<double> wall_tau_s;          // time since entry, increasing per particle
     std::vector<double> wall_dA_m2;
     std::vector<PairEvent> pairs;            // in time order
-    long unmatched_pair_events = 0;          // drawn while no partner of that species was inside
+    long unmatched_pair_events = 0;          // drawn while no partner of that species was inside (dropped)
+    std::vector<std::vector<double>> partner_presence;  // [s][p]: fraction of s's residence with a p partner inside
 };
+
+// Throws std::invalid_argument for inconsistent inputs (lengths, species indices, bins, events
+// with a rate but no dA distribution).
+void check_population_input(const PopulationInput& in);
 
 PopulationEvents generate_population_events(const PopulationInput& in, std::uint64_t seed);
 

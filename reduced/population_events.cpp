@@ -50,24 +50,77 @@ struct Candidate {
     int partner_species;
     double dA_m2;
 };
+
+// The fraction of species s's residence time during which at least one particle of species p
+// (another one, for p == s) is inside: an exact sweep over the entries and exits.
+std::vector<std::vector<double>> partner_presence(const PopulationInput& in, const std::vector<double>& residence) {
+    const std::size_t ns = in.species.size(), n = in.feed_species.size();
+    std::vector<std::pair<double, int>> changes;  // (time, +/- (species + 1))
+    for (std::size_t k = 0; k < n; ++k) {
+        changes.push_back({in.feed_time_s[k], in.feed_species[k] + 1});
+        changes.push_back({in.feed_time_s[k] + residence[k], -(in.feed_species[k] + 1)});
+    }
+    std::sort(changes.begin(), changes.end());
+    std::vector<int> inside(ns, 0);
+    std::vector<std::vector<double>> with(ns, std::vector<double>(ns, 0.0));
+    std::vector<double> total(ns, 0.0);
+    for (std::size_t e = 0; e + 1 < changes.size(); ++e) {
+        const int sp = std::abs(changes[e].second) - 1;
+        inside[sp] += changes[e].second > 0 ? 1 : -1;
+        const double dt = changes[e + 1].first - changes[e].first;
+        for (std::size_t s = 0; s < ns; ++s) {
+            total[s] += inside[s] * dt;
+            for (std::size_t p = 0; p < ns; ++p)
+                if (inside[p] >= (p == s ? 2 : 1)) with[s][p] += inside[s] * dt;
+        }
+    }
+    for (std::size_t s = 0; s < ns; ++s)
+        for (std::size_t p = 0; p < ns; ++p) with[s][p] = total[s] > 0.0 ? with[s][p] / total[s] : 0.0;
+    return with;
+}
+
 }  // namespace
 
-PopulationEvents generate_population_events(const PopulationInput& in, std::uint64_t seed) {
+void check_population_input(const PopulationInput& in) {
     const std::size_t ns = in.species.size(), n = in.feed_species.size();
     if (in.feed_time_s.size() != n) throw std::invalid_argument("population: feed times and species differ in length");
+    if (!in.initial_charge_C.empty() && in.initial_charge_C.size() != n)
+        throw std::invalid_argument("population: initial charges given for some particles only");
+    for (int s : in.feed_species)
+        if (s < 0 || static_cast<std::size_t>(s) >= ns) throw std::invalid_argument("population: a species index out of range");
+    auto positive = [](const std::vector<double>& r) { return std::any_of(r.begin(), r.end(), [](double x) { return x > 0.0; }); };
+    for (const SpeciesStatistics& st : in.species) {
+        if (st.residence_s.empty()) throw std::invalid_argument("population: a species without residence times");
+        if (!(st.bin_s > 0.0)) throw std::invalid_argument("population: the rate bins need a positive width");
+        if (positive(st.wall_rate_per_s) && st.wall_dA.empty()) throw std::invalid_argument("population: wall events without a dA distribution");
+        for (std::size_t p = 0; p < st.pair_rate_per_s.size(); ++p)
+            if (positive(st.pair_rate_per_s[p]) && (p >= st.pair_dA.size() || st.pair_dA[p].empty()))
+                throw std::invalid_argument("population: particle events without a dA distribution");
+    }
+}
+
+PopulationEvents generate_population_events(const PopulationInput& in, std::uint64_t seed) {
+    check_population_input(in);
+    const std::size_t ns = in.species.size(), n = in.feed_species.size();
     Rng rng(gsl_rng_alloc(gsl_rng_taus2), gsl_rng_free);
-    gsl_rng_set(rng.get(), seed);
+    gsl_rng_set(rng.get(), static_cast<unsigned long>(seed ^ (seed >> 32)));  // taus2 keeps 32 bits: fold the high half in
 
     PopulationEvents ev;
     ev.residence_s.resize(n);
     ev.wall_begin.assign(1, 0);
+    for (std::size_t k = 0; k < n; ++k) {
+        const SpeciesStatistics& st = in.species[in.feed_species[k]];
+        ev.residence_s[k] = st.residence_s[gsl_rng_uniform_int(rng.get(), st.residence_s.size())];
+    }
+    // The DEM's particle-event rates are per second of residence, alone or not; events drawn
+    // while no partner is inside are dropped below, so the rates are raised by the presence
+    // fraction to keep the DEM's mean rate.
+    ev.partner_presence = partner_presence(in, ev.residence_s);
     std::vector<Candidate> candidates;
     for (std::size_t k = 0; k < n; ++k) {
         const int s = in.feed_species[k];
-        if (s < 0 || static_cast<std::size_t>(s) >= ns) throw std::invalid_argument("population: a species index out of range");
         const SpeciesStatistics& st = in.species[s];
-        if (st.residence_s.empty()) throw std::invalid_argument("population: a species without residence times");
-        const double T = ev.residence_s[k] = st.residence_s[gsl_rng_uniform_int(rng.get(), st.residence_s.size())];
+        const double T = ev.residence_s[k];
         if (!st.wall_dA.empty())
             poisson_times(rng.get(), st.wall_rate_per_s, st.bin_s, 1.0, T, [&](double tau) {
                 ev.wall_tau_s.push_back(tau);
@@ -77,8 +130,10 @@ PopulationEvents generate_population_events(const PopulationInput& in, std::uint
         // Species s starts the events with species p >= s, at half the rate for p == s (both
         // particles of such an event count it), so every particle meets partners at the DEM's rates.
         for (std::size_t p = s; p < ns && p < st.pair_rate_per_s.size(); ++p) {
-            if (p >= st.pair_dA.size() || st.pair_dA[p].empty()) continue;
-            poisson_times(rng.get(), st.pair_rate_per_s[p], st.bin_s, p == std::size_t(s) ? 0.5 : 1.0, T, [&](double tau) {
+            if (st.pair_dA[p].empty()) continue;
+            const double presence = ev.partner_presence[s][p];
+            if (!(presence > 0.0)) continue;
+            poisson_times(rng.get(), st.pair_rate_per_s[p], st.bin_s, (p == std::size_t(s) ? 0.5 : 1.0) / presence, T, [&](double tau) {
                 candidates.push_back({in.feed_time_s[k] + tau, static_cast<std::uint32_t>(k), static_cast<int>(p),
                                       st.pair_dA[p].quantile(gsl_rng_uniform(rng.get()))});
             });

@@ -57,7 +57,8 @@ SamplePrediction predict_sample(const PopulationInput& in, const std::vector<cha
         SetPrediction& sp = out.sets[c];
         sp.channel = channels[c].name;
         sp.bulk_mean_C = gsl_stats_mean(sp.bulk_C.data(), 1, sp.bulk_C.size());
-        sp.bulk_se_C = sp.bulk_C.size() > 1 ? gsl_stats_sd(sp.bulk_C.data(), 1, sp.bulk_C.size()) / std::sqrt(double(sp.bulk_C.size())) : 0.0;
+        sp.bulk_sd_C = sp.bulk_C.size() > 1 ? gsl_stats_sd(sp.bulk_C.data(), 1, sp.bulk_C.size()) : 0.0;
+        sp.bulk_se_C = sp.bulk_sd_C / std::sqrt(double(sp.bulk_C.size()));
         for (std::size_t s = 0; s < ns; ++s) {
             sp.exit_mean_C.push_back(mean_of(exits[c][s]));
             sp.exit_quantile_C.push_back(quantiles_of(exits[c][s]));

@@ -26,6 +26,7 @@ struct SetPrediction {
     std::string channel;
     std::vector<double> bulk_C;                   // per replicate
     double bulk_mean_C = 0.0, bulk_se_C = 0.0;
+    double bulk_sd_C = 0.0;                       // spread of one replicate: what one DEM run's noise should be
     std::vector<ChargeBand> bands;                // per species (empty when no record grid was asked)
     std::vector<double> exit_mean_C;              // per species
     std::vector<std::array<double, 5>> exit_quantile_C;  // per species, at kBandLevels

@@ -79,7 +79,7 @@ BOOST_AUTO_TEST_CASE(report_sections_figures_and_determinism) {
                            name << " row " << r << " column " << c);
     }
     BOOST_TEST(embedded == s.figures);
-    BOOST_TEST(embedded >= 17);  // plots 1-6 of the issue: 3 + 4 + 5 + 1 + 6 + 1 at least
+    BOOST_TEST(embedded >= 20);  // plots 1-6 of the issue: 3 + 4 + 5 + 1 + 6 + 1
     // Same seed, same numbers: every CSV identical (the report itself carries wall times).
     int csvs = 0;
     for (const auto& f : fs::recursive_directory_iterator(a))
@@ -133,9 +133,11 @@ BOOST_AUTO_TEST_SUITE_END()
 BOOST_AUTO_TEST_SUITE(shipped_results)
 
 BOOST_AUTO_TEST_CASE(a_fresh_dem_run_agrees_with_the_shipped_one) {
-    // ssss-ptfe-1.59 again with another seed and 120 particles: per-particle means (contact area
-    // rates, residence, exit charge of the avg set) must agree with the shipped run's within 4
-    // combined standard errors (independent particles; 4 SE: a false alarm below 1e-4 per figure).
+    // ssss-ptfe-1.59 again with another seed and 120 particles: per-particle means (residence,
+    // particle-wall dA, exit charge of the avg set) must agree with the shipped run's within 4
+    // combined standard errors. The SEs treat the particles as independent, which they nearly
+    // are (particle-particle contact area is 4% of the wall's in this sample); the shorter feed
+    // changes the share of start-up and wind-down, a bias well below one SE at this hold-up (6).
     cases::DemCase c = cases::load_dem_case(std::string(TRIBO_TEST_CASES_DIR) + "/samples/ssss-ptfe-1.59.toml");
     c.seed = 977;
     c.species[0].count = 120;

@@ -147,18 +147,19 @@ PopulationInput feed(const std::vector<SpeciesStatistics>& sp, int n, double rat
 
 BOOST_AUTO_TEST_CASE(exchanges_conserve_charge) {
     // Walls off: exchanges add to one particle what they take from the other, so the total is
-    // kept up to the rounding of the additions (a random walk, bounded at 5 sqrt(N) eps max|q|).
+    // kept up to the rounding of the two additions per exchange (a random walk: 5 sqrt(2N) eps
+    // max|q|). The totals are summed in long double so that their own rounding stays far below.
     const auto in = feed({stats(1.59e-3, 100.0, {8.0, 6.0}), stats(1.59e-3, 90.0, {6.0, 8.0})}, 300, 46.0);
     const auto ch = two_species_channel();
     const PopulationResult r = run_population(in, ch, 3, /*walls_charge=*/false);
-    double before = 0.0, after = 0.0;
+    long double before = 0.0L, after = 0.0L;
     for (std::size_t k = 0; k < in.feed_species.size(); ++k) {
         before += ch.species[in.feed_species[k]].initial_charge;
         after += r.exit_charge_C[k];
     }
     BOOST_REQUIRE(r.pair_events > 100);
-    BOOST_TEST(std::abs(after - before) <=
-               5.0 * std::sqrt(double(r.pair_events)) * std::numeric_limits<double>::epsilon() * r.max_abs_charge_C);
+    BOOST_TEST(double(std::abs(after - before)) <=
+               5.0 * std::sqrt(2.0 * double(r.pair_events)) * std::numeric_limits<double>::epsilon() * r.max_abs_charge_C);
 }
 
 BOOST_AUTO_TEST_CASE(one_species_with_no_gamma_keeps_its_mean) {
@@ -227,6 +228,53 @@ BOOST_AUTO_TEST_CASE(same_seed_same_charges_and_common_events_across_sets) {
     BOOST_TEST(c.exit_charge_C != d.exit_charge_C);
 }
 
+BOOST_AUTO_TEST_CASE(recording_does_not_change_the_charges) {
+    // With exchanges: recording on a grid splits a particle's summed wall relaxation at the
+    // record points, which changes only the rounding (1e-12 relative); records at tau = 0 are
+    // the initial charges exactly, and after a particle's exit they are NaN.
+    const auto in = feed({stats(1.59e-3, 100.0, {8.0, 6.0}), stats(1.59e-3, 90.0, {6.0, 8.0})}, 300, 46.0);
+    const auto ch = two_species_channel();
+    const PopulationEvents ev = generate_population_events(in, 5);
+    PopulationOptions opt;
+    for (int g = 0; g <= 30; ++g) opt.record_tau_s.push_back(0.007 * g);
+    const PopulationResult plain = replay_population(in, ev, ch), recorded = replay_population(in, ev, ch, opt);
+    BOOST_REQUIRE(plain.pair_events > 50);
+    for (std::size_t k = 0; k < plain.exit_charge_C.size(); ++k) {
+        BOOST_TEST(recorded.exit_charge_C[k] == plain.exit_charge_C[k], tt::tolerance(1e-12));
+        BOOST_TEST(recorded.charge_at_tau_C[0][k] == ch.species[in.feed_species[k]].initial_charge);
+        for (std::size_t g = 0; g < opt.record_tau_s.size(); ++g)
+            BOOST_TEST(std::isnan(recorded.charge_at_tau_C[g][k]) == (opt.record_tau_s[g] > plain.residence_s[k]));
+    }
+}
+
+BOOST_AUTO_TEST_CASE(particle_events_come_at_the_input_rates) {
+    // Independent of the moment equations: count each particle's particle-particle events by
+    // partner species and compare with rate x total residence. Same species: each event counts
+    // for both particles, participations = 2 N with N ~ Poisson(lambda/2 sum T), SE = 2 sqrt(N);
+    // cross species: N ~ Poisson(lambda_01 sum T_0), seen from both sides (rates balanced:
+    // N_0 lambda_01 T_0 = N_1 lambda_10 T_1). 4 SE each. A slow feed leaves particles alone at
+    // times, which the presence fraction must make up for.
+    auto a = stats(1.59e-3, 100.0, {8.0, 6.0}), b = stats(0.794e-3, 90.0, {6.0, 12.0});
+    b.residence_s = {0.12, 0.15, 0.18};
+    const auto in = feed({a, b}, 3000, 20.0);
+    const PopulationEvents ev = generate_population_events(in, 17);
+    double T[2] = {0, 0}, parts[2][2] = {{0, 0}, {0, 0}};
+    for (std::size_t k = 0; k < in.feed_species.size(); ++k) T[in.feed_species[k]] += ev.residence_s[k];
+    for (const auto& e : ev.pairs) {
+        const int si = in.feed_species[e.i], sj = in.feed_species[e.j];
+        parts[si][sj] += 1, parts[sj][si] += 1;
+    }
+    BOOST_TEST_MESSAGE("presence " << ev.partner_presence[0][0] << " " << ev.partner_presence[0][1] << ", unmatched " << ev.unmatched_pair_events);
+    BOOST_REQUIRE(ev.unmatched_pair_events > 50);  // the slow feed does leave particles alone
+    for (int s = 0; s < 2; ++s) {
+        const double expected = in.species[s].pair_rate_per_s[s][0] * T[s];
+        BOOST_TEST(std::abs(parts[s][s] - expected) <= 4.0 * 2.0 * std::sqrt(expected / 2.0), "same species " << s);
+    }
+    const double cross = in.species[0].pair_rate_per_s[1][0] * T[0];
+    BOOST_TEST(std::abs(parts[0][1] - cross) <= 4.0 * std::sqrt(cross));
+    BOOST_TEST(parts[1][0] == parts[0][1]);
+}
+
 BOOST_AUTO_TEST_CASE(recorded_charges_end_at_the_exit_charge) {
     // A record point at each particle's own residence time would equal its exit charge; with a
     // grid, a record at tau <= residence is the charge at tau, and NaN after the exit. Checked
@@ -266,6 +314,10 @@ BOOST_AUTO_TEST_CASE(missing_or_malformed_statistics_are_clear_errors) {
     const cases::DemCase c = cases::load_dem_case(std::string(TRIBO_TEST_CASES_DIR) + "/samples/ssss-ptfe-1.59.toml");
     const auto dir = std::filesystem::temp_directory_path() / ("tribo-stats-" + std::to_string(::getpid()));
     std::filesystem::create_directories(dir);
+    struct Cleanup {
+        std::filesystem::path p;
+        ~Cleanup() { std::filesystem::remove_all(p); }
+    } cleanup{dir};
     try {
         read_dem_statistics(dir.string(), c);
         BOOST_FAIL("no files: must throw");
@@ -299,7 +351,26 @@ BOOST_AUTO_TEST_CASE(missing_or_malformed_statistics_are_clear_errors) {
         BOOST_TEST(std::string(e.what()).find("dA_distribution.csv") != std::string::npos);
         BOOST_TEST(std::string(e.what()).find("PTFE-2") != std::string::npos);
     }
-    std::filesystem::remove_all(dir);
+    // Wall events with no dA rows would silently move no charge: an error naming the file.
+    std::ofstream(dir / "dA_distribution.csv") << "species,partner,events,level,dA_m2\n";
+    try {
+        read_dem_statistics(dir.string(), c);
+        BOOST_FAIL("rates without a dA distribution: must throw");
+    } catch (const InputError& e) {
+        BOOST_TEST(std::string(e.what()).find("dA_distribution.csv") != std::string::npos);
+        BOOST_TEST(std::string(e.what()).find("PTFE-1.59,wall") != std::string::npos);
+    }
+    // Bins that do not follow each other.
+    std::ofstream(dir / "contact_stats.csv") << "species,partner,t_since_entry_lo_s,t_since_entry_hi_s,exposure_particle_s,"
+                                                "events,rate_per_s\nPTFE-1.59,wall,0.0,0.02,1.0,3,3.0\nPTFE-1.59,wall,0.04,0.06,1.0,3,3.0\n";
+    std::ofstream(dir / "dA_distribution.csv") << "species,partner,events,level,dA_m2\nPTFE-1.59,wall,3,0,1e-9\n";
+    try {
+        read_dem_statistics(dir.string(), c);
+        BOOST_FAIL("a gap between bins: must throw");
+    } catch (const InputError& e) {
+        BOOST_TEST(std::string(e.what()).find("t_since_entry_lo_s") != std::string::npos);
+        BOOST_TEST(std::string(e.what()).find("0.04") != std::string::npos);
+    }
 }
 
 BOOST_AUTO_TEST_SUITE_END()
@@ -401,8 +472,9 @@ BOOST_AUTO_TEST_CASE(wall_only_limit_is_the_closed_form) {
 BOOST_AUTO_TEST_CASE(with_exchanges_the_mean_field_matches_the_monte_carlo) {
     // Two species with particle-particle exchanges (Gamma != 0): the moment equations' mean exit
     // charge per species against the Monte Carlo's over 2000 particles x 4 seeds, within 4
-    // standard errors of the Monte Carlo plus 2% of the exchange-driven part for the mean field
-    // (partner charges taken independent of the particle's own) and the feed's start-up.
+    // standard errors of the Monte Carlo plus an allowance for the mean-field closure (the
+    // partner's charge taken independent of the particle's own, partners at steady feeding),
+    // whose error has no closed form: 2% of the exchange-driven part of the charge.
     const auto in = feed({stats(1.59e-3, 100.0, {8.0, 6.0}), stats(1.59e-3, 90.0, {6.0, 8.0})}, 2000, 46.0);
     const auto ch = two_species_channel();
     const ExchangeMoments m = exchange_moments(in, ch);
