@@ -116,10 +116,19 @@ PaperSummary run_paper(const PaperOptions& o, const Context& ctx, const std::ato
         produce_dem_results(ctx, dro, stop);
         results = dro.out;
     }
-    for (const char* need : {"samples/comparison.csv", "sweep/sweep.csv"})
+    // Every input is checked before any work, so a missing file is reported at once.
+    std::vector<std::string> needed = {"samples/comparison.csv", "sweep/sweep.csv", "sweep/welch.csv", "sweep/sweep.txt"};
+    for (const auto& f : fs::directory_iterator(fs::path(ctx.cases_dir) / "samples")) {
+        if (f.path().extension() != ".toml") continue;
+        const cases::DemCase c = cases::load_dem_case(f.path().string());
+        for (const char* file : {"particles.csv", "contact_stats.csv", "dA_distribution.csv", "summary.csv"})
+            needed.push_back("samples/" + c.name + (c.charger.baffle ? "-baffle/" : "-no-baffle/") + file);
+    }
+    for (const auto& need : needed)
         if (!fs::exists(fs::path(results) / need))
             throw InputError((fs::path(results) / need).string(), "dem results", results,
                              "missing: run tribo paper --fresh, or tribo dem-results --out " + results);
+    const std::vector<std::string> feed_dirs = feed_run_dirs(results);
 
     std::string body;
     // 1. Verification.
@@ -256,7 +265,7 @@ PaperSummary run_paper(const PaperOptions& o, const Context& ctx, const std::ato
     progress("feed rate: 0.794 mm PTFE");
     FeedStudyOptions fo;
     fo.cases_dir = ctx.cases_dir;
-    fo.dem_dirs = feed_run_dirs(results);
+    fo.dem_dirs = feed_dirs;
     fo.feeds_per_s = {10, 20, 30, 46, 60, 80, 107, 130, 160, 200};
     fo.replicates = o.replicates;
     fo.seed = o.seed;
