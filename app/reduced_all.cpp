@@ -224,13 +224,16 @@ ReducedAllResult reduced_all(const ReducedAllOptions& o) {
         "checks the bookkeeping. The spread does not follow: the CV ratio (surrogate / DEM) runs from {:.2f} to {:.2f}. "
         "A ratio above 1 means the DEM's particles are more alike than independent Poisson events with independently drawn "
         "residence times make them: in the DEM every particle meets the baffle edge, the faces and the tube in a similar "
-        "sequence, and a long stay comes with many contacts. {} Since a wall contact "
-        "relaxes charge as 1 - e^(-kappa dA/S), concave in dA, more spread means less mean charge: the surrogate charges "
-        "less than the DEM in {} of {} rows.",
+        "sequence, and a long stay comes with many contacts. {} Alone, that would make the surrogate charge less than the "
+        "DEM (a wall contact relaxes charge as 1 - e^(-kappa dA/S), concave in dA, so more spread means less mean charge); it "
+        "charges less in {} of {} rows, {}",
         cv_ratio.front(), cv_ratio.back(),
         cv_ratio.front() > 1.1 ? "On every sample the DEM's particles are more alike: independence is the assumption that breaks."
                                : "Not on every sample.",
-        out.rows_smaller, out.rows));
+        out.rows_smaller, out.rows,
+        2 * out.rows_smaller > out.rows ? "consistent with it."
+                                        : "so other simplifications (partners of any age, pooled dA) move the bulk charge as much; "
+                                          "the net differences stay within the uncertainties above."));
 
     // Linear-combination predictor (Section 5.2): count x (q0 + per-particle change of the SSSS run).
     Table& p = out.predictor;
