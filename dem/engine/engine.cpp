@@ -142,8 +142,11 @@ void Engine::remove(int s) {
     if (s < 0 || s >= p_.size() || !p_.active[s]) throw std::out_of_range("engine: removing an inactive slot");
     const auto& pairs = nlist_.pairs();
     for (std::size_t k = 0; k < pairs.size(); ++k)
-        if ((pairs[k].i == s || pairs[k].j == s) && nlist_.states()[k].touching)
-            end_event(nlist_.states()[k], pairs[k].i, pairs[k].j, -1, 0);
+        if ((pairs[k].i == s || pairs[k].j == s) && pairs[k].state >= 0) {
+            ContactState& st = nlist_.states()[pairs[k].state];
+            if (st.touching) end_event(st, pairs[k].i, pairs[k].j, -1, 0);
+            nlist_.close_state(k);
+        }
     for (int w = 0; w < n_walls_; ++w)
         if (p_.wall_contact[s][w].touching) end_event(p_.wall_contact[s][w], s, -1, w, wall_part_at_touch_[s * n_walls_ + w]);
     outflow_ += kinetic_and_potential(s);
@@ -193,8 +196,9 @@ void Engine::begin_or_continue(ContactState& st, const ContactBooking& c, int i,
 void Engine::pair_contacts() {
     const std::size_t ns = species_.size();
     const std::size_t n_pairs = nlist_.pairs().size();
-    // Raw views of the arrays the loop reads and writes (nothing resizes them here), so that
-    // the compiler need not reload each vector's data pointer after every store.
+    // Raw views of the arrays the loop reads and writes (nothing resizes them here: the state
+    // pool never reallocates between builds), so that the compiler need not reload each
+    // vector's data pointer after every store.
     const PairIndex* pairs = nlist_.pairs().data();
     ContactState* states = nlist_.states().data();
     const SphereMotion* motion = p_.motion.data();
@@ -215,7 +219,7 @@ void Engine::pair_contacts() {
             const Vec3 d = motion[i].position - motion[j].position;
             const double reach = radius[i] + radius[j];
             if (d.squaredNorm() >= reach * reach) {
-                if (states[k].touching) booked[nb++] = -1 - static_cast<int>(k);
+                if (pairs[k].state >= 0) booked[nb++] = -1 - static_cast<int>(k);
                 continue;
             }
             booked[nb++] = static_cast<int>(k);
@@ -223,16 +227,17 @@ void Engine::pair_contacts() {
             block.i[m] = i;
             block.j[m] = j;
             block.params[m] = &table[species[i] * ns + species[j]];
-            block.history[m] = &states[k].history;
+            block.history[m] = pairs[k].state >= 0 ? &states[pairs[k].state].history : &nlist_.open_state(k).history;
         }
         evaluate_pair_block(block, lanes_, motion, radius, settings_.contact, settings_.dt_s, settings_.dashpot_velocity);
         contact_evaluations_ += block.n;
         for (int b = 0, m = 0; b < nb; ++b) {
             const int kk = booked[b] < 0 ? -1 - booked[b] : booked[b];
             const int i = pairs[kk].i, j = pairs[kk].j;
-            ContactState& state = states[kk];
+            ContactState& state = states[pairs[kk].state];
             if (booked[b] < 0) {
                 end_event(state, i, j, -1, 0);
+                nlist_.close_state(kk);
                 continue;
             }
             const Vec3 on_i = block.force_on_i(m);
@@ -331,7 +336,7 @@ EnergyAccount Engine::energy() const {
     };
     for (std::size_t k = 0; k < nlist_.pairs().size(); ++k) {
         const PairIndex& pe = nlist_.pairs()[k];
-        elastic(nlist_.states()[k], pair_table_[p_.species[pe.i] * ns + p_.species[pe.j]]);
+        if (pe.state >= 0) elastic(nlist_.states()[pe.state], pair_table_[p_.species[pe.i] * ns + p_.species[pe.j]]);
     }
     for (int s : p_.active_slots)
         for (int w = 0; w < n_walls_; ++w) elastic(p_.wall_contact[s][w], wall_table_[p_.species[s]]);

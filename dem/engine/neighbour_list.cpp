@@ -71,7 +71,7 @@ void NeighbourList::build(ParticleStore& p, double max_radius) {
                             if (j <= i) continue;
                             const double reach = p.radius[i] + p.radius[j] + skin_;
                             if ((p.motion[j].position - xi).squaredNorm() < reach * reach)
-                                pairs_.push_back(PairIndex{i, j});
+                                pairs_.push_back(PairIndex{i, j, -1});
                         }
                     }
                 }
@@ -79,15 +79,22 @@ void NeighbourList::build(ParticleStore& p, double max_radius) {
             std::sort(pairs_.begin() + first, pairs_.end(), [](const PairIndex& a, const PairIndex& b) { return a.j < b.j; });
         }
     }
-    // Carry the contact states over (both lists are sorted by (i, j)); only touching pairs have one.
-    states_.assign(pairs_.size(), ContactState{});
+    // Carry the contact states over (both lists are sorted by (i, j)); only touching pairs keep
+    // one, stored anew in pair order. At most one state per pair: reserved so that open_state()
+    // never reallocates.
+    states_.clear();
+    states_.reserve(pairs_.size());
+    free_states_.clear();
     std::size_t o = 0;
     for (std::size_t k = 0; k < pairs_.size(); ++k) {
-        const PairIndex& e = pairs_[k];
+        PairIndex& e = pairs_[k];
         const auto& prev = previous_pairs_;
         while (o < prev.size() && (prev[o].i < e.i || (prev[o].i == e.i && prev[o].j < e.j))) ++o;
-        if (o < prev.size() && prev[o].i == e.i && prev[o].j == e.j && previous_states_[o].touching)
-            states_[k] = previous_states_[o];
+        if (o < prev.size() && prev[o].i == e.i && prev[o].j == e.j && prev[o].state >= 0 &&
+            previous_states_[prev[o].state].touching) {
+            e.state = static_cast<int>(states_.size());
+            states_.push_back(previous_states_[prev[o].state]);
+        }
     }
 }
 

@@ -1,7 +1,8 @@
 #pragma once
 // Verlet neighbour list with a skin, built from a uniform cell grid: O(N) to build, and kept
-// until some particle has moved by half the skin. Each pair entry carries the contact state of
-// that pair, which survives rebuilds.
+// until some particle has moved by half the skin. A pair that overlaps has a contact state in a
+// compact pool (most pairs of a dense bed are near but not touching, and the scan over all pairs
+// then reads only the small pair entries); states survive rebuilds.
 #include "dem/engine/particle_store.h"
 
 #include <vector>
@@ -9,7 +10,8 @@
 namespace tribo::engine {
 
 struct PairIndex {
-    int i, j;  // slots, i < j
+    int i, j;        // slots, i < j
+    int state = -1;  // index of its contact state in states(), or -1 while the pair has none
 };
 
 class NeighbourList {
@@ -19,10 +21,31 @@ public:
     void build(ParticleStore& particles, double max_radius);
     // True when some particle moved more than skin/2 since the last build.
     bool needs_rebuild(const ParticleStore& particles) const;
-    // Pair k: its slots, and its contact state (kept apart so the scan over all pairs stays small).
+    // Pair k: its slots and the index of its contact state, if any.
     const std::vector<PairIndex>& pairs() const { return pairs_; }
+    // The pool of contact states (indexed by PairIndex::state; freed entries are reused). It
+    // never reallocates between builds, so pointers into it stay valid until the next build().
     std::vector<ContactState>& states() { return states_; }
     const std::vector<ContactState>& states() const { return states_; }
+    // Gives pair k (which has none) a fresh contact state; returns it.
+    ContactState& open_state(std::size_t k) {
+        int s;
+        if (!free_states_.empty()) {
+            s = free_states_.back();
+            free_states_.pop_back();
+            states_[s] = ContactState{};
+        } else {
+            s = static_cast<int>(states_.size());
+            states_.emplace_back();
+        }
+        pairs_[k].state = s;
+        return states_[s];
+    }
+    // Returns pair k's contact state to the pool.
+    void close_state(std::size_t k) {
+        free_states_.push_back(pairs_[k].state);
+        pairs_[k].state = -1;
+    }
     long builds() const { return builds_; }
     double skin() const { return skin_; }
 
@@ -30,6 +53,7 @@ private:
     double skin_;
     std::vector<PairIndex> pairs_, previous_pairs_;
     std::vector<ContactState> states_, previous_states_;
+    std::vector<int> free_states_;
     std::vector<int> cell_start_, cell_particles_, particle_cell_;
     long builds_ = 0;
 };
