@@ -7,6 +7,7 @@ add_library(tribo_dem
   engine/neighbour_list.cpp
   engine/engine.cpp
   engine/pair_batch.cpp
+  engine/wall_batch.cpp
 )
 target_include_directories(tribo_dem PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tribo_dem PUBLIC tribo_geometry Eigen3::Eigen)

@@ -101,18 +101,35 @@ inline ContactGeometry sphere_sphere_geometry(const BodyKinematics& i, const Bod
 
 // Sphere i against a static wall whose closest point to i's centre is `wall_point` (the wall
 // surface, or the surface of a rounded edge) and whose outward normal there is `wall_normal`.
+template <class T>
+inline LaneGeometry<T> sphere_wall_geometry_lanes(const LaneBody<T>& i, const V3<T>& wall_point, const V3<T>& wall_normal,
+                                                  const T& overlap_before, double dt, DashpotVelocity mode) {
+    LaneGeometry<T> g;
+    LaneKinematics<T>& k = g.kinematics;
+    const T zero = broadcast<T>(0.0);
+    k.normal = wall_normal;
+    k.overlap = i.radius - dot(i.position - wall_point, wall_normal);
+    k.overlap_before = overlap_before;
+    g.lever_i = -(i.radius - broadcast<T>(0.5) * k.overlap) * k.normal;
+    g.lever_j = V3<T>{zero, zero, zero};
+    // Velocity of i's contact point (point_velocity), and for the full-step estimate its
+    // acceleration likewise (set_velocities).
+    const V3<T> v_half = i.velocity_half + cross(i.angular_velocity_half, g.lever_i);
+    k.slip_displacement = broadcast<T>(dt) * v_half;
+    if (mode == DashpotVelocity::half_step) {
+        k.relative_velocity = v_half;
+    } else {
+        const V3<T> a_rel = i.acceleration + cross(i.angular_acceleration, g.lever_i);
+        k.relative_velocity = v_half + broadcast<T>(0.5 * dt) * a_rel;
+    }
+    return g;
+}
+
 inline ContactGeometry sphere_wall_geometry(const BodyKinematics& i, const Vec3& wall_point, const Vec3& wall_normal,
                                             double overlap_before, double dt, DashpotVelocity mode) {
-    ContactGeometry g;
-    ContactKinematics& k = g.kinematics;
-    k.normal = wall_normal;
-    k.overlap = i.radius - (i.position - wall_point).dot(wall_normal);
-    k.overlap_before = overlap_before;
-    g.lever_i = -(i.radius - 0.5 * k.overlap) * k.normal;
-    g.lever_j = Vec3::Zero();
-    set_velocities(k, point_velocity(i.velocity_half, i.angular_velocity_half, g.lever_i),
-                   point_velocity(i.acceleration, i.angular_acceleration, g.lever_i), dt, mode);
-    return g;
+    const LaneGeometry<double> g = sphere_wall_geometry_lanes(lane_body(i), to_lanes(wall_point), to_lanes(wall_normal),
+                                                              overlap_before, dt, mode);
+    return {to_eigen(g.kinematics), to_eigen(g.lever_i), to_eigen(g.lever_j)};
 }
 
 }  // namespace tribo::contact

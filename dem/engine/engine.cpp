@@ -256,9 +256,41 @@ void Engine::pair_contacts() {
     }
 }
 
+void Engine::book_wall(const WallBooking& e) {
+    const int s = e.slot, w = e.wall, k = s * n_walls_ + w;
+    ContactState& st = p_.wall_contact[s][w];
+    if (e.m < 0) {
+        end_event(st, s, -1, w, wall_part_at_touch_[k]);
+        return;
+    }
+    const WallBlock& block = wall_block_;
+    const int m = e.m;
+    p_.force[s] += block.force(m);
+    p_.torque[s] += block.torque(m);
+    if (!st.touching) wall_part_at_touch_[k] = e.part;
+    const double v[3] = {block.vx[m], block.vy[m], block.vz[m]};
+    const ContactBooking c{block.overlap[m],       block.area[m],          block.area_increase[m],
+                           block.approach_speed[m], v,                      1,
+                           block.damping_power[m],  block.friction_work[m], block.stiffness_work[m]};
+    begin_or_continue(st, c, s, -1);
+    if (observer_ && c.area_increase > 0.0) observer_->on_area_increase(s, -1, w, c.area_increase, block.normal(m));
+}
+
 [[gnu::flatten]] void Engine::wall_contacts() {
-    const double dt = settings_.dt_s;
     const double horizon_extra = settings_.wall_horizon_m;
+    // The walls are queried one by one; the overlapping contacts are evaluated a block at a time
+    // (wall_batch.h), then every contact that overlaps or stops touching is booked in order.
+    WallBlock& block = wall_block_;
+    WallBooking booked[WallBlock::capacity];
+    int nb = 0;
+    block.n = 0;
+    auto flush = [&] {
+        evaluate_wall_block(block, lanes_, p_.motion.data(), p_.radius.data(), settings_.contact, settings_.dt_s,
+                            settings_.dashpot_velocity);
+        for (int b = 0; b < nb; ++b) book_wall(booked[b]);
+        nb = 0;
+        block.n = 0;
+    };
     for (int s : p_.active_slots) {
         const Vec3& x = p_.motion[s].position;
         const double r = p_.radius[s];
@@ -274,24 +306,27 @@ void Engine::pair_contacts() {
             const WallQuery q = walls_.query(w, x, r + horizon_extra);
             const double overlap = r - q.surface_distance;
             if (overlap <= 0.0) {
-                if (st.touching) end_event(st, s, -1, w, wall_part_at_touch_[k]);
+                if (st.touching) booked[nb++] = {s, w, 0, -1};
                 p_.wall_check_position[k] = x;
                 p_.wall_clearance[k] = -overlap;
-                continue;
+            } else {
+                ++contact_evaluations_;
+                const int m = block.n++;
+                block.slot[m] = s;
+                block.px[m] = q.point.x();
+                block.py[m] = q.point.y();
+                block.pz[m] = q.point.z();
+                block.nx[m] = q.normal.x();
+                block.ny[m] = q.normal.y();
+                block.nz[m] = q.normal.z();
+                block.params[m] = &wall_table_[p_.species[s]];
+                block.history[m] = &st.history;
+                booked[nb++] = {s, w, q.part, m};
             }
-            ++contact_evaluations_;
-            const PairParameters& pw = wall_table_[p_.species[s]];
-            const ContactStepResult c = sphere_wall_contact(body_kinematics(p_.motion[s], r), q.point, q.normal, pw,
-                                                            st.history, settings_.contact, dt, settings_.dashpot_velocity);
-            p_.force[s] += c.forces.on_i;
-            p_.torque[s] += c.torque_i;
-            if (!st.touching) wall_part_at_touch_[k] = q.part;
-            const ContactBooking b{c.overlap,        c.area,  c.area_increase, c.approach_speed, c.relative_velocity.data(), 1,
-                                   c.forces.damping_power, c.forces.friction_work, c.forces.stiffness_work};
-            begin_or_continue(st, b, s, -1);
-            if (observer_ && c.area_increase > 0.0) observer_->on_area_increase(s, -1, w, c.area_increase, c.normal);
+            if (nb == WallBlock::capacity) flush();  // the block holds at most nb contacts
         }
     }
+    flush();
 }
 
 void Engine::step() {

@@ -11,6 +11,7 @@
 #include "dem/engine/neighbour_list.h"
 #include "dem/engine/pair_batch.h"
 #include "dem/engine/species.h"
+#include "dem/engine/wall_batch.h"
 #include "dem/engine/walls.h"
 
 #include <cstddef>
@@ -91,6 +92,12 @@ public:
 private:
     void pair_contacts();
     void wall_contacts();
+    // One queried wall of a particle: its contact in the block (m >= 0), or m < 0 for a contact
+    // that ends; booked in query order.
+    struct WallBooking {
+        int slot, wall, part, m;
+    };
+    void book_wall(const WallBooking& e);
     // A contact between slot i and slot j (j < 0: a wall) was evaluated this step.
     void begin_or_continue(ContactState& st, const ContactBooking& c, int i, int j);
     void end_event(ContactState& st, int i, int j, int wall, int part);
@@ -114,7 +121,8 @@ private:
     double worst_overlap_ratio_ = 0.0;
     long isolated_contacts_ = 0, shared_contacts_ = 0;
     int lanes_ = 2;
-    PairBlock block_;  // scratch of pair_contacts()
+    PairBlock block_;        // scratch of pair_contacts()
+    WallBlock wall_block_;   // scratch of wall_contacts()
 };
 
 }  // namespace tribo::engine
