@@ -6,6 +6,7 @@
 #include "dem/contact/kinematics.h"
 #include "dem/engine/contact_step.h"
 #include "dem/engine/pair_batch.h"
+#include "dem/engine/wall_batch.h"
 
 #include <cmath>
 #include <cstring>
@@ -262,7 +263,7 @@ BOOST_AUTO_TEST_CASE(lanes_equal_one_contact_bit_for_bit) {
     no_tension.contact_end = ContactEnd::no_tension;
     for (const ContactOptions& options : {ContactOptions{}, slipping, no_tension})
         for (const DashpotVelocity mode : {DashpotVelocity::full_step_estimate, DashpotVelocity::half_step})
-            for (const int lanes : {2, 4}) {
+            for (const int lanes : {2, 4, 8}) {
                 std::vector<ContactHistory> h_block = history, h_one = history;
                 PairBlock b;
                 b.n = n;
@@ -296,6 +297,82 @@ BOOST_AUTO_TEST_CASE(lanes_equal_one_contact_bit_for_bit) {
                 }
                 BOOST_TEST(mismatches == 0);
                 BOOST_TEST(sliding > 0);      // both branches of Eq. 5 were exercised
+                BOOST_TEST(sliding < n);
+            }
+}
+
+// The same for sphere-wall contacts (engine/wall_batch.h) against sphere_wall_contact().
+BOOST_AUTO_TEST_CASE(wall_lanes_equal_one_contact_bit_for_bit) {
+    using namespace tribo::engine;
+    std::mt19937_64 rng(12);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    const double r = 1.59e-3;
+    const PairParameters pw[2] = {particle_wall(ptfe, r, alu, 0.3, 0.5), particle_wall(ptfe, 0.8 * r, alu, 0.1, 0.9)};
+    constexpr int n = 61;  // not a multiple of the lane width
+    std::vector<SphereMotion> motion(n);
+    std::vector<double> radius(n);
+    std::vector<ContactHistory> history(n);
+    std::vector<Vec3> point(n), normal(n);
+    auto vec = [&](double scale) -> Vec3 {
+        const double x = u(rng), y = u(rng), z = u(rng);  // in this order
+        return Vec3(x, y, z) * scale;
+    };
+    for (int c = 0; c < n; ++c) {
+        SphereMotion& a = motion[c];
+        radius[c] = c % 2 ? 0.8 * r : r;
+        a.position = vec(1e-2);
+        normal[c] = vec(1.0).normalized();
+        const double gap = radius[c] - (c % 5 == 0 ? 1e-9 : 2e-5 * (1.0 + u(rng)));
+        point[c] = a.position - gap * normal[c];
+        a.velocity = vec(0.1);
+        a.angular_velocity = vec(50.0);
+        a.acceleration = vec(10.0);
+        a.angular_acceleration = vec(1e4);
+        if (c % 3 == 1) history[c] = {vec(1e-3), 1e-5 * (1.0 + u(rng)), 1e-6};
+        if (c % 3 == 2) history[c] = {vec(1.0), 1e-5 * (1.0 + u(rng)), 1e-6};
+    }
+    ContactOptions slipping, no_tension;
+    slipping.shear_dashpot = ShearDashpot::while_slipping;
+    no_tension.contact_end = ContactEnd::no_tension;
+    for (const ContactOptions& options : {ContactOptions{}, slipping, no_tension})
+        for (const DashpotVelocity mode : {DashpotVelocity::full_step_estimate, DashpotVelocity::half_step})
+            for (const int lanes : {2, 4, 8}) {
+                std::vector<ContactHistory> h_block = history, h_one = history;
+                WallBlock b;
+                b.n = n;
+                for (int c = 0; c < n; ++c) {
+                    b.slot[c] = c;
+                    b.px[c] = point[c].x();
+                    b.py[c] = point[c].y();
+                    b.pz[c] = point[c].z();
+                    b.nx[c] = normal[c].x();
+                    b.ny[c] = normal[c].y();
+                    b.nz[c] = normal[c].z();
+                    b.params[c] = &pw[c % 2];
+                    b.history[c] = &h_block[c];
+                }
+                const double dt = 3.76e-6;
+                evaluate_wall_block(b, pair_block_lanes(lanes), motion.data(), radius.data(), options, dt, mode);
+                int mismatches = 0, sliding = 0;
+                for (int c = 0; c < n; ++c) {
+                    const ContactStepResult one = sphere_wall_contact(body_kinematics(motion[c], radius[c]), point[c],
+                                                                      normal[c], pw[c % 2], h_one[c], options, dt, mode);
+                    sliding += one.forces.sliding;
+                    const bool ok = same(b.force(c), one.forces.on_i) && same(b.torque(c), one.torque_i) &&
+                                    same(Vec3(b.vx[c], b.vy[c], b.vz[c]), one.relative_velocity) &&
+                                    same(b.overlap[c], one.overlap) && same(b.area[c], one.area) &&
+                                    same(b.area_increase[c], one.area_increase) &&
+                                    same(b.approach_speed[c], one.approach_speed) &&
+                                    same(b.damping_power[c], one.forces.damping_power) &&
+                                    same(b.friction_work[c], one.forces.friction_work) &&
+                                    same(b.stiffness_work[c], one.forces.stiffness_work) &&
+                                    same(h_block[c].shear_spring, h_one[c].shear_spring) &&
+                                    same(h_block[c].overlap, h_one[c].overlap) &&
+                                    same(h_block[c].shear_compliance, h_one[c].shear_compliance);
+                    mismatches += !ok;
+                }
+                BOOST_TEST(mismatches == 0);
+                BOOST_TEST(sliding > 0);
                 BOOST_TEST(sliding < n);
             }
 }
