@@ -1,8 +1,10 @@
 #pragma once
 // Lanes: the contact kernels are written once over a lane type T, either `double` (one contact),
-// `Lanes2` (two contacts side by side in one SSE2 register) or `Lanes4` (four in an AVX2
-// register; only inside functions compiled for AVX2, see engine/pair_batch.cpp), with the
-// GCC/Clang vector extension.
+// `Lanes2` (two contacts side by side in one SSE2 register), `Lanes4` (four in an AVX2 register)
+// or `Lanes8` (eight in an AVX-512 register; the wide ones only inside functions compiled for
+// that instruction set, see engine/pair_batch.cpp), with the GCC/Clang vector extension.
+// Files that use them are compiled with -ffp-contract=off: AVX-512 has fused multiply-adds, and
+// a contraction would round differently from the one-contact code.
 // Every operation is the same IEEE operation in every lane and is evaluated in the order of
 // Eigen's scalar code for 3-vectors (dot products and squared norms left to right, the cross
 // product's usual terms), so a contact gives bit-identical results either way. Branches become
@@ -20,19 +22,24 @@ using Lanes2 = double __attribute__((vector_size(16)));
 using Mask2 = std::int64_t __attribute__((vector_size(16)));  // all ones (true) or zero per lane
 using Lanes4 = double __attribute__((vector_size(32)));
 using Mask4 = std::int64_t __attribute__((vector_size(32)));
+using Lanes8 = double __attribute__((vector_size(64)));
+using Mask8 = std::int64_t __attribute__((vector_size(64)));
 #define TRIBO_AVX2 __attribute__((target("avx2")))
+#define TRIBO_AVX512 __attribute__((target("avx512f")))
 
 // The mask type of a lane type: bool for double, Mask2 for Lanes2.
 template <class T> struct LaneTraits;
 template <> struct LaneTraits<double> { using Mask = bool; };
 template <> struct LaneTraits<Lanes2> { using Mask = Mask2; };
 template <> struct LaneTraits<Lanes4> { using Mask = Mask4; };
+template <> struct LaneTraits<Lanes8> { using Mask = Mask8; };
 template <class T> using MaskOf = typename LaneTraits<T>::Mask;
 
 template <class T> inline T broadcast(double x);
 template <> inline double broadcast<double>(double x) { return x; }
 template <> inline Lanes2 broadcast<Lanes2>(double x) { return Lanes2{x, x}; }
 template <> TRIBO_AVX2 inline Lanes4 broadcast<Lanes4>(double x) { return Lanes4{x, x, x, x}; }
+template <> TRIBO_AVX512 inline Lanes8 broadcast<Lanes8>(double x) { return Lanes8{x, x, x, x, x, x, x, x}; }
 
 inline double lane_sqrt(double x) { return std::sqrt(x); }
 inline Lanes2 lane_sqrt(Lanes2 x) {
@@ -44,6 +51,8 @@ inline Lanes2 lane_sqrt(Lanes2 x) {
 }
 #if defined(__x86_64__) || defined(__i386__)
 TRIBO_AVX2 inline Lanes4 lane_sqrt(Lanes4 x) { return _mm256_sqrt_pd(x); }
+// The zero-masking form with every lane on: GCC 12 warns about the plain form's undefined source.
+TRIBO_AVX512 inline Lanes8 lane_sqrt(Lanes8 x) { return _mm512_maskz_sqrt_pd(0xFF, x); }
 #endif
 
 // select(m, a, b): a where m holds, else b.
@@ -54,7 +63,15 @@ inline Lanes2 select(Mask2 m, Lanes2 a, Lanes2 b) {
 TRIBO_AVX2 inline Lanes4 select(Mask4 m, Lanes4 a, Lanes4 b) {
     return reinterpret_cast<Lanes4>((reinterpret_cast<Mask4>(a) & m) | (reinterpret_cast<Mask4>(b) & ~m));
 }
+TRIBO_AVX512 inline Lanes8 select(Mask8 m, Lanes8 a, Lanes8 b) {
+    return reinterpret_cast<Lanes8>((reinterpret_cast<Mask8>(a) & m) | (reinterpret_cast<Mask8>(b) & ~m));
+}
 inline bool mask_not(bool m) { return !m; }
+TRIBO_AVX512 inline Mask8 mask_not(Mask8 m) { return ~m; }
+TRIBO_AVX512 inline Mask8 mask_and(Mask8 a, Mask8 b) { return a & b; }
+TRIBO_AVX512 inline Mask8 less(Lanes8 a, Lanes8 b) { return a < b; }
+TRIBO_AVX512 inline Mask8 less_equal(Lanes8 a, Lanes8 b) { return a <= b; }
+TRIBO_AVX512 inline Mask8 equal(Lanes8 a, Lanes8 b) { return a == b; }
 TRIBO_AVX2 inline Mask4 mask_not(Mask4 m) { return ~m; }
 inline Mask2 mask_not(Mask2 m) { return ~m; }
 inline bool mask_and(bool a, bool b) { return a && b; }

@@ -26,8 +26,9 @@ struct EngineSettings {
     contact::DashpotVelocity dashpot_velocity = contact::DashpotVelocity::full_step_estimate;
     double skin_m = 0.0;          // neighbour-list skin; 0: half the smallest radius
     double wall_horizon_m = 0.0;  // walls farther than this are re-queried only after moving as far; 0: largest radius
-    // Sphere-sphere contacts evaluated per SIMD step (pair_batch.h): 0 picks 4 where the processor
-    // has AVX2, else 2; 2 forces SSE2. The results are bit-identical either way.
+    // Contacts evaluated per SIMD step (pair_batch.h, wall_batch.h): 0 picks 4 where the
+    // processor has AVX2, else 2; 2 forces SSE2; 8 asks for AVX-512F (where present). The
+    // results are bit-identical either way.
     int lanes = 0;
 };
 

@@ -1,4 +1,5 @@
-// The lane kernels pass 256-bit vectors between functions inlined into evaluate_avx2 only
+// The lane kernels pass 256- and 512-bit vectors between functions inlined into evaluate_avx2
+// and evaluate_avx512 only
 // (flatten); GCC's note that such calls would change the ABI without AVX does not apply.
 #pragma GCC diagnostic ignored "-Wpsabi"
 
@@ -16,6 +17,7 @@ namespace {
 using contact::LaneBody;
 using contact::Lanes2;
 using contact::Lanes4;
+using contact::Lanes8;
 using contact::V3;
 
 // Contacts m, m+1, ..., m+W-1 of the block in the W lanes of T; lanes past the block's end
@@ -94,19 +96,35 @@ __attribute__((target("avx2"), flatten)) void evaluate_avx2(PairBlock& b, const 
     for (int m = 0; m < b.n; m += 4) evaluate_lanes<Lanes4, 4>(b, m, motion, radius, options, dt, mode);
 }
 
+__attribute__((target("avx512f"), flatten)) void evaluate_avx512(PairBlock& b, const SphereMotion* motion,
+                                                                   const double* radius,
+                                                                   const contact::ContactOptions& options, double dt,
+                                                                   contact::DashpotVelocity mode) {
+    for (int m = 0; m < b.n; m += 8) evaluate_lanes<Lanes8, 8>(b, m, motion, radius, options, dt, mode);
+}
+
 bool has_avx2() { return __builtin_cpu_supports("avx2"); }
+bool has_avx512() { return __builtin_cpu_supports("avx512f"); }
 #else
 bool has_avx2() { return false; }
+bool has_avx512() { return false; }
 #endif
 
 }  // namespace
 
-int pair_block_lanes(int requested) { return requested == 2 || !has_avx2() ? 2 : 4; }
+int pair_block_lanes(int requested) {
+    if (requested == 2 || !has_avx2()) return 2;
+    return requested == 8 && has_avx512() ? 8 : 4;
+}
 
 void evaluate_pair_block(PairBlock& b, int lanes, const SphereMotion* motion, const double* radius,
                          const contact::ContactOptions& options, double dt, contact::DashpotVelocity mode) {
     if (b.n == 0) return;
 #if defined(__x86_64__) || defined(__i386__)
+    if (lanes == 8) {
+        evaluate_avx512(b, motion, radius, options, dt, mode);
+        return;
+    }
     if (lanes == 4) {
         evaluate_avx2(b, motion, radius, options, dt, mode);
         return;

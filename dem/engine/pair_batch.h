@@ -1,6 +1,6 @@
 #pragma once
 // Sphere-sphere contacts evaluated several at a time (lanes.h: one contact per SIMD lane; four
-// with AVX2 when the processor has it, else two with SSE2) with the same kernels as one contact
+// with AVX2 when the processor has it, else two with SSE2; eight with AVX-512 on request) with the same kernels as one contact
 // (contact_step.h), so every contact's result is bit-identical to sphere_sphere_contact(). The
 // engine fills a block with overlapping pairs, evaluates it here, then books the contacts one by
 // one in pair order (forces, events, observers).
@@ -33,7 +33,9 @@ struct PairBlock {
 };
 
 // Lanes to use for a requested count (EngineSettings::lanes): 2 when asked for, or when the
-// processor lacks AVX2; else 4.
+// processor lacks AVX2; 8 when asked for and the processor has AVX-512F; else 4. (Eight lanes
+// measured ~7% slower than four on the dense bed of `tribo bench dem`, on a processor with
+// AVX-512: gathering the lanes' inputs dominates, so 4 is the default.)
 int pair_block_lanes(int requested);
 
 // Evaluates the block's n contacts `lanes` (from pair_block_lanes) at a time: results and

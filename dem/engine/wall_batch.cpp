@@ -1,4 +1,5 @@
-// The lane kernels pass 256-bit vectors between functions inlined into evaluate_avx2 only
+// The lane kernels pass 256- and 512-bit vectors between functions inlined into evaluate_avx2
+// and evaluate_avx512 only
 // (flatten); GCC's note that such calls would change the ABI without AVX does not apply.
 #pragma GCC diagnostic ignored "-Wpsabi"
 
@@ -16,6 +17,7 @@ namespace {
 using contact::LaneBody;
 using contact::Lanes2;
 using contact::Lanes4;
+using contact::Lanes8;
 using contact::V3;
 
 // Contacts m, ..., m+W-1 of the block in the W lanes of T; lanes past the block's end repeat
@@ -93,6 +95,13 @@ __attribute__((target("avx2"), flatten)) void evaluate_avx2(WallBlock& b, const 
                                                               contact::DashpotVelocity mode) {
     for (int m = 0; m < b.n; m += 4) evaluate_lanes<Lanes4, 4>(b, m, motion, radius, options, dt, mode);
 }
+
+__attribute__((target("avx512f"), flatten)) void evaluate_avx512(WallBlock& b, const SphereMotion* motion,
+                                                                   const double* radius,
+                                                                   const contact::ContactOptions& options, double dt,
+                                                                   contact::DashpotVelocity mode) {
+    for (int m = 0; m < b.n; m += 8) evaluate_lanes<Lanes8, 8>(b, m, motion, radius, options, dt, mode);
+}
 #endif
 
 }  // namespace
@@ -101,6 +110,10 @@ void evaluate_wall_block(WallBlock& b, int lanes, const SphereMotion* motion, co
                          const contact::ContactOptions& options, double dt, contact::DashpotVelocity mode) {
     if (b.n == 0) return;
 #if defined(__x86_64__) || defined(__i386__)
+    if (lanes == 8) {
+        evaluate_avx512(b, motion, radius, options, dt, mode);
+        return;
+    }
     if (lanes == 4) {
         evaluate_avx2(b, motion, radius, options, dt, mode);
         return;
