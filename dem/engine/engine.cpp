@@ -210,24 +210,34 @@ void Engine::pair_contacts() {
     // Blocks of pairs in pair order: the overlapping ones are evaluated together (pair_batch.h),
     // then every pair that overlaps or stops touching is booked in order.
     PairBlock& block = block_;
+    centres_.resize(p_.motion.size());
+    for (int s : p_.active_slots) centres_[s] = {motion[s].position, radius[s]};
+    const Centre* centre = centres_.data();
     int booked[PairBlock::capacity];  // pair index, or -1 - index for a contact that ends
     for (std::size_t k = 0; k < n_pairs;) {
         int nb = 0;
         block.n = 0;
+        // The scan, without a branch on the overlap (about half the pairs overlap, unpredictably):
+        // an overlapping pair, or one that stops touching, takes the next booking entry.
         for (; k < n_pairs && nb < PairBlock::capacity; ++k) {
-            const int i = pairs[k].i, j = pairs[k].j;
-            const Vec3 d = motion[i].position - motion[j].position;
-            const double reach = radius[i] + radius[j];
-            if (d.squaredNorm() >= reach * reach) {
-                if (pairs[k].state >= 0) booked[nb++] = -1 - static_cast<int>(k);
-                continue;
-            }
-            booked[nb++] = static_cast<int>(k);
+            const Centre& ci = centre[pairs[k].i];
+            const Centre& cj = centre[pairs[k].j];
+            const Vec3 d = ci.position - cj.position;
+            const double reach = ci.radius + cj.radius;
+            const bool overlaps = !(d.squaredNorm() >= reach * reach);
+            booked[nb] = overlaps ? static_cast<int>(k) : -1 - static_cast<int>(k);
+            nb += overlaps | (pairs[k].state >= 0);
+        }
+        // The overlapping ones fill the block (contacts that end are rare: a predictable branch).
+        for (int b = 0; b < nb; ++b) {
+            if (booked[b] < 0) continue;
+            const std::size_t kk = booked[b];
+            const int i = pairs[kk].i, j = pairs[kk].j;
             const int m = block.n++;
             block.i[m] = i;
             block.j[m] = j;
             block.params[m] = &table[species[i] * ns + species[j]];
-            block.history[m] = pairs[k].state >= 0 ? &states[pairs[k].state].history : &nlist_.open_state(k).history;
+            block.history[m] = pairs[kk].state >= 0 ? &states[pairs[kk].state].history : &nlist_.open_state(kk).history;
         }
         evaluate_pair_block(block, lanes_, motion, radius, settings_.contact, settings_.dt_s, settings_.dashpot_velocity);
         contact_evaluations_ += block.n;

@@ -123,6 +123,13 @@ private:
     long isolated_contacts_ = 0, shared_contacts_ = 0;
     int lanes_ = 2;
     PairBlock block_;        // scratch of pair_contacts()
+    // Centre and radius of each slot, copied at the start of pair_contacts() so that the scan
+    // over all pairs reads 32 bytes per sphere rather than its whole SphereMotion.
+    struct Centre {
+        Vec3 position;
+        double radius;
+    };
+    std::vector<Centre> centres_;
     WallBlock wall_block_;   // scratch of wall_contacts()
 };
 
