@@ -142,8 +142,11 @@ void Engine::remove(int s) {
     if (s < 0 || s >= p_.size() || !p_.active[s]) throw std::out_of_range("engine: removing an inactive slot");
     const auto& pairs = nlist_.pairs();
     for (std::size_t k = 0; k < pairs.size(); ++k)
-        if ((pairs[k].i == s || pairs[k].j == s) && nlist_.states()[k].touching)
-            end_event(nlist_.states()[k], pairs[k].i, pairs[k].j, -1, 0);
+        if ((pairs[k].i == s || pairs[k].j == s) && pairs[k].state >= 0) {
+            ContactState& st = nlist_.states()[pairs[k].state];
+            if (st.touching) end_event(st, pairs[k].i, pairs[k].j, -1, 0);
+            nlist_.close_state(k);
+        }
     for (int w = 0; w < n_walls_; ++w)
         if (p_.wall_contact[s][w].touching) end_event(p_.wall_contact[s][w], s, -1, w, wall_part_at_touch_[s * n_walls_ + w]);
     outflow_ += kinetic_and_potential(s);
@@ -193,8 +196,9 @@ void Engine::begin_or_continue(ContactState& st, const ContactBooking& c, int i,
 void Engine::pair_contacts() {
     const std::size_t ns = species_.size();
     const std::size_t n_pairs = nlist_.pairs().size();
-    // Raw views of the arrays the loop reads and writes (nothing resizes them here), so that
-    // the compiler need not reload each vector's data pointer after every store.
+    // Raw views of the arrays the loop reads and writes (nothing resizes them here: the state
+    // pool never reallocates between builds), so that the compiler need not reload each
+    // vector's data pointer after every store.
     const PairIndex* pairs = nlist_.pairs().data();
     ContactState* states = nlist_.states().data();
     const SphereMotion* motion = p_.motion.data();
@@ -206,33 +210,44 @@ void Engine::pair_contacts() {
     // Blocks of pairs in pair order: the overlapping ones are evaluated together (pair_batch.h),
     // then every pair that overlaps or stops touching is booked in order.
     PairBlock& block = block_;
+    centres_.resize(p_.motion.size());
+    for (int s : p_.active_slots) centres_[s] = {motion[s].position, radius[s]};
+    const Centre* centre = centres_.data();
     int booked[PairBlock::capacity];  // pair index, or -1 - index for a contact that ends
     for (std::size_t k = 0; k < n_pairs;) {
         int nb = 0;
         block.n = 0;
+        // The scan, without a branch on the overlap (about half the pairs overlap, unpredictably):
+        // an overlapping pair, or one that stops touching, takes the next booking entry.
         for (; k < n_pairs && nb < PairBlock::capacity; ++k) {
-            const int i = pairs[k].i, j = pairs[k].j;
-            const Vec3 d = motion[i].position - motion[j].position;
-            const double reach = radius[i] + radius[j];
-            if (d.squaredNorm() >= reach * reach) {
-                if (states[k].touching) booked[nb++] = -1 - static_cast<int>(k);
-                continue;
-            }
-            booked[nb++] = static_cast<int>(k);
+            const Centre& ci = centre[pairs[k].i];
+            const Centre& cj = centre[pairs[k].j];
+            const Vec3 d = ci.position - cj.position;
+            const double reach = ci.radius + cj.radius;
+            const bool overlaps = !(d.squaredNorm() >= reach * reach);
+            booked[nb] = overlaps ? static_cast<int>(k) : -1 - static_cast<int>(k);
+            nb += overlaps | (pairs[k].state >= 0);
+        }
+        // The overlapping ones fill the block (contacts that end are rare: a predictable branch).
+        for (int b = 0; b < nb; ++b) {
+            if (booked[b] < 0) continue;
+            const std::size_t kk = booked[b];
+            const int i = pairs[kk].i, j = pairs[kk].j;
             const int m = block.n++;
             block.i[m] = i;
             block.j[m] = j;
             block.params[m] = &table[species[i] * ns + species[j]];
-            block.history[m] = &states[k].history;
+            block.history[m] = pairs[kk].state >= 0 ? &states[pairs[kk].state].history : &nlist_.open_state(kk).history;
         }
         evaluate_pair_block(block, lanes_, motion, radius, settings_.contact, settings_.dt_s, settings_.dashpot_velocity);
         contact_evaluations_ += block.n;
         for (int b = 0, m = 0; b < nb; ++b) {
             const int kk = booked[b] < 0 ? -1 - booked[b] : booked[b];
             const int i = pairs[kk].i, j = pairs[kk].j;
-            ContactState& state = states[kk];
+            ContactState& state = states[pairs[kk].state];
             if (booked[b] < 0) {
                 end_event(state, i, j, -1, 0);
+                nlist_.close_state(kk);
                 continue;
             }
             const Vec3 on_i = block.force_on_i(m);
@@ -251,9 +266,41 @@ void Engine::pair_contacts() {
     }
 }
 
+void Engine::book_wall(const WallBooking& e) {
+    const int s = e.slot, w = e.wall, k = s * n_walls_ + w;
+    ContactState& st = p_.wall_contact[s][w];
+    if (e.m < 0) {
+        end_event(st, s, -1, w, wall_part_at_touch_[k]);
+        return;
+    }
+    const WallBlock& block = wall_block_;
+    const int m = e.m;
+    p_.force[s] += block.force(m);
+    p_.torque[s] += block.torque(m);
+    if (!st.touching) wall_part_at_touch_[k] = e.part;
+    const double v[3] = {block.vx[m], block.vy[m], block.vz[m]};
+    const ContactBooking c{block.overlap[m],       block.area[m],          block.area_increase[m],
+                           block.approach_speed[m], v,                      1,
+                           block.damping_power[m],  block.friction_work[m], block.stiffness_work[m]};
+    begin_or_continue(st, c, s, -1);
+    if (observer_ && c.area_increase > 0.0) observer_->on_area_increase(s, -1, w, c.area_increase, block.normal(m));
+}
+
 [[gnu::flatten]] void Engine::wall_contacts() {
-    const double dt = settings_.dt_s;
     const double horizon_extra = settings_.wall_horizon_m;
+    // The walls are queried one by one; the overlapping contacts are evaluated a block at a time
+    // (wall_batch.h), then every contact that overlaps or stops touching is booked in order.
+    WallBlock& block = wall_block_;
+    WallBooking booked[WallBlock::capacity];
+    int nb = 0;
+    block.n = 0;
+    auto flush = [&] {
+        evaluate_wall_block(block, lanes_, p_.motion.data(), p_.radius.data(), settings_.contact, settings_.dt_s,
+                            settings_.dashpot_velocity);
+        for (int b = 0; b < nb; ++b) book_wall(booked[b]);
+        nb = 0;
+        block.n = 0;
+    };
     for (int s : p_.active_slots) {
         const Vec3& x = p_.motion[s].position;
         const double r = p_.radius[s];
@@ -269,24 +316,27 @@ void Engine::pair_contacts() {
             const WallQuery q = walls_.query(w, x, r + horizon_extra);
             const double overlap = r - q.surface_distance;
             if (overlap <= 0.0) {
-                if (st.touching) end_event(st, s, -1, w, wall_part_at_touch_[k]);
+                if (st.touching) booked[nb++] = {s, w, 0, -1};
                 p_.wall_check_position[k] = x;
                 p_.wall_clearance[k] = -overlap;
-                continue;
+            } else {
+                ++contact_evaluations_;
+                const int m = block.n++;
+                block.slot[m] = s;
+                block.px[m] = q.point.x();
+                block.py[m] = q.point.y();
+                block.pz[m] = q.point.z();
+                block.nx[m] = q.normal.x();
+                block.ny[m] = q.normal.y();
+                block.nz[m] = q.normal.z();
+                block.params[m] = &wall_table_[p_.species[s]];
+                block.history[m] = &st.history;
+                booked[nb++] = {s, w, q.part, m};
             }
-            ++contact_evaluations_;
-            const PairParameters& pw = wall_table_[p_.species[s]];
-            const ContactStepResult c = sphere_wall_contact(body_kinematics(p_.motion[s], r), q.point, q.normal, pw,
-                                                            st.history, settings_.contact, dt, settings_.dashpot_velocity);
-            p_.force[s] += c.forces.on_i;
-            p_.torque[s] += c.torque_i;
-            if (!st.touching) wall_part_at_touch_[k] = q.part;
-            const ContactBooking b{c.overlap,        c.area,  c.area_increase, c.approach_speed, c.relative_velocity.data(), 1,
-                                   c.forces.damping_power, c.forces.friction_work, c.forces.stiffness_work};
-            begin_or_continue(st, b, s, -1);
-            if (observer_ && c.area_increase > 0.0) observer_->on_area_increase(s, -1, w, c.area_increase, c.normal);
+            if (nb == WallBlock::capacity) flush();  // the block holds at most nb contacts
         }
     }
+    flush();
 }
 
 void Engine::step() {
@@ -331,7 +381,7 @@ EnergyAccount Engine::energy() const {
     };
     for (std::size_t k = 0; k < nlist_.pairs().size(); ++k) {
         const PairIndex& pe = nlist_.pairs()[k];
-        elastic(nlist_.states()[k], pair_table_[p_.species[pe.i] * ns + p_.species[pe.j]]);
+        if (pe.state >= 0) elastic(nlist_.states()[pe.state], pair_table_[p_.species[pe.i] * ns + p_.species[pe.j]]);
     }
     for (int s : p_.active_slots)
         for (int w = 0; w < n_walls_; ++w) elastic(p_.wall_contact[s][w], wall_table_[p_.species[s]]);

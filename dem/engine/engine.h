@@ -11,6 +11,7 @@
 #include "dem/engine/neighbour_list.h"
 #include "dem/engine/pair_batch.h"
 #include "dem/engine/species.h"
+#include "dem/engine/wall_batch.h"
 #include "dem/engine/walls.h"
 
 #include <cstddef>
@@ -25,8 +26,9 @@ struct EngineSettings {
     contact::DashpotVelocity dashpot_velocity = contact::DashpotVelocity::full_step_estimate;
     double skin_m = 0.0;          // neighbour-list skin; 0: half the smallest radius
     double wall_horizon_m = 0.0;  // walls farther than this are re-queried only after moving as far; 0: largest radius
-    // Sphere-sphere contacts evaluated per SIMD step (pair_batch.h): 0 picks 4 where the processor
-    // has AVX2, else 2; 2 forces SSE2. The results are bit-identical either way.
+    // Contacts evaluated per SIMD step (pair_batch.h, wall_batch.h): 0 picks 4 where the
+    // processor has AVX2, else 2; 2 forces SSE2; 8 asks for AVX-512F (where present). The
+    // results are bit-identical either way.
     int lanes = 0;
 };
 
@@ -91,6 +93,12 @@ public:
 private:
     void pair_contacts();
     void wall_contacts();
+    // One queried wall of a particle: its contact in the block (m >= 0), or m < 0 for a contact
+    // that ends; booked in query order.
+    struct WallBooking {
+        int slot, wall, part, m;
+    };
+    void book_wall(const WallBooking& e);
     // A contact between slot i and slot j (j < 0: a wall) was evaluated this step.
     void begin_or_continue(ContactState& st, const ContactBooking& c, int i, int j);
     void end_event(ContactState& st, int i, int j, int wall, int part);
@@ -114,7 +122,15 @@ private:
     double worst_overlap_ratio_ = 0.0;
     long isolated_contacts_ = 0, shared_contacts_ = 0;
     int lanes_ = 2;
-    PairBlock block_;  // scratch of pair_contacts()
+    PairBlock block_;        // scratch of pair_contacts()
+    // Centre and radius of each slot, copied at the start of pair_contacts() so that the scan
+    // over all pairs reads 32 bytes per sphere rather than its whole SphereMotion.
+    struct Centre {
+        Vec3 position;
+        double radius;
+    };
+    std::vector<Centre> centres_;
+    WallBlock wall_block_;   // scratch of wall_contacts()
 };
 
 }  // namespace tribo::engine
