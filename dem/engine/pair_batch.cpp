@@ -7,6 +7,7 @@
 
 #include "dem/contact/kinematics.h"
 #include "dem/engine/contact_step.h"
+#include "dem/engine/lane_block.h"
 
 #include <cstring>
 
@@ -26,61 +27,18 @@ template <class T, int W>
 [[gnu::always_inline]] inline void evaluate_lanes(PairBlock& b, int m, const SphereMotion* motion, const double* radius,
                                                   const contact::ContactOptions& options, double dt,
                                                   contact::DashpotVelocity mode) {
-    int c[W];
-    for (int l = 0; l < W; ++l) c[l] = m + l < b.n ? m + l : b.n - 1;
-    auto lanes = [&](auto value) {
-        T v;
-        for (int l = 0; l < W; ++l) v[l] = value(c[l]);
-        return v;
-    };
-    auto vec = [&](auto value) {
-        return V3<T>{lanes([&](int k) { return value(k).x(); }), lanes([&](int k) { return value(k).y(); }),
-                     lanes([&](int k) { return value(k).z(); })};
-    };
-    auto body = [&](const int* slot) {
-        return LaneBody<T>{vec([&](int k) -> const Vec3& { return motion[slot[k]].position; }),
-                           vec([&](int k) -> const Vec3& { return motion[slot[k]].velocity; }),
-                           vec([&](int k) -> const Vec3& { return motion[slot[k]].angular_velocity; }),
-                           vec([&](int k) -> const Vec3& { return motion[slot[k]].acceleration; }),
-                           vec([&](int k) -> const Vec3& { return motion[slot[k]].angular_acceleration; }),
-                           lanes([&](int k) { return radius[slot[k]]; })};
-    };
-    const LaneBody<T> bi = body(b.i), bj = body(b.j);
-    const contact::LaneCoefficients<T> p{
-        lanes([&](int k) { return b.params[k]->r_eff; }),    lanes([&](int k) { return b.params[k]->hertz_k; }),
-        lanes([&](int k) { return b.params[k]->shear_k; }),  lanes([&](int k) { return b.params[k]->normal_c; }),
-        lanes([&](int k) { return b.params[k]->shear_c; }),  lanes([&](int k) { return b.params[k]->friction; })};
-    contact::LaneHistory<T> h{vec([&](int k) -> const Vec3& { return b.history[k]->shear_spring; }),
-                              lanes([&](int k) { return b.history[k]->overlap; }),
-                              lanes([&](int k) { return b.history[k]->shear_compliance; })};
+    const lane_block::Gather<T, W> in(m, b.n);
+    const LaneBody<T> bi = in.body(motion, radius, b.i), bj = in.body(motion, radius, b.j);
+    const contact::LaneCoefficients<T> p = in.coefficients(b.params);
+    contact::LaneHistory<T> h = in.history(b.history);
 
     const contact::LaneGeometry<T> g = contact::sphere_sphere_geometry_lanes(bi, bj, h.overlap, dt, mode);
     const LaneStepResult<T> r = finish_contact_lanes(g, p, h, options);
 
-    auto put = [&](double* dst, const T& v) { std::memcpy(dst + m, &v, sizeof(T)); };
-    auto put3 = [&](double* x, double* y, double* z, const V3<T>& v) {
-        put(x, v.x);
-        put(y, v.y);
-        put(z, v.z);
-    };
-    put3(b.fx, b.fy, b.fz, r.forces.on_i);
-    put3(b.tix, b.tiy, b.tiz, r.torque_i);
-    put3(b.tjx, b.tjy, b.tjz, r.torque_j);
-    put3(b.nx, b.ny, b.nz, r.normal);
-    put3(b.vx, b.vy, b.vz, r.relative_velocity);
-    put(b.overlap, r.overlap);
-    put(b.area, r.area);
-    put(b.area_increase, r.area_increase);
-    put(b.approach_speed, r.approach_speed);
-    put(b.damping_power, r.forces.damping_power);
-    put(b.friction_work, r.forces.friction_work);
-    put(b.stiffness_work, r.forces.stiffness_work);
-    for (int l = 0; l < W && m + l < b.n; ++l) {
-        contact::ContactHistory& out = *b.history[m + l];
-        out.shear_spring = Vec3(h.shear_spring.x[l], h.shear_spring.y[l], h.shear_spring.z[l]);
-        out.overlap = h.overlap[l];
-        out.shear_compliance = h.shear_compliance[l];
-    }
+    lane_block::put3(b.tix, b.tiy, b.tiz, m, r.torque_i);
+    lane_block::put3(b.tjx, b.tjy, b.tjz, m, r.torque_j);
+    lane_block::put3(b.nx, b.ny, b.nz, m, r.normal);
+    lane_block::store_common<T, W>(b, m, r, h);
 }
 
 [[gnu::flatten]] void evaluate_sse2(PairBlock& b, const SphereMotion* motion, const double* radius,

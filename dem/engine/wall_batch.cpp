@@ -7,6 +7,7 @@
 
 #include "dem/contact/kinematics.h"
 #include "dem/engine/contact_step.h"
+#include "dem/engine/lane_block.h"
 
 #include <cstring>
 
@@ -26,61 +27,20 @@ template <class T, int W>
 [[gnu::always_inline]] inline void evaluate_lanes(WallBlock& b, int m, const SphereMotion* motion, const double* radius,
                                                   const contact::ContactOptions& options, double dt,
                                                   contact::DashpotVelocity mode) {
-    int c[W];
-    for (int l = 0; l < W; ++l) c[l] = m + l < b.n ? m + l : b.n - 1;
-    auto lanes = [&](auto value) {
-        T v;
-        for (int l = 0; l < W; ++l) v[l] = value(c[l]);
-        return v;
-    };
-    auto vec = [&](auto value) {
-        return V3<T>{lanes([&](int k) { return value(k).x(); }), lanes([&](int k) { return value(k).y(); }),
-                     lanes([&](int k) { return value(k).z(); })};
-    };
-    const int* s = b.slot;
-    const LaneBody<T> body{vec([&](int k) -> const Vec3& { return motion[s[k]].position; }),
-                           vec([&](int k) -> const Vec3& { return motion[s[k]].velocity; }),
-                           vec([&](int k) -> const Vec3& { return motion[s[k]].angular_velocity; }),
-                           vec([&](int k) -> const Vec3& { return motion[s[k]].acceleration; }),
-                           vec([&](int k) -> const Vec3& { return motion[s[k]].angular_acceleration; }),
-                           lanes([&](int k) { return radius[s[k]]; })};
-    const V3<T> point{lanes([&](int k) { return b.px[k]; }), lanes([&](int k) { return b.py[k]; }),
-                      lanes([&](int k) { return b.pz[k]; })};
-    const V3<T> normal{lanes([&](int k) { return b.nx[k]; }), lanes([&](int k) { return b.ny[k]; }),
-                       lanes([&](int k) { return b.nz[k]; })};
-    const contact::LaneCoefficients<T> p{
-        lanes([&](int k) { return b.params[k]->r_eff; }),    lanes([&](int k) { return b.params[k]->hertz_k; }),
-        lanes([&](int k) { return b.params[k]->shear_k; }),  lanes([&](int k) { return b.params[k]->normal_c; }),
-        lanes([&](int k) { return b.params[k]->shear_c; }),  lanes([&](int k) { return b.params[k]->friction; })};
-    contact::LaneHistory<T> h{vec([&](int k) -> const Vec3& { return b.history[k]->shear_spring; }),
-                              lanes([&](int k) { return b.history[k]->overlap; }),
-                              lanes([&](int k) { return b.history[k]->shear_compliance; })};
+    const lane_block::Gather<T, W> in(m, b.n);
+    const LaneBody<T> body = in.body(motion, radius, b.slot);
+    const V3<T> point{in.lanes([&](int k) { return b.px[k]; }), in.lanes([&](int k) { return b.py[k]; }),
+                      in.lanes([&](int k) { return b.pz[k]; })};
+    const V3<T> normal{in.lanes([&](int k) { return b.nx[k]; }), in.lanes([&](int k) { return b.ny[k]; }),
+                       in.lanes([&](int k) { return b.nz[k]; })};
+    const contact::LaneCoefficients<T> p = in.coefficients(b.params);
+    contact::LaneHistory<T> h = in.history(b.history);
 
     const contact::LaneGeometry<T> g = contact::sphere_wall_geometry_lanes(body, point, normal, h.overlap, dt, mode);
     const LaneStepResult<T> r = finish_contact_lanes(g, p, h, options);
 
-    auto put = [&](double* dst, const T& v) { std::memcpy(dst + m, &v, sizeof(T)); };
-    auto put3 = [&](double* x, double* y, double* z, const V3<T>& v) {
-        put(x, v.x);
-        put(y, v.y);
-        put(z, v.z);
-    };
-    put3(b.fx, b.fy, b.fz, r.forces.on_i);
-    put3(b.tx, b.ty, b.tz, r.torque_i);
-    put3(b.vx, b.vy, b.vz, r.relative_velocity);
-    put(b.overlap, r.overlap);
-    put(b.area, r.area);
-    put(b.area_increase, r.area_increase);
-    put(b.approach_speed, r.approach_speed);
-    put(b.damping_power, r.forces.damping_power);
-    put(b.friction_work, r.forces.friction_work);
-    put(b.stiffness_work, r.forces.stiffness_work);
-    for (int l = 0; l < W && m + l < b.n; ++l) {
-        contact::ContactHistory& out = *b.history[m + l];
-        out.shear_spring = Vec3(h.shear_spring.x[l], h.shear_spring.y[l], h.shear_spring.z[l]);
-        out.overlap = h.overlap[l];
-        out.shear_compliance = h.shear_compliance[l];
-    }
+    lane_block::put3(b.tx, b.ty, b.tz, m, r.torque_i);
+    lane_block::store_common<T, W>(b, m, r, h);
 }
 
 [[gnu::flatten]] void evaluate_sse2(WallBlock& b, const SphereMotion* motion, const double* radius,

@@ -1,0 +1,84 @@
+#pragma once
+// Moving a block's contacts into SIMD lanes and their results back, shared by pair_batch.cpp and
+// wall_batch.cpp (internal to those two files). Lanes past the block's end repeat its last
+// contact and are not written back. Pure data movement: no arithmetic, so the lane path stays
+// bit-identical to the one-contact path.
+#include "dem/contact/lanes.h"
+#include "dem/engine/contact_step.h"
+
+#include <cstring>
+
+namespace tribo::engine::lane_block {
+
+template <class T, int W>
+struct Gather {
+    int c[W];
+    Gather(int m, int n) {
+        for (int l = 0; l < W; ++l) c[l] = m + l < n ? m + l : n - 1;
+    }
+    template <class F>
+    [[gnu::always_inline]] T lanes(F value) const {
+        T v;
+        for (int l = 0; l < W; ++l) v[l] = value(c[l]);
+        return v;
+    }
+    template <class F>
+    [[gnu::always_inline]] contact::V3<T> vec(F value) const {
+        return contact::V3<T>{lanes([&](int k) { return value(k).x(); }), lanes([&](int k) { return value(k).y(); }),
+                              lanes([&](int k) { return value(k).z(); })};
+    }
+    // The sphere in slot slot[k] of each lane.
+    [[gnu::always_inline]] contact::LaneBody<T> body(const SphereMotion* motion, const double* radius, const int* slot) const {
+        return contact::LaneBody<T>{vec([&](int k) -> const Vec3& { return motion[slot[k]].position; }),
+                                    vec([&](int k) -> const Vec3& { return motion[slot[k]].velocity; }),
+                                    vec([&](int k) -> const Vec3& { return motion[slot[k]].angular_velocity; }),
+                                    vec([&](int k) -> const Vec3& { return motion[slot[k]].acceleration; }),
+                                    vec([&](int k) -> const Vec3& { return motion[slot[k]].angular_acceleration; }),
+                                    lanes([&](int k) { return radius[slot[k]]; })};
+    }
+    [[gnu::always_inline]] contact::LaneCoefficients<T> coefficients(const contact::PairParameters* const* params) const {
+        return contact::LaneCoefficients<T>{
+            lanes([&](int k) { return params[k]->r_eff; }),    lanes([&](int k) { return params[k]->hertz_k; }),
+            lanes([&](int k) { return params[k]->shear_k; }),  lanes([&](int k) { return params[k]->normal_c; }),
+            lanes([&](int k) { return params[k]->shear_c; }),  lanes([&](int k) { return params[k]->friction; })};
+    }
+    [[gnu::always_inline]] contact::LaneHistory<T> history(contact::ContactHistory* const* history) const {
+        return contact::LaneHistory<T>{vec([&](int k) -> const Vec3& { return history[k]->shear_spring; }),
+                                       lanes([&](int k) { return history[k]->overlap; }),
+                                       lanes([&](int k) { return history[k]->shear_compliance; })};
+    }
+};
+
+template <class T>
+[[gnu::always_inline]] inline void put(double* dst, int m, const T& v) {
+    std::memcpy(dst + m, &v, sizeof(T));
+}
+template <class T>
+[[gnu::always_inline]] inline void put3(double* x, double* y, double* z, int m, const contact::V3<T>& v) {
+    put(x, m, v.x);
+    put(y, m, v.y);
+    put(z, m, v.z);
+}
+
+// The results both kinds of block hold (force, contact-point velocity, area bookkeeping, energy
+// terms) and the updated histories of the lanes inside the block.
+template <class T, int W, class Block>
+[[gnu::always_inline]] inline void store_common(Block& b, int m, const LaneStepResult<T>& r, const contact::LaneHistory<T>& h) {
+    put3(b.fx, b.fy, b.fz, m, r.forces.on_i);
+    put3(b.vx, b.vy, b.vz, m, r.relative_velocity);
+    put(b.overlap, m, r.overlap);
+    put(b.area, m, r.area);
+    put(b.area_increase, m, r.area_increase);
+    put(b.approach_speed, m, r.approach_speed);
+    put(b.damping_power, m, r.forces.damping_power);
+    put(b.friction_work, m, r.forces.friction_work);
+    put(b.stiffness_work, m, r.forces.stiffness_work);
+    for (int l = 0; l < W && m + l < b.n; ++l) {
+        contact::ContactHistory& out = *b.history[m + l];
+        out.shear_spring = Vec3(h.shear_spring.x[l], h.shear_spring.y[l], h.shear_spring.z[l]);
+        out.overlap = h.overlap[l];
+        out.shear_compliance = h.shear_compliance[l];
+    }
+}
+
+}  // namespace tribo::engine::lane_block
