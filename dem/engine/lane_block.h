@@ -81,4 +81,32 @@ template <class T, int W, class Block>
     }
 }
 
+// Runs Kernel::run<T, W>(b, m, args...) over the block's contacts W at a time, with the lane
+// width chosen by the caller (2: SSE2, 4: AVX2, 8: AVX-512; pair_block_lanes checks the CPU).
+// Each width is compiled for its instruction set and everything is inlined into it (flatten).
+template <class Kernel, class Block, class... Args>
+[[gnu::flatten]] void evaluate_sse2(Block& b, const Args&... args) {
+    for (int m = 0; m < b.n; m += 2) Kernel::template run<contact::Lanes2, 2>(b, m, args...);
+}
+#if defined(__x86_64__) || defined(__i386__)
+template <class Kernel, class Block, class... Args>
+__attribute__((target("avx2"), flatten)) void evaluate_avx2(Block& b, const Args&... args) {
+    for (int m = 0; m < b.n; m += 4) Kernel::template run<contact::Lanes4, 4>(b, m, args...);
+}
+template <class Kernel, class Block, class... Args>
+__attribute__((target("avx512f"), flatten)) void evaluate_avx512(Block& b, const Args&... args) {
+    for (int m = 0; m < b.n; m += 8) Kernel::template run<contact::Lanes8, 8>(b, m, args...);
+}
+#endif
+
+template <class Kernel, class Block, class... Args>
+void evaluate_block(Block& b, int lanes, const Args&... args) {
+    if (b.n == 0) return;
+#if defined(__x86_64__) || defined(__i386__)
+    if (lanes == 8) return evaluate_avx512<Kernel>(b, args...);
+    if (lanes == 4) return evaluate_avx2<Kernel>(b, args...);
+#endif
+    evaluate_sse2<Kernel>(b, args...);
+}
+
 }  // namespace tribo::engine::lane_block

@@ -1,6 +1,6 @@
-// The lane kernels pass 256- and 512-bit vectors between functions inlined into evaluate_avx2
-// and evaluate_avx512 only
-// (flatten); GCC's note that such calls would change the ABI without AVX does not apply.
+// The lane kernels pass 256- and 512-bit vectors between functions inlined into the AVX2 and
+// AVX-512 paths of lane_block.h only (flatten); GCC's note that such calls would change the ABI
+// without AVX does not apply.
 #pragma GCC diagnostic ignored "-Wpsabi"
 
 #include "dem/engine/wall_batch.h"
@@ -9,24 +9,26 @@
 #include "dem/engine/contact_step.h"
 #include "dem/engine/lane_block.h"
 
-#include <cstring>
 
 namespace tribo::engine {
 
 namespace {
 
 using contact::LaneBody;
-using contact::Lanes2;
-using contact::Lanes4;
-using contact::Lanes8;
 using contact::V3;
 
 // Contacts m, ..., m+W-1 of the block in the W lanes of T; lanes past the block's end repeat
 // its last contact and are not written back.
+struct Kernel {
+    template <class T, int W>
+    [[gnu::always_inline]] static void run(WallBlock& b, int m, const SphereMotion* motion, const double* radius,
+                                           const contact::ContactOptions& options, double dt, contact::DashpotVelocity mode);
+};
+
 template <class T, int W>
-[[gnu::always_inline]] inline void evaluate_lanes(WallBlock& b, int m, const SphereMotion* motion, const double* radius,
-                                                  const contact::ContactOptions& options, double dt,
-                                                  contact::DashpotVelocity mode) {
+[[gnu::always_inline]] inline void Kernel::run(WallBlock& b, int m, const SphereMotion* motion, const double* radius,
+                                               const contact::ContactOptions& options, double dt,
+                                               contact::DashpotVelocity mode) {
     const lane_block::Gather<T, W> in(m, b.n);
     const LaneBody<T> body = in.body(motion, radius, b.slot);
     const V3<T> point{in.lanes([&](int k) { return b.px[k]; }), in.lanes([&](int k) { return b.py[k]; }),
@@ -43,43 +45,11 @@ template <class T, int W>
     lane_block::store_common<T, W>(b, m, r, h);
 }
 
-[[gnu::flatten]] void evaluate_sse2(WallBlock& b, const SphereMotion* motion, const double* radius,
-                                    const contact::ContactOptions& options, double dt, contact::DashpotVelocity mode) {
-    for (int m = 0; m < b.n; m += 2) evaluate_lanes<Lanes2, 2>(b, m, motion, radius, options, dt, mode);
-}
-
-#if defined(__x86_64__) || defined(__i386__)
-__attribute__((target("avx2"), flatten)) void evaluate_avx2(WallBlock& b, const SphereMotion* motion,
-                                                              const double* radius,
-                                                              const contact::ContactOptions& options, double dt,
-                                                              contact::DashpotVelocity mode) {
-    for (int m = 0; m < b.n; m += 4) evaluate_lanes<Lanes4, 4>(b, m, motion, radius, options, dt, mode);
-}
-
-__attribute__((target("avx512f"), flatten)) void evaluate_avx512(WallBlock& b, const SphereMotion* motion,
-                                                                   const double* radius,
-                                                                   const contact::ContactOptions& options, double dt,
-                                                                   contact::DashpotVelocity mode) {
-    for (int m = 0; m < b.n; m += 8) evaluate_lanes<Lanes8, 8>(b, m, motion, radius, options, dt, mode);
-}
-#endif
-
 }  // namespace
 
 void evaluate_wall_block(WallBlock& b, int lanes, const SphereMotion* motion, const double* radius,
                          const contact::ContactOptions& options, double dt, contact::DashpotVelocity mode) {
-    if (b.n == 0) return;
-#if defined(__x86_64__) || defined(__i386__)
-    if (lanes == 8) {
-        evaluate_avx512(b, motion, radius, options, dt, mode);
-        return;
-    }
-    if (lanes == 4) {
-        evaluate_avx2(b, motion, radius, options, dt, mode);
-        return;
-    }
-#endif
-    evaluate_sse2(b, motion, radius, options, dt, mode);
+    lane_block::evaluate_block<Kernel>(b, lanes, motion, radius, options, dt, mode);
 }
 
 }  // namespace tribo::engine
