@@ -87,9 +87,7 @@ void add_reduced_command(CLI::App& app, const Context& ctx, std::function<void()
             if (o->all) {
                 const ReducedAllResult r = reduced_all(o->r);
                 std::cout << print(r.surrogate) << "\n" << print(r.interval) << "\n" << print(r.assumptions) << "\n" << print(r.predictor);
-                std::cout << fmt::format("Surrogate: {:.3f} s for {} samples x 3 sets (one replicate each, one thread); "
-                                         "the DEM's recorded wall time for them: {:.1f} s; ratio {:.0f} (tribo bench reduced times it properly).\n",
-                                         r.surrogate_wall_s, r.samples.size(), r.dem_wall_s, r.dem_wall_s / r.surrogate_wall_s);
+                std::cout << "Speed against the DEM: tribo bench reduced.\n";
                 if (dir) {
                     dir->write("surrogate.csv", r.surrogate.csv.str());
                     dir->write("interval.csv", r.interval.csv.str());

@@ -8,7 +8,6 @@
 #include <gsl/gsl_statistics_double.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -149,16 +148,6 @@ ReducedAllResult reduced_all(const ReducedAllOptions& o) {
         const cases::DemCase c = cases::load_dem_case(f);
         const std::string dir = o.dem_dir + "/" + c.name + (c.charger.baffle ? "-baffle" : "-no-baffle");
         SampleSurrogate s = reduce_sample(c, dir, exp, o);
-        // Timing: one replicate of three sets (what the benchmark measures is in `tribo bench reduced`).
-        const auto t0 = std::chrono::steady_clock::now();
-        {
-            reduced::PredictionOptions po;
-            po.replicates = 1;
-            po.seed = static_cast<std::uint64_t>(o.seed);
-            (void)reduced::predict_sample(s.input, charging::load_channels(c), po);
-        }
-        out.surrogate_wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        out.dem_wall_s += s.dem_wall_s;
         const Experiment& e = s.experiment;
         const std::string e_text = e.has ? sci(e.value_C, 3) + " +- " + sci(e.ci95_C, 1) : "not published";
         for (std::size_t ch = 0; ch < s.prediction.sets.size(); ++ch) {

@@ -64,8 +64,6 @@ struct ReducedAllResult {
     int rows = 0, rows_beyond_3sigma = 0, rows_beyond_3se = 0, rows_smaller = 0;  // smaller: |surrogate| < |DEM|
     int mixtures_with_experiment = 0, mixtures_inside = 0, mixtures_intersect = 0;
     int interval_with_experiment = 0, interval_inside = 0;
-    double surrogate_wall_s = 0.0;   // all samples, three sets, one replicate each, one thread
-    double dem_wall_s = 0.0;         // the DEM runs' recorded wall times for the same samples
 };
 
 ReducedAllResult reduced_all(const ReducedAllOptions& o);
