@@ -55,9 +55,8 @@ int Engine::insert(int species, int id, const Vec3& x, const Vec3& v, const Vec3
         p_.inv_mass.push_back(0.0);
         p_.inv_inertia.push_back(0.0);
         p_.position_at_build.emplace_back(Vec3::Zero());
-        p_.wall_contact.emplace_back(n_walls_);
-        p_.wall_check_position.resize(p_.wall_check_position.size() + n_walls_, Vec3::Zero());
-        p_.wall_clearance.resize(p_.wall_clearance.size() + n_walls_, -1.0);
+        p_.wall_contact.resize(p_.wall_contact.size() + n_walls_);
+        p_.wall_check.resize(p_.wall_check.size() + n_walls_);
         wall_part_at_touch_.resize(wall_part_at_touch_.size() + n_walls_, 0);
         p_.stats.emplace_back();
         p_.contacts_now.push_back(0);
@@ -75,8 +74,8 @@ int Engine::insert(int species, int id, const Vec3& x, const Vec3& v, const Vec3
     p_.inv_mass[s] = 1.0 / sp.mass_kg;
     p_.inv_inertia[s] = 1.0 / sp.inertia_kg_m2;
     for (int w2 = 0; w2 < n_walls_; ++w2) {
-        p_.wall_contact[s][w2] = ContactState{};
-        p_.wall_clearance[s * n_walls_ + w2] = -1.0;  // query at the first step
+        p_.wall_contact[s * n_walls_ + w2] = ContactState{};
+        p_.wall_check[s * n_walls_ + w2].clearance = -1.0;  // query at the first step
     }
     p_.stats[s] = ParticleStats{};
     p_.contacts_now[s] = 0;
@@ -148,7 +147,8 @@ void Engine::remove(int s) {
             nlist_.close_state(k);
         }
     for (int w = 0; w < n_walls_; ++w)
-        if (p_.wall_contact[s][w].touching) end_event(p_.wall_contact[s][w], s, -1, w, wall_part_at_touch_[s * n_walls_ + w]);
+        if (p_.wall_contact[s * n_walls_ + w].touching)
+            end_event(p_.wall_contact[s * n_walls_ + w], s, -1, w, wall_part_at_touch_[s * n_walls_ + w]);
     outflow_ += kinetic_and_potential(s);
     p_.stats[s].t_exit = time_;
     if (observer_) observer_->on_exit(s);
@@ -268,7 +268,7 @@ void Engine::pair_contacts() {
 
 void Engine::book_wall(const WallBooking& e) {
     const int s = e.slot, w = e.wall, k = s * n_walls_ + w;
-    ContactState& st = p_.wall_contact[s][w];
+    ContactState& st = p_.wall_contact[k];
     if (e.m < 0) {
         end_event(st, s, -1, w, wall_part_at_touch_[k]);
         return;
@@ -306,20 +306,21 @@ void Engine::book_wall(const WallBooking& e) {
         const double r = p_.radius[s];
         for (int w = 0; w < n_walls_; ++w) {
             const int k = s * n_walls_ + w;
-            ContactState& st = p_.wall_contact[s][w];
+            ParticleStore::WallCheck& check = p_.wall_check[k];
             // The distance to a surface changes no faster than the centre moves (it is
             // 1-Lipschitz): a particle that has moved less than its clearance cannot touch.
-            if (!st.touching && p_.wall_clearance[k] > 0.0 &&
-                (x - p_.wall_check_position[k]).squaredNorm() < p_.wall_clearance[k] * p_.wall_clearance[k])
-                continue;
+            // (A touching contact has clearance -1: queried every step.)
+            if (check.clearance > 0.0 && (x - check.position).squaredNorm() < check.clearance * check.clearance) continue;
             ++wall_queries_;
             const WallQuery q = walls_.query(w, x, r + horizon_extra);
             const double overlap = r - q.surface_distance;
+            ContactState& st = p_.wall_contact[k];
             if (overlap <= 0.0) {
                 if (st.touching) booked[nb++] = {s, w, 0, -1};
-                p_.wall_check_position[k] = x;
-                p_.wall_clearance[k] = -overlap;
+                check.position = x;
+                check.clearance = -overlap;
             } else {
+                check.clearance = -1.0;
                 ++contact_evaluations_;
                 const int m = block.n++;
                 block.slot[m] = s;
@@ -341,17 +342,21 @@ void Engine::book_wall(const WallBooking& e) {
 
 void Engine::step() {
     const double dt = settings_.dt_s;
-    // 1. Move: Fig. 1 steps 2-3.
-    for (int s : p_.active_slots) drift_and_half_kick(p_.motion[s], dt);
-    time_ += dt;
-    // 2. Find contacts.
-    if (rebuild_ || nlist_.needs_rebuild(p_)) {
-        nlist_.build(p_, max_radius_);
-        rebuild_ = false;
-    }
+    // 1. Move: Fig. 1 steps 2-3; in the same pass, start the forces from gravity and see whether
+    //    some particle has moved far enough for the neighbour list to be rebuilt.
+    const double rebuild_sq = nlist_.rebuild_distance_sq();
+    bool moved_far = false;
     for (int s : p_.active_slots) {
+        drift_and_half_kick(p_.motion[s], dt);
+        moved_far |= (p_.motion[s].position - p_.position_at_build[s]).squaredNorm() > rebuild_sq;
         p_.force[s] = settings_.gravity / p_.inv_mass[s];
         p_.torque[s].setZero();
+    }
+    time_ += dt;
+    // 2. Find contacts.
+    if (rebuild_ || moved_far) {
+        nlist_.build(p_, max_radius_);
+        rebuild_ = false;
     }
     if (observer_) observer_->add_forces(p_.force);
     // 3. Overlaps, area changes and forces (Fig. 1 step 4).
@@ -384,7 +389,7 @@ EnergyAccount Engine::energy() const {
         if (pe.state >= 0) elastic(nlist_.states()[pe.state], pair_table_[p_.species[pe.i] * ns + p_.species[pe.j]]);
     }
     for (int s : p_.active_slots)
-        for (int w = 0; w < n_walls_; ++w) elastic(p_.wall_contact[s][w], wall_table_[p_.species[s]]);
+        for (int w = 0; w < n_walls_; ++w) elastic(p_.wall_contact[s * n_walls_ + w], wall_table_[p_.species[s]]);
     e.damping_work = damping_work_;
     e.friction_work = friction_work_;
     e.stiffness_work = stiffness_work_;

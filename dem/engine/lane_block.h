@@ -6,9 +6,34 @@
 #include "dem/contact/lanes.h"
 #include "dem/engine/contact_step.h"
 
+#include <cstddef>
 #include <cstring>
 
 namespace tribo::engine::lane_block {
+
+#if defined(__x86_64__) || defined(__i386__)
+// The 4x4 transpose of rows a0..a3: out[k] holds element k of each row. Two unpacks and two
+// lane permutes per output vector. Its own inverse.
+TRIBO_AVX2 inline void transpose4(__m256d a0, __m256d a1, __m256d a2, __m256d a3, contact::Lanes4 out[4]) {
+    const __m256d t0 = _mm256_unpacklo_pd(a0, a1), t1 = _mm256_unpackhi_pd(a0, a1);
+    const __m256d t2 = _mm256_unpacklo_pd(a2, a3), t3 = _mm256_unpackhi_pd(a2, a3);
+    out[0] = _mm256_permute2f128_pd(t0, t2, 0x20);
+    out[1] = _mm256_permute2f128_pd(t1, t3, 0x20);
+    out[2] = _mm256_permute2f128_pd(t0, t2, 0x31);
+    out[3] = _mm256_permute2f128_pd(t1, t3, 0x31);
+}
+// Four rows of four consecutive doubles in memory (one row per lane) into four lane vectors.
+TRIBO_AVX2 inline void transpose4(const double* r0, const double* r1, const double* r2, const double* r3,
+                                  contact::Lanes4 out[4]) {
+    transpose4(_mm256_loadu_pd(r0), _mm256_loadu_pd(r1), _mm256_loadu_pd(r2), _mm256_loadu_pd(r3), out);
+}
+#endif
+
+// SphereMotion as 16 consecutive doubles (the AVX2 body gather reads it in rows of four).
+static_assert(sizeof(SphereMotion) == 16 * sizeof(double) && alignof(SphereMotion) == 32);
+static_assert(sizeof(Vec3) == 3 * sizeof(double));
+static_assert(sizeof(contact::ContactHistory) == 5 * sizeof(double) &&
+              offsetof(contact::ContactHistory, overlap) == 3 * sizeof(double));
 
 template <class T, int W>
 struct Gather {
@@ -29,6 +54,17 @@ struct Gather {
     }
     // The sphere in slot slot[k] of each lane.
     [[gnu::always_inline]] contact::LaneBody<T> body(const SphereMotion* motion, const double* radius, const int* slot) const {
+#if defined(__x86_64__) || defined(__i386__)
+        if constexpr (W == 4) {
+            // Rows of four doubles: (x y z vx) (vy vz wx wy) (wz ax ay az) (alpha_x alpha_y alpha_z pad).
+            const double* row[4];
+            for (int l = 0; l < 4; ++l) row[l] = reinterpret_cast<const double*>(&motion[slot[c[l]]]);
+            contact::Lanes4 v[16];
+            for (int q = 0; q < 4; ++q) transpose4(row[0] + 4 * q, row[1] + 4 * q, row[2] + 4 * q, row[3] + 4 * q, v + 4 * q);
+            return contact::LaneBody<T>{{v[0], v[1], v[2]},   {v[3], v[4], v[5]},    {v[6], v[7], v[8]},
+                                        {v[9], v[10], v[11]}, {v[12], v[13], v[14]}, lanes([&](int k) { return radius[slot[k]]; })};
+        }
+#endif
         return contact::LaneBody<T>{vec([&](int k) -> const Vec3& { return motion[slot[k]].position; }),
                                     vec([&](int k) -> const Vec3& { return motion[slot[k]].velocity; }),
                                     vec([&](int k) -> const Vec3& { return motion[slot[k]].angular_velocity; }),
@@ -37,12 +73,29 @@ struct Gather {
                                     lanes([&](int k) { return radius[slot[k]]; })};
     }
     [[gnu::always_inline]] contact::LaneCoefficients<T> coefficients(const contact::PairParameters* const* params) const {
+        bool same = true;  // one pair of species in every lane (the common case): broadcast
+        for (int l = 1; l < W; ++l) same = same && params[c[l]] == params[c[0]];
+        if (same) {
+            const contact::PairParameters& q = *params[c[0]];
+            return contact::LaneCoefficients<T>{contact::broadcast<T>(q.r_eff),    contact::broadcast<T>(q.hertz_k),
+                                                contact::broadcast<T>(q.shear_k),  contact::broadcast<T>(q.normal_c),
+                                                contact::broadcast<T>(q.shear_c),  contact::broadcast<T>(q.friction)};
+        }
         return contact::LaneCoefficients<T>{
             lanes([&](int k) { return params[k]->r_eff; }),    lanes([&](int k) { return params[k]->hertz_k; }),
             lanes([&](int k) { return params[k]->shear_k; }),  lanes([&](int k) { return params[k]->normal_c; }),
             lanes([&](int k) { return params[k]->shear_c; }),  lanes([&](int k) { return params[k]->friction; })};
     }
     [[gnu::always_inline]] contact::LaneHistory<T> history(contact::ContactHistory* const* history) const {
+#if defined(__x86_64__) || defined(__i386__)
+        if constexpr (W == 4) {
+            // Rows (Fx Fy Fz overlap), then the compliance.
+            contact::Lanes4 v[4];
+            transpose4(history[c[0]]->shear_spring.data(), history[c[1]]->shear_spring.data(),
+                       history[c[2]]->shear_spring.data(), history[c[3]]->shear_spring.data(), v);
+            return contact::LaneHistory<T>{{v[0], v[1], v[2]}, v[3], lanes([&](int k) { return history[k]->shear_compliance; })};
+        }
+#endif
         return contact::LaneHistory<T>{vec([&](int k) -> const Vec3& { return history[k]->shear_spring; }),
                                        lanes([&](int k) { return history[k]->overlap; }),
                                        lanes([&](int k) { return history[k]->shear_compliance; })};

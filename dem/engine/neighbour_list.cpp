@@ -5,13 +5,6 @@
 
 namespace tribo::engine {
 
-bool NeighbourList::needs_rebuild(const ParticleStore& p) const {
-    const double limit_sq = 0.25 * skin_ * skin_;
-    for (int s : p.active_slots)
-        if ((p.motion[s].position - p.position_at_build[s]).squaredNorm() > limit_sq) return true;
-    return false;
-}
-
 void NeighbourList::build(ParticleStore& p, double max_radius) {
     ++builds_;
     std::swap(previous_pairs_, pairs_);

@@ -19,8 +19,9 @@ public:
     explicit NeighbourList(double skin) : skin_(skin) {}
     // Rebuilds from the active particles; contact states of pairs present before are kept.
     void build(ParticleStore& particles, double max_radius);
-    // True when some particle moved more than skin/2 since the last build.
-    bool needs_rebuild(const ParticleStore& particles) const;
+    // The list must be rebuilt once some particle has moved more than skin/2 since the last
+    // build (its squared distance from ParticleStore::position_at_build exceeds this).
+    double rebuild_distance_sq() const { return 0.25 * skin_ * skin_; }
     // Pair k: its slots and the index of its contact state, if any.
     const std::vector<PairIndex>& pairs() const { return pairs_; }
     // The pool of contact states (indexed by PairIndex::state; freed entries are reused). It

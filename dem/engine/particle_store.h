@@ -23,9 +23,16 @@ struct ParticleStore {
     std::vector<int> species;
     std::vector<double> radius, inv_mass, inv_inertia;
     std::vector<Vec3> position_at_build;        // for the neighbour-list skin test
-    std::vector<std::vector<ContactState>> wall_contact;  // [slot][wall]
-    std::vector<Vec3> wall_check_position;      // per slot and wall, flattened [slot * walls + w]
-    std::vector<double> wall_clearance;         // free distance at that check [m]
+    // Per slot and wall, flattened [slot * walls + w]: the contact state, and where the wall was
+    // last found clear of the sphere and by how much (clearance <= 0: query at the next step;
+    // always so while touching). The checks are apart from the states so that the scan for
+    // walls to query reads 32 bytes per slot and wall.
+    struct WallCheck {
+        Vec3 position;            // centre at the last query [m]
+        double clearance = -1.0;  // free distance then [m]
+    };
+    std::vector<ContactState> wall_contact;
+    std::vector<WallCheck> wall_check;
     std::vector<ParticleStats> stats;
     std::vector<int> contacts_now;              // contacts touching now
     std::vector<char> active;

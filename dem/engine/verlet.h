@@ -15,12 +15,15 @@ namespace tribo::engine {
 
 using Vec3 = Eigen::Vector3d;
 
-struct SphereMotion {
+// Fifteen doubles and one of padding, 32-byte aligned: the contact kernels read a body as four
+// aligned 4-double rows (engine/lane_block.h).
+struct alignas(32) SphereMotion {
     Vec3 position = Vec3::Zero();          // [m]
     Vec3 velocity = Vec3::Zero();          // [m/s]
     Vec3 angular_velocity = Vec3::Zero();  // [rad/s]
     Vec3 acceleration = Vec3::Zero();          // a(t) from the last force evaluation [m/s^2]
     Vec3 angular_acceleration = Vec3::Zero();  // [rad/s^2]
+    double padding = 0.0;                      // unused
 };
 
 // Steps 2 and 3: drift the position and give the first half kick.
