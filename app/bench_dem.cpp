@@ -53,7 +53,7 @@ engine::Species bench_species() {
     return s;
 }
 
-Engine make_engine(bool baffle, double tube_bottom, double tube_top) {
+Engine make_engine(bool baffle, double tube_bottom, double tube_top, int lanes = 0) {
     engine::WallSet walls;
     walls.tube.emplace(9.5e-3, tube_bottom, tube_top);
     walls.planes.emplace_back(Vec3(0, 0, tube_bottom), Vec3::UnitZ());
@@ -64,6 +64,7 @@ Engine make_engine(bool baffle, double tube_bottom, double tube_top) {
     }
     engine::EngineSettings s;
     s.dt_s = dt;
+    s.lanes = lanes;
     return Engine({bench_species()}, {contact::particle_pair(bench_ptfe, r_p, bench_ptfe, r_p, mu, e_rest)},
                   {contact::particle_wall(bench_ptfe, r_p, bench_alu, mu, e_rest)}, walls, s);
 }
@@ -176,8 +177,8 @@ std::uint64_t state_digest(const Engine& e) {
     return h;
 }
 
-Timing time_tribo(const Workload& w) {
-    Engine e = w.baffle ? make_engine(true, -30e-3, 150e-3) : make_engine(false, 0.0, 1.0);
+Timing time_tribo(const Workload& w, int lanes) {
+    Engine e = w.baffle ? make_engine(true, -30e-3, 150e-3, lanes) : make_engine(false, 0.0, 1.0, lanes);
     for (std::size_t k = 0; k < w.positions.size(); ++k) e.insert(0, static_cast<int>(k), w.positions[k], w.velocities[k]);
     const long c0 = e.contact_evaluations();
     const auto t0 = std::chrono::steady_clock::now();
@@ -242,6 +243,8 @@ void add_bench_commands(CLI::App& app, const Context& ctx, std::function<void()>
         bool quiet = false;
         std::string bed_cache;
         long steps = 0;
+        int lanes = 0;
+        int repeat = 3;
     };
     auto o = std::make_shared<Options>();
     CLI::App* bench = app.add_subcommand("bench", "benchmarks that print figures (never timing asserts)");
@@ -256,6 +259,14 @@ void add_bench_commands(CLI::App& app, const Context& ctx, std::function<void()>
                     "file for the settled bed: read if present, else written after settling (quick iterations)");
     dem->add_option("--steps", o->steps, "time this many steps instead of the fixed count (quick iterations; no LIGGGHTS)")
         ->check(CLI::PositiveNumber);
+    dem->add_option("--repeat", o->repeat,
+                    "runs of each code per workload, alternating tribo and LIGGGHTS; the fastest of each is reported "
+                    "(the machine is shared: the best run is the one least disturbed)")
+        ->check(CLI::Range(1, 20))
+        ->capture_default_str();
+    dem->add_option("--lanes", o->lanes, "contacts per SIMD step: 0 the processor's best, 2 SSE2, 4 AVX2, 8 AVX-512 (same results)")
+        ->check(CLI::IsMember({0, 2, 4, 8}))
+        ->capture_default_str();
     dem->callback([o, &ctx, &action] {
         action = [o, &ctx] {
             if (o->workload != "charger" && o->workload != "bed" && o->workload != "all")
@@ -301,30 +312,45 @@ void add_bench_commands(CLI::App& app, const Context& ctx, std::function<void()>
                     if (fs::exists(decks / deck)) fs::copy_file(decks / deck, work / deck, fs::copy_options::overwrite_existing);
             }
             for (const Workload& w : loads) {
-                if (!o->quiet) std::cerr << "  timing tribo: " << w.name << "\n";
-                const Timing tr = time_tribo(w);
+                const bool charger = w.baffle;
+                if (!exe.empty()) std::ofstream(work / (charger ? "charger.data" : "bed.data")) << liggghts_data(w);
+                // Alternating runs, the fastest of each code: both see the same machine.
+                Timing tr{1e300, 0.0, 0.0, 0};
+                double lt = 1e300;
+                bool liggghts_failed = false;
+                for (int r = 0; r < o->repeat; ++r) {
+                    if (!o->quiet) std::cerr << fmt::format("  timing tribo: {} (run {} of {})\n", w.name, r + 1, o->repeat);
+                    const Timing t1 = time_tribo(w, o->lanes);
+                    if (t1.seconds < tr.seconds) tr = t1;
+                    if (exe.empty() || liggghts_failed) continue;
+                    if (!o->quiet) std::cerr << fmt::format("  timing LIGGGHTS: {} (run {} of {})\n", w.name, r + 1, o->repeat);
+                    std::string tail;
+                    const double l1 = run_liggghts(exe, work, charger ? "in.charger" : "in.bed", tail);
+                    if (l1 > 0) {
+                        lt = std::min(lt, l1);
+                    } else {
+                        liggghts_failed = true;
+                        std::cerr << "LIGGGHTS did not report a loop time; its output ended with:\n" << tail << "\n";
+                    }
+                }
                 digests.push_back(tr.digest);
                 std::vector<std::string> row{w.name, std::to_string(w.positions.size()), std::to_string(w.steps),
                                              fixed(tr.seconds, 2), sci(tr.particle_steps_per_s, 3), sci(tr.contacts_per_s, 3)};
-                if (!exe.empty()) {
-                    const bool charger = w.baffle;
-                    std::ofstream(work / (charger ? "charger.data" : "bed.data")) << liggghts_data(w);
-                    if (!o->quiet) std::cerr << "  timing LIGGGHTS: " << w.name << "\n";
-                    std::string tail;
-                    const double lt = run_liggghts(exe, work, charger ? "in.charger" : "in.bed", tail);
-                    if (lt > 0) {
-                        row.insert(row.end(), {fixed(lt, 2), sci(double(w.positions.size()) * w.steps / lt, 3),
-                                               fixed(lt / tr.seconds, 2)});
-                    } else {
-                        row.insert(row.end(), {"failed", "-", "-"});
-                        std::cerr << "LIGGGHTS did not report a loop time; its output ended with:\n" << tail << "\n";
-                    }
+                if (!exe.empty() && !liggghts_failed) {
+                    row.insert(row.end(), {fixed(lt, 2), sci(double(w.positions.size()) * w.steps / lt, 3),
+                                           fixed(lt / tr.seconds, 2)});
+                } else if (!exe.empty()) {
+                    row.insert(row.end(), {"failed", "-", "-"});
                 } else {
                     row.insert(row.end(), {"-", "-", "-"});
                 }
                 t.rows.push_back(row);
             }
-            std::cout << "DEM benchmark, one core, dt = 3.76e-6 s (Release build)\n" << t.str();
+            const int lanes = engine::pair_block_lanes(o->lanes);
+            std::cout << fmt::format("DEM benchmark, one core, dt = 3.76e-6 s (Release build), {} contacts per SIMD step ({}); "
+                                     "times: the fastest of {} alternating runs of each code\n",
+                                     lanes, lanes == 8 ? "AVX-512" : lanes == 4 ? "AVX2" : "SSE2", o->repeat)
+                      << t.str();
             for (std::size_t k = 0; k < loads.size(); ++k)
                 std::cout << fmt::format("tribo final state digest ({}): {:016x}\n", loads[k].name, digests[k]);
             if (exe.empty())

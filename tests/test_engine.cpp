@@ -237,6 +237,32 @@ BOOST_AUTO_TEST_CASE(same_seed_same_result_bit_for_bit) {
     BOOST_TEST(d.particles[0].t_exit != a.particles[0].t_exit);  // the seed matters
 }
 
+// The lane width (SSE2, AVX2, AVX-512; the AVX2 pair scan runs with 4 and 8, the scalar one with
+// 2) only changes how many contacts share a SIMD step: a whole charger run is the same bit for bit.
+BOOST_AUTO_TEST_CASE(lane_width_does_not_change_a_run) {
+    const cases::DemCase c = small_case(270.0, 30, 5);
+    const auto lib = cases::MaterialLibrary::load(c.materials_path);
+    const run::ChargerModel m = run::build_charger(c, lib);
+    run::RunOptions o;
+    o.seed = c.seed;
+    std::vector<run::RunResult> runs;
+    for (const int lanes : {2, 4, 8}) {
+        EngineSettings s;
+        s.dt_s = 2.3e-6;
+        s.lanes = lanes;  // 8 falls back to 4 (or 2) on a processor without AVX-512F (or AVX2)
+        runs.push_back(run::run_charger(c, m, s, nullptr, o));
+    }
+    for (std::size_t r = 1; r < runs.size(); ++r) {
+        BOOST_REQUIRE_EQUAL(runs[r].particles.size(), runs[0].particles.size());
+        for (std::size_t k = 0; k < runs[0].particles.size(); ++k) {
+            BOOST_TEST(runs[r].particles[k].t_exit == runs[0].particles[k].t_exit);  // exact equality on purpose
+            BOOST_TEST(runs[r].particles[k].area_wall == runs[0].particles[k].area_wall);
+            BOOST_TEST(runs[r].particles[k].area_particle == runs[0].particles[k].area_particle);
+            BOOST_TEST(runs[r].particles[k].max_impact_speed == runs[0].particles[k].max_impact_speed);
+        }
+    }
+}
+
 BOOST_AUTO_TEST_SUITE_END()
 
 BOOST_AUTO_TEST_SUITE(case_validation)

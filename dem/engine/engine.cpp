@@ -212,22 +212,12 @@ void Engine::pair_contacts() {
     PairBlock& block = block_;
     centres_.resize(p_.motion.size());
     for (int s : p_.active_slots) centres_[s] = {motion[s].position, radius[s]};
-    const Centre* centre = centres_.data();
+    const SphereCentre* centre = centres_.data();
     int booked[PairBlock::capacity];  // pair index, or -1 - index for a contact that ends
     for (std::size_t k = 0; k < n_pairs;) {
         int nb = 0;
         block.n = 0;
-        // The scan, without a branch on the overlap (about half the pairs overlap, unpredictably):
-        // an overlapping pair, or one that stops touching, takes the next booking entry.
-        for (; k < n_pairs && nb < PairBlock::capacity; ++k) {
-            const Centre& ci = centre[pairs[k].i];
-            const Centre& cj = centre[pairs[k].j];
-            const Vec3 d = ci.position - cj.position;
-            const double reach = ci.radius + cj.radius;
-            const bool overlaps = !(d.squaredNorm() >= reach * reach);
-            booked[nb] = overlaps ? static_cast<int>(k) : -1 - static_cast<int>(k);
-            nb += overlaps | (pairs[k].state >= 0);
-        }
+        k = scan_pairs(pairs, k, n_pairs, centre, booked, PairBlock::capacity, nb, lanes_);
         // The overlapping ones fill the block (contacts that end are rare: a predictable branch).
         for (int b = 0; b < nb; ++b) {
             if (booked[b] < 0) continue;

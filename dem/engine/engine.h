@@ -10,6 +10,7 @@
 #include "dem/contact/contact_law.h"
 #include "dem/engine/neighbour_list.h"
 #include "dem/engine/pair_batch.h"
+#include "dem/engine/pair_scan.h"
 #include "dem/engine/species.h"
 #include "dem/engine/wall_batch.h"
 #include "dem/engine/walls.h"
@@ -26,8 +27,8 @@ struct EngineSettings {
     contact::DashpotVelocity dashpot_velocity = contact::DashpotVelocity::full_step_estimate;
     double skin_m = 0.0;          // neighbour-list skin; 0: half the smallest radius
     double wall_horizon_m = 0.0;  // walls farther than this are re-queried only after moving as far; 0: largest radius
-    // Contacts evaluated per SIMD step (pair_batch.h, wall_batch.h): 0 picks 4 where the
-    // processor has AVX2, else 2; 2 forces SSE2; 8 asks for AVX-512F (where present). The
+    // Contacts evaluated per SIMD step (pair_batch.h, wall_batch.h): 0 picks 8 where the
+    // processor has AVX-512F, else 4 where it has AVX2, else 2; 2 forces SSE2, 4 AVX2. The
     // results are bit-identical either way.
     int lanes = 0;
 };
@@ -125,11 +126,7 @@ private:
     PairBlock block_;        // scratch of pair_contacts()
     // Centre and radius of each slot, copied at the start of pair_contacts() so that the scan
     // over all pairs reads 32 bytes per sphere rather than its whole SphereMotion.
-    struct Centre {
-        Vec3 position;
-        double radius;
-    };
-    std::vector<Centre> centres_;
+    std::vector<SphereCentre> centres_;
     WallBlock wall_block_;   // scratch of wall_contacts()
 };
 

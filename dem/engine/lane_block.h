@@ -27,6 +27,13 @@ TRIBO_AVX2 inline void transpose4(const double* r0, const double* r1, const doub
                                   contact::Lanes4 out[4]) {
     transpose4(_mm256_loadu_pd(r0), _mm256_loadu_pd(r1), _mm256_loadu_pd(r2), _mm256_loadu_pd(r3), out);
 }
+// Eight rows of four doubles into four 8-lane vectors: two 4x4 transposes, halves joined.
+TRIBO_AVX512 inline void transpose8x4(const double* const r[8], contact::Lanes8 out[4]) {
+    contact::Lanes4 lo[4], hi[4];
+    transpose4(r[0], r[1], r[2], r[3], lo);
+    transpose4(r[4], r[5], r[6], r[7], hi);
+    for (int k = 0; k < 4; ++k) out[k] = __builtin_shufflevector(lo[k], hi[k], 0, 1, 2, 3, 4, 5, 6, 7);
+}
 #endif
 
 // SphereMotion as 16 consecutive doubles (the AVX2 body gather reads it in rows of four).
@@ -64,6 +71,18 @@ struct Gather {
             return contact::LaneBody<T>{{v[0], v[1], v[2]},   {v[3], v[4], v[5]},    {v[6], v[7], v[8]},
                                         {v[9], v[10], v[11]}, {v[12], v[13], v[14]}, lanes([&](int k) { return radius[slot[k]]; })};
         }
+        if constexpr (W == 8) {
+            const double* row[8];
+            for (int l = 0; l < 8; ++l) row[l] = reinterpret_cast<const double*>(&motion[slot[c[l]]]);
+            contact::Lanes8 v[16];
+            for (int q = 0; q < 4; ++q) {
+                const double* r[8];
+                for (int l = 0; l < 8; ++l) r[l] = row[l] + 4 * q;
+                transpose8x4(r, v + 4 * q);
+            }
+            return contact::LaneBody<T>{{v[0], v[1], v[2]},   {v[3], v[4], v[5]},    {v[6], v[7], v[8]},
+                                        {v[9], v[10], v[11]}, {v[12], v[13], v[14]}, lanes([&](int k) { return radius[slot[k]]; })};
+        }
 #endif
         return contact::LaneBody<T>{vec([&](int k) -> const Vec3& { return motion[slot[k]].position; }),
                                     vec([&](int k) -> const Vec3& { return motion[slot[k]].velocity; }),
@@ -93,6 +112,13 @@ struct Gather {
             contact::Lanes4 v[4];
             transpose4(history[c[0]]->shear_spring.data(), history[c[1]]->shear_spring.data(),
                        history[c[2]]->shear_spring.data(), history[c[3]]->shear_spring.data(), v);
+            return contact::LaneHistory<T>{{v[0], v[1], v[2]}, v[3], lanes([&](int k) { return history[k]->shear_compliance; })};
+        }
+        if constexpr (W == 8) {
+            const double* r[8];
+            for (int l = 0; l < 8; ++l) r[l] = history[c[l]]->shear_spring.data();
+            contact::Lanes8 v[4];
+            transpose8x4(r, v);
             return contact::LaneHistory<T>{{v[0], v[1], v[2]}, v[3], lanes([&](int k) { return history[k]->shear_compliance; })};
         }
 #endif

@@ -33,9 +33,9 @@ struct PairBlock {
 };
 
 // Lanes to use for a requested count (EngineSettings::lanes): 2 when asked for, or when the
-// processor lacks AVX2; 8 when asked for and the processor has AVX-512F; else 4. (Eight lanes
-// measured ~7% slower than four on the dense bed of `tribo bench dem`, on a processor with
-// AVX-512: gathering the lanes' inputs dominates, so 4 is the default.)
+// processor lacks AVX2; 4 when asked for, or when it lacks AVX-512F; else 8 (with the lanes'
+// inputs read as 4x4 transposes, eight lanes measured ~10% faster than four on the dense bed of
+// `tribo bench dem`: `--lanes` compares them).
 int pair_block_lanes(int requested);
 
 // Evaluates the block's n contacts `lanes` (from pair_block_lanes) at a time: results and
