@@ -158,7 +158,7 @@ void Engine::remove(int s) {
     rebuild_ = true;
 }
 
-void Engine::begin_or_continue(ContactState& st, const ContactBooking& c, int i, int j) {
+void Engine::begin_or_continue(ContactState& st, const ContactBooking& c, int i, int j, WorkTally& work) {
     ParticleStats& si = p_.stats[i];
     ParticleStats* sj = j >= 0 ? &p_.stats[j] : nullptr;
     if (!st.touching) {
@@ -188,9 +188,9 @@ void Engine::begin_or_continue(ContactState& st, const ContactBooking& c, int i,
         si.area_particle += c.area_increase;
         sj->area_particle += c.area_increase;
     }
-    damping_work_ += c.damping_power * settings_.dt_s;
-    friction_work_ += c.friction_work;
-    stiffness_work_ += c.stiffness_work;
+    work.damping += c.damping_power * work.dt;
+    work.friction += c.friction_work;
+    work.stiffness += c.stiffness_work;
 }
 
 void Engine::pair_contacts() {
@@ -214,6 +214,8 @@ void Engine::pair_contacts() {
     for (int s : p_.active_slots) centres_[s] = {motion[s].position, radius[s]};
     const SphereCentre* centre = centres_.data();
     int booked[PairBlock::capacity];  // pair index, or -1 - index for a contact that ends
+    WorkTally work = work_;
+    work.dt = settings_.dt_s;
     for (std::size_t k = 0; k < n_pairs;) {
         int nb = 0;
         block.n = 0;
@@ -249,14 +251,15 @@ void Engine::pair_contacts() {
             const ContactBooking c{block.overlap[m],       block.area[m],          block.area_increase[m],
                                    block.approach_speed[m], v,                      1,
                                    block.damping_power[m],  block.friction_work[m], block.stiffness_work[m]};
-            begin_or_continue(state, c, i, j);
+            begin_or_continue(state, c, i, j, work);
             if (observer_ && c.area_increase > 0.0) observer_->on_area_increase(i, j, -1, c.area_increase, block.normal(m));
             ++m;
         }
     }
+    work_ = work;
 }
 
-void Engine::book_wall(const WallBooking& e) {
+void Engine::book_wall(const WallBooking& e, WorkTally& work) {
     const int s = e.slot, w = e.wall, k = s * n_walls_ + w;
     ContactState& st = p_.wall_contact[k];
     if (e.m < 0) {
@@ -272,7 +275,7 @@ void Engine::book_wall(const WallBooking& e) {
     const ContactBooking c{block.overlap[m],       block.area[m],          block.area_increase[m],
                            block.approach_speed[m], v,                      1,
                            block.damping_power[m],  block.friction_work[m], block.stiffness_work[m]};
-    begin_or_continue(st, c, s, -1);
+    begin_or_continue(st, c, s, -1, work);
     if (observer_ && c.area_increase > 0.0) observer_->on_area_increase(s, -1, w, c.area_increase, block.normal(m));
 }
 
@@ -284,10 +287,12 @@ void Engine::book_wall(const WallBooking& e) {
     WallBooking booked[WallBlock::capacity];
     int nb = 0;
     block.n = 0;
+    WorkTally work = work_;
+    work.dt = settings_.dt_s;
     auto flush = [&] {
         evaluate_wall_block(block, lanes_, p_.motion.data(), p_.radius.data(), settings_.contact, settings_.dt_s,
                             settings_.dashpot_velocity);
-        for (int b = 0; b < nb; ++b) book_wall(booked[b]);
+        for (int b = 0; b < nb; ++b) book_wall(booked[b], work);
         nb = 0;
         block.n = 0;
     };
@@ -328,6 +333,7 @@ void Engine::book_wall(const WallBooking& e) {
         }
     }
     flush();
+    work_ = work;
 }
 
 void Engine::step() {
@@ -380,9 +386,9 @@ EnergyAccount Engine::energy() const {
     }
     for (int s : p_.active_slots)
         for (int w = 0; w < n_walls_; ++w) elastic(p_.wall_contact[s * n_walls_ + w], wall_table_[p_.species[s]]);
-    e.damping_work = damping_work_;
-    e.friction_work = friction_work_;
-    e.stiffness_work = stiffness_work_;
+    e.damping_work = work_.damping;
+    e.friction_work = work_.friction;
+    e.stiffness_work = work_.stiffness;
     e.inflow = inflow_;
     e.outflow = outflow_;
     return e;

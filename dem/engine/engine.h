@@ -94,14 +94,20 @@ public:
 private:
     void pair_contacts();
     void wall_contacts();
+    // The dissipated and stiffness work, summed in a local copy during a contact loop (the
+    // compiler keeps it in registers; the same additions in the same order) and stored back.
+    struct WorkTally {
+        double damping = 0.0, friction = 0.0, stiffness = 0.0;  // [J]
+        double dt = 0.0;                                          // [s]
+    };
     // One queried wall of a particle: its contact in the block (m >= 0), or m < 0 for a contact
     // that ends; booked in query order.
     struct WallBooking {
         int slot, wall, part, m;
     };
-    void book_wall(const WallBooking& e);
+    void book_wall(const WallBooking& e, WorkTally& work);
     // A contact between slot i and slot j (j < 0: a wall) was evaluated this step.
-    void begin_or_continue(ContactState& st, const ContactBooking& c, int i, int j);
+    void begin_or_continue(ContactState& st, const ContactBooking& c, int i, int j, WorkTally& work);
     void end_event(ContactState& st, int i, int j, int wall, int part);
     double kinetic_and_potential(int slot) const;
 
@@ -119,7 +125,8 @@ private:
     int n_walls_ = 0;
     std::vector<int> wall_part_at_touch_;  // [slot * walls + w]
     long contact_evaluations_ = 0, wall_queries_ = 0;
-    double damping_work_ = 0.0, friction_work_ = 0.0, stiffness_work_ = 0.0, inflow_ = 0.0, outflow_ = 0.0;
+    WorkTally work_;  // since the start (dt unused here)
+    double inflow_ = 0.0, outflow_ = 0.0;
     double worst_overlap_ratio_ = 0.0;
     long isolated_contacts_ = 0, shared_contacts_ = 0;
     int lanes_ = 2;
