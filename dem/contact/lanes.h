@@ -55,6 +55,24 @@ TRIBO_AVX2 inline Lanes4 lane_sqrt(Lanes4 x) { return _mm256_sqrt_pd(x); }
 TRIBO_AVX512 inline Lanes8 lane_sqrt(Lanes8 x) { return _mm512_maskz_sqrt_pd(0xFF, x); }
 #endif
 
+#if defined(__x86_64__) || defined(__i386__)
+// The 4x4 transpose of rows a0..a3: out[k] holds element k of each row. Two unpacks and two
+// lane permutes per output vector. Its own inverse.
+TRIBO_AVX2 inline void transpose4(__m256d a0, __m256d a1, __m256d a2, __m256d a3, Lanes4 out[4]) {
+    const __m256d t0 = _mm256_unpacklo_pd(a0, a1), t1 = _mm256_unpackhi_pd(a0, a1);
+    const __m256d t2 = _mm256_unpacklo_pd(a2, a3), t3 = _mm256_unpackhi_pd(a2, a3);
+    out[0] = _mm256_permute2f128_pd(t0, t2, 0x20);
+    out[1] = _mm256_permute2f128_pd(t1, t3, 0x20);
+    out[2] = _mm256_permute2f128_pd(t0, t2, 0x31);
+    out[3] = _mm256_permute2f128_pd(t1, t3, 0x31);
+}
+// Four rows of four consecutive doubles in memory (one row per lane) into four lane vectors.
+TRIBO_AVX2 inline void transpose4(const double* r0, const double* r1, const double* r2, const double* r3,
+                                  Lanes4 out[4]) {
+    transpose4(_mm256_loadu_pd(r0), _mm256_loadu_pd(r1), _mm256_loadu_pd(r2), _mm256_loadu_pd(r3), out);
+}
+#endif
+
 // select(m, a, b): a where m holds, else b.
 inline double select(bool m, double a, double b) { return m ? a : b; }
 inline Lanes2 select(Mask2 m, Lanes2 a, Lanes2 b) {

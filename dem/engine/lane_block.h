@@ -12,26 +12,11 @@
 namespace tribo::engine::lane_block {
 
 #if defined(__x86_64__) || defined(__i386__)
-// The 4x4 transpose of rows a0..a3: out[k] holds element k of each row. Two unpacks and two
-// lane permutes per output vector. Its own inverse.
-TRIBO_AVX2 inline void transpose4(__m256d a0, __m256d a1, __m256d a2, __m256d a3, contact::Lanes4 out[4]) {
-    const __m256d t0 = _mm256_unpacklo_pd(a0, a1), t1 = _mm256_unpackhi_pd(a0, a1);
-    const __m256d t2 = _mm256_unpacklo_pd(a2, a3), t3 = _mm256_unpackhi_pd(a2, a3);
-    out[0] = _mm256_permute2f128_pd(t0, t2, 0x20);
-    out[1] = _mm256_permute2f128_pd(t1, t3, 0x20);
-    out[2] = _mm256_permute2f128_pd(t0, t2, 0x31);
-    out[3] = _mm256_permute2f128_pd(t1, t3, 0x31);
-}
-// Four rows of four consecutive doubles in memory (one row per lane) into four lane vectors.
-TRIBO_AVX2 inline void transpose4(const double* r0, const double* r1, const double* r2, const double* r3,
-                                  contact::Lanes4 out[4]) {
-    transpose4(_mm256_loadu_pd(r0), _mm256_loadu_pd(r1), _mm256_loadu_pd(r2), _mm256_loadu_pd(r3), out);
-}
 // Eight rows of four doubles into four 8-lane vectors: two 4x4 transposes, halves joined.
 TRIBO_AVX512 inline void transpose8x4(const double* const r[8], contact::Lanes8 out[4]) {
     contact::Lanes4 lo[4], hi[4];
-    transpose4(r[0], r[1], r[2], r[3], lo);
-    transpose4(r[4], r[5], r[6], r[7], hi);
+    contact::transpose4(r[0], r[1], r[2], r[3], lo);
+    contact::transpose4(r[4], r[5], r[6], r[7], hi);
     for (int k = 0; k < 4; ++k) out[k] = __builtin_shufflevector(lo[k], hi[k], 0, 1, 2, 3, 4, 5, 6, 7);
 }
 #endif
@@ -67,7 +52,7 @@ struct Gather {
             const double* row[4];
             for (int l = 0; l < 4; ++l) row[l] = reinterpret_cast<const double*>(&motion[slot[c[l]]]);
             contact::Lanes4 v[16];
-            for (int q = 0; q < 4; ++q) transpose4(row[0] + 4 * q, row[1] + 4 * q, row[2] + 4 * q, row[3] + 4 * q, v + 4 * q);
+            for (int q = 0; q < 4; ++q) contact::transpose4(row[0] + 4 * q, row[1] + 4 * q, row[2] + 4 * q, row[3] + 4 * q, v + 4 * q);
             return contact::LaneBody<T>{{v[0], v[1], v[2]},   {v[3], v[4], v[5]},    {v[6], v[7], v[8]},
                                         {v[9], v[10], v[11]}, {v[12], v[13], v[14]}, lanes([&](int k) { return radius[slot[k]]; })};
         }
@@ -110,7 +95,7 @@ struct Gather {
         if constexpr (W == 4) {
             // Rows (Fx Fy Fz overlap), then the compliance.
             contact::Lanes4 v[4];
-            transpose4(history[c[0]]->shear_spring.data(), history[c[1]]->shear_spring.data(),
+            contact::transpose4(history[c[0]]->shear_spring.data(), history[c[1]]->shear_spring.data(),
                        history[c[2]]->shear_spring.data(), history[c[3]]->shear_spring.data(), v);
             return contact::LaneHistory<T>{{v[0], v[1], v[2]}, v[3], lanes([&](int k) { return history[k]->shear_compliance; })};
         }

@@ -33,15 +33,8 @@ std::size_t scan_scalar(const PairIndex* pairs, std::size_t k, std::size_t n_pai
 #if defined(__x86_64__) || defined(__i386__)
 // Rows (x y z r) of four centres into x, y, z, r lanes.
 TRIBO_AVX2 inline void load_centres(const SphereCentre* c0, const SphereCentre* c1, const SphereCentre* c2,
-                                    const SphereCentre* c3, __m256d out[4]) {
-    const __m256d a0 = _mm256_load_pd(c0->position.data()), a1 = _mm256_load_pd(c1->position.data()),
-                  a2 = _mm256_load_pd(c2->position.data()), a3 = _mm256_load_pd(c3->position.data());
-    const __m256d t0 = _mm256_unpacklo_pd(a0, a1), t1 = _mm256_unpackhi_pd(a0, a1);
-    const __m256d t2 = _mm256_unpacklo_pd(a2, a3), t3 = _mm256_unpackhi_pd(a2, a3);
-    out[0] = _mm256_permute2f128_pd(t0, t2, 0x20);
-    out[1] = _mm256_permute2f128_pd(t1, t3, 0x20);
-    out[2] = _mm256_permute2f128_pd(t0, t2, 0x31);
-    out[3] = _mm256_permute2f128_pd(t1, t3, 0x31);
+                                    const SphereCentre* c3, contact::Lanes4 out[4]) {
+    contact::transpose4(c0->position.data(), c1->position.data(), c2->position.data(), c3->position.data(), out);
 }
 
 // The same entries four pairs at a time (the same IEEE operations in the same order per lane).
@@ -50,7 +43,7 @@ TRIBO_AVX2 std::size_t scan_avx2(const PairIndex* pairs, std::size_t k, std::siz
     int taken = nb;
     for (; k + 4 <= n_pairs && taken + 4 <= capacity; k += 4) {
         const PairIndex* p = pairs + k;
-        __m256d ci[4], cj[4];
+        contact::Lanes4 ci[4], cj[4];
         load_centres(&centre[p[0].i], &centre[p[1].i], &centre[p[2].i], &centre[p[3].i], ci);
         load_centres(&centre[p[0].j], &centre[p[1].j], &centre[p[2].j], &centre[p[3].j], cj);
         const __m256d dx = _mm256_sub_pd(ci[0], cj[0]), dy = _mm256_sub_pd(ci[1], cj[1]), dz = _mm256_sub_pd(ci[2], cj[2]);
