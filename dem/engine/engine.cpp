@@ -188,7 +188,7 @@ void Engine::begin_or_continue(ContactState& st, const ContactBooking& c, int i,
         si.area_particle += c.area_increase;
         sj->area_particle += c.area_increase;
     }
-    work.damping += c.damping_power * work.dt;
+    work.damping += c.damping_work;
     work.friction += c.friction_work;
     work.stiffness += c.stiffness_work;
 }
@@ -215,7 +215,7 @@ void Engine::pair_contacts() {
     const SphereCentre* centre = centres_.data();
     int booked[PairBlock::capacity];  // pair index, or -1 - index for a contact that ends
     WorkTally work = work_;
-    work.dt = settings_.dt_s;
+    const double dt = settings_.dt_s;
     for (std::size_t k = 0; k < n_pairs;) {
         int nb = 0;
         block.n = 0;
@@ -250,7 +250,7 @@ void Engine::pair_contacts() {
             const double v[3] = {block.vx[m], block.vy[m], block.vz[m]};
             const ContactBooking c{block.overlap[m],       block.area[m],          block.area_increase[m],
                                    block.approach_speed[m], v,                      1,
-                                   block.damping_power[m],  block.friction_work[m], block.stiffness_work[m]};
+                                   block.damping_power[m] * dt, block.friction_work[m], block.stiffness_work[m]};
             begin_or_continue(state, c, i, j, work);
             if (observer_ && c.area_increase > 0.0) observer_->on_area_increase(i, j, -1, c.area_increase, block.normal(m));
             ++m;
@@ -274,7 +274,7 @@ void Engine::book_wall(const WallBooking& e, WorkTally& work) {
     const double v[3] = {block.vx[m], block.vy[m], block.vz[m]};
     const ContactBooking c{block.overlap[m],       block.area[m],          block.area_increase[m],
                            block.approach_speed[m], v,                      1,
-                           block.damping_power[m],  block.friction_work[m], block.stiffness_work[m]};
+                           block.damping_power[m] * settings_.dt_s, block.friction_work[m], block.stiffness_work[m]};
     begin_or_continue(st, c, s, -1, work);
     if (observer_ && c.area_increase > 0.0) observer_->on_area_increase(s, -1, w, c.area_increase, block.normal(m));
 }
@@ -288,7 +288,6 @@ void Engine::book_wall(const WallBooking& e, WorkTally& work) {
     int nb = 0;
     block.n = 0;
     WorkTally work = work_;
-    work.dt = settings_.dt_s;
     auto flush = [&] {
         evaluate_wall_block(block, lanes_, p_.motion.data(), p_.radius.data(), settings_.contact, settings_.dt_s,
                             settings_.dashpot_velocity);

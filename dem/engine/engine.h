@@ -49,7 +49,7 @@ struct ContactBooking {
     double approach_speed;                           // [m/s]
     const double* relative_velocity;                 // x, y, z [m/s], read at first touch only
     std::ptrdiff_t relative_velocity_stride;         // between its components (in doubles)
-    double damping_power, friction_work, stiffness_work;  // [W], [J], [J]
+    double damping_work, friction_work, stiffness_work;  // over this step [J]
 };
 
 class Engine {
@@ -98,7 +98,6 @@ private:
     // compiler keeps it in registers; the same additions in the same order) and stored back.
     struct WorkTally {
         double damping = 0.0, friction = 0.0, stiffness = 0.0;  // [J]
-        double dt = 0.0;                                          // [s]
     };
     // One queried wall of a particle: its contact in the block (m >= 0), or m < 0 for a contact
     // that ends; booked in query order.
@@ -125,7 +124,7 @@ private:
     int n_walls_ = 0;
     std::vector<int> wall_part_at_touch_;  // [slot * walls + w]
     long contact_evaluations_ = 0, wall_queries_ = 0;
-    WorkTally work_;  // since the start (dt unused here)
+    WorkTally work_;  // since the start
     double inflow_ = 0.0, outflow_ = 0.0;
     double worst_overlap_ratio_ = 0.0;
     long isolated_contacts_ = 0, shared_contacts_ = 0;

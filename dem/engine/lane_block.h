@@ -12,11 +12,15 @@
 namespace tribo::engine::lane_block {
 
 #if defined(__x86_64__) || defined(__i386__)
-// Eight rows of four doubles into four 8-lane vectors: two 4x4 transposes, halves joined.
-TRIBO_AVX512 inline void transpose8x4(const double* const r[8], contact::Lanes8 out[4]) {
+// Doubles 4q..4q+3 of each lane's row into four lane vectors (out[k]: element 4q+k of every row):
+// one 4x4 transpose for four lanes; for eight, two of them with the halves joined.
+TRIBO_AVX2 inline void transpose_rows(const double* const row[4], int q, contact::Lanes4 out[4]) {
+    contact::transpose4(row[0] + 4 * q, row[1] + 4 * q, row[2] + 4 * q, row[3] + 4 * q, out);
+}
+TRIBO_AVX512 inline void transpose_rows(const double* const row[8], int q, contact::Lanes8 out[4]) {
     contact::Lanes4 lo[4], hi[4];
-    contact::transpose4(r[0], r[1], r[2], r[3], lo);
-    contact::transpose4(r[4], r[5], r[6], r[7], hi);
+    contact::transpose4(row[0] + 4 * q, row[1] + 4 * q, row[2] + 4 * q, row[3] + 4 * q, lo);
+    contact::transpose4(row[4] + 4 * q, row[5] + 4 * q, row[6] + 4 * q, row[7] + 4 * q, hi);
     for (int k = 0; k < 4; ++k) out[k] = __builtin_shufflevector(lo[k], hi[k], 0, 1, 2, 3, 4, 5, 6, 7);
 }
 #endif
@@ -47,24 +51,12 @@ struct Gather {
     // The sphere in slot slot[k] of each lane.
     [[gnu::always_inline]] contact::LaneBody<T> body(const SphereMotion* motion, const double* radius, const int* slot) const {
 #if defined(__x86_64__) || defined(__i386__)
-        if constexpr (W == 4) {
+        if constexpr (W == 4 || W == 8) {
             // Rows of four doubles: (x y z vx) (vy vz wx wy) (wz ax ay az) (alpha_x alpha_y alpha_z pad).
-            const double* row[4];
-            for (int l = 0; l < 4; ++l) row[l] = reinterpret_cast<const double*>(&motion[slot[c[l]]]);
-            contact::Lanes4 v[16];
-            for (int q = 0; q < 4; ++q) contact::transpose4(row[0] + 4 * q, row[1] + 4 * q, row[2] + 4 * q, row[3] + 4 * q, v + 4 * q);
-            return contact::LaneBody<T>{{v[0], v[1], v[2]},   {v[3], v[4], v[5]},    {v[6], v[7], v[8]},
-                                        {v[9], v[10], v[11]}, {v[12], v[13], v[14]}, lanes([&](int k) { return radius[slot[k]]; })};
-        }
-        if constexpr (W == 8) {
-            const double* row[8];
-            for (int l = 0; l < 8; ++l) row[l] = reinterpret_cast<const double*>(&motion[slot[c[l]]]);
-            contact::Lanes8 v[16];
-            for (int q = 0; q < 4; ++q) {
-                const double* r[8];
-                for (int l = 0; l < 8; ++l) r[l] = row[l] + 4 * q;
-                transpose8x4(r, v + 4 * q);
-            }
+            const double* row[W];
+            for (int l = 0; l < W; ++l) row[l] = reinterpret_cast<const double*>(&motion[slot[c[l]]]);
+            T v[16];
+            for (int q = 0; q < 4; ++q) transpose_rows(row, q, v + 4 * q);
             return contact::LaneBody<T>{{v[0], v[1], v[2]},   {v[3], v[4], v[5]},    {v[6], v[7], v[8]},
                                         {v[9], v[10], v[11]}, {v[12], v[13], v[14]}, lanes([&](int k) { return radius[slot[k]]; })};
         }
@@ -92,18 +84,12 @@ struct Gather {
     }
     [[gnu::always_inline]] contact::LaneHistory<T> history(contact::ContactHistory* const* history) const {
 #if defined(__x86_64__) || defined(__i386__)
-        if constexpr (W == 4) {
+        if constexpr (W == 4 || W == 8) {
             // Rows (Fx Fy Fz overlap), then the compliance.
-            contact::Lanes4 v[4];
-            contact::transpose4(history[c[0]]->shear_spring.data(), history[c[1]]->shear_spring.data(),
-                       history[c[2]]->shear_spring.data(), history[c[3]]->shear_spring.data(), v);
-            return contact::LaneHistory<T>{{v[0], v[1], v[2]}, v[3], lanes([&](int k) { return history[k]->shear_compliance; })};
-        }
-        if constexpr (W == 8) {
-            const double* r[8];
-            for (int l = 0; l < 8; ++l) r[l] = history[c[l]]->shear_spring.data();
-            contact::Lanes8 v[4];
-            transpose8x4(r, v);
+            const double* row[W];
+            for (int l = 0; l < W; ++l) row[l] = history[c[l]]->shear_spring.data();
+            T v[4];
+            transpose_rows(row, 0, v);
             return contact::LaneHistory<T>{{v[0], v[1], v[2]}, v[3], lanes([&](int k) { return history[k]->shear_compliance; })};
         }
 #endif
