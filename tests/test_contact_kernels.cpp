@@ -6,10 +6,14 @@
 #include "dem/contact/kinematics.h"
 #include "dem/engine/contact_step.h"
 #include "dem/engine/pair_batch.h"
+#include "dem/engine/tube_batch.h"
+#include "dem/engine/walls.h"
 #include "dem/engine/wall_batch.h"
 
 #include <cmath>
 #include <cstring>
+#include <numbers>
+#include <utility>
 #include <random>
 #include <vector>
 
@@ -375,6 +379,76 @@ BOOST_AUTO_TEST_CASE(wall_lanes_equal_one_contact_bit_for_bit) {
                 BOOST_TEST(sliding > 0);
                 BOOST_TEST(sliding < n);
             }
+}
+
+// lane_hypot_common repeats libm's hypot (glibc 2.35+, no FMA) operation by operation, so in its
+// range it must give std::hypot's result bit for bit, over magnitudes from 1e-150 to 1e150 and
+// ratios up to 1e20; outside that range (one side 2^54 times the other, tiny or huge values) it
+// must say so. A libm with another algorithm fails here rather than in the engine's results.
+BOOST_AUTO_TEST_CASE(lane_hypot_equals_libm_bit_for_bit) {
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<double> exponent(-150.0, 150.0), ratio(-20.0, 0.0), sign(-1.0, 1.0);
+    int in_range = 0, mismatches = 0, wrong_range = 0;
+    for (int k = 0; k < 200000; ++k) {
+        const double a = std::pow(10.0, exponent(rng)), b = a * std::pow(10.0, ratio(rng));
+        const double x = sign(rng) < 0 ? -a : a, y = sign(rng) < 0 ? -b : b;
+        for (const auto& [p, q] : {std::pair{x, y}, std::pair{y, x}}) {
+            bool ok = false;
+            const double h = lane_hypot_common(p, q, ok);
+            const double ax = std::max(std::fabs(p), std::fabs(q)), ay = std::min(std::fabs(p), std::fabs(q));
+            const bool expected_ok = ay >= 0x1p-511 && ax <= 0x1p+511 && ay > 0x1p-54 * ax;
+            wrong_range += ok != expected_ok;
+            if (!ok) continue;
+            ++in_range;
+            mismatches += !same(h, std::hypot(p, q));
+        }
+    }
+    bool ok_zero = true, ok_equal = false;
+    lane_hypot_common(3e-3, 0.0, ok_zero);
+    const double h_equal = lane_hypot_common(2e-3, -2e-3, ok_equal);
+    BOOST_TEST(!ok_zero);  // y = 0 is below 2^-511: libm's tiny branch
+    BOOST_TEST(ok_equal);
+    BOOST_TEST(same(h_equal, std::hypot(2e-3, -2e-3)));
+    BOOST_TEST(wrong_range == 0);
+    BOOST_TEST(in_range > 200000);  // about 3/4 of the 400000 calls have ratios above 2^-54
+    BOOST_TEST(mismatches == 0);
+}
+
+// The tube's batched queries (engine/tube_batch.h) against query_tube, one centre at a time, for
+// centres inside the tube near its wall, on its axis, and below and above its ends (the rims),
+// with every lane width: bit for bit, since the engine's results must not depend on the path.
+BOOST_AUTO_TEST_CASE(tube_batch_equals_one_query_bit_for_bit) {
+    using namespace tribo::engine;
+    const tribo::geometry::Tube tube(9.4e-3, 0.0, 0.145);
+    std::mt19937_64 rng(21);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    constexpr int n = 61;  // not a multiple of the lane width
+    std::vector<Vec3> centre(n);
+    for (int c = 0; c < n; ++c) {
+        const double phi = 2.0 * std::numbers::pi * u(rng), rho = c % 7 == 0 ? 0.0 : 9.4e-3 - 3e-3 * u(rng);
+        const double z = c % 11 == 3 ? -2e-3 * u(rng) : c % 11 == 5 ? 0.145 + 2e-3 * u(rng) : 0.145 * u(rng);
+        centre[c] = Vec3(rho * std::cos(phi), rho * std::sin(phi), z);
+    }
+    centre[1] = Vec3(9.4e-3, 0.0, 0.05);  // on the wall: distance 0, the normal is -e
+    for (const int lanes : {2, 4, 8}) {
+        TubeBatch b;
+        b.n = n;
+        for (int c = 0; c < n; ++c) {
+            b.x[c] = centre[c].x();
+            b.y[c] = centre[c].y();
+            b.z[c] = centre[c].z();
+        }
+        query_tube_batch(tube, b, pair_block_lanes(lanes));
+        int mismatches = 0, rims = 0;
+        for (int c = 0; c < n; ++c) {
+            const WallQuery q = query_tube(tube, centre[c]);
+            rims += q.part != static_cast<int>(tribo::geometry::TubePart::Wall);
+            mismatches += !(same(b.distance[c], q.surface_distance) && same(Vec3(b.px[c], b.py[c], b.pz[c]), q.point) &&
+                            same(Vec3(b.nx[c], b.ny[c], b.nz[c]), q.normal) && b.part[c] == q.part);
+        }
+        BOOST_TEST(mismatches == 0);
+        BOOST_TEST(rims > 0);
+    }
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -106,6 +106,35 @@ inline bool equal(double a, double b) { return a == b; }
 inline Mask2 equal(Lanes2 a, Lanes2 b) { return a == b; }
 TRIBO_AVX2 inline Mask4 equal(Lanes4 a, Lanes4 b) { return a == b; }
 
+inline double lane_abs(double x) { return std::fabs(x); }
+template <class T> inline T lane_abs(T x) {
+    return select(less(x, broadcast<T>(0.0)), -x, x);  // -0.0 keeps its sign: only its square is used
+}
+
+// hypot(x, y) as glibc 2.35 and later computes it without fused multiply-adds (Debian 12's
+// libm; sysdeps/ieee754/dbl-64/e_hypot.c): h = sqrt(ax^2 + ay^2) for ax >= ay, then one
+// correction step h -= (t1 + t2) / (2 h), so that lanes give std::hypot's result bit for bit.
+// Only the common range (2^-511 <= ay, ax <= 2^511, ay > 2^-54 ax; libm scales or returns
+// ax + ay outside it): `ok` is false in the other lanes, whose caller must call std::hypot.
+template <class T> inline T lane_hypot_common(T x, T y, MaskOf<T>& ok) {
+    x = lane_abs(x);
+    y = lane_abs(y);
+    const MaskOf<T> y_larger = less(x, y);
+    const T ax = select(y_larger, y, x), ay = select(y_larger, x, y);
+    const T two = broadcast<T>(2.0);
+    ok = mask_and(mask_and(less_equal(broadcast<T>(0x1p-511), ay), less_equal(ax, broadcast<T>(0x1p+511))),
+                  less(broadcast<T>(0x1p-54) * ax, ay));
+    T h = lane_sqrt(ax * ax + ay * ay);
+    // h <= 2 ay: delta = h - ay, t1 = ax (2 delta - ax), t2 = (delta - 2 (ax - ay)) delta;
+    // else:      delta = h - ax, t1 = 2 delta (ax - 2 ay), t2 = (4 delta - ay) ay + delta^2.
+    const MaskOf<T> near = less_equal(h, two * ay);
+    const T delta_near = h - ay, delta_far = h - ax;
+    const T t_near = ax * (two * delta_near - ax) + (delta_near - two * (ax - ay)) * delta_near;
+    const T t_far = two * delta_far * (ax - two * ay) + ((broadcast<T>(4.0) * delta_far - ay) * ay + delta_far * delta_far);
+    h = h - select(near, t_near, t_far) / (two * h);
+    return h;
+}
+
 // A 3-vector of lanes.
 template <class T> struct V3 {
     T x, y, z;

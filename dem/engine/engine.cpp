@@ -281,33 +281,47 @@ void Engine::book_wall(const WallBooking& e, WorkTally& work) {
 
 [[gnu::flatten]] void Engine::wall_contacts() {
     const double horizon_extra = settings_.wall_horizon_m;
-    // The walls are queried one by one; the overlapping contacts are evaluated a block at a time
-    // (wall_batch.h), then every contact that overlaps or stops touching is booked in order.
+    const bool has_tube = walls_.tube.has_value();  // the tube is wall 0
+    // The walls to query this step are found a batch at a time (in slot, then wall order); the
+    // tube's queries of a batch are answered together (tube_batch.h), the others one by one.
+    // Then, in the same order, the overlapping contacts fill a block that is evaluated at once
+    // (wall_batch.h), and every contact that overlaps or stops touching is booked.
     WallBlock& block = wall_block_;
-    WallBooking booked[WallBlock::capacity];
-    int nb = 0;
-    block.n = 0;
-    WorkTally work = work_;
-    auto flush = [&] {
-        evaluate_wall_block(block, lanes_, p_.motion.data(), p_.radius.data(), settings_.contact, settings_.dt_s,
-                            settings_.dashpot_velocity);
-        for (int b = 0; b < nb; ++b) book_wall(booked[b], work);
-        nb = 0;
-        block.n = 0;
+    TubeBatch& tubes = tube_batch_;
+    static_assert(TubeBatch::capacity == WallBlock::capacity);
+    struct Pending {
+        int slot, wall;
     };
-    for (int s : p_.active_slots) {
-        const Vec3& x = p_.motion[s].position;
-        const double r = p_.radius[s];
-        for (int w = 0; w < n_walls_; ++w) {
-            const int k = s * n_walls_ + w;
-            ParticleStore::WallCheck& check = p_.wall_check[k];
-            // The distance to a surface changes no faster than the centre moves (it is
-            // 1-Lipschitz): a particle that has moved less than its clearance cannot touch.
-            // (A touching contact has clearance -1: queried every step.)
-            if (check.clearance > 0.0 && (x - check.position).squaredNorm() < check.clearance * check.clearance) continue;
-            ++wall_queries_;
-            const WallQuery q = walls_.query(w, x, r + horizon_extra);
+    Pending pending[WallBlock::capacity];
+    int tube_index[WallBlock::capacity];  // of a pending query in the tube batch, or -1
+    WallBooking booked[WallBlock::capacity];
+    WorkTally work = work_;
+    int np = 0;
+    // Answers the pending queries and books them (at most one block entry each: the block
+    // holds them all), then evaluates the block and books it.
+    auto flush = [&] {
+        tubes.n = 0;
+        for (int e = 0; e < np; ++e) {
+            tube_index[e] = -1;
+            if (!has_tube || pending[e].wall != 0) continue;
+            const Vec3& x = p_.motion[pending[e].slot].position;
+            const int t = tube_index[e] = tubes.n++;
+            tubes.x[t] = x.x();
+            tubes.y[t] = x.y();
+            tubes.z[t] = x.z();
+        }
+        if (tubes.n > 0) query_tube_batch(*walls_.tube, tubes, lanes_);
+        int nb = 0;
+        block.n = 0;
+        for (int e = 0; e < np; ++e) {
+            const int s = pending[e].slot, w = pending[e].wall, t = tube_index[e], k = s * n_walls_ + w;
+            const Vec3& x = p_.motion[s].position;
+            const double r = p_.radius[s];
+            const WallQuery q = t >= 0 ? WallQuery{tubes.distance[t], Vec3(tubes.px[t], tubes.py[t], tubes.pz[t]),
+                                                   Vec3(tubes.nx[t], tubes.ny[t], tubes.nz[t]), tubes.part[t], true}
+                                       : walls_.query(w, x, r + horizon_extra);
             const double overlap = r - q.surface_distance;
+            ParticleStore::WallCheck& check = p_.wall_check[k];
             ContactState& st = p_.wall_contact[k];
             if (overlap <= 0.0) {
                 if (st.touching) booked[nb++] = {s, w, 0, -1};
@@ -328,7 +342,23 @@ void Engine::book_wall(const WallBooking& e, WorkTally& work) {
                 block.history[m] = &st.history;
                 booked[nb++] = {s, w, q.part, m};
             }
-            if (nb == WallBlock::capacity) flush();  // the block holds at most nb contacts
+        }
+        evaluate_wall_block(block, lanes_, p_.motion.data(), p_.radius.data(), settings_.contact, settings_.dt_s,
+                            settings_.dashpot_velocity);
+        for (int b = 0; b < nb; ++b) book_wall(booked[b], work);
+        wall_queries_ += np;
+        np = 0;
+    };
+    for (int s : p_.active_slots) {
+        const Vec3& x = p_.motion[s].position;
+        for (int w = 0; w < n_walls_; ++w) {
+            const ParticleStore::WallCheck& check = p_.wall_check[s * n_walls_ + w];
+            // The distance to a surface changes no faster than the centre moves (it is
+            // 1-Lipschitz): a particle that has moved less than its clearance cannot touch.
+            // (A touching contact has clearance -1: queried every step.)
+            if (check.clearance > 0.0 && (x - check.position).squaredNorm() < check.clearance * check.clearance) continue;
+            pending[np++] = {s, w};
+            if (np == WallBlock::capacity) flush();
         }
     }
     flush();

@@ -12,6 +12,7 @@
 #include "dem/engine/pair_batch.h"
 #include "dem/engine/pair_scan.h"
 #include "dem/engine/species.h"
+#include "dem/engine/tube_batch.h"
 #include "dem/engine/wall_batch.h"
 #include "dem/engine/walls.h"
 
@@ -134,6 +135,7 @@ private:
     // over all pairs reads 32 bytes per sphere rather than its whole SphereMotion.
     std::vector<SphereCentre> centres_;
     WallBlock wall_block_;   // scratch of wall_contacts()
+    TubeBatch tube_batch_;   // scratch of wall_contacts()
 };
 
 }  // namespace tribo::engine

@@ -4,15 +4,17 @@
 
 namespace tribo::engine {
 
+WallQuery query_tube(const geometry::Tube& tube, const Vec3& p) {
+    const geometry::TubeClosestPoint c = tube.closest_point(p);
+    // Inside the tube the contact surface is the cylinder; beyond its ends, the rim circle.
+    const double d = c.part == geometry::TubePart::Wall ? c.radial_gap : c.distance;
+    return {d, c.point, c.normal, static_cast<int>(c.part), true};
+}
+
 WallQuery WallSet::query(int w, const Vec3& p, double horizon) const {
     int index = w;
     if (tube) {
-        if (index == 0) {
-            const geometry::TubeClosestPoint c = tube->closest_point(p);
-            // Inside the tube the contact surface is the cylinder; beyond its ends, the rim circle.
-            const double d = c.part == geometry::TubePart::Wall ? c.radial_gap : c.distance;
-            return {d, c.point, c.normal, static_cast<int>(c.part), true};
-        }
+        if (index == 0) return query_tube(*tube, p);
         --index;
     }
     if (index < static_cast<int>(planes.size())) {

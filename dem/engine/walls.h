@@ -24,6 +24,10 @@ struct WallQuery {
     bool exact;               // false: the wall is farther than the query's horizon (a lower bound)
 };
 
+// The tube's answer (WallSet::query for the tube; tube_batch.h answers many at once).
+WallQuery query_tube(const geometry::Tube& tube, const Vec3& p);
+
+// The walls in query order: the tube (if any) is wall 0, then the planes, then the baffle.
 class WallSet {
 public:
     std::optional<geometry::Tube> tube;

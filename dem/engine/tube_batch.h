@@ -1,0 +1,27 @@
+#pragma once
+// The tube's contact surface nearest to many sphere centres, several at a time in SIMD lanes
+// (lanes.h), as WallSet::query gives it for the tube: inside the tube (its wall part) the
+// cylinder, beyond its ends the rim circle. Every result is bit-identical to
+// geometry::Tube::closest_point: the lanes compute the wall part with the same operations
+// (std::hypot through lane_hypot_common), and a lane outside it (a rim, the axis, hypot's rare
+// ranges) is answered by Tube::closest_point itself.
+#include "dem/geometry/tube.h"
+
+namespace tribo::engine {
+
+struct TubeBatch {
+    static constexpr int capacity = 64;  // a multiple of every lane width
+    int n = 0;
+    double x[capacity], y[capacity], z[capacity];     // sphere centres [m]
+    // Results (WallQuery's fields): distance from the centre to the contact surface [m], its
+    // nearest point [m], the unit normal from the surface towards the centre, the part code.
+    double distance[capacity];
+    double px[capacity], py[capacity], pz[capacity];
+    double nx[capacity], ny[capacity], nz[capacity];
+    int part[capacity];
+};
+
+// Answers the batch's n queries `lanes` (2, 4 or 8, from pair_block_lanes) at a time.
+void query_tube_batch(const geometry::Tube& tube, TubeBatch& b, int lanes);
+
+}  // namespace tribo::engine
