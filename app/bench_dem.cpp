@@ -264,7 +264,7 @@ void add_bench_commands(CLI::App& app, const Context& ctx, std::function<void()>
                     "(the machine is shared: the best run is the one least disturbed)")
         ->check(CLI::Range(1, 20))
         ->capture_default_str();
-    dem->add_option("--lanes", o->lanes, "contacts per SIMD step: 0 the processor's best, 2 SSE2, 4 AVX2, 8 AVX-512 (same results)")
+    dem->add_option("--lanes", o->lanes, "contacts per SIMD step: 0 the default (4 with AVX2, else 2), 2 SSE2, 4 AVX2, 8 AVX-512 (same results)")
         ->check(CLI::IsMember({0, 2, 4, 8}))
         ->capture_default_str();
     dem->callback([o, &ctx, &action] {
@@ -353,7 +353,10 @@ void add_bench_commands(CLI::App& app, const Context& ctx, std::function<void()>
                       << t.str();
             for (std::size_t k = 0; k < loads.size(); ++k)
                 std::cout << fmt::format("tribo final state digest ({}): {:016x}\n", loads[k].name, digests[k]);
-            if (exe.empty())
+            if (exe.empty() && (o->no_liggghts || o->steps > 0))
+                std::cout << "LIGGGHTS not run (" << (o->no_liggghts ? "--no-liggghts" : "--steps")
+                          << "): only tribo was timed. The decks are in " << decks.string() << ".\n";
+            else if (exe.empty())
                 std::cout << "LIGGGHTS not found (Debian package `liggghts`): only tribo was timed. The decks are in "
                           << decks.string() << ".\n";
             else

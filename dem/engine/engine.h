@@ -28,8 +28,8 @@ struct EngineSettings {
     contact::DashpotVelocity dashpot_velocity = contact::DashpotVelocity::full_step_estimate;
     double skin_m = 0.0;          // neighbour-list skin; 0: half the smallest radius
     double wall_horizon_m = 0.0;  // walls farther than this are re-queried only after moving as far; 0: largest radius
-    // Contacts evaluated per SIMD step (pair_batch.h, wall_batch.h): 0 picks 8 where the
-    // processor has AVX-512F, else 4 where it has AVX2, else 2; 2 forces SSE2, 4 AVX2. The
+    // Contacts evaluated per SIMD step (pair_batch.h, wall_batch.h): 0 or 4 picks 4 where the
+    // processor has AVX2, else 2; 8 asks for AVX-512F, 2 for SSE2 (pair_block_lanes). The
     // results are bit-identical either way.
     int lanes = 0;
 };

@@ -55,7 +55,7 @@ bool has_avx512() { return false; }
 
 int pair_block_lanes(int requested) {
     if (requested == 2 || !has_avx2()) return 2;
-    return requested != 4 && has_avx512() ? 8 : 4;
+    return requested == 8 && has_avx512() ? 8 : 4;
 }
 
 void evaluate_pair_block(PairBlock& b, int lanes, const SphereMotion* motion, const double* radius,

@@ -33,9 +33,11 @@ struct PairBlock {
 };
 
 // Lanes to use for a requested count (EngineSettings::lanes): 2 when asked for, or when the
-// processor lacks AVX2; 4 when asked for, or when it lacks AVX-512F; else 8 (with the lanes'
-// inputs read as 4x4 transposes, eight lanes measured ~10% faster than four on the dense bed of
-// `tribo bench dem`: `--lanes` compares them).
+// processor lacks AVX2; 8 when asked for and it has AVX-512F; else 4. Four is the default even
+// with AVX-512: on this project's Xeon (Skylake-SP), 512-bit arithmetic lowers the core's clock
+// for the whole step, and `tribo bench dem --lanes 4|8` measured four lanes 18% faster on the
+// charger and 11% on the dense bed (2026-12-16). Processors without that clock penalty may
+// prefer eight.
 int pair_block_lanes(int requested);
 
 // Evaluates the block's n contacts `lanes` (from pair_block_lanes) at a time: results and
