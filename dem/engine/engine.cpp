@@ -158,9 +158,9 @@ void Engine::remove(int s) {
     rebuild_ = true;
 }
 
+template <bool Wall>
 void Engine::begin_or_continue(ContactState& st, const ContactBooking& c, int i, int j, WorkTally& work) {
     ParticleStats& si = p_.stats[i];
-    ParticleStats* sj = j >= 0 ? &p_.stats[j] : nullptr;
     if (!st.touching) {
         st.touching = true;
         st.t_start = time_;
@@ -168,25 +168,27 @@ void Engine::begin_or_continue(ContactState& st, const ContactBooking& c, int i,
         const std::ptrdiff_t e = c.relative_velocity_stride;
         st.relative_speed = Vec3(c.relative_velocity[0], c.relative_velocity[e], c.relative_velocity[2 * e]).norm();
         ++p_.contacts_now[i];
-        if (sj) ++p_.contacts_now[j];
-        if (!sj) {
+        si.max_impact_speed = std::max(si.max_impact_speed, c.approach_speed);
+        if constexpr (Wall) {
             ++si.n_wall_contacts;
         } else {
+            ParticleStats& sj = p_.stats[j];
+            ++p_.contacts_now[j];
             ++si.n_particle_contacts;
-            ++sj->n_particle_contacts;
+            ++sj.n_particle_contacts;
+            sj.max_impact_speed = std::max(sj.max_impact_speed, c.approach_speed);
         }
-        si.max_impact_speed = std::max(si.max_impact_speed, c.approach_speed);
-        if (sj) sj->max_impact_speed = std::max(sj->max_impact_speed, c.approach_speed);
     }
-    if (p_.contacts_now[i] > 1 || (sj && p_.contacts_now[j] > 1)) st.isolated = false;
+    // (Once shared, a contact stays so: the counts need not be read again.)
+    if (st.isolated && (p_.contacts_now[i] > 1 || (!Wall && p_.contacts_now[j] > 1))) st.isolated = false;
     st.area_sum += c.area_increase;
     st.area_max = std::max(st.area_max, c.area);
     st.overlap_max = std::max(st.overlap_max, c.overlap);
-    if (!sj) {
+    if constexpr (Wall) {
         si.area_wall += c.area_increase;
     } else {
         si.area_particle += c.area_increase;
-        sj->area_particle += c.area_increase;
+        p_.stats[j].area_particle += c.area_increase;
     }
     work.damping += c.damping_work;
     work.friction += c.friction_work;
@@ -214,6 +216,8 @@ void Engine::pair_contacts() {
     for (int s : p_.active_slots) centres_[s] = {motion[s].position, radius[s]};
     const SphereCentre* centre = centres_.data();
     int booked[PairBlock::capacity];  // pair index, or -1 - index for a contact that ends
+    ContactState* contact_state[PairBlock::capacity];  // of each contact in the block
+    const bool single_species = ns == 1;
     WorkTally work = work_;
     const double dt = settings_.dt_s;
     for (std::size_t k = 0; k < n_pairs;) {
@@ -224,24 +228,26 @@ void Engine::pair_contacts() {
         for (int b = 0; b < nb; ++b) {
             if (booked[b] < 0) continue;
             const std::size_t kk = booked[b];
-            const int i = pairs[kk].i, j = pairs[kk].j;
+            const PairIndex& e = pairs[kk];
             const int m = block.n++;
-            block.i[m] = i;
-            block.j[m] = j;
-            block.params[m] = &table[species[i] * ns + species[j]];
-            block.history[m] = pairs[kk].state >= 0 ? &states[pairs[kk].state].history : &nlist_.open_state(kk).history;
+            block.i[m] = e.i;
+            block.j[m] = e.j;
+            block.params[m] = single_species ? table : &table[species[e.i] * ns + species[e.j]];
+            ContactState& st = e.state >= 0 ? states[e.state] : nlist_.open_state(kk);
+            contact_state[m] = &st;
+            block.history[m] = &st.history;
         }
         evaluate_pair_block(block, lanes_, motion, radius, settings_.contact, settings_.dt_s, settings_.dashpot_velocity);
         contact_evaluations_ += block.n;
         for (int b = 0, m = 0; b < nb; ++b) {
-            const int kk = booked[b] < 0 ? -1 - booked[b] : booked[b];
-            const int i = pairs[kk].i, j = pairs[kk].j;
-            ContactState& state = states[pairs[kk].state];
             if (booked[b] < 0) {
-                end_event(state, i, j, -1, 0);
+                const int kk = -1 - booked[b];
+                end_event(states[pairs[kk].state], pairs[kk].i, pairs[kk].j, -1, 0);
                 nlist_.close_state(kk);
                 continue;
             }
+            const int i = block.i[m], j = block.j[m];
+            ContactState& state = *contact_state[m];
             const Vec3 on_i = block.force_on_i(m);
             force[i] += on_i;
             force[j] -= on_i;
@@ -251,7 +257,7 @@ void Engine::pair_contacts() {
             const ContactBooking c{block.overlap[m],       block.area[m],          block.area_increase[m],
                                    block.approach_speed[m], v,                      1,
                                    block.damping_power[m] * dt, block.friction_work[m], block.stiffness_work[m]};
-            begin_or_continue(state, c, i, j, work);
+            begin_or_continue<false>(state, c, i, j, work);
             if (observer_ && c.area_increase > 0.0) observer_->on_area_increase(i, j, -1, c.area_increase, block.normal(m));
             ++m;
         }
@@ -275,7 +281,7 @@ void Engine::book_wall(const WallBooking& e, WorkTally& work) {
     const ContactBooking c{block.overlap[m],       block.area[m],          block.area_increase[m],
                            block.approach_speed[m], v,                      1,
                            block.damping_power[m] * settings_.dt_s, block.friction_work[m], block.stiffness_work[m]};
-    begin_or_continue(st, c, s, -1, work);
+    begin_or_continue<true>(st, c, s, -1, work);
     if (observer_ && c.area_increase > 0.0) observer_->on_area_increase(s, -1, w, c.area_increase, block.normal(m));
 }
 

@@ -106,7 +106,8 @@ private:
         int slot, wall, part, m;
     };
     void book_wall(const WallBooking& e, WorkTally& work);
-    // A contact between slot i and slot j (j < 0: a wall) was evaluated this step.
+    // A contact between slot i and slot j (Wall: i and a wall, j unused) was evaluated this step.
+    template <bool Wall>
     void begin_or_continue(ContactState& st, const ContactBooking& c, int i, int j, WorkTally& work);
     void end_event(ContactState& st, int i, int j, int wall, int part);
     double kinetic_and_potential(int slot) const;
