@@ -53,6 +53,7 @@ int Engine::insert(int species, int id, const Vec3& x, const Vec3& v, const Vec3
         p_.species.push_back(0);
         p_.radius.push_back(0.0);
         p_.inv_mass.push_back(0.0);
+        p_.weight.emplace_back(Vec3::Zero());
         p_.inv_inertia.push_back(0.0);
         p_.position_at_build.emplace_back(Vec3::Zero());
         p_.wall_contact.resize(p_.wall_contact.size() + n_walls_);
@@ -72,6 +73,7 @@ int Engine::insert(int species, int id, const Vec3& x, const Vec3& v, const Vec3
     p_.species[s] = species;
     p_.radius[s] = sp.radius_m;
     p_.inv_mass[s] = 1.0 / sp.mass_kg;
+    p_.weight[s] = settings_.gravity / p_.inv_mass[s];
     p_.inv_inertia[s] = 1.0 / sp.inertia_kg_m2;
     for (int w2 = 0; w2 < n_walls_; ++w2) {
         p_.wall_contact[s * n_walls_ + w2] = ContactState{};
@@ -380,7 +382,7 @@ void Engine::step() {
     for (int s : p_.active_slots) {
         drift_and_half_kick(p_.motion[s], dt);
         moved_far |= (p_.motion[s].position - p_.position_at_build[s]).squaredNorm() > rebuild_sq;
-        p_.force[s] = settings_.gravity / p_.inv_mass[s];
+        p_.force[s] = p_.weight[s];
         p_.torque[s].setZero();
     }
     time_ += dt;

@@ -1,7 +1,8 @@
 #pragma once
 // Sphere-sphere contacts evaluated several at a time (lanes.h: one contact per SIMD lane; four
-// with AVX2 when the processor has it, else two with SSE2; eight with AVX-512 on request) with the same kernels as one contact
-// (contact_step.h), so every contact's result is bit-identical to sphere_sphere_contact(). The
+// with AVX2 when the processor has it, else two with SSE2; eight with AVX-512 on request) with
+// the same kernels as one contact (contact_step.h), so every contact's result is bit-identical
+// to sphere_sphere_contact(). The
 // engine fills a block with overlapping pairs, evaluates it here, then books the contacts one by
 // one in pair order (forces, events, observers).
 #include "dem/contact/contact_law.h"

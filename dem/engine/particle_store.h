@@ -22,6 +22,7 @@ struct ParticleStore {
     std::vector<Vec3> force, torque;
     std::vector<int> species;
     std::vector<double> radius, inv_mass, inv_inertia;
+    std::vector<Vec3> weight;                   // m g [N], from the insertion (each step's first force)
     std::vector<Vec3> position_at_build;        // for the neighbour-list skin test
     // Per slot and wall, flattened [slot * walls + w]: the contact state, and where the wall was
     // last found clear of the sphere and by how much (clearance <= 0: query at the next step;

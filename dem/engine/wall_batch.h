@@ -1,8 +1,8 @@
 #pragma once
 // Sphere-wall contacts evaluated several at a time, as pair_batch.h does for sphere-sphere ones
-// (lanes.h: one contact per SIMD lane, with the processor's widest supported width), with the
-// same kernels as one contact, so every result is bit-identical to sphere_wall_contact(). The
-// engine queries the walls one by one (the queries stay scalar), fills a block with the
+// (lanes.h: one contact per SIMD lane, as many lanes as pair_block_lanes gives), with the same
+// kernels as one contact, so every result is bit-identical to sphere_wall_contact(). The engine
+// queries the walls (the tube a batch at a time, tube_batch.h), fills a block with the
 // overlapping ones, evaluates it here, then books them in its usual order.
 #include "dem/contact/contact_law.h"
 #include "dem/contact/options.h"
