@@ -340,12 +340,7 @@ void Engine::book_wall(const WallBooking& e, WorkTally& work) {
                 ++contact_evaluations_;
                 const int m = block.n++;
                 block.slot[m] = s;
-                block.px[m] = q.point.x();
-                block.py[m] = q.point.y();
-                block.pz[m] = q.point.z();
-                block.nx[m] = q.normal.x();
-                block.ny[m] = q.normal.y();
-                block.nz[m] = q.normal.z();
+                store_point_and_normal(block, m, q);
                 block.params[m] = &wall_table_[p_.species[s]];
                 block.history[m] = &st.history;
                 booked[nb++] = {s, w, q.part, m};

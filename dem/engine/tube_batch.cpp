@@ -49,12 +49,7 @@ struct Kernel {
             if (ok[l]) continue;
             const WallQuery q = query_tube(tube, Vec3(b.x[k], b.y[k], b.z[k]));
             b.distance[k] = q.surface_distance;
-            b.px[k] = q.point.x();
-            b.py[k] = q.point.y();
-            b.pz[k] = q.point.z();
-            b.nx[k] = q.normal.x();
-            b.ny[k] = q.normal.y();
-            b.nz[k] = q.normal.z();
+            store_point_and_normal(b, k, q);
             b.part[k] = q.part;
         }
     }

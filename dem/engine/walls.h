@@ -24,6 +24,18 @@ struct WallQuery {
     bool exact;               // false: the wall is farther than the query's horizon (a lower bound)
 };
 
+// Puts a query's point and normal in entry m of a block's px, py, pz, nx, ny, nz arrays
+// (WallBlock, TubeBatch).
+template <class Block>
+void store_point_and_normal(Block& b, int m, const WallQuery& q) {
+    b.px[m] = q.point.x();
+    b.py[m] = q.point.y();
+    b.pz[m] = q.point.z();
+    b.nx[m] = q.normal.x();
+    b.ny[m] = q.normal.y();
+    b.nz[m] = q.normal.z();
+}
+
 // The tube's answer (WallSet::query for the tube; tube_batch.h answers many at once).
 WallQuery query_tube(const geometry::Tube& tube, const Vec3& p);
 
