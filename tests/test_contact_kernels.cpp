@@ -382,13 +382,13 @@ BOOST_AUTO_TEST_CASE(wall_lanes_equal_one_contact_bit_for_bit) {
 }
 
 // lane_hypot_common repeats libm's hypot (glibc 2.35+, no FMA) operation by operation, so in its
-// range it must give std::hypot's result bit for bit, over magnitudes from 1e-150 to 1e150 and
+// range it must give std::hypot's result bit for bit, over magnitudes from 1e-160 to 1e160 and
 // ratios up to 1e20; outside that range (one side 2^54 times the other, tiny or huge values) it
 // must say so. A libm with another algorithm fails here rather than in the engine's results.
 BOOST_AUTO_TEST_CASE(lane_hypot_equals_libm_bit_for_bit) {
     std::mt19937_64 rng(7);
-    std::uniform_real_distribution<double> exponent(-150.0, 150.0), ratio(-20.0, 0.0), sign(-1.0, 1.0);
-    int in_range = 0, mismatches = 0, wrong_range = 0;
+    std::uniform_real_distribution<double> exponent(-160.0, 160.0), ratio(-20.0, 0.0), sign(-1.0, 1.0);
+    int in_range = 0, mismatches = 0, wrong_range = 0, tiny = 0, huge = 0;
     for (int k = 0; k < 200000; ++k) {
         const double a = std::pow(10.0, exponent(rng)), b = a * std::pow(10.0, ratio(rng));
         const double x = sign(rng) < 0 ? -a : a, y = sign(rng) < 0 ? -b : b;
@@ -398,6 +398,8 @@ BOOST_AUTO_TEST_CASE(lane_hypot_equals_libm_bit_for_bit) {
             const double ax = std::max(std::fabs(p), std::fabs(q)), ay = std::min(std::fabs(p), std::fabs(q));
             const bool expected_ok = ay >= 0x1p-511 && ax <= 0x1p+511 && ay > 0x1p-54 * ax;
             wrong_range += ok != expected_ok;
+            tiny += ay < 0x1p-511;
+            huge += ax > 0x1p+511;
             if (!ok) continue;
             ++in_range;
             mismatches += !same(h, std::hypot(p, q));
@@ -410,6 +412,8 @@ BOOST_AUTO_TEST_CASE(lane_hypot_equals_libm_bit_for_bit) {
     BOOST_TEST(ok_equal);
     BOOST_TEST(same(h_equal, std::hypot(2e-3, -2e-3)));
     BOOST_TEST(wrong_range == 0);
+    BOOST_TEST(tiny > 0);  // libm's scaled branches are among the cases the flag must catch
+    BOOST_TEST(huge > 0);
     BOOST_TEST(in_range > 200000);  // about 3/4 of the 400000 calls have ratios above 2^-54
     BOOST_TEST(mismatches == 0);
 }
