@@ -12,11 +12,18 @@ namespace {
 
 static_assert(sizeof(SphereCentre) == 4 * sizeof(double));
 
+// Pair k's entry at booked[nb]: kept (nb advances) if the spheres overlap or the pair has a
+// contact state; written either way, without a branch on the overlap (about half the pairs
+// overlap, unpredictably).
+inline void take(int* booked, int& nb, int k, bool overlaps, bool has_state) {
+    booked[nb] = overlaps ? k : -1 - k;
+    nb += overlaps | has_state;
+}
+
 // Overlap as the contact kernels see it: |d|^2 = dx^2 + dy^2 + dz^2 (left to right) below
 // (r_i + r_j)^2; NaN counts as overlapping, as !(a >= b) does.
 std::size_t scan_scalar(const PairIndex* pairs, std::size_t k, std::size_t n_pairs, const SphereCentre* centre,
                         int* booked, int capacity, int& nb) {
-    // Without a branch on the overlap (about half the pairs overlap, unpredictably).
     for (; k < n_pairs && nb < capacity; ++k) {
         const SphereCentre& ci = centre[pairs[k].i];
         const SphereCentre& cj = centre[pairs[k].j];
@@ -24,8 +31,7 @@ std::size_t scan_scalar(const PairIndex* pairs, std::size_t k, std::size_t n_pai
                      dz = ci.position.z() - cj.position.z();
         const double reach = ci.radius + cj.radius;
         const bool overlaps = !(dx * dx + dy * dy + dz * dz >= reach * reach);
-        booked[nb] = overlaps ? static_cast<int>(k) : -1 - static_cast<int>(k);
-        nb += overlaps | (pairs[k].state >= 0);
+        take(booked, nb, static_cast<int>(k), overlaps, pairs[k].state >= 0);
     }
     return k;
 }
@@ -50,12 +56,8 @@ TRIBO_AVX2 std::size_t scan_avx2(const PairIndex* pairs, std::size_t k, std::siz
         const __m256d d2 = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy)), _mm256_mul_pd(dz, dz));
         const __m256d reach = _mm256_add_pd(ci[3], cj[3]);
         const int overlap_bits = _mm256_movemask_pd(_mm256_cmp_pd(d2, _mm256_mul_pd(reach, reach), _CMP_NGE_UQ));
-        for (int l = 0; l < 4; ++l) {
-            const int overlaps = (overlap_bits >> l) & 1;
-            const int kk = static_cast<int>(k) + l;
-            booked[taken] = overlaps ? kk : -1 - kk;
-            taken += overlaps | (p[l].state >= 0);
-        }
+        for (int l = 0; l < 4; ++l)
+            take(booked, taken, static_cast<int>(k) + l, (overlap_bits >> l) & 1, p[l].state >= 0);
     }
     nb = taken;
     return scan_scalar(pairs, k, n_pairs, centre, booked, capacity, nb);
