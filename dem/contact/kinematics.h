@@ -38,10 +38,20 @@ inline void set_velocities(ContactKinematics& k, const Vec3& v_half_rel, const V
 }
 
 // Bodies and geometry over lanes (lanes.h), one contact per lane; the Eigen views above and
-// below wrap them for one contact.
+// below wrap them for one contact. The geometry reads a body through the accessors below, in
+// the order position, radius, velocities, accelerations: the engine's gathered bodies
+// (engine/lane_block.h) have the same accessors and load their lanes only when first asked,
+// which keeps fewer values alive at once (fewer register spills) than loading all upfront.
 template <class T> struct LaneBody {
-    V3<T> position, velocity_half, angular_velocity_half, acceleration, angular_acceleration;
-    T radius;
+    using Lanes = T;
+    V3<T> x, v_half, w_half, a, alpha;  // position, v(t + dt/2), omega(t + dt/2), a(t), alpha(t)
+    T r;                                // radius
+    const V3<T>& position() const { return x; }
+    const V3<T>& velocity_half() const { return v_half; }
+    const V3<T>& angular_velocity_half() const { return w_half; }
+    const V3<T>& acceleration() const { return a; }
+    const V3<T>& angular_acceleration() const { return alpha; }
+    const T& radius() const { return r; }
 };
 template <class T> struct LaneGeometry {
     LaneKinematics<T> kinematics;
@@ -49,30 +59,29 @@ template <class T> struct LaneGeometry {
 };
 
 // Sphere i against sphere j. Only meaningful when the centres are closer than r_i + r_j.
-template <class T>
-inline LaneGeometry<T> sphere_sphere_geometry_lanes(const LaneBody<T>& i, const LaneBody<T>& j, const T& overlap_before,
-                                                    double dt, DashpotVelocity mode) {
+// Leaves k.overlap_before to the caller (the contact's history, read once the geometry is done).
+template <class Body, class T = typename Body::Lanes>
+inline LaneGeometry<T> sphere_sphere_geometry_lanes(const Body& i, const Body& j, double dt, DashpotVelocity mode) {
     LaneGeometry<T> g;
     const T half = broadcast<T>(0.5);
-    const V3<T> d = i.position - j.position;
+    const V3<T> d = i.position() - j.position();
     const T dist = lane_sqrt(squared_norm(d));
     LaneKinematics<T>& k = g.kinematics;
     k.normal = d / dist;
-    k.overlap = i.radius + j.radius - dist;
-    k.overlap_before = overlap_before;
-    const T li = -(i.radius - half * k.overlap), lj = j.radius - half * k.overlap;
+    k.overlap = i.radius() + j.radius() - dist;
+    const T li = -(i.radius() - half * k.overlap), lj = j.radius() - half * k.overlap;
     g.lever_i = li * k.normal;
     g.lever_j = lj * k.normal;
     // Both levers lie along n: v_i + w_i x (l_i n) - v_j - w_j x (l_j n) = v_i - v_j + (l_i w_i - l_j w_j) x n.
-    const V3<T> v_half = i.velocity_half - j.velocity_half +
-                         cross(li * i.angular_velocity_half - lj * j.angular_velocity_half, k.normal);
+    const V3<T> v_half = i.velocity_half() - j.velocity_half() +
+                         cross(li * i.angular_velocity_half() - lj * j.angular_velocity_half(), k.normal);
     k.slip_displacement = broadcast<T>(dt) * v_half;
     if (mode == DashpotVelocity::half_step) {
         k.relative_velocity = v_half;
     } else {
         // The full-step estimate v(t + dt/2) + a(t) dt/2 (set_velocities).
-        const V3<T> a_rel = i.acceleration - j.acceleration +
-                            cross(li * i.angular_acceleration - lj * j.angular_acceleration, k.normal);
+        const V3<T> a_rel = i.acceleration() - j.acceleration() +
+                            cross(li * i.angular_acceleration() - lj * j.angular_acceleration(), k.normal);
         k.relative_velocity = v_half + broadcast<T>(0.5 * dt) * a_rel;
     }
     return g;
@@ -95,31 +104,32 @@ inline ContactKinematics to_eigen(const LaneKinematics<double>& k) {
 
 inline ContactGeometry sphere_sphere_geometry(const BodyKinematics& i, const BodyKinematics& j, double overlap_before,
                                               double dt, DashpotVelocity mode) {
-    const LaneGeometry<double> g = sphere_sphere_geometry_lanes(lane_body(i), lane_body(j), overlap_before, dt, mode);
+    LaneGeometry<double> g = sphere_sphere_geometry_lanes(lane_body(i), lane_body(j), dt, mode);
+    g.kinematics.overlap_before = overlap_before;
     return {to_eigen(g.kinematics), to_eigen(g.lever_i), to_eigen(g.lever_j)};
 }
 
 // Sphere i against a static wall whose closest point to i's centre is `wall_point` (the wall
 // surface, or the surface of a rounded edge) and whose outward normal there is `wall_normal`.
-template <class T>
-inline LaneGeometry<T> sphere_wall_geometry_lanes(const LaneBody<T>& i, const V3<T>& wall_point, const V3<T>& wall_normal,
-                                                  const T& overlap_before, double dt, DashpotVelocity mode) {
+// Leaves k.overlap_before to the caller, as sphere_sphere_geometry_lanes does.
+template <class Body, class T = typename Body::Lanes>
+inline LaneGeometry<T> sphere_wall_geometry_lanes(const Body& i, const V3<T>& wall_point, const V3<T>& wall_normal,
+                                                  double dt, DashpotVelocity mode) {
     LaneGeometry<T> g;
     LaneKinematics<T>& k = g.kinematics;
     const T zero = broadcast<T>(0.0);
     k.normal = wall_normal;
-    k.overlap = i.radius - dot(i.position - wall_point, wall_normal);
-    k.overlap_before = overlap_before;
-    g.lever_i = -(i.radius - broadcast<T>(0.5) * k.overlap) * k.normal;
+    k.overlap = i.radius() - dot(i.position() - wall_point, wall_normal);
+    g.lever_i = -(i.radius() - broadcast<T>(0.5) * k.overlap) * k.normal;
     g.lever_j = V3<T>{zero, zero, zero};
     // Velocity of i's contact point (point_velocity), and for the full-step estimate its
     // acceleration likewise (set_velocities).
-    const V3<T> v_half = i.velocity_half + cross(i.angular_velocity_half, g.lever_i);
+    const V3<T> v_half = i.velocity_half() + cross(i.angular_velocity_half(), g.lever_i);
     k.slip_displacement = broadcast<T>(dt) * v_half;
     if (mode == DashpotVelocity::half_step) {
         k.relative_velocity = v_half;
     } else {
-        const V3<T> a_rel = i.acceleration + cross(i.angular_acceleration, g.lever_i);
+        const V3<T> a_rel = i.acceleration() + cross(i.angular_acceleration(), g.lever_i);
         k.relative_velocity = v_half + broadcast<T>(0.5 * dt) * a_rel;
     }
     return g;
@@ -127,8 +137,8 @@ inline LaneGeometry<T> sphere_wall_geometry_lanes(const LaneBody<T>& i, const V3
 
 inline ContactGeometry sphere_wall_geometry(const BodyKinematics& i, const Vec3& wall_point, const Vec3& wall_normal,
                                             double overlap_before, double dt, DashpotVelocity mode) {
-    const LaneGeometry<double> g = sphere_wall_geometry_lanes(lane_body(i), to_lanes(wall_point), to_lanes(wall_normal),
-                                                              overlap_before, dt, mode);
+    LaneGeometry<double> g = sphere_wall_geometry_lanes(lane_body(i), to_lanes(wall_point), to_lanes(wall_normal), dt, mode);
+    g.kinematics.overlap_before = overlap_before;
     return {to_eigen(g.kinematics), to_eigen(g.lever_i), to_eigen(g.lever_j)};
 }
 

@@ -11,9 +11,13 @@
 
 namespace tribo::engine::lane_block {
 
-#if defined(__x86_64__) || defined(__i386__)
 // Doubles 4q..4q+3 of each lane's row into four lane vectors (out[k]: element 4q+k of every row):
-// one 4x4 transpose for four lanes; for eight, two of them with the halves joined.
+// for two lanes, element by element; for four, one 4x4 transpose; for eight, two of them with
+// the halves joined.
+inline void transpose_rows(const double* const row[2], int q, contact::Lanes2 out[4]) {
+    for (int k = 0; k < 4; ++k) out[k] = contact::Lanes2{row[0][4 * q + k], row[1][4 * q + k]};
+}
+#if defined(__x86_64__) || defined(__i386__)
 TRIBO_AVX2 inline void transpose_rows(const double* const row[4], int q, contact::Lanes4 out[4]) {
     contact::transpose4(row[0] + 4 * q, row[1] + 4 * q, row[2] + 4 * q, row[3] + 4 * q, out);
 }
@@ -25,8 +29,63 @@ TRIBO_AVX512 inline void transpose_rows(const double* const row[8], int q, conta
 }
 #endif
 
-// SphereMotion as 16 consecutive doubles (the AVX2 body gather reads it in rows of four).
+// SphereMotion as 16 consecutive doubles, read in rows of four:
+// (x y z vx) (vy vz wx wy) (wz ax ay az) (alpha_x alpha_y alpha_z pad).
 static_assert(sizeof(SphereMotion) == 16 * sizeof(double) && alignof(SphereMotion) == 32);
+static_assert(offsetof(SphereMotion, velocity) == 3 * sizeof(double) &&
+              offsetof(SphereMotion, angular_velocity) == 6 * sizeof(double) &&
+              offsetof(SphereMotion, acceleration) == 9 * sizeof(double) &&
+              offsetof(SphereMotion, angular_acceleration) == 12 * sizeof(double));
+
+// The spheres in slots slot[c[l]] of the W lanes, as contact::LaneBody's accessors read them
+// (kinematics.h). Each accessor loads and transposes the rows it needs; the compiler merges the
+// repeated loads of a row (nothing is stored in between), so each row is read once, when the
+// geometry first needs it.
+template <class T, int W>
+struct RowBody {
+    using Lanes = T;
+    const double* row[W];
+    const double* radius_of;
+    const int* slot;
+    const int* c;
+    [[gnu::always_inline]] RowBody(const SphereMotion* motion, const double* radius, const int* slot_, const int* c_)
+        : radius_of(radius), slot(slot_), c(c_) {
+        for (int l = 0; l < W; ++l) row[l] = reinterpret_cast<const double*>(&motion[slot[c[l]]]);
+    }
+    struct Row {
+        T e[4];
+    };
+    [[gnu::always_inline]] Row rows(int q) const {
+        Row r;
+        transpose_rows(row, q, r.e);
+        return r;
+    }
+    [[gnu::always_inline]] contact::V3<T> position() const {
+        const Row r0 = rows(0);
+        return {r0.e[0], r0.e[1], r0.e[2]};
+    }
+    [[gnu::always_inline]] contact::V3<T> velocity_half() const {
+        const Row r0 = rows(0), r1 = rows(1);
+        return {r0.e[3], r1.e[0], r1.e[1]};
+    }
+    [[gnu::always_inline]] contact::V3<T> angular_velocity_half() const {
+        const Row r1 = rows(1), r2 = rows(2);
+        return {r1.e[2], r1.e[3], r2.e[0]};
+    }
+    [[gnu::always_inline]] contact::V3<T> acceleration() const {
+        const Row r2 = rows(2);
+        return {r2.e[1], r2.e[2], r2.e[3]};
+    }
+    [[gnu::always_inline]] contact::V3<T> angular_acceleration() const {
+        const Row r3 = rows(3);
+        return {r3.e[0], r3.e[1], r3.e[2]};
+    }
+    [[gnu::always_inline]] T radius() const {
+        T v;
+        for (int l = 0; l < W; ++l) v[l] = radius_of[slot[c[l]]];
+        return v;
+    }
+};
 static_assert(sizeof(Vec3) == 3 * sizeof(double));
 static_assert(sizeof(contact::ContactHistory) == 5 * sizeof(double) &&
               offsetof(contact::ContactHistory, overlap) == 3 * sizeof(double));
@@ -49,24 +108,8 @@ struct Gather {
                               lanes([&](int k) { return value(k).z(); })};
     }
     // The sphere in slot slot[k] of each lane.
-    [[gnu::always_inline]] contact::LaneBody<T> body(const SphereMotion* motion, const double* radius, const int* slot) const {
-#if defined(__x86_64__) || defined(__i386__)
-        if constexpr (W == 4 || W == 8) {
-            // Rows of four doubles: (x y z vx) (vy vz wx wy) (wz ax ay az) (alpha_x alpha_y alpha_z pad).
-            const double* row[W];
-            for (int l = 0; l < W; ++l) row[l] = reinterpret_cast<const double*>(&motion[slot[c[l]]]);
-            T v[16];
-            for (int q = 0; q < 4; ++q) transpose_rows(row, q, v + 4 * q);
-            return contact::LaneBody<T>{{v[0], v[1], v[2]},   {v[3], v[4], v[5]},    {v[6], v[7], v[8]},
-                                        {v[9], v[10], v[11]}, {v[12], v[13], v[14]}, lanes([&](int k) { return radius[slot[k]]; })};
-        }
-#endif
-        return contact::LaneBody<T>{vec([&](int k) -> const Vec3& { return motion[slot[k]].position; }),
-                                    vec([&](int k) -> const Vec3& { return motion[slot[k]].velocity; }),
-                                    vec([&](int k) -> const Vec3& { return motion[slot[k]].angular_velocity; }),
-                                    vec([&](int k) -> const Vec3& { return motion[slot[k]].acceleration; }),
-                                    vec([&](int k) -> const Vec3& { return motion[slot[k]].angular_acceleration; }),
-                                    lanes([&](int k) { return radius[slot[k]]; })};
+    [[gnu::always_inline]] RowBody<T, W> body(const SphereMotion* motion, const double* radius, const int* slot) const {
+        return RowBody<T, W>(motion, radius, slot, c);
     }
     [[gnu::always_inline]] contact::LaneCoefficients<T> coefficients(const contact::PairParameters* const* params) const {
         bool same = true;  // one pair of species in every lane (the common case): broadcast

@@ -14,7 +14,6 @@ namespace tribo::engine {
 
 namespace {
 
-using contact::LaneBody;
 using contact::V3;
 
 // Contacts m, m+1, ..., m+W-1 of the block in the W lanes of T; lanes past the block's end
@@ -30,11 +29,13 @@ template <class T, int W>
                                                const contact::ContactOptions& options, double dt,
                                                contact::DashpotVelocity mode) {
     const lane_block::Gather<T, W> in(m, b.n);
-    const LaneBody<T> bi = in.body(motion, radius, b.i), bj = in.body(motion, radius, b.j);
+    // The geometry first, then the coefficients and histories it does not need (read in that
+    // order, so that fewer values are alive at once).
+    contact::LaneGeometry<T> g =
+        contact::sphere_sphere_geometry_lanes(in.body(motion, radius, b.i), in.body(motion, radius, b.j), dt, mode);
     const contact::LaneCoefficients<T> p = in.coefficients(b.params);
     contact::LaneHistory<T> h = in.history(b.history);
-
-    const contact::LaneGeometry<T> g = contact::sphere_sphere_geometry_lanes(bi, bj, h.overlap, dt, mode);
+    g.kinematics.overlap_before = h.overlap;
     const LaneStepResult<T> r = finish_contact_lanes(g, p, h, options);
 
     lane_block::put3(b.tix, b.tiy, b.tiz, m, r.torque_i);

@@ -14,7 +14,6 @@ namespace tribo::engine {
 
 namespace {
 
-using contact::LaneBody;
 using contact::V3;
 
 // Contacts m, ..., m+W-1 of the block in the W lanes of T; lanes past the block's end repeat
@@ -30,15 +29,15 @@ template <class T, int W>
                                                const contact::ContactOptions& options, double dt,
                                                contact::DashpotVelocity mode) {
     const lane_block::Gather<T, W> in(m, b.n);
-    const LaneBody<T> body = in.body(motion, radius, b.slot);
     const V3<T> point{in.lanes([&](int k) { return b.px[k]; }), in.lanes([&](int k) { return b.py[k]; }),
                       in.lanes([&](int k) { return b.pz[k]; })};
     const V3<T> normal{in.lanes([&](int k) { return b.nx[k]; }), in.lanes([&](int k) { return b.ny[k]; }),
                        in.lanes([&](int k) { return b.nz[k]; })};
+    // The geometry first, then what it does not need (as in pair_batch.cpp).
+    contact::LaneGeometry<T> g = contact::sphere_wall_geometry_lanes(in.body(motion, radius, b.slot), point, normal, dt, mode);
     const contact::LaneCoefficients<T> p = in.coefficients(b.params);
     contact::LaneHistory<T> h = in.history(b.history);
-
-    const contact::LaneGeometry<T> g = contact::sphere_wall_geometry_lanes(body, point, normal, h.overlap, dt, mode);
+    g.kinematics.overlap_before = h.overlap;
     const LaneStepResult<T> r = finish_contact_lanes(g, p, h, options);
 
     lane_block::put3(b.tx, b.ty, b.tz, m, r.torque_i);
