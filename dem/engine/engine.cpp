@@ -214,8 +214,6 @@ void Engine::pair_contacts() {
     // Blocks of pairs in pair order: the overlapping ones are evaluated together (pair_batch.h),
     // then every pair that overlaps or stops touching is booked in order.
     PairBlock& block = block_;
-    centres_.resize(p_.motion.size());
-    for (int s : p_.active_slots) centres_[s] = {motion[s].position, radius[s]};
     const SphereCentre* centre = centres_.data();
     int booked[PairBlock::capacity];  // pair index, or -1 - index for a contact that ends
     ContactState* contact_state[PairBlock::capacity];  // of each contact in the block
@@ -290,24 +288,20 @@ void Engine::book_wall(const WallBooking& e, WorkTally& work) {
 [[gnu::flatten]] void Engine::wall_contacts() {
     const double horizon_extra = settings_.wall_horizon_m;
     const bool has_tube = walls_.tube.has_value();  // the tube is wall 0
-    // The walls to query this step are found a batch at a time (in slot, then wall order); the
-    // tube's queries of a batch are answered together (tube_batch.h), the others one by one.
+    // The walls due this step (found in step()'s drift pass, in slot then wall order) are
+    // queried a batch at a time: the tube's queries of a batch are answered together
+    // (tube_batch.h), the others one by one.
     // Then, in the same order, the overlapping contacts fill a block that is evaluated at once
     // (wall_batch.h), and every contact that overlaps or stops touching is booked.
     WallBlock& block = wall_block_;
     TubeBatch& tubes = tube_batch_;
     static_assert(TubeBatch::capacity == WallBlock::capacity);
-    struct Pending {
-        int slot, wall;
-    };
-    Pending pending[WallBlock::capacity];
     int tube_index[WallBlock::capacity];  // of a pending query in the tube batch, or -1
     WallBooking booked[WallBlock::capacity];
     WorkTally work = work_;
-    int np = 0;
     // Answers the pending queries and books them (at most one block entry each: the block
     // holds them all), then evaluates the block and books it.
-    auto flush = [&] {
+    auto flush = [&](const DueWall* pending, int np) {
         tubes.n = 0;
         for (int e = 0; e < np; ++e) {
             tube_index[e] = -1;
@@ -350,21 +344,9 @@ void Engine::book_wall(const WallBooking& e, WorkTally& work) {
                             settings_.dashpot_velocity);
         for (int b = 0; b < nb; ++b) book_wall(booked[b], work);
         wall_queries_ += np;
-        np = 0;
     };
-    for (int s : p_.active_slots) {
-        const Vec3& x = p_.motion[s].position;
-        for (int w = 0; w < n_walls_; ++w) {
-            const ParticleStore::WallCheck& check = p_.wall_check[s * n_walls_ + w];
-            // The distance to a surface changes no faster than the centre moves (it is
-            // 1-Lipschitz): a particle that has moved less than its clearance cannot touch.
-            // (A touching contact has clearance -1: queried every step.)
-            if (check.clearance > 0.0 && (x - check.position).squaredNorm() < check.clearance * check.clearance) continue;
-            pending[np++] = {s, w};
-            if (np == WallBlock::capacity) flush();
-        }
-    }
-    flush();
+    for (int e = 0; e < n_due_walls_; e += WallBlock::capacity)
+        flush(due_walls_.data() + e, std::min(WallBlock::capacity, n_due_walls_ - e));
     work_ = work;
 }
 
@@ -372,14 +354,30 @@ void Engine::step() {
     const double dt = settings_.dt_s;
     // 1. Move: Fig. 1 steps 2-3; in the same pass, start the forces from gravity and see whether
     //    some particle has moved far enough for the neighbour list to be rebuilt.
+    //    Also copy the centres for the pair scan, and find the walls to query: the distance to
+    //    a surface changes no faster than the centre moves (it is 1-Lipschitz), so a particle
+    //    that has moved less than its clearance since the last query cannot touch (a touching
+    //    contact has clearance -1: queried every step).
     const double rebuild_sq = nlist_.rebuild_distance_sq();
     bool moved_far = false;
+    centres_.resize(p_.motion.size());
+    due_walls_.resize(p_.motion.size() * n_walls_);
+    int n_due = 0;
     for (int s : p_.active_slots) {
-        drift_and_half_kick(p_.motion[s], dt);
-        moved_far |= (p_.motion[s].position - p_.position_at_build[s]).squaredNorm() > rebuild_sq;
+        SphereMotion& m = p_.motion[s];
+        drift_and_half_kick(m, dt);
+        const Vec3& x = m.position;
+        moved_far |= (x - p_.position_at_build[s]).squaredNorm() > rebuild_sq;
         p_.force[s] = p_.weight[s];
         p_.torque[s].setZero();
+        centres_[s] = {x, p_.radius[s]};
+        for (int w = 0; w < n_walls_; ++w) {
+            const ParticleStore::WallCheck& check = p_.wall_check[s * n_walls_ + w];
+            if (check.clearance > 0.0 && (x - check.position).squaredNorm() < check.clearance * check.clearance) continue;
+            due_walls_[n_due++] = {s, w};
+        }
     }
+    n_due_walls_ = n_due;
     time_ += dt;
     // 2. Find contacts.
     if (rebuild_ || moved_far) {

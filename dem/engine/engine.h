@@ -132,9 +132,16 @@ private:
     long isolated_contacts_ = 0, shared_contacts_ = 0;
     int lanes_ = 2;
     PairBlock block_;        // scratch of pair_contacts()
-    // Centre and radius of each slot, copied at the start of pair_contacts() so that the scan
-    // over all pairs reads 32 bytes per sphere rather than its whole SphereMotion.
+    // Centre and radius of each slot, copied in the drift pass of step() so that the scan over
+    // all pairs reads 32 bytes per sphere rather than its whole SphereMotion.
     std::vector<SphereCentre> centres_;
+    // The (slot, wall) pairs that wall_contacts() must query this step, in slot then wall
+    // order; found in the drift pass of step() while each centre is at hand.
+    struct DueWall {
+        int slot, wall;
+    };
+    std::vector<DueWall> due_walls_;
+    int n_due_walls_ = 0;
     WallBlock wall_block_;   // scratch of wall_contacts()
     TubeBatch tube_batch_;   // scratch of wall_contacts()
 };
