@@ -9,6 +9,8 @@
 
 #include <fmt/format.h>
 #include <gsl/gsl_rng.h>
+#include <gsl/gsl_sort.h>
+#include <gsl/gsl_statistics_double.h>
 
 #include <array>
 #include <chrono>
@@ -163,6 +165,27 @@ struct Timing {
     std::uint64_t digest;  // FNV-1a of the final positions, velocities and spins (determinism check)
 };
 
+// Every run's time in run order, and the ratio of each tribo run to the LIGGGHTS run right
+// after it (the two saw nearly the same machine) with their median: on a shared machine the
+// spread says how far to trust the table's fastest-of-each ratio.
+std::string run_spread(const std::string& name, const std::vector<double>& tribo_s, const std::vector<double>& liggghts_s) {
+    auto join = [](const std::vector<double>& v, int digits) {
+        std::string out;
+        for (std::size_t k = 0; k < v.size(); ++k) out += (k ? " / " : "") + fmt::format("{:.{}f}", v[k], digits);
+        return out;
+    };
+    std::string line = fmt::format("{}: tribo runs {} s", name, join(tribo_s, 2));
+    if (!liggghts_s.empty() && liggghts_s.size() == tribo_s.size()) {
+        std::vector<double> ratio;
+        for (std::size_t k = 0; k < tribo_s.size(); ++k) ratio.push_back(liggghts_s[k] / tribo_s[k]);
+        std::vector<double> sorted = ratio;
+        gsl_sort(sorted.data(), 1, sorted.size());
+        line += fmt::format(", LIGGGHTS runs {} s; tribo / LIGGGHTS run by run {} (median {:.2f})", join(liggghts_s, 2),
+                            join(ratio, 2), gsl_stats_median_from_sorted_data(sorted.data(), 1, sorted.size()));
+    }
+    return line + "\n";
+}
+
 std::uint64_t state_digest(const Engine& e) {
     std::uint64_t h = 1469598103934665603ull;
     auto add = [&h](const Vec3& v) {
@@ -293,6 +316,7 @@ void add_bench_commands(CLI::App& app, const Context& ctx, std::function<void()>
             fs::path work;
             std::size_t stl_triangles = 0;
             std::vector<std::uint64_t> digests;
+            std::vector<std::string> spreads;
             if (!exe.empty()) {
                 work = fs::temp_directory_path() / fmt::format("tribo-bench-{}", static_cast<long>(::getpid()));
                 fs::create_directories(work);
@@ -318,9 +342,11 @@ void add_bench_commands(CLI::App& app, const Context& ctx, std::function<void()>
                 Timing tr{1e300, 0.0, 0.0, 0};
                 double lt = 1e300;
                 bool liggghts_failed = false;
+                std::vector<double> tribo_runs, liggghts_runs;  // [s], in run order
                 for (int r = 0; r < o->repeat; ++r) {
                     if (!o->quiet) std::cerr << fmt::format("  timing tribo: {} (run {} of {})\n", w.name, r + 1, o->repeat);
                     const Timing t1 = time_tribo(w, o->lanes);
+                    tribo_runs.push_back(t1.seconds);
                     if (t1.seconds < tr.seconds) tr = t1;
                     if (exe.empty() || liggghts_failed) continue;
                     if (!o->quiet) std::cerr << fmt::format("  timing LIGGGHTS: {} (run {} of {})\n", w.name, r + 1, o->repeat);
@@ -328,12 +354,14 @@ void add_bench_commands(CLI::App& app, const Context& ctx, std::function<void()>
                     const double l1 = run_liggghts(exe, work, charger ? "in.charger" : "in.bed", tail);
                     if (l1 > 0) {
                         lt = std::min(lt, l1);
+                        liggghts_runs.push_back(l1);
                     } else {
                         liggghts_failed = true;
                         std::cerr << "LIGGGHTS did not report a loop time; its output ended with:\n" << tail << "\n";
                     }
                 }
                 digests.push_back(tr.digest);
+                spreads.push_back(run_spread(w.name, tribo_runs, liggghts_failed ? std::vector<double>{} : liggghts_runs));
                 std::vector<std::string> row{w.name, std::to_string(w.positions.size()), std::to_string(w.steps),
                                              fixed(tr.seconds, 2), sci(tr.particle_steps_per_s, 3), sci(tr.contacts_per_s, 3)};
                 if (!exe.empty() && !liggghts_failed) {
@@ -351,6 +379,7 @@ void add_bench_commands(CLI::App& app, const Context& ctx, std::function<void()>
                                      "times: the fastest of {} alternating runs of each code\n",
                                      lanes, lanes == 8 ? "AVX-512" : lanes == 4 ? "AVX2" : "SSE2", o->repeat)
                       << t.str();
+            for (const std::string& line : spreads) std::cout << line;
             for (std::size_t k = 0; k < loads.size(); ++k)
                 std::cout << fmt::format("tribo final state digest ({}): {:016x}\n", loads[k].name, digests[k]);
             if (exe.empty() && (o->no_liggghts || o->steps > 0))
