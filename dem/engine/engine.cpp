@@ -9,6 +9,23 @@
 
 namespace tribo::engine {
 
+namespace {
+
+// What the bookkeeping needs of entry m of a pair or a wall block (both hold these results).
+template <class Block>
+ContactBooking booking_of(const Block& b, int m, double dt) {
+    return {b.overlap[m],
+            b.area[m],
+            b.area_increase[m],
+            b.approach_speed[m],
+            Vec3(b.vx[m], b.vy[m], b.vz[m]),
+            b.damping_power[m] * dt,
+            b.friction_work[m],
+            b.stiffness_work[m]};
+}
+
+}  // namespace
+
 using contact::PairParameters;
 
 Engine::Engine(std::vector<Species> species, std::vector<PairParameters> pair_table,
@@ -167,8 +184,7 @@ void Engine::begin_or_continue(ContactState& st, const ContactBooking& c, int i,
         st.touching = true;
         st.t_start = time_;
         st.impact_speed = c.approach_speed;
-        const std::ptrdiff_t e = c.relative_velocity_stride;
-        st.relative_speed = Vec3(c.relative_velocity[0], c.relative_velocity[e], c.relative_velocity[2 * e]).norm();
+        st.relative_speed = c.relative_velocity.norm();
         ++p_.contacts_now[i];
         si.max_impact_speed = std::max(si.max_impact_speed, c.approach_speed);
         if constexpr (Wall) {
@@ -253,10 +269,7 @@ void Engine::pair_contacts() {
             force[j] -= on_i;
             torque[i] += block.torque_i(m);
             torque[j] += block.torque_j(m);
-            const double v[3] = {block.vx[m], block.vy[m], block.vz[m]};
-            const ContactBooking c{block.overlap[m],       block.area[m],          block.area_increase[m],
-                                   block.approach_speed[m], v,                      1,
-                                   block.damping_power[m] * dt, block.friction_work[m], block.stiffness_work[m]};
+            const ContactBooking c = booking_of(block, m, dt);
             begin_or_continue<false>(state, c, i, j, work);
             if (observer_ && c.area_increase > 0.0) observer_->on_area_increase(i, j, -1, c.area_increase, block.normal(m));
             ++m;
@@ -277,10 +290,7 @@ void Engine::book_wall(const WallBooking& e, WorkTally& work) {
     p_.force[s] += block.force(m);
     p_.torque[s] += block.torque(m);
     if (!st.touching) wall_part_at_touch_[k] = e.part;
-    const double v[3] = {block.vx[m], block.vy[m], block.vz[m]};
-    const ContactBooking c{block.overlap[m],       block.area[m],          block.area_increase[m],
-                           block.approach_speed[m], v,                      1,
-                           block.damping_power[m] * settings_.dt_s, block.friction_work[m], block.stiffness_work[m]};
+    const ContactBooking c = booking_of(block, m, settings_.dt_s);
     begin_or_continue<true>(st, c, s, -1, work);
     if (observer_ && c.area_increase > 0.0) observer_->on_area_increase(s, -1, w, c.area_increase, block.normal(m));
 }

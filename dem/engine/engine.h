@@ -48,8 +48,7 @@ struct EnergyAccount {
 struct ContactBooking {
     double overlap, area, area_increase;             // [m], [m^2], [m^2]
     double approach_speed;                           // [m/s]
-    const double* relative_velocity;                 // x, y, z [m/s], read at first touch only
-    std::ptrdiff_t relative_velocity_stride;         // between its components (in doubles)
+    Vec3 relative_velocity;                          // of the contact points [m/s], used at first touch
     double damping_work, friction_work, stiffness_work;  // over this step [J]
 };
 
