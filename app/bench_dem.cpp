@@ -287,7 +287,7 @@ void add_bench_commands(CLI::App& app, const Context& ctx, std::function<void()>
                     "(the machine is shared: the best run is the one least disturbed)")
         ->check(CLI::Range(1, 20))
         ->capture_default_str();
-    dem->add_option("--lanes", o->lanes, "contacts per SIMD step: 0 the default (4 with AVX2, else 2), 2 SSE2, 4 AVX2, 8 AVX-512 (same results)")
+    dem->add_option("--lanes", o->lanes, "SIMD path of the contact kernels: 0 the default (4 lanes, in AVX-512VL's 32 registers where present, else AVX2's), 2 SSE2, 4 AVX2, 8 AVX-512 (same results)")
         ->check(CLI::IsMember({0, 2, 4, 8}))
         ->capture_default_str();
     dem->callback([o, &ctx, &action] {
@@ -374,10 +374,10 @@ void add_bench_commands(CLI::App& app, const Context& ctx, std::function<void()>
                 }
                 t.rows.push_back(row);
             }
-            const int lanes = engine::pair_block_lanes(o->lanes);
+            const engine::LanePath path = engine::lane_path(o->lanes);
             std::cout << fmt::format("DEM benchmark, one core, dt = 3.76e-6 s (Release build), {} contacts per SIMD step ({}); "
                                      "times: the fastest of {} alternating runs of each code\n",
-                                     lanes, lanes == 8 ? "AVX-512" : lanes == 4 ? "AVX2" : "SSE2", o->repeat)
+                                     engine::lane_count(path), engine::lane_path_name(path), o->repeat)
                       << t.str();
             for (const std::string& line : spreads) std::cout << line;
             for (std::size_t k = 0; k < loads.size(); ++k)

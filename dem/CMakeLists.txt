@@ -6,6 +6,7 @@ add_library(tribo_dem
   engine/walls.cpp
   engine/neighbour_list.cpp
   engine/engine.cpp
+  engine/lane_path.cpp
   engine/pair_batch.cpp
   engine/pair_scan.cpp
   engine/wall_batch.cpp

@@ -267,7 +267,9 @@ BOOST_AUTO_TEST_CASE(lanes_equal_one_contact_bit_for_bit) {
     no_tension.contact_end = ContactEnd::no_tension;
     for (const ContactOptions& options : {ContactOptions{}, slipping, no_tension})
         for (const DashpotVelocity mode : {DashpotVelocity::full_step_estimate, DashpotVelocity::half_step})
-            for (const int lanes : {2, 4, 8}) {
+            for (const LanePath path : all_lane_paths) {
+                if (!lane_path_supported(path)) continue;
+                BOOST_TEST_INFO_SCOPE("SIMD path " << lane_path_name(path));
                 std::vector<ContactHistory> h_block = history, h_one = history;
                 PairBlock b;
                 b.n = n;
@@ -278,7 +280,7 @@ BOOST_AUTO_TEST_CASE(lanes_equal_one_contact_bit_for_bit) {
                     b.history[c] = &h_block[c];
                 }
                 const double dt = 3.76e-6;
-                evaluate_pair_block(b, pair_block_lanes(lanes), motion.data(), radius.data(), options, dt, mode);
+                evaluate_pair_block(b, path, motion.data(), radius.data(), options, dt, mode);
                 int mismatches = 0, sliding = 0;
                 for (int c = 0; c < n; ++c) {
                     const ContactStepResult one = sphere_sphere_contact(body_kinematics(motion[2 * c], radius[2 * c]),
@@ -340,7 +342,9 @@ BOOST_AUTO_TEST_CASE(wall_lanes_equal_one_contact_bit_for_bit) {
     no_tension.contact_end = ContactEnd::no_tension;
     for (const ContactOptions& options : {ContactOptions{}, slipping, no_tension})
         for (const DashpotVelocity mode : {DashpotVelocity::full_step_estimate, DashpotVelocity::half_step})
-            for (const int lanes : {2, 4, 8}) {
+            for (const LanePath path : all_lane_paths) {
+                if (!lane_path_supported(path)) continue;
+                BOOST_TEST_INFO_SCOPE("SIMD path " << lane_path_name(path));
                 std::vector<ContactHistory> h_block = history, h_one = history;
                 WallBlock b;
                 b.n = n;
@@ -356,7 +360,7 @@ BOOST_AUTO_TEST_CASE(wall_lanes_equal_one_contact_bit_for_bit) {
                     b.history[c] = &h_block[c];
                 }
                 const double dt = 3.76e-6;
-                evaluate_wall_block(b, pair_block_lanes(lanes), motion.data(), radius.data(), options, dt, mode);
+                evaluate_wall_block(b, path, motion.data(), radius.data(), options, dt, mode);
                 int mismatches = 0, sliding = 0;
                 for (int c = 0; c < n; ++c) {
                     const ContactStepResult one = sphere_wall_contact(body_kinematics(motion[c], radius[c]), point[c],
@@ -434,7 +438,9 @@ BOOST_AUTO_TEST_CASE(tube_batch_equals_one_query_bit_for_bit) {
         centre[c] = Vec3(rho * std::cos(phi), rho * std::sin(phi), z);
     }
     centre[1] = Vec3(9.4e-3, 0.0, 0.05);  // on the wall: distance 0, the normal is -e
-    for (const int lanes : {2, 4, 8}) {
+    for (const LanePath path : all_lane_paths) {
+        if (!lane_path_supported(path)) continue;
+        BOOST_TEST_INFO_SCOPE("SIMD path " << lane_path_name(path));
         TubeBatch b;
         b.n = n;
         for (int c = 0; c < n; ++c) {
@@ -442,7 +448,7 @@ BOOST_AUTO_TEST_CASE(tube_batch_equals_one_query_bit_for_bit) {
             b.y[c] = centre[c].y();
             b.z[c] = centre[c].z();
         }
-        query_tube_batch(tube, b, pair_block_lanes(lanes));
+        query_tube_batch(tube, b, path);
         int mismatches = 0, rims = 0;
         for (int c = 0; c < n; ++c) {
             const WallQuery q = query_tube(tube, centre[c]);

@@ -237,8 +237,9 @@ BOOST_AUTO_TEST_CASE(same_seed_same_result_bit_for_bit) {
     BOOST_TEST(d.particles[0].t_exit != a.particles[0].t_exit);  // the seed matters
 }
 
-// The lane width (SSE2, AVX2, AVX-512; the AVX2 pair scan runs with 4 and 8, the scalar one with
-// 2) only changes how many contacts share a SIMD step: a whole charger run is the same bit for bit.
+// The SIMD path (lane_path.h: SSE2, AVX2, AVX2 in AVX-512VL's registers, AVX-512; the AVX2 pair
+// scan runs with four and eight lanes, the scalar one with two) only changes how many contacts
+// share a SIMD step and in which registers: a whole charger run is the same bit for bit.
 BOOST_AUTO_TEST_CASE(lane_width_does_not_change_a_run) {
     const cases::DemCase c = small_case(270.0, 30, 5);
     const auto lib = cases::MaterialLibrary::load(c.materials_path);
@@ -246,10 +247,10 @@ BOOST_AUTO_TEST_CASE(lane_width_does_not_change_a_run) {
     run::RunOptions o;
     o.seed = c.seed;
     std::vector<run::RunResult> runs;
-    for (const int lanes : {2, 4, 8}) {
+    for (const int lanes : {0, 2, 4, 8}) {
         EngineSettings s;
         s.dt_s = 2.3e-6;
-        s.lanes = lanes;  // 8 falls back to 4 (or 2) on a processor without AVX-512F (or AVX2)
+        s.lanes = lanes;  // each falls back to what the processor has (lane_path.h)
         runs.push_back(run::run_charger(c, m, s, nullptr, o));
     }
     for (std::size_t r = 1; r < runs.size(); ++r) {

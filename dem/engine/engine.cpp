@@ -45,7 +45,7 @@ Engine::Engine(std::vector<Species> species, std::vector<PairParameters> pair_ta
     if (settings_.skin_m <= 0.0) settings_.skin_m = 0.5 * r_min;
     if (settings_.wall_horizon_m <= 0.0) settings_.wall_horizon_m = max_radius_;
     nlist_ = NeighbourList(settings_.skin_m);
-    lanes_ = pair_block_lanes(settings_.lanes);
+    lane_path_ = lane_path(settings_.lanes);
     n_walls_ = walls_.count();
 }
 
@@ -239,7 +239,7 @@ void Engine::pair_contacts() {
     for (std::size_t k = 0; k < n_pairs;) {
         int nb = 0;
         block.n = 0;
-        k = scan_pairs(pairs, k, n_pairs, centre, booked, PairBlock::capacity, nb, lanes_);
+        k = scan_pairs(pairs, k, n_pairs, centre, booked, PairBlock::capacity, nb, lane_count(lane_path_));
         // The overlapping ones fill the block (contacts that end are rare: a predictable branch).
         for (int b = 0; b < nb; ++b) {
             if (booked[b] < 0) continue;
@@ -253,7 +253,7 @@ void Engine::pair_contacts() {
             contact_state[m] = &st;
             block.history[m] = &st.history;
         }
-        evaluate_pair_block(block, lanes_, motion, radius, settings_.contact, settings_.dt_s, settings_.dashpot_velocity);
+        evaluate_pair_block(block, lane_path_, motion, radius, settings_.contact, settings_.dt_s, settings_.dashpot_velocity);
         contact_evaluations_ += block.n;
         for (int b = 0, m = 0; b < nb; ++b) {
             if (booked[b] < 0) {
@@ -322,7 +322,7 @@ void Engine::book_wall(const WallBooking& e, WorkTally& work) {
             tubes.y[t] = x.y();
             tubes.z[t] = x.z();
         }
-        if (tubes.n > 0) query_tube_batch(*walls_.tube, tubes, lanes_);
+        if (tubes.n > 0) query_tube_batch(*walls_.tube, tubes, lane_path_);
         int nb = 0;
         block.n = 0;
         for (int e = 0; e < np; ++e) {
@@ -350,7 +350,7 @@ void Engine::book_wall(const WallBooking& e, WorkTally& work) {
                 booked[nb++] = {s, w, q.part, m};
             }
         }
-        evaluate_wall_block(block, lanes_, p_.motion.data(), p_.radius.data(), settings_.contact, settings_.dt_s,
+        evaluate_wall_block(block, lane_path_, p_.motion.data(), p_.radius.data(), settings_.contact, settings_.dt_s,
                             settings_.dashpot_velocity);
         for (int b = 0; b < nb; ++b) book_wall(booked[b], work);
         wall_queries_ += np;

@@ -28,9 +28,9 @@ struct EngineSettings {
     contact::DashpotVelocity dashpot_velocity = contact::DashpotVelocity::full_step_estimate;
     double skin_m = 0.0;          // neighbour-list skin; 0: half the smallest radius
     double wall_horizon_m = 0.0;  // walls farther than this are re-queried only after moving as far; 0: largest radius
-    // Contacts evaluated per SIMD step (pair_batch.h, wall_batch.h): 0 or 4 picks 4 where the
-    // processor has AVX2, else 2; 8 asks for AVX-512F, 2 for SSE2 (pair_block_lanes). The
-    // results are bit-identical either way.
+    // The SIMD path of the contact kernels (lane_path.h): 0 the default (four lanes, in
+    // AVX-512VL's 32 registers where the processor has them, else AVX2's; two without AVX2),
+    // 2 SSE2, 4 AVX2, 8 AVX-512F. The results are bit-identical on every path.
     int lanes = 0;
 };
 
@@ -129,7 +129,7 @@ private:
     double inflow_ = 0.0, outflow_ = 0.0;
     double worst_overlap_ratio_ = 0.0;
     long isolated_contacts_ = 0, shared_contacts_ = 0;
-    int lanes_ = 2;
+    LanePath lane_path_ = LanePath::sse2_2;
     PairBlock block_;        // scratch of pair_contacts()
     // Centre and radius of each slot, copied in the drift pass of step() so that the scan over
     // all pairs reads 32 bytes per sphere rather than its whole SphereMotion.

@@ -5,6 +5,7 @@
 // bit-identical to the one-contact path.
 #include "dem/contact/lanes.h"
 #include "dem/engine/contact_step.h"
+#include "dem/engine/lane_path.h"
 
 #include <cstddef>
 #include <cstring>
@@ -174,9 +175,11 @@ template <class T, int W, class Block>
     }
 }
 
-// Runs Kernel::run<T, W>(b, m, args...) over the block's contacts W at a time, with the lane
-// width chosen by the caller (2: SSE2, 4: AVX2, 8: AVX-512; pair_block_lanes checks the CPU).
-// Each width is compiled for its instruction set and everything is inlined into it (flatten).
+// Runs Kernel::run<T, W>(b, m, args...) over the block's contacts W at a time, on the path the
+// caller chose (lane_path.h checks the CPU). Each path is compiled for its instruction set and
+// everything is inlined into it (flatten). The AVX-512VL path is the AVX2 code given the 32
+// vector registers of that encoding (no fused multiply-adds: the lane files are compiled with
+// -ffp-contract=off, so the arithmetic is the same instruction for instruction).
 template <class Kernel, class Block, class... Args>
 [[gnu::flatten]] void evaluate_sse2(Block& b, const Args&... args) {
     for (int m = 0; m < b.n; m += 2) Kernel::template run<contact::Lanes2, 2>(b, m, args...);
@@ -187,17 +190,25 @@ __attribute__((target("avx2"), flatten)) void evaluate_avx2(Block& b, const Args
     for (int m = 0; m < b.n; m += 4) Kernel::template run<contact::Lanes4, 4>(b, m, args...);
 }
 template <class Kernel, class Block, class... Args>
+__attribute__((target("avx2,avx512f,avx512vl"), flatten)) void evaluate_avx512vl(Block& b, const Args&... args) {
+    for (int m = 0; m < b.n; m += 4) Kernel::template run<contact::Lanes4, 4>(b, m, args...);
+}
+template <class Kernel, class Block, class... Args>
 __attribute__((target("avx512f"), flatten)) void evaluate_avx512(Block& b, const Args&... args) {
     for (int m = 0; m < b.n; m += 8) Kernel::template run<contact::Lanes8, 8>(b, m, args...);
 }
 #endif
 
 template <class Kernel, class Block, class... Args>
-void evaluate_block(Block& b, int lanes, const Args&... args) {
+void evaluate_block(Block& b, LanePath path, const Args&... args) {
     if (b.n == 0) return;
 #if defined(__x86_64__) || defined(__i386__)
-    if (lanes == 8) return evaluate_avx512<Kernel>(b, args...);
-    if (lanes == 4) return evaluate_avx2<Kernel>(b, args...);
+    switch (path) {
+        case LanePath::avx512_8: return evaluate_avx512<Kernel>(b, args...);
+        case LanePath::avx512vl_4: return evaluate_avx512vl<Kernel>(b, args...);
+        case LanePath::avx2_4: return evaluate_avx2<Kernel>(b, args...);
+        case LanePath::sse2_2: break;
+    }
 #endif
     evaluate_sse2<Kernel>(b, args...);
 }

@@ -44,24 +44,11 @@ template <class T, int W>
     lane_block::store_common<T, W>(b, m, r, h);
 }
 
-#if defined(__x86_64__) || defined(__i386__)
-bool has_avx2() { return __builtin_cpu_supports("avx2"); }
-bool has_avx512() { return __builtin_cpu_supports("avx512f"); }
-#else
-bool has_avx2() { return false; }
-bool has_avx512() { return false; }
-#endif
-
 }  // namespace
 
-int pair_block_lanes(int requested) {
-    if (requested == 2 || !has_avx2()) return 2;
-    return requested == 8 && has_avx512() ? 8 : 4;
-}
-
-void evaluate_pair_block(PairBlock& b, int lanes, const SphereMotion* motion, const double* radius,
+void evaluate_pair_block(PairBlock& b, LanePath path, const SphereMotion* motion, const double* radius,
                          const contact::ContactOptions& options, double dt, contact::DashpotVelocity mode) {
-    lane_block::evaluate_block<Kernel>(b, lanes, motion, radius, options, dt, mode);
+    lane_block::evaluate_block<Kernel>(b, path, motion, radius, options, dt, mode);
 }
 
 }  // namespace tribo::engine

@@ -1,12 +1,13 @@
 #pragma once
-// Sphere-sphere contacts evaluated several at a time (lanes.h: one contact per SIMD lane; four
-// with AVX2 when the processor has it, else two with SSE2; eight with AVX-512 on request) with
+// Sphere-sphere contacts evaluated several at a time (lanes.h: one contact per SIMD lane; the
+// instruction sets and lane counts are in lane_path.h) with
 // the same kernels as one contact (contact_step.h), so every contact's result is bit-identical
 // to sphere_sphere_contact(). The
 // engine fills a block with overlapping pairs, evaluates it here, then books the contacts one by
 // one in pair order (forces, events, observers).
 #include "dem/contact/contact_law.h"
 #include "dem/contact/options.h"
+#include "dem/engine/lane_path.h"
 #include "dem/engine/verlet.h"
 
 namespace tribo::engine {
@@ -33,17 +34,9 @@ struct PairBlock {
     Vec3 normal(int m) const { return {nx[m], ny[m], nz[m]}; }
 };
 
-// Lanes to use for a requested count (EngineSettings::lanes): 2 when asked for, or when the
-// processor lacks AVX2; 8 when asked for and it has AVX-512F; else 4. Four is the default even
-// with AVX-512: on this project's Xeon (Skylake-SP), 512-bit arithmetic lowers the core's clock
-// for the whole step, and `tribo bench dem --lanes 4|8` measured four lanes 18% faster on the
-// charger and 11% on the dense bed (2026-12-16). Processors without that clock penalty may
-// prefer eight.
-int pair_block_lanes(int requested);
-
-// Evaluates the block's n contacts `lanes` (from pair_block_lanes) at a time: results and
-// histories as sphere_sphere_contact() gives them.
-void evaluate_pair_block(PairBlock& b, int lanes, const SphereMotion* motion, const double* radius,
+// Evaluates the block's n contacts on the given SIMD path (a supported one: lane_path.h):
+// results and histories as sphere_sphere_contact() gives them.
+void evaluate_pair_block(PairBlock& b, LanePath path, const SphereMotion* motion, const double* radius,
                          const contact::ContactOptions& options, double dt, contact::DashpotVelocity mode);
 
 }  // namespace tribo::engine

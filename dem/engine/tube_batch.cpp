@@ -57,8 +57,8 @@ struct Kernel {
 
 }  // namespace
 
-void query_tube_batch(const geometry::Tube& tube, TubeBatch& b, int lanes) {
-    lane_block::evaluate_block<Kernel>(b, lanes, tube);
+void query_tube_batch(const geometry::Tube& tube, TubeBatch& b, LanePath path) {
+    lane_block::evaluate_block<Kernel>(b, path, tube);
 }
 
 }  // namespace tribo::engine

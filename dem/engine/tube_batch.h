@@ -5,6 +5,7 @@
 // geometry::Tube::closest_point: the lanes compute the wall part with the same operations
 // (std::hypot through lane_hypot_common), and a lane outside it (a rim, the axis, hypot's rare
 // ranges) is answered by Tube::closest_point itself.
+#include "dem/engine/lane_path.h"
 #include "dem/geometry/tube.h"
 
 namespace tribo::engine {
@@ -21,7 +22,7 @@ struct TubeBatch {
     int part[capacity];
 };
 
-// Answers the batch's n queries `lanes` (2, 4 or 8, from pair_block_lanes) at a time.
-void query_tube_batch(const geometry::Tube& tube, TubeBatch& b, int lanes);
+// Answers the batch's n queries on the given SIMD path (a supported one: lane_path.h).
+void query_tube_batch(const geometry::Tube& tube, TubeBatch& b, LanePath path);
 
 }  // namespace tribo::engine

@@ -46,9 +46,9 @@ template <class T, int W>
 
 }  // namespace
 
-void evaluate_wall_block(WallBlock& b, int lanes, const SphereMotion* motion, const double* radius,
+void evaluate_wall_block(WallBlock& b, LanePath path, const SphereMotion* motion, const double* radius,
                          const contact::ContactOptions& options, double dt, contact::DashpotVelocity mode) {
-    lane_block::evaluate_block<Kernel>(b, lanes, motion, radius, options, dt, mode);
+    lane_block::evaluate_block<Kernel>(b, path, motion, radius, options, dt, mode);
 }
 
 }  // namespace tribo::engine

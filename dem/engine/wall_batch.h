@@ -1,11 +1,12 @@
 #pragma once
 // Sphere-wall contacts evaluated several at a time, as pair_batch.h does for sphere-sphere ones
-// (lanes.h: one contact per SIMD lane, as many lanes as pair_block_lanes gives), with the same
+// (lanes.h: one contact per SIMD lane, on the path of lane_path.h), with the same
 // kernels as one contact, so every result is bit-identical to sphere_wall_contact(). The engine
 // queries the walls (the tube a batch at a time, tube_batch.h), fills a block with the
 // overlapping ones, evaluates it here, then books them in its usual order.
 #include "dem/contact/contact_law.h"
 #include "dem/contact/options.h"
+#include "dem/engine/lane_path.h"
 #include "dem/engine/verlet.h"
 
 namespace tribo::engine {
@@ -32,9 +33,9 @@ struct WallBlock {
     Vec3 normal(int m) const { return {nx[m], ny[m], nz[m]}; }
 };
 
-// Evaluates the block's n contacts `lanes` (from pair_block_lanes) at a time: results and
-// histories as sphere_wall_contact() gives them.
-void evaluate_wall_block(WallBlock& b, int lanes, const SphereMotion* motion, const double* radius,
+// Evaluates the block's n contacts on the given SIMD path (a supported one: lane_path.h):
+// results and histories as sphere_wall_contact() gives them.
+void evaluate_wall_block(WallBlock& b, LanePath path, const SphereMotion* motion, const double* radius,
                          const contact::ContactOptions& options, double dt, contact::DashpotVelocity mode);
 
 }  // namespace tribo::engine
