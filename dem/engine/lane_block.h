@@ -178,8 +178,9 @@ template <class T, int W, class Block>
 // Runs Kernel::run<T, W>(b, m, args...) over the block's contacts W at a time, on the path the
 // caller chose (lane_path.h checks the CPU). Each path is compiled for its instruction set and
 // everything is inlined into it (flatten). The AVX-512VL path is the AVX2 code given the 32
-// vector registers of that encoding (no fused multiply-adds: the lane files are compiled with
-// -ffp-contract=off, so the arithmetic is the same instruction for instruction).
+// vector registers of that encoding; the lane files are compiled with -ffp-contract=off, so that
+// no multiply and add fuse there (AVX-512 has FMA) and each lane does the same IEEE operations
+// in the same order on every path.
 template <class Kernel, class Block, class... Args>
 [[gnu::flatten]] void evaluate_sse2(Block& b, const Args&... args) {
     for (int m = 0; m < b.n; m += 2) Kernel::template run<contact::Lanes2, 2>(b, m, args...);
