@@ -355,8 +355,8 @@ void Engine::book_wall(const WallBooking& e, WorkTally& work) {
         for (int b = 0; b < nb; ++b) book_wall(booked[b], work);
         wall_queries_ += np;
     };
-    for (int e = 0; e < n_due_walls_; e += WallBlock::capacity)
-        flush(due_walls_.data() + e, std::min(WallBlock::capacity, n_due_walls_ - e));
+    const int n_due = static_cast<int>(due_walls_.size());
+    for (int e = 0; e < n_due; e += WallBlock::capacity) flush(due_walls_.data() + e, std::min(WallBlock::capacity, n_due - e));
     work_ = work;
 }
 
@@ -371,8 +371,7 @@ void Engine::step() {
     const double rebuild_sq = nlist_.rebuild_distance_sq();
     bool moved_far = false;
     centres_.resize(p_.motion.size());
-    due_walls_.resize(p_.motion.size() * n_walls_);
-    int n_due = 0;
+    due_walls_.clear();  // keeps its capacity: no allocation after the first steps
     for (int s : p_.active_slots) {
         SphereMotion& m = p_.motion[s];
         drift_and_half_kick(m, dt);
@@ -384,10 +383,9 @@ void Engine::step() {
         for (int w = 0; w < n_walls_; ++w) {
             const ParticleStore::WallCheck& check = p_.wall_check[s * n_walls_ + w];
             if (check.clearance > 0.0 && (x - check.position).squaredNorm() < check.clearance * check.clearance) continue;
-            due_walls_[n_due++] = {s, w};
+            due_walls_.push_back({s, w});
         }
     }
-    n_due_walls_ = n_due;
     time_ += dt;
     // 2. Find contacts.
     if (rebuild_ || moved_far) {

@@ -140,7 +140,6 @@ private:
         int slot, wall;
     };
     std::vector<DueWall> due_walls_;
-    int n_due_walls_ = 0;
     WallBlock wall_block_;   // scratch of wall_contacts()
     TubeBatch tube_batch_;   // scratch of wall_contacts()
 };
