@@ -4,6 +4,7 @@
 
 #include "dem/contact/contact_law.h"
 #include "dem/contact/kinematics.h"
+#include "dem/engine/contact_samples.h"
 #include "dem/engine/contact_step.h"
 #include "dem/engine/pair_batch.h"
 #include "dem/engine/tube_batch.h"
@@ -231,37 +232,13 @@ bool same(const Vec3& a, const Vec3& b) { return same(a.x(), b.x()) && same(a.y(
 
 BOOST_AUTO_TEST_CASE(lanes_equal_one_contact_bit_for_bit) {
     using namespace tribo::engine;
-    std::mt19937_64 rng(11);
-    std::uniform_real_distribution<double> u(-1.0, 1.0);
     const double r = 1.59e-3;
     const PairParameters pp[2] = {particle_pair(ptfe, r, ptfe, r, 0.3, 0.5), particle_pair(ptfe, r, alu, 0.8 * r, 0.1, 0.9)};
     constexpr int n = 61;  // not a multiple of the lane width: the last lanes repeat a contact
-    std::vector<SphereMotion> motion(2 * n);
-    std::vector<double> radius(2 * n);
-    std::vector<ContactHistory> history(n);
-    auto vec = [&](double scale) -> Vec3 {
-        const double x = u(rng), y = u(rng), z = u(rng);  // in this order
-        return Vec3(x, y, z) * scale;
-    };
-    for (int c = 0; c < n; ++c) {
-        SphereMotion& a = motion[2 * c];
-        SphereMotion& b = motion[2 * c + 1];
-        radius[2 * c] = r;
-        radius[2 * c + 1] = c % 2 ? 0.8 * r : r;
-        a.position = vec(1e-2);
-        const double gap = radius[2 * c] + radius[2 * c + 1] - (c % 5 == 0 ? 1e-9 : 2e-5 * (1.0 + u(rng)));
-        const Vec3 direction = vec(1.0).normalized();
-        b.position = a.position - gap * direction;
-        for (SphereMotion* m : {&a, &b}) {
-            m->velocity = vec(0.1);
-            m->angular_velocity = vec(50.0);
-            m->acceleration = vec(10.0);
-            m->angular_acceleration = vec(1e4);
-        }
-        // Fresh contacts, sticking springs and springs beyond the Coulomb limit (sliding).
-        if (c % 3 == 1) history[c] = {vec(1e-3), 1e-5 * (1.0 + u(rng)), 1e-6};
-        if (c % 3 == 2) history[c] = {vec(1.0), 1e-5 * (1.0 + u(rng)), 1e-6};
-    }
+    const PairSamples samples = pair_samples(n, r, 11);
+    const std::vector<SphereMotion>& motion = samples.motion;
+    const std::vector<double>& radius = samples.radius;
+    const std::vector<ContactHistory>& history = samples.history;
     ContactOptions slipping, no_tension;
     slipping.shear_dashpot = ShearDashpot::while_slipping;
     no_tension.contact_end = ContactEnd::no_tension;
@@ -310,33 +287,15 @@ BOOST_AUTO_TEST_CASE(lanes_equal_one_contact_bit_for_bit) {
 // The same for sphere-wall contacts (engine/wall_batch.h) against sphere_wall_contact().
 BOOST_AUTO_TEST_CASE(wall_lanes_equal_one_contact_bit_for_bit) {
     using namespace tribo::engine;
-    std::mt19937_64 rng(12);
-    std::uniform_real_distribution<double> u(-1.0, 1.0);
     const double r = 1.59e-3;
     const PairParameters pw[2] = {particle_wall(ptfe, r, alu, 0.3, 0.5), particle_wall(ptfe, 0.8 * r, alu, 0.1, 0.9)};
     constexpr int n = 61;  // not a multiple of the lane width
-    std::vector<SphereMotion> motion(n);
-    std::vector<double> radius(n);
-    std::vector<ContactHistory> history(n);
-    std::vector<Vec3> point(n), normal(n);
-    auto vec = [&](double scale) -> Vec3 {
-        const double x = u(rng), y = u(rng), z = u(rng);  // in this order
-        return Vec3(x, y, z) * scale;
-    };
-    for (int c = 0; c < n; ++c) {
-        SphereMotion& a = motion[c];
-        radius[c] = c % 2 ? 0.8 * r : r;
-        a.position = vec(1e-2);
-        normal[c] = vec(1.0).normalized();
-        const double gap = radius[c] - (c % 5 == 0 ? 1e-9 : 2e-5 * (1.0 + u(rng)));
-        point[c] = a.position - gap * normal[c];
-        a.velocity = vec(0.1);
-        a.angular_velocity = vec(50.0);
-        a.acceleration = vec(10.0);
-        a.angular_acceleration = vec(1e4);
-        if (c % 3 == 1) history[c] = {vec(1e-3), 1e-5 * (1.0 + u(rng)), 1e-6};
-        if (c % 3 == 2) history[c] = {vec(1.0), 1e-5 * (1.0 + u(rng)), 1e-6};
-    }
+    const WallSamples samples = wall_samples(n, r, 12);
+    const std::vector<SphereMotion>& motion = samples.motion;
+    const std::vector<double>& radius = samples.radius;
+    const std::vector<ContactHistory>& history = samples.history;
+    const std::vector<Vec3>& point = samples.point;
+    const std::vector<Vec3>& normal = samples.normal;
     ContactOptions slipping, no_tension;
     slipping.shear_dashpot = ShearDashpot::while_slipping;
     no_tension.contact_end = ContactEnd::no_tension;
