@@ -15,6 +15,7 @@ add_library(tribo_app STATIC
   sweep.cpp
   cli_sweep.cpp
   bench_dem.cpp
+  bench_kernels.cpp
   bench_reduced.cpp
   calibrate_tables.cpp
   cli_calibrate.cpp

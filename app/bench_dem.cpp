@@ -1,5 +1,6 @@
 #include "app/bench_dem.h"
 
+#include "app/bench_kernels.h"
 #include "app/bench_reduced.h"
 
 #include "app/output.h"
@@ -273,6 +274,7 @@ void add_bench_commands(CLI::App& app, const Context& ctx, std::function<void()>
     CLI::App* bench = app.add_subcommand("bench", "benchmarks that print figures (never timing asserts)");
     bench->require_subcommand(1);
     add_bench_reduced_command(bench, ctx, action);
+    add_bench_kernels_command(bench, ctx, action);
     CLI::App* dem = bench->add_subcommand("dem", "DEM workloads: particle-steps/s and contacts/s, beside LIGGGHTS if installed");
     dem->add_option("--workload", o->workload, "charger, bed or all")->capture_default_str();
     dem->add_flag("--no-liggghts", o->no_liggghts, "do not run LIGGGHTS even if it is installed");

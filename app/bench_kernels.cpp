@@ -1,0 +1,167 @@
+#include "app/bench_kernels.h"
+
+#include "app/output.h"
+#include "dem/contact/effective.h"
+#include "dem/engine/contact_samples.h"
+#include "dem/engine/lane_path.h"
+#include "dem/engine/pair_batch.h"
+#include "dem/engine/wall_batch.h"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cstdint>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace tribo::app {
+
+namespace {
+
+using engine::LanePath;
+
+// The bench's contacts: the workloads' PTFE spheres (r = 1.59 mm) on PTFE and on aluminium,
+// mu = 0.3, e = 0.5, dt = 3.76e-6 s (bench_dem.h), at the sample configurations of
+// contact_samples.h (fresh, sticking and sliding springs).
+const contact::Material kernel_ptfe{"PTFE", 0.5e9, 0.46, 2200.0};
+const contact::Material kernel_alu{"Aluminium", 69e9, 0.33, 2700.0};
+constexpr double kernel_r = 1.59e-3, kernel_dt = 3.76e-6;
+constexpr int block_contacts = engine::PairBlock::capacity;  // one full block
+static_assert(engine::WallBlock::capacity == block_contacts);
+
+// FNV-1a over the bytes of the results, to show that every path gives the same ones.
+struct Digest {
+    std::uint64_t h = 1469598103934665603ull;
+    void add(const void* p, std::size_t n) {
+        const unsigned char* b = static_cast<const unsigned char*>(p);
+        for (std::size_t k = 0; k < n; ++k) h = (h ^ b[k]) * 1099511628211ull;
+    }
+};
+
+// One kernel on one path.
+struct KernelTiming {
+    double best_ns_per_contact = 1e300;
+    std::uint64_t digest = 0;
+};
+
+// ns per contact of `repeats` evaluations of the block (evaluate(path) runs it once).
+template <class Evaluate>
+double time_block(Evaluate& evaluate, LanePath path, long repeats) {
+    const auto t0 = std::chrono::steady_clock::now();
+    for (long k = 0; k < repeats; ++k) evaluate(path);
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return s / repeats / block_contacts * 1e9;
+}
+
+}  // namespace
+
+void add_bench_kernels_command(CLI::App* bench, const Context&, std::function<void()>& action) {
+    struct Options {
+        int rounds = 21;
+        long repeats = 10000;
+    };
+    auto o = std::make_shared<Options>();
+    CLI::App* cmd = bench->add_subcommand(
+        "kernels", "the contact kernels alone on every SIMD path, data in L1 cache: ns per contact");
+    cmd->add_option("--rounds", o->rounds, "alternating rounds over the paths; the fastest of each is reported")
+        ->check(CLI::Range(1, 100))
+        ->capture_default_str();
+    cmd->add_option("--repeats", o->repeats, "evaluations of the block per round and path")
+        ->check(CLI::Range(1L, 100000000L))
+        ->capture_default_str();
+    cmd->callback([o, &action] {
+        action = [o] {
+            const contact::PairParameters pp = contact::particle_pair(kernel_ptfe, kernel_r, kernel_ptfe, kernel_r, 0.3, 0.5);
+            const contact::PairParameters pw = contact::particle_wall(kernel_ptfe, kernel_r, kernel_alu, 0.3, 0.5);
+            // Seeds of the sample configurations (contact_samples.h), fixed: the same contacts every run.
+            engine::PairSamples pairs = engine::pair_samples(block_contacts, kernel_r, 1);
+            engine::WallSamples walls = engine::wall_samples(block_contacts, kernel_r, 2);
+            auto pair_block = std::make_unique<engine::PairBlock>();
+            auto wall_block = std::make_unique<engine::WallBlock>();
+            std::vector<contact::ContactHistory> pair_history = pairs.history, wall_history = walls.history;
+            engine::PairBlock& pb = *pair_block;
+            engine::WallBlock& wb = *wall_block;
+            pb.n = wb.n = block_contacts;
+            for (int c = 0; c < block_contacts; ++c) {
+                pb.i[c] = 2 * c;
+                pb.j[c] = 2 * c + 1;
+                pb.params[c] = &pp;
+                pb.history[c] = &pair_history[c];
+                wb.slot[c] = c;
+                wb.px[c] = walls.point[c].x();
+                wb.py[c] = walls.point[c].y();
+                wb.pz[c] = walls.point[c].z();
+                wb.nx[c] = walls.normal[c].x();
+                wb.ny[c] = walls.normal[c].y();
+                wb.nz[c] = walls.normal[c].z();
+                wb.params[c] = &pw;
+                wb.history[c] = &wall_history[c];
+            }
+            const contact::ContactOptions options;
+            const contact::DashpotVelocity mode = contact::DashpotVelocity::full_step_estimate;
+            auto evaluate_pairs = [&](LanePath path) {
+                engine::evaluate_pair_block(pb, path, pairs.motion.data(), pairs.radius.data(), options, kernel_dt, mode);
+            };
+            auto evaluate_walls = [&](LanePath path) {
+                engine::evaluate_wall_block(wb, path, walls.motion.data(), walls.radius.data(), options, kernel_dt, mode);
+            };
+            std::vector<LanePath> paths;
+            for (LanePath p : engine::all_lane_paths)
+                if (engine::lane_path_supported(p)) paths.push_back(p);
+            std::vector<KernelTiming> pair_t(paths.size()), wall_t(paths.size());
+            // The results of one evaluation from the samples' histories, on each path.
+            for (std::size_t q = 0; q < paths.size(); ++q) {
+                pair_history = pairs.history;
+                wall_history = walls.history;
+                evaluate_pairs(paths[q]);
+                evaluate_walls(paths[q]);
+                Digest dp, dw;
+                dp.add(pb.fx, sizeof pb.fx);
+                dp.add(pb.fy, sizeof pb.fy);
+                dp.add(pb.fz, sizeof pb.fz);
+                dp.add(pb.area_increase, sizeof pb.area_increase);
+                dp.add(pair_history.data(), pair_history.size() * sizeof(contact::ContactHistory));
+                dw.add(wb.fx, sizeof wb.fx);
+                dw.add(wb.fy, sizeof wb.fy);
+                dw.add(wb.fz, sizeof wb.fz);
+                dw.add(wb.area_increase, sizeof wb.area_increase);
+                dw.add(wall_history.data(), wall_history.size() * sizeof(contact::ContactHistory));
+                pair_t[q].digest = dp.h;
+                wall_t[q].digest = dw.h;
+            }
+            // Timing: the histories evolve from one evaluation to the next (the springs slide to
+            // their Coulomb limit), which changes no branch: the kernels select in lanes.
+            for (int r = 0; r < o->rounds; ++r)
+                for (std::size_t q = 0; q < paths.size(); ++q) {
+                    pair_t[q].best_ns_per_contact = std::min(pair_t[q].best_ns_per_contact, time_block(evaluate_pairs, paths[q], o->repeats));
+                    wall_t[q].best_ns_per_contact = std::min(wall_t[q].best_ns_per_contact, time_block(evaluate_walls, paths[q], o->repeats));
+                }
+            const LanePath chosen = engine::lane_path(0);
+            std::size_t def = 0;
+            for (std::size_t q = 0; q < paths.size(); ++q)
+                if (paths[q] == chosen) def = q;
+            TextTable t;
+            t.header = {"SIMD path", "lanes", "pair [ns/contact]", "pair vs default", "wall [ns/contact]", "wall vs default",
+                        "same results"};
+            for (std::size_t q = 0; q < paths.size(); ++q) {
+                const bool same = pair_t[q].digest == pair_t[def].digest && wall_t[q].digest == wall_t[def].digest;
+                t.rows.push_back({std::string(engine::lane_path_name(paths[q])) + (q == def ? " (default)" : ""),
+                                  std::to_string(engine::lane_count(paths[q])), fixed(pair_t[q].best_ns_per_contact, 1),
+                                  fixed(pair_t[q].best_ns_per_contact / pair_t[def].best_ns_per_contact, 2),
+                                  fixed(wall_t[q].best_ns_per_contact, 1),
+                                  fixed(wall_t[q].best_ns_per_contact / wall_t[def].best_ns_per_contact, 2), same ? "yes" : "NO"});
+            }
+            std::cout << fmt::format("Contact kernels alone, one core (Release build): one block of {} contacts (pair: PTFE "
+                                     "on PTFE; wall: PTFE on aluminium; r = 1.59 mm, dt = 3.76e-6 s) evaluated {} times per "
+                                     "round, data in L1 cache; the fastest of {} alternating rounds\n",
+                                     block_contacts, o->repeats, o->rounds)
+                      << t.str()
+                      << "A DEM step costs more per contact than this (the bodies come from memory, and the scan, the "
+                         "booking and the integration add to it): see `tribo bench dem`.\n";
+        };
+    });
+}
+
+}  // namespace tribo::app
