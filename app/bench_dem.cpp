@@ -1,6 +1,7 @@
 #include "app/bench_dem.h"
 
 #include "app/bench_kernels.h"
+#include "app/bench_materials.h"
 #include "app/bench_reduced.h"
 
 #include "app/output.h"
@@ -34,9 +35,9 @@ using engine::Vec3;
 namespace {
 
 // The benchmark's own materials (the numbers), independent of cases/.
-const contact::Material bench_ptfe{"PTFE", 0.5e9, 0.46, 2200.0};
-const contact::Material bench_alu{"Aluminium", 69e9, 0.33, 2700.0};
-constexpr double r_p = 1.59e-3, dt = 3.76e-6, mu = 0.3, e_rest = 0.5;
+const contact::Material& bench_ptfe = bench::ptfe;
+const contact::Material& bench_alu = bench::aluminium;
+constexpr double r_p = bench::radius_m, dt = bench::dt_s, mu = bench::friction, e_rest = bench::restitution;
 
 struct Workload {
     std::string name;

@@ -1,5 +1,6 @@
 #include "app/bench_kernels.h"
 
+#include "app/bench_materials.h"
 #include "app/output.h"
 #include "dem/contact/effective.h"
 #include "dem/engine/contact_samples.h"
@@ -22,12 +23,9 @@ namespace {
 
 using engine::LanePath;
 
-// The bench's contacts: the workloads' PTFE spheres (r = 1.59 mm) on PTFE and on aluminium,
-// mu = 0.3, e = 0.5, dt = 3.76e-6 s (bench_dem.h), at the sample configurations of
-// contact_samples.h (fresh, sticking and sliding springs).
-const contact::Material kernel_ptfe{"PTFE", 0.5e9, 0.46, 2200.0};
-const contact::Material kernel_alu{"Aluminium", 69e9, 0.33, 2700.0};
-constexpr double kernel_r = 1.59e-3, kernel_dt = 3.76e-6;
+// The bench's contacts: the workloads' spheres and settings (bench_materials.h) at the sample
+// configurations of contact_samples.h (fresh, sticking and sliding springs).
+constexpr double kernel_r = bench::radius_m, kernel_dt = bench::dt_s;
 constexpr int block_contacts = engine::PairBlock::capacity;  // one full block
 static_assert(engine::WallBlock::capacity == block_contacts);
 
@@ -73,8 +71,10 @@ void add_bench_kernels_command(CLI::App* bench, const Context&, std::function<vo
         ->capture_default_str();
     cmd->callback([o, &action] {
         action = [o] {
-            const contact::PairParameters pp = contact::particle_pair(kernel_ptfe, kernel_r, kernel_ptfe, kernel_r, 0.3, 0.5);
-            const contact::PairParameters pw = contact::particle_wall(kernel_ptfe, kernel_r, kernel_alu, 0.3, 0.5);
+            const contact::PairParameters pp = contact::particle_pair(bench::ptfe, kernel_r, bench::ptfe, kernel_r,
+                                                                      bench::friction, bench::restitution);
+            const contact::PairParameters pw =
+                contact::particle_wall(bench::ptfe, kernel_r, bench::aluminium, bench::friction, bench::restitution);
             // Seeds of the sample configurations (contact_samples.h), fixed: the same contacts every run.
             engine::PairSamples pairs = engine::pair_samples(block_contacts, kernel_r, 1);
             engine::WallSamples walls = engine::wall_samples(block_contacts, kernel_r, 2);
