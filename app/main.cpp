@@ -45,7 +45,8 @@ int main(int argc, char** argv) {
         app.parse(argc, argv);
         if (action) action();
     } catch (const CLI::ParseError& e) {
-        return app.exit(e);
+        // CLI11 prints the message (or the help, exit 0); a bad option is bad input: 2, as below.
+        return app.exit(e) == 0 ? 0 : 2;
     } catch (const tribo::InputError& e) {
         std::cerr << "tribo: error: " << e.what() << "\n";
         return 2;
