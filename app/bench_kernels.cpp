@@ -75,9 +75,10 @@ void add_bench_kernels_command(CLI::App* bench, const Context&, std::function<vo
                                                                       bench::friction, bench::restitution);
             const contact::PairParameters pw =
                 contact::particle_wall(bench::ptfe, kernel_r, bench::aluminium, bench::friction, bench::restitution);
-            // Seeds of the sample configurations (contact_samples.h), fixed: the same contacts every run.
-            engine::PairSamples pairs = engine::pair_samples(block_contacts, kernel_r, 1);
-            engine::WallSamples walls = engine::wall_samples(block_contacts, kernel_r, 2);
+            // One species, as in the DEM workloads (every lane has the same parameters); fixed
+            // seeds of the sample configurations (contact_samples.h): the same contacts every run.
+            engine::PairSamples pairs = engine::pair_samples(block_contacts, kernel_r, kernel_r, 1);
+            engine::WallSamples walls = engine::wall_samples(block_contacts, kernel_r, kernel_r, 2);
             auto pair_block = std::make_unique<engine::PairBlock>();
             auto wall_block = std::make_unique<engine::WallBlock>();
             std::vector<contact::ContactHistory> pair_history = pairs.history, wall_history = walls.history;
@@ -135,8 +136,10 @@ void add_bench_kernels_command(CLI::App* bench, const Context&, std::function<vo
             // their Coulomb limit), which changes no branch: the kernels select in lanes.
             for (int r = 0; r < o->rounds; ++r)
                 for (std::size_t q = 0; q < paths.size(); ++q) {
-                    pair_t[q].best_ns_per_contact = std::min(pair_t[q].best_ns_per_contact, time_block(evaluate_pairs, paths[q], o->repeats));
-                    wall_t[q].best_ns_per_contact = std::min(wall_t[q].best_ns_per_contact, time_block(evaluate_walls, paths[q], o->repeats));
+                    const double tp = time_block(evaluate_pairs, paths[q], o->repeats);
+                    const double tw = time_block(evaluate_walls, paths[q], o->repeats);
+                    pair_t[q].best_ns_per_contact = std::min(pair_t[q].best_ns_per_contact, tp);
+                    wall_t[q].best_ns_per_contact = std::min(wall_t[q].best_ns_per_contact, tw);
                 }
             const LanePath chosen = engine::lane_path(0);
             std::size_t def = 0;
@@ -151,7 +154,8 @@ void add_bench_kernels_command(CLI::App* bench, const Context&, std::function<vo
                                   std::to_string(engine::lane_count(paths[q])), fixed(pair_t[q].best_ns_per_contact, 1),
                                   fixed(pair_t[q].best_ns_per_contact / pair_t[def].best_ns_per_contact, 2),
                                   fixed(wall_t[q].best_ns_per_contact, 1),
-                                  fixed(wall_t[q].best_ns_per_contact / wall_t[def].best_ns_per_contact, 2), same ? "yes" : "NO"});
+                                  fixed(wall_t[q].best_ns_per_contact / wall_t[def].best_ns_per_contact, 2),
+                                  same ? "yes" : "NO"});
             }
             std::cout << fmt::format("Contact kernels alone, one core (Release build): one block of {} contacts (pair: PTFE "
                                      "on PTFE; wall: PTFE on aluminium; r = 1.59 mm, dt = 3.76e-6 s) evaluated {} times per "

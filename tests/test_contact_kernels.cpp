@@ -235,7 +235,7 @@ BOOST_AUTO_TEST_CASE(lanes_equal_one_contact_bit_for_bit) {
     const double r = 1.59e-3;
     const PairParameters pp[2] = {particle_pair(ptfe, r, ptfe, r, 0.3, 0.5), particle_pair(ptfe, r, alu, 0.8 * r, 0.1, 0.9)};
     constexpr int n = 61;  // not a multiple of the lane width: the last lanes repeat a contact
-    const PairSamples samples = pair_samples(n, r, 11);
+    const PairSamples samples = pair_samples(n, r, 0.8 * r, 11);
     const std::vector<SphereMotion>& motion = samples.motion;
     const std::vector<double>& radius = samples.radius;
     const std::vector<ContactHistory>& history = samples.history;
@@ -290,7 +290,7 @@ BOOST_AUTO_TEST_CASE(wall_lanes_equal_one_contact_bit_for_bit) {
     const double r = 1.59e-3;
     const PairParameters pw[2] = {particle_wall(ptfe, r, alu, 0.3, 0.5), particle_wall(ptfe, 0.8 * r, alu, 0.1, 0.9)};
     constexpr int n = 61;  // not a multiple of the lane width
-    const WallSamples samples = wall_samples(n, r, 12);
+    const WallSamples samples = wall_samples(n, r, 0.8 * r, 12);
     const std::vector<SphereMotion>& motion = samples.motion;
     const std::vector<double>& radius = samples.radius;
     const std::vector<ContactHistory>& history = samples.history;

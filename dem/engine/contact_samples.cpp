@@ -33,14 +33,14 @@ struct Draw {
 
 }  // namespace
 
-PairSamples pair_samples(int n, double r, std::uint64_t seed) {
+PairSamples pair_samples(int n, double r, double r_odd, std::uint64_t seed) {
     Draw draw(seed);
     PairSamples s{std::vector<SphereMotion>(2 * n), std::vector<double>(2 * n), std::vector<contact::ContactHistory>(n)};
     for (int c = 0; c < n; ++c) {
         SphereMotion& a = s.motion[2 * c];
         SphereMotion& b = s.motion[2 * c + 1];
         s.radius[2 * c] = r;
-        s.radius[2 * c + 1] = c % 2 ? 0.8 * r : r;
+        s.radius[2 * c + 1] = c % 2 ? r_odd : r;
         a.position = draw.vec(1e-2);
         const double gap = s.radius[2 * c] + s.radius[2 * c + 1] - draw.overlap(c);
         const Vec3 direction = draw.vec(1.0).normalized();
@@ -52,13 +52,13 @@ PairSamples pair_samples(int n, double r, std::uint64_t seed) {
     return s;
 }
 
-WallSamples wall_samples(int n, double r, std::uint64_t seed) {
+WallSamples wall_samples(int n, double r, double r_odd, std::uint64_t seed) {
     Draw draw(seed);
     WallSamples s{std::vector<SphereMotion>(n), std::vector<double>(n), std::vector<contact::ContactHistory>(n),
                   std::vector<Vec3>(n), std::vector<Vec3>(n)};
     for (int c = 0; c < n; ++c) {
         SphereMotion& a = s.motion[c];
-        s.radius[c] = c % 2 ? 0.8 * r : r;
+        s.radius[c] = c % 2 ? r_odd : r;
         a.position = draw.vec(1e-2);
         s.normal[c] = draw.vec(1.0).normalized();
         const double gap = s.radius[c] - draw.overlap(c);

@@ -4,7 +4,7 @@
 // from 1 nm to 40 um along random directions, velocities up to 0.1 m/s, spins up to 50 rad/s,
 // accelerations up to 10 m/s^2 and 1e4 rad/s^2, and one contact in three each with a fresh
 // history, a sticking spring (1 mN) and one beyond the Coulomb limit (1 N). Odd contacts have
-// the second radius, so that both pair parameter sets of a caller can be used.
+// the second radius, so that a caller can use two pair parameter sets (or one, with equal radii).
 #include "dem/contact/contact_law.h"
 #include "dem/engine/verlet.h"
 
@@ -28,8 +28,9 @@ struct WallSamples {
     std::vector<Vec3> point, normal;
 };
 
-// n contacts; sphere i of a pair has radius r, j (and a wall contact's sphere) r or 0.8 r.
-PairSamples pair_samples(int n, double r, std::uint64_t seed);
-WallSamples wall_samples(int n, double r, std::uint64_t seed);
+// n contacts. Pair c: sphere i of radius r, sphere j of radius r (even c) or r_odd (odd c);
+// wall contact c: a sphere of radius r (even c) or r_odd (odd c) [m].
+PairSamples pair_samples(int n, double r, double r_odd, std::uint64_t seed);
+WallSamples wall_samples(int n, double r, double r_odd, std::uint64_t seed);
 
 }  // namespace tribo::engine
