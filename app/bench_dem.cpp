@@ -2,6 +2,7 @@
 
 #include "app/bench_kernels.h"
 #include "app/bench_materials.h"
+#include "app/byte_digest.h"
 #include "app/bench_reduced.h"
 
 #include "app/output.h"
@@ -34,7 +35,7 @@ using engine::Vec3;
 
 namespace {
 
-// The benchmark's own materials (the numbers), independent of cases/.
+// Short names for the benchmarks' materials and settings (bench_materials.h).
 const contact::Material& bench_ptfe = bench::ptfe;
 const contact::Material& bench_alu = bench::aluminium;
 constexpr double r_p = bench::radius_m, dt = bench::dt_s, mu = bench::friction, e_rest = bench::restitution;
@@ -189,17 +190,14 @@ std::string run_spread(const std::string& name, const std::vector<double>& tribo
 }
 
 std::uint64_t state_digest(const Engine& e) {
-    std::uint64_t h = 1469598103934665603ull;
-    auto add = [&h](const Vec3& v) {
-        const auto* b = reinterpret_cast<const unsigned char*>(v.data());
-        for (std::size_t k = 0; k < 3 * sizeof(double); ++k) h = (h ^ b[k]) * 1099511628211ull;
-    };
+    ByteDigest d;
+    auto add = [&d](const Vec3& v) { d.add(v.data(), 3 * sizeof(double)); };
     for (int s : e.particles().active_slots) {
         add(e.particles().motion[s].position);
         add(e.particles().motion[s].velocity);
         add(e.particles().motion[s].angular_velocity);
     }
-    return h;
+    return d.h;
 }
 
 Timing time_tribo(const Workload& w, int lanes) {

@@ -1,6 +1,7 @@
 #include "app/bench_kernels.h"
 
 #include "app/bench_materials.h"
+#include "app/byte_digest.h"
 #include "app/output.h"
 #include "dem/contact/effective.h"
 #include "dem/engine/contact_samples.h"
@@ -29,14 +30,18 @@ constexpr double kernel_r = bench::radius_m, kernel_dt = bench::dt_s;
 constexpr int block_contacts = engine::PairBlock::capacity;  // one full block
 static_assert(engine::WallBlock::capacity == block_contacts);
 
-// FNV-1a over the bytes of the results, to show that every path gives the same ones.
-struct Digest {
-    std::uint64_t h = 1469598103934665603ull;
-    void add(const void* p, std::size_t n) {
-        const unsigned char* b = static_cast<const unsigned char*>(p);
-        for (std::size_t k = 0; k < n; ++k) h = (h ^ b[k]) * 1099511628211ull;
-    }
-};
+// The results of a pair or a wall block (forces, area increases) and its histories, as a digest
+// (every path must give the same one).
+template <class Block>
+std::uint64_t results_digest(const Block& b, const std::vector<contact::ContactHistory>& history) {
+    ByteDigest d;
+    d.add(b.fx, sizeof b.fx);
+    d.add(b.fy, sizeof b.fy);
+    d.add(b.fz, sizeof b.fz);
+    d.add(b.area_increase, sizeof b.area_increase);
+    d.add(history.data(), history.size() * sizeof(contact::ContactHistory));
+    return d.h;
+}
 
 // One kernel on one path.
 struct KernelTiming {
@@ -118,19 +123,8 @@ void add_bench_kernels_command(CLI::App* bench, const Context&, std::function<vo
                 wall_history = walls.history;
                 evaluate_pairs(paths[q]);
                 evaluate_walls(paths[q]);
-                Digest dp, dw;
-                dp.add(pb.fx, sizeof pb.fx);
-                dp.add(pb.fy, sizeof pb.fy);
-                dp.add(pb.fz, sizeof pb.fz);
-                dp.add(pb.area_increase, sizeof pb.area_increase);
-                dp.add(pair_history.data(), pair_history.size() * sizeof(contact::ContactHistory));
-                dw.add(wb.fx, sizeof wb.fx);
-                dw.add(wb.fy, sizeof wb.fy);
-                dw.add(wb.fz, sizeof wb.fz);
-                dw.add(wb.area_increase, sizeof wb.area_increase);
-                dw.add(wall_history.data(), wall_history.size() * sizeof(contact::ContactHistory));
-                pair_t[q].digest = dp.h;
-                wall_t[q].digest = dw.h;
+                pair_t[q].digest = results_digest(pb, pair_history);
+                wall_t[q].digest = results_digest(wb, wall_history);
             }
             // Timing: the histories evolve from one evaluation to the next (the springs slide to
             // their Coulomb limit), which changes no branch: the kernels select in lanes.

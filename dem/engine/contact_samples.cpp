@@ -10,7 +10,6 @@ struct Draw {
     std::mt19937_64 rng;
     std::uniform_real_distribution<double> u{-1.0, 1.0};
     explicit Draw(std::uint64_t seed) : rng(seed) {}
-    double operator()() { return u(rng); }
     Vec3 vec(double scale) {
         const double x = u(rng), y = u(rng), z = u(rng);  // in this order
         return Vec3(x, y, z) * scale;
