@@ -9,20 +9,19 @@ namespace tribo::plots::detail {
 std::string number(double v) { return std::isnan(v) ? "NaN" : fmt::format("{}", v); }
 
 std::string gnuplot_string(const std::string& s) {
-    std::string out = "\"";
+    std::string out = "'";
     for (const char c : s) {
-        if (c == '\\' || c == '"') {
-            out += '\\';
-            out += c;
+        if (c == '\'') {
+            out += "''";
         } else if (c == '\n') {
-            out += "\\n";
+            out += "'.\"\\n\".'";
         } else if (static_cast<unsigned char>(c) < 0x20) {
             out += ' ';
         } else {
             out += c;
         }
     }
-    return out + "\"";
+    return out + "'";
 }
 
 std::string one_line(const std::string& s) {

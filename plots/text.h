@@ -8,8 +8,10 @@ namespace tribo::plots::detail {
 // The shortest text that reads back to the same double ("0.1", "1e-05"); "NaN" for NaN.
 std::string number(double v);
 
-// A gnuplot double-quoted string: backslash and '"' escaped, newline as \n, other control
-// characters as spaces.
+// A gnuplot string expression that nothing can execute: gnuplot runs a backquoted shell command
+// inside double-quoted strings, but never inside single-quoted ones, so the text goes in single
+// quotes (a quote doubled); a newline becomes the expression '."\n".' (a double-quoted string
+// holding only the escape), other control characters become spaces.
 std::string gnuplot_string(const std::string& s);
 
 // A CSV field, always quoted, '"' doubled; newlines become spaces.

@@ -148,7 +148,7 @@ BOOST_AUTO_TEST_CASE(log_axes_categories_and_text_labels_render) {
     const WrittenFigure b = write_figure(cat, dir.path());
     BOOST_TEST(is_png(b.png));
     BOOST_TEST(is_svg(b.svg));
-    BOOST_TEST(read_text(b.script).find("\"alal-ptfe-0.79\" 2") != std::string::npos);
+    BOOST_TEST(read_text(b.script).find("'alal-ptfe-0.79' 2") != std::string::npos);
 }
 
 BOOST_AUTO_TEST_CASE(the_script_alone_renders_the_figure_again) {

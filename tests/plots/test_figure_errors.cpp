@@ -8,6 +8,7 @@
 #include "tests/plots/temp_dir.h"
 
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -230,6 +231,25 @@ BOOST_AUTO_TEST_CASE(a_failing_gnuplot_is_reported_and_nothing_is_left) {
     // `true` exits 0 without drawing anything: the outputs fail validation.
     BOOST_TEST(has(error_of(small_figure("silent"), dir.path(), "true"), "did not write a complete PNG"));
     BOOST_TEST(dir.entries().empty());
+}
+
+BOOST_AUTO_TEST_CASE(text_given_to_gnuplot_is_never_executed) {
+    // gnuplot runs `...` inside double-quoted strings: a folder or case name holding one ran a
+    // shell command. Every text field carries one here; the command would create `witness`.
+    TempDir dir;
+    const fs::path witness = dir.path() / "witness";
+    const std::string attack = "a`touch " + witness.string() + "`b 'quoted' \"double\" \\ @macro\nsecond line";
+    Figure f = small_figure("quoting");
+    f.title = f.x_label = f.y_label = attack;
+    f.series[0].label = attack;
+    f.labels.push_back({f.series[0].x[0], f.series[0].y[0], attack});
+    const WrittenFigure w = write_figure(f, dir.path());
+    BOOST_TEST(!fs::exists(witness));
+    BOOST_TEST(fs::file_size(w.png) > 0u);
+    // The text reaches the picture as written: the SVG holds the title's first line (XML-escaped quotes).
+    std::ifstream svg(w.svg);
+    const std::string text((std::istreambuf_iterator<char>(svg)), std::istreambuf_iterator<char>());
+    BOOST_TEST(has(text, "touch " + witness.string()));
 }
 
 BOOST_AUTO_TEST_SUITE_END()
