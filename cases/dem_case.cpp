@@ -6,7 +6,10 @@
 #include <filesystem>
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <numbers>
 
 namespace tribo::cases {
 
@@ -14,6 +17,44 @@ namespace fs = std::filesystem;
 
 namespace {
 std::string num(double v) { return fmt::format("{}", v); }
+
+// Validity limits: what the model can mean at all (not the plausible ranges of unpublished
+// inputs). Lengths in metres, times in seconds.
+constexpr double max_length_m = 10.0;           // a laboratory or industrial charger, not a kilometre of tube
+constexpr double max_time_s = 1e6;              // about 12 days of simulated time
+constexpr double max_speed_m_s = 100.0;         // far above any feed or impact speed of a charger
+constexpr long long max_total_particles = 10'000'000;  // the cluster-scale bound (LIGGGHTS issue); int-safe
+// Air breaks down at about 3 MV/m (Paschen, near atmospheric pressure): a sphere cannot hold more
+// than q = 4 pi eps0 r^2 E_b (Gauss's law at its surface); a larger initial charge means nothing.
+constexpr double air_breakdown_V_m = 3e6;
+constexpr double eps0_F_m = 8.8541878128e-12;   // CODATA 2018
+
+// A value in [lo, hi] and finite; `unit` names the unit the user wrote it in, `scale` converts.
+void require_range(const std::string& f, const std::string& key, double v_si, double lo, double hi, double scale,
+                   const std::string& unit, bool lo_open = false) {
+    const double v = v_si * scale;
+    const bool ok = std::isfinite(v_si) && (lo_open ? v_si > lo : v_si >= lo) && v_si <= hi;
+    if (!ok)
+        throw InputError(f, key, num(v),
+                         fmt::format("must be finite and in {}{}, {}] {}", lo_open ? "(" : "[", num(lo * scale),
+                                     num(hi * scale), unit));
+}
+
+// A whole number read as a TOML integer (never through a double, which rounds above 2^53).
+long long require_integer(const TomlDocument& doc, const toml::value& t, const std::string& where, const std::string& key,
+                          long long lo, long long hi) {
+    if (!has_key(t, key)) throw InputError(doc.path, join_key(where, key), "", "missing (a whole number is required)");
+    const toml::value& v = t.at(key);
+    if (!v.is_integer())
+        throw InputError(doc.path, join_key(where, key), toml_text(v),
+                         fmt::format("must be a whole number written as an integer, in [{}, {}]", lo, hi));
+    if (!integer_literal_fits(v))
+        throw InputError(doc.path, join_key(where, key), toml_text(v), "is outside TOML's integer range [-2^63, 2^63 - 1]");
+    const long long n = v.as_integer();
+    if (n < lo || n > hi)
+        throw InputError(doc.path, join_key(where, key), toml_text(v), fmt::format("must lie in [{}, {}]", lo, hi));
+    return n;
+}
 
 double optional_number(const TomlDocument& doc, const toml::value& t, const std::string& where, const std::string& key,
                        double fallback) {
@@ -26,16 +67,28 @@ bool optional_bool(const TomlDocument& doc, const toml::value& t, const std::str
     if (!v.is_boolean()) throw InputError(doc.path, join_key(where, key), toml_text(v), "is not true or false");
     return v.as_boolean();
 }
-int require_count(const TomlDocument& doc, const toml::value& t, const std::string& where, const std::string& key) {
-    const double v = require_number(doc, t, where, key);
-    if (v < 0 || v != std::floor(v) || v > 1e7)
-        throw InputError(doc.path, join_key(where, key), num(v), "must be a whole number >= 0");
-    return static_cast<int>(v);
+
+// A case name becomes part of folder and file names (always with a prefix or suffix): no folder
+// separators, no control characters.
+void check_case_name(const std::string& f, const std::string& name) {
+    const bool ok = !name.empty() && name.size() <= 200 && std::none_of(name.begin(), name.end(), [](char c) {
+        return static_cast<unsigned char>(c) < 0x20 || c == 0x7f || c == '/' || c == '\\';
+    });
+    if (!ok)
+        throw InputError(f, "case.name", name,
+                         "must be 1-200 characters without '/', '\\' or control characters (it names result files)");
+}
+// A species name becomes a CSV column name and a cell: no separators, quotes or control characters.
+void check_species_name(const std::string& f, const std::string& key, const std::string& name) {
+    const bool ok = !name.empty() && name.size() <= 100 && std::none_of(name.begin(), name.end(), [](char c) {
+        return static_cast<unsigned char>(c) < 0x20 || c == ',' || c == '"' || c == 0x7f;
+    });
+    if (!ok) throw InputError(f, key, name, "must be 1-100 characters without commas, quotes or control characters");
 }
 }  // namespace
 
-int DemCase::total_particles() const {
-    int n = 0;
+long long DemCase::total_particles() const {
+    long long n = 0;
     for (const SpeciesSpec& s : species) n += s.count;
     return n;
 }
@@ -43,49 +96,84 @@ int DemCase::total_particles() const {
 void validate(const DemCase& c, const MaterialLibrary& lib) {
     const std::string& f = c.path;
     if (c.species.empty()) throw InputError(f, "species", "", "a case needs at least one [[species]]");
+    check_case_name(f, c.name);
+    if (c.seed > max_seed) throw InputError(f, "case.seed", fmt::format("{}", c.seed), fmt::format("must lie in [0, {}]", max_seed));
     const ChargerSpec& ch = c.charger;
-    auto positive = [&](double v, const std::string& key, const std::string& unit) {
-        if (!(v > 0.0) || !std::isfinite(v)) throw InputError(f, key, num(v), "must be positive and finite " + unit);
+    auto length = [&](double v, const std::string& key, bool zero_allowed) {
+        require_range(f, key, v, 0.0, max_length_m, 1e3, "[mm]", !zero_allowed);
     };
-    positive(ch.tube_inner_diameter_m * 1e3, "charger.tube_inner_diameter_mm", "[mm]");
-    positive(ch.baffle_height_m * 1e3, "charger.baffle_height_mm", "[mm]");
-    positive(ch.baffle_thickness_m * 1e3, "charger.baffle_thickness_mm", "[mm]");
-    if (ch.baffle && (ch.pitch_angle_deg == 0.0 || !std::isfinite(ch.pitch_angle_deg)))
-        throw InputError(f, "charger.pitch_angle_deg", num(ch.pitch_angle_deg), "must be a nonzero twist angle [deg]");
+    length(ch.tube_inner_diameter_m, "charger.tube_inner_diameter_mm", false);
+    length(ch.baffle_height_m, "charger.baffle_height_mm", false);
+    length(ch.baffle_thickness_m, "charger.baffle_thickness_mm", false);
+    length(ch.tube_length_below_baffle_m, "charger.tube_length_below_baffle_mm", true);
+    length(ch.inlet_height_above_baffle_m, "charger.inlet_height_above_baffle_mm", false);
+    length(ch.collar_height_above_inlet_m, "charger.collar_height_above_inlet_mm", true);
+    if (ch.baffle) {
+        // Ten full turns over the baffle's height is far beyond any charger (the paper: 180-540 deg).
+        if (ch.pitch_angle_deg == 0.0 || !std::isfinite(ch.pitch_angle_deg) || std::abs(ch.pitch_angle_deg) > 3600.0)
+            throw InputError(f, "charger.pitch_angle_deg", num(ch.pitch_angle_deg),
+                             "must be a nonzero twist angle of at most 3600 in magnitude [deg]");
+    }
     if (ch.baffle_thickness_m >= ch.tube_inner_diameter_m / 2)
         throw InputError(f, "charger.baffle_thickness_mm", num(ch.baffle_thickness_m * 1e3), "must be below the tube radius");
-    if (ch.tube_length_below_baffle_m < 0)
-        throw InputError(f, "charger.tube_length_below_baffle_mm", num(ch.tube_length_below_baffle_m * 1e3), "must be >= 0");
-    positive(ch.inlet_height_above_baffle_m * 1e3, "charger.inlet_height_above_baffle_mm", "[mm]");
-    if (ch.collar_height_above_inlet_m < 0)
-        throw InputError(f, "charger.collar_height_above_inlet_mm", num(ch.collar_height_above_inlet_m * 1e3), "must be >= 0");
     if (!lib.has_material(ch.wall_material))
         throw InputError(f, "charger.wall_material", ch.wall_material, "unknown material (not in " + lib.path() + ")");
-    positive(c.feed.rate_per_s, "feed.rate_per_s", "[1/s]");
-    if (!(c.feed.inlet_speed_m_s >= 0.0)) throw InputError(f, "feed.inlet_speed_m_s", num(c.feed.inlet_speed_m_s), "must be >= 0");
-    if (c.run.dt_s < 0) throw InputError(f, "run.dt_s", num(c.run.dt_s), "must be > 0, or 0 for the default");
-    positive(c.run.max_time_s, "run.max_time_s", "[s]");
-    positive(c.run.holdup_interval_s, "run.holdup_interval_s", "[s]");
-    positive(c.run.impact_speed_bound_m_s, "run.impact_speed_bound_m_s", "[m/s]");
-    positive(c.run.stall_time_s, "run.stall_time_s", "[s]");
-    if (c.run.vtk_every_steps < 0) throw InputError(f, "run.vtk_every_steps", num(c.run.vtk_every_steps), "must be >= 0");
+    require_range(f, "feed.inlet_speed_m_s", c.feed.inlet_speed_m_s, 0.0, max_speed_m_s, 1.0, "[m/s]");
+    if (!(c.run.dt_s == 0.0))
+        require_range(f, "run.dt_s", c.run.dt_s, 0.0, 1.0, 1.0, "[s] (or 0 for the default rule)", true);
+    require_range(f, "run.max_time_s", c.run.max_time_s, 0.0, max_time_s, 1.0, "[s]", true);
+    require_range(f, "run.holdup_interval_s", c.run.holdup_interval_s, 0.0, c.run.max_time_s, 1.0,
+                  "[s] (at most run.max_time_s)", true);
+    require_range(f, "run.impact_speed_bound_m_s", c.run.impact_speed_bound_m_s, 0.0, max_speed_m_s, 1.0, "[m/s]", true);
+    require_range(f, "run.stall_time_s", c.run.stall_time_s, 0.0, max_time_s, 1.0, "[s]", true);
+    if (c.run.vtk_every_steps < 0)
+        throw InputError(f, "run.vtk_every_steps", fmt::format("{}", c.run.vtk_every_steps), "must be >= 0");
+    if (c.charging.enabled) {
+        require_range(f, "charging.near_field_cutoff_mm", c.charging.near_field_cutoff_m, 0.0, max_length_m, 1e3, "[mm]", true);
+        for (std::size_t a = 0; a < c.charging.channels.size(); ++a)
+            for (std::size_t b = 0; b < a; ++b)
+                if (c.charging.channels[a] == c.charging.channels[b])
+                    throw InputError(f, "charging.channels", c.charging.channels[a], "names a channel twice");
+    }
     // The channel between the baffle's face and the tube is R - t/2 wide: a particle must fit.
     const double channel = ch.baffle ? ch.tube_inner_diameter_m / 2 - ch.baffle_thickness_m / 2 : ch.tube_inner_diameter_m;
     for (std::size_t k = 0; k < c.species.size(); ++k) {
         const SpeciesSpec& s = c.species[k];
         const std::string where = fmt::format("species[{}]", k);
-        positive(s.radius_m * 1e3, where + ".radius_mm", "[mm]");
+        check_species_name(f, where + ".name", s.name);
+        for (std::size_t j = 0; j < k; ++j)
+            if (c.species[j].name == s.name) throw InputError(f, where + ".name", s.name, "names a species twice");
+        require_range(f, where + ".radius_mm", s.radius_m, 0.0, max_length_m, 1e3, "[mm]", true);
         if (2 * s.radius_m >= channel)
             throw InputError(f, where + ".radius_mm", num(s.radius_m * 1e3),
                              fmt::format("the particle does not fit the {} mm wide channel between baffle and tube",
                                          channel * 1e3));
-        if (s.count < 0) throw InputError(f, where + ".count", num(s.count), "must be >= 0");
+        if (s.count < 0 || s.count > max_total_particles)
+            throw InputError(f, where + ".count", fmt::format("{}", s.count), fmt::format("must lie in [0, {}]", max_total_particles));
+        if (s.has_initial_charge) {
+            const double q_max = 4.0 * std::numbers::pi * eps0_F_m * s.radius_m * s.radius_m * air_breakdown_V_m;
+            if (!std::isfinite(s.initial_charge_C) || std::abs(s.initial_charge_C) > q_max)
+                throw InputError(f, where + ".initial_charge_C", num(s.initial_charge_C),
+                                 fmt::format("must be finite and at most {:.3e} C in magnitude (air breaks down at 3 MV/m "
+                                             "at the surface of this sphere)",
+                                             q_max));
+        }
         if (!lib.has_material(s.material))
             throw InputError(f, where + ".material", s.material, "unknown material (not in " + lib.path() + ")");
         lib.pair(s.material, ch.wall_material);  // throws if the pair has no entry
         for (const SpeciesSpec& o : c.species) lib.pair(s.material, o.material);
     }
-    if (c.total_particles() == 0) throw InputError(f, "species.count", "0", "the case has no particles");
+    const long long n = c.total_particles();
+    if (n == 0) throw InputError(f, "species.count", "0", "the case has no particles");
+    if (n > max_total_particles)
+        throw InputError(f, "species.count", fmt::format("{} in all", n), fmt::format("at most {} particles in all", max_total_particles));
+    require_range(f, "feed.rate_per_s", c.feed.rate_per_s, 0.0, 1e9, 1.0, "[1/s]", true);
+    // The plane feed inserts the sample at this rate: all of it must be in before the time limit.
+    const double insertion_s = static_cast<double>(n) / c.feed.rate_per_s;
+    if (!(insertion_s < c.run.max_time_s))
+        throw InputError(f, "feed.rate_per_s", num(c.feed.rate_per_s),
+                         fmt::format("inserting {} particles takes {} s, not less than run.max_time_s = {} s", n,
+                                     num(insertion_s), num(c.run.max_time_s)));
 }
 
 DemCase load_dem_case(const std::string& path) {
@@ -96,9 +184,7 @@ DemCase load_dem_case(const std::string& path) {
     const toml::value& k = require_table(doc, doc.root, "", "case");
     reject_unknown_keys(doc, k, "case", {"name", "seed", "materials", "description"});
     c.name = require_string(doc, k, "case", "name");
-    const double seed = require_number(doc, k, "case", "seed");
-    if (seed < 0 || seed != std::floor(seed)) throw InputError(path, "case.seed", num(seed), "must be a whole number >= 0");
-    c.seed = static_cast<std::uint64_t>(seed);
+    c.seed = static_cast<std::uint64_t>(require_integer(doc, k, "case", "seed", 0, max_seed));
     const std::string materials = has_key(k, "materials") ? require_string(doc, k, "case", "materials") : "../materials.toml";
     const fs::path mp = fs::path(materials).is_absolute() ? fs::path(materials) : fs::path(path).parent_path() / materials;
     c.materials_path = mp.lexically_normal().string();
@@ -113,7 +199,7 @@ DemCase load_dem_case(const std::string& path) {
         SpeciesSpec s;
         s.material = require_string(doc, t, where, "material");
         s.radius_m = require_number(doc, t, where, "radius_mm") * 1e-3;
-        s.count = require_count(doc, t, where, "count");
+        s.count = require_integer(doc, t, where, "count", 0, max_total_particles);
         s.name = has_key(t, "name") ? require_string(doc, t, where, "name") : fmt::format("{}-{}", s.material, s.radius_m * 1e3);
         if (has_key(t, "initial_charge_C")) {
             s.has_initial_charge = true;
@@ -154,7 +240,8 @@ DemCase load_dem_case(const std::string& path) {
         c.run.dt_s = optional_number(doc, t, "run", "dt_s", c.run.dt_s);
         c.run.max_time_s = optional_number(doc, t, "run", "max_time_s", c.run.max_time_s);
         c.run.holdup_interval_s = optional_number(doc, t, "run", "holdup_interval_s", c.run.holdup_interval_s);
-        c.run.vtk_every_steps = static_cast<long>(optional_number(doc, t, "run", "vtk_every_steps", 0));
+        if (has_key(t, "vtk_every_steps"))
+            c.run.vtk_every_steps = require_integer(doc, t, "run", "vtk_every_steps", 0, std::int64_t(1) << 53);
         c.run.impact_speed_bound_m_s = optional_number(doc, t, "run", "impact_speed_bound_m_s", c.run.impact_speed_bound_m_s);
         c.run.stall_time_s = optional_number(doc, t, "run", "stall_time_s", c.run.stall_time_s);
     }
@@ -165,17 +252,12 @@ DemCase load_dem_case(const std::string& path) {
                                                  "electrostatic_forces", "force_update_steps"});
         c.charging.tube_images = optional_bool(doc, t, "charging", "tube_images", false);
         c.charging.electrostatic_forces = optional_bool(doc, t, "charging", "electrostatic_forces", false);
-        const double fu = optional_number(doc, t, "charging", "force_update_steps", 50);
-        if (!(fu >= 1) || fu != std::floor(fu))
-            throw InputError(path, "charging.force_update_steps", fmt::format("{}", fu), "must be a whole number >= 1");
-        c.charging.force_update_steps = static_cast<long>(fu);
+        if (has_key(t, "force_update_steps"))
+            c.charging.force_update_steps = require_integer(doc, t, "charging", "force_update_steps", 1, 1'000'000'000);
         c.charging.near_field = optional_bool(doc, t, "charging", "near_field", true);
         c.charging.baffle_images = optional_bool(doc, t, "charging", "baffle_images", true);
         c.charging.near_field_cutoff_m =
             optional_number(doc, t, "charging", "near_field_cutoff_mm", c.charging.near_field_cutoff_m * 1e3) * 1e-3;
-        if (!(c.charging.near_field_cutoff_m > 0.0))
-            throw InputError(path, "charging.near_field_cutoff_mm", fmt::format("{}", c.charging.near_field_cutoff_m * 1e3),
-                             "must be positive");
         auto resolve = [&](const std::string& key) {
             const std::string v = require_string(doc, t, "charging", key);
             const fs::path p = fs::path(v).is_absolute() ? fs::path(v) : fs::path(path).parent_path() / v;
@@ -207,24 +289,24 @@ DemCase load_dem_case(const std::string& path) {
 
 std::string DemCase::resolved_toml() const {
     std::string s = "# resolved case: every value in force, defaults included (SI in names)\n";
-    s += fmt::format("[case]\nname = \"{}\"\nseed = {}\nsource_file = \"{}\"\nmaterials = \"{}\"\n\n", name, seed, path,
-                     materials_path);
+    s += fmt::format("[case]\nname = {}\nseed = {}\nsource_file = {}\nmaterials = {}\n\n", toml_string(name), seed,
+                     toml_string(path), toml_string(materials_path));
     for (const SpeciesSpec& sp : species)
-        s += fmt::format("[[species]]\nname = \"{}\"\nmaterial = \"{}\"\nradius_mm = {}\ncount = {}\n{}\n", sp.name,
-                         sp.material, sp.radius_m * 1e3, sp.count,
+        s += fmt::format("[[species]]\nname = {}\nmaterial = {}\nradius_mm = {}\ncount = {}\n{}\n", toml_string(sp.name),
+                         toml_string(sp.material), sp.radius_m * 1e3, sp.count,
                          sp.has_initial_charge ? fmt::format("initial_charge_C = {}\n", sp.initial_charge_C) : "");
     const ChargerSpec& c = charger;
     s += fmt::format("[charger]\nbaffle = {}\npitch_angle_deg = {}\nbaffle_height_mm = {}\nbaffle_thickness_mm = {}\n"
                      "tube_inner_diameter_mm = {}\ntube_length_below_baffle_mm = {}\ninlet_height_above_baffle_mm = {}\n"
-                     "collar_height_above_inlet_mm = {}\nwall_material = \"{}\"\n\n",
+                     "collar_height_above_inlet_mm = {}\nwall_material = {}\n\n",
                      c.baffle, c.pitch_angle_deg, c.baffle_height_m * 1e3, c.baffle_thickness_m * 1e3,
                      c.tube_inner_diameter_m * 1e3, c.tube_length_below_baffle_m * 1e3,
-                     c.inlet_height_above_baffle_m * 1e3, c.collar_height_above_inlet_m * 1e3, c.wall_material);
+                     c.inlet_height_above_baffle_m * 1e3, c.collar_height_above_inlet_m * 1e3, toml_string(c.wall_material));
     s += fmt::format("[feed]\nrate_per_s = {}\ninlet_speed_m_s = {}\n\n", feed.rate_per_s, feed.inlet_speed_m_s);
     if (charging.enabled) {
-        s += fmt::format("[charging]\nspecies_parameters = \"{}\"\npair_parameters = \"{}\"\nchannels = [", charging.species_parameters,
-                         charging.pair_parameters);
-        for (std::size_t k = 0; k < charging.channels.size(); ++k) s += (k ? ", \"" : "\"") + charging.channels[k] + "\"";
+        s += fmt::format("[charging]\nspecies_parameters = {}\npair_parameters = {}\nchannels = [",
+                         toml_string(charging.species_parameters), toml_string(charging.pair_parameters));
+        for (std::size_t k = 0; k < charging.channels.size(); ++k) s += (k ? ", " : "") + toml_string(charging.channels[k]);
         s += fmt::format("]\nnear_field = {}\nnear_field_cutoff_mm = {}\nbaffle_images = {}\ntube_images = {}\n"
                          "electrostatic_forces = {}\nforce_update_steps = {}\n\n",
                          charging.near_field, charging.near_field_cutoff_m * 1e3, charging.baffle_images,

@@ -14,7 +14,7 @@ struct SpeciesSpec {
     std::string name;
     std::string material;
     double radius_m = 0.0;
-    int count = 0;
+    long long count = 0;
     bool has_initial_charge = false;  // initial_charge_C given in the case (else the parameter table's q0)
     double initial_charge_C = 0.0;
 };
@@ -60,6 +60,9 @@ struct RunSpec {
     double stall_time_s = 2.0;       // particles inside but none left for this long: the charger clogged
 };
 
+// Seeds are whole numbers in [0, 2^63 - 1]: TOML's integer range, read without a double.
+inline constexpr std::uint64_t max_seed = 9'223'372'036'854'775'807ULL;
+
 struct DemCase {
     std::string path;
     std::string name;
@@ -71,7 +74,7 @@ struct DemCase {
     RunSpec run;
     ChargingSpec charging;
 
-    int total_particles() const;
+    long long total_particles() const;
     // The case with every default filled in, as TOML (written beside every result).
     std::string resolved_toml() const;
 };

@@ -11,20 +11,27 @@ namespace {
 std::string num(double v) { return fmt::format("{}", v); }
 }  // namespace
 
+// Validity limits: from soft gels (1e5 Pa) to beyond diamond (1.2e12 Pa); outside them Hertz
+// contact times and the default time step leave what CVODE and the DEM can resolve.
 void check_youngs_modulus(double v, const std::string& source, const std::string& key) {
-    if (!(v > 0.0)) throw InputError(source, key, num(v), "Young's modulus must be positive (inf for a rigid body) [Pa]");
+    if (!(std::isinf(v) && v > 0) && !(v >= 1e5 && v <= 1e13))
+        throw InputError(source, key, num(v), "Young's modulus must lie in [1e5, 1e13] Pa (inf for a rigid body)");
 }
 void check_poisson_ratio(double v, const std::string& source, const std::string& key) {
     if (!(v > -1.0 && v < 0.5)) throw InputError(source, key, num(v), "Poisson ratio must lie in (-1, 0.5)");
 }
+// From aerogels (about 10 kg/m^3) to above osmium (22 590 kg/m^3).
 void check_density(double v, const std::string& source, const std::string& key) {
-    if (!(v > 0.0) || std::isinf(v)) throw InputError(source, key, num(v), "density must be positive and finite [kg/m^3]");
+    if (!(v >= 10.0 && v <= 1e5)) throw InputError(source, key, num(v), "density must lie in [10, 1e5] kg/m^3");
 }
+// Coulomb coefficients of dry solids stay below about 2; 10 leaves room and excludes nonsense.
 void check_friction(double v, const std::string& source, const std::string& key) {
-    if (!(v >= 0.0) || std::isinf(v)) throw InputError(source, key, num(v), "friction coefficient must be >= 0 and finite");
+    if (!(v >= 0.0 && v <= 10.0)) throw InputError(source, key, num(v), "friction coefficient must lie in [0, 10]");
 }
+// Eq. 7's damping ratio goes through ln(e): e = 0 is undefined; below 0.01 the contact is
+// overdamped beyond anything a granular material shows.
 void check_restitution(double v, const std::string& source, const std::string& key) {
-    if (!(v > 0.0 && v <= 1.0)) throw InputError(source, key, num(v), "restitution must lie in (0, 1]");
+    if (!(v >= 0.01 && v <= 1.0)) throw InputError(source, key, num(v), "restitution must lie in [0.01, 1]");
 }
 
 MaterialLibrary MaterialLibrary::load(const std::string& path) {

@@ -17,7 +17,13 @@ struct TomlDocument {
     toml::value root;
 };
 
+// Refuses folders, devices, files over 16 MiB and absurd nesting before parsing; a UTF-8 byte-order
+// mark is skipped; CRLF line ends are TOML.
 TomlDocument parse_toml_file(const std::string& path);
+
+// `s` as a TOML string, written by toml11's serializer (quotes, backslashes, newlines and control
+// characters escaped), so that a name written back into case.toml or run.toml reads back as itself.
+std::string toml_string(const std::string& s);
 
 // The value as written in the file, for error messages.
 std::string toml_text(const toml::value& v);
@@ -28,6 +34,9 @@ std::string require_string(const TomlDocument& doc, const toml::value& t, const 
 const toml::value& require_table(const TomlDocument& doc, const toml::value& t, const std::string& where,
                                  const std::string& key);
 bool has_key(const toml::value& t, const std::string& key);
+// Whether an integer's literal, as written in the file, fits a 64-bit integer: toml11 3.7 saturates
+// larger literals at the extremes without a word, so the literal is read again.
+bool integer_literal_fits(const toml::value& v);
 // Keys of a table in sorted order (toml11 tables are unordered).
 std::vector<std::string> sorted_keys(const toml::value& t);
 // Throws for any key of t outside `allowed`.
