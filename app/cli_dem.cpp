@@ -1,9 +1,12 @@
 #include "app/cli_dem.h"
 
+#include "cases/toml_lines.h"
+
 #include "app/dem_all.h"
 #include "app/dem_job.h"
 #include "app/output.h"
 #include "app/parallel.h"
+#include "app/exit_status.h"
 #include "app/interrupt.h"
 #include "cases/input_error.h"
 #include "dem/geometry/stl_writer.h"
@@ -11,10 +14,13 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <iostream>
 #include <memory>
 #include <numbers>
+#include <optional>
 
 namespace tribo::app {
 
@@ -22,7 +28,7 @@ namespace {
 struct DemOptions {
     std::string case_file;
     DemJobOptions job;
-    long seed = -1;
+    std::optional<std::int64_t> seed;
     double feed_rate = -1.0;
     bool all = false;
     int jobs = 0;
@@ -47,13 +53,14 @@ void add_dem_commands(CLI::App& app, const Context& ctx, std::function<void()>& 
     dem->add_option("--seed", o->seed, "override the case's seed");
     dem->add_option("--feed-rate", o->feed_rate, "override the case's feed rate [particles/s]");
     dem->add_option("--vtk-every", o->job.vtk_every, "write a VTK snapshot every N steps (0: none)");
-    dem->add_option("--dt-s", o->job.dt_s, "override the time step [s]");
+    dem->add_option("--dt-s", o->job.dt_s, "override the time step [s] (at most twice the default rule)");
+    dem->add_flag("--force-dt", o->job.force_dt, "run a --dt-s or run.dt_s above twice the default rule anyway");
     dem->callback([o, &ctx, &action] {
         action = [o, &ctx] {
             if (o->all) {
                 if (!o->case_file.empty())
                     throw InputError("command line", "case", o->case_file, "give a case file or --all, not both");
-                StagedDirectory dir(o->job.out);
+                StagedDirectory dir(o->job.out, replace_policy(ctx));
                 AllOptions ao;
                 ao.out = dir.file("").string();
                 if (!ao.out.empty() && ao.out.back() == '/') ao.out.pop_back();
@@ -74,30 +81,54 @@ void add_dem_commands(CLI::App& app, const Context& ctx, std::function<void()>& 
                 std::cout << text;
                 dir.write("comparison.txt", text);
                 dir.write("comparison.csv", t.csv.str());
-                dir.write("run.toml", fmt::format("# provenance: every sample's own folder holds its resolved case and seed\n"
-                                                  "program = \"tribo\"\nversion = \"{}\"\ncommand_line = \"{}\"\n",
-                                                  program_version(), ctx.command_line));
+                dir.write("run.toml", cases::TomlLines()
+                                          .comment("provenance: every sample's own folder holds its resolved case and seed")
+                                          .add("program", "tribo")
+                                          .add("version", program_version())
+                                          .add("command_line", ctx.command_line)
+                                          .str());
+                if (install_interrupt_handler().load()) {
+                    const auto kept = dir.commit_interrupted();
+                    throw Interrupted("interrupted: what was computed is in " + kept.string() + " (" + o->job.out +
+                                      " was not touched)");
+                }
                 dir.commit();
                 std::cout << "wrote " << dir.final_path().string() << "\n";
+                int failing = 0;
+                for (const auto& r : results) failing += !r.r.summary.failed_checks.empty();
+                if (failing > 0)
+                    throw ChecksFailed(fmt::format("{} of {} runs failed a physical check (see their summary.txt)", failing,
+                                                   results.size()));
                 return;
             }
             if (o->case_file.empty()) throw InputError("command line", "case", "", "give a case file (or --all)");
             cases::DemCase c = cases::load_dem_case(o->case_file);
-            if (o->seed >= 0) c.seed = static_cast<std::uint64_t>(o->seed);
-            if (o->feed_rate != -1.0) {
-                if (!(o->feed_rate > 0.0))
-                    throw InputError("command line", "--feed-rate", fmt::format("{}", o->feed_rate), "must be positive");
-                c.feed.rate_per_s = o->feed_rate;
+            if (o->seed) {
+                if (*o->seed < 0)
+                    throw InputError("command line", "--seed", fmt::format("{}", *o->seed), "must lie in [0, 2^63 - 1]");
+                c.seed = static_cast<std::uint64_t>(*o->seed);
             }
-            if (o->job.dt_s == 0.0 || (o->job.dt_s < 0.0 && o->job.dt_s != -1.0))
-                throw InputError("command line", "--dt-s", fmt::format("{}", o->job.dt_s), "must be positive");
+            if (o->feed_rate != -1.0) {
+                if (!(o->feed_rate > 0.0) || !std::isfinite(o->feed_rate))
+                    throw InputError("command line", "--feed-rate", fmt::format("{}", o->feed_rate), "must be positive and finite");
+                c.feed.rate_per_s = o->feed_rate;
+                cases::validate(c, cases::MaterialLibrary::load(c.materials_path));  // the whole feed must fit the time limit
+            }
+            if (o->job.dt_s != -1.0 && !(o->job.dt_s > 0.0 && std::isfinite(o->job.dt_s)))
+                throw InputError("command line", "--dt-s", fmt::format("{}", o->job.dt_s), "must be positive and finite");
+            if (o->job.vtk_every < -1)
+                throw InputError("command line", "--vtk-every", fmt::format("{}", o->job.vtk_every), "must be >= 0");
             DemJobOptions job = o->job;
             job.command_line = ctx.command_line;
             job.stop = &install_interrupt_handler();
+            job.replace = replace_policy(ctx);
             const DemJobResult r = run_dem_job(c, job);
             std::cout << records::summary_text(r.summary, r.run) << charge_text(c, r);
-            std::cout << "wrote " << job.out << "\n";
-            if (r.run.interrupted) std::cout << "(interrupted: the folder holds what was computed so far)\n";
+            if (r.run.interrupted)
+                throw Interrupted("interrupted: what was computed is in " + r.folder + " (" + job.out + " was not touched)");
+            std::cout << "wrote " << r.folder << "\n";
+            if (!r.summary.failed_checks.empty())
+                throw ChecksFailed("the run failed a physical check: " + r.summary.failed_checks.front());
         };
     });
 

@@ -1,5 +1,7 @@
 #include "app/cli_feed.h"
 
+#include "cases/toml_lines.h"
+
 #include "app/feed_study.h"
 #include "app/output.h"
 
@@ -32,14 +34,18 @@ void add_feed_command(CLI::App& app, const Context& ctx, std::function<void()>& 
             const FeedStudyResult r = feed_study(o->case_file, o->f);
             std::cout << print(r.runs_table) << "\n" << print(r.fit_table) << "\n" << print(r.prediction_table);
             if (o->out.empty()) return;
-            StagedDirectory dir(o->out);
+            StagedDirectory dir(o->out, replace_policy(ctx));
             dir.write("feed_runs.csv", r.runs_table.csv.str());
             dir.write("feed_prediction.csv", r.prediction_table.csv.str());
-            std::string dems;
-            for (const auto& d : o->f.dem_dirs) dems += (dems.empty() ? "\"" : ", \"") + d + "\"";
-            dir.write("run.toml", fmt::format("# resolved configuration\nprogram = \"tribo\"\ncommand_line = \"{}\"\ncase = \"{}\"\n"
-                                              "dem = [{}]\nseed = {}\nreplicates = {}\n",
-                                              ctx.command_line, o->case_file, dems, o->f.seed, o->f.replicates));
+            dir.write("run.toml", cases::TomlLines()
+                                      .comment("resolved configuration")
+                                      .add("program", "tribo")
+                                      .add("command_line", ctx.command_line)
+                                      .add("case", o->case_file)
+                                      .add("dem", o->f.dem_dirs)
+                                      .add("seed", o->f.seed)
+                                      .add("replicates", o->f.replicates)
+                                      .str());
             dir.commit();
             std::cout << "wrote " << dir.final_path().string() << "\n";
         };

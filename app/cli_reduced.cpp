@@ -1,5 +1,7 @@
 #include "app/cli_reduced.h"
 
+#include "cases/toml_lines.h"
+
 #include "app/output.h"
 #include "app/reduced_all.h"
 #include "cases/csv_table.h"
@@ -22,9 +24,17 @@ struct Options {
 };
 
 std::string resolved(const Options& o, const Context& ctx) {
-    return fmt::format("# resolved configuration of this result\nprogram = \"tribo\"\nversion = \"{}\"\ncommand_line = \"{}\"\n"
-                       "dem = \"{}\"\nseed = {}\nreplicates = {}\ninterval_draws = {}\ngrid_points = {}\n",
-                       TRIBO_VERSION, ctx.command_line, o.r.dem_dir, o.r.seed, o.r.replicates, o.r.interval_draws, o.r.grid_points);
+    return cases::TomlLines()
+        .comment("resolved configuration of this result")
+        .add("program", "tribo")
+        .add("version", TRIBO_VERSION)
+        .add("command_line", ctx.command_line)
+        .add("dem", o.r.dem_dir)
+        .add("seed", o.r.seed)
+        .add("replicates", o.r.replicates)
+        .add("interval_draws", o.r.interval_draws)
+        .add("grid_points", o.r.grid_points)
+        .str();
 }
 
 Table sample_table(const SampleSurrogate& s, int replicates) {
@@ -83,7 +93,7 @@ void add_reduced_command(CLI::App& app, const Context& ctx, std::function<void()
             const bool shipped = o->r.dem_dir.empty();
             if (shipped) o->r.dem_dir = ctx.cases_dir + "/dem-results/samples";
             std::unique_ptr<StagedDirectory> dir;
-            if (!o->out.empty()) dir = std::make_unique<StagedDirectory>(o->out);
+            if (!o->out.empty()) dir = std::make_unique<StagedDirectory>(o->out, replace_policy(ctx));
             if (o->all) {
                 const ReducedAllResult r = reduced_all(o->r);
                 std::cout << print(r.surrogate) << "\n" << print(r.interval) << "\n" << print(r.assumptions) << "\n" << print(r.predictor);

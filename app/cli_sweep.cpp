@@ -36,11 +36,16 @@ void add_sweep_command(CLI::App& app, const Context& ctx, std::function<void()>&
             s.command_line = ctx.command_line;
             std::unique_ptr<StagedDirectory> dir;
             if (!s.out.empty()) {
-                dir = std::make_unique<StagedDirectory>(s.out);
+                dir = std::make_unique<StagedDirectory>(s.out, replace_policy(ctx));
                 s.out = dir->file("").string();
                 if (!s.out.empty() && s.out.back() == '/') s.out.pop_back();
             }
             const auto results = run_sweep(base, s, &install_interrupt_handler());
+            if (dir && install_interrupt_handler().load()) {
+                const auto kept = dir->commit_interrupted();
+                throw Interrupted("interrupted: the runs done so far are in " + kept.string());
+            }
+            throw_if_interrupted("interrupted");
             const std::string report = sweep_report(results);
             std::cout << report;
             if (dir) {
@@ -48,10 +53,7 @@ void add_sweep_command(CLI::App& app, const Context& ctx, std::function<void()>&
                 dir->write("sweep.csv", sweep_csv(results));
                 dir->write("welch.csv", welch_csv(results));
                 dir->write("case.toml", base.resolved_toml());
-                dir->write("run.toml", fmt::format("program = \"tribo\"\nversion = \"{}\"\ncommand_line = \"{}\"\n"
-                                                   "seeds = \"{} to {}\"\n",
-                                                   program_version(), ctx.command_line, base.seed,
-                                                   base.seed + s.replicates - 1));
+                dir->write("run.toml", sweep_provenance(ctx, base.seed, s.replicates));
                 dir->commit();
                 std::cout << "wrote " << dir->final_path().string() << "\n";
             }

@@ -1,5 +1,7 @@
 #include "app/dem_job.h"
 
+#include "cases/toml_lines.h"
+
 #include "app/context.h"
 #include "app/output.h"
 #include "app/progress.h"
@@ -29,12 +31,20 @@ DemJobResult run_dem_job(const cases::DemCase& c, const DemJobOptions& o) {
     engine::EngineSettings settings;
     DemJobResult result;
     const double dt_case = o.dt_s >= 0.0 ? o.dt_s : c.run.dt_s;
+    const run::TimeStepChoice t =
+        run::default_time_step(model, c.run.impact_speed_bound_m_s, settings.contact, settings.dashpot_velocity);
     if (dt_case > 0.0) {
+        // Above twice the rule the contacts are resolved by too few steps for the area bookkeeping
+        // (verify's 1% rule) or for stability (Rayleigh): refused unless the user insists.
+        if (dt_case > 2.0 * t.dt_s && !o.force_dt)
+            throw InputError(o.dt_s >= 0.0 ? "command line" : c.path, o.dt_s >= 0.0 ? "--dt-s" : "run.dt_s",
+                             fmt::format("{}", dt_case),
+                             fmt::format("is {:.3g} times the default rule's {:.4e} s (0.2 Rayleigh times and the 1% "
+                                         "contact-area rule); at most twice it, or pass --force-dt",
+                                         dt_case / t.dt_s, t.dt_s));
         settings.dt_s = dt_case;
         result.dt_rule = "given";
     } else {
-        const run::TimeStepChoice t =
-            run::default_time_step(model, c.run.impact_speed_bound_m_s, settings.contact, settings.dashpot_velocity);
         settings.dt_s = t.dt_s;
         result.dt_rule = fmt::format("default: min(0.2 Rayleigh = {:.4e} s, contact-area rule = {:.4e} s), set by {}",
                                      t.rayleigh_limit_s, t.contact_limit_s, t.binding);
@@ -48,7 +58,7 @@ DemJobResult run_dem_job(const cases::DemCase& c, const DemJobOptions& o) {
     std::vector<std::string> names;
     for (const auto& s : model.species) names.push_back(s.name);
     if (!o.out.empty()) {
-        dir = std::make_unique<StagedDirectory>(o.out);
+        dir = std::make_unique<StagedDirectory>(o.out, o.replace);
         events = std::make_unique<records::EventLog>(dir->file("events.csv").string(), names, &model.walls);
     }
     run::RunOptions ro;
@@ -97,7 +107,8 @@ DemJobResult run_dem_job(const cases::DemCase& c, const DemJobOptions& o) {
             std::vector<double> sum(c.species.size(), 0.0);
             std::vector<int> count(c.species.size(), 0);
             for (const engine::ParticleStats& p : result.run.particles) {
-                const double q = tracker->exit_charge(ch, p.id);
+                // Only particles that left through the bottom have an exit charge (escaped ones: NaN).
+                const double q = p.t_exit >= 0.0 ? tracker->exit_charge(ch, p.id) : std::nan("");
                 cr.exit_C.push_back(q);
                 if (std::isnan(q)) continue;
                 cr.bulk_exit_C += q;
@@ -134,11 +145,22 @@ DemJobResult run_dem_job(const cases::DemCase& c, const DemJobOptions& o) {
         std::stringstream ms;
         ms << mats.rdbuf();
         dir->write("materials.toml", ms.str());
-        dir->write("run.toml", fmt::format("# provenance\nprogram = \"tribo\"\nversion = \"{}\"\ncommand_line = \"{}\"\n"
-                                           "seed = {}\ndt_s = {:.9e}\ndt_rule = \"{}\"\ninterrupted = {}\n",
-                                           program_version(), o.command_line, c.seed, settings.dt_s, result.dt_rule,
-                                           result.run.interrupted));
-        dir->commit();
+        dir->write("run.toml", cases::TomlLines()
+                                   .comment("provenance")
+                                   .add("program", "tribo")
+                                   .add("version", program_version())
+                                   .add("command_line", o.command_line)
+                                   .add("seed", c.seed)
+                                   .add("dt_s", settings.dt_s, 9)
+                                   .add("dt_rule", result.dt_rule)
+                                   .add("interrupted", result.run.interrupted)
+                                   .str());
+        if (result.run.interrupted) {
+            result.folder = dir->commit_interrupted().string();
+        } else {
+            dir->commit();
+            result.folder = dir->final_path().string();
+        }
     }
     return result;
 }

@@ -1,5 +1,6 @@
 #pragma once
 // One DEM run of a case into a result folder, as `tribo dem` does it; shared by `tribo sweep`.
+#include "app/output.h"
 #include "cases/dem_case.h"
 #include "dem/records/run_summary.h"
 
@@ -13,6 +14,8 @@ struct DemJobOptions {
     bool quiet = false;
     long vtk_every = -1;          // <0: the case's value
     double dt_s = -1.0;           // <0: the case's value (0 there: the default rule)
+    bool force_dt = false;        // run a given dt above twice the default rule (refused otherwise)
+    Replace replace = Replace::refuse_complete;  // what may be done with an earlier result at `out`
     std::string command_line;
     const std::atomic<bool>* stop = nullptr;
     std::string progress_label;   // prefix of the progress line
@@ -29,6 +32,7 @@ struct DemJobResult {
     run::RunResult run;
     records::RunSummary summary;
     std::string dt_rule;
+    std::string folder;                     // where the records went (out, or out.interrupted); empty: none
     std::vector<ChargeResult> charges;      // empty without a [charging] section
     bool near_field = false;
     bool forces_applied = false;

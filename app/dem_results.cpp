@@ -1,5 +1,7 @@
 #include "app/dem_results.h"
 
+#include "cases/toml_lines.h"
+
 #include "app/dem_all.h"
 #include "app/dem_job.h"
 #include "app/interrupt.h"
@@ -58,7 +60,7 @@ std::vector<std::string> feed_run_dirs(const std::string& results_dir) {
 }
 
 void produce_dem_results(const Context& ctx, const DemResultsOptions& o, const std::atomic<bool>* stop) {
-    StagedDirectory dir(o.out);
+    StagedDirectory dir(o.out, replace_policy(ctx));
     const fs::path root = dir.file("");
     const fs::path raw = root / "raw";  // full result folders, removed before the commit
     fs::create_directories(raw);
@@ -89,8 +91,7 @@ void produce_dem_results(const Context& ctx, const DemResultsOptions& o, const s
     dir.write("sweep/sweep.csv", sweep_csv(sweep));
     dir.write("sweep/welch.csv", welch_csv(sweep));
     dir.write("sweep/case.toml", base.resolved_toml());
-    dir.write("sweep/run.toml", fmt::format("program = \"tribo\"\nversion = \"{}\"\ncommand_line = \"{}\"\nseeds = \"{} to {}\"\n",
-                                            program_version(), ctx.command_line, base.seed, base.seed + s.replicates - 1));
+    dir.write("sweep/run.toml", sweep_provenance(ctx, base.seed, s.replicates));
 
     if (!o.quiet) std::cerr << "dem-results: 0.794 mm PTFE at several feed rates (tribo dem --feed-rate)\n";
     const cases::DemCase feed_case = cases::load_dem_case(ctx.cases_dir + "/samples/ssss-ptfe-0.794.toml");
@@ -114,10 +115,14 @@ void produce_dem_results(const Context& ctx, const DemResultsOptions& o, const s
               "cases/samples/ssss-ptfe-0.794.toml --feed-rate F` for F in the feed/ folder names). Each run folder holds its "
               "resolved case (`case.toml`, with the seed) and `run.toml`. Formats: docs/formats.md. The raw event logs are "
               "left out; rerun a case with `tribo dem CASE --out DIR` to get them.\n");
-    dir.write("run.toml", fmt::format("# provenance: each run folder holds its resolved case (with the seed) and run.toml\n"
-                                      "program = \"tribo\"\nversion = \"{}\"\ncommand_line = \"{}\"\nfeeds_per_s = [{}]\n",
-                                      program_version(), ctx.command_line, fmt::join(o.feeds_per_s, ", ")));
-    if (stop && stop->load()) throw std::runtime_error("interrupted: nothing was replaced");
+    dir.write("run.toml", cases::TomlLines()
+                              .comment("provenance: each run folder holds its resolved case (with the seed) and run.toml")
+                              .add("program", "tribo")
+                              .add("version", program_version())
+                              .add("command_line", ctx.command_line)
+                              .str() +
+                              fmt::format("feeds_per_s = [{}]\n", fmt::join(o.feeds_per_s, ", ")));
+    throw_if_interrupted("interrupted: nothing was replaced");
     dir.commit();
 }
 

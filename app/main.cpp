@@ -1,5 +1,7 @@
 // tribo: command-line entry. Parses the subcommand and runs it; every error of input ends here,
-// printed once with the file or option, the key and the value, and a non-zero exit code.
+// printed once with the file or option, the key and the value, and a non-zero exit code:
+// 2 bad input, 1 a result that cannot be written (or another failure), 128 + signal when stopped
+// by SIGINT, SIGTERM or SIGHUP, 3 when a run finished but its physical checks failed.
 #include "app/bench_dem.h"
 #include "app/cli_calibrate.h"
 #include "app/cli_dem.h"
@@ -10,6 +12,9 @@
 #include "app/cli_sweep.h"
 #include "app/cli_verify.h"
 #include "app/context.h"
+#include "app/exit_status.h"
+#include "app/interrupt.h"
+#include "app/output.h"
 #include "cases/input_error.h"
 
 #include <CLI/CLI.hpp>
@@ -30,6 +35,7 @@ int main(int argc, char** argv) {
     app.set_version_flag("--version", TRIBO_VERSION);
     app.add_option("--cases", ctx.cases_dir, "folder holding materials.toml and paper/ (default: env TRIBO_CASES or the source tree)");
     app.add_option("--materials", ctx.materials_file, "materials file (default: CASES/materials.toml)");
+    app.add_flag("--overwrite", ctx.overwrite, "replace a complete earlier result at --out (without it tribo refuses)");
 
     std::function<void()> action;
     add_verify_commands(app, ctx, action);
@@ -41,15 +47,27 @@ int main(int argc, char** argv) {
     add_dem_results_command(app, ctx, action);
     add_bench_commands(app, ctx, action);
     add_paper_command(app, ctx, action);
+    install_interrupt_handler();
     try {
         app.parse(argc, argv);
         if (action) action();
+        throw_if_interrupted("interrupted");
+    } catch (const Interrupted& e) {
+        const int sig = interrupting_signal();
+        std::cerr << "tribo: " << e.what() << " (signal " << sig << ")\n";
+        return 128 + sig;
     } catch (const CLI::ParseError& e) {
         // CLI11 prints the message (or the help, exit 0); a bad option is bad input: 2, as below.
         return app.exit(e) == 0 ? 0 : 2;
     } catch (const tribo::InputError& e) {
         std::cerr << "tribo: error: " << e.what() << "\n";
         return 2;
+    } catch (const ChecksFailed& e) {
+        std::cerr << "tribo: " << e.what() << "\n";
+        return exit_checks_failed;
+    } catch (const OutputError& e) {
+        std::cerr << "tribo: error: cannot write the result: " << e.what() << "\n";
+        return 1;
     } catch (const std::exception& e) {
         std::cerr << "tribo: error: " << e.what() << "\n";
         return 1;

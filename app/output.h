@@ -1,35 +1,64 @@
 #pragma once
 // Output that is never half-written: files go to a temporary name and are renamed into place;
 // result folders are staged beside their final name and renamed when complete.
+#include "app/context.h"
+
 #include <filesystem>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 namespace tribo::app {
 
+// A result could not be written (disk full, file-size limit, permissions): exit code 1, naming the path.
+class OutputError : public std::runtime_error {
+public:
+    OutputError(const std::string& path, const std::string& problem) : std::runtime_error(path + ": " + problem) {}
+};
+
 // Writes `content` to `path` atomically (temporary file in the same folder, then rename).
-// Throws InputError naming the path if it cannot be written.
+// Throws OutputError naming the path (and the system's reason) if it cannot be written.
 void write_file_atomically(const std::filesystem::path& path, const std::string& content);
 
-// A result folder: files are written into a staging folder; commit() replaces `final` with it.
-// An existing non-empty `final` must be a tribo result folder (it holds a run.toml), so that
-// `--out` can never wipe a folder of the user's; every result folder writes its run.toml.
-// If commit() is never called (an error), the staging folder is removed.
+// How a result folder may treat what is already at its final name.
+enum class Replace { refuse_complete, overwrite };
+
+// A result folder: files are written into a staging folder (`FINAL.partial-PID`); commit() moves it
+// to `final`, commit_interrupted() to `FINAL.interrupted`, so that a partial result is never
+// taken for a complete one and never replaces one.
+// Every folder tribo writes holds a marker file (`.tribo-result`, with a run id and a state). tribo
+// replaces only folders that hold it, and a complete result only with Replace::overwrite
+// (`--overwrite`): a folder of the user's that merely holds a file named run.toml is never touched.
+// If no commit is made (an error), the staging folder is removed; staging folders left by a
+// process that was killed outright are removed by the next run writing to the same name.
 class StagedDirectory {
 public:
-    explicit StagedDirectory(std::filesystem::path final_path);
+    explicit StagedDirectory(std::filesystem::path final_path, Replace replace = Replace::refuse_complete);
     ~StagedDirectory();
     StagedDirectory(const StagedDirectory&) = delete;
     StagedDirectory& operator=(const StagedDirectory&) = delete;
     std::filesystem::path file(const std::string& name) const { return staging_ / name; }
     void write(const std::string& name, const std::string& content) const;
     void commit();
+    // Keeps what was computed under FINAL.interrupted (replacing an earlier interrupted result);
+    // returns that path.
+    std::filesystem::path commit_interrupted();
     const std::filesystem::path& final_path() const { return final_; }
+    const std::string& run_id() const { return run_id_; }
 
 private:
+    void move_into_place(const std::filesystem::path& target, const std::string& state);
     std::filesystem::path final_, staging_;
+    std::string run_id_;
     bool committed_ = false;
 };
+
+// --overwrite of the command line.
+inline Replace replace_policy(const Context& ctx) { return ctx.overwrite ? Replace::overwrite : Replace::refuse_complete; }
+
+// The marker's file name, and whether `folder` holds a marker tribo wrote.
+inline constexpr const char* result_marker = ".tribo-result";
+bool holds_result_marker(const std::filesystem::path& folder);
 
 // A CSV table: header of column names with units, rows of numbers or text.
 struct CsvTable {

@@ -1,5 +1,8 @@
 #include "app/paper_report.h"
 
+#include "cases/toml_lines.h"
+#include "app/interrupt.h"
+
 #include "app/calibrate_tables.h"
 #include "app/dem_results.h"
 #include "app/feed_study.h"
@@ -95,7 +98,7 @@ PaperSummary run_paper(const PaperOptions& o, const Context& ctx, const std::ato
     const int steps = 15 + (o.fresh ? 1 : 0);
     auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
     const PaperProgress progress = [&](const std::string& what) {
-        if (stop && stop->load()) throw std::runtime_error("interrupted: nothing was written");
+        throw_if_interrupted("interrupted: nothing was written");
         ++step;
         if (o.quiet) return;
         const double t = elapsed();
@@ -104,7 +107,7 @@ PaperSummary run_paper(const PaperOptions& o, const Context& ctx, const std::ato
                                  step > 1 ? fmt::format(", about {:.0f} s left", eta) : "");
     };
     const auto lib = cases::MaterialLibrary::load(ctx.materials_path());
-    StagedDirectory dir(o.out);
+    StagedDirectory dir(o.out, replace_policy(ctx));
 
     std::string results = o.dem_results.empty() ? ctx.cases_dir + "/dem-results" : o.dem_results;
     if (o.fresh) {
@@ -296,12 +299,19 @@ PaperSummary run_paper(const PaperOptions& o, const Context& ctx, const std::ato
     head += fmt::format("| Calibration checks within tolerance | {} of {} |\n\n", sum.calibration_pass, sum.calibration_checks);
     dir.write("report.md", head + body);
     dir.write("materials.toml", read_text(ctx.materials_path()));
-    dir.write("run.toml", fmt::format("# provenance of this result folder\nprogram = \"tribo\"\nversion = \"{}\"\ncommand_line = \"{}\"\n"
-                                      "materials_file = \"{}\"\ndem_results = \"{}\"\nfresh = {}\nseed = {}\nreplicates = {}\n"
-                                      "interval_draws = {}\n",
-                                      program_version(), ctx.command_line, ctx.materials_path(), results, o.fresh, o.seed,
-                                      o.replicates, o.interval_draws));
-    if (stop && stop->load()) throw std::runtime_error("interrupted: nothing was written");
+    dir.write("run.toml", cases::TomlLines()
+                              .comment("provenance of this result folder")
+                              .add("program", "tribo")
+                              .add("version", program_version())
+                              .add("command_line", ctx.command_line)
+                              .add("materials_file", ctx.materials_path())
+                              .add("dem_results", results)
+                              .add("fresh", o.fresh)
+                              .add("seed", o.seed)
+                              .add("replicates", o.replicates)
+                              .add("interval_draws", o.interval_draws)
+                              .str());
+    throw_if_interrupted("interrupted: nothing was written");
     dir.commit();
     return sum;
 }

@@ -1,5 +1,7 @@
 #include "app/sweep.h"
 
+#include "cases/toml_lines.h"
+
 #include "app/output.h"
 #include "app/parallel.h"
 #include "dem/records/statistics.h"
@@ -159,6 +161,15 @@ std::string welch_csv(const std::vector<DesignResult>& d) {
                                  t.p_value);
             }
     return s;
+}
+
+std::string sweep_provenance(const Context& ctx, std::uint64_t first_seed, int replicates) {
+    return cases::TomlLines()
+        .add("program", "tribo")
+        .add("version", program_version())
+        .add("command_line", ctx.command_line)
+        .add("seeds", fmt::format("{} to {}", first_seed, first_seed + static_cast<std::uint64_t>(replicates) - 1))
+        .str();
 }
 
 }  // namespace tribo::app

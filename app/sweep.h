@@ -3,7 +3,10 @@
 // mean over runs of the run figures with 95% CIs (runs are the independent samples), and Welch
 // t-tests between designs. Runs go to a pool of worker threads; each run is independent and
 // deterministic, so the number of threads does not change any number.
+#include "app/context.h"
 #include "app/dem_job.h"
+
+#include <cstdint>
 
 #include <string>
 #include <vector>
@@ -32,5 +35,7 @@ std::vector<DesignResult> run_sweep(const cases::DemCase& base, const SweepSetti
 std::string sweep_report(const std::vector<DesignResult>& d);
 std::string sweep_csv(const std::vector<DesignResult>& d);
 std::string welch_csv(const std::vector<DesignResult>& d);
+// run.toml of a sweep: program, version, command line and the seeds used.
+std::string sweep_provenance(const Context& ctx, std::uint64_t first_seed, int replicates);
 
 }  // namespace tribo::app

@@ -63,3 +63,9 @@ tribo_test_executable(test_paper
   SOURCES test_paper.cpp
   LIBS tribo_app tribo_plots GSL::gsl
   SUITES paper_report paper_errors shipped_results)
+
+tribo_test_executable(test_reliability
+  SOURCES test_reliability.cpp
+  LIBS tribo_cases
+  SUITES case_limits provenance_toml result_folders interruption)
+add_dependencies(test_reliability tribo)

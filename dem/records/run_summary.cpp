@@ -11,7 +11,7 @@ RunSummary summarize(const run::RunResult& r) {
     RunSummary s;
     std::vector<double> pw, pp, res, npw, npp;
     for (const engine::ParticleStats& p : r.particles) {
-        if (p.t_exit < 0.0) continue;
+        if (p.t_exit < 0.0) continue;  // still inside, or escaped (see run_charger): did not leave through the bottom
         const double t = p.t_exit - p.t_insert;
         if (!(t > 0.0)) continue;
         res.push_back(t);
@@ -39,7 +39,28 @@ RunSummary summarize(const run::RunResult& r) {
     const double balance = b.balance() - a.balance();
     const double scale = std::max(b.inflow, a.mechanical());
     s.energy_residual = scale > 0 ? balance / scale : 0.0;
+    s.failed_checks = physical_checks(s, r);
     return s;
+}
+
+std::vector<std::string> physical_checks(const RunSummary& s, const run::RunResult& r) {
+    // The shipped runs give residuals near 1e-3 and overlap ratios up to 0.92: the limits are far
+    // outside both, so that only a broken run trips them.
+    constexpr double max_energy_residual = 0.05;
+    constexpr double max_overlap_ratio = 1.5;
+    std::vector<std::string> failed;
+    if (r.escaped > 0)
+        failed.push_back(fmt::format("{} particles escaped through a wall (a time step too large, or a geometry fault)",
+                                     r.escaped));
+    if (!(std::abs(s.energy_residual) <= max_energy_residual))
+        failed.push_back(fmt::format("energy residual {:.3g} of the energy fed in (limit {})", s.energy_residual,
+                                     max_energy_residual));
+    if (!(r.worst_overlap_ratio <= max_overlap_ratio))
+        failed.push_back(fmt::format("worst overlap {:.3g} times the energy bound of an isolated contact (limit {})",
+                                     r.worst_overlap_ratio, max_overlap_ratio));
+    if (s.particles == 0 && !r.interrupted)
+        failed.push_back("no particle left through the bottom: the run gives no residence time or area rate");
+    return failed;
 }
 
 namespace {
@@ -107,6 +128,11 @@ std::string summary_text(const RunSummary& s, const run::RunResult& r) {
                      "energy bound {:.3f} (over {} isolated contacts; {} shared with a third body)\n",
                      r.dt_s, r.steps, r.sim_time_s, r.wall_seconds, r.worst_overlap_ratio, r.isolated_contacts,
                      r.shared_contacts);
+    if (s.failed_checks.empty()) {
+        o += "physical checks      passed (no escapes, energy residual and overlaps within their limits)\n";
+    } else {
+        for (const std::string& f : s.failed_checks) o += "PHYSICAL CHECK FAILED: " + f + "\n";
+    }
     return o;
 }
 

@@ -21,9 +21,16 @@ struct RunSummary {
     int max_holdup = 0;
     double energy_residual = 0.0; // (E_end + dissipated + outflow - inflow - E_start) / inflow
     bool clogged = false;
+    std::vector<std::string> failed_checks;  // physical checks of the run (see physical_checks); empty: passed
 };
 
 RunSummary summarize(const run::RunResult& r);
+
+// Physical checks of a finished run, each a sentence naming the figure and its limit: particles
+// that escaped through a wall (a time step too large for the stiffness, or a geometry fault), an
+// energy residual far above round-off and time-step error, and an overlap beyond the energy bound
+// of an isolated contact.
+std::vector<std::string> physical_checks(const RunSummary& s, const run::RunResult& r);
 
 // key,value lines with units in the keys.
 std::string summary_csv(const RunSummary& s, const run::RunResult& r);

@@ -91,8 +91,15 @@ RunResult run_charger(const cases::DemCase& c, const ChargerModel& m, const engi
             const engine::ParticleStats& st = eng.particles().stats[s];
             r.particles[st.id] = st;
             slot_of_id[st.id] = -1;
-            if (code >= 0) ++r.exited;
-            else ++r.escaped;
+            if (code >= 0) {
+                ++r.exited;
+            } else {
+                // An escaped particle never left through the bottom: no exit time, so that no
+                // residence time, area rate or exit charge is ever taken from it.
+                r.particles[st.id].t_exit = -1.0;
+                ++r.escaped;
+                r.escaped_ids.push_back(st.id);
+            }
             last_exit = eng.time();
         }
         if (eng.active_count() == 0) last_exit = eng.time();

@@ -40,6 +40,7 @@ struct RunResult {
     long steps = 0;
     double dt_s = 0.0, sim_time_s = 0.0, wall_seconds = 0.0;
     int inserted = 0, exited = 0, escaped = 0;  // escaped: left other than through the bottom
+    std::vector<int> escaped_ids;               // ids of the escaped particles (their t_exit stays < 0)
     long delayed_insertions = 0;                // insertions that waited for room at the inlet
     bool interrupted = false, time_limit_reached = false;
     bool clogged = false;  // particles inside, none left for the case's stall time
