@@ -29,8 +29,15 @@ void add_sweep_command(CLI::App& app, const Context& ctx, std::function<void()>&
         action = [o, &ctx] {
             const std::string path = o->case_file.empty() ? ctx.cases_dir + "/sweep/ptfe-3.18.toml" : o->case_file;
             const cases::DemCase base = cases::load_dem_case(path);
-            for (double p : o->s.pitches_deg)
-                if (p == 0.0) throw InputError("command line", "--pitches", "0", "a pitch angle must be nonzero");
+            for (double p : o->s.pitches_deg) {
+                cases::DemCase at = base;  // each design must be a valid case (finite, nonzero, at most 3600 deg)
+                at.charger.pitch_angle_deg = p;
+                try {
+                    cases::validate(at, cases::MaterialLibrary::load(at.materials_path));
+                } catch (const InputError& e) {
+                    throw InputError("command line", "--pitches", fmt::format("{}", p), e.what());
+                }
+            }
             if (o->s.jobs < 0) throw InputError("command line", "--jobs", std::to_string(o->s.jobs), "must be >= 0");
             SweepSettings s = o->s;
             s.command_line = ctx.command_line;

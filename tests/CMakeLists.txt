@@ -69,3 +69,9 @@ tribo_test_executable(test_reliability
   LIBS tribo_cases
   SUITES case_limits provenance_toml result_folders interruption)
 add_dependencies(test_reliability tribo)
+
+tribo_test_executable(test_regression
+  SOURCES test_regression.cpp
+  LIBS tribo_app
+  SUITES dem_cases)
+target_compile_definitions(test_regression PRIVATE TRIBO_TEST_REGRESSION_DIR="${CMAKE_CURRENT_SOURCE_DIR}/regression")
