@@ -1,5 +1,7 @@
 #include "app/calibrate_tables.h"
 
+#include "cases/csv_formats.h"
+
 #include <fmt/format.h>
 
 #include <cmath>
@@ -15,7 +17,7 @@ std::string e(double v) { return fmt::format("{:.6e}", v); }
 
 Calibration calibrate_paper(const std::string& dir) {
     Calibration cal;
-    const cases::CsvTable t1 = cases::CsvTable::load(dir + "/saturation_charge.csv");
+    const cases::CsvTable t1 = cases::load_saturation_charges(dir + "/saturation_charge.csv");
     cal.fits = charging::fit_saturation_table(t1);
 
     Table fits;
@@ -32,7 +34,7 @@ Calibration calibrate_paper(const std::string& dir) {
 
     // Table 2: same-material and aluminium rows must follow from Table 1 (within 2.5%: the
     // paper's rounding of Tables 1 and 2 to three digits); cross-material rows are reported.
-    const cases::CsvTable t2 = cases::CsvTable::load(dir + "/sigma_sat_theory.csv");
+    const cases::CsvTable t2 = cases::load_sigma_sat_theory(dir + "/sigma_sat_theory.csv");
     Table tab2;
     tab2.title = "Table 2 from Table 1 by Eq. 15 (the paper's group = cup, row = particle)";
     tab2.text.header = {"cup", "particle", "r [mm]", "Eq. 15 [C/m2]", "Table 2 [C/m2]", "rel. diff.", "verdict"};
@@ -63,7 +65,7 @@ Calibration calibrate_paper(const std::string& dir) {
     cal.tables.push_back(tab2);
 
     // Gamma_PW of Table 3 by Eq. 13 with the aluminium-cup fit (3%: rounding propagated).
-    const cases::CsvTable t3 = cases::CsvTable::load(dir + "/species_params.csv");
+    const cases::CsvTable t3 = cases::load_species_parameters(dir + "/species_params.csv");
     Table g3;
     g3.title = "Gamma_PW of Table 3 by Eq. 13 (sigma_sat on aluminium / eps0)";
     g3.text.header = {"particle", "r [mm]", "Eq. 13 [V/m]", "Table 3 avg [V/m]", "rel. diff."};
@@ -79,7 +81,7 @@ Calibration calibrate_paper(const std::string& dir) {
     cal.tables.push_back(g3);
 
     // Gamma_PP of Tables 4-6 by Eq. 14: sigma_i charged against j's material, sigma_j against i's.
-    const cases::CsvTable t4 = cases::CsvTable::load(dir + "/pair_params.csv");
+    const cases::CsvTable t4 = cases::load_pair_parameters(dir + "/pair_params.csv");
     Table g4;
     g4.title = "Gamma_PP of Tables 4-6 by Eq. 14 (sigma_i on material j minus sigma_j on material i, over eps0)";
     g4.text.header = {"pair", "source", "Eq. 14 [V/m]", "paper avg [V/m]", "rel. diff.", "verdict"};
@@ -109,7 +111,7 @@ Calibration calibrate_paper(const std::string& dir) {
 }
 
 Table calibrate_user(const std::string& csv, const std::vector<double>& radii, const std::string& wall_cup) {
-    const auto fits = charging::fit_saturation_table(cases::CsvTable::load(csv));
+    const auto fits = charging::fit_saturation_table(cases::load_saturation_charges(csv));
     Table t;
     t.title = "Eq. 15 fitted to " + csv + (wall_cup.empty() ? "" : "; Gamma_PW by Eq. 13 for the " + wall_cup + " cup");
     t.text.header = {"cup", "particle", "r [mm]", "sigma_sat [C/m2]", "q_sat [C]", "Gamma_PW [V/m]"};

@@ -4,6 +4,7 @@ add_library(tribo_cases
   material_library.cpp
   dem_case.cpp
   csv_table.cpp
+  csv_formats.cpp
   number_parse.cpp
 )
 target_include_directories(tribo_cases PUBLIC ${PROJECT_SOURCE_DIR})

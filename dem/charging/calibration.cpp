@@ -23,8 +23,7 @@ std::vector<SaturationFit> fit_saturation_table(const cases::CsvTable& t) {
     for (std::size_t k = 0; k < t.rows(); ++k) {
         const auto key = std::make_pair(t.text(k, "cup"), t.text(k, "particle"));
         if (!points.count(key)) order.push_back(key);
-        const double r = t.number(k, "radius_mm") * 1e-3;
-        if (!(r > 0.0)) throw InputError(t.path(), "radius_mm", std::to_string(r * 1e3), "must be positive");
+        const double r = t.number(k, "radius_mm", cases::range::positive) * 1e-3;
         points[key].emplace_back(r, t.number(k, "qsat_avg_C"));
     }
     std::vector<SaturationFit> fits;

@@ -1,6 +1,6 @@
 #include "dem/charging/charging_setup.h"
 
-#include "cases/csv_table.h"
+#include "cases/csv_formats.h"
 #include "cases/input_error.h"
 #include "dem/charging/calibration.h"
 
@@ -15,7 +15,7 @@ bool same_radius(double a_mm, double b_mm) { return std::abs(a_mm - b_mm) < 1e-9
 }  // namespace
 
 std::vector<ChargeChannel> load_channels(const cases::DemCase& c) {
-    const cases::CsvTable sp = cases::CsvTable::load(c.charging.species_parameters);
+    const cases::CsvTable sp = cases::load_species_parameters(c.charging.species_parameters);
     const std::size_t n = c.species.size();
     std::vector<ChargeChannel> channels;
     for (const std::string& name : c.charging.channels) {
@@ -46,7 +46,7 @@ std::vector<ChargeChannel> load_channels(const cases::DemCase& c) {
                 if (c.charging.pair_parameters.empty())
                     throw InputError(c.path, "charging.pair_parameters", "",
                                      fmt::format("the pair {} / {} needs particle-particle parameters", sa.name, sb.name));
-                const cases::CsvTable pp = cases::CsvTable::load(c.charging.pair_parameters);
+                const cases::CsvTable pp = cases::load_pair_parameters(c.charging.pair_parameters);
                 bool found = false;
                 for (std::size_t k = 0; k < pp.rows() && !found; ++k) {
                     const bool ab = pp.text(k, "material_a") == sa.material && same_radius(pp.number(k, "radius_a_mm"), sa.radius_m * 1e3) &&
