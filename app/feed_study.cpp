@@ -1,7 +1,7 @@
 #include "app/feed_study.h"
 
 #include "app/experiments.h"
-#include "cases/csv_table.h"
+#include "cases/csv_formats.h"
 #include "cases/input_error.h"
 #include "dem/charging/charging_setup.h"
 #include "reduced/dem_statistics.h"
@@ -33,7 +33,7 @@ FeedStudyResult feed_study(const std::string& case_file, const FeedStudyOptions&
         if (!reduced::are_corners(names))
             throw InputError(c.path, "charging.channels", fmt::format("{}", fmt::join(names, ",")), "the feed study needs min, avg, max");
     }
-    const Experiment e = find_experiment(cases::CsvTable::load(o.cases_dir + "/paper/experiments.csv"), c.name);
+    const Experiment e = find_experiment(cases::load_experiments(o.cases_dir + "/paper/experiments.csv"), c.name);
     r.has_experiment = e.has, r.experiment_C = e.value_C, r.experiment_ci95_C = e.ci95_C;
     r.measured_feed_per_s = c.feed.rate_per_s;
 

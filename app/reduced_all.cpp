@@ -1,8 +1,10 @@
 #include "app/reduced_all.h"
 
+#include "cases/csv_formats.h"
 #include "cases/csv_table.h"
 #include "cases/input_error.h"
 #include "dem/charging/charging_setup.h"
+#include "reduced/dem_files.h"
 
 #include <fmt/format.h>
 #include <gsl/gsl_statistics_double.h>
@@ -18,9 +20,10 @@ namespace fs = std::filesystem;
 
 namespace {
 double summary_value(const std::string& dir, const std::string& key) {
+    // Only the row asked for is read: other values may be nan (a mean over no particles).
     const cases::CsvTable t = cases::CsvTable::load(dir + "/summary.csv");
     for (std::size_t k = 0; k < t.rows(); ++k)
-        if (t.text(k, "key") == key) return t.number(k, "value");
+        if (t.text(k, "key") == key) return t.number(k, "value", cases::range::non_negative);
     throw InputError(dir + "/summary.csv", key, "", "missing");
 }
 
@@ -54,7 +57,7 @@ SampleSurrogate reduce_sample(const cases::DemCase& c, const std::string& dir, c
     s.dem_dir = dir;
     const auto channels = charging::load_channels(c);
     s.input = reduced::read_dem_statistics(dir, c);
-    s.dem = reduced::read_dem_bulk(dir);
+    s.dem = reduced::read_dem_bulk(dir, c);
     s.experiment = find_experiment(experiments, c.name, c.charger.baffle ? "baffle" : "no-baffle");
     s.dem_wall_s = summary_value(dir, "wall_time_s");
     reduced::PredictionOptions po;
@@ -69,15 +72,14 @@ SampleSurrogate reduce_sample(const cases::DemCase& c, const std::string& dir, c
         s.interval = reduced::prediction_interval(s.input, channels, o.interval_draws, static_cast<std::uint64_t>(o.seed) + 7919);
 
     // The DEM's particles (exit charges per channel, wall dA) and the surrogate's wall dA per particle.
-    const cases::CsvTable parts = cases::CsvTable::load(dir + "/particles.csv");
+    const cases::CsvTable parts = reduced::load_particles(dir + "/particles.csv", c);
     std::vector<double> dem_pw;
     for (std::size_t k = 0; k < parts.rows(); ++k) {
-        if (parts.text(k, "residence_s").empty()) continue;
+        if (parts.empty(k, "residence_s")) continue;
         DemParticle p;
-        for (std::size_t q = 0; q < c.species.size(); ++q)
-            if (c.species[q].name == parts.text(k, "species")) p.species = static_cast<int>(q);
+        p.species = reduced::species_of(parts, k, "species", c);
         p.residence_s = parts.number(k, "residence_s");
-        for (const auto& ch : s.dem.channels) p.exit_C.push_back(parts.number(k, "q_exit_" + ch + "_C"));
+        for (const auto& ch : s.dem.channels) p.exit_C.push_back(parts.number(k, "q_exit_" + ch + "_C"));  // set for every exit
         s.dem_particles.push_back(p);
         dem_pw.push_back(parts.number(k, "dA_pw_m2"));
     }
@@ -125,7 +127,7 @@ CsvTable exit_distribution_csv(const std::vector<SampleSurrogate>& samples) {
 }
 
 ReducedAllResult reduced_all(const ReducedAllOptions& o) {
-    const cases::CsvTable exp = cases::CsvTable::load(o.cases_dir + "/paper/experiments.csv");
+    const cases::CsvTable exp = cases::load_experiments(o.cases_dir + "/paper/experiments.csv");
     const std::vector<std::string> files = case_files(fs::path(o.cases_dir) / "samples");
     ReducedAllResult out;
     Table& t = out.surrogate;

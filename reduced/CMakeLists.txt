@@ -10,6 +10,7 @@ add_library(tribo_reduced
   parameter_sampling.cpp
   feed_rate.cpp
   exchange_moments.cpp
+  dem_files.cpp
   dem_statistics.cpp
 )
 target_include_directories(tribo_reduced PUBLIC ${PROJECT_SOURCE_DIR})

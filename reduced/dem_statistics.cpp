@@ -1,7 +1,7 @@
 #include "reduced/dem_statistics.h"
 
-#include "cases/csv_table.h"
 #include "cases/input_error.h"
+#include "reduced/dem_files.h"
 
 #include <fmt/format.h>
 
@@ -12,20 +12,12 @@
 
 namespace tribo::reduced {
 
-namespace {
-int species_index(const cases::DemCase& c, const std::string& name, const std::string& file) {
-    for (std::size_t s = 0; s < c.species.size(); ++s)
-        if (c.species[s].name == name) return static_cast<int>(s);
-    throw InputError(file, "species", name, "not a species of the case " + c.path);
-}
-}  // namespace
-
 PopulationInput read_dem_statistics(const std::string& dir, const cases::DemCase& c) {
     const std::string pfile = dir + "/particles.csv", sfile = dir + "/contact_stats.csv",
                       dfile = dir + "/dA_distribution.csv";
-    const cases::CsvTable parts = cases::CsvTable::load(pfile);
-    const cases::CsvTable stats = cases::CsvTable::load(sfile);
-    const cases::CsvTable dist = cases::CsvTable::load(dfile);
+    const cases::CsvTable parts = load_particles(pfile, c);
+    const cases::CsvTable stats = load_contact_stats(sfile, c);
+    const cases::CsvTable dist = load_dA_distribution(dfile, c);
     const std::size_t ns = c.species.size();
     PopulationInput in;
     in.species.resize(ns);
@@ -37,46 +29,35 @@ PopulationInput read_dem_statistics(const std::string& dir, const cases::DemCase
     // Feed order, entry times and the residence-time sample (particles that left).
     std::vector<std::pair<double, int>> feed;
     for (std::size_t k = 0; k < parts.rows(); ++k) {
-        const int s = species_index(c, parts.text(k, "species"), pfile);
+        const int s = species_of(parts, k, "species", c);
         feed.push_back({parts.number(k, "t_insert_s"), s});
-        if (!parts.text(k, "residence_s").empty()) {
-            const double r = parts.number(k, "residence_s");
-            if (!(r > 0.0) || !std::isfinite(r)) throw InputError(pfile, "residence_s", parts.text(k, "residence_s"), "must be positive and finite");
-            in.species[s].residence_s.push_back(r);
-        }
+        if (const auto r = parts.optional_number(k, "residence_s", cases::range::positive)) in.species[s].residence_s.push_back(*r);
     }
     std::stable_sort(feed.begin(), feed.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
     for (const auto& [t, s] : feed) in.feed_time_s.push_back(t), in.feed_species.push_back(s);
     // Event rates per bin of time since entry (the all-times rows, t_hi = inf, are skipped).
-    auto partner_index = [&](const std::string& name, const std::string& file) {
-        return name == "wall" ? -1 : species_index(c, name, file);
-    };
     double bin_s = -1.0;
     for (std::size_t k = 0; k < stats.rows(); ++k) {
-        if (stats.text(k, "t_since_entry_hi_s") == "inf") continue;
-        const int s = species_index(c, stats.text(k, "species"), sfile);
-        const int p = partner_index(stats.text(k, "partner"), sfile);
+        if (all_times_row(stats, k)) continue;
+        const int s = species_of(stats, k, "species", c);
+        const int p = partner_of(stats, k, "partner", c);
+        // load_contact_stats has checked 0 <= lo < hi < inf and rate >= 0 (empty: no exposure, no events).
         const double lo = stats.number(k, "t_since_entry_lo_s"), hi = stats.number(k, "t_since_entry_hi_s");
-        const double rate = stats.text(k, "rate_per_s").empty() ? 0.0 : stats.number(k, "rate_per_s");
-        if (!(hi > lo) || !(rate >= 0.0) || !std::isfinite(rate) || !std::isfinite(hi))
-            throw InputError(sfile, "rate_per_s", stats.text(k, "rate_per_s"), "needs lo < hi and a finite rate >= 0");
+        const double rate = stats.optional_number(k, "rate_per_s").value_or(0.0);
         SpeciesStatistics& st = in.species[s];
         std::vector<double>& rates = p < 0 ? st.wall_rate_per_s : st.pair_rate_per_s[p];
         if (bin_s < 0.0) bin_s = hi - lo;  // one width for the whole file
         if (std::abs((hi - lo) - bin_s) > 1e-9 || std::abs(lo - rates.size() * bin_s) > 1e-9)
-            throw InputError(sfile, "t_since_entry_lo_s", stats.text(k, "t_since_entry_lo_s"),
-                             fmt::format("bins must be of one width ({} s) and follow each other from 0", bin_s));
+            stats.fail(k, "t_since_entry_lo_s", fmt::format("bins must be of one width ({} s) and follow each other from 0", bin_s));
         st.bin_s = bin_s;
         rates.push_back(rate);
     }
     // dA per event: the quantile function per species and partner.
     std::map<std::pair<int, int>, std::vector<double>> quantiles, levels;
     for (std::size_t k = 0; k < dist.rows(); ++k) {
-        const int s = species_index(c, dist.text(k, "species"), dfile);
-        const int p = partner_index(dist.text(k, "partner"), dfile);
-        const double dA = dist.number(k, "dA_m2");
-        if (!(dA >= 0.0) || !std::isfinite(dA)) throw InputError(dfile, "dA_m2", dist.text(k, "dA_m2"), "must be finite and >= 0");
-        quantiles[{s, p}].push_back(dA);
+        const int s = species_of(dist, k, "species", c);
+        const int p = partner_of(dist, k, "partner", c);
+        quantiles[{s, p}].push_back(dist.number(k, "dA_m2", cases::range::non_negative));
         levels[{s, p}].push_back(dist.number(k, "level"));
     }
     auto group_name = [&](const std::pair<int, int>& key) {
@@ -122,16 +103,15 @@ double DemBulk::of(const std::string& channel) const {
     return k < 0 ? std::nan("") : bulk_exit_C[k];
 }
 
-DemBulk read_dem_bulk(const std::string& dir) {
-    const std::string pfile = dir + "/particles.csv";
-    const cases::CsvTable parts = cases::CsvTable::load(pfile);
+DemBulk read_dem_bulk(const std::string& dir, const cases::DemCase& c) {
+    const cases::CsvTable parts = load_particles(dir + "/particles.csv", c);
     DemBulk b;
     for (const char* ch : {"min", "avg", "max"}) {
         const std::string col = std::string("q_exit_") + ch + "_C";
         if (!parts.has_column(col)) continue;
         double sum = 0.0;
         for (std::size_t k = 0; k < parts.rows(); ++k)
-            if (!parts.text(k, col).empty()) sum += parts.number(k, col);
+            if (const auto q = parts.optional_number(k, col)) sum += *q;
         b.channels.push_back(ch);
         b.bulk_exit_C.push_back(sum);
     }

@@ -24,6 +24,6 @@ int channel_index(const std::vector<std::string>& names, const std::string& name
 bool are_corners(const std::vector<std::string>& names);
 
 PopulationInput read_dem_statistics(const std::string& dir, const cases::DemCase& c);
-DemBulk read_dem_bulk(const std::string& dir);
+DemBulk read_dem_bulk(const std::string& dir, const cases::DemCase& c);
 
 }  // namespace tribo::reduced

@@ -1,8 +1,8 @@
 #include "reduced/feed_rate.h"
 
-#include "cases/csv_table.h"
 #include "cases/input_error.h"
 #include "cases/toml_access.h"
+#include "reduced/dem_files.h"
 #include "reduced/dem_statistics.h"
 
 #include <gsl/gsl_fit.h>
@@ -43,31 +43,32 @@ FeedRun read_feed_run(const std::string& dir, const cases::DemCase& c) {
     r.feed_rate_per_s = cases::require_number(doc, cases::require_table(doc, doc.root, "", "feed"), "feed", "rate_per_s");
     const std::size_t ns = c.species.size();
     const std::string pfile = dir + "/particles.csv", sfile = dir + "/contact_stats.csv";
-    const cases::CsvTable parts = cases::CsvTable::load(pfile);
+    const cases::CsvTable parts = load_particles(pfile, c);
     std::vector<double> entry, exit;
     for (std::size_t k = 0; k < parts.rows(); ++k)
-        if (!parts.text(k, "t_exit_s").empty()) entry.push_back(parts.number(k, "t_insert_s")), exit.push_back(parts.number(k, "t_exit_s"));
+        if (const auto t_exit = parts.optional_number(k, "t_exit_s")) entry.push_back(parts.number(k, "t_insert_s")), exit.push_back(*t_exit);
     r.holdup = steady_holdup(entry, exit);
-    const DemBulk bulk = read_dem_bulk(dir);
+    const DemBulk bulk = read_dem_bulk(dir, c);
     r.channels = bulk.channels;
     r.dem_bulk_C = bulk.bulk_exit_C;
     for (const auto& s : r.input.species) r.residence_mean_s.push_back(gsl_stats_mean(s.residence_s.data(), 1, s.residence_s.size()));
     // The all-times rows (t_hi = inf) of contact_stats.csv: events per second of residence.
     r.wall_rate_per_s.assign(ns, 0.0);
     r.pair_rate_per_s.assign(ns, std::vector<double>(ns, 0.0));
-    const cases::CsvTable stats = cases::CsvTable::load(sfile);
+    const cases::CsvTable stats = load_contact_stats(sfile, c);
+    std::vector<bool> has_wall(ns, false);
     for (std::size_t k = 0; k < stats.rows(); ++k) {
-        if (stats.text(k, "t_since_entry_hi_s") != "inf" || stats.text(k, "rate_per_s").empty()) continue;
-        std::size_t s = ns, p = ns;
-        for (std::size_t q = 0; q < ns; ++q) {
-            if (c.species[q].name == stats.text(k, "species")) s = q;
-            if (c.species[q].name == stats.text(k, "partner")) p = q;
-        }
-        if (s == ns) throw InputError(sfile, "species", stats.text(k, "species"), "not a species of " + c.path);
-        if (stats.text(k, "partner") == "wall") r.wall_rate_per_s[s] = stats.number(k, "rate_per_s");
-        else if (p < ns) r.pair_rate_per_s[s][p] = stats.number(k, "rate_per_s");
-        else throw InputError(sfile, "partner", stats.text(k, "partner"), "not the wall or a species of " + c.path);
+        if (!all_times_row(stats, k)) continue;
+        const int s = species_of(stats, k, "species", c), p = partner_of(stats, k, "partner", c);
+        const auto rate = stats.optional_number(k, "rate_per_s");  // checked >= 0; empty: no exposure
+        if (p < 0) has_wall[s] = true;
+        if (!rate) continue;
+        (p < 0 ? r.wall_rate_per_s[s] : r.pair_rate_per_s[s][p]) = *rate;
     }
+    // Without its all-times wall row a species would seem never to touch the wall.
+    for (std::size_t s = 0; s < ns; ++s)
+        if (!has_wall[s])
+            throw InputError(sfile, "species", c.species[s].name, "has no all-times wall row (partner wall, t_since_entry_hi_s = inf)");
     return r;
 }
 

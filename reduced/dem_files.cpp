@@ -1,0 +1,89 @@
+#include "reduced/dem_files.h"
+
+#include "cases/input_error.h"
+
+namespace tribo::reduced {
+
+using cases::number_column;
+using cases::text_column;
+namespace range = cases::range;
+
+int species_of(const cases::CsvTable& t, std::size_t row, const std::string& column, const cases::DemCase& c) {
+    const std::string& name = t.text(row, column);
+    for (std::size_t s = 0; s < c.species.size(); ++s)
+        if (c.species[s].name == name) return static_cast<int>(s);
+    t.fail(row, column, "not a species of the case " + c.path);
+}
+
+int partner_of(const cases::CsvTable& t, std::size_t row, const std::string& column, const cases::DemCase& c) {
+    return t.text(row, column) == "wall" ? -1 : species_of(t, row, column, c);
+}
+
+bool all_times_row(const cases::CsvTable& stats, std::size_t row) { return stats.text(row, "t_since_entry_hi_s") == "inf"; }
+
+cases::CsvTable load_particles(const std::string& path, const cases::DemCase& c) {
+    cases::CsvTable t = cases::CsvTable::load(path);
+    t.require_rows("one row per particle fed in");
+    t.check({text_column("species"),
+             number_column("id", range::count, false, false),
+             number_column("t_insert_s", range::non_negative),
+             number_column("t_exit_s", range::non_negative, true),
+             number_column("residence_s", range::positive, true),
+             number_column("n_*", range::count),
+             number_column("dA_*", range::non_negative),
+             number_column("max_impact_speed_m_s", range::non_negative, false, false),
+             number_column("q_exit_*", range::finite, true)});
+    for (std::size_t k = 0; k < t.rows(); ++k) {
+        species_of(t, k, "species", c);
+        if (t.empty(k, "t_exit_s") != t.empty(k, "residence_s"))
+            t.fail(k, "residence_s", "must be empty exactly when t_exit_s is (a particle still inside)");
+        if (!t.empty(k, "t_exit_s") && t.number(k, "t_exit_s") < t.number(k, "t_insert_s"))
+            t.fail(k, "t_exit_s", "is before t_insert_s");
+    }
+    return t;
+}
+
+cases::CsvTable load_contact_stats(const std::string& path, const cases::DemCase& c) {
+    cases::CsvTable t = cases::CsvTable::load(path);
+    t.require_rows("rates per species, partner and bin of time since entry");
+    t.check({text_column("species"),
+             text_column("partner"),
+             number_column("t_since_entry_lo_s", range::non_negative),
+             text_column("t_since_entry_hi_s"),  // a number or inf: below
+             number_column("exposure_particle_s", range::non_negative),
+             number_column("events", range::count),
+             number_column("rate_per_s", range::non_negative, true),
+             number_column("dA_*", range::non_negative, true)});
+    std::vector<bool> has_rates(c.species.size(), false);
+    for (std::size_t k = 0; k < t.rows(); ++k) {
+        const int s = species_of(t, k, "species", c);
+        partner_of(t, k, "partner", c);
+        const double lo = t.number(k, "t_since_entry_lo_s");
+        if (all_times_row(t, k)) {
+            if (lo != 0.0) t.fail(k, "t_since_entry_lo_s", "must be 0 on the all-times row (t_since_entry_hi_s = inf)");
+        } else {
+            if (!(t.number(k, "t_since_entry_hi_s", range::positive) > lo)) t.fail(k, "t_since_entry_hi_s", "must be above t_since_entry_lo_s");
+            has_rates[s] = true;
+        }
+        if (t.empty(k, "rate_per_s") && t.number(k, "exposure_particle_s") > 0.0)
+            t.fail(k, "rate_per_s", "is empty although exposure_particle_s > 0");
+    }
+    for (std::size_t s = 0; s < c.species.size(); ++s)
+        if (!has_rates[s])
+            throw InputError(path, "species", c.species[s].name,
+                             "has no rate rows (a bin of time since entry with t_since_entry_hi_s < inf)");
+    return t;
+}
+
+cases::CsvTable load_dA_distribution(const std::string& path, const cases::DemCase& c) {
+    cases::CsvTable t = cases::CsvTable::load(path);
+    t.check({text_column("species"),
+             text_column("partner"),
+             number_column("events", range::count),
+             number_column("level", range::unit_interval),
+             number_column("dA_m2", range::non_negative)});
+    for (std::size_t k = 0; k < t.rows(); ++k) species_of(t, k, "species", c), partner_of(t, k, "partner", c);
+    return t;
+}
+
+}  // namespace tribo::reduced
