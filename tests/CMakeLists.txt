@@ -63,3 +63,9 @@ tribo_test_executable(test_paper
   SOURCES test_paper.cpp
   LIBS tribo_app tribo_plots GSL::gsl
   SUITES paper_report paper_errors shipped_results)
+
+tribo_test_executable(test_csv_input
+  SOURCES test_csv_input.cpp
+  LIBS tribo_reduced tribo_cases
+  SUITES number_parsing csv_reading paper_tables dem_files executable)
+add_dependencies(test_csv_input tribo)
