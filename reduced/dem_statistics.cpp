@@ -41,7 +41,7 @@ PopulationInput read_dem_statistics(const std::string& dir, const cases::DemCase
         if (all_times_row(stats, k)) continue;
         const int s = species_of(stats, k, "species", c);
         const int p = partner_of(stats, k, "partner", c);
-        // load_contact_stats has checked 0 <= lo < hi < inf and rate >= 0 (empty: no exposure, no events).
+        // load_contact_stats has checked 0 <= lo < hi < inf and rate >= 0 (empty only where exposure_particle_s = 0).
         const double lo = stats.number(k, "t_since_entry_lo_s"), hi = stats.number(k, "t_since_entry_hi_s");
         const double rate = stats.optional_number(k, "rate_per_s").value_or(0.0);
         SpeciesStatistics& st = in.species[s];

@@ -2,8 +2,9 @@
 // The reduced model's inputs read from a DEM result folder (tribo dem --out DIR, or the shipped
 // cases/dem-results/): residence times and feed order from particles.csv, the wall and particle
 // event rates per second of residence in bins of time since entry from contact_stats.csv, and
-// the distribution of dA per event from dA_distribution.csv, per species and partner. Missing or
-// malformed files are InputErrors naming the file, the key and the value.
+// the distribution of dA per event from dA_distribution.csv, per species and partner. Each file is
+// read and checked by reduced/dem_files.h: missing or malformed files are InputErrors naming the
+// file, the row and column, and the cell.
 #include "cases/dem_case.h"
 #include "reduced/population.h"
 
@@ -24,6 +25,7 @@ int channel_index(const std::vector<std::string>& names, const std::string& name
 bool are_corners(const std::vector<std::string>& names);
 
 PopulationInput read_dem_statistics(const std::string& dir, const cases::DemCase& c);
+// From particles.csv, checked against the case's species like read_dem_statistics.
 DemBulk read_dem_bulk(const std::string& dir, const cases::DemCase& c);
 
 }  // namespace tribo::reduced
