@@ -75,3 +75,9 @@ tribo_test_executable(test_regression
   LIBS tribo_app
   SUITES dem_cases)
 target_compile_definitions(test_regression PRIVATE TRIBO_TEST_REGRESSION_DIR="${CMAKE_CURRENT_SOURCE_DIR}/regression")
+
+tribo_test_executable(test_csv_input
+  SOURCES test_csv_input.cpp
+  LIBS tribo_reduced tribo_cases
+  SUITES number_parsing csv_reading paper_tables dem_files executable)
+add_dependencies(test_csv_input tribo)
