@@ -3,6 +3,7 @@
 add_library(tribo_verify
   cvode_solver.cpp
   normal_impact.cpp
+  oblique_model.cpp
   oblique_impact.cpp
   verlet_collision.cpp
   convergence.cpp

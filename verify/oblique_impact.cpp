@@ -1,11 +1,13 @@
 #include "verify/oblique_impact.h"
 
 #include "verify/cvode_solver.h"
-#include "verify/normal_impact.h"
+#include "verify/oblique_model.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <limits>
+#include <vector>
 #include <stdexcept>
 
 namespace tribo::verify {
@@ -14,92 +16,41 @@ using namespace tribo::contact;
 
 namespace {
 
-enum State { X, Z, U, W, SPIN_I, SPIN_J, SPRING, N_STATE };
-enum Root { MAX_COMPRESSION, SEPARATION, NO_TENSION_END, STICK_TO_SLIP, SLIP_TO_STICK, N_ROOT };
-
-struct Frame {
-    double nx, nz, tx, tz;  // normal (j -> i) and tangent t = y x n, in (x, z) components
-    double overlap, lever_i, lever_j;
-    double v_n, v_s;        // normal relative velocity (V.n) and slip velocity of the contact point
-};
-
-struct Model {
-    const ObliqueImpactInput& in;
-    double inertia_i, inertia_j;  // inertia_j = inf for a wall
-    int mode = 0;                 // 0 stick, +1 / -1 slip with F_s = mode * mu F_n^h
-
-    Frame frame(const double* y) const {
-        Frame f{};
-        if (in.wall) {
-            f.nx = 0.0, f.nz = 1.0;
-            f.overlap = in.radius_i - y[Z];
-        } else {
-            const double d = std::hypot(y[X], y[Z]);
-            f.nx = y[X] / d, f.nz = y[Z] / d;
-            f.overlap = in.radius_i + in.radius_j - d;
-        }
-        f.tx = f.nz, f.tz = -f.nx;  // t = y x n
-        const double d = std::max(f.overlap, 0.0);
-        f.lever_i = in.radius_i - 0.5 * d;
-        f.lever_j = in.wall ? 0.0 : in.radius_j - 0.5 * d;
-        f.v_n = y[U] * f.nx + y[W] * f.nz;
-        f.v_s = y[U] * f.tx + y[W] * f.tz - (y[SPIN_I] * f.lever_i + y[SPIN_J] * f.lever_j);
-        return f;
-    }
-    bool shear_dashpot_on() const {
-        switch (in.options.shear_dashpot) {
-            case ShearDashpot::while_sticking: return mode == 0;
-            case ShearDashpot::while_slipping: return mode != 0;
-            case ShearDashpot::always: return true;
-            case ShearDashpot::never: return false;
-        }
-        return false;
-    }
-    // Shear spring force: the state while sticking, the Coulomb limit (Eq. 5) while slipping.
-    double spring(const double* y, const Frame& f) const {
-        const double d = std::max(f.overlap, 0.0);
-        return mode == 0 ? y[SPRING] : mode * in.pair.friction * hertz_normal_force(in.pair.Y_eff, in.pair.r_eff, d);
-    }
-    double tangential_force(const double* y, const Frame& f) const {
-        const PairParameters& p = in.pair;
-        const double d = std::max(f.overlap, 0.0);
-        const double c_t = shear_dashpot_on() ? dashpot_coefficient(p.beta, p.m_eff, mindlin_shear_stiffness(p.G_eff, p.r_eff, d)) : 0.0;
-        return spring(y, f) - c_t * f.v_s;  // Eq. 9
-    }
-    double total_normal_force(const Frame& f) const { return normal_force(in.pair, f.overlap, -f.v_n); }
-
-    void rhs(const double* y, double* ydot) const {
-        const PairParameters& p = in.pair;
-        const Frame f = frame(y);
-        const double d = std::max(f.overlap, 0.0);
-        const double fn = total_normal_force(f);
-        const double ft = tangential_force(y, f);
-        ydot[X] = y[U];
-        ydot[Z] = y[W];
-        ydot[U] = (fn * f.nx + ft * f.tx) / p.m_eff;
-        ydot[W] = (fn * f.nz + ft * f.tz) / p.m_eff;
-        ydot[SPIN_I] = -f.lever_i * ft / inertia_i;
-        ydot[SPIN_J] = in.wall ? 0.0 : -f.lever_j * ft / inertia_j;
-        const double st = mindlin_shear_stiffness(p.G_eff, p.r_eff, d);
-        const double hertz_rate = hertz_normal_stiffness(p.Y_eff, p.r_eff, d) * (-f.v_n);
-        ydot[SPRING] = mode == 0 ? -st * f.v_s : mode * p.friction * hertz_rate;  // Eq. 6 as dt -> 0
-    }
-    void roots(const double* y, double* g) const {
-        const PairParameters& p = in.pair;
-        const Frame f = frame(y);
-        const double d = std::max(f.overlap, 0.0);
-        g[MAX_COMPRESSION] = -f.v_n;
-        g[SEPARATION] = f.overlap;
-        g[NO_TENSION_END] = total_normal_force(f);
-        const double limit = p.friction * hertz_normal_force(p.Y_eff, p.r_eff, d);
-        g[STICK_TO_SLIP] = mode == 0 ? std::abs(y[SPRING]) - limit : -1.0;
-        const double spring_rate = -mindlin_shear_stiffness(p.G_eff, p.r_eff, d) * f.v_s;
-        const double limit_rate = p.friction * hertz_normal_stiffness(p.Y_eff, p.r_eff, d) * (-f.v_n);
-        g[SLIP_TO_STICK] = mode != 0 ? mode * spring_rate - limit_rate : 1.0;
-    }
-};
+using namespace oblique;
 
 double degrees(double rad) { return rad * 180.0 / std::numbers::pi; }
+
+// The Coulomb mode after a step that ended on roots (Eqs. 5, 6). The root that fired only says
+// where to look; the mode is chosen from the state by the rate condition, so that a root which
+// vanishes to round-off only (a tangential touch) cannot flip the mode:
+//  - stick, |F_s| has reached mu F_n^h: slip in the spring's direction s only if the spring
+//    would outgrow the limit (R_s > 0). Right after a slip -> stick restart the spring starts on
+//    the limit with R_s = 0, so |F_s| - mu F_n^h has a double root there and CVODE may report
+//    it again at once, on either side by round-off; with R_s <= 0 sticking stays consistent.
+//  - slip, R_s has fallen through zero: the spring no longer outgrows the limit, so it sticks.
+int next_mode(const Model& model, const std::vector<double>& y, const std::vector<int>& found) {
+    if (model.mode == 0 && found[STICK_TO_SLIP]) {
+        const int s = y[SPRING] > 0.0 ? +1 : -1;
+        return model.excess_rate(y.data(), s) > 0.0 ? s : 0;
+    }
+    if (model.mode != 0 && found[SLIP_TO_STICK]) return 0;
+    return model.mode;
+}
+
+// Mode at first touch, where F_s and mu F_n^h both vanish: sticking, the spring grows as
+// (16/3) G* sqrt(r*) |v_s| / v_n delta^(3/2) (Eq. 6 integrated with d delta = v_n dt), the limit
+// as mu (4/3) Y* sqrt(r*) delta^(3/2) (Eqs. 2, 5); the contact slides from the start when
+// 4 G* |v_s| / (mu Y* v_n) > 1, against the slip velocity.
+int first_touch_mode(const Model& model, const Frame& f0, double normal_speed) {
+    const PairParameters& p = model.in.pair;
+    const int against_slip = f0.v_s > 0.0 ? -1 : +1;
+    if (model.frictionless()) return against_slip;
+    const double onset_ratio = 4.0 * p.G_eff * std::abs(f0.v_s) / (p.friction * p.Y_eff * normal_speed);
+    return onset_ratio > 1.0 ? against_slip : 0;
+}
+
+// A sequence of transitions this long means the mode chatters instead of settling.
+constexpr int max_transitions = 10000;
 
 }  // namespace
 
@@ -111,7 +62,8 @@ ObliqueImpactResult cvode_oblique_impact(const ObliqueImpactInput& in) {
 
     const double delta_scale = hertz_max_overlap(p.m_eff, p.Y_eff, p.r_eff, in.normal_speed);
     const double t_scale = delta_scale / in.normal_speed;
-    const double v_scale = std::hypot(in.normal_speed, in.tangential_speed);
+    const double v_scale = std::max(std::hypot(in.normal_speed, in.tangential_speed),
+                                    std::abs(in.spin_i) * in.radius_i + std::abs(in.spin_j) * in.radius_j);
     const double f_scale = hertz_normal_force(p.Y_eff, p.r_eff, delta_scale);
     const double spin_scale = v_scale / in.radius_i;
     const double a = 1e-3 * in.rtol;
@@ -125,14 +77,10 @@ ObliqueImpactResult cvode_oblique_impact(const ObliqueImpactInput& in) {
     std::vector<double> y{0.0, touch, in.tangential_speed, -in.normal_speed, in.spin_i, in.spin_j, 0.0};
     const Frame f0 = model.frame(y.data());
 
-    // Mode at first touch: the spring outgrows the Coulomb limit from the start when
-    // 4 G* |v_s| / (mu Y* v_n) > 1 (both grow as delta^(3/2)).
-    const double onset_ratio = p.friction > 0.0 ? 4.0 * p.G_eff * std::abs(f0.v_s) / (p.friction * p.Y_eff * in.normal_speed)
-                                                : (f0.v_s != 0.0 ? INFINITY : 0.0);
-    model.mode = onset_ratio > 1.0 ? (f0.v_s > 0.0 ? -1 : +1) : 0;
+    model.mode = first_touch_mode(model, f0, in.normal_speed);
 
     ObliqueImpactResult r;
-    r.starts_sliding = model.mode != 0;
+    r.starts_sliding = model.mode != 0 && (f0.v_s != 0.0 || !model.frictionless());
     r.incidence_angle_deg = degrees(std::atan2(in.tangential_speed, in.normal_speed));
     solver.start(0.0, y);
     solver.set_max_step(0.05 * t_scale);
@@ -155,18 +103,19 @@ ObliqueImpactResult cvode_oblique_impact(const ObliqueImpactInput& in) {
             r.normal_restitution = -f.v_n / (-in.normal_speed);
             const double vt = y[U] * f.tx + y[W] * f.tz;
             r.tangential_restitution = in.tangential_speed != 0.0 ? vt / in.tangential_speed : 0.0;
+            r.rebound_normal_velocity_m_s = f.v_n;
+            r.rebound_tangential_velocity_m_s = vt;
             r.rebound_spin_i = y[SPIN_I];
             r.rebound_spin_j = y[SPIN_J];
             r.rebound_angle_contact_deg = degrees(std::atan2(f.v_s, f.v_n));
             break;
         }
-        int new_mode = model.mode;
-        if (model.mode == 0 && s.roots_found[STICK_TO_SLIP]) new_mode = y[SPRING] > 0.0 ? +1 : -1;
-        if (model.mode != 0 && s.roots_found[SLIP_TO_STICK]) new_mode = 0;
+        const int new_mode = next_mode(model, y, s.roots_found);
         if (new_mode != model.mode) {
             if (new_mode == 0) y[SPRING] = model.spring(y.data(), f);  // the spring starts from the limit
             model.mode = new_mode;
-            ++r.stick_slip_transitions;
+            if (++r.stick_slip_transitions > max_transitions)
+                throw std::runtime_error("oblique impact: the stick/slip mode chatters (more than 10000 transitions)");
             solver.start(s.t, y);
         }
     }

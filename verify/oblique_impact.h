@@ -10,9 +10,12 @@
 //     stick:  dF_s/dt = -S_t(delta) v_s,  S_t = 8 G* sqrt(r* delta)   (Eq. 6 in the limit dt -> 0)
 //     slip:   F_s = s mu F_n^h, s = +-1                                (Eq. 5)
 //     F_t = F_s + shear dashpot (Eq. 9) according to the chosen reading.
-// Events: stick -> slip when |F_s| reaches mu F_n^h; slip -> stick when the spring's rate
-// -s S_t v_s falls below the limit's rate mu dF_n^h/dt; separation when delta returns to zero
-// (or the normal force to zero under "no tension"). The spring rotates with the contact plane,
+// Events: stick -> slip when |F_s| reaches mu F_n^h and a sticking spring would outgrow it;
+// slip -> stick when the spring's rate -s S_t v_s falls below the limit's rate mu dF_n^h/dt;
+// separation when delta returns to zero (or the normal force to zero under "no tension"). The
+// new mode is chosen from the state by that rate condition, not from which root fired (a root
+// that vanishes only to round-off, as |F_s| - mu F_n^h does right after slip -> stick, must not
+// flip it). With mu = 0 the contact slides throughout with F_s = 0 and has no such events. The spring rotates with the contact plane,
 // as the DEM's incremental update does (its component along t is kept).
 // Reference: in gross sliding, e_t = 1 - mu (1 + e)/tan(theta) and w' = (5/2) mu (1 + e) v_n / R
 // for a sphere on a wall.
@@ -38,14 +41,16 @@ struct ObliqueImpactResult {
     double max_overlap_m = 0.0;
     double contact_time_s = 0.0;
     double normal_restitution = 0.0;      // -V'.n / V0.n
-    double tangential_restitution = 0.0;  // V'.t / V0.t (centre velocity)
+    double tangential_restitution = 0.0;  // V'.t / V0.t (centre velocity); 0 if V0.t = 0
+    double rebound_normal_velocity_m_s = 0.0;      // V'.n, relative centre velocity after the contact
+    double rebound_tangential_velocity_m_s = 0.0;  // V'.t
     double rebound_spin_i = 0.0;          // [rad/s]
     double rebound_spin_j = 0.0;
     double incidence_angle_deg = 0.0;     // of the centre velocity, from the normal
     double rebound_angle_contact_deg = 0.0;  // atan(v_s' / v_n') of the contact point after rebound
     double delta_area_m2 = 0.0;           // pi r* delta_max
-    int stick_slip_transitions = 0;
-    bool starts_sliding = false;
+    int stick_slip_transitions = 0;       // mode changes (Coulomb rules in oblique_model.h)
+    bool starts_sliding = false;          // slides from first touch (always without friction, if v_s != 0)
 };
 
 ObliqueImpactResult cvode_oblique_impact(const ObliqueImpactInput& in);
