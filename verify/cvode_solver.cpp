@@ -5,16 +5,35 @@
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
-#include <stdexcept>
+#include <cmath>
+#include <cstdlib>
 #include <string>
 
 namespace tribo::verify {
 
 namespace {
-void check(int flag, const char* what) {
-    if (flag < 0) throw std::runtime_error(std::string("CVODE: ") + what + " failed with flag " + std::to_string(flag));
+bool all_finite(const double* v, int n) {
+    for (int i = 0; i < n; ++i)
+        if (!std::isfinite(v[i])) return false;
+    return true;
 }
 }  // namespace
+
+void CvodeSolver::error_handler(int code, const char* module, const char* function, char* msg, void* user) {
+    auto* self = static_cast<CvodeSolver*>(user);
+    const std::string text = std::string(module) + " " + function + ": " + msg;
+    if (code == CV_WARNING) self->warnings_.push_back(text);
+    else self->last_error_ = text;
+}
+
+void CvodeSolver::check(int flag, const char* what) {
+    if (flag >= 0) return;
+    char* name = CVodeGetReturnFlagName(flag);  // malloc'ed by CVODE
+    std::string text = std::string("CVODE: ") + what + " failed (" + name + ")";
+    std::free(name);
+    if (!last_error_.empty()) text += ": " + last_error_;
+    throw CvodeFailure(flag, text);
+}
 
 CvodeSolver::CvodeSolver(int n, Rhs rhs, Roots roots, std::vector<int> root_directions, double rtol,
                          const std::vector<double>& atol)
@@ -26,6 +45,7 @@ CvodeSolver::CvodeSolver(int n, Rhs rhs, Roots roots, std::vector<int> root_dire
     for (int i = 0; i < n_; ++i) NV_Ith_S(atol_vec_, i) = atol_[i];
     mem_ = CVodeCreate(CV_ADAMS, context_);
     if (!y_ || !atol_vec_ || !mem_) throw std::runtime_error("CVODE: allocation failed");
+    check(CVodeSetErrHandlerFn(mem_, error_handler, this), "CVodeSetErrHandlerFn");
 }
 
 CvodeSolver::~CvodeSolver() {
@@ -39,13 +59,15 @@ CvodeSolver::~CvodeSolver() {
 int CvodeSolver::rhs_callback(double t, N_Vector y, N_Vector ydot, void* user) {
     auto* self = static_cast<CvodeSolver*>(user);
     self->rhs_(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
-    return 0;
+    // A non-finite derivative is recoverable for CVODE (it retries with a smaller step) and
+    // becomes a CvodeFailure if it persists.
+    return all_finite(N_VGetArrayPointer(ydot), self->n_) ? 0 : 1;
 }
 
 int CvodeSolver::root_callback(double t, N_Vector y, double* g, void* user) {
     auto* self = static_cast<CvodeSolver*>(user);
     self->roots_(t, N_VGetArrayPointer(y), g);
-    return 0;
+    return all_finite(g, self->nroots_) ? 0 : -1;  // a non-finite root function is unrecoverable
 }
 
 void CvodeSolver::start(double t0, const std::vector<double>& y0) {

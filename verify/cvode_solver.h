@@ -4,6 +4,8 @@
 #include <sundials/sundials_context.hpp>
 
 #include <functional>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 struct _generic_N_Vector;
@@ -12,6 +14,19 @@ struct _generic_SUNLinearSolver;
 
 namespace tribo::verify {
 
+// CVODE could not integrate the model (flag < 0): carries CVODE's own message, so that callers
+// can name the inputs that led to it.
+class CvodeFailure : public std::runtime_error {
+public:
+    CvodeFailure(int flag, const std::string& what) : std::runtime_error(what), flag_(flag) {}
+    int flag() const { return flag_; }
+
+private:
+    int flag_;
+};
+
+// CVODE's messages never go to the terminal: the solver installs its own error handler
+// (CVodeSetErrHandlerFn), turns errors into CvodeFailure and keeps warnings in warnings().
 class CvodeSolver {
 public:
     using Rhs = std::function<void(double t, const double* y, double* ydot)>;
@@ -42,6 +57,8 @@ public:
     void advance_to(double t_out, std::vector<double>& y);
 
     long steps_taken() const;
+    // CVODE's warnings so far (e.g. a root function that stays zero), in order.
+    const std::vector<std::string>& warnings() const { return warnings_; }
 
 private:
     sundials::Context context_;
@@ -58,6 +75,11 @@ private:
     _generic_SUNMatrix* matrix_ = nullptr;
     _generic_SUNLinearSolver* solver_ = nullptr;
     bool initialised_ = false;
+    std::string last_error_;
+    std::vector<std::string> warnings_;
+
+    void check(int flag, const char* what);
+    static void error_handler(int code, const char* module, const char* function, char* msg, void* user);
 
     static int rhs_callback(double t, _generic_N_Vector* y, _generic_N_Vector* ydot, void* user);
     static int root_callback(double t, _generic_N_Vector* y, double* g, void* user);
