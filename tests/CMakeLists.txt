@@ -21,9 +21,9 @@ tribo_test_executable(test_contact
   SUITES effective_properties hertz_kernels damping_kernels tangential_kernels contact_law lane_kernels)
 
 tribo_test_executable(test_verify
-  SOURCES test_verify.cpp
+  SOURCES test_verify.cpp test_verify_sweeps.cpp
   LIBS tribo_verify GSL::gsl
-  SUITES undamped_hertz damped_restitution energy verlet_order oblique_sliding apparatus)
+  SUITES undamped_hertz damped_restitution energy verlet_order oblique_sliding apparatus event_sweeps)
 
 tribo_test_executable(test_inputs
   SOURCES test_inputs.cpp

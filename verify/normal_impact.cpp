@@ -85,6 +85,7 @@ NormalImpactResult cvode_normal_impact(const NormalImpactInput& in) {
     r.max_force_N = std::max(r.max_force_N, hertz_normal_force(p.Y_eff, p.r_eff, r.max_overlap_m));
     r.delta_area_m2 = contact_area(p.r_eff, r.max_overlap_m);
     r.solver_steps = solver.steps_taken();
+    r.solver_warnings = solver.warnings();
     return r;
 }
 

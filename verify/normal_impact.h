@@ -15,6 +15,7 @@
 // (Antypov & Elliott 2011).
 #include "dem/contact/contact_law.h"
 
+#include <string>
 #include <vector>
 
 namespace tribo::verify {
@@ -40,6 +41,7 @@ struct NormalImpactResult {
     double delta_area_m2 = 0.0;         // pi r* delta_max
     double area_increment_sum_m2 = 0.0; // sum over CVODE's steps of max(0, A_{k+1} - A_k)
     long solver_steps = 0;
+    std::vector<std::string> solver_warnings;  // CVODE's warnings (none expected)
     std::vector<TrajectoryPoint> trajectory;  // every CVODE step, if asked for
 };
 

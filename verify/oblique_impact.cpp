@@ -20,21 +20,29 @@ using namespace oblique;
 
 double degrees(double rad) { return rad * 180.0 / std::numbers::pi; }
 
-// The Coulomb mode after a step that ended on roots (Eqs. 5, 6). The root that fired only says
-// where to look; the mode is chosen from the state by the rate condition, so that a root which
-// vanishes to round-off only (a tangential touch) cannot flip the mode:
-//  - stick, |F_s| has reached mu F_n^h: slip in the spring's direction s only if the spring
-//    would outgrow the limit (R_s > 0). Right after a slip -> stick restart the spring starts on
-//    the limit with R_s = 0, so |F_s| - mu F_n^h has a double root there and CVODE may report
-//    it again at once, on either side by round-off; with R_s <= 0 sticking stays consistent.
-//  - slip, R_s has fallen through zero: the spring no longer outgrows the limit, so it sticks.
-int next_mode(const Model& model, const std::vector<double>& y, const std::vector<int>& found) {
+// What a step that ended on roots changes in the Coulomb state (Eqs. 5, 6).
+struct ModeChange {
+    int mode;
+    bool armed;
+};
+
+// The root that fired only says where to look; the new mode is chosen from the state by the
+// rate condition, so that a root that vanishes only to round-off cannot flip it:
+//  - stick, not armed: R_s has risen through zero, so the margin D is at its minimum (< 0), or
+//    the spring has crossed zero (D = -mu F_n^h): arm.
+//  - stick, armed: D has reached zero. Slip in the spring's direction s if a sticking spring
+//    would outgrow the limit (R_s > 0); otherwise D only touched zero (round-off): stick on and
+//    wait for R_s to rise again.
+//  - slip, R_s has fallen through zero: the spring no longer outgrows the limit, so it sticks,
+//    starting on the limit with D = 0 (not armed).
+ModeChange next_mode(const Model& model, const std::vector<double>& y, const std::vector<int>& found) {
     if (model.mode == 0 && found[STICK_TO_SLIP]) {
+        if (!model.armed) return {0, true};  // D < 0 here, so arming adds no root at the restart
         const int s = y[SPRING] > 0.0 ? +1 : -1;
-        return model.excess_rate(y.data(), s) > 0.0 ? s : 0;
+        return model.excess_rate(y.data(), s) > 0.0 ? ModeChange{s, true} : ModeChange{0, false};
     }
-    if (model.mode != 0 && found[SLIP_TO_STICK]) return 0;
-    return model.mode;
+    if (model.mode != 0 && found[SLIP_TO_STICK]) return {0, false};
+    return {model.mode, model.armed};
 }
 
 // Mode at first touch, where F_s and mu F_n^h both vanish: sticking, the spring grows as
@@ -73,11 +81,13 @@ ObliqueImpactResult cvode_oblique_impact(const ObliqueImpactInput& in) {
         {a * delta_scale, a * delta_scale, a * v_scale, a * v_scale, a * spin_scale, a * spin_scale, a * f_scale});
 
     // First touch: i sits on j (or the wall) along z, moving down with the tangential speed along x.
-    const double touch = in.wall ? in.radius_i : in.radius_i + in.radius_j;
-    std::vector<double> y{0.0, touch, in.tangential_speed, -in.normal_speed, in.spin_i, in.spin_j, 0.0};
+    std::vector<double> y{0.0, 0.0, in.tangential_speed, -in.normal_speed, in.spin_i, in.spin_j, 0.0};
     const Frame f0 = model.frame(y.data());
 
     model.mode = first_touch_mode(model, f0, in.normal_speed);
+    // Sticking from first touch, D < 0 from the first instant on (the onset ratio is below
+    // one), so the event is armed at once.
+    model.armed = true;
 
     ObliqueImpactResult r;
     r.starts_sliding = model.mode != 0 && (f0.v_s != 0.0 || !model.frictionless());
@@ -110,16 +120,21 @@ ObliqueImpactResult cvode_oblique_impact(const ObliqueImpactInput& in) {
             r.rebound_angle_contact_deg = degrees(std::atan2(f.v_s, f.v_n));
             break;
         }
-        const int new_mode = next_mode(model, y, s.roots_found);
-        if (new_mode != model.mode) {
-            if (new_mode == 0) y[SPRING] = model.spring(y.data(), f);  // the spring starts from the limit
-            model.mode = new_mode;
-            if (++r.stick_slip_transitions > max_transitions)
+        const ModeChange change = next_mode(model, y, s.roots_found);
+        if (change.mode != model.mode || change.armed != model.armed) {
+            if (change.mode == 0 && model.mode != 0) {
+                y[SPRING] = model.spring(y.data(), f);  // the spring starts from the limit
+                model.stick_sign = model.mode;
+            }
+            if (change.mode != model.mode && ++r.stick_slip_transitions > max_transitions)
                 throw std::runtime_error("oblique impact: the stick/slip mode chatters (more than 10000 transitions)");
-            solver.start(s.t, y);
+            model.mode = change.mode;
+            model.armed = change.armed;
+            solver.start(s.t, y);  // the right-hand side or an event function changed
         }
     }
     r.delta_area_m2 = contact_area(p.r_eff, r.max_overlap_m);
+    r.solver_warnings = solver.warnings();
     return r;
 }
 

@@ -21,6 +21,7 @@
 // for a sphere on a wall.
 #include "dem/contact/contact_law.h"
 
+#include <string>
 #include <vector>
 
 namespace tribo::verify {
@@ -51,6 +52,7 @@ struct ObliqueImpactResult {
     double delta_area_m2 = 0.0;           // pi r* delta_max
     int stick_slip_transitions = 0;       // mode changes (Coulomb rules in oblique_model.h)
     bool starts_sliding = false;          // slides from first touch (always without friction, if v_s != 0)
+    std::vector<std::string> solver_warnings;  // CVODE's warnings (none expected)
 };
 
 ObliqueImpactResult cvode_oblique_impact(const ObliqueImpactInput& in);

@@ -10,14 +10,20 @@ namespace tribo::verify::oblique {
 using namespace tribo::contact;
 
 Frame Model::frame(const double* y) const {
+    // The state holds i's displacement from its position at first touch (x, z) = (0, touch), so
+    // that the overlap keeps its relative precision: touch - |x| would resolve it only to the
+    // round-off of the radius, and vanish for the first steps after touch.
     Frame f{};
     if (in.wall) {
         f.nx = 0.0, f.nz = 1.0;
-        f.overlap = in.radius_i - y[Z];
+        f.overlap = -y[Z];
     } else {
-        const double d = std::hypot(y[X], y[Z]);
-        f.nx = y[X] / d, f.nz = y[Z] / d;
-        f.overlap = in.radius_i + in.radius_j - d;
+        const double touch = in.radius_i + in.radius_j;
+        const double zc = touch + y[Z];
+        const double d = std::hypot(y[X], zc);
+        f.nx = y[X] / d, f.nz = zc / d;
+        // touch - d = (touch^2 - d^2) / (touch + d), without the cancellation
+        f.overlap = -(y[X] * y[X] + y[Z] * (2.0 * touch + y[Z])) / (touch + d);
     }
     f.tx = f.nz, f.tz = -f.nx;  // t = y x n
     const double d = std::max(f.overlap, 0.0);
@@ -89,7 +95,12 @@ void Model::roots(const double* y, double* g) const {
     g[NO_TENSION_END] = total_normal_force(f);
     const double limit = p.friction * hertz_normal_force(p.Y_eff, p.r_eff, d);  // Eq. 5
     // Constant, nonzero values switch an event off (CVODE then never sees it vanish).
-    g[STICK_TO_SLIP] = mode == 0 && !frictionless() ? std::abs(y[SPRING]) - limit : -1.0;
+    const bool sticks = mode == 0 && !frictionless();
+    // Armed: D = |F_s| - mu F_n^h. Not armed: max(R_s, -s F_s) rises through zero once the
+    // margin has passed its minimum, or once the spring has crossed zero (D = -mu F_n^h there).
+    g[STICK_TO_SLIP] = !sticks ? -1.0
+                       : armed ? std::abs(y[SPRING]) - limit
+                               : std::max(excess_rate(y, stick_sign), -stick_sign * y[SPRING]);
     g[SLIP_TO_STICK] = mode != 0 && !frictionless() ? excess_rate(y, mode) : 1.0;
 }
 

@@ -7,6 +7,7 @@
 
 namespace tribo::verify::oblique {
 
+// X, Z: displacement of i's centre relative to j's from first touch; U, W: relative velocity.
 enum State { X, Z, U, W, SPIN_I, SPIN_J, SPRING, N_STATE };
 enum Root { MAX_COMPRESSION, SEPARATION, NO_TENSION_END, STICK_TO_SLIP, SLIP_TO_STICK, N_ROOT };
 
@@ -20,6 +21,15 @@ struct Model {
     const ObliqueImpactInput& in;
     double inertia_i, inertia_j;  // inertia_j = inf for a wall
     int mode = 0;                 // 0 stick, +1 / -1 slip with F_s = mode * mu F_n^h
+    // While sticking, the stick -> slip event watches the margin D = |F_s| - mu F_n^h rising
+    // through zero, once "armed". Entering stick from slip, the spring starts on the limit with
+    // D = 0 and D' = R_s = 0: a double root that CVODE cannot locate (it is zero at the restart
+    // and after CVODE's small probe step, so CVODE warns or stops with "root found at and very
+    // near t"). So after slip -> stick the event first watches for D to have passed its minimum
+    // (R_s rising through zero) or the spring to cross zero, both with D < 0, and only then arms
+    // on D. See next_mode() in oblique_impact.cpp.
+    bool armed = true;
+    int stick_sign = 1;           // the spring's sign s when the stick started from slip
 
     // Without friction there is no Coulomb limit to reach or leave: the contact slides
     // throughout with F_s = 0 and the two stick/slip events are switched off.
