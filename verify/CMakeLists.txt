@@ -8,6 +8,8 @@ add_library(tribo_verify
   verlet_collision.cpp
   convergence.cpp
   apparatus.cpp
+  validity.cpp
+  golden.cpp
 )
 target_include_directories(tribo_verify PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tribo_verify PUBLIC tribo_dem tribo_cases

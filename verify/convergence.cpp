@@ -25,6 +25,7 @@ ObliqueImpactInput oblique_input(const StepperCollisionInput& c) {
     o.radius_i = c.radius_i, o.mass_i = c.mass_i;
     o.wall = c.wall, o.radius_j = c.radius_j, o.mass_j = c.mass_j;
     o.normal_speed = c.normal_speed, o.tangential_speed = c.tangential_speed;
+    o.spin_i = c.spin_i, o.spin_j = c.spin_j;
     o.options = c.options;
     o.rtol = 1e-12;
     return o;
@@ -33,7 +34,7 @@ ObliqueImpactInput oblique_input(const StepperCollisionInput& c) {
 CollisionReference cvode_reference(const StepperCollisionInput& c) {
     const ObliqueImpactResult r = cvode_oblique_impact(oblique_input(c));
     return {r.max_overlap_m, r.contact_time_s, r.normal_restitution, r.tangential_restitution, r.rebound_spin_i,
-            r.delta_area_m2};
+            r.delta_area_m2, r.rebound_spin_j, r.rebound_angle_contact_deg};
 }
 
 double fitted_order(const std::vector<double>& dt, const std::vector<double>& err) {
@@ -112,7 +113,8 @@ SafeTimeStep largest_safe_dt(const StepperCollisionInput& collision, double tole
         if (err_pass <= tolerance) break;
         dt_fail = dt_pass;
     }
-    if (err_pass > tolerance) throw std::runtime_error("largest_safe_dt: no dt meets the tolerance");
+    if (err_pass > tolerance)
+        throw std::runtime_error("largest_safe_dt: no dt down to t_c / 2^42 meets the tolerance on the summed dA");
     for (int b = 0; b < bisections; ++b) {
         c.dt = std::sqrt(dt_pass * dt_fail);
         const double e = worst_delta_area_error(c, ref.delta_area_m2, phases);

@@ -13,6 +13,7 @@ namespace tribo::verify {
 // Reference (CVODE) outputs of one collision, in the quantities the stepper also reports.
 struct CollisionReference {
     double max_overlap_m, contact_time_s, normal_restitution, tangential_restitution, rebound_spin_i, delta_area_m2;
+    double rebound_spin_j, rebound_angle_contact_deg;
 };
 CollisionReference cvode_reference(const StepperCollisionInput& collision);
 

@@ -27,17 +27,27 @@ StepperCollisionResult verlet_collision(const StepperCollisionInput& in) {
     const double inertia_j = in.wall ? 0.0 : sphere_inertia(in.mass_j, in.radius_j);
     const Vec3 wall_point = Vec3::Zero(), wall_normal = Vec3::UnitZ();
 
-    // i moves down along z (and along x); j (if a sphere) rests at the origin. The relative
-    // motion is carried by i alone when j is a sphere and both are free: give j the
-    // opposite share of the relative velocity so the centre of mass stays at rest.
+    // i moves down along z (and along x); j (if a sphere) starts at the origin. Unless j's
+    // velocity is given, give j the opposite share of the relative velocity so the centre of
+    // mass stays at rest.
     const double touch = in.wall ? in.radius_i : in.radius_i + in.radius_j;
     const double gap = in.phase * in.dt * in.normal_speed;
     const Vec3 v_rel(in.tangential_speed, 0.0, -in.normal_speed);
     const double share_i = in.wall ? 1.0 : in.mass_j / (in.mass_i + in.mass_j);
     SphereMotion bi, bj;
-    bi.position = Vec3(0.0, 0.0, touch + gap);
-    bi.velocity = share_i * v_rel;
-    bj.velocity = (share_i - 1.0) * v_rel;  // zero for a wall
+    // Back along the relative velocity by the time to first touch, so that the spheres touch at
+    // t_0 on the line of centres along z, as in the CVODE model.
+    bi.position = Vec3(-in.phase * in.dt * in.tangential_speed, 0.0, touch + gap);
+    if (in.partner_velocity && in.wall) throw std::invalid_argument("stepper: a wall does not move");
+    if (in.partner_velocity) {
+        bj.velocity = Vec3((*in.partner_velocity)[0], 0.0, (*in.partner_velocity)[1]);
+        bi.velocity = bj.velocity + v_rel;
+    } else {
+        bi.velocity = share_i * v_rel;
+        bj.velocity = (share_i - 1.0) * v_rel;  // zero for a wall
+    }
+    bi.angular_velocity = Vec3(0.0, in.spin_i, 0.0);
+    if (!in.wall) bj.angular_velocity = Vec3(0.0, in.spin_j, 0.0);
 
     ContactHistory history;
     StepperCollisionResult r;
@@ -114,13 +124,14 @@ StepperCollisionResult verlet_collision(const StepperCollisionInput& in) {
     r.delta_area_interp_m2 = contact_area(p.r_eff, r.max_overlap_m);
 
     const Vec3 v_after = bi.velocity - bj.velocity;
-    for (int d = 0; d < 3; ++d) r.relative_velocity_after[d] = v_after[d];
+    for (int d = 0; d < 3; ++d) r.relative_velocity_after[d] = v_after[d], r.velocity_i_after[d] = bi.velocity[d];
     const Vec3 n = normal_end;
     const Vec3 tdir = Vec3::UnitY().cross(n);
     const double vn = v_after.dot(n);
     r.normal_restitution = vn / in.normal_speed;
     r.tangential_restitution = in.tangential_speed != 0.0 ? v_after.dot(tdir) / in.tangential_speed : 0.0;
     r.rebound_spin_i = bi.angular_velocity.y();
+    r.rebound_spin_j = in.wall ? 0.0 : bj.angular_velocity.y();
     const double vs = v_after.dot(tdir) - (bi.angular_velocity.y() * in.radius_i + bj.angular_velocity.y() * (in.wall ? 0.0 : in.radius_j));
     r.rebound_angle_contact_deg = std::atan2(vs, vn) * 180.0 / std::numbers::pi;
     return r;

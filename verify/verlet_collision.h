@@ -5,6 +5,8 @@
 // relative to the step grid is a controlled input.
 #include "dem/contact/contact_law.h"
 
+#include <array>
+#include <optional>
 #include <vector>
 
 namespace tribo::verify {
@@ -14,8 +16,15 @@ struct StepperCollisionInput {
     double radius_i = 0.0, mass_i = 0.0;
     bool wall = true;
     double radius_j = 0.0, mass_j = 0.0;
-    double normal_speed = 1.0;      // [m/s]
-    double tangential_speed = 0.0;  // [m/s]
+    // Relative velocity of i's centre with respect to j's at first touch, in the plane of
+    // incidence: the normal is +z (from j or the wall to i), the tangent +x.
+    double normal_speed = 1.0;      // approach speed, -V.z [m/s]
+    double tangential_speed = 0.0;  // V.x [m/s]
+    double spin_i = 0.0, spin_j = 0.0;  // initial spins about +y [rad/s]; +spin moves i's contact point along -x
+    // Velocity (x, z) of sphere j [m/s]; i then moves at j's velocity plus the relative one. Unset:
+    // the centre of mass rests. Only the relative motion enters the contact (no gravity), so this
+    // changes the bodies' own rebound velocities, not the contact's outputs. Not for a wall.
+    std::optional<std::array<double, 2>> partner_velocity;
     double dt = 1e-6;               // [s]
     double phase = 0.5;             // first touch at phase * dt, 0 <= phase < 1
     contact::ContactOptions options;
@@ -35,11 +44,13 @@ struct StepperCollisionResult {
     double normal_restitution = 0.0;
     double tangential_restitution = 0.0;
     double rebound_spin_i = 0.0;         // about y [rad/s]
+    double rebound_spin_j = 0.0;
     double rebound_angle_contact_deg = 0.0;
     double delta_area_sum_m2 = 0.0;      // sum over steps of dA = max(0, A(t+dt) - A(t)): what the DEM charges with
     double delta_area_interp_m2 = 0.0;   // pi r* max_overlap_m
     long steps_in_contact = 0;
     double relative_velocity_after[3] = {0, 0, 0};  // v_i - v_j after the contact [m/s]
+    double velocity_i_after[3] = {0, 0, 0};         // v_i after the contact [m/s]
     std::vector<StepSample> samples;
 };
 
