@@ -3,7 +3,9 @@
 #include "app/collision_setup.h"
 #include "app/verify_tables.h"
 #include "cases/input_error.h"
+#include "verify/golden.h"
 
+#include <array>
 #include <cmath>
 #include <iostream>
 #include <limits>
@@ -15,8 +17,14 @@ namespace {
 
 struct VerifyOptions {
     CollisionChoice collision;
-    double restitution = std::numeric_limits<double>::quiet_NaN();  // NaN: from the materials file
-    double friction = std::numeric_limits<double>::quiet_NaN();
+    double restitution = 0.0, friction = 0.0;  // used only if given (else the materials file's)
+    CLI::Option* restitution_option = nullptr;
+    CLI::Option* friction_option = nullptr;
+    double normal_speed_m_s = 0.0;
+    std::array<double, 2> particle_velocity{0.0, 0.0}, partner_velocity{0.0, 0.0};
+    CLI::Option* normal_speed_option = nullptr;
+    CLI::Option* particle_velocity_option = nullptr;
+    CLI::Option* partner_velocity_option = nullptr;
     double dt_s = 0.0;
     double dt0_s = 0.0;
     int levels = 7;
@@ -27,6 +35,14 @@ struct VerifyOptions {
     verify::ApparatusSettings apparatus;
 };
 
+void add_model_options(CLI::App* cmd, CollisionChoice& c) {
+    cmd->add_option("--shear-dashpot", c.shear_dashpot, "when Eq. 9 acts: sticking (default), slipping, always, never")
+        ->capture_default_str();
+    cmd->add_option("--dashpot", c.dashpot_velocity, "dashpot velocity in the stepper: full-step (default) or half-step")
+        ->capture_default_str();
+    cmd->add_flag("--no-tension", c.no_tension, "end the contact where the normal force reaches zero");
+}
+
 void add_collision_options(CLI::App* cmd, VerifyOptions& o, bool oblique) {
     CollisionChoice& c = o.collision;
     cmd->add_option("--particle", c.particle, "particle material: a name from the materials file, or Y=..,nu=..,rho=.. (SI)")
@@ -36,25 +52,55 @@ void add_collision_options(CLI::App* cmd, VerifyOptions& o, bool oblique) {
         ->capture_default_str();
     cmd->add_option("--partner", c.partner, "second sphere's material: makes the impact particle-particle");
     cmd->add_option("--partner-radius-mm", c.partner_radius_mm, "second sphere's radius [mm] (default: --radius-mm)");
-    cmd->add_option("--restitution", o.restitution, "normal restitution e (default: the pair's value in the materials file)");
-    cmd->add_option("--friction", o.friction, "friction coefficient mu (default: the pair's value)");
-    cmd->add_option("--speed-m-s", c.speed_m_s, "impact speed [m/s]")->capture_default_str();
-    if (oblique) cmd->add_option("--angle-deg", c.angle_deg, "incidence angle from the normal [deg]")->capture_default_str();
-    cmd->add_option("--shear-dashpot", c.shear_dashpot, "when Eq. 9 acts: sticking (default), slipping, always, never")
+    o.restitution_option = cmd->add_option("--restitution", o.restitution,
+                                           "normal restitution e in (0, 1] (default: the pair's value in the materials file)");
+    o.friction_option = cmd->add_option("--friction", o.friction, "friction coefficient mu >= 0 (default: the pair's value)");
+    // The relative velocity at first touch. Frame: the normal +z points from the partner (or wall)
+    // to the particle, the tangent is +x, spins are about +y.
+    CLI::Option* speed = cmd->add_option("--speed-m-s", c.speed_m_s, "impact speed [m/s] (with --angle-deg)")->capture_default_str();
+    CLI::Option* angle = nullptr;
+    if (oblique)
+        angle = cmd->add_option("--angle-deg", c.angle_deg, "incidence angle from the normal [deg], in [0, 90)")
+                    ->capture_default_str();
+    if (!oblique) return add_model_options(cmd, c);
+    o.normal_speed_option = cmd->add_option("--normal-speed-m-s", o.normal_speed_m_s,
+                                            "approach speed along the normal [m/s] (instead of speed and angle)");
+    CLI::Option* tangential = cmd->add_option("--tangential-speed-m-s", c.tangential_speed_m_s,
+                                              "tangential speed of the particle's centre relative to the partner's, "
+                                              "along +x [m/s] (with --normal-speed-m-s; default 0)");
+    tangential->needs(o.normal_speed_option);
+    o.particle_velocity_option = cmd->add_option("--particle-velocity-m-s", o.particle_velocity,
+                                                 "particle velocity VX VZ [m/s] (per-body velocities, instead of "
+                                                 "speeds; VZ < 0 approaches a partner at rest)");
+    o.partner_velocity_option = cmd->add_option("--partner-velocity-m-s", o.partner_velocity,
+                                                "partner sphere's velocity VX VZ [m/s] (default 0 0; not for a wall)");
+    for (CLI::Option* per_body : {o.particle_velocity_option, o.partner_velocity_option}) {
+        per_body->excludes(speed)->excludes(o.normal_speed_option)->excludes(tangential);
+        if (angle) per_body->excludes(angle);
+    }
+    o.normal_speed_option->excludes(speed);
+    if (angle) o.normal_speed_option->excludes(angle);
+    cmd->add_option("--spin-rad-s", c.spin_rad_s,
+                    "particle's initial spin about +y [rad/s] (positive moves its contact point along -x)")
         ->capture_default_str();
-    cmd->add_option("--dashpot", c.dashpot_velocity, "dashpot velocity in the stepper: full-step (default) or half-step")
+    cmd->add_option("--partner-spin-rad-s", c.partner_spin_rad_s, "partner sphere's initial spin about +y [rad/s]")
         ->capture_default_str();
-    cmd->add_flag("--no-tension", c.no_tension, "end the contact where the normal force reaches zero");
+    add_model_options(cmd, c);
 }
 
 void add_csv_option(CLI::App* cmd, VerifyOptions& o) {
     cmd->add_option("--csv", o.csv, "also write the numbers to this CSV file");
 }
 
+bool given(const CLI::Option* option) { return option && option->count() > 0; }
+
 CollisionChoice resolved(const VerifyOptions& o) {
     CollisionChoice c = o.collision;
-    if (!std::isnan(o.restitution)) c.restitution = o.restitution;
-    if (!std::isnan(o.friction)) c.friction = o.friction;
+    if (given(o.restitution_option)) c.restitution = o.restitution;
+    if (given(o.friction_option)) c.friction = o.friction;
+    if (given(o.normal_speed_option)) c.normal_speed_m_s = o.normal_speed_m_s;
+    if (given(o.particle_velocity_option)) c.particle_velocity_m_s = o.particle_velocity;
+    if (given(o.partner_velocity_option)) c.partner_velocity_m_s = o.partner_velocity;
     return c;
 }
 
@@ -89,9 +135,11 @@ void add_verify_commands(CLI::App& app, const Context& ctx, std::function<void()
                 const auto lib = cases::MaterialLibrary::load(ctx.materials_path());
                 const CollisionChoice ch = resolved(*o);
                 const auto c = make_collision(lib, ch);
-                if (o->dt_s != 0.0) require_positive(o->dt_s, "--dt-s");
+                if (o->dt_s != 0.0) check_time_step(c, o->dt_s, "--dt-s");
+                const std::vector<Table> tables =
+                    naming_inputs(ch, [&] { return std::vector<Table>{pair_parameters_table(c), table(c, o->dt_s)}; });
                 std::cout << describe(ch) << "\n\n";
-                emit({pair_parameters_table(c), table(c, o->dt_s)}, o->csv);
+                emit(tables, o->csv);
             };
         });
     };
@@ -113,14 +161,21 @@ void add_verify_commands(CLI::App& app, const Context& ctx, std::function<void()
             CollisionChoice ch = resolved(*o);
             if (!(o->phase >= 0.0 && o->phase < 1.0))
                 throw InputError("command line", "--phase", std::to_string(o->phase), "must lie in [0, 1)");
-            if (o->dt0_s != 0.0) require_positive(o->dt0_s, "--dt0-s");
+            const auto c = make_collision(lib, ch);
+            if (o->dt0_s != 0.0) {
+                check_time_step(c, o->dt0_s, "--dt0-s");  // the coarsest and the finest level
+                check_time_step(c, o->dt0_s / std::pow(2.0, o->levels - 1), "--dt0-s");
+            }
+            std::vector<Table> tables = naming_inputs(ch, [&] {
+                std::vector<Table> t{pair_parameters_table(c)};
+                // Both dashpot velocities, the chosen one (--dashpot, whose numbers go to --csv) last.
+                CollisionChoice other = ch;
+                other.dashpot_velocity = ch.dashpot_velocity == "half-step" ? "full-step" : "half-step";
+                t.push_back(convergence_table(make_collision(lib, other), o->dt0_s, o->levels, o->phase));
+                t.push_back(convergence_table(c, o->dt0_s, o->levels, o->phase));
+                return t;
+            });
             std::cout << describe(ch) << "\n\n";
-            std::vector<Table> tables{pair_parameters_table(make_collision(lib, ch))};
-            // Both dashpot velocities, the chosen one (--dashpot, whose numbers go to --csv) last.
-            CollisionChoice other = ch;
-            other.dashpot_velocity = ch.dashpot_velocity == "half-step" ? "full-step" : "half-step";
-            tables.push_back(convergence_table(make_collision(lib, other), o->dt0_s, o->levels, o->phase));
-            tables.push_back(convergence_table(make_collision(lib, ch), o->dt0_s, o->levels, o->phase));
             emit(tables, o->csv);
         };
     });
@@ -140,6 +195,21 @@ void add_verify_commands(CLI::App& app, const Context& ctx, std::function<void()
             TimestepSettings s = o->timestep;
             s.radius_m = o->timestep_radius_mm * 1e-3;
             emit({timestep_table(lib, s)}, o->csv);
+        };
+    });
+
+    auto golden_dir = std::make_shared<std::string>();
+    CLI::App* golden = verify->add_subcommand(
+        "golden", "write the golden answers of verify normal and oblique (normal.out, oblique.out) into a folder");
+    golden->add_option("--write", *golden_dir, "folder to write into (the repository keeps them in verify/golden)")
+        ->required();
+    golden->callback([golden_dir, &action] {
+        action = [golden_dir] {
+            for (const bool oblique : {false, true}) {
+                const std::string path = *golden_dir + (oblique ? "/oblique.out" : "/normal.out");
+                write_file_atomically(path, verify::golden_file_text(oblique));
+                std::cout << "wrote " << path << "\n";
+            }
         };
     });
 

@@ -2,6 +2,8 @@
 
 #include "cases/input_error.h"
 #include "dem/contact/contact_law.h"
+#include "verify/cvode_solver.h"
+#include "verify/validity.h"
 
 #include <fmt/format.h>
 
@@ -32,6 +34,52 @@ double parse_number(const std::string& text, const std::string& option) {
 
 void require_positive(double value, const std::string& option) {
     if (!(value > 0.0) || std::isinf(value)) throw InputError(cli, option, num(value), "must be positive and finite");
+}
+
+namespace {
+void require_finite(double value, const std::string& option) {
+    if (!std::isfinite(value)) throw InputError(cli, option, num(value), "must be finite");
+}
+std::string pair_text(const std::array<double, 2>& v) { return num(v[0]) + " " + num(v[1]); }
+
+// The option that set the normal approach speed, and its text: the bounds on the overlap are
+// reported against it (the speed is the knob that moves delta_max most directly).
+std::pair<std::string, std::string> speed_option(const CollisionChoice& c) {
+    if (c.particle_velocity_m_s) return {"--particle-velocity-m-s", pair_text(*c.particle_velocity_m_s)};
+    if (c.normal_speed_m_s) return {"--normal-speed-m-s", num(*c.normal_speed_m_s)};
+    return {"--speed-m-s", num(c.speed_m_s)};
+}
+
+std::pair<std::string, std::string> culprit_option(const CollisionChoice& c, verify::Culprit culprit) {
+    using verify::Culprit;
+    switch (culprit) {
+        case Culprit::materials: return {"--particle", c.particle};
+        case Culprit::radius: return {"--radius-mm", num(c.radius_mm)};
+        case Culprit::normal_speed: return speed_option(c);
+        case Culprit::tangential_speed:
+            return c.particle_velocity_m_s ? speed_option(c)
+                                           : std::pair<std::string, std::string>{"--tangential-speed-m-s",
+                                                                                 num(c.tangential_speed_m_s)};
+        case Culprit::spin: return {"--spin-rad-s", num(c.spin_rad_s)};
+        case Culprit::restitution: return {"--restitution", c.restitution ? num(*c.restitution) : ""};
+        case Culprit::friction: return {"--friction", c.friction ? num(*c.friction) : ""};
+        case Culprit::time_step: return {"--dt-s", ""};
+    }
+    return {"collision", describe(c)};
+}
+}  // namespace
+
+void check_time_step(const verify::StepperCollisionInput& c, double dt, const std::string& option) {
+    if (const auto p = verify::time_step_problem(c, dt)) throw InputError(cli, option, num(dt), p->problem);
+}
+
+void rethrow_cvode_failure(const CollisionChoice& c) {
+    try {
+        throw;
+    } catch (const verify::CvodeFailure& e) {
+        throw InputError(cli, "collision", describe(c),
+                         std::string("CVODE could not integrate this collision; ") + e.what());
+    }
 }
 
 Material resolve_material(const cases::MaterialLibrary& lib, const std::string& spec, const std::string& option) {
@@ -85,14 +133,45 @@ contact::DashpotVelocity dashpot_velocity(const std::string& value, const std::s
 
 verify::StepperCollisionInput make_collision(const cases::MaterialLibrary& lib, const CollisionChoice& c) {
     require_positive(c.radius_mm, "--radius-mm");
-    require_positive(c.speed_m_s, "--speed-m-s");
-    if (!(c.angle_deg >= 0.0 && c.angle_deg < 90.0))
-        throw InputError(cli, "--angle-deg", num(c.angle_deg), "must lie in [0, 90) degrees from the normal");
-    if (c.partner_radius_mm < 0.0) throw InputError(cli, "--partner-radius-mm", num(c.partner_radius_mm), "must be positive");
+    const bool pp = !c.partner.empty();
+    // The relative velocity at first touch: per-body velocities, normal + tangential, or speed + angle.
+    double normal = 0.0, tangential = 0.0;
+    if (c.particle_velocity_m_s || c.partner_velocity_m_s) {
+        if (c.partner_velocity_m_s && !pp)
+            throw InputError(cli, "--partner-velocity-m-s", pair_text(*c.partner_velocity_m_s), "a wall does not move");
+        const std::array<double, 2> vi = c.particle_velocity_m_s.value_or(std::array<double, 2>{0.0, 0.0});
+        const std::array<double, 2> vj = c.partner_velocity_m_s.value_or(std::array<double, 2>{0.0, 0.0});
+        for (double v : vi) require_finite(v, "--particle-velocity-m-s");
+        for (double v : vj) require_finite(v, "--partner-velocity-m-s");
+        tangential = vi[0] - vj[0];
+        normal = -(vi[1] - vj[1]);
+        if (!(normal > 0.0))
+            throw InputError(cli, c.particle_velocity_m_s ? "--particle-velocity-m-s" : "--partner-velocity-m-s",
+                             pair_text(c.particle_velocity_m_s ? vi : vj),
+                             "the particle must approach the partner: its z velocity relative to the partner's must be "
+                             "negative (the normal +z points from the partner to the particle)");
+    } else if (c.normal_speed_m_s) {
+        require_positive(*c.normal_speed_m_s, "--normal-speed-m-s");
+        require_finite(c.tangential_speed_m_s, "--tangential-speed-m-s");
+        normal = *c.normal_speed_m_s;
+        tangential = c.tangential_speed_m_s;
+    } else {
+        require_positive(c.speed_m_s, "--speed-m-s");
+        if (!(c.angle_deg >= 0.0 && c.angle_deg < 90.0))
+            throw InputError(cli, "--angle-deg", num(c.angle_deg), "must lie in [0, 90) degrees from the normal");
+        const double th = c.angle_deg * std::numbers::pi / 180.0;
+        normal = c.speed_m_s * std::cos(th);
+        tangential = c.speed_m_s * std::sin(th);
+    }
+    require_finite(c.spin_rad_s, "--spin-rad-s");
+    require_finite(c.partner_spin_rad_s, "--partner-spin-rad-s");
+    if (c.partner_spin_rad_s != 0.0 && !pp)
+        throw InputError(cli, "--partner-spin-rad-s", num(c.partner_spin_rad_s), "a wall does not spin");
+    if (!(c.partner_radius_mm >= 0.0) || std::isinf(c.partner_radius_mm))
+        throw InputError(cli, "--partner-radius-mm", num(c.partner_radius_mm), "must be positive and finite");
     const Material mi = resolve_material(lib, c.particle, "--particle");
     if (std::isnan(mi.density_kg_m3) || mi.rigid())
         throw InputError(cli, "--particle", c.particle, "a particle needs a finite Y and a density rho");
-    const bool pp = !c.partner.empty();
     const Material mj = resolve_material(lib, pp ? c.partner : c.wall, pp ? "--partner" : "--wall");
     if (pp && (std::isnan(mj.density_kg_m3) || mj.rigid()))
         throw InputError(cli, "--partner", c.partner, "a partner sphere needs a finite Y and a density rho");
@@ -126,15 +205,22 @@ verify::StepperCollisionInput make_collision(const cases::MaterialLibrary& lib, 
         in.radius_j = rj;
         in.mass_j = contact::sphere_mass(rj, mj.density_kg_m3);
         in.pair = contact::particle_pair(mi, ri, mj, rj, mu, e);
+        in.spin_j = c.partner_spin_rad_s;
+        if (c.particle_velocity_m_s || c.partner_velocity_m_s)
+            in.partner_velocity = c.partner_velocity_m_s.value_or(std::array<double, 2>{0.0, 0.0});
     } else {
         in.wall = true;
         in.pair = contact::particle_wall(mi, ri, mj, mu, e);
     }
-    const double th = c.angle_deg * std::numbers::pi / 180.0;
-    in.normal_speed = c.speed_m_s * std::cos(th);
-    in.tangential_speed = c.speed_m_s * std::sin(th);
+    in.normal_speed = normal;
+    in.tangential_speed = tangential;
+    in.spin_i = c.spin_rad_s;
     in.options = contact_options(c);
     in.dashpot_velocity = dashpot_velocity(c.dashpot_velocity, "--dashpot");
+    if (const auto p = verify::collision_problem(in)) {
+        const auto [option, value] = culprit_option(c, p->culprit);
+        throw InputError(cli, option, value, p->problem);
+    }
     return in;
 }
 
@@ -143,8 +229,19 @@ std::string describe(const CollisionChoice& c) {
                                     ? "wall of " + c.wall
                                     : fmt::format("{} sphere r = {} mm", c.partner,
                                                   c.partner_radius_mm > 0 ? c.partner_radius_mm : c.radius_mm);
-    return fmt::format("{} sphere r = {} mm on {}, speed {} m/s at {} deg from the normal", c.particle, c.radius_mm,
-                       partner, c.speed_m_s, c.angle_deg);
+    std::string motion;
+    if (c.particle_velocity_m_s || c.partner_velocity_m_s) {
+        const auto vi = c.particle_velocity_m_s.value_or(std::array<double, 2>{0.0, 0.0});
+        const auto vj = c.partner_velocity_m_s.value_or(std::array<double, 2>{0.0, 0.0});
+        motion = fmt::format("velocities (x, z) ({}, {}) and ({}, {}) m/s", vi[0], vi[1], vj[0], vj[1]);
+    } else if (c.normal_speed_m_s) {
+        motion = fmt::format("normal speed {} m/s, tangential speed {} m/s", *c.normal_speed_m_s, c.tangential_speed_m_s);
+    } else {
+        motion = fmt::format("speed {} m/s at {} deg from the normal", c.speed_m_s, c.angle_deg);
+    }
+    if (c.spin_rad_s != 0.0 || c.partner_spin_rad_s != 0.0)
+        motion += fmt::format(", spins {} and {} rad/s", c.spin_rad_s, c.partner_spin_rad_s);
+    return fmt::format("{} sphere r = {} mm on {}, {}", c.particle, c.radius_mm, partner, motion);
 }
 
 }  // namespace tribo::app

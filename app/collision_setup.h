@@ -4,6 +4,7 @@
 #include "cases/material_library.h"
 #include "verify/verlet_collision.h"
 
+#include <array>
 #include <optional>
 #include <string>
 
@@ -16,8 +17,16 @@ struct CollisionChoice {
     std::string partner;            // a second sphere's material (particle-particle)
     double partner_radius_mm = 0.0; // 0: same as radius
     std::optional<double> restitution, friction;
-    double speed_m_s = 1.0;         // impact speed (magnitude of the relative centre velocity)
-    double angle_deg = 0.0;         // incidence angle from the normal
+    // The relative centre velocity at first touch, one of three ways (normal +z from the partner
+    // or wall to the particle, tangent +x):
+    double speed_m_s = 1.0;         // (a) impact speed (magnitude of the relative centre velocity)
+    double angle_deg = 0.0;         //     and incidence angle from the normal
+    std::optional<double> normal_speed_m_s;      // (b) approach speed along the normal ...
+    double tangential_speed_m_s = 0.0;           //     ... and tangential speed
+    std::optional<std::array<double, 2>> particle_velocity_m_s;  // (c) per-body velocities (x, z)
+    std::optional<std::array<double, 2>> partner_velocity_m_s;   //     (partner: a sphere only)
+    double spin_rad_s = 0.0;          // initial spins about +y; +spin moves the contact point along -x
+    double partner_spin_rad_s = 0.0;
     std::string shear_dashpot = "sticking";
     std::string dashpot_velocity = "full-step";
     bool no_tension = false;
@@ -35,5 +44,21 @@ contact::DashpotVelocity dashpot_velocity(const std::string& value, const std::s
 std::string describe(const CollisionChoice& c);
 
 void require_positive(double value, const std::string& option);
+
+// A stepper time step for collision c, against verify/validity.h's bounds (InputError on `option`).
+void check_time_step(const verify::StepperCollisionInput& c, double dt, const std::string& option);
+
+// Runs f; a CVODE failure inside becomes an InputError that names the collision's inputs.
+template <class F> auto naming_inputs(const CollisionChoice& c, F&& f) -> decltype(f());
+void rethrow_cvode_failure(const CollisionChoice& c);  // inside a catch block
+
+template <class F> auto naming_inputs(const CollisionChoice& c, F&& f) -> decltype(f()) {
+    try {
+        return f();
+    } catch (...) {
+        rethrow_cvode_failure(c);
+        throw;
+    }
+}
 
 }  // namespace tribo::app

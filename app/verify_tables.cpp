@@ -82,11 +82,12 @@ Table oblique_table(const StepperCollisionInput& c0, double dt) {
     add_row(t, "e_n", "1", r.normal_restitution, s.normal_restitution);
     add_row(t, "e_t_centre", "1", r.tangential_restitution, s.tangential_restitution);
     add_row(t, "rebound_spin", "rad_s", r.rebound_spin_i, s.rebound_spin_i);
+    if (!c.wall) add_row(t, "rebound_spin_partner", "rad_s", r.rebound_spin_j, s.rebound_spin_j);
     add_row(t, "rebound_angle_contact", "deg", r.rebound_angle_contact_deg, s.rebound_angle_contact_deg);
     add_row(t, "dA", "m2", r.delta_area_m2, s.delta_area_sum_m2);
     t.notes.push_back(fmt::format("{} at first touch; {} stick/slip transitions located by CVODE.",
                                   r.starts_sliding ? "sliding" : "sticking", r.stick_slip_transitions));
-    if (r.starts_sliding && r.stick_slip_transitions == 0 && c.wall) {
+    if (r.starts_sliding && r.stick_slip_transitions == 0 && c.wall && c.spin_i == 0.0 && c.tangential_speed > 0.0) {
         const double mu = c.pair.friction, e = r.normal_restitution;
         t.notes.push_back(fmt::format("Gross sliding: closed forms e_t = 1 - mu(1+e)/tan(theta) = {:.6f}, "
                                       "spin = (5/2) mu (1+e) v_n / R = {:.6e} rad/s.",
