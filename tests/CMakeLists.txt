@@ -21,9 +21,15 @@ tribo_test_executable(test_contact
   SUITES effective_properties hertz_kernels damping_kernels tangential_kernels contact_law lane_kernels)
 
 tribo_test_executable(test_verify
-  SOURCES test_verify.cpp test_verify_sweeps.cpp
+  SOURCES test_verify.cpp test_verify_sweeps.cpp test_verify_golden.cpp
   LIBS tribo_verify GSL::gsl
-  SUITES undamped_hertz damped_restitution energy verlet_order oblique_sliding apparatus event_sweeps)
+  SUITES undamped_hertz damped_restitution energy verlet_order oblique_sliding apparatus event_sweeps golden_answers)
+
+tribo_test_executable(test_verify_cli
+  SOURCES test_verify_cli.cpp
+  LIBS tribo_cases
+  SUITES verify_input_validity)
+add_dependencies(test_verify_cli tribo)
 
 tribo_test_executable(test_inputs
   SOURCES test_inputs.cpp
