@@ -25,6 +25,7 @@ struct VerifyOptions {
     CLI::Option* normal_speed_option = nullptr;
     CLI::Option* particle_velocity_option = nullptr;
     CLI::Option* partner_velocity_option = nullptr;
+    const CLI::App* command = nullptr;  // for the user's text of the given options
     double dt_s = 0.0;
     double dt0_s = 0.0;
     int levels = 7;
@@ -45,6 +46,7 @@ void add_model_options(CLI::App* cmd, CollisionChoice& c) {
 
 void add_collision_options(CLI::App* cmd, VerifyOptions& o, bool oblique) {
     CollisionChoice& c = o.collision;
+    o.command = cmd;
     cmd->add_option("--particle", c.particle, "particle material: a name from the materials file, or Y=..,nu=..,rho=.. (SI)")
         ->capture_default_str();
     cmd->add_option("--radius-mm", c.radius_mm, "particle radius [mm]")->capture_default_str();
@@ -96,6 +98,13 @@ bool given(const CLI::Option* option) { return option && option->count() > 0; }
 
 CollisionChoice resolved(const VerifyOptions& o) {
     CollisionChoice c = o.collision;
+    if (o.command)
+        for (const CLI::Option* option : o.command->get_options())
+            if (option->count() > 0) {
+                std::string text;
+                for (const std::string& r : option->results()) text += (text.empty() ? "" : " ") + r;
+                c.text[option->get_name()] = text;
+            }
     if (given(o.restitution_option)) c.restitution = o.restitution;
     if (given(o.friction_option)) c.friction = o.friction;
     if (given(o.normal_speed_option)) c.normal_speed_m_s = o.normal_speed_m_s;

@@ -37,32 +37,45 @@ void require_positive(double value, const std::string& option) {
 }
 
 namespace {
-void require_finite(double value, const std::string& option) {
-    if (!std::isfinite(value)) throw InputError(cli, option, num(value), "must be finite");
+// The user's text of an option if it was given, else the value as a number.
+std::string shown(const CollisionChoice& c, const std::string& option, const std::string& value) {
+    const auto it = c.text.find(option);
+    return it != c.text.end() ? it->second : value;
+}
+std::string shown(const CollisionChoice& c, const std::string& option, double value) {
+    return shown(c, option, num(value));
+}
+void require_finite(const CollisionChoice& c, double value, const std::string& option) {
+    if (!std::isfinite(value)) throw InputError(cli, option, shown(c, option, value), "must be finite");
+}
+void require_positive(const CollisionChoice& c, double value, const std::string& option) {
+    if (!(value > 0.0) || std::isinf(value))
+        throw InputError(cli, option, shown(c, option, value), "must be positive and finite");
 }
 std::string pair_text(const std::array<double, 2>& v) { return num(v[0]) + " " + num(v[1]); }
 
 // The option that set the normal approach speed, and its text: the bounds on the overlap are
 // reported against it (the speed is the knob that moves delta_max most directly).
 std::pair<std::string, std::string> speed_option(const CollisionChoice& c) {
-    if (c.particle_velocity_m_s) return {"--particle-velocity-m-s", pair_text(*c.particle_velocity_m_s)};
-    if (c.normal_speed_m_s) return {"--normal-speed-m-s", num(*c.normal_speed_m_s)};
-    return {"--speed-m-s", num(c.speed_m_s)};
+    if (c.particle_velocity_m_s)
+        return {"--particle-velocity-m-s", shown(c, "--particle-velocity-m-s", pair_text(*c.particle_velocity_m_s))};
+    if (c.normal_speed_m_s) return {"--normal-speed-m-s", shown(c, "--normal-speed-m-s", *c.normal_speed_m_s)};
+    return {"--speed-m-s", shown(c, "--speed-m-s", c.speed_m_s)};
 }
 
 std::pair<std::string, std::string> culprit_option(const CollisionChoice& c, verify::Culprit culprit) {
     using verify::Culprit;
     switch (culprit) {
         case Culprit::materials: return {"--particle", c.particle};
-        case Culprit::radius: return {"--radius-mm", num(c.radius_mm)};
+        case Culprit::radius: return {"--radius-mm", shown(c, "--radius-mm", c.radius_mm)};
         case Culprit::normal_speed: return speed_option(c);
         case Culprit::tangential_speed:
             return c.particle_velocity_m_s ? speed_option(c)
                                            : std::pair<std::string, std::string>{"--tangential-speed-m-s",
-                                                                                 num(c.tangential_speed_m_s)};
-        case Culprit::spin: return {"--spin-rad-s", num(c.spin_rad_s)};
-        case Culprit::restitution: return {"--restitution", c.restitution ? num(*c.restitution) : ""};
-        case Culprit::friction: return {"--friction", c.friction ? num(*c.friction) : ""};
+                                                                                 shown(c, "--tangential-speed-m-s", c.tangential_speed_m_s)};
+        case Culprit::spin: return {"--spin-rad-s", shown(c, "--spin-rad-s", c.spin_rad_s)};
+        case Culprit::restitution: return {"--restitution", c.restitution ? shown(c, "--restitution", *c.restitution) : ""};
+        case Culprit::friction: return {"--friction", c.friction ? shown(c, "--friction", *c.friction) : ""};
         case Culprit::time_step: return {"--dt-s", ""};
     }
     return {"collision", describe(c)};
@@ -132,7 +145,7 @@ contact::DashpotVelocity dashpot_velocity(const std::string& value, const std::s
 }
 
 verify::StepperCollisionInput make_collision(const cases::MaterialLibrary& lib, const CollisionChoice& c) {
-    require_positive(c.radius_mm, "--radius-mm");
+    require_positive(c, c.radius_mm, "--radius-mm");
     const bool pp = !c.partner.empty();
     // The relative velocity at first touch: per-body velocities, normal + tangential, or speed + angle.
     double normal = 0.0, tangential = 0.0;
@@ -141,8 +154,8 @@ verify::StepperCollisionInput make_collision(const cases::MaterialLibrary& lib, 
             throw InputError(cli, "--partner-velocity-m-s", pair_text(*c.partner_velocity_m_s), "a wall does not move");
         const std::array<double, 2> vi = c.particle_velocity_m_s.value_or(std::array<double, 2>{0.0, 0.0});
         const std::array<double, 2> vj = c.partner_velocity_m_s.value_or(std::array<double, 2>{0.0, 0.0});
-        for (double v : vi) require_finite(v, "--particle-velocity-m-s");
-        for (double v : vj) require_finite(v, "--partner-velocity-m-s");
+        for (double v : vi) require_finite(c, v, "--particle-velocity-m-s");
+        for (double v : vj) require_finite(c, v, "--partner-velocity-m-s");
         tangential = vi[0] - vj[0];
         normal = -(vi[1] - vj[1]);
         if (!(normal > 0.0))
@@ -151,20 +164,20 @@ verify::StepperCollisionInput make_collision(const cases::MaterialLibrary& lib, 
                              "the particle must approach the partner: its z velocity relative to the partner's must be "
                              "negative (the normal +z points from the partner to the particle)");
     } else if (c.normal_speed_m_s) {
-        require_positive(*c.normal_speed_m_s, "--normal-speed-m-s");
-        require_finite(c.tangential_speed_m_s, "--tangential-speed-m-s");
+        require_positive(c, *c.normal_speed_m_s, "--normal-speed-m-s");
+        require_finite(c, c.tangential_speed_m_s, "--tangential-speed-m-s");
         normal = *c.normal_speed_m_s;
         tangential = c.tangential_speed_m_s;
     } else {
-        require_positive(c.speed_m_s, "--speed-m-s");
+        require_positive(c, c.speed_m_s, "--speed-m-s");
         if (!(c.angle_deg >= 0.0 && c.angle_deg < 90.0))
-            throw InputError(cli, "--angle-deg", num(c.angle_deg), "must lie in [0, 90) degrees from the normal");
+            throw InputError(cli, "--angle-deg", shown(c, "--angle-deg", c.angle_deg), "must lie in [0, 90) degrees from the normal");
         const double th = c.angle_deg * std::numbers::pi / 180.0;
         normal = c.speed_m_s * std::cos(th);
         tangential = c.speed_m_s * std::sin(th);
     }
-    require_finite(c.spin_rad_s, "--spin-rad-s");
-    require_finite(c.partner_spin_rad_s, "--partner-spin-rad-s");
+    require_finite(c, c.spin_rad_s, "--spin-rad-s");
+    require_finite(c, c.partner_spin_rad_s, "--partner-spin-rad-s");
     if (c.partner_spin_rad_s != 0.0 && !pp)
         throw InputError(cli, "--partner-spin-rad-s", num(c.partner_spin_rad_s), "a wall does not spin");
     if (!(c.partner_radius_mm >= 0.0) || std::isinf(c.partner_radius_mm))
@@ -179,11 +192,14 @@ verify::StepperCollisionInput make_collision(const cases::MaterialLibrary& lib, 
     double e = 0.0, mu = 0.0;
     const bool named = lib.has_material(mi.name) && lib.has_material(mj.name);
     if (c.restitution) {
-        cases::check_restitution(*c.restitution, cli, "--restitution");
+        if (!(*c.restitution > 0.0 && *c.restitution <= 1.0))
+            throw InputError(cli, "--restitution", shown(c, "--restitution", *c.restitution), "restitution must lie in (0, 1]");
         e = *c.restitution;
     }
     if (c.friction) {
-        cases::check_friction(*c.friction, cli, "--friction");
+        if (!(*c.friction >= 0.0) || std::isinf(*c.friction))
+            throw InputError(cli, "--friction", shown(c, "--friction", *c.friction),
+                             "friction coefficient must be >= 0 and finite");
         mu = *c.friction;
     }
     if (!c.restitution || !c.friction) {

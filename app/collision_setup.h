@@ -5,6 +5,7 @@
 #include "verify/verlet_collision.h"
 
 #include <array>
+#include <map>
 #include <optional>
 #include <string>
 
@@ -27,6 +28,7 @@ struct CollisionChoice {
     std::optional<std::array<double, 2>> partner_velocity_m_s;   //     (partner: a sphere only)
     double spin_rad_s = 0.0;          // initial spins about +y; +spin moves the contact point along -x
     double partner_spin_rad_s = 0.0;
+    std::map<std::string, std::string> text;  // the user's text of each given option, for messages
     std::string shear_dashpot = "sticking";
     std::string dashpot_velocity = "full-step";
     bool no_tension = false;

@@ -39,8 +39,8 @@ const std::string inline_pair = " --particle Y=5e8,nu=0.3,rho=2000 --restitution
 BOOST_AUTO_TEST_SUITE(verify_input_validity)
 
 BOOST_AUTO_TEST_CASE(out_of_range_inputs_are_refused) {
-    refused("verify oblique --speed-m-s 1e-7", "--speed-m-s", "1e-07");        // overlap below 1 nm (used to hang)
-    refused("verify oblique --speed-m-s 1e6", "--speed-m-s", "1000000");       // overlap 543 R
+    refused("verify oblique --speed-m-s 1e-7", "--speed-m-s", "1e-7");        // overlap below 1 nm (used to hang)
+    refused("verify oblique --speed-m-s 1e6", "--speed-m-s", "1e6");       // overlap 543 R
     refused("verify normal --dt-s 1", "--dt-s", "1");                           // 6e-5 steps per contact
     refused("verify oblique --restitution nan", "--restitution", "nan");
     refused("verify oblique --friction nan", "--friction", "nan");
