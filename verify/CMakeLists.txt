@@ -3,10 +3,13 @@
 add_library(tribo_verify
   cvode_solver.cpp
   normal_impact.cpp
+  oblique_model.cpp
   oblique_impact.cpp
   verlet_collision.cpp
   convergence.cpp
   apparatus.cpp
+  validity.cpp
+  golden.cpp
 )
 target_include_directories(tribo_verify PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tribo_verify PUBLIC tribo_dem tribo_cases
