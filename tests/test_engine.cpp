@@ -85,9 +85,10 @@ BOOST_AUTO_TEST_CASE(two_body_collision_equals_the_verify_stepper) {
     s.dt_s = dt;
     s.gravity = Vec3::Zero();
     Engine e({sp}, {pp}, {contact::particle_wall(ptfe, r, alu, 0.1, 0.5)}, WallSet{}, s);
-    // The stepper's set-up: i above j, touching after phase * dt; the centre of mass at rest.
+    // The stepper's set-up: i above j, back along the relative velocity so that they touch after
+    // phase * dt on the line of centres; the centre of mass at rest.
     const Vec3 v_rel(vt, 0.0, -v);
-    const int i = e.insert(0, 0, Vec3(0, 0, 2 * r + c.phase * dt * v), 0.5 * v_rel);
+    const int i = e.insert(0, 0, Vec3(-c.phase * dt * vt, 0, 2 * r + c.phase * dt * v), 0.5 * v_rel);
     const int j = e.insert(0, 1, Vec3::Zero(), -0.5 * v_rel);
     for (int k = 0; k < 200000; ++k) {
         e.step();

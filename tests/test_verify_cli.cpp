@@ -45,10 +45,16 @@ BOOST_AUTO_TEST_CASE(out_of_range_inputs_are_refused) {
     refused("verify oblique --restitution nan", "--restitution", "nan");
     refused("verify oblique --friction nan", "--friction", "nan");
     refused("verify oblique --spin-rad-s inf", "--spin-rad-s", "inf");
+    // Materials outside the validity ranges of cases/material_library.cpp are refused before any
+    // collision is set up (a featherweight used to hang, a Y of 1e-300 to fail inside CVODE).
     refused("verify oblique" + std::string(" --particle Y=5e8,nu=0.3,rho=1e-20 --restitution 0.5 --friction 0.3"),
-            "--speed-m-s", "1");  // featherweight: overlap 7e-15 m (used to hang)
-    refused("verify oblique --particle Y=1e-300,nu=0.3,rho=2000 --restitution 0.5 --friction 0.3", "--speed-m-s",
-            "1");  // used to fail inside CVODE
+            "--particle rho", "1e-20");
+    refused("verify oblique --particle Y=1e-300,nu=0.3,rho=2000 --restitution 0.5 --friction 0.3", "--particle Y",
+            "1e-300");
+    // Inside those ranges the collision's own limits still apply: the lightest, softest allowed
+    // sphere at a crawl gives an overlap below 1 nm.
+    refused("verify oblique --particle Y=1e13,nu=0.3,rho=10 --restitution 0.5 --friction 0.3 --speed-m-s 1e-4",
+            "--speed-m-s", "1e-4");
     refused("verify oblique --partner-velocity-m-s 0 1", "--partner-velocity-m-s", "0 1");  // a wall does not move
     refused("verify oblique --partner PTFE --particle-velocity-m-s 1 0.5", "--particle-velocity-m-s",
             "1 0.5");  // moves away from the partner

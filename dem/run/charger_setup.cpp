@@ -54,6 +54,12 @@ ChargerModel build_charger(const cases::DemCase& c, const cases::MaterialLibrary
     return m;
 }
 
+double round_down_significant(double x, int digits) {
+    if (!(x > 0.0) || !std::isfinite(x)) return x;
+    const double unit = std::pow(10.0, std::floor(std::log10(x)) - (digits - 1));
+    return std::floor(x / unit) * unit;
+}
+
 TimeStepChoice default_time_step(const ChargerModel& m, double v, const contact::ContactOptions& options,
                                  contact::DashpotVelocity dashpot_velocity) {
     TimeStepChoice t;
@@ -97,6 +103,7 @@ TimeStepChoice default_time_step(const ChargerModel& m, double v, const contact:
         t.dt_s = t.rayleigh_limit_s;
         t.binding = fmt::format("0.2 Rayleigh time of {}", rayleigh_who);
     }
+    t.dt_s = round_down_significant(t.dt_s, 4);
     return t;
 }
 
