@@ -21,6 +21,19 @@ find_package(fmt REQUIRED CONFIG)     # libfmt-dev: number formatting in tables
 
 add_compile_options(-Wall -Wextra)
 
+# The sanitizer tree (tools/bootstrap.sh --sanitize configures it into build-asan/): every
+# program and test under AddressSanitizer and UndefinedBehaviorSanitizer, float-to-integer
+# overflow included (not part of -fsanitize=undefined in GCC), stopping at the first report.
+# -O1 -g (after the build type's flags, so it wins): compiles much faster than -O3 and keeps
+# stack traces exact; frame pointers for ASan's fast unwinder. None of these flags changes
+# floating-point results (no contraction, no fast-math), so the digest tests hold in both trees.
+option(TRIBO_SANITIZE "build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(TRIBO_SANITIZE)
+  set(TRIBO_SANITIZER_FLAGS -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all)
+  add_compile_options(${TRIBO_SANITIZER_FLAGS} -fno-omit-frame-pointer -O1 -g)
+  add_link_options(${TRIBO_SANITIZER_FLAGS})
+endif()
+
 # Where the program looks for cases/ when no --cases option is given.
 set(TRIBO_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 

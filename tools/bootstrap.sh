@@ -2,8 +2,18 @@
 # Installs what is missing (Debian 12 packages; only those not yet installed), then configures and
 # builds tribo in ./build. Safe to run again: a second run installs nothing and rebuilds only
 # what changed. Run as root (or with sudo) on Debian 12.
+# --sanitize: also configures and builds ./build-asan, the same programs and tests under
+# AddressSanitizer and UndefinedBehaviorSanitizer (CMake option TRIBO_SANITIZE), for CI.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+
+sanitize=0
+for arg in "$@"; do
+  case "$arg" in
+    --sanitize) sanitize=1 ;;
+    *) echo "bootstrap: unknown option $arg (known: --sanitize)" >&2; exit 2 ;;
+  esac
+done
 
 packages=(
   cmake make g++                     # toolchain
@@ -29,3 +39,7 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j"$(nproc)"
+if [ "$sanitize" = 1 ]; then
+  cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Release -DTRIBO_SANITIZE=ON
+  cmake --build build-asan -j"$(nproc)"
+fi
