@@ -63,3 +63,4 @@ tribo_test_executable(test_paper
   SOURCES test_paper.cpp
   LIBS tribo_app tribo_plots GSL::gsl
   SUITES paper_report paper_errors shipped_results)
+add_subdirectory(fuzz)
