@@ -8,9 +8,9 @@ add_dependencies(test_fuzz tribo)
 # A sound run takes well under a second in the release tree and a few in the sanitizer tree;
 # the limit only has to tell a hang from a run.
 if(TRIBO_SANITIZE)
-  set(fuzz_timeout 60)
+  set(fuzz_timeout 40)
 else()
-  set(fuzz_timeout 20)
+  set(fuzz_timeout 10)
 endif()
 target_compile_definitions(test_fuzz PRIVATE
   TRIBO_TEST_CASES_DIR="${PROJECT_SOURCE_DIR}/cases"
