@@ -87,3 +87,5 @@ tribo_test_executable(test_csv_input
   LIBS tribo_reduced tribo_cases
   SUITES number_parsing csv_reading paper_tables dem_files executable)
 add_dependencies(test_csv_input tribo)
+
+add_subdirectory(fuzz)
