@@ -171,7 +171,9 @@ std::string charge_text(const cases::DemCase& c, const DemJobResult& r) {
     for (const ChargeResult& cr : r.charges) {
         s += fmt::format("  {:3}  {:.4e} C", cr.channel, cr.bulk_exit_C);
         for (std::size_t k = 0; k < c.species.size(); ++k)
-            s += fmt::format("   {} mean {:.4e} C", c.species[k].name, cr.species_mean_exit_C[k]);
+            s += std::isfinite(cr.species_mean_exit_C[k])
+                     ? fmt::format("   {} mean {:.4e} C", c.species[k].name, cr.species_mean_exit_C[k])
+                     : fmt::format("   {} mean - (none left)", c.species[k].name);
         s += "\n";
     }
     s += r.near_field ? fmt::format("near field (Eq. 22, modified direct truncation with baffle screening and images) "

@@ -1,5 +1,9 @@
 #include "cases/csv_formats.h"
 
+#include <set>
+#include <utility>
+#include <vector>
+
 namespace tribo::cases {
 
 namespace {
@@ -9,27 +13,51 @@ CsvTable load_checked(const std::string& path, const std::vector<ColumnRule>& ru
     t.check(rules);
     return t;
 }
+
+// Validity limits of the charging parameters (Eqs. 12-19). Gamma is a field: air breaks down near
+// 3e6 V/m and the paper's fits reach 4.2e6 V/m; 1e8 V/m is beyond any surface in air. kappa is a
+// dimensionless efficiency (the paper's reach 2.8e3); 1e6 leaves room. q0 as particle_charge.
+constexpr Range field{-1e8, 1e8, false, false, false, "must lie in [-1e8, 1e8] V/m"};
+constexpr Range efficiency{0.0, 1e6, false, false, false, "must lie in [0, 1e6]"};
+constexpr Range particle_charge{-1e-6, 1e-6, false, false, false, "must lie in [-1e-6, 1e-6] C"};
+
+// Refuses a second row with the same key (the columns `key`): a table that gives two values for
+// one species or pair is ambiguous.
+void refuse_duplicate_rows(const CsvTable& t, const std::vector<std::string>& key, bool unordered_pair) {
+    std::set<std::vector<std::string>> seen;
+    for (std::size_t k = 0; k < t.rows(); ++k) {
+        std::vector<std::string> v;
+        for (const std::string& c : key) v.push_back(t.text(k, c));
+        if (unordered_pair && v.size() == 4 && std::make_pair(v[2], v[3]) < std::make_pair(v[0], v[1]))
+            v = {v[2], v[3], v[0], v[1]};
+        if (!seen.insert(v).second) t.fail(k, key.front(), "gives this species or pair a second time");
+    }
+}
 }  // namespace
 
 CsvTable load_species_parameters(const std::string& path) {
-    return load_checked(path,
-                        {text_column("material"),
-                         number_column("radius_mm", range::positive),
-                         number_column("kappa_*", range::non_negative),
-                         number_column("gamma_*", range::finite),
-                         number_column("q0_avg_C", range::finite, false, false)},
-                        "one row per species: material and radius");
+    CsvTable t = load_checked(path,
+                              {text_column("material"),
+                               number_column("radius_mm", range::positive),
+                               number_column("kappa_*", efficiency),
+                               number_column("gamma_*", field),
+                               number_column("q0_avg_C", particle_charge, false, false)},
+                              "one row per species: material and radius");
+    refuse_duplicate_rows(t, {"material", "radius_mm"}, false);
+    return t;
 }
 
 CsvTable load_pair_parameters(const std::string& path) {
-    return load_checked(path,
-                        {text_column("material_a"),
-                         text_column("material_b"),
-                         number_column("radius_a_mm", range::positive),
-                         number_column("radius_b_mm", range::positive),
-                         number_column("kappa_*", range::non_negative),
-                         number_column("gamma_*", range::finite)},
-                        "one row per pair of species");
+    CsvTable t = load_checked(path,
+                              {text_column("material_a"),
+                               text_column("material_b"),
+                               number_column("radius_a_mm", range::positive),
+                               number_column("radius_b_mm", range::positive),
+                               number_column("kappa_*", efficiency),
+                               number_column("gamma_*", field)},
+                              "one row per pair of species");
+    refuse_duplicate_rows(t, {"material_a", "radius_a_mm", "material_b", "radius_b_mm"}, true);
+    return t;
 }
 
 CsvTable load_saturation_charges(const std::string& path) {

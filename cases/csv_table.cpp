@@ -69,7 +69,7 @@ CsvTable CsvTable::parse(const std::string& text, const std::string& source) {
             for (std::size_t i = 0; i < cells.size(); ++i) {
                 if (cells[i].empty()) throw InputError(source, where + " (header)", std::string(content), "has an empty column name");
                 for (std::size_t j = 0; j < i; ++j)
-                    if (cells[j] == cells[i]) throw InputError(source, where + " (header)", cells[i], "names this column twice");
+                    if (cells[j] == cells[i]) throw InputError(source, where + " (header), " + cells[i], cells[i], "names this column twice");
             }
             t.header_ = std::move(cells);
             continue;

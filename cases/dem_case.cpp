@@ -158,8 +158,13 @@ void validate(const DemCase& c, const MaterialLibrary& lib) {
                                              "at the surface of this sphere)",
                                              q_max));
         }
-        if (!lib.has_material(s.material))
-            throw InputError(f, where + ".material", s.material, "unknown material (not in " + lib.path() + ")");
+    }
+    // Every material known before any pair is looked up, so that an unknown one is named in the case.
+    for (std::size_t k = 0; k < c.species.size(); ++k)
+        if (!lib.has_material(c.species[k].material))
+            throw InputError(f, fmt::format("species[{}].material", k), c.species[k].material,
+                             "unknown material (not in " + lib.path() + ")");
+    for (const SpeciesSpec& s : c.species) {
         lib.pair(s.material, ch.wall_material);  // throws if the pair has no entry
         for (const SpeciesSpec& o : c.species) lib.pair(s.material, o.material);
     }

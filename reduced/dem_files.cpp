@@ -2,11 +2,23 @@
 
 #include "cases/input_error.h"
 
+#include <set>
+
 namespace tribo::reduced {
 
 using cases::number_column;
 using cases::text_column;
 namespace range = cases::range;
+
+namespace {
+// A contact lasts at least about 10 us here (Hertz times of mm spheres), so one particle cannot
+// start more than 1e6 contacts per second; a larger rate is nonsense, and would make the
+// population balance draw that many events.
+constexpr cases::Range contact_rate{0.0, 1e6, false, false, false, "must lie in [0, 1e6] per second"};
+// No particle of a charger holds more than its air-breakdown charge, 4 pi eps0 r^2 E_b: 3.3e-8 C
+// at r = 10 mm; 1e-6 C in magnitude is far above that.
+constexpr cases::Range particle_charge{-1e-6, 1e-6, false, false, false, "must lie in [-1e-6, 1e-6] C"};
+}  // namespace
 
 int species_of(const cases::CsvTable& t, std::size_t row, const std::string& column, const cases::DemCase& c) {
     const std::string& name = t.text(row, column);
@@ -24,17 +36,26 @@ bool all_times_row(const cases::CsvTable& stats, std::size_t row) { return stats
 cases::CsvTable load_particles(const std::string& path, const cases::DemCase& c) {
     cases::CsvTable t = cases::CsvTable::load(path);
     t.require_rows("one row per particle fed in");
-    t.check({text_column("species"),
-             number_column("id", range::count, false, false),
-             number_column("t_insert_s", range::non_negative),
-             number_column("t_exit_s", range::non_negative, true),
-             number_column("residence_s", range::positive, true),
-             number_column("n_*", range::count),
-             number_column("dA_*", range::non_negative),
-             number_column("max_impact_speed_m_s", range::non_negative, false, false),
-             number_column("q_exit_*", range::finite, true)});
+    std::vector<cases::ColumnRule> rules{text_column("species"),
+                                         number_column("id", range::count, false, false),
+                                         number_column("t_insert_s", range::non_negative),
+                                         number_column("t_exit_s", range::non_negative, true),
+                                         number_column("residence_s", range::positive, true),
+                                         number_column("dA_pw_m2", range::non_negative),  // read by the surrogate
+                                         number_column("n_*", range::count),
+                                         number_column("dA_*", range::non_negative),
+                                         number_column("max_impact_speed_m_s", range::non_negative, false, false)};
+    // The exit charge of every channel of the case (empty for a particle still inside).
+    if (c.charging.enabled)
+        for (const std::string& ch : c.charging.channels) rules.push_back(number_column("q_exit_" + ch + "_C", particle_charge, true));
+    rules.push_back(number_column("q_exit_*", particle_charge, true));
+    t.check(rules);
+    std::set<double> seen;
     for (std::size_t k = 0; k < t.rows(); ++k) {
         species_of(t, k, "species", c);
+        if (t.has_column("id")) {
+            if (!seen.insert(t.number(k, "id")).second) t.fail(k, "id", "names a particle twice");
+        }
         if (t.empty(k, "t_exit_s") != t.empty(k, "residence_s"))
             t.fail(k, "residence_s", "must be empty exactly when t_exit_s is (a particle still inside)");
         if (!t.empty(k, "t_exit_s") && t.number(k, "t_exit_s") < t.number(k, "t_insert_s"))
@@ -52,7 +73,7 @@ cases::CsvTable load_contact_stats(const std::string& path, const cases::DemCase
              text_column("t_since_entry_hi_s"),  // a number or inf: below
              number_column("exposure_particle_s", range::non_negative),
              number_column("events", range::count),
-             number_column("rate_per_s", range::non_negative, true),
+             number_column("rate_per_s", contact_rate, true),
              number_column("dA_*", range::non_negative, true)});
     std::vector<bool> has_rates(c.species.size(), false);
     for (std::size_t k = 0; k < t.rows(); ++k) {

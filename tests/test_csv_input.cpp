@@ -251,8 +251,10 @@ BOOST_AUTO_TEST_CASE(bad_cells_of_particles_and_dA) {
     const cases::DemCase c = ptfe_case();
     TempDir d("parts");
     copy_run(d);
-    const std::string head = "id,species,t_insert_s,t_exit_s,residence_s,n_pw_contacts,dA_pw_m2,q_exit_avg_C\n";
-    const std::string good = "0,PTFE-1.59,0.0,0.2,0.2,3,1e-8,-1e-11\n";
+    // The case's other two channels at the end of every line (every channel of the case is required).
+    const std::string head = "id,species,t_insert_s,t_exit_s,residence_s,n_pw_contacts,dA_pw_m2,q_exit_avg_C,q_exit_min_C,q_exit_max_C\n";
+    auto channels = [](const std::string& row) { return row.substr(0, row.size() - 1) + ",-1e-11,-1e-11\n"; };
+    const std::string good = channels("0,PTFE-1.59,0.0,0.2,0.2,3,1e-8,-1e-11\n");
     struct Bad {
         std::string row, column, cell;
     };
@@ -267,7 +269,7 @@ BOOST_AUTO_TEST_CASE(bad_cells_of_particles_and_dA) {
         {"1.5,PTFE-1.59,0.0,0.2,0.2,3,1e-8,-1e-11\n", "id", "1.5"},
     };
     for (const Bad& b : bad) {
-        const std::string f = d.file("particles.csv", head + good + b.row);
+        const std::string f = d.file("particles.csv", head + good + channels(b.row));
         BOOST_TEST_CONTEXT(b.row) check_error(error_of([&] { reduced::read_dem_statistics(d.p.string(), c); }), f,
                                               {"row 2 (line 3)", b.column}, b.cell);
     }

@@ -324,7 +324,8 @@ BOOST_AUTO_TEST_CASE(missing_or_malformed_statistics_are_clear_errors) {
     } catch (const InputError& e) {
         BOOST_TEST(std::string(e.what()).find("particles.csv") != std::string::npos);
     }
-    std::ofstream(dir / "particles.csv") << "id,species,t_insert_s,t_exit_s,residence_s\n0,PTFE-1.59,0,0.1,0.1\n";
+    std::ofstream(dir / "particles.csv") << "id,species,t_insert_s,t_exit_s,residence_s,dA_pw_m2,q_exit_min_C,q_exit_avg_C,q_exit_max_C\n"
+                                           "0,PTFE-1.59,0,0.1,0.1,1e-8,-1e-11,-1e-11,-1e-11\n";
     try {
         read_dem_statistics(dir.string(), c);
         BOOST_FAIL("no contact_stats.csv: must throw");

@@ -64,14 +64,19 @@ std::vector<std::string> physical_checks(const RunSummary& s, const run::RunResu
 }
 
 namespace {
+// A figure that has no value (a mean over no particle, a ratio over no particle-particle
+// contact) is written as "-" in text and as an empty cell in CSV, never as nan or inf.
+std::string shown(double v, const char* fmtspec) { return std::isfinite(v) ? fmt::format(fmt::runtime(fmtspec), v) : "-"; }
 std::string ci(const MeanCI& m, const char* fmtspec = "{:.4e}") {
-    return fmt::format(fmt::runtime(fmtspec), m.mean) + " +- " + fmt::format(fmt::runtime(fmtspec), m.half_width);
+    return shown(m.mean, fmtspec) + " +- " + shown(m.half_width, fmtspec);
 }
 }  // namespace
 
 std::string summary_csv(const RunSummary& s, const run::RunResult& r) {
     std::string o = "# run summary: means over particles that left through the bottom, +- 95% CI half-widths\nkey,value\n";
-    auto kv = [&](const std::string& k, double v) { o += fmt::format("{},{:.9g}\n", k, v); };
+    auto kv = [&](const std::string& k, double v) {
+        o += k + "," + (std::isfinite(v) ? fmt::format("{:.9g}", v) : std::string()) + "\n";
+    };
     kv("particles_inserted", r.inserted);
     kv("particles_exited", r.exited);
     kv("particles_escaped", r.escaped);
@@ -118,9 +123,9 @@ std::string summary_text(const RunSummary& s, const run::RunResult& r) {
     o += fmt::format("contact area per particle per second of residence (mean +- 95% CI):\n");
     o += fmt::format("  particle-wall      {} m^2/s\n", ci(s.pw_area_rate_m2_s));
     o += fmt::format("  particle-particle  {} m^2/s\n", ci(s.pp_area_rate_m2_s));
-    o += fmt::format("  PW / PP            {:.3f}\n", s.pw_over_pp);
+    o += "  PW / PP            " + shown(s.pw_over_pp, "{:.3f}") + "\n";
     o += fmt::format("residence time       {} s\n", ci(s.residence_s, "{:.4f}"));
-    o += fmt::format("contacts per second  PW {:.2f}, PP {:.2f}\n", s.pw_contacts_per_s.mean, s.pp_contacts_per_s.mean);
+    o += "contacts per second  PW " + shown(s.pw_contacts_per_s.mean, "{:.2f}") + ", PP " + shown(s.pp_contacts_per_s.mean, "{:.2f}") + "\n";
     o += fmt::format("hold-up              mean {:.1f}, max {}\n", s.mean_holdup, s.max_holdup);
     o += fmt::format("energy balance       residual {:.2e} of the energy fed in (damping {:.3e} J, friction {:.3e} J)\n",
                      s.energy_residual, r.energy_end.damping_work, r.energy_end.friction_work);

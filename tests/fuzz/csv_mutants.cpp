@@ -71,11 +71,17 @@ std::vector<Mutant> csv_mutants(InputFile f, const std::string& base, Rng& rng, 
         }
         out.push_back(m);
     }
-    // Every documented column is read or at least expected: without one the file is not of its
-    // format (only the free-text source of pair_params.csv may go).
+    // Every column the program reads is expected: without one the file is not of its format. May
+    // go: the free-text source of pair_params.csv, and contact_stats.csv's dA quantiles, written
+    // for the file's reader (the population balance takes dA from dA_distribution.csv).
     for (std::size_t k = 0; k < per_kind; ++k) {
         const std::size_t col = pick(rng, t.header.size());
-        const bool optional = t.header[col] == "source";
+        // Likewise particles.csv's contact counts, dA_pp_m2 and largest impact speed: records for
+        // the user, checked where present, not read by the surrogate.
+        const std::string& name = t.header[col];
+        const bool optional = name == "source" || (f == InputFile::contact_stats && name.rfind("dA_", 0) == 0) ||
+                              (f == InputFile::particles && (name.rfind("n_", 0) == 0 || name == "dA_pp_m2" ||
+                                                            name == "max_impact_speed_m_s"));
         Mutant m = make(f, "missing_column", "without column " + t.header[col], optional ? Expect::either : Expect::reject,
                         t.without_column(col));
         if (!optional) m.keys = {t.header[col]};
