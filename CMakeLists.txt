@@ -31,6 +31,11 @@ option(TRIBO_SANITIZE "build with AddressSanitizer and UndefinedBehaviorSanitize
 if(TRIBO_SANITIZE)
   set(TRIBO_SANITIZER_FLAGS -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all)
   add_compile_options(${TRIBO_SANITIZER_FLAGS} -fno-omit-frame-pointer -O1 -g)
+  # GCC's manual: sanitizers raise the rate of false-positive warnings, most notably
+  # -Wmaybe-uninitialized. Here GCC 12 flags
+  # std::function inside libstdc++'s std::regex (through CLI11's validators) as maybe
+  # uninitialized in five files. The release tree keeps the warning.
+  add_compile_options(-Wno-maybe-uninitialized)
   add_link_options(${TRIBO_SANITIZER_FLAGS})
 endif()
 
