@@ -23,16 +23,6 @@ const CellValue kCells[] = {
     {"empty_cell", "", 0, false},
 };
 
-Mutant make(InputFile f, const std::string& category, const std::string& description, Expect e, std::string bytes) {
-    Mutant m;
-    m.category = category;
-    m.file = f;
-    m.description = description;
-    m.expect = e;
-    m.bytes = std::move(bytes);
-    return m;
-}
-
 }  // namespace
 
 std::vector<Mutant> csv_mutants(InputFile f, const std::string& base, Rng& rng, std::size_t per_kind) {

@@ -3,15 +3,6 @@
 namespace tribo::fuzz {
 
 namespace {
-Mutant make(InputFile f, std::string category, std::string description, Expect e, std::string bytes) {
-    Mutant m;
-    m.category = std::move(category);
-    m.file = f;
-    m.description = std::move(description);
-    m.expect = e;
-    m.bytes = std::move(bytes);
-    return m;
-}
 bool is_toml(InputFile f) { return f == InputFile::case_file || f == InputFile::materials; }
 }  // namespace
 

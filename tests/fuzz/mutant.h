@@ -4,6 +4,7 @@
 #include "input_spec.h"
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace tribo::fuzz {
@@ -31,5 +32,16 @@ struct Mutant {
                                        // numbers compare as numbers (the program may print 1e+300)
     std::vector<std::string> mentions; // strings the error text must contain (a duplicated key's name)
 };
+
+// A mutant of `f` whose replacement is `bytes`.
+inline Mutant make(InputFile f, const std::string& category, const std::string& description, Expect e, std::string bytes) {
+    Mutant m;
+    m.category = category;
+    m.file = f;
+    m.description = description;
+    m.expect = e;
+    m.bytes = std::move(bytes);
+    return m;
+}
 
 }  // namespace tribo::fuzz

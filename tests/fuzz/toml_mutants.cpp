@@ -20,16 +20,6 @@ const NumberValue kNumbers[] = {
     {"hex_number", "0x10", 16.0},
 };
 
-Mutant make(InputFile f, const std::string& category, const std::string& description, Expect e, std::string bytes) {
-    Mutant m;
-    m.category = category;
-    m.file = f;
-    m.description = description;
-    m.expect = e;
-    m.bytes = std::move(bytes);
-    return m;
-}
-
 // `n` entries drawn without repetition from those for which keep(entry) holds.
 template <class Keep>
 std::vector<const TomlEntry*> draw(const TomlLines& t, Rng& rng, std::size_t n, Keep keep) {
