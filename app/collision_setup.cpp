@@ -1,5 +1,7 @@
 #include "app/collision_setup.h"
 
+#include "cases/number_parse.h"
+
 #include "cases/input_error.h"
 #include "dem/contact/contact_law.h"
 #include "verify/cvode_solver.h"
@@ -9,6 +11,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <sstream>
 
 namespace tribo::app {
@@ -19,16 +22,12 @@ namespace {
 const std::string cli = "command line";
 std::string num(double v) { return fmt::format("{}", v); }
 
+// The one strict reading of a number (cases/number_parse.h): no hex, no trailing text; a
+// rigid body's Y = inf stays expressible, the material checks then decide.
 double parse_number(const std::string& text, const std::string& option) {
-    std::size_t used = 0;
-    double v = 0.0;
-    try {
-        v = std::stod(text, &used);
-    } catch (...) {
-        throw InputError(cli, option, text, "is not a number");
-    }
-    if (used != text.size()) throw InputError(cli, option, text, "is not a number");
-    return v;
+    const std::optional<double> v = cases::parse_number(text);
+    if (!v) throw InputError(cli, option, text, "is not a number");
+    return *v;
 }
 }  // namespace
 
