@@ -5,6 +5,8 @@
 #include "cases/input_error.h"
 #include "verify/golden.h"
 
+#include <fmt/format.h>
+
 #include <array>
 #include <cmath>
 #include <iostream>
@@ -234,8 +236,13 @@ void add_verify_commands(CLI::App& app, const Context& ctx, std::function<void()
         action = [o, &ctx] {
             const auto lib = cases::MaterialLibrary::load(ctx.materials_path());
             require_positive(o->apparatus.pp_drop_height_m, "--pp-drop-height-m");
+            // The apparatus drops from centimetres; 10 m is an impact at 14 m/s, far above it
+            // and still inside the overlap range of verify/validity.h for these polymers.
+            if (!(o->apparatus.pp_drop_height_m <= 10.0))
+                throw InputError("command line", "--pp-drop-height-m", fmt::format("{}", o->apparatus.pp_drop_height_m),
+                                 "must be at most 10 m");
             if (!(o->apparatus.pp_impact_angle_deg >= 0.0 && o->apparatus.pp_impact_angle_deg < 90.0))
-                throw InputError("command line", "--pp-angle-deg", std::to_string(o->apparatus.pp_impact_angle_deg),
+                throw InputError("command line", "--pp-angle-deg", fmt::format("{}", o->apparatus.pp_impact_angle_deg),
                                  "must lie in [0, 90)");
             if (o->apparatus.dt_s != 0.0) require_positive(o->apparatus.dt_s, "--dt-s");
             const std::vector<std::string> mats{"PTFE", "PA66", "PVC"};
