@@ -31,8 +31,29 @@ struct DemOptions {
     std::optional<std::int64_t> seed;
     double feed_rate = -1.0;
     bool all = false;
+    std::string resume;
     int jobs = 0;
 };
+// The case of `tribo dem CASE`, with the command line's overrides, checked.
+cases::DemCase single_case(const DemOptions& o) {
+    if (o.case_file.empty()) throw InputError("command line", "case", "", "give a case file (or --all)");
+    cases::DemCase c = cases::load_dem_case(o.case_file);
+    if (o.seed) {
+        if (*o.seed < 0) throw InputError("command line", "--seed", fmt::format("{}", *o.seed), "must lie in [0, 2^63 - 1]");
+        c.seed = static_cast<std::uint64_t>(*o.seed);
+    }
+    if (o.feed_rate != -1.0) {
+        if (!(o.feed_rate > 0.0) || !std::isfinite(o.feed_rate))
+            throw InputError("command line", "--feed-rate", fmt::format("{}", o.feed_rate), "must be positive and finite");
+        c.feed.rate_per_s = o.feed_rate;
+        cases::validate(c, cases::MaterialLibrary::load(c.materials_path));  // the whole feed must fit the time limit
+    }
+    if (o.job.dt_s != -1.0 && !(o.job.dt_s > 0.0 && std::isfinite(o.job.dt_s)))
+        throw InputError("command line", "--dt-s", fmt::format("{}", o.job.dt_s), "must be positive and finite");
+    if (o.job.vtk_every < -1) throw InputError("command line", "--vtk-every", fmt::format("{}", o.job.vtk_every), "must be >= 0");
+    return c;
+}
+
 struct GeometryOptions {
     std::string stl;
     double pitch_deg = 270.0;
@@ -45,8 +66,7 @@ void add_dem_commands(CLI::App& app, const Context& ctx, std::function<void()>& 
     auto o = std::make_shared<DemOptions>();
     CLI::App* dem = app.add_subcommand("dem", "run the 3D DEM charger on a case file and write its records");
     dem->add_option("case", o->case_file, "case file (TOML), e.g. cases/dem/ptfe-1.59-mechanics.toml");
-    dem->add_option("--out", o->job.out, "result folder (written under a temporary name, renamed when complete)")
-        ->required();
+    dem->add_option("--out", o->job.out, "result folder (written under a temporary name, renamed when complete)");
     dem->add_flag("--all", o->all, "every sample of cases/samples in parallel, beside the experiments");
     dem->add_option("--jobs", o->jobs, "worker threads for --all (default: all cores)");
     dem->add_flag("--quiet", o->job.quiet, "no progress on stderr");
@@ -55,9 +75,14 @@ void add_dem_commands(CLI::App& app, const Context& ctx, std::function<void()>& 
     dem->add_option("--vtk-every", o->job.vtk_every, "write a VTK snapshot every N steps (0: none)");
     dem->add_option("--dt-s", o->job.dt_s, "override the time step [s] (at most twice the default rule)");
     dem->add_flag("--force-dt", o->job.force_dt, "run a --dt-s or run.dt_s above twice the default rule anyway");
+    dem->add_option("--checkpoint-every-s", o->job.checkpoint_every_s,
+                    "write a restart file OUT.checkpoint every this many seconds of wall time, and when stopped by a signal");
+    dem->add_option("--resume", o->resume, "continue the run of result folder DIR from DIR.checkpoint (same records as "
+                                           "an uninterrupted run)");
     dem->callback([o, &ctx, &action] {
         action = [o, &ctx] {
             if (o->all) {
+                if (o->job.out.empty()) throw InputError("command line", "--out", "", "give the result folder");
                 if (!o->case_file.empty())
                     throw InputError("command line", "case", o->case_file, "give a case file or --all, not both");
                 StagedDirectory dir(o->job.out, replace_policy(ctx));
@@ -101,31 +126,33 @@ void add_dem_commands(CLI::App& app, const Context& ctx, std::function<void()>& 
                                                    results.size()));
                 return;
             }
-            if (o->case_file.empty()) throw InputError("command line", "case", "", "give a case file (or --all)");
-            cases::DemCase c = cases::load_dem_case(o->case_file);
-            if (o->seed) {
-                if (*o->seed < 0)
-                    throw InputError("command line", "--seed", fmt::format("{}", *o->seed), "must lie in [0, 2^63 - 1]");
-                c.seed = static_cast<std::uint64_t>(*o->seed);
-            }
-            if (o->feed_rate != -1.0) {
-                if (!(o->feed_rate > 0.0) || !std::isfinite(o->feed_rate))
-                    throw InputError("command line", "--feed-rate", fmt::format("{}", o->feed_rate), "must be positive and finite");
-                c.feed.rate_per_s = o->feed_rate;
-                cases::validate(c, cases::MaterialLibrary::load(c.materials_path));  // the whole feed must fit the time limit
-            }
-            if (o->job.dt_s != -1.0 && !(o->job.dt_s > 0.0 && std::isfinite(o->job.dt_s)))
-                throw InputError("command line", "--dt-s", fmt::format("{}", o->job.dt_s), "must be positive and finite");
-            if (o->job.vtk_every < -1)
-                throw InputError("command line", "--vtk-every", fmt::format("{}", o->job.vtk_every), "must be >= 0");
+            if (!(o->job.checkpoint_every_s >= 0.0 && std::isfinite(o->job.checkpoint_every_s)))
+                throw InputError("command line", "--checkpoint-every-s", fmt::format("{}", o->job.checkpoint_every_s),
+                                 "must be a finite number of seconds >= 0");
             DemJobOptions job = o->job;
             job.command_line = ctx.command_line;
             job.stop = &install_interrupt_handler();
             job.replace = replace_policy(ctx);
+            cases::DemCase c;
+            if (!o->resume.empty()) {
+                if (!o->case_file.empty() || o->seed || o->feed_rate != -1.0 || o->job.dt_s != -1.0)
+                    throw InputError("command line", "--resume", o->resume,
+                                     "takes the case, seed, feed and time step from the restart file: give none of them");
+                if (!o->job.out.empty() && o->job.out != o->resume)
+                    throw InputError("command line", "--out", o->job.out, "a resumed run writes to its own folder, " + o->resume);
+                job.out = o->resume;
+                c = case_of_restart(o->resume, job.dt_s);
+                job.force_dt = true;  // the time step was accepted when the run began
+                job.resume = true;
+            } else {
+                if (o->job.out.empty()) throw InputError("command line", "--out", "", "give the result folder");
+                c = single_case(*o);
+            }
             const DemJobResult r = run_dem_job(c, job);
             std::cout << records::summary_text(r.summary, r.run) << charge_text(c, r);
             if (r.run.interrupted)
-                throw Interrupted("interrupted: what was computed is in " + r.folder + " (" + job.out + " was not touched)");
+                throw Interrupted("interrupted: what was computed is in " + r.folder + " (" + job.out + " was not touched)" +
+                                  (job.checkpoint_every_s > 0.0 ? "; continue with --resume " + job.out : ""));
             std::cout << "wrote " << r.folder << "\n";
             if (!r.summary.failed_checks.empty())
                 throw ChecksFailed("the run failed a physical check: " + r.summary.failed_checks.front());

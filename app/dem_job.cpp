@@ -2,6 +2,7 @@
 
 #include "cases/toml_lines.h"
 
+#include "app/byte_digest.h"
 #include "app/context.h"
 #include "app/output.h"
 #include "app/progress.h"
@@ -11,6 +12,7 @@
 #include "dem/records/event_log.h"
 #include "dem/records/vtk_writer.h"
 #include "dem/run/charger_setup.h"
+#include "dem/engine/state_io.h"
 
 #include <fmt/format.h>
 
@@ -20,10 +22,92 @@
 #include <iostream>
 #include <memory>
 #include <sstream>
+#include <string_view>
 
 namespace tribo::app {
 
 namespace fs = std::filesystem;
+
+namespace {
+
+// Restart file: a magic line, then the FNV-1a digest and size of the payload, then the payload:
+// program version, case file, seed, feed rate, time step, resolved case, materials file bytes,
+// the run's state (dem/run), the charges (dem/charging) and the contact events so far.
+constexpr std::string_view restart_magic = "tribo restart file, version 1\n";
+
+std::string read_bytes(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+struct Restart {
+    std::string version, case_path, resolved_case, materials, run_state, charges;
+    std::uint64_t seed = 0;
+    double feed_rate = 0.0, dt_s = 0.0;
+    std::vector<engine::ContactEventRecord> events;
+};
+
+std::string restart_bytes(const Restart& s) {
+    engine::StateWriter w;
+    w.str(s.version), w.str(s.case_path), w.pod(s.seed), w.pod(s.feed_rate), w.pod(s.dt_s), w.str(s.resolved_case);
+    w.str(s.materials), w.str(s.run_state), w.str(s.charges), w.vec(s.events);
+    ByteDigest d;
+    d.add(w.bytes().data(), w.bytes().size());
+    engine::StateWriter head;
+    head.pod(d.h), head.pod(static_cast<std::uint64_t>(w.bytes().size()));
+    return std::string(restart_magic) + head.bytes() + w.bytes();
+}
+
+Restart read_restart(const std::string& out) {
+    const std::string path = restart_path(out);
+    std::error_code ec;
+    if (!fs::is_regular_file(path, ec)) throw InputError(path, "--resume", out, "no restart file beside this result folder");
+    const std::string bytes = read_bytes(path);
+    const auto bad = [&](const std::string& why) { return InputError(path, "(restart file)", out, why); };
+    if (bytes.compare(0, restart_magic.size(), restart_magic) != 0) throw bad("is not a tribo restart file of this version");
+    const std::string rest = bytes.substr(restart_magic.size());
+    Restart s;
+    try {
+        engine::StateReader head(rest);
+        std::uint64_t digest = 0, size = 0;
+        head.pod(digest), head.pod(size);
+        const std::size_t at = 2 * sizeof(std::uint64_t);
+        if (rest.size() - at != size) throw bad("is truncated or has trailing bytes");
+        const std::string payload = rest.substr(at);
+        ByteDigest d;
+        d.add(payload.data(), payload.size());
+        if (d.h != digest) throw bad("fails its checksum (corrupted)");
+        engine::StateReader r(payload);
+        r.str(s.version), r.str(s.case_path), r.pod(s.seed), r.pod(s.feed_rate), r.pod(s.dt_s), r.str(s.resolved_case);
+        r.str(s.materials), r.str(s.run_state), r.str(s.charges), r.vec(s.events);
+        if (!r.done()) throw bad("has trailing bytes");
+    } catch (const std::runtime_error& e) {
+        if (dynamic_cast<const InputError*>(&e)) throw;
+        throw bad(e.what());
+    }
+    if (s.version != program_version())
+        throw bad("was written by tribo " + s.version + ", this is " + program_version() + ": rerun from the start");
+    return s;
+}
+
+}  // namespace
+
+std::string restart_path(const std::string& out) {
+    fs::path p = out;
+    if (p.filename().empty()) p = p.parent_path();
+    return p.string() + ".checkpoint";
+}
+
+cases::DemCase case_of_restart(const std::string& out, double& dt_s) {
+    const Restart s = read_restart(out);
+    cases::DemCase c = cases::load_dem_case(s.case_path);
+    c.seed = s.seed;
+    c.feed.rate_per_s = s.feed_rate;
+    dt_s = s.dt_s;
+    return c;
+}
 
 DemJobResult run_dem_job(const cases::DemCase& c, const DemJobOptions& o) {
     const cases::MaterialLibrary lib = cases::MaterialLibrary::load(c.materials_path);
@@ -64,6 +148,15 @@ DemJobResult run_dem_job(const cases::DemCase& c, const DemJobOptions& o) {
     run::RunOptions ro;
     ro.seed = c.seed;
     ro.stop = o.stop;
+    Restart saved;
+    if (o.resume) {
+        saved = read_restart(o.out);
+        if (saved.resolved_case != c.resolved_toml() || saved.materials != read_bytes(c.materials_path) ||
+            saved.dt_s != settings.dt_s)
+            throw InputError(restart_path(o.out), "(restart file)", saved.case_path,
+                             "the case, its materials file or the time step changed since the checkpoint: rerun from the start");
+        ro.resume = &saved.run_state;
+    }
     if (!o.quiet) {
         const std::string label = o.progress_label;
         ro.progress = [label](const run::RunProgress& p) {
@@ -99,6 +192,43 @@ DemJobResult run_dem_job(const cases::DemCase& c, const DemJobOptions& o) {
     if (events) observers.add(events.get());
     if (dir) observers.add(&collected);
     if (tracker) observers.add(tracker.get());
+    if (o.resume) {
+        // The records of the steps before the checkpoint, as the first run had them.
+        for (const engine::ContactEventRecord& e : saved.events) {
+            if (events) events->on_contact_end(e);
+            if (dir) collected.events.push_back(e);
+        }
+        if (tracker) {
+            engine::StateReader r(saved.charges);
+            tracker->load_state(r);
+        }
+    }
+    if (o.checkpoint_every_s > 0.0) {
+        if (!dir) throw InputError("command line", "--checkpoint-every-s", fmt::format("{}", o.checkpoint_every_s), "needs --out");
+        if (vtk_every > 0)
+            throw InputError("command line", "--checkpoint-every-s", fmt::format("{}", o.checkpoint_every_s),
+                             "VTK snapshots are not kept across a restart: give --vtk-every 0");
+        ro.checkpoint_every_s = o.checkpoint_every_s;
+        const std::string file = restart_path(o.out);
+        ro.checkpoint = [&, file](const std::string& run_state) {
+            Restart s;
+            s.version = program_version();
+            s.case_path = c.path;
+            s.seed = c.seed;
+            s.feed_rate = c.feed.rate_per_s;
+            s.dt_s = settings.dt_s;
+            s.resolved_case = c.resolved_toml();
+            s.materials = read_bytes(c.materials_path);
+            s.run_state = run_state;
+            if (tracker) {
+                engine::StateWriter w;
+                tracker->save_state(w);
+                s.charges = w.bytes();
+            }
+            s.events = collected.events;
+            write_file_atomically(file, restart_bytes(s));
+        };
+    }
     result.run = run::run_charger(c, model, settings, &observers, ro);
     if (tracker) {
         for (int ch = 0; ch < tracker->channels(); ++ch) {
@@ -160,6 +290,8 @@ DemJobResult run_dem_job(const cases::DemCase& c, const DemJobOptions& o) {
         } else {
             dir->commit();
             result.folder = dir->final_path().string();
+            std::error_code ec;
+            fs::remove(restart_path(o.out), ec);  // the run is complete: nothing to resume
         }
     }
     return result;

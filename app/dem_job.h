@@ -19,7 +19,16 @@ struct DemJobOptions {
     std::string command_line;
     const std::atomic<bool>* stop = nullptr;
     std::string progress_label;   // prefix of the progress line
+    double checkpoint_every_s = 0.0;  // > 0: write OUT.checkpoint every this many wall seconds (and when stopped)
+    bool resume = false;              // continue from OUT.checkpoint (case_of_restart gives its case)
 };
+
+// The restart file of a result folder (app/dem_job.cpp says what it holds).
+std::string restart_path(const std::string& out);
+// The case a restart file was written for, loaded again from its file with the seed and feed it
+// ran with; `dt_s` is set to the time step it used. Refused (InputError) if the file is not a
+// restart file of this program, is corrupt, or its case or materials changed since.
+cases::DemCase case_of_restart(const std::string& out, double& dt_s);
 
 struct ChargeResult {
     std::string channel;                    // min, avg, max

@@ -331,6 +331,51 @@ BOOST_AUTO_TEST_CASE(sigterm_and_sighup_keep_the_complete_result_and_leave_no_de
     }
 }
 
+BOOST_AUTO_TEST_CASE(a_resumed_run_gives_the_records_of_an_uninterrupted_one_bit_for_bit) {
+    // 150 charged spheres: about 1.7 s of simulated time, several seconds of wall time; SIGTERM
+    // after 0.5 s stops it part-way (a signal during the set-up stops it after its first step),
+    // with a checkpoint; --resume finishes it.
+    const std::string c = write_file("c7.toml", small_case("[charging]\nspecies_parameters = \"" + cases_dir +
+                                                               "/paper/species_params.csv\"\n",
+                                                           150, "100"));
+    const fs::path full = scratch() / "full", part = scratch() / "part";
+    BOOST_TEST_REQUIRE(run_tribo({"dem", c, "--out", full.string(), "--quiet"}).exit_code == 0);
+    const Run stopped = run_tribo({"dem", c, "--out", part.string(), "--quiet", "--checkpoint-every-s", "0.2"}, 0.5, SIGTERM);
+    BOOST_TEST_REQUIRE(stopped.exit_code == 128 + SIGTERM, stopped.output);
+    const fs::path restart = part.string() + ".checkpoint";
+    BOOST_TEST_REQUIRE(fs::exists(restart));
+    // A corrupted restart file is refused by its checksum, naming the file.
+    const std::string good = read_file(restart);
+    std::string bad = good;
+    bad[bad.size() / 2] ^= 0x5a;
+    std::ofstream(restart, std::ios::binary) << bad;
+    const Run corrupt = run_tribo({"dem", "--resume", part.string(), "--quiet"});
+    BOOST_TEST(corrupt.exit_code == 2, corrupt.output);
+    BOOST_TEST(has(corrupt.output, restart.string()));
+    BOOST_TEST(has(corrupt.output, "checksum"));
+    std::ofstream(restart, std::ios::binary) << good;
+    // A case changed since the checkpoint is refused: the run would not be the same run.
+    const std::string original = read_file(c);
+    std::ofstream(c) << original << "[run]\nmax_time_s = 59\n";
+    const Run changed = run_tribo({"dem", "--resume", part.string(), "--quiet"});
+    BOOST_TEST(changed.exit_code == 2, changed.output);
+    BOOST_TEST(has(changed.output, "changed since the checkpoint"));
+    std::ofstream(c) << original;
+    const Run resumed = run_tribo({"dem", "--resume", part.string(), "--quiet"});
+    BOOST_TEST_REQUIRE(resumed.exit_code == 0, resumed.output);
+    for (const char* f : {"events.csv", "particles.csv", "contact_stats.csv", "dA_distribution.csv", "holdup.csv", "charge.txt"})
+        BOOST_TEST(read_file(part / f) == read_file(full / f), f);
+    auto without_wall_time = [](const std::string& text) {
+        std::istringstream in(text);
+        std::string line, kept;
+        while (std::getline(in, line))
+            if (line.rfind("wall_time_s,", 0) != 0) kept += line + "\n";
+        return kept;
+    };
+    BOOST_TEST(without_wall_time(read_file(part / "summary.csv")) == without_wall_time(read_file(full / "summary.csv")));
+    BOOST_TEST(!fs::exists(restart));  // the run is complete: nothing left to resume
+}
+
 BOOST_AUTO_TEST_SUITE_END()
 
 struct CleanUp {

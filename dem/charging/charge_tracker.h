@@ -8,6 +8,7 @@
 // at a particle-wall contact the near field at the centre, at a particle-particle contact the
 // near fields at the two centres interpolated linearly to the contact point (Section 2.3, step 4).
 #include "dem/charging/near_field.h"
+#include "dem/engine/state_io.h"
 #include "dem/engine/engine.h"
 
 #include <string>
@@ -61,6 +62,19 @@ public:
     // Largest |q E_near| / (m g) seen at the contact evaluations (first channel): whether the
     // electrostatic forces, which tribo does not apply, could matter.
     double max_force_to_weight() const { return max_force_to_weight_; }
+    // The charges and tallies, for restart files (the channels are rebuilt from the case).
+    void save_state(engine::StateWriter& w) const {
+        w.pod(static_cast<std::uint64_t>(q_.size()));
+        for (std::size_t c = 0; c < q_.size(); ++c) w.vec(q_[c]), w.vec(exit_[c]);
+        w.pod(transfers_), w.pod(max_force_to_weight_), w.pod(force_calls_), w.vec(cached_force_);
+    }
+    void load_state(engine::StateReader& r) {
+        std::uint64_t n = 0;
+        r.pod(n);
+        if (n != q_.size()) throw std::runtime_error("restart state: the charge channels differ");
+        for (std::size_t c = 0; c < q_.size(); ++c) r.vec(q_[c]), r.vec(exit_[c]);
+        r.pod(transfers_), r.pod(max_force_to_weight_), r.pod(force_calls_), r.vec(cached_force_);
+    }
 
 private:
     std::vector<ChargeChannel> channels_;

@@ -81,6 +81,11 @@ public:
     const EngineSettings& settings() const { return settings_; }
     int active_count() const { return static_cast<int>(p_.active_slots.size()); }
     EnergyAccount energy() const;
+    // The whole dynamic state (particles, contact states, neighbour list, time, tallies) for a
+    // restart file. load_state on an engine built with the same species, tables, walls and
+    // settings continues bit for bit as the engine that saved it would have.
+    void save_state(StateWriter& w) const;
+    void load_state(StateReader& r);
     long contact_evaluations() const { return contact_evaluations_; }
     long neighbour_builds() const { return nlist_.builds(); }
     long wall_queries() const { return wall_queries_; }

@@ -4,6 +4,7 @@
 // compact pool (most pairs of a dense bed are near but not touching, and the scan over all pairs
 // then reads only the small pair entries); states survive rebuilds.
 #include "dem/engine/particle_store.h"
+#include "dem/engine/state_io.h"
 
 #include <vector>
 
@@ -49,6 +50,15 @@ public:
     }
     long builds() const { return builds_; }
     double skin() const { return skin_; }
+    // The list as it stands (pairs in their order, contact states, free entries), for restarts.
+    void save(StateWriter& w) const {
+        w.vec(pairs_), w.vec(previous_pairs_), w.vec(states_), w.vec(previous_states_), w.vec(free_states_);
+        w.vec(cell_start_), w.vec(cell_particles_), w.vec(particle_cell_), w.pod(builds_);
+    }
+    void load(StateReader& r) {
+        r.vec(pairs_), r.vec(previous_pairs_), r.vec(states_), r.vec(previous_states_), r.vec(free_states_);
+        r.vec(cell_start_), r.vec(cell_particles_), r.vec(particle_cell_), r.pod(builds_);
+    }
 
 private:
     double skin_;

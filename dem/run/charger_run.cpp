@@ -4,6 +4,8 @@
 #include <gsl/gsl_rng.h>
 
 #include <chrono>
+#include <cstring>
+#include <stdexcept>
 #include <cmath>
 #include <memory>
 #include <numbers>
@@ -51,6 +53,32 @@ RunResult run_charger(const cases::DemCase& c, const ChargerModel& m, const engi
     int next = 0;
     std::vector<int> leaving;
     double last_exit = 0.0;
+    double wall_before = 0.0;  // wall time of the runs this one resumes [s]
+    // The loop's state between two iterations, for restart files (engine/state_io.h).
+    auto save = [&] {
+        engine::StateWriter w;
+        w.str(std::string(static_cast<const char*>(gsl_rng_state(rng.get())), gsl_rng_size(rng.get())));
+        eng.save_state(w);
+        w.vec(r.particles), w.vec(r.holdup), w.pod(r.energy_start), w.pod(r.inserted), w.pod(r.exited);
+        w.pod(r.escaped), w.vec(r.escaped_ids), w.pod(r.delayed_insertions), w.vec(slot_of_id), w.pod(next);
+        w.pod(last_exit), w.pod(next_holdup);
+        w.pod(wall_before + std::chrono::duration<double>(clock::now() - start).count());
+        options.checkpoint(w.bytes());
+    };
+    if (options.resume) {
+        engine::StateReader in(*options.resume);
+        std::string rng_state;
+        in.str(rng_state);
+        if (rng_state.size() != gsl_rng_size(rng.get())) throw std::runtime_error("restart state: another random generator");
+        std::memcpy(gsl_rng_state(rng.get()), rng_state.data(), rng_state.size());
+        eng.load_state(in);
+        in.vec(r.particles), in.vec(r.holdup), in.pod(r.energy_start), in.pod(r.inserted), in.pod(r.exited);
+        in.pod(r.escaped), in.vec(r.escaped_ids), in.pod(r.delayed_insertions), in.vec(slot_of_id), in.pod(next);
+        in.pod(last_exit), in.pod(next_holdup), in.pod(wall_before);
+        if (!in.done() || slot_of_id.size() != static_cast<std::size_t>(total))
+            throw std::runtime_error("restart state: it does not belong to this case");
+    }
+    auto last_checkpoint = clock::now();
     for (;;) {
         // Feed: particle k is due at t = k / rate; it waits while the inlet has no room for it.
         while (next < total && eng.time() + 1e-12 >= next / c.feed.rate_per_s) {
@@ -128,8 +156,14 @@ RunResult run_charger(const cases::DemCase& c, const ChargerModel& m, const engi
             break;
         }
         if (options.stop && options.stop->load(std::memory_order_relaxed)) {
+            if (options.checkpoint) save();
             r.interrupted = true;
             break;
+        }
+        if (options.checkpoint && options.checkpoint_every_s > 0.0 && (eng.steps() & 255) == 0 &&
+            std::chrono::duration<double>(clock::now() - last_checkpoint).count() >= options.checkpoint_every_s) {
+            save();
+            last_checkpoint = clock::now();
         }
     }
     for (int id = 0; id < total; ++id)
@@ -144,7 +178,7 @@ RunResult run_charger(const cases::DemCase& c, const ChargerModel& m, const engi
     r.worst_overlap_ratio = eng.worst_overlap_ratio();
     r.isolated_contacts = eng.isolated_contacts();
     r.shared_contacts = eng.shared_contacts();
-    r.wall_seconds = std::chrono::duration<double>(clock::now() - start).count();
+    r.wall_seconds = wall_before + std::chrono::duration<double>(clock::now() - start).count();
     if (options.progress) options.progress({eng.time(), r.inserted, r.exited + r.escaped, total, r.wall_seconds});
     return r;
 }

@@ -31,6 +31,13 @@ struct RunOptions {
     std::function<void(const RunProgress&)> progress;        // called about twice a second
     std::function<void(const engine::Engine&)> snapshot;     // called every `snapshot_every` steps
     long snapshot_every = 0;
+    // Restart files: every `checkpoint_every_s` seconds of wall time, and once more when `stop`
+    // ends the run, `checkpoint` receives the run's whole state (engine, random generator, feed
+    // and records so far). `resume`, if set, is such a state: the run continues from it and gives,
+    // bit for bit, what the uninterrupted run gives.
+    double checkpoint_every_s = 0.0;
+    std::function<void(const std::string& state)> checkpoint;
+    const std::string* resume = nullptr;
 };
 
 struct RunResult {
