@@ -432,26 +432,21 @@ EnergyAccount Engine::energy() const {
     return e;
 }
 
-void Engine::save_state(StateWriter& w) const {
-    const ParticleStore& p = p_;
-    w.vec(p.motion), w.vec(p.force), w.vec(p.torque), w.vec(p.species), w.vec(p.radius), w.vec(p.inv_mass);
-    w.vec(p.inv_inertia), w.vec(p.weight), w.vec(p.position_at_build), w.vec(p.wall_contact), w.vec(p.wall_check);
-    w.vec(p.stats), w.vec(p.contacts_now), w.vec(p.active), w.vec(p.active_slots), w.vec(p.free_slots);
-    nlist_.save(w);
-    w.pod(time_), w.pod(steps_), w.pod(max_radius_), w.pod(rebuild_), w.vec(wall_part_at_touch_);
-    w.pod(contact_evaluations_), w.pod(wall_queries_), w.pod(work_), w.pod(inflow_), w.pod(outflow_);
-    w.pod(worst_overlap_ratio_), w.pod(isolated_contacts_), w.pod(shared_contacts_);
+// Every field of the dynamic state, in one order for writing and reading (Archive: StateWriter
+// with a const engine, StateReader with a mutable one).
+template <class Archive, class Self>
+void Engine::state_fields(Archive& a, Self& e) {
+    auto& p = e.p_;
+    a.vec(p.motion), a.vec(p.force), a.vec(p.torque), a.vec(p.species), a.vec(p.radius), a.vec(p.inv_mass);
+    a.vec(p.inv_inertia), a.vec(p.weight), a.vec(p.position_at_build), a.vec(p.wall_contact), a.vec(p.wall_check);
+    a.vec(p.stats), a.vec(p.contacts_now), a.vec(p.active), a.vec(p.active_slots), a.vec(p.free_slots);
+    e.nlist_.state_fields(a, e.nlist_);
+    a.pod(e.time_), a.pod(e.steps_), a.pod(e.max_radius_), a.pod(e.rebuild_), a.vec(e.wall_part_at_touch_);
+    a.pod(e.contact_evaluations_), a.pod(e.wall_queries_), a.pod(e.work_), a.pod(e.inflow_), a.pod(e.outflow_);
+    a.pod(e.worst_overlap_ratio_), a.pod(e.isolated_contacts_), a.pod(e.shared_contacts_);
 }
 
-void Engine::load_state(StateReader& r) {
-    ParticleStore& p = p_;
-    r.vec(p.motion), r.vec(p.force), r.vec(p.torque), r.vec(p.species), r.vec(p.radius), r.vec(p.inv_mass);
-    r.vec(p.inv_inertia), r.vec(p.weight), r.vec(p.position_at_build), r.vec(p.wall_contact), r.vec(p.wall_check);
-    r.vec(p.stats), r.vec(p.contacts_now), r.vec(p.active), r.vec(p.active_slots), r.vec(p.free_slots);
-    nlist_.load(r);
-    r.pod(time_), r.pod(steps_), r.pod(max_radius_), r.pod(rebuild_), r.vec(wall_part_at_touch_);
-    r.pod(contact_evaluations_), r.pod(wall_queries_), r.pod(work_), r.pod(inflow_), r.pod(outflow_);
-    r.pod(worst_overlap_ratio_), r.pod(isolated_contacts_), r.pod(shared_contacts_);
-}
+void Engine::save_state(StateWriter& w) const { state_fields(w, *this); }
+void Engine::load_state(StateReader& r) { state_fields(r, *this); }
 
 }  // namespace tribo::engine

@@ -86,6 +86,8 @@ public:
     // settings continues bit for bit as the engine that saved it would have.
     void save_state(StateWriter& w) const;
     void load_state(StateReader& r);
+    template <class Archive, class Self>
+    static void state_fields(Archive& a, Self& e);
     long contact_evaluations() const { return contact_evaluations_; }
     long neighbour_builds() const { return nlist_.builds(); }
     long wall_queries() const { return wall_queries_; }

@@ -50,14 +50,12 @@ public:
     }
     long builds() const { return builds_; }
     double skin() const { return skin_; }
-    // The list as it stands (pairs in their order, contact states, free entries), for restarts.
-    void save(StateWriter& w) const {
-        w.vec(pairs_), w.vec(previous_pairs_), w.vec(states_), w.vec(previous_states_), w.vec(free_states_);
-        w.vec(cell_start_), w.vec(cell_particles_), w.vec(particle_cell_), w.pod(builds_);
-    }
-    void load(StateReader& r) {
-        r.vec(pairs_), r.vec(previous_pairs_), r.vec(states_), r.vec(previous_states_), r.vec(free_states_);
-        r.vec(cell_start_), r.vec(cell_particles_), r.vec(particle_cell_), r.pod(builds_);
+    // The list as it stands (pairs in their order, contact states, free entries), for restarts:
+    // Archive is a StateWriter (Self const) or a StateReader.
+    template <class Archive, class Self>
+    static void state_fields(Archive& a, Self& n) {
+        a.vec(n.pairs_), a.vec(n.previous_pairs_), a.vec(n.states_), a.vec(n.previous_states_), a.vec(n.free_states_);
+        a.vec(n.cell_start_), a.vec(n.cell_particles_), a.vec(n.particle_cell_), a.pod(n.builds_);
     }
 
 private:
