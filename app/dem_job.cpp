@@ -210,15 +210,17 @@ DemJobResult run_dem_job(const cases::DemCase& c, const DemJobOptions& o) {
                              "VTK snapshots are not kept across a restart: give --vtk-every 0");
         ro.checkpoint_every_s = o.checkpoint_every_s;
         const std::string file = restart_path(o.out);
-        ro.checkpoint = [&, file](const std::string& run_state) {
-            Restart s;
-            s.version = program_version();
-            s.case_path = c.path;
-            s.seed = c.seed;
-            s.feed_rate = c.feed.rate_per_s;
-            s.dt_s = settings.dt_s;
-            s.resolved_case = c.resolved_toml();
-            s.materials = read_bytes(c.materials_path);
+        // What does not change during the run, gathered once.
+        Restart fixed;
+        fixed.version = program_version();
+        fixed.case_path = c.path;
+        fixed.seed = c.seed;
+        fixed.feed_rate = c.feed.rate_per_s;
+        fixed.dt_s = settings.dt_s;
+        fixed.resolved_case = c.resolved_toml();
+        fixed.materials = read_bytes(c.materials_path);
+        ro.checkpoint = [&, file, fixed](const std::string& run_state) {
+            Restart s = fixed;
             s.run_state = run_state;
             if (tracker) {
                 engine::StateWriter w;
@@ -271,10 +273,7 @@ DemJobResult run_dem_job(const cases::DemCase& c, const DemJobOptions& o) {
         dir->write("summary.csv", records::summary_csv(result.summary, result.run));
         dir->write("summary.txt", records::summary_text(result.summary, result.run));
         dir->write("case.toml", c.resolved_toml());
-        std::ifstream mats(c.materials_path);
-        std::stringstream ms;
-        ms << mats.rdbuf();
-        dir->write("materials.toml", ms.str());
+        dir->write("materials.toml", read_bytes(c.materials_path));
         dir->write("run.toml", cases::TomlLines()
                                    .comment("provenance")
                                    .add("program", "tribo")

@@ -16,10 +16,9 @@ CsvTable load_checked(const std::string& path, const std::vector<ColumnRule>& ru
 
 // Validity limits of the charging parameters (Eqs. 12-19). Gamma is a field: air breaks down near
 // 3e6 V/m and the paper's fits reach 4.2e6 V/m; 1e8 V/m is beyond any surface in air. kappa is a
-// dimensionless efficiency (the paper's reach 2.8e3); 1e6 leaves room. q0 as particle_charge.
+// dimensionless efficiency (the paper's reach 2.8e3); 1e6 leaves room.
 constexpr Range field{-1e8, 1e8, false, false, false, "must lie in [-1e8, 1e8] V/m"};
 constexpr Range efficiency{0.0, 1e6, false, false, false, "must lie in [0, 1e6]"};
-constexpr Range particle_charge{-1e-6, 1e-6, false, false, false, "must lie in [-1e-6, 1e-6] C"};
 
 // Refuses a second row with the same key (the columns `key`): a table that gives two values for
 // one species or pair is ambiguous.
@@ -41,7 +40,7 @@ CsvTable load_species_parameters(const std::string& path) {
                                number_column("radius_mm", range::positive),
                                number_column("kappa_*", efficiency),
                                number_column("gamma_*", field),
-                               number_column("q0_avg_C", particle_charge, false, false)},
+                               number_column("q0_avg_C", range::particle_charge, false, false)},
                               "one row per species: material and radius");
     refuse_duplicate_rows(t, {"material", "radius_mm"}, false);
     return t;

@@ -34,6 +34,9 @@ inline constexpr Range non_negative{0.0, std::numeric_limits<double>::infinity()
 inline constexpr Range positive{0.0, std::numeric_limits<double>::infinity(), true, false, false, "must be > 0"};
 inline constexpr Range count{0.0, 9.007199254740992e15, false, false, true, "must be a whole number >= 0"};
 inline constexpr Range unit_interval{0.0, 1.0, false, false, false, "must lie in [0, 1]"};
+// No particle of a charger holds more than its air-breakdown charge, 4 pi eps0 r^2 E_b: 3.3e-8 C
+// at r = 10 mm; 1e-6 C in magnitude is far above that.
+inline constexpr Range particle_charge{-1e-6, 1e-6, false, false, false, "must lie in [-1e-6, 1e-6] C"};
 }  // namespace range
 
 // A rule for the cells of one column (or, with a name ending in '*', of every column whose name

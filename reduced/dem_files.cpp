@@ -15,9 +15,6 @@ namespace {
 // start more than 1e6 contacts per second; a larger rate is nonsense, and would make the
 // population balance draw that many events.
 constexpr cases::Range contact_rate{0.0, 1e6, false, false, false, "must lie in [0, 1e6] per second"};
-// No particle of a charger holds more than its air-breakdown charge, 4 pi eps0 r^2 E_b: 3.3e-8 C
-// at r = 10 mm; 1e-6 C in magnitude is far above that.
-constexpr cases::Range particle_charge{-1e-6, 1e-6, false, false, false, "must lie in [-1e-6, 1e-6] C"};
 }  // namespace
 
 int species_of(const cases::CsvTable& t, std::size_t row, const std::string& column, const cases::DemCase& c) {
@@ -47,8 +44,8 @@ cases::CsvTable load_particles(const std::string& path, const cases::DemCase& c)
                                          number_column("max_impact_speed_m_s", range::non_negative, false, false)};
     // The exit charge of every channel of the case (empty for a particle still inside).
     if (c.charging.enabled)
-        for (const std::string& ch : c.charging.channels) rules.push_back(number_column("q_exit_" + ch + "_C", particle_charge, true));
-    rules.push_back(number_column("q_exit_*", particle_charge, true));
+        for (const std::string& ch : c.charging.channels) rules.push_back(number_column("q_exit_" + ch + "_C", range::particle_charge, true));
+    rules.push_back(number_column("q_exit_*", range::particle_charge, true));
     t.check(rules);
     std::set<double> seen;
     for (std::size_t k = 0; k < t.rows(); ++k) {
