@@ -42,6 +42,7 @@ endif()
 # Where the program looks for cases/ when no --cases option is given.
 set(TRIBO_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 
+add_subdirectory(numerics)
 add_subdirectory(cases)
 add_subdirectory(dem)
 add_subdirectory(verify)

@@ -6,7 +6,7 @@
 #include "app/bench_reduced.h"
 
 #include "app/output.h"
-#include "cases/input_error.h"
+#include "model/input_error.h"
 #include "dem/engine/engine.h"
 #include "dem/geometry/stl_writer.h"
 
@@ -36,8 +36,8 @@ using engine::Vec3;
 namespace {
 
 // Short names for the benchmarks' materials and settings (bench_materials.h).
-const contact::Material& bench_ptfe = bench::ptfe;
-const contact::Material& bench_alu = bench::aluminium;
+const model::Material& bench_ptfe = bench::ptfe;
+const model::Material& bench_alu = bench::aluminium;
 constexpr double r_p = bench::radius_m, dt = bench::dt_s, mu = bench::friction, e_rest = bench::restitution;
 
 struct Workload {
@@ -48,8 +48,8 @@ struct Workload {
     long steps;
 };
 
-engine::Species bench_species() {
-    engine::Species s;
+model::Species bench_species() {
+    model::Species s;
     s.name = "PTFE-1.59";
     s.material = "PTFE";
     s.radius_m = r_p;

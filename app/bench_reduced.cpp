@@ -3,7 +3,7 @@
 #include "app/output.h"
 #include "cases/csv_table.h"
 #include "cases/dem_case.h"
-#include "cases/input_error.h"
+#include "model/input_error.h"
 #include "dem/charging/charging_setup.h"
 #include "reduced/dem_statistics.h"
 #include "reduced/sample_prediction.h"
@@ -25,7 +25,7 @@ double seconds_since(Clock::time_point t0) { return std::chrono::duration<double
 struct Sample {
     std::string name;
     reduced::PopulationInput input;
-    std::vector<charging::ChargeChannel> channels;
+    std::vector<model::ChargeChannel> channels;
     double dem_wall_s = 0.0;
     long events = 0;
     double surrogate_s = 0.0;
@@ -51,7 +51,7 @@ void add_bench_reduced_command(CLI::App* bench, const Context& ctx, std::functio
             const auto t_read = Clock::now();
             std::vector<Sample> samples;
             for (const auto& f : files) {
-                const cases::DemCase c = cases::load_dem_case(f);
+                const model::DemCase c = cases::load_dem_case(f);
                 const std::string dir = dem + "/" + c.name + "-baffle";
                 Sample s;
                 s.name = c.name;

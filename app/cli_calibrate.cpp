@@ -1,7 +1,7 @@
 #include "app/cli_calibrate.h"
 
 #include "app/calibrate_tables.h"
-#include "cases/input_error.h"
+#include "model/input_error.h"
 
 #include <fmt/format.h>
 

@@ -1,5 +1,6 @@
 #include "app/cli_dem.h"
 
+#include "cases/dem_case.h"
 #include "cases/toml_lines.h"
 
 #include "app/dem_all.h"
@@ -8,7 +9,7 @@
 #include "app/parallel.h"
 #include "app/exit_status.h"
 #include "app/interrupt.h"
-#include "cases/input_error.h"
+#include "model/input_error.h"
 #include "dem/geometry/stl_writer.h"
 
 #include <fmt/format.h>
@@ -35,9 +36,9 @@ struct DemOptions {
     int jobs = 0;
 };
 // The case of `tribo dem CASE`, with the command line's overrides, checked.
-cases::DemCase single_case(const DemOptions& o) {
+model::DemCase single_case(const DemOptions& o) {
     if (o.case_file.empty()) throw InputError("command line", "case", "", "give a case file (or --all)");
-    cases::DemCase c = cases::load_dem_case(o.case_file);
+    model::DemCase c = cases::load_dem_case(o.case_file);
     if (o.seed) {
         if (*o.seed < 0) throw InputError("command line", "--seed", fmt::format("{}", *o.seed), "must lie in [0, 2^63 - 1]");
         c.seed = static_cast<std::uint64_t>(*o.seed);
@@ -133,7 +134,7 @@ void add_dem_commands(CLI::App& app, const Context& ctx, std::function<void()>& 
             job.command_line = ctx.command_line;
             job.stop = &install_interrupt_handler();
             job.replace = replace_policy(ctx);
-            cases::DemCase c;
+            model::DemCase c;
             if (!o->resume.empty()) {
                 if (!o->case_file.empty() || o->seed || o->feed_rate != -1.0 || o->job.dt_s != -1.0)
                     throw InputError("command line", "--resume", o->resume,

@@ -1,11 +1,12 @@
 #include "app/cli_reduced.h"
+#include "cases/dem_case.h"
 
 #include "cases/toml_lines.h"
 
 #include "app/output.h"
 #include "app/reduced_all.h"
 #include "cases/csv_formats.h"
-#include "cases/input_error.h"
+#include "model/input_error.h"
 
 #include <fmt/format.h>
 
@@ -110,7 +111,7 @@ void add_reduced_command(CLI::App& app, const Context& ctx, std::function<void()
                 if (o->case_file.empty()) throw InputError("command line", "case", "", "give a case file (or --all)");
                 const auto t0 = std::chrono::steady_clock::now();
                 const cases::CsvTable exp = cases::load_experiments(ctx.cases_dir + "/paper/experiments.csv");
-                const cases::DemCase c = cases::load_dem_case(o->case_file);
+                const model::DemCase c = cases::load_dem_case(o->case_file);
                 if (shipped) o->r.dem_dir += "/" + c.name + (c.charger.baffle ? "-baffle" : "-no-baffle");
                 const SampleSurrogate s = reduce_sample(c, o->r.dem_dir, exp, o->r);
                 Table t = sample_table(s, o->r.replicates);

@@ -1,9 +1,10 @@
 #include "app/cli_sweep.h"
+#include "cases/dem_case.h"
 
 #include "app/interrupt.h"
 #include "app/output.h"
 #include "app/sweep.h"
-#include "cases/input_error.h"
+#include "model/input_error.h"
 
 #include <fmt/format.h>
 
@@ -28,9 +29,9 @@ void add_sweep_command(CLI::App& app, const Context& ctx, std::function<void()>&
     cmd->callback([o, &ctx, &action] {
         action = [o, &ctx] {
             const std::string path = o->case_file.empty() ? ctx.cases_dir + "/sweep/ptfe-3.18.toml" : o->case_file;
-            const cases::DemCase base = cases::load_dem_case(path);
+            const model::DemCase base = cases::load_dem_case(path);
             for (double p : o->s.pitches_deg) {
-                cases::DemCase at = base;  // each design must be a valid case (finite, nonzero, at most 3600 deg)
+                model::DemCase at = base;  // each design must be a valid case (finite, nonzero, at most 3600 deg)
                 at.charger.pitch_angle_deg = p;
                 try {
                     cases::validate(at, cases::MaterialLibrary::load(at.materials_path));
@@ -59,7 +60,7 @@ void add_sweep_command(CLI::App& app, const Context& ctx, std::function<void()>&
                 dir->write("sweep.txt", report);
                 dir->write("sweep.csv", sweep_csv(results));
                 dir->write("welch.csv", welch_csv(results));
-                dir->write("case.toml", base.resolved_toml());
+                dir->write("case.toml", cases::resolved_toml(base));
                 dir->write("run.toml", sweep_provenance(ctx, base.seed, s.replicates));
                 dir->commit();
                 std::cout << "wrote " << dir->final_path().string() << "\n";

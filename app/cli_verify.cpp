@@ -2,7 +2,7 @@
 
 #include "app/collision_setup.h"
 #include "app/verify_tables.h"
-#include "cases/input_error.h"
+#include "model/input_error.h"
 #include "verify/golden.h"
 
 #include <fmt/format.h>

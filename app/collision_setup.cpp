@@ -2,9 +2,9 @@
 
 #include "cases/number_parse.h"
 
-#include "cases/input_error.h"
+#include "model/input_error.h"
 #include "dem/contact/contact_law.h"
-#include "verify/cvode_solver.h"
+#include "numerics/cvode_solver.h"
 #include "verify/validity.h"
 
 #include <fmt/format.h>
@@ -16,7 +16,7 @@
 
 namespace tribo::app {
 
-using contact::Material;
+using model::Material;
 
 namespace {
 const std::string cli = "command line";
@@ -88,14 +88,14 @@ void check_time_step(const verify::StepperCollisionInput& c, double dt, const st
 void rethrow_cvode_failure(const CollisionChoice& c) {
     try {
         throw;
-    } catch (const verify::CvodeFailure& e) {
+    } catch (const numerics::CvodeFailure& e) {
         throw InputError(cli, "collision", describe(c),
                          std::string("CVODE could not integrate this collision; ") + e.what());
     }
 }
 
 Material resolve_material(const cases::MaterialLibrary& lib, const std::string& spec, const std::string& option) {
-    if (spec == "rigid") return contact::rigid_material();
+    if (spec == "rigid") return model::rigid_material();
     if (spec.find('=') == std::string::npos) {
         if (!lib.has_material(spec)) {
             std::string known;

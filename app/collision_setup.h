@@ -35,7 +35,7 @@ struct CollisionChoice {
 };
 
 // A material from the library, "rigid", or inline "Y=...,nu=...,rho=..." (SI units).
-contact::Material resolve_material(const cases::MaterialLibrary& lib, const std::string& spec, const std::string& option);
+model::Material resolve_material(const cases::MaterialLibrary& lib, const std::string& spec, const std::string& option);
 
 verify::StepperCollisionInput make_collision(const cases::MaterialLibrary& lib, const CollisionChoice& c);
 

@@ -1,4 +1,5 @@
 #include "app/dem_all.h"
+#include "cases/dem_case.h"
 
 #include "app/parallel.h"
 #include "cases/csv_table.h"

@@ -13,7 +13,7 @@ namespace tribo::app {
 
 struct SampleResult {
     std::string id;
-    cases::DemCase c;
+    model::DemCase c;
     DemJobResult r;
     bool has_experiment = false;
     double experiment_C = 0.0, ci95_C = 0.0;

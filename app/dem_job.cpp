@@ -1,4 +1,5 @@
 #include "app/dem_job.h"
+#include "cases/dem_case.h"
 
 #include "cases/toml_lines.h"
 
@@ -12,6 +13,7 @@
 #include "dem/records/event_log.h"
 #include "dem/records/vtk_writer.h"
 #include "dem/run/charger_setup.h"
+#include "verify/time_step.h"
 #include "dem/engine/state_io.h"
 
 #include <fmt/format.h>
@@ -100,23 +102,23 @@ std::string restart_path(const std::string& out) {
     return p.string() + ".checkpoint";
 }
 
-cases::DemCase case_of_restart(const std::string& out, double& dt_s) {
+model::DemCase case_of_restart(const std::string& out, double& dt_s) {
     const Restart s = read_restart(out);
-    cases::DemCase c = cases::load_dem_case(s.case_path);
+    model::DemCase c = cases::load_dem_case(s.case_path);
     c.seed = s.seed;
     c.feed.rate_per_s = s.feed_rate;
     dt_s = s.dt_s;
     return c;
 }
 
-DemJobResult run_dem_job(const cases::DemCase& c, const DemJobOptions& o) {
+DemJobResult run_dem_job(const model::DemCase& c, const DemJobOptions& o) {
     const cases::MaterialLibrary lib = cases::MaterialLibrary::load(c.materials_path);
     const run::ChargerModel model = run::build_charger(c, lib);
     engine::EngineSettings settings;
     DemJobResult result;
     const double dt_case = o.dt_s >= 0.0 ? o.dt_s : c.run.dt_s;
-    const run::TimeStepChoice t =
-        run::default_time_step(model, c.run.impact_speed_bound_m_s, settings.contact, settings.dashpot_velocity);
+    const verify::TimeStepChoice t =
+        verify::default_time_step(model, c.run.impact_speed_bound_m_s, settings.contact, settings.dashpot_velocity);
     if (dt_case > 0.0) {
         // Above twice the rule the contacts are resolved by too few steps for the area bookkeeping
         // (verify's 1% rule) or for stability (Rayleigh): refused unless the user insists.
@@ -151,7 +153,7 @@ DemJobResult run_dem_job(const cases::DemCase& c, const DemJobOptions& o) {
     Restart saved;
     if (o.resume) {
         saved = read_restart(o.out);
-        if (saved.resolved_case != c.resolved_toml() || saved.materials != read_bytes(c.materials_path) ||
+        if (saved.resolved_case != cases::resolved_toml(c) || saved.materials != read_bytes(c.materials_path) ||
             saved.dt_s != settings.dt_s)
             throw InputError(restart_path(o.out), "(restart file)", saved.case_path,
                              "the case, its materials file or the time step changed since the checkpoint: rerun from the start");
@@ -217,7 +219,7 @@ DemJobResult run_dem_job(const cases::DemCase& c, const DemJobOptions& o) {
         fixed.seed = c.seed;
         fixed.feed_rate = c.feed.rate_per_s;
         fixed.dt_s = settings.dt_s;
-        fixed.resolved_case = c.resolved_toml();
+        fixed.resolved_case = cases::resolved_toml(c);
         fixed.materials = read_bytes(c.materials_path);
         ro.checkpoint = [&, file, fixed](const std::string& run_state) {
             Restart s = fixed;
@@ -272,7 +274,7 @@ DemJobResult run_dem_job(const cases::DemCase& c, const DemJobOptions& o) {
         dir->write("dA_distribution.csv", records::dA_distribution_csv(result.run, collected.events, names));
         dir->write("summary.csv", records::summary_csv(result.summary, result.run));
         dir->write("summary.txt", records::summary_text(result.summary, result.run));
-        dir->write("case.toml", c.resolved_toml());
+        dir->write("case.toml", cases::resolved_toml(c));
         dir->write("materials.toml", read_bytes(c.materials_path));
         dir->write("run.toml", cases::TomlLines()
                                    .comment("provenance")
@@ -296,7 +298,7 @@ DemJobResult run_dem_job(const cases::DemCase& c, const DemJobOptions& o) {
     return result;
 }
 
-std::string charge_text(const cases::DemCase& c, const DemJobResult& r) {
+std::string charge_text(const model::DemCase& c, const DemJobResult& r) {
     if (r.charges.empty()) return "";
     std::string s = "bulk charge at the exit (particles that left), per parameter set:\n";
     for (const ChargeResult& cr : r.charges) {

@@ -1,7 +1,7 @@
 #pragma once
 // One DEM run of a case into a result folder, as `tribo dem` does it; shared by `tribo sweep`.
 #include "app/output.h"
-#include "cases/dem_case.h"
+#include "model/dem_case.h"
 #include "dem/records/run_summary.h"
 
 #include <atomic>
@@ -28,7 +28,7 @@ std::string restart_path(const std::string& out);
 // The case a restart file was written for, loaded again from its file with the seed and feed it
 // ran with; `dt_s` is set to the time step it used. Refused (InputError) if the file is not a
 // restart file of this program, is corrupt, or its case or materials changed since.
-cases::DemCase case_of_restart(const std::string& out, double& dt_s);
+model::DemCase case_of_restart(const std::string& out, double& dt_s);
 
 struct ChargeResult {
     std::string channel;                    // min, avg, max
@@ -49,8 +49,8 @@ struct DemJobResult {
 };
 
 // Text block of the charge results (bulk and per-species, per channel).
-std::string charge_text(const cases::DemCase& c, const DemJobResult& r);
+std::string charge_text(const model::DemCase& c, const DemJobResult& r);
 
-DemJobResult run_dem_job(const cases::DemCase& c, const DemJobOptions& o);
+DemJobResult run_dem_job(const model::DemCase& c, const DemJobOptions& o);
 
 }  // namespace tribo::app

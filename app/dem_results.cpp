@@ -1,4 +1,5 @@
 #include "app/dem_results.h"
+#include "cases/dem_case.h"
 
 #include "cases/toml_lines.h"
 
@@ -8,7 +9,7 @@
 #include "app/output.h"
 #include "app/parallel.h"
 #include "app/sweep.h"
-#include "cases/input_error.h"
+#include "model/input_error.h"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -80,7 +81,7 @@ void produce_dem_results(const Context& ctx, const DemResultsOptions& o, const s
     dir.write("samples/comparison.txt", print(t));
 
     if (!o.quiet) std::cerr << "dem-results: the pitch sweep (tribo sweep)\n";
-    const cases::DemCase base = cases::load_dem_case(ctx.cases_dir + "/sweep/ptfe-3.18.toml");
+    const model::DemCase base = cases::load_dem_case(ctx.cases_dir + "/sweep/ptfe-3.18.toml");
     SweepSettings s;
     s.jobs = o.jobs;
     s.quiet = o.quiet;
@@ -90,13 +91,13 @@ void produce_dem_results(const Context& ctx, const DemResultsOptions& o, const s
     dir.write("sweep/sweep.txt", sweep_report(sweep));
     dir.write("sweep/sweep.csv", sweep_csv(sweep));
     dir.write("sweep/welch.csv", welch_csv(sweep));
-    dir.write("sweep/case.toml", base.resolved_toml());
+    dir.write("sweep/case.toml", cases::resolved_toml(base));
     dir.write("sweep/run.toml", sweep_provenance(ctx, base.seed, s.replicates));
 
     if (!o.quiet) std::cerr << "dem-results: 0.794 mm PTFE at several feed rates (tribo dem --feed-rate)\n";
-    const cases::DemCase feed_case = cases::load_dem_case(ctx.cases_dir + "/samples/ssss-ptfe-0.794.toml");
+    const model::DemCase feed_case = cases::load_dem_case(ctx.cases_dir + "/samples/ssss-ptfe-0.794.toml");
     parallel_for(o.feeds_per_s.size(), o.jobs, [&](std::size_t k) {
-        cases::DemCase c = feed_case;
+        model::DemCase c = feed_case;
         c.feed.rate_per_s = o.feeds_per_s[k];
         const std::string name = fmt::format("ptfe-0.794-feed-{}", o.feeds_per_s[k]);
         DemJobOptions jo;

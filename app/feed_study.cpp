@@ -1,8 +1,9 @@
 #include "app/feed_study.h"
+#include "cases/dem_case.h"
 
 #include "app/experiments.h"
 #include "cases/csv_formats.h"
-#include "cases/input_error.h"
+#include "model/input_error.h"
 #include "dem/charging/charging_setup.h"
 #include "reduced/dem_statistics.h"
 
@@ -15,7 +16,7 @@
 namespace tribo::app {
 
 FeedStudyResult feed_study(const std::string& case_file, const FeedStudyOptions& o) {
-    const cases::DemCase c = cases::load_dem_case(case_file);
+    const model::DemCase c = cases::load_dem_case(case_file);
     if (o.dem_dirs.size() < 2) throw InputError("command line", "--dem", std::to_string(o.dem_dirs.size()) + " folder(s)",
                                                 "give DEM runs at two feed rates or more");
     FeedStudyResult r;

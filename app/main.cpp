@@ -15,7 +15,7 @@
 #include "app/exit_status.h"
 #include "app/interrupt.h"
 #include "app/output.h"
-#include "cases/input_error.h"
+#include "model/input_error.h"
 
 #include <CLI/CLI.hpp>
 

@@ -1,6 +1,6 @@
 #include "app/output.h"
 
-#include "cases/input_error.h"
+#include "model/input_error.h"
 
 #include <fmt/format.h>
 

@@ -1,4 +1,5 @@
 #include "app/paper_report.h"
+#include "cases/dem_case.h"
 
 #include "cases/toml_lines.h"
 #include "app/interrupt.h"
@@ -12,7 +13,7 @@
 #include "app/reduced_all.h"
 #include "app/report_figure.h"
 #include "cases/csv_table.h"
-#include "cases/input_error.h"
+#include "model/input_error.h"
 #include "cases/material_library.h"
 #include "dem/charging/transfer.h"
 
@@ -123,7 +124,7 @@ PaperSummary run_paper(const PaperOptions& o, const Context& ctx, const std::ato
     std::vector<std::string> needed = {"samples/comparison.csv", "sweep/sweep.csv", "sweep/welch.csv", "sweep/sweep.txt"};
     for (const auto& f : fs::directory_iterator(fs::path(ctx.cases_dir) / "samples")) {
         if (f.path().extension() != ".toml") continue;
-        const cases::DemCase c = cases::load_dem_case(f.path().string());
+        const model::DemCase c = cases::load_dem_case(f.path().string());
         for (const char* file : {"particles.csv", "contact_stats.csv", "dA_distribution.csv", "summary.csv"})
             needed.push_back("samples/" + c.name + (c.charger.baffle ? "-baffle/" : "-no-baffle/") + file);
     }

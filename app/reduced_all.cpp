@@ -1,8 +1,9 @@
 #include "app/reduced_all.h"
+#include "cases/dem_case.h"
 
 #include "cases/csv_formats.h"
 #include "cases/csv_table.h"
-#include "cases/input_error.h"
+#include "model/input_error.h"
 #include "dem/charging/charging_setup.h"
 #include "reduced/dem_files.h"
 
@@ -49,7 +50,7 @@ std::vector<std::string> set_names(const SampleSurrogate& s) {
 std::string range_text(double lo, double hi) { return "[" + sci(std::min(lo, hi), 3) + ", " + sci(std::max(lo, hi), 3) + "]"; }
 }  // namespace
 
-SampleSurrogate reduce_sample(const cases::DemCase& c, const std::string& dir, const cases::CsvTable& experiments,
+SampleSurrogate reduce_sample(const model::DemCase& c, const std::string& dir, const cases::CsvTable& experiments,
                               const ReducedAllOptions& o) {
     if (!c.charging.enabled) throw InputError(c.path, "charging", "", "the case has no [charging] section");
     SampleSurrogate s;
@@ -147,7 +148,7 @@ ReducedAllResult reduced_all(const ReducedAllOptions& o) {
     std::string worst;
     double worst_z = 0.0, worst_moment = 0.0;
     for (const std::string& f : files) {
-        const cases::DemCase c = cases::load_dem_case(f);
+        const model::DemCase c = cases::load_dem_case(f);
         const std::string dir = o.dem_dir + "/" + c.name + (c.charger.baffle ? "-baffle" : "-no-baffle");
         SampleSurrogate s = reduce_sample(c, dir, exp, o);
         const Experiment& e = s.experiment;
@@ -234,7 +235,7 @@ ReducedAllResult reduced_all(const ReducedAllOptions& o) {
     std::vector<std::string> mixtures = files;
     mixtures.push_back((fs::path(o.cases_dir) / "predictor" / "five-part.toml").string());
     for (const std::string& f : mixtures) {
-        const cases::DemCase c = cases::load_dem_case(f);
+        const model::DemCase c = cases::load_dem_case(f);
         if (c.species.size() < 2 && c.name.rfind("ssms", 0) != 0) continue;  // SSSS: the inputs themselves
         std::vector<reduced::PredictorTerm> terms;
         bool ok = true;

@@ -7,7 +7,7 @@
 // from the DEM's SSSS results, beside Table 9.
 #include "app/experiments.h"
 #include "app/output.h"
-#include "cases/dem_case.h"
+#include "model/dem_case.h"
 #include "reduced/dem_statistics.h"
 #include "reduced/exchange_moments.h"
 #include "reduced/parameter_sampling.h"
@@ -34,7 +34,7 @@ struct DemParticle {                  // one particle of the DEM run, for the pl
 };
 
 struct SampleSurrogate {
-    cases::DemCase c;
+    model::DemCase c;
     std::string dem_dir;
     reduced::PopulationInput input;
     reduced::SamplePrediction prediction;   // min, avg, max
@@ -69,7 +69,7 @@ struct ReducedAllResult {
 ReducedAllResult reduced_all(const ReducedAllOptions& o);
 
 // One sample, as `tribo reduced CASE --dem DIR` runs it (the interval only when draws > 0).
-SampleSurrogate reduce_sample(const cases::DemCase& c, const std::string& dem_dir, const cases::CsvTable& experiments,
+SampleSurrogate reduce_sample(const model::DemCase& c, const std::string& dem_dir, const cases::CsvTable& experiments,
                               const ReducedAllOptions& o);
 
 // The sample's charge-versus-residence bands as a CSV.

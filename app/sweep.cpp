@@ -4,7 +4,7 @@
 
 #include "app/output.h"
 #include "app/parallel.h"
-#include "dem/records/statistics.h"
+#include "numerics/statistics.h"
 
 #include <fmt/format.h>
 
@@ -15,7 +15,7 @@
 namespace tribo::app {
 
 namespace {
-using records::MeanCI;
+using numerics::MeanCI;
 
 struct Metric {
     const char* name;
@@ -36,7 +36,7 @@ std::vector<double> values(const DesignResult& d, const Metric& m) {
 }
 }  // namespace
 
-std::vector<DesignResult> run_sweep(const cases::DemCase& base, const SweepSettings& s, const std::atomic<bool>* stop) {
+std::vector<DesignResult> run_sweep(const model::DemCase& base, const SweepSettings& s, const std::atomic<bool>* stop) {
     struct Job {
         std::size_t design;
         int replicate;
@@ -54,7 +54,7 @@ std::vector<DesignResult> run_sweep(const cases::DemCase& base, const SweepSetti
         jobs.size(), s.jobs,
         [&](std::size_t k) {
             const Job& j = jobs[k];
-            cases::DemCase c = base;
+            model::DemCase c = base;
             c.charger.pitch_angle_deg = s.pitches_deg[j.design];
             c.seed = base.seed + static_cast<std::uint64_t>(j.replicate);
             c.name = fmt::format("{} at {} deg, seed {}", base.name, c.charger.pitch_angle_deg, c.seed);
@@ -81,8 +81,8 @@ std::string sweep_report(const std::vector<DesignResult>& d) {
     auto ci = [](const MeanCI& m, int digits) { return sci(m.mean, digits) + " +- " + sci(m.half_width, 1); };
     std::vector<MeanCI> pw, ratio;
     for (const DesignResult& r : d) {
-        const MeanCI a = records::mean_ci95(values(r, metrics[0])), b = records::mean_ci95(values(r, metrics[1]));
-        const MeanCI c = records::mean_ci95(values(r, metrics[2])), e = records::mean_ci95(values(r, metrics[3]));
+        const MeanCI a = numerics::mean_ci95(values(r, metrics[0])), b = numerics::mean_ci95(values(r, metrics[1]));
+        const MeanCI c = numerics::mean_ci95(values(r, metrics[2])), e = numerics::mean_ci95(values(r, metrics[3]));
         pw.push_back(a);
         ratio.push_back(c);
         int clogged = 0;
@@ -105,7 +105,7 @@ std::string sweep_report(const std::vector<DesignResult>& d) {
                     row.push_back("-");
                     continue;
                 }
-                const auto test = records::welch_t_test(values(a, metrics[m]), values(b, metrics[m]));
+                const auto test = numerics::welch_t_test(values(a, metrics[m]), values(b, metrics[m]));
                 row.push_back(fmt::format("{:.3f}{}", test.p_value, test.p_value < 0.05 ? "*" : ""));
             }
             w.rows.push_back(row);
@@ -119,7 +119,7 @@ std::string sweep_report(const std::vector<DesignResult>& d) {
         std::string tied;
         for (std::size_t i = 0; i < m.size(); ++i) {
             if (i == k) continue;
-            if (records::welch_t_test(values(d[k], metric), values(d[i], metric)).p_value >= 0.05)
+            if (numerics::welch_t_test(values(d[k], metric), values(d[i], metric)).p_value >= 0.05)
                 tied += (tied.empty() ? "" : ", ") + fixed(d[i].pitch_deg, 0);
         }
         return fmt::format("{} deg{}", fixed(d[k].pitch_deg, 0),
@@ -139,7 +139,7 @@ std::string sweep_csv(const std::vector<DesignResult>& d) {
     for (const DesignResult& r : d) {
         s += fmt::format("{},{}", r.pitch_deg, r.runs.size());
         for (const Metric& m : metrics) {
-            const MeanCI c = records::mean_ci95(values(r, m));
+            const MeanCI c = numerics::mean_ci95(values(r, m));
             s += fmt::format(",{:.6e},{:.6e}", c.mean, c.half_width);
         }
         double w = 0;
@@ -156,7 +156,7 @@ std::string welch_csv(const std::vector<DesignResult>& d) {
     for (const Metric& m : metrics)
         for (std::size_t a = 0; a < d.size(); ++a)
             for (std::size_t b = a + 1; b < d.size(); ++b) {
-                const auto t = records::welch_t_test(values(d[a], m), values(d[b], m));
+                const auto t = numerics::welch_t_test(values(d[a], m), values(d[b], m));
                 s += fmt::format("{},{},{},{:.6f},{:.3f},{:.6g}\n", m.name, d[a].pitch_deg, d[b].pitch_deg, t.t, t.dof,
                                  t.p_value);
             }

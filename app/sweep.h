@@ -28,7 +28,7 @@ struct DesignResult {
     std::vector<double> wall_seconds;
 };
 
-std::vector<DesignResult> run_sweep(const cases::DemCase& base, const SweepSettings& s,
+std::vector<DesignResult> run_sweep(const model::DemCase& base, const SweepSettings& s,
                                     const std::atomic<bool>* stop);
 
 // The Fig. 6 table, the Welch tests and the conclusions, as text; and the CSV.

@@ -160,7 +160,7 @@ Table timestep_table(const cases::MaterialLibrary& lib, const TimestepSettings& 
             const SafeTimeStep half = largest_safe_dt(c, s.tolerance);
             c.dashpot_velocity = contact::DashpotVelocity::full_step_estimate;
             const SafeTimeStep full = largest_safe_dt(c, s.tolerance);
-            const contact::Material& m = lib.material(mat);
+            const model::Material& m = lib.material(mat);
             const double tr = 0.2 * rayleigh_time(s.radius_m, m.density_kg_m3, m.shear_modulus_Pa(), m.poisson_ratio);
             overall = std::min(overall, full.dt_s);
             const std::string kind = wall ? "PW (aluminium)" : "PP (" + mat + ")";

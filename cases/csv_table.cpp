@@ -1,6 +1,6 @@
 #include "cases/csv_table.h"
 
-#include "cases/input_error.h"
+#include "model/input_error.h"
 #include "cases/number_parse.h"
 
 #include <cmath>

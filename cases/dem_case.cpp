@@ -1,6 +1,6 @@
 #include "cases/dem_case.h"
 
-#include "cases/input_error.h"
+#include "model/input_error.h"
 #include "cases/toml_access.h"
 
 #include <filesystem>
@@ -87,18 +87,12 @@ void check_species_name(const std::string& f, const std::string& key, const std:
 }
 }  // namespace
 
-long long DemCase::total_particles() const {
-    long long n = 0;
-    for (const SpeciesSpec& s : species) n += s.count;
-    return n;
-}
-
-void validate(const DemCase& c, const MaterialLibrary& lib) {
+void validate(const model::DemCase& c, const MaterialLibrary& lib) {
     const std::string& f = c.path;
     if (c.species.empty()) throw InputError(f, "species", "", "a case needs at least one [[species]]");
     check_case_name(f, c.name);
-    if (c.seed > max_seed) throw InputError(f, "case.seed", fmt::format("{}", c.seed), fmt::format("must lie in [0, {}]", max_seed));
-    const ChargerSpec& ch = c.charger;
+    if (c.seed > model::max_seed) throw InputError(f, "case.seed", fmt::format("{}", c.seed), fmt::format("must lie in [0, {}]", model::max_seed));
+    const model::ChargerSpec& ch = c.charger;
     auto length = [&](double v, const std::string& key, bool zero_allowed) {
         require_range(f, key, v, 0.0, max_length_m, 1e3, "[mm]", !zero_allowed);
     };
@@ -138,7 +132,7 @@ void validate(const DemCase& c, const MaterialLibrary& lib) {
     // The channel between the baffle's face and the tube is R - t/2 wide: a particle must fit.
     const double channel = ch.baffle ? ch.tube_inner_diameter_m / 2 - ch.baffle_thickness_m / 2 : ch.tube_inner_diameter_m;
     for (std::size_t k = 0; k < c.species.size(); ++k) {
-        const SpeciesSpec& s = c.species[k];
+        const model::SpeciesSpec& s = c.species[k];
         const std::string where = fmt::format("species[{}]", k);
         check_species_name(f, where + ".name", s.name);
         for (std::size_t j = 0; j < k; ++j)
@@ -164,9 +158,9 @@ void validate(const DemCase& c, const MaterialLibrary& lib) {
         if (!lib.has_material(c.species[k].material))
             throw InputError(f, fmt::format("species[{}].material", k), c.species[k].material,
                              "unknown material (not in " + lib.path() + ")");
-    for (const SpeciesSpec& s : c.species) {
+    for (const model::SpeciesSpec& s : c.species) {
         lib.pair(s.material, ch.wall_material);  // throws if the pair has no entry
-        for (const SpeciesSpec& o : c.species) lib.pair(s.material, o.material);
+        for (const model::SpeciesSpec& o : c.species) lib.pair(s.material, o.material);
     }
     const long long n = c.total_particles();
     if (n == 0) throw InputError(f, "species.count", "0", "the case has no particles");
@@ -181,15 +175,15 @@ void validate(const DemCase& c, const MaterialLibrary& lib) {
                                      num(insertion_s), num(c.run.max_time_s)));
 }
 
-DemCase load_dem_case(const std::string& path) {
+model::DemCase load_dem_case(const std::string& path) {
     const TomlDocument doc = parse_toml_file(path);
-    DemCase c;
+    model::DemCase c;
     c.path = path;
     reject_unknown_keys(doc, doc.root, "", {"case", "species", "charger", "feed", "run", "charging"});
     const toml::value& k = require_table(doc, doc.root, "", "case");
     reject_unknown_keys(doc, k, "case", {"name", "seed", "materials", "description"});
     c.name = require_string(doc, k, "case", "name");
-    c.seed = static_cast<std::uint64_t>(require_integer(doc, k, "case", "seed", 0, max_seed));
+    c.seed = static_cast<std::uint64_t>(require_integer(doc, k, "case", "seed", 0, model::max_seed));
     const std::string materials = has_key(k, "materials") ? require_string(doc, k, "case", "materials") : "../materials.toml";
     const fs::path mp = fs::path(materials).is_absolute() ? fs::path(materials) : fs::path(path).parent_path() / materials;
     c.materials_path = mp.lexically_normal().string();
@@ -201,7 +195,7 @@ DemCase load_dem_case(const std::string& path) {
         const std::string where = fmt::format("species[{}]", i);
         const toml::value& t = arr[i];
         reject_unknown_keys(doc, t, where, {"name", "material", "radius_mm", "count", "initial_charge_C"});
-        SpeciesSpec s;
+        model::SpeciesSpec s;
         s.material = require_string(doc, t, where, "material");
         s.radius_m = require_number(doc, t, where, "radius_mm") * 1e-3;
         s.count = require_integer(doc, t, where, "count", 0, max_total_particles);
@@ -218,7 +212,7 @@ DemCase load_dem_case(const std::string& path) {
                             {"baffle", "pitch_angle_deg", "baffle_height_mm", "baffle_thickness_mm", "tube_inner_diameter_mm",
                              "tube_length_below_baffle_mm", "inlet_height_above_baffle_mm", "collar_height_above_inlet_mm",
                              "wall_material"});
-        ChargerSpec& ch = c.charger;
+        model::ChargerSpec& ch = c.charger;
         ch.baffle = optional_bool(doc, t, "charger", "baffle", ch.baffle);
         ch.pitch_angle_deg = optional_number(doc, t, "charger", "pitch_angle_deg", ch.pitch_angle_deg);
         auto mm = [&](const std::string& key, double& target) {
@@ -292,15 +286,16 @@ DemCase load_dem_case(const std::string& path) {
     return c;
 }
 
-std::string DemCase::resolved_toml() const {
+std::string resolved_toml(const model::DemCase& dem_case) {
+    const auto& [path, name, seed, materials_path, species, charger, feed, run, charging] = dem_case;
     std::string s = "# resolved case: every value in force, defaults included (SI in names)\n";
     s += fmt::format("[case]\nname = {}\nseed = {}\nsource_file = {}\nmaterials = {}\n\n", toml_string(name), seed,
                      toml_string(path), toml_string(materials_path));
-    for (const SpeciesSpec& sp : species)
+    for (const model::SpeciesSpec& sp : species)
         s += fmt::format("[[species]]\nname = {}\nmaterial = {}\nradius_mm = {}\ncount = {}\n{}\n", toml_string(sp.name),
                          toml_string(sp.material), sp.radius_m * 1e3, sp.count,
                          sp.has_initial_charge ? fmt::format("initial_charge_C = {}\n", sp.initial_charge_C) : "");
-    const ChargerSpec& c = charger;
+    const model::ChargerSpec& c = charger;
     s += fmt::format("[charger]\nbaffle = {}\npitch_angle_deg = {}\nbaffle_height_mm = {}\nbaffle_thickness_mm = {}\n"
                      "tube_inner_diameter_mm = {}\ntube_length_below_baffle_mm = {}\ninlet_height_above_baffle_mm = {}\n"
                      "collar_height_above_inlet_mm = {}\nwall_material = {}\n\n",

@@ -45,7 +45,7 @@ MaterialLibrary MaterialLibrary::load(const std::string& path) {
         const std::string where = "material." + name;
         const toml::value& t = require_table(doc, mats, "material", name);
         reject_unknown_keys(doc, t, where, {"youngs_modulus_Pa", "poisson_ratio", "density_kg_m3", "friction", "source"});
-        contact::Material m;
+        model::Material m;
         m.name = name;
         m.youngs_modulus_Pa = require_number(doc, t, where, "youngs_modulus_Pa");
         check_youngs_modulus(m.youngs_modulus_Pa, path, where + ".youngs_modulus_Pa");
@@ -99,7 +99,7 @@ MaterialLibrary MaterialLibrary::load(const std::string& path) {
     return lib;
 }
 
-const contact::Material& MaterialLibrary::material(const std::string& name) const {
+const model::Material& MaterialLibrary::material(const std::string& name) const {
     auto it = materials_.find(name);
     if (it == materials_.end()) {
         std::string list;

@@ -1,7 +1,7 @@
 #pragma once
 // The materials file (cases/materials.toml): elastic properties per material and contact
 // properties (friction, restitution) per pair of materials. Validated once, at load.
-#include "dem/contact/material.h"
+#include "model/material.h"
 
 #include <map>
 #include <optional>
@@ -20,14 +20,14 @@ public:
     // Throws InputError naming the file, the key and the value for anything malformed.
     static MaterialLibrary load(const std::string& path);
 
-    const contact::Material& material(const std::string& name) const;  // throws InputError if unknown
+    const model::Material& material(const std::string& name) const;  // throws InputError if unknown
     bool has_material(const std::string& name) const { return materials_.count(name) != 0; }
     // Friction and restitution of a pair (either order). Friction falls back to the paper's rule
     // mu = min(mu_i, mu_j) when the pair gives none and both materials give one; a pair without
     // restitution, or without any friction, is an error, never a silent mixing rule.
     PairProperties pair(const std::string& a, const std::string& b) const;
     const std::string& path() const { return path_; }
-    std::map<std::string, contact::Material> const& materials() const { return materials_; }
+    std::map<std::string, model::Material> const& materials() const { return materials_; }
 
 private:
     struct PairEntry {
@@ -38,7 +38,7 @@ private:
         return a < b ? std::make_pair(a, b) : std::make_pair(b, a);
     }
     std::string path_;
-    std::map<std::string, contact::Material> materials_;
+    std::map<std::string, model::Material> materials_;
     std::map<std::string, double> material_friction_;
     std::map<std::pair<std::string, std::string>, PairEntry> pairs_;
 };

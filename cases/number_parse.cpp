@@ -1,6 +1,6 @@
 #include "cases/number_parse.h"
 
-#include "cases/input_error.h"
+#include "model/input_error.h"
 
 #include <charconv>
 #include <cmath>

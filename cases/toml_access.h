@@ -1,7 +1,7 @@
 #pragma once
 // Small helpers over toml11 that turn every wrong key, type or value into an InputError naming
 // the file, the dotted key and the value.
-#include "cases/input_error.h"
+#include "model/input_error.h"
 
 #include <toml.hpp>
 

@@ -1,6 +1,6 @@
 #include "reduced/dem_files.h"
 
-#include "cases/input_error.h"
+#include "model/input_error.h"
 
 #include <set>
 
@@ -17,20 +17,20 @@ namespace {
 constexpr cases::Range contact_rate{0.0, 1e6, false, false, false, "must lie in [0, 1e6] per second"};
 }  // namespace
 
-int species_of(const cases::CsvTable& t, std::size_t row, const std::string& column, const cases::DemCase& c) {
+int species_of(const cases::CsvTable& t, std::size_t row, const std::string& column, const model::DemCase& c) {
     const std::string& name = t.text(row, column);
     for (std::size_t s = 0; s < c.species.size(); ++s)
         if (c.species[s].name == name) return static_cast<int>(s);
     t.fail(row, column, "not a species of the case " + c.path);
 }
 
-int partner_of(const cases::CsvTable& t, std::size_t row, const std::string& column, const cases::DemCase& c) {
+int partner_of(const cases::CsvTable& t, std::size_t row, const std::string& column, const model::DemCase& c) {
     return t.text(row, column) == "wall" ? -1 : species_of(t, row, column, c);
 }
 
 bool all_times_row(const cases::CsvTable& stats, std::size_t row) { return stats.text(row, "t_since_entry_hi_s") == "inf"; }
 
-cases::CsvTable load_particles(const std::string& path, const cases::DemCase& c) {
+cases::CsvTable load_particles(const std::string& path, const model::DemCase& c) {
     cases::CsvTable t = cases::CsvTable::load(path);
     t.require_rows("one row per particle fed in");
     std::vector<cases::ColumnRule> rules{text_column("species"),
@@ -61,7 +61,7 @@ cases::CsvTable load_particles(const std::string& path, const cases::DemCase& c)
     return t;
 }
 
-cases::CsvTable load_contact_stats(const std::string& path, const cases::DemCase& c) {
+cases::CsvTable load_contact_stats(const std::string& path, const model::DemCase& c) {
     cases::CsvTable t = cases::CsvTable::load(path);
     t.require_rows("rates per species, partner and bin of time since entry");
     t.check({text_column("species"),
@@ -93,7 +93,7 @@ cases::CsvTable load_contact_stats(const std::string& path, const cases::DemCase
     return t;
 }
 
-cases::CsvTable load_dA_distribution(const std::string& path, const cases::DemCase& c) {
+cases::CsvTable load_dA_distribution(const std::string& path, const model::DemCase& c) {
     cases::CsvTable t = cases::CsvTable::load(path);
     t.check({text_column("species"),
              text_column("partner"),

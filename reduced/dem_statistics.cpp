@@ -1,6 +1,6 @@
 #include "reduced/dem_statistics.h"
 
-#include "cases/input_error.h"
+#include "model/input_error.h"
 #include "reduced/dem_files.h"
 
 #include <fmt/format.h>
@@ -12,7 +12,7 @@
 
 namespace tribo::reduced {
 
-PopulationInput read_dem_statistics(const std::string& dir, const cases::DemCase& c) {
+PopulationInput read_dem_statistics(const std::string& dir, const model::DemCase& c) {
     const std::string pfile = dir + "/particles.csv", sfile = dir + "/contact_stats.csv",
                       dfile = dir + "/dA_distribution.csv";
     const cases::CsvTable parts = load_particles(pfile, c);
@@ -103,7 +103,7 @@ double DemBulk::of(const std::string& channel) const {
     return k < 0 ? std::nan("") : bulk_exit_C[k];
 }
 
-DemBulk read_dem_bulk(const std::string& dir, const cases::DemCase& c) {
+DemBulk read_dem_bulk(const std::string& dir, const model::DemCase& c) {
     const cases::CsvTable parts = load_particles(dir + "/particles.csv", c);
     DemBulk b;
     for (const char* ch : {"min", "avg", "max"}) {

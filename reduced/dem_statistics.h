@@ -5,7 +5,7 @@
 // the distribution of dA per event from dA_distribution.csv, per species and partner. Each file is
 // read and checked by reduced/dem_files.h: missing or malformed files are InputErrors naming the
 // file, the row and column, and the cell.
-#include "cases/dem_case.h"
+#include "model/dem_case.h"
 #include "reduced/population.h"
 
 #include <string>
@@ -24,8 +24,8 @@ int channel_index(const std::vector<std::string>& names, const std::string& name
 // True when the names are exactly min, avg, max in that order (the paper's corners).
 bool are_corners(const std::vector<std::string>& names);
 
-PopulationInput read_dem_statistics(const std::string& dir, const cases::DemCase& c);
+PopulationInput read_dem_statistics(const std::string& dir, const model::DemCase& c);
 // From particles.csv, checked against the case's species like read_dem_statistics.
-DemBulk read_dem_bulk(const std::string& dir, const cases::DemCase& c);
+DemBulk read_dem_bulk(const std::string& dir, const model::DemCase& c);
 
 }  // namespace tribo::reduced

@@ -1,7 +1,7 @@
 #include "reduced/exchange_moments.h"
 
 #include "dem/charging/transfer.h"
-#include "verify/cvode_solver.h"
+#include "numerics/cvode_solver.h"
 
 #include <algorithm>
 #include <cmath>
@@ -44,7 +44,7 @@ double interpolate(const std::vector<double>& x, const std::vector<double>& y, d
 }
 }  // namespace
 
-ExchangeMoments exchange_moments(const PopulationInput& in, const charging::ChargeChannel& ch, int grid_points) {
+ExchangeMoments exchange_moments(const PopulationInput& in, const model::ChargeChannel& ch, int grid_points) {
     const std::size_t ns = in.species.size();
     if (ch.species.size() != ns || ch.pairs.size() != ns * ns) throw std::invalid_argument("exchange moments: parameter set does not match");
     if (grid_points < 3) throw std::invalid_argument("exchange moments: at least 3 grid points");
@@ -161,7 +161,7 @@ ExchangeMoments exchange_moments(const PopulationInput& in, const charging::Char
         };
         std::vector<double> y(2 * ns);
         for (std::size_t s = 0; s < ns; ++s) y[2 * s] = ch.species[s].initial_charge / scale, y[2 * s + 1] = y[2 * s] * y[2 * s];
-        verify::CvodeSolver solver(static_cast<int>(2 * ns), rhs, [](double, const double*, double*) {}, {}, 1e-10,
+        numerics::CvodeSolver solver(static_cast<int>(2 * ns), rhs, [](double, const double*, double*) {}, {}, 1e-10,
                                    std::vector<double>(2 * ns, 1e-14));
         for (std::size_t s = 0; s < ns; ++s) m[s][0] = y[2 * s] * scale, M[s][0] = y[2 * s + 1] * scale * scale;
         for (int g = 1; g < grid_points; ++g) {

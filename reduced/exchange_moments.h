@@ -35,6 +35,6 @@ struct ExchangeMoments {
     int iterations = 0;                                 // of the partner-moment fixed point
 };
 
-ExchangeMoments exchange_moments(const PopulationInput& in, const charging::ChargeChannel& channel, int grid_points = 201);
+ExchangeMoments exchange_moments(const PopulationInput& in, const model::ChargeChannel& channel, int grid_points = 201);
 
 }  // namespace tribo::reduced

@@ -1,6 +1,6 @@
 #include "reduced/feed_rate.h"
 
-#include "cases/input_error.h"
+#include "model/input_error.h"
 #include "cases/toml_access.h"
 #include "reduced/dem_files.h"
 #include "reduced/dem_statistics.h"
@@ -35,7 +35,7 @@ LinearFit fit(const std::vector<double>& H, const std::vector<double>& y) {
 }
 }  // namespace
 
-FeedRun read_feed_run(const std::string& dir, const cases::DemCase& c) {
+FeedRun read_feed_run(const std::string& dir, const model::DemCase& c) {
     FeedRun r;
     r.dir = dir;
     r.input = read_dem_statistics(dir, c);

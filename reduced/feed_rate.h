@@ -6,7 +6,7 @@
 // (GSL). At a feed rate F the hold-up solves Little's law H = F tau(H); the population balance
 // then runs with the base run's per-bin rate profiles scaled to the fitted rates at H, its
 // residence sample (and bins) stretched to tau(H), and particles entering every 1/F seconds.
-#include "cases/dem_case.h"
+#include "model/dem_case.h"
 #include "reduced/population.h"
 
 #include <string>
@@ -29,7 +29,7 @@ struct FeedRun {
 // Reads a `tribo dem` result folder (particles.csv, contact_stats.csv, dA_distribution.csv and the
 // resolved case.toml for the feed rate). Steady hold-up: the time average of the number inside
 // between the first exit and the last insertion (the whole run if that window is empty).
-FeedRun read_feed_run(const std::string& dir, const cases::DemCase& c);
+FeedRun read_feed_run(const std::string& dir, const model::DemCase& c);
 
 struct LinearFit {
     double c0 = 0.0, c1 = 0.0;                    // y = c0 + c1 H

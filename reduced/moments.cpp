@@ -1,6 +1,6 @@
 #include "reduced/moments.h"
 
-#include "verify/cvode_solver.h"
+#include "numerics/cvode_solver.h"
 
 #include <algorithm>
 #include <cmath>
@@ -35,7 +35,7 @@ std::vector<MomentPoint> wall_only_moments(const WallOnlyModel& m, const std::ve
     std::vector<double> y{u0 / scale, (u0 / scale) * (u0 / scale)};  // scaled E[u], E[u^2]
     double t = 0.0;
     double lambda = rate(0.0);
-    verify::CvodeSolver solver(
+    numerics::CvodeSolver solver(
         2,
         [&](double, const double* yy, double* yd) {
             yd[0] = -lambda * (1.0 - m1) * yy[0];

@@ -23,12 +23,12 @@ double split_normal(double lo, double mode, double hi, gsl_rng* rng) {
 }
 }  // namespace
 
-charging::ChargeChannel sample_parameter_set(const charging::ChargeChannel& lo, const charging::ChargeChannel& avg,
-                                             const charging::ChargeChannel& hi, gsl_rng* rng) {
+model::ChargeChannel sample_parameter_set(const model::ChargeChannel& lo, const model::ChargeChannel& avg,
+                                             const model::ChargeChannel& hi, gsl_rng* rng) {
     if (lo.species.size() != avg.species.size() || hi.species.size() != avg.species.size() ||
         lo.pairs.size() != avg.pairs.size() || hi.pairs.size() != avg.pairs.size())
         throw std::invalid_argument("sample_parameter_set: the three sets do not match");
-    charging::ChargeChannel c = avg;
+    model::ChargeChannel c = avg;
     c.name = "sampled";
     for (std::size_t s = 0; s < c.species.size(); ++s) {
         auto& p = c.species[s];
@@ -50,7 +50,7 @@ charging::ChargeChannel sample_parameter_set(const charging::ChargeChannel& lo, 
     return c;
 }
 
-PredictionInterval prediction_interval(const PopulationInput& in, const std::vector<charging::ChargeChannel>& channels,
+PredictionInterval prediction_interval(const PopulationInput& in, const std::vector<model::ChargeChannel>& channels,
                                        int draws, std::uint64_t seed, double level) {
     if (channels.size() != 3) throw std::invalid_argument("prediction_interval: needs the min, avg and max sets");
     if (draws < 2 || !(level > 0.0 && level < 1.0)) throw std::invalid_argument("prediction_interval: draws >= 2, level in (0, 1)");
@@ -58,7 +58,7 @@ PredictionInterval prediction_interval(const PopulationInput& in, const std::vec
     gsl_rng_set(rng.get(), seed);
     std::vector<double> bulk;
     for (int d = 0; d < draws; ++d) {
-        const charging::ChargeChannel c = sample_parameter_set(channels[0], channels[1], channels[2], rng.get());
+        const model::ChargeChannel c = sample_parameter_set(channels[0], channels[1], channels[2], rng.get());
         const PopulationEvents ev = generate_population_events(in, gsl_rng_get(rng.get()));
         double sum = 0.0;
         for (double q : replay_population(in, ev, c).exit_charge_C) sum += q;

@@ -16,8 +16,8 @@
 namespace tribo::reduced {
 
 // lo, avg, hi: the min, avg and max sets of one sample (same species and pairs).
-charging::ChargeChannel sample_parameter_set(const charging::ChargeChannel& lo, const charging::ChargeChannel& avg,
-                                             const charging::ChargeChannel& hi, gsl_rng* rng);
+model::ChargeChannel sample_parameter_set(const model::ChargeChannel& lo, const model::ChargeChannel& avg,
+                                             const model::ChargeChannel& hi, gsl_rng* rng);
 
 struct PredictionInterval {
     double low_C = 0.0, median_C = 0.0, high_C = 0.0;  // quantiles of the bulk charge at (1-level)/2, 1/2, (1+level)/2
@@ -26,7 +26,7 @@ struct PredictionInterval {
 };
 
 // channels: the sample's min, avg and max sets, in that order.
-PredictionInterval prediction_interval(const PopulationInput& in, const std::vector<charging::ChargeChannel>& channels,
+PredictionInterval prediction_interval(const PopulationInput& in, const std::vector<model::ChargeChannel>& channels,
                                        int draws, std::uint64_t seed, double level = 0.95);
 
 }  // namespace tribo::reduced

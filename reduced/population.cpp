@@ -19,7 +19,7 @@ struct ParticleState {
 };
 }  // namespace
 
-PopulationResult replay_population(const PopulationInput& in, const PopulationEvents& ev, const charging::ChargeChannel& ch,
+PopulationResult replay_population(const PopulationInput& in, const PopulationEvents& ev, const model::ChargeChannel& ch,
                                    const PopulationOptions& opt) {
     const std::size_t ns = in.species.size(), n = in.feed_species.size();
     if (ch.species.size() != ns || ch.pairs.size() != ns * ns || ev.residence_s.size() != n || ev.wall_begin.size() != n + 1)
@@ -87,7 +87,7 @@ PopulationResult replay_population(const PopulationInput& in, const PopulationEv
     return r;
 }
 
-PopulationResult run_population(const PopulationInput& in, const charging::ChargeChannel& channel, std::uint64_t seed,
+PopulationResult run_population(const PopulationInput& in, const model::ChargeChannel& channel, std::uint64_t seed,
                                 bool walls_charge) {
     PopulationOptions opt;
     opt.walls_charge = walls_charge;

@@ -17,7 +17,7 @@
 // The three parameter sets replay the same events (common random numbers), so their
 // differences carry no sampling noise. GSL's taus2 (L'Ecuyer's maximally equidistributed Tausworthe
 // generator, period 2^88; 1.3x faster here than MT19937), seeded: bit-for-bit reproducible.
-#include "dem/charging/charge_tracker.h"
+#include "model/charge_channel.h"
 #include "reduced/distribution.h"
 
 #include <cstdint>
@@ -78,10 +78,10 @@ struct PopulationResult {
 };
 
 PopulationResult replay_population(const PopulationInput& in, const PopulationEvents& events,
-                                   const charging::ChargeChannel& channel, const PopulationOptions& options = {});
+                                   const model::ChargeChannel& channel, const PopulationOptions& options = {});
 
 // Both passes for one parameter set.
-PopulationResult run_population(const PopulationInput& in, const charging::ChargeChannel& channel, std::uint64_t seed,
+PopulationResult run_population(const PopulationInput& in, const model::ChargeChannel& channel, std::uint64_t seed,
                                 bool walls_charge = true);
 
 }  // namespace tribo::reduced

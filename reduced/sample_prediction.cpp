@@ -24,7 +24,7 @@ double mean_of(const std::vector<double>& v) {
 }
 }  // namespace
 
-SamplePrediction predict_sample(const PopulationInput& in, const std::vector<charging::ChargeChannel>& channels,
+SamplePrediction predict_sample(const PopulationInput& in, const std::vector<model::ChargeChannel>& channels,
                                 const PredictionOptions& o) {
     if (o.replicates < 1) throw std::invalid_argument("predict_sample: at least one replicate");
     const std::size_t ns = in.species.size(), n = in.feed_species.size(), ng = o.record_tau_s.size();

@@ -44,7 +44,7 @@ struct PredictionOptions {
     bool exit_distribution = true;                // false: bulk charge only (no per-species exit quantiles)
 };
 
-SamplePrediction predict_sample(const PopulationInput& in, const std::vector<charging::ChargeChannel>& channels,
+SamplePrediction predict_sample(const PopulationInput& in, const std::vector<model::ChargeChannel>& channels,
                                 const PredictionOptions& options);
 
 // An evenly spaced record grid from 0 to the longest residence time of the input, `points` points.

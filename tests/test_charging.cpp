@@ -15,23 +15,23 @@ using engine::Vec3;
 namespace tt = boost::test_tools;
 
 namespace {
-const contact::Material ptfe{"PTFE", 0.5e9, 0.46, 2200.0};
-const contact::Material alu{"Aluminium", 70e9, 0.33, 2700.0};
+const model::Material ptfe{"PTFE", 0.5e9, 0.46, 2200.0};
+const model::Material alu{"Aluminium", 70e9, 0.33, 2700.0};
 const double eps = std::numeric_limits<double>::epsilon();
 
-engine::Species species_of(double r) {
-    engine::Species s;
+model::Species species_of(double r) {
+    model::Species s;
     s.name = "PTFE";
     s.radius_m = r;
     s.mass_kg = contact::sphere_mass(r, ptfe.density_kg_m3);
     s.inertia_kg_m2 = contact::sphere_inertia(s.mass_kg, r);
     return s;
 }
-ChargeChannel channel(double kappa_pw, double gamma_pw, double kappa_pp, double q0, const char* name = "avg") {
-    ChargeChannel c;
+model::ChargeChannel channel(double kappa_pw, double gamma_pw, double kappa_pp, double q0, const char* name = "avg") {
+    model::ChargeChannel c;
     c.name = name;
-    c.species = {SpeciesCharging{kappa_pw, 8.8541878128e-12 * gamma_pw, kappa_pp, q0}};
-    c.pairs = {PairCharging{}};
+    c.species = {model::SpeciesCharging{kappa_pw, 8.8541878128e-12 * gamma_pw, kappa_pp, q0}};
+    c.pairs = {model::PairCharging{}};
     return c;
 }
 }  // namespace
@@ -132,7 +132,7 @@ BOOST_AUTO_TEST_CASE(three_channels_in_one_run_equal_three_runs) {
     // Charges do not act on the mechanics (no electrostatic forces), so each channel of a
     // three-channel run equals a one-channel run, bit for bit.
     const double r = 1.59e-3;
-    auto run = [&](std::vector<ChargeChannel> chans) {
+    auto run = [&](std::vector<model::ChargeChannel> chans) {
         engine::WallSet walls;
         walls.tube.emplace(9.5e-3, 0.0, 0.03);
         walls.planes.emplace_back(Vec3::Zero(), Vec3::UnitZ());
@@ -150,9 +150,9 @@ BOOST_AUTO_TEST_CASE(three_channels_in_one_run_equal_three_runs) {
             for (int s2 : e.particles().active_slots) out[c].push_back(q.charge(int(c), s2));
         return out;
     };
-    const ChargeChannel lo = channel(9.805, -1.26e6, 2665.37, -1.98e-12, "min");
-    const ChargeChannel av = channel(14.265, -1.88e6, 2736.93, -1.98e-12, "avg");
-    const ChargeChannel hi = channel(19.656, -2.51e6, 2815.34, -1.98e-12, "max");
+    const model::ChargeChannel lo = channel(9.805, -1.26e6, 2665.37, -1.98e-12, "min");
+    const model::ChargeChannel av = channel(14.265, -1.88e6, 2736.93, -1.98e-12, "avg");
+    const model::ChargeChannel hi = channel(19.656, -2.51e6, 2815.34, -1.98e-12, "max");
     const auto all = run({lo, av, hi});
     const auto a = run({lo}), b = run({av}), c = run({hi});
     BOOST_TEST(all[0] == a[0], tt::per_element());
@@ -219,7 +219,7 @@ BOOST_AUTO_TEST_CASE(two_like_charges_repel_with_coulombs_law) {
     engine::EngineSettings s;
     s.dt_s = dt;
     s.gravity = Vec3::Zero();
-    const engine::Species sp = species_of(r);
+    const model::Species sp = species_of(r);
     engine::Engine e({sp}, {contact::particle_pair(ptfe, r, ptfe, r, 0.1, 0.9)},
                      {contact::particle_wall(ptfe, r, alu, 0.1, 0.9)}, engine::WallSet{}, s);
     NearFieldSettings nf;

@@ -22,8 +22,8 @@ using namespace tribo::contact;
 namespace tt = boost::test_tools;
 
 namespace {
-const Material ptfe{"PTFE", 0.5e9, 0.46, 2200.0};
-const Material alu{"Aluminium", 70e9, 0.33, 2700.0};
+const tribo::model::Material ptfe{"PTFE", 0.5e9, 0.46, 2200.0};
+const tribo::model::Material alu{"Aluminium", 70e9, 0.33, 2700.0};
 }  // namespace
 
 BOOST_AUTO_TEST_SUITE(effective_properties)
@@ -47,7 +47,7 @@ BOOST_AUTO_TEST_CASE(moduli_of_identical_materials) {
 }
 
 BOOST_AUTO_TEST_CASE(rigid_wall_contributes_no_compliance) {
-    const Material rigid = rigid_material();
+    const tribo::model::Material rigid = tribo::model::rigid_material();
     BOOST_TEST(effective_youngs_modulus(ptfe, rigid) == ptfe.youngs_modulus_Pa / (1 - 0.46 * 0.46), tt::tolerance(1e-14));
     // Aluminium is 140x stiffer than PTFE: Y* lies between the rigid-wall value and 1% below it.
     const double y_al = effective_youngs_modulus(ptfe, alu), y_rigid = effective_youngs_modulus(ptfe, rigid);

@@ -6,8 +6,9 @@
 #include <boost/test/unit_test.hpp>
 
 #include "cases/csv_formats.h"
+#include "cases/dem_case.h"
 #include "cases/csv_table.h"
-#include "cases/input_error.h"
+#include "model/input_error.h"
 #include "cases/number_parse.h"
 #include "dem/charging/charging_setup.h"
 #include "reduced/dem_files.h"
@@ -70,7 +71,7 @@ void check_error(const InputError& e, const std::string& file, const std::vector
     BOOST_TEST(e.value() == value);
 }
 
-cases::DemCase ptfe_case() { return cases::load_dem_case(cases_dir + "/samples/ssss-ptfe-1.59.toml"); }
+model::DemCase ptfe_case() { return cases::load_dem_case(cases_dir + "/samples/ssss-ptfe-1.59.toml"); }
 
 // A copy of the shipped run with one file replaced.
 void copy_run(const TempDir& d) {
@@ -180,7 +181,7 @@ BOOST_AUTO_TEST_CASE(bad_species_parameters) {
     f = d.file("empty.csv", head);
     check_error(error_of([&] { cases::load_species_parameters(f); }), f, {"(rows)"}, "");
     // Through load_channels, as a case's [charging] reads it.
-    cases::DemCase c = ptfe_case();
+    model::DemCase c = ptfe_case();
     c.charging.species_parameters = d.file("inf.csv", head + "PTFE,1.59,inf,14.265,-1.88e6,-1.98e-12\n");
     check_error(error_of([&] { charging::load_channels(c); }), c.charging.species_parameters, {"row 1", "kappa_pp_self_avg"}, "inf");
 }
@@ -203,7 +204,7 @@ BOOST_AUTO_TEST_SUITE_END()
 BOOST_AUTO_TEST_SUITE(dem_files)
 
 BOOST_AUTO_TEST_CASE(header_only_or_garbage_contact_stats_are_refused) {
-    const cases::DemCase c = ptfe_case();
+    const model::DemCase c = ptfe_case();
     TempDir d("stats");
     copy_run(d);
     const std::string f = d.file("contact_stats.csv", "# no rows\n" + stats_header);
@@ -218,7 +219,7 @@ BOOST_AUTO_TEST_CASE(header_only_or_garbage_contact_stats_are_refused) {
 }
 
 BOOST_AUTO_TEST_CASE(bad_cells_of_contact_stats) {
-    const cases::DemCase c = ptfe_case();
+    const model::DemCase c = ptfe_case();
     TempDir d("cells");
     copy_run(d);
     const std::string good = "PTFE-1.59,wall,0.0000,0.0200,6.0,66,1.1e+01\n";
@@ -248,7 +249,7 @@ BOOST_AUTO_TEST_CASE(bad_cells_of_contact_stats) {
 }
 
 BOOST_AUTO_TEST_CASE(bad_cells_of_particles_and_dA) {
-    const cases::DemCase c = ptfe_case();
+    const model::DemCase c = ptfe_case();
     TempDir d("parts");
     copy_run(d);
     // The case's other two channels at the end of every line (every channel of the case is required).
@@ -285,7 +286,7 @@ BOOST_AUTO_TEST_CASE(bad_cells_of_particles_and_dA) {
 }
 
 BOOST_AUTO_TEST_CASE(bom_and_crlf_statistics_read_as_the_shipped_ones) {
-    const cases::DemCase c = ptfe_case();
+    const model::DemCase c = ptfe_case();
     TempDir d("bom");
     for (const char* name : {"particles.csv", "contact_stats.csv", "dA_distribution.csv"}) {
         std::string text = "\xEF\xBB\xBF";

@@ -4,7 +4,7 @@
 #include <boost/test/unit_test.hpp>
 
 #include "cases/dem_case.h"
-#include "cases/input_error.h"
+#include "model/input_error.h"
 #include "dem/engine/engine.h"
 #include "dem/records/run_summary.h"
 #include "dem/run/charger_run.h"
@@ -17,15 +17,15 @@
 
 using namespace tribo;
 using namespace tribo::engine;
-using contact::Material;
+using model::Material;
 namespace tt = boost::test_tools;
 
 namespace {
 const Material ptfe{"PTFE", 0.5e9, 0.46, 2200.0};
 const Material alu{"Aluminium", 70e9, 0.33, 2700.0};
 
-Species species_of(const Material& m, double r) {
-    Species s;
+tribo::model::Species species_of(const Material& m, double r) {
+    tribo::model::Species s;
     s.name = m.name;
     s.material = m.name;
     s.radius_m = r;
@@ -47,7 +47,7 @@ BOOST_AUTO_TEST_SUITE(engine_physics)
 
 BOOST_AUTO_TEST_CASE(sphere_settles_at_the_hertz_static_overlap) {
     const double r = 1.59e-3;
-    const Species sp = species_of(ptfe, r);
+    const tribo::model::Species sp = species_of(ptfe, r);
     WallSet walls;
     walls.planes.emplace_back(Vec3::Zero(), Vec3::UnitZ());
     EngineSettings s;
@@ -68,7 +68,7 @@ BOOST_AUTO_TEST_CASE(sphere_settles_at_the_hertz_static_overlap) {
 
 BOOST_AUTO_TEST_CASE(two_body_collision_equals_the_verify_stepper) {
     const double r = 1.59e-3, v = 0.7, vt = 0.3, dt = 1e-6;
-    const Species sp = species_of(ptfe, r);
+    const tribo::model::Species sp = species_of(ptfe, r);
     const auto pp = contact::particle_pair(ptfe, r, ptfe, r, 0.1, 0.5);
     verify::StepperCollisionInput c;
     c.pair = pp;
@@ -105,7 +105,7 @@ BOOST_AUTO_TEST_CASE(two_body_collision_equals_the_verify_stepper) {
 
 BOOST_AUTO_TEST_CASE(wall_collision_equals_the_verify_stepper) {
     const double r = 0.794e-3, v = 1.2, dt = 5e-7;
-    const Species sp = species_of(ptfe, r);
+    const tribo::model::Species sp = species_of(ptfe, r);
     const auto pw = contact::particle_wall(ptfe, r, alu, 0.1, 0.5);
     verify::StepperCollisionInput c;
     c.pair = pw;
@@ -135,7 +135,7 @@ BOOST_AUTO_TEST_CASE(energy_balance_closes_in_a_closed_box) {
     // 40 spheres dropped into a closed tube (tube wall, floor, lid) lose their energy to the
     // dashpots and to friction; kinetic + potential + elastic + dissipated stays constant.
     const double r = 1.59e-3;
-    const Species sp = species_of(ptfe, r);
+    const tribo::model::Species sp = species_of(ptfe, r);
     WallSet walls;
     walls.tube.emplace(9.5e-3, 0.0, 0.05);
     walls.planes.emplace_back(Vec3::Zero(), Vec3::UnitZ());
@@ -176,8 +176,8 @@ struct CountingObserver : EngineObserver {
     void on_insert(int) override { ++inserts; }
     void on_exit(int) override { ++exits; }
 };
-cases::DemCase small_case(double pitch_deg, int count, std::uint64_t seed) {
-    cases::DemCase c = cases::load_dem_case(cases_dir + "/dem/ptfe-1.59-mechanics.toml");
+model::DemCase small_case(double pitch_deg, int count, std::uint64_t seed) {
+    model::DemCase c = cases::load_dem_case(cases_dir + "/dem/ptfe-1.59-mechanics.toml");
     c.species[0].count = count;
     c.charger.pitch_angle_deg = pitch_deg;
     c.seed = seed;
@@ -186,7 +186,7 @@ cases::DemCase small_case(double pitch_deg, int count, std::uint64_t seed) {
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(mass_balance_walls_hold_and_overlaps_are_bounded) {
-    const cases::DemCase c = small_case(270.0, 60, 3);
+    const model::DemCase c = small_case(270.0, 60, 3);
     const auto lib = cases::MaterialLibrary::load(c.materials_path);
     const run::ChargerModel m = run::build_charger(c, lib);
     EngineSettings s;
@@ -218,7 +218,7 @@ BOOST_AUTO_TEST_CASE(mass_balance_walls_hold_and_overlaps_are_bounded) {
 }
 
 BOOST_AUTO_TEST_CASE(same_seed_same_result_bit_for_bit) {
-    const cases::DemCase c = small_case(360.0, 30, 11);
+    const model::DemCase c = small_case(360.0, 30, 11);
     const auto lib = cases::MaterialLibrary::load(c.materials_path);
     const run::ChargerModel m = run::build_charger(c, lib);
     EngineSettings s;
@@ -242,7 +242,7 @@ BOOST_AUTO_TEST_CASE(same_seed_same_result_bit_for_bit) {
 // scan runs with four and eight lanes, the scalar one with two) only changes how many contacts
 // share a SIMD step and in which registers: a whole charger run is the same bit for bit.
 BOOST_AUTO_TEST_CASE(lane_width_does_not_change_a_run) {
-    const cases::DemCase c = small_case(270.0, 30, 5);
+    const model::DemCase c = small_case(270.0, 30, 5);
     const auto lib = cases::MaterialLibrary::load(c.materials_path);
     const run::ChargerModel m = run::build_charger(c, lib);
     run::RunOptions o;
@@ -319,7 +319,7 @@ BOOST_AUTO_TEST_SUITE(parallel_runs)
 
 BOOST_AUTO_TEST_CASE(thread_count_does_not_change_the_sweep) {
     // Runs are independent and each is deterministic: one worker or two give identical figures.
-    cases::DemCase base = cases::load_dem_case(cases_dir + "/sweep/ptfe-3.18.toml");
+    model::DemCase base = cases::load_dem_case(cases_dir + "/sweep/ptfe-3.18.toml");
     base.species[0].count = 12;
     app::SweepSettings s;
     s.pitches_deg = {180, 360};
@@ -359,7 +359,7 @@ BOOST_AUTO_TEST_SUITE(contact_statistics)
 BOOST_AUTO_TEST_CASE(counts_and_exposure_add_up) {
     // Every event of a particle that left is counted once in its time bin and once in the
     // all-times row, and the exposure of the all-times row is the summed residence time.
-    const cases::DemCase c = charger_run::small_case(270.0, 40, 5);
+    const model::DemCase c = charger_run::small_case(270.0, 40, 5);
     const auto lib = cases::MaterialLibrary::load(c.materials_path);
     const run::ChargerModel m = run::build_charger(c, lib);
     EngineSettings s;

@@ -3,7 +3,7 @@
 #define BOOST_TEST_MODULE inputs
 #include <boost/test/unit_test.hpp>
 
-#include "cases/input_error.h"
+#include "model/input_error.h"
 #include "cases/material_library.h"
 
 #include <array>

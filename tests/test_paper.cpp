@@ -8,7 +8,7 @@
 #include "app/paper_report.h"
 #include "cases/csv_table.h"
 #include "cases/dem_case.h"
-#include "cases/input_error.h"
+#include "model/input_error.h"
 #include "plots/validate.h"
 
 #include <gsl/gsl_statistics_double.h>
@@ -138,7 +138,7 @@ BOOST_AUTO_TEST_CASE(a_fresh_dem_run_agrees_with_the_shipped_one) {
     // combined standard errors. The SEs treat the particles as independent, which they nearly
     // are (particle-particle contact area is 4% of the wall's in this sample); the shorter feed
     // changes the share of start-up and wind-down, a bias well below one SE at this hold-up (6).
-    cases::DemCase c = cases::load_dem_case(std::string(TRIBO_TEST_CASES_DIR) + "/samples/ssss-ptfe-1.59.toml");
+    model::DemCase c = cases::load_dem_case(std::string(TRIBO_TEST_CASES_DIR) + "/samples/ssss-ptfe-1.59.toml");
     c.seed = 977;
     c.species[0].count = 120;
     app::DemJobOptions jo;

@@ -125,13 +125,13 @@ SpeciesStatistics stats(double r, double wall_rate, std::vector<double> pair_rat
     }
     return s;
 }
-charging::ChargeChannel two_species_channel() {
-    charging::ChargeChannel c;
+model::ChargeChannel two_species_channel() {
+    model::ChargeChannel c;
     c.name = "avg";
-    c.species = {charging::SpeciesCharging{14.0, 8.854e-12 * -1.9e6, 2700.0, -2e-12},
-                 charging::SpeciesCharging{17.0, 8.854e-12 * 3.7e5, 5000.0, 5e-13}};
-    c.pairs = {charging::PairCharging{}, charging::PairCharging{2.6, 8.854e-12 * -2.6e7},
-               charging::PairCharging{2.6, 8.854e-12 * 2.6e7}, charging::PairCharging{}};
+    c.species = {model::SpeciesCharging{14.0, 8.854e-12 * -1.9e6, 2700.0, -2e-12},
+                 model::SpeciesCharging{17.0, 8.854e-12 * 3.7e5, 5000.0, 5e-13}};
+    c.pairs = {model::PairCharging{}, model::PairCharging{2.6, 8.854e-12 * -2.6e7},
+               model::PairCharging{2.6, 8.854e-12 * 2.6e7}, model::PairCharging{}};
     return c;
 }
 PopulationInput feed(const std::vector<SpeciesStatistics>& sp, int n, double rate) {
@@ -173,9 +173,9 @@ BOOST_AUTO_TEST_CASE(one_species_with_no_gamma_keeps_its_mean) {
         mean0 += in.initial_charge_C.back() / 200.0;
     }
     for (double q0 : in.initial_charge_C) spread0 = std::max(spread0, std::abs(q0 - mean0));
-    charging::ChargeChannel ch;
-    ch.species = {charging::SpeciesCharging{14.0, -1.7e-5, 2700.0, 0.0}};
-    ch.pairs = {charging::PairCharging{}};
+    model::ChargeChannel ch;
+    ch.species = {model::SpeciesCharging{14.0, -1.7e-5, 2700.0, 0.0}};
+    ch.pairs = {model::PairCharging{}};
     const PopulationResult r = run_population(in, ch, 5, false);
     double mean = 0.0, spread = 0.0;
     for (double q : r.exit_charge_C) mean += q / r.exit_charge_C.size();
@@ -194,9 +194,9 @@ BOOST_AUTO_TEST_CASE(wall_only_limit_matches_the_closed_form) {
     s.residence_s = {0.1};
     s.wall_dA = EmpiricalDistribution::from_quantiles({1e-6});
     const PopulationInput in = feed({s}, 4000, 1000.0);
-    charging::ChargeChannel ch;
-    ch.species = {charging::SpeciesCharging{14.265, 8.8541878128e-12 * -1.88e6, 2700.0, -2e-12}};
-    ch.pairs = {charging::PairCharging{}};
+    model::ChargeChannel ch;
+    ch.species = {model::SpeciesCharging{14.265, 8.8541878128e-12 * -1.88e6, 2700.0, -2e-12}};
+    ch.pairs = {model::PairCharging{}};
     const PopulationResult r = run_population(in, ch, 11);
     const double S = charging::sphere_surface(1.59e-3), q_sat = S * 8.8541878128e-12 * -1.88e6;
     const double k = 1.0 - std::exp(-14.265 * 1e-6 / S);
@@ -282,9 +282,9 @@ BOOST_AUTO_TEST_CASE(recorded_charges_end_at_the_exit_charge) {
     // population (monotone relaxation towards q*, Eq. 16).
     SpeciesStatistics s = stats(1.59e-3, 120.0, {});
     const PopulationInput in = feed({s}, 50, 100.0);
-    charging::ChargeChannel ch;
-    ch.species = {charging::SpeciesCharging{14.265, 8.8541878128e-12 * -1.88e6, 2700.0, -2e-12}};
-    ch.pairs = {charging::PairCharging{}};
+    model::ChargeChannel ch;
+    ch.species = {model::SpeciesCharging{14.265, 8.8541878128e-12 * -1.88e6, 2700.0, -2e-12}};
+    ch.pairs = {model::PairCharging{}};
     PopulationOptions opt;
     for (int g = 0; g <= 20; ++g) opt.record_tau_s.push_back(0.01 * g);
     const PopulationResult r = replay_population(in, generate_population_events(in, 4), ch, opt);
@@ -302,7 +302,8 @@ BOOST_AUTO_TEST_CASE(recorded_charges_end_at_the_exit_charge) {
 
 BOOST_AUTO_TEST_SUITE_END()
 
-#include "cases/input_error.h"
+#include "model/input_error.h"
+#include "cases/dem_case.h"
 #include "reduced/dem_statistics.h"
 
 #include <filesystem>
@@ -311,7 +312,7 @@ BOOST_AUTO_TEST_SUITE_END()
 BOOST_AUTO_TEST_SUITE(dem_statistics)
 
 BOOST_AUTO_TEST_CASE(missing_or_malformed_statistics_are_clear_errors) {
-    const cases::DemCase c = cases::load_dem_case(std::string(TRIBO_TEST_CASES_DIR) + "/samples/ssss-ptfe-1.59.toml");
+    const model::DemCase c = cases::load_dem_case(std::string(TRIBO_TEST_CASES_DIR) + "/samples/ssss-ptfe-1.59.toml");
     const auto dir = std::filesystem::temp_directory_path() / ("tribo-stats-" + std::to_string(::getpid()));
     std::filesystem::create_directories(dir);
     struct Cleanup {
@@ -415,9 +416,9 @@ BOOST_AUTO_TEST_CASE(parameter_draws_respect_the_confidence_bounds) {
     // 2.5% above the upper (asymmetric sides). 20000 draws: binomial SD sqrt(p(1-p)/n) = 1.1e-3,
     // bound 4 SD. Equal bounds reproduce the avg set exactly.
     auto one = [](double k_pw, double sig) {
-        charging::ChargeChannel c;
-        c.species = {charging::SpeciesCharging{k_pw, sig, 2700.0, -2e-12}};
-        c.pairs = {charging::PairCharging{}};
+        model::ChargeChannel c;
+        c.species = {model::SpeciesCharging{k_pw, sig, 2700.0, -2e-12}};
+        c.pairs = {model::PairCharging{}};
         return c;
     };
     const auto lo = one(9.805, -1.11e-5), avg = one(14.265, -1.66e-5), hi = one(19.656, -2.22e-5);
@@ -457,9 +458,9 @@ BOOST_AUTO_TEST_CASE(wall_only_limit_is_the_closed_form) {
     s.wall_dA = EmpiricalDistribution::from_quantiles({1e-6});
     s.residence_s = {0.1};
     const PopulationInput in = feed({s}, 100, 100.0);
-    charging::ChargeChannel ch;
-    ch.species = {charging::SpeciesCharging{14.265, 8.8541878128e-12 * -1.88e6, 2700.0, -2e-12}};
-    ch.pairs = {charging::PairCharging{}};
+    model::ChargeChannel ch;
+    ch.species = {model::SpeciesCharging{14.265, 8.8541878128e-12 * -1.88e6, 2700.0, -2e-12}};
+    ch.pairs = {model::PairCharging{}};
     const ExchangeMoments m = exchange_moments(in, ch, 51);
     const double S = charging::sphere_surface(1.59e-3), q_sat = S * 8.8541878128e-12 * -1.88e6;
     const double k = 1.0 - std::exp(-14.265 * 1e-6 / S);

@@ -74,7 +74,7 @@ std::map<std::string, std::string> run_all() {
     std::map<std::string, std::string> digests;
     const fs::path scratch = fs::temp_directory_path() / ("tribo-regression-" + std::to_string(::getpid()));
     for (const fs::path& file : shipped_cases()) {
-        cases::DemCase c = cases::load_dem_case(file.string());
+        model::DemCase c = cases::load_dem_case(file.string());
         c.run.max_time_s = simulated_s;
         app::DemJobOptions o;
         o.out = (scratch / (file.parent_path().filename().string() + "-" + file.stem().string())).string();

@@ -6,7 +6,7 @@
 #include <boost/test/unit_test.hpp>
 
 #include "cases/dem_case.h"
-#include "cases/input_error.h"
+#include "model/input_error.h"
 #include "cases/toml_lines.h"
 
 #include <toml.hpp>
@@ -138,9 +138,9 @@ BOOST_AUTO_TEST_CASE(seeds_are_integers_in_range_never_read_through_a_double) {
     // The largest seed is kept exactly and written back within TOML's range.
     text.replace(text.find("9223372036854775808"), 19, "9223372036854775807");
     const std::string path = write_file("max-seed.toml", text);
-    const cases::DemCase c = cases::load_dem_case(path);
+    const model::DemCase c = cases::load_dem_case(path);
     BOOST_TEST(c.seed == 9223372036854775807ULL);
-    std::istringstream back(c.resolved_toml());
+    std::istringstream back(cases::resolved_toml(c));
     BOOST_TEST(toml::find<std::int64_t>(toml::parse(back, "resolved"), "case", "seed") == 9223372036854775807LL);
 }
 
@@ -219,7 +219,7 @@ BOOST_AUTO_TEST_CASE(loaders_refuse_folders_deep_nesting_and_tolerate_bom_and_cr
     for (const char c : small_case()) crlf += c == '\n' ? std::string("\r\n") : std::string(1, c);
     const std::string plain = write_file("plain.toml", small_case());
     const std::string marked = write_file("bom-crlf.toml", "\xEF\xBB\xBF" + crlf);
-    const cases::DemCase a = cases::load_dem_case(plain), b = cases::load_dem_case(marked);
+    const model::DemCase a = cases::load_dem_case(plain), b = cases::load_dem_case(marked);
     BOOST_TEST(a.seed == b.seed);
     BOOST_TEST(a.total_particles() == b.total_particles());
     BOOST_TEST(a.feed.rate_per_s == b.feed.rate_per_s);
@@ -239,10 +239,10 @@ BOOST_AUTO_TEST_CASE(strings_with_quotes_and_newlines_read_back_as_written) {
 }
 
 BOOST_AUTO_TEST_CASE(a_resolved_case_is_valid_toml_whatever_its_paths_and_names_hold) {
-    cases::DemCase c = cases::load_dem_case(write_file("named.toml", small_case()));
+    model::DemCase c = cases::load_dem_case(write_file("named.toml", small_case()));
     c.name = "a \"quoted\" name = [x]";
     c.path = "folder \"q\"\n[injected]\n.toml";
-    std::istringstream in(c.resolved_toml());
+    std::istringstream in(cases::resolved_toml(c));
     const toml::value v = toml::parse(in, "case.toml");
     BOOST_TEST(toml::find<std::string>(v, "case", "name") == c.name);
     BOOST_TEST(toml::find<std::string>(v, "case", "source_file") == c.path);

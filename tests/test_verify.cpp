@@ -20,9 +20,9 @@ namespace tt = boost::test_tools;
 namespace bdata = boost::unit_test::data;
 
 namespace {
-const Material ptfe{"PTFE", 0.5e9, 0.46, 2200.0};
-const Material pa66{"PA66", 2.8e9, 0.40, 1140.0};
-const Material alu{"Aluminium", 70e9, 0.33, 2700.0};
+const model::Material ptfe{"PTFE", 0.5e9, 0.46, 2200.0};
+const model::Material pa66{"PA66", 2.8e9, 0.40, 1140.0};
+const model::Material alu{"Aluminium", 70e9, 0.33, 2700.0};
 
 struct Pairing {
     PairParameters pair;
@@ -45,7 +45,7 @@ BOOST_AUTO_TEST_SUITE(undamped_hertz)
 const std::vector<PairParameters> pairs = {
     particle_wall(ptfe, 0.794e-3, alu, 0.1, 1.0),
     particle_pair(pa66, 1.59e-3, pa66, 1.59e-3, 0.35, 1.0),
-    particle_wall(pa66, 4.76e-3, rigid_material(), 0.35, 1.0),
+    particle_wall(pa66, 4.76e-3, model::rigid_material(), 0.35, 1.0),
 };
 
 BOOST_DATA_TEST_CASE(closed_forms, bdata::xrange(3) * bdata::make({0.01, 0.3, 1.0, 10.0}), which, v) {

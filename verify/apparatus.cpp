@@ -1,7 +1,7 @@
 #include "verify/apparatus.h"
 
 #include "cases/csv_table.h"
-#include "cases/input_error.h"
+#include "model/input_error.h"
 #include "cases/material_library.h"
 #include "verify/convergence.h"
 #include "verify/oblique_impact.h"
@@ -47,7 +47,7 @@ ApparatusRow run_row(const std::string& kind, const std::string& material, doubl
 
 StepperCollisionInput wall_drop(const cases::MaterialLibrary& lib, const std::string& mat, double r,
                                 const ApparatusSettings& s) {
-    const Material& m = lib.material(mat);
+    const model::Material& m = lib.material(mat);
     const auto pp = lib.pair(mat, "Aluminium");
     StepperCollisionInput c;
     c.pair = particle_wall(m, r, lib.material("Aluminium"), pp.friction, pp.restitution);
@@ -62,7 +62,7 @@ StepperCollisionInput wall_drop(const cases::MaterialLibrary& lib, const std::st
 
 StepperCollisionInput particle_drop(const cases::MaterialLibrary& lib, const std::string& mat, double r_i, double r_j,
                                     const ApparatusSettings& s) {
-    const Material& m = lib.material(mat);
+    const model::Material& m = lib.material(mat);
     const auto pp = lib.pair(mat, mat);
     StepperCollisionInput c;
     c.pair = particle_pair(m, r_i, m, r_j, pp.friction, pp.restitution);

@@ -2,7 +2,7 @@
 // The paper's single-contact apparatus (Sections 4.1.2, 4.1.3) as collisions, and the kappa_c
 // cross-check: kappa_c from Eqs. 16-18 is inversely proportional to dA, and Eq. 19 gives
 // kappa_c = 4 pi r^2 / dA for neutral similar particles.
-#include "dem/contact/material.h"
+#include "model/material.h"
 #include "dem/contact/options.h"
 
 #include <string>

@@ -17,10 +17,10 @@ namespace {
 
 struct Spec {
     const char* name;
-    Material particle;
+    model::Material particle;
     double radius_mm;
     bool wall;
-    Material partner;  // the wall's material for a wall
+    model::Material partner;  // the wall's material for a wall
     double partner_radius_mm;
     double restitution, friction;
     double normal_speed, tangential_speed, spin_i, spin_j;
@@ -28,11 +28,11 @@ struct Spec {
 };
 
 // Materials inline (SI), so that the cases do not depend on the materials file.
-const Material ptfe{"PTFE", 0.5e9, 0.46, 2200.0};
-const Material pa66{"PA66", 2.8e9, 0.40, 1140.0};
-const Material aluminium{"Al", 7e10, 0.3, 2699.0};
+const model::Material ptfe{"PTFE", 0.5e9, 0.46, 2200.0};
+const model::Material pa66{"PA66", 2.8e9, 0.40, 1140.0};
+const model::Material aluminium{"Al", 7e10, 0.3, 2699.0};
 
-std::string material_text(const Material& m, bool density) {
+std::string material_text(const model::Material& m, bool density) {
     if (m.rigid()) return "rigid";
     return density ? fmt::format("Y={},nu={},rho={}", m.youngs_modulus_Pa, m.poisson_ratio, m.density_kg_m3)
                    : fmt::format("Y={},nu={}", m.youngs_modulus_Pa, m.poisson_ratio);
@@ -82,7 +82,7 @@ std::vector<GoldenCase> golden_cases(bool oblique) {
     const std::vector<Spec> normal{
         {"ptfe_on_aluminium_wall", ptfe, 1.59, true, aluminium, 0.0, 0.5, 0.1, 1.0, 0.0, 0.0, 0.0},
         {"pa66_pair", pa66, 1.59, false, pa66, 1.59, 0.9, 0.35, 2.0, 0.0, 0.0, 0.0},
-        {"pa66_on_rigid_wall_elastic", pa66, 4.76, true, rigid_material(), 0.0, 1.0, 0.35, 0.3, 0.0, 0.0, 0.0},
+        {"pa66_on_rigid_wall_elastic", pa66, 4.76, true, model::rigid_material(), 0.0, 1.0, 0.35, 0.3, 0.0, 0.0, 0.0},
         {"aluminium_pair_no_tension", aluminium, 100.0, false, aluminium, 100.0, 0.5, 0.4, 0.4, 0.0, 0.0, 0.0, true},
         {"ptfe_on_pa66_unequal", ptfe, 0.794, false, pa66, 3.18, 0.3, 0.2, 0.5, 0.0, 0.0, 0.0},
     };

@@ -1,6 +1,6 @@
 #include "verify/normal_impact.h"
 
-#include "verify/cvode_solver.h"
+#include "numerics/cvode_solver.h"
 
 #include <algorithm>
 #include <cmath>
@@ -45,7 +45,7 @@ NormalImpactResult cvode_normal_impact(const NormalImpactInput& in) {
         g[NO_TENSION_END] = normal_force(p, y[0], y[1]);
     };
     const double atol_factor = 1e-3 * in.rtol;
-    CvodeSolver solver(2, rhs, roots, {-1, -1, -1, -1}, in.rtol, {atol_factor * delta_scale, atol_factor * in.speed});
+    numerics::CvodeSolver solver(2, rhs, roots, {-1, -1, -1, -1}, in.rtol, {atol_factor * delta_scale, atol_factor * in.speed});
     std::vector<double> y{0.0, in.speed};
     solver.start(0.0, y);
     solver.set_max_step(0.05 * t_scale);
@@ -61,7 +61,7 @@ NormalImpactResult cvode_normal_impact(const NormalImpactInput& in) {
     };
     if (in.keep_trajectory) r.trajectory.push_back({0.0, 0.0, in.speed, 0.0});
     for (;;) {
-        const CvodeSolver::Step s = solver.step(100.0 * t_scale, y);
+        const numerics::CvodeSolver::Step s = solver.step(100.0 * t_scale, y);
         record(s.t);
         if (!s.root) {
             if (s.t > 50.0 * t_scale) throw std::runtime_error("normal impact: no separation found");

@@ -1,6 +1,6 @@
 #include "verify/oblique_impact.h"
 
-#include "verify/cvode_solver.h"
+#include "numerics/cvode_solver.h"
 #include "verify/oblique_model.h"
 
 #include <algorithm>
@@ -75,7 +75,7 @@ ObliqueImpactResult cvode_oblique_impact(const ObliqueImpactInput& in) {
     const double f_scale = hertz_normal_force(p.Y_eff, p.r_eff, delta_scale);
     const double spin_scale = v_scale / in.radius_i;
     const double a = 1e-3 * in.rtol;
-    CvodeSolver solver(
+    numerics::CvodeSolver solver(
         N_STATE, [&model](double, const double* y, double* yd) { model.rhs(y, yd); },
         [&model](double, const double* y, double* g) { model.roots(y, g); }, {-1, -1, -1, +1, -1}, in.rtol,
         {a * delta_scale, a * delta_scale, a * v_scale, a * v_scale, a * spin_scale, a * spin_scale, a * f_scale});
@@ -96,7 +96,7 @@ ObliqueImpactResult cvode_oblique_impact(const ObliqueImpactInput& in) {
     solver.set_max_step(0.05 * t_scale);
     bool compressed = false;
     for (;;) {
-        const CvodeSolver::Step s = solver.step(100.0 * t_scale, y);
+        const numerics::CvodeSolver::Step s = solver.step(100.0 * t_scale, y);
         if (!s.root) {
             if (s.t > 50.0 * t_scale) throw std::runtime_error("oblique impact: no separation found");
             continue;

@@ -1,6 +1,6 @@
 #include "dem/charging/calibration.h"
 
-#include "cases/input_error.h"
+#include "model/input_error.h"
 
 #include <map>
 

@@ -8,7 +8,7 @@
 
 namespace tribo::charging {
 
-ChargeTracker::ChargeTracker(std::vector<ChargeChannel> channels, bool walls_charge, NearFieldSettings near_field)
+ChargeTracker::ChargeTracker(std::vector<model::ChargeChannel> channels, bool walls_charge, NearFieldSettings near_field)
     : channels_(std::move(channels)), walls_charge_(walls_charge), q_(channels_.size()), exit_(channels_.size()),
       near_(near_field) {
     if (channels_.empty()) throw std::invalid_argument("charge tracker: no channel");
@@ -17,7 +17,7 @@ ChargeTracker::ChargeTracker(std::vector<ChargeChannel> channels, bool walls_cha
 void ChargeTracker::attach(const engine::Engine& e) {
     engine_ = &e;
     const std::size_t n = e.species().size();
-    for (const ChargeChannel& c : channels_)
+    for (const model::ChargeChannel& c : channels_)
         if (c.species.size() != n || c.pairs.size() != n * n)
             throw std::invalid_argument("charge tracker: channel " + c.name + " does not match the engine's species");
 }
@@ -68,7 +68,7 @@ void ChargeTracker::on_area_increase(int i, int j, int wall, double dA, const Ei
         (void)wall;
         if (!walls_charge_) return;
         for (std::size_t c = 0; c < channels_.size(); ++c) {
-            const SpeciesCharging& s = channels_[c].species[si];
+            const model::SpeciesCharging& s = channels_[c].species[si];
             // eps0 E_near . n_iw, with n_iw from the particle towards the wall (= -normal).
             const double e0en = near_.enabled ? -epsilon0 * field_at(static_cast<int>(c), i, -1).dot(normal) : 0.0;
             q_[c][i] += wall_transfer(q_[c][i], Si, s.sigma_sat_pw, e0en, s.kappa_pw, dA);  // Eqs. 12, 13, 16, 20
@@ -79,7 +79,7 @@ void ChargeTracker::on_area_increase(int i, int j, int wall, double dA, const Ei
     const double Sj = sphere_surface(p.radius[j]);
     const std::size_t n = engine_->species().size();
     for (std::size_t c = 0; c < channels_.size(); ++c) {
-        const ChargeChannel& ch = channels_[c];
+        const model::ChargeChannel& ch = channels_[c];
         double kappa, eps0_gamma;
         if (si == sj) {
             kappa = ch.species[si].kappa_pp_self;  // Eq. 18, Gamma = 0

@@ -8,6 +8,7 @@
 // at a particle-wall contact the near field at the centre, at a particle-particle contact the
 // near fields at the two centres interpolated linearly to the contact point (Section 2.3, step 4).
 #include "dem/charging/near_field.h"
+#include "model/charge_channel.h"
 #include "dem/engine/state_io.h"
 #include "dem/engine/engine.h"
 
@@ -16,28 +17,10 @@
 
 namespace tribo::charging {
 
-struct SpeciesCharging {
-    double kappa_pw = 0.0;       // kappa_c,PW (Eq. 16) [-]
-    double sigma_sat_pw = 0.0;   // eps0 Gamma_PW (Eq. 13) [C/m^2]
-    double kappa_pp_self = 0.0;  // kappa_c,PP between two particles of this species (Eq. 18) [-]
-    double initial_charge = 0.0; // q0 per particle [C]
-};
-
-struct PairCharging {
-    double kappa_pp = 0.0;    // kappa_c,PP (Eq. 17) [-]
-    double eps0_gamma = 0.0;  // eps0 Gamma_ab of species a relative to b (Eq. 14) [C/m^2]
-};
-
-struct ChargeChannel {
-    std::string name;                     // "min", "avg", "max"
-    std::vector<SpeciesCharging> species; // [s]
-    std::vector<PairCharging> pairs;      // [a * n + b]; a == b is ignored (kappa_pp_self, Gamma = 0)
-};
-
 class ChargeTracker : public engine::EngineObserver {
 public:
     // walls_charge = false: walls take no charge (for checks of particle-particle exchange).
-    explicit ChargeTracker(std::vector<ChargeChannel> channels, bool walls_charge = true,
+    explicit ChargeTracker(std::vector<model::ChargeChannel> channels, bool walls_charge = true,
                            NearFieldSettings near_field = NearFieldSettings{false});
     // Electrostatic forces q E_near on every particle, recomputed every `interval_steps` steps and
     // held in between; they act on the motion, so the tracker must then carry a single channel.
@@ -50,7 +33,7 @@ public:
     void on_exit(int slot) override;
 
     int channels() const { return static_cast<int>(channels_.size()); }
-    const ChargeChannel& channel(int c) const { return channels_[c]; }
+    const model::ChargeChannel& channel(int c) const { return channels_[c]; }
     double charge(int channel, int slot) const { return q_[channel][slot]; }
     // Overrides the charge of a particle (e.g. a distribution of initial charges) [C].
     void set_charge(int channel, int slot, double q) { q_[channel][slot] = q; }
@@ -77,7 +60,7 @@ public:
     }
 
 private:
-    std::vector<ChargeChannel> channels_;
+    std::vector<model::ChargeChannel> channels_;
     bool walls_charge_;
     const engine::Engine* engine_ = nullptr;
     std::vector<std::vector<double>> q_;     // [channel][slot]

@@ -1,7 +1,7 @@
 #include "dem/charging/charging_setup.h"
 
 #include "cases/csv_formats.h"
-#include "cases/input_error.h"
+#include "model/input_error.h"
 #include "dem/charging/calibration.h"
 
 #include <fmt/format.h>
@@ -14,17 +14,17 @@ namespace {
 bool same_radius(double a_mm, double b_mm) { return std::abs(a_mm - b_mm) < 1e-9; }
 }  // namespace
 
-std::vector<ChargeChannel> load_channels(const cases::DemCase& c) {
+std::vector<model::ChargeChannel> load_channels(const model::DemCase& c) {
     const cases::CsvTable sp = cases::load_species_parameters(c.charging.species_parameters);
     const std::size_t n = c.species.size();
-    std::vector<ChargeChannel> channels;
+    std::vector<model::ChargeChannel> channels;
     for (const std::string& name : c.charging.channels) {
-        ChargeChannel ch;
+        model::ChargeChannel ch;
         ch.name = name;
         ch.species.resize(n);
         ch.pairs.resize(n * n);
         for (std::size_t s = 0; s < n; ++s) {
-            const cases::SpeciesSpec& spec = c.species[s];
+            const model::SpeciesSpec& spec = c.species[s];
             const double r_mm = spec.radius_m * 1e3;
             std::size_t row = sp.rows();
             for (std::size_t k = 0; k < sp.rows(); ++k)
@@ -32,7 +32,7 @@ std::vector<ChargeChannel> load_channels(const cases::DemCase& c) {
             if (row == sp.rows())
                 throw InputError(sp.path(), "material/radius_mm", fmt::format("{}/{}", spec.material, r_mm),
                                  "no charging parameters for this species (needed by " + c.path + ")");
-            SpeciesCharging& out = ch.species[s];
+            model::SpeciesCharging& out = ch.species[s];
             out.kappa_pw = sp.number(row, "kappa_pw_" + name);                       // Eq. 16
             out.sigma_sat_pw = epsilon0 * sp.number(row, "gamma_pw_" + name);       // Eq. 13
             out.kappa_pp_self = sp.number(row, "kappa_pp_self_" + name);             // Eq. 18
@@ -41,7 +41,7 @@ std::vector<ChargeChannel> load_channels(const cases::DemCase& c) {
         for (std::size_t a = 0; a < n; ++a)
             for (std::size_t b = 0; b < n; ++b) {
                 if (a == b) continue;
-                const cases::SpeciesSpec &sa = c.species[a], &sb = c.species[b];
+                const model::SpeciesSpec &sa = c.species[a], &sb = c.species[b];
                 if (sa.material == sb.material && same_radius(sa.radius_m, sb.radius_m)) continue;  // one species twice
                 if (c.charging.pair_parameters.empty())
                     throw InputError(c.path, "charging.pair_parameters", "",
@@ -55,7 +55,7 @@ std::vector<ChargeChannel> load_channels(const cases::DemCase& c) {
                                     pp.text(k, "material_b") == sa.material && same_radius(pp.number(k, "radius_b_mm"), sa.radius_m * 1e3);
                     if (!ab && !ba) continue;
                     found = true;
-                    PairCharging& out = ch.pairs[a * n + b];
+                    model::PairCharging& out = ch.pairs[a * n + b];
                     out.kappa_pp = pp.number(k, "kappa_pp_" + name);                           // Eq. 17
                     const double gamma = pp.number(k, "gamma_pp_" + name);                     // Eq. 14, Gamma_ab
                     out.eps0_gamma = epsilon0 * (ab ? gamma : -gamma);                          // Gamma_ba = -Gamma_ab

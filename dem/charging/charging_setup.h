@@ -1,7 +1,7 @@
 #pragma once
 // The charge channels of a case, from the parameter tables it references (Table 3 per species,
 // Tables 4-6 per pair of species), looked up by material and radius.
-#include "cases/dem_case.h"
+#include "model/dem_case.h"
 #include "dem/charging/charge_tracker.h"
 
 #include <vector>
@@ -9,6 +9,6 @@
 namespace tribo::charging {
 
 // Throws InputError naming the table, the species (or pair) and the case when a lookup fails.
-std::vector<ChargeChannel> load_channels(const cases::DemCase& c);
+std::vector<model::ChargeChannel> load_channels(const model::DemCase& c);
 
 }  // namespace tribo::charging

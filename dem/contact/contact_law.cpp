@@ -2,7 +2,7 @@
 
 namespace tribo::contact {
 
-PairParameters particle_pair(const Material& mi, double ri, const Material& mj, double rj,
+PairParameters particle_pair(const model::Material& mi, double ri, const model::Material& mj, double rj,
                              double friction, double restitution) {
     PairParameters p;
     p.r_eff = effective_radius(ri, rj);                                                  // Eq. 3
@@ -14,7 +14,7 @@ PairParameters particle_pair(const Material& mi, double ri, const Material& mj, 
     return with_coefficients(p);
 }
 
-PairParameters particle_wall(const Material& mi, double ri, const Material& wall, double friction,
+PairParameters particle_wall(const model::Material& mi, double ri, const model::Material& wall, double friction,
                              double restitution) {
     PairParameters p;
     p.r_eff = effective_radius_wall(ri);                              // Eq. 3

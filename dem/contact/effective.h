@@ -1,7 +1,7 @@
 #pragma once
 // Effective contact properties, paper Eqs. 3, 4, 8, 10. Pure functions, SI units.
 // A wall is represented by passing no second body: r* = r_i and m* = m_i (Eqs. 3, 8).
-#include "dem/contact/material.h"
+#include "model/material.h"
 
 #include <numbers>
 
@@ -18,20 +18,20 @@ inline double effective_mass(double m_i, double m_j) { return m_i * m_j / (m_i +
 inline double effective_mass_wall(double m_i) { return m_i; }
 
 // Compliance term of Eq. 4: (1 - nu)/(2 G) = (1 - nu^2)/Y (reading notes); zero for a rigid body.
-inline double normal_compliance(const Material& m) {
+inline double normal_compliance(const model::Material& m) {
     return m.rigid() ? 0.0 : (1.0 - m.poisson_ratio * m.poisson_ratio) / m.youngs_modulus_Pa;
 }
 // Compliance term of Eq. 10: (2 - nu)/G; zero for a rigid body.
-inline double shear_compliance(const Material& m) {
+inline double shear_compliance(const model::Material& m) {
     return m.rigid() ? 0.0 : (2.0 - m.poisson_ratio) / m.shear_modulus_Pa();
 }
 
 // Eq. 4: Y* = ((1 - nu_i)/(2 G_i) + (1 - nu_j)/(2 G_j))^-1 [Pa].
-inline double effective_youngs_modulus(const Material& i, const Material& j) {
+inline double effective_youngs_modulus(const model::Material& i, const model::Material& j) {
     return 1.0 / (normal_compliance(i) + normal_compliance(j));
 }
 // Eq. 10: G* = ((2 - nu_i)/G_i + (2 - nu_j)/G_j)^-1 [Pa].
-inline double effective_shear_modulus(const Material& i, const Material& j) {
+inline double effective_shear_modulus(const model::Material& i, const model::Material& j) {
     return 1.0 / (shear_compliance(i) + shear_compliance(j));
 }
 

@@ -28,7 +28,7 @@ ContactBooking booking_of(const Block& b, int m, double dt) {
 
 using contact::PairParameters;
 
-Engine::Engine(std::vector<Species> species, std::vector<PairParameters> pair_table,
+Engine::Engine(std::vector<model::Species> species, std::vector<PairParameters> pair_table,
                std::vector<PairParameters> wall_table, WallSet walls, EngineSettings settings)
     : species_(std::move(species)), pair_table_(std::move(pair_table)), wall_table_(std::move(wall_table)),
       walls_(std::move(walls)), settings_(settings), nlist_(0.0) {
@@ -38,7 +38,7 @@ Engine::Engine(std::vector<Species> species, std::vector<PairParameters> pair_ta
         throw std::invalid_argument("engine: pair tables do not match the species");
     if (!(settings_.dt_s > 0.0)) throw std::invalid_argument("engine: dt must be positive");
     double r_min = species_[0].radius_m;
-    for (const Species& s : species_) {
+    for (const model::Species& s : species_) {
         max_radius_ = std::max(max_radius_, s.radius_m);
         r_min = std::min(r_min, s.radius_m);
     }
@@ -80,7 +80,7 @@ int Engine::insert(int species, int id, const Vec3& x, const Vec3& v, const Vec3
         p_.contacts_now.push_back(0);
         p_.active.push_back(0);
     }
-    const Species& sp = species_[species];
+    const model::Species& sp = species_[species];
     SphereMotion& m = p_.motion[s];
     m = SphereMotion{};
     m.position = x;

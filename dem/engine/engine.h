@@ -11,7 +11,7 @@
 #include "dem/engine/neighbour_list.h"
 #include "dem/engine/pair_batch.h"
 #include "dem/engine/pair_scan.h"
-#include "dem/engine/species.h"
+#include "model/species.h"
 #include "dem/engine/tube_batch.h"
 #include "dem/engine/wall_batch.h"
 #include "dem/engine/walls.h"
@@ -55,7 +55,7 @@ struct ContactBooking {
 class Engine {
 public:
     // pair_table[si * n + sj]: particle-particle parameters; wall_table[si]: particle-wall.
-    Engine(std::vector<Species> species, std::vector<contact::PairParameters> pair_table,
+    Engine(std::vector<model::Species> species, std::vector<contact::PairParameters> pair_table,
            std::vector<contact::PairParameters> wall_table, WallSet walls, EngineSettings settings);
 
     void set_observer(EngineObserver* observer) {
@@ -76,7 +76,7 @@ public:
     long steps() const { return steps_; }
     double dt() const { return settings_.dt_s; }
     const ParticleStore& particles() const { return p_; }
-    const std::vector<Species>& species() const { return species_; }
+    const std::vector<model::Species>& species() const { return species_; }
     const WallSet& walls() const { return walls_; }
     const EngineSettings& settings() const { return settings_; }
     int active_count() const { return static_cast<int>(p_.active_slots.size()); }
@@ -118,7 +118,7 @@ private:
     void end_event(ContactState& st, int i, int j, int wall, int part);
     double kinetic_and_potential(int slot) const;
 
-    std::vector<Species> species_;
+    std::vector<model::Species> species_;
     std::vector<contact::PairParameters> pair_table_, wall_table_;
     WallSet walls_;
     EngineSettings settings_;

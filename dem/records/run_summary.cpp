@@ -22,12 +22,12 @@ RunSummary summarize(const run::RunResult& r) {
     }
     s.particles = static_cast<int>(res.size());
     s.clogged = r.clogged;
-    s.pw_area_rate_m2_s = mean_ci95(pw);
-    s.pp_area_rate_m2_s = mean_ci95(pp);
+    s.pw_area_rate_m2_s = numerics::mean_ci95(pw);
+    s.pp_area_rate_m2_s = numerics::mean_ci95(pp);
     s.pw_over_pp = s.pp_area_rate_m2_s.mean > 0 ? s.pw_area_rate_m2_s.mean / s.pp_area_rate_m2_s.mean : INFINITY;
-    s.residence_s = mean_ci95(res);
-    s.pw_contacts_per_s = mean_ci95(npw);
-    s.pp_contacts_per_s = mean_ci95(npp);
+    s.residence_s = numerics::mean_ci95(res);
+    s.pw_contacts_per_s = numerics::mean_ci95(npw);
+    s.pp_contacts_per_s = numerics::mean_ci95(npp);
     double sum = 0.0;
     for (const run::HoldupSample& h : r.holdup) {
         sum += h.particles;

@@ -2,13 +2,15 @@
 // Per-run figures of the paper's Section 3.3: contact area per particle per second of residence
 // (particle-wall and particle-particle), their ratio, the residence time, the hold-up and the
 // energy balance. Over the particles that left through the bottom.
-#include "dem/records/statistics.h"
+#include "numerics/statistics.h"
 #include "dem/run/charger_run.h"
 
 #include <string>
 #include <vector>
 
 namespace tribo::records {
+
+using numerics::MeanCI;
 
 struct RunSummary {
     int particles = 0;            // that left through the bottom

@@ -1,7 +1,7 @@
-# tribo_run: cases turned into DEM runs of the charger (setup, feeding, exit, default dt).
+# tribo_run: cases turned into DEM runs of the charger (setup, feeding, exit; dt given by the caller).
 add_library(tribo_run
   charger_setup.cpp
   charger_run.cpp
 )
 target_include_directories(tribo_run PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(tribo_run PUBLIC tribo_dem tribo_cases tribo_verify GSL::gsl fmt::fmt)
+target_link_libraries(tribo_run PUBLIC tribo_dem tribo_cases GSL::gsl fmt::fmt)

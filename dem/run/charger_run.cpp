@@ -26,7 +26,7 @@ Eigen::Vector2d uniform_in_disc(gsl_rng* rng, double radius) {
 }
 }  // namespace
 
-RunResult run_charger(const cases::DemCase& c, const ChargerModel& m, const engine::EngineSettings& settings,
+RunResult run_charger(const model::DemCase& c, const ChargerModel& m, const engine::EngineSettings& settings,
                       engine::EngineObserver* observer, const RunOptions& options) {
     using clock = std::chrono::steady_clock;
     const auto start = clock::now();

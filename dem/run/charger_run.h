@@ -56,7 +56,7 @@ struct RunResult {
     long isolated_contacts = 0, shared_contacts = 0;
 };
 
-RunResult run_charger(const cases::DemCase& c, const ChargerModel& m, const engine::EngineSettings& settings,
+RunResult run_charger(const model::DemCase& c, const ChargerModel& m, const engine::EngineSettings& settings,
                       engine::EngineObserver* observer, const RunOptions& options);
 
 }  // namespace tribo::run

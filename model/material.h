@@ -4,7 +4,7 @@
 #include <limits>
 #include <string>
 
-namespace tribo::contact {
+namespace tribo::model {
 
 struct Material {
     std::string name;
@@ -22,4 +22,4 @@ inline Material rigid_material(std::string name = "rigid") {
                     std::numeric_limits<double>::infinity()};
 }
 
-}  // namespace tribo::contact
+}  // namespace tribo::model

@@ -2,7 +2,7 @@
 // A species: one material and one radius (MercuryDPM's idea: parameters live with the species).
 #include <string>
 
-namespace tribo::engine {
+namespace tribo::model {
 
 struct Species {
     std::string name;      // e.g. "PTFE-1.59"
@@ -12,4 +12,4 @@ struct Species {
     double inertia_kg_m2 = 0.0;  // (2/5) m r^2
 };
 
-}  // namespace tribo::engine
+}  // namespace tribo::model

@@ -1,4 +1,4 @@
-#include "dem/records/statistics.h"
+#include "numerics/statistics.h"
 
 #include <gsl/gsl_cdf.h>
 #include <gsl/gsl_statistics_double.h>
@@ -6,7 +6,7 @@
 #include <cmath>
 #include <limits>
 
-namespace tribo::records {
+namespace tribo::numerics {
 
 MeanCI mean_ci95(const std::vector<double>& x) {
     MeanCI r;
@@ -47,4 +47,4 @@ WelchTest welch_t_test(const std::vector<double>& a, const std::vector<double>& 
     return w;
 }
 
-}  // namespace tribo::records
+}  // namespace tribo::numerics

@@ -2,7 +2,7 @@
 // Sample statistics for run summaries and design comparisons (GSL: t distribution).
 #include <vector>
 
-namespace tribo::records {
+namespace tribo::numerics {
 
 struct MeanCI {
     double mean = 0.0;
@@ -21,4 +21,4 @@ struct WelchTest {
 };
 WelchTest welch_t_test(const std::vector<double>& a, const std::vector<double>& b);
 
-}  // namespace tribo::records
+}  // namespace tribo::numerics

@@ -1,4 +1,4 @@
-#include "verify/cvode_solver.h"
+#include "numerics/cvode_solver.h"
 
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
@@ -9,7 +9,7 @@
 #include <cstdlib>
 #include <string>
 
-namespace tribo::verify {
+namespace tribo::numerics {
 
 namespace {
 bool all_finite(const double* v, int n) {
@@ -115,4 +115,4 @@ long CvodeSolver::steps_taken() const {
     return n;
 }
 
-}  // namespace tribo::verify
+}  // namespace tribo::numerics

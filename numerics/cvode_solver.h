@@ -12,7 +12,7 @@ struct _generic_N_Vector;
 struct _generic_SUNMatrix;
 struct _generic_SUNLinearSolver;
 
-namespace tribo::verify {
+namespace tribo::numerics {
 
 // CVODE could not integrate the model (flag < 0): carries CVODE's own message, so that callers
 // can name the inputs that led to it.
@@ -85,4 +85,4 @@ private:
     static int root_callback(double t, _generic_N_Vector* y, double* g, void* user);
 };
 
-}  // namespace tribo::verify
+}  // namespace tribo::numerics

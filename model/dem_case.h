@@ -1,0 +1,83 @@
+#pragma once
+// A DEM case file (TOML): species and counts, the charger, the feed and the run settings.
+// Lengths are millimetres in the file (named *_mm) and metres here. Plain data: cases/dem_case.h loads
+// and validates it (every error names the file, the key and the value); the DEM, the reduced
+// models and the studies read it.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace tribo::model {
+
+struct SpeciesSpec {
+    std::string name;
+    std::string material;
+    double radius_m = 0.0;
+    long long count = 0;
+    bool has_initial_charge = false;  // initial_charge_C given in the case (else the parameter table's q0)
+    double initial_charge_C = 0.0;
+};
+
+// Charging (Eqs. 12-19): the parameter tables are referenced, not copied (a user changes a value
+// in one place). Each species is looked up by material and radius.
+struct ChargingSpec {
+    bool enabled = false;
+    std::string species_parameters;  // Table 3 format (species_params.csv), resolved path
+    std::string pair_parameters;     // Tables 4-6 format (pair_params.csv), resolved path
+    std::vector<std::string> channels{"min", "avg", "max"};
+    bool near_field = true;               // E_near of Eq. 22 in the transfer (Eq. 20)
+    double near_field_cutoff_m = 0.045 / 4;  // 1/4 of the baffle length (Section 2.3)
+    bool baffle_images = true;
+    bool tube_images = false;             // option, off by default (issue text, reading notes)
+    bool electrostatic_forces = false;    // q E_near on the motion; then exactly one channel
+    long force_update_steps = 50;         // the forces are recomputed every this many steps
+};
+
+struct ChargerSpec {
+    bool baffle = true;                     // false: the same tube without the baffle
+    double pitch_angle_deg = 270.0;         // twist of the baffle over its height (Section 3.2)
+    double baffle_height_m = 45e-3;         // Section 3.1
+    double baffle_thickness_m = 1e-3;       // not published: 1 mm (reading notes)
+    double tube_inner_diameter_m = 19e-3;   // Section 3.1
+    double tube_length_below_baffle_m = 0;  // not published: the tube ends at the baffle's bottom
+    double inlet_height_above_baffle_m = 10e-3;   // Section 3.2
+    double collar_height_above_inlet_m = 20e-3;   // not published (reading notes)
+    std::string wall_material = "Aluminium";
+};
+
+struct FeedSpec {
+    double rate_per_s = 50.0;      // particles per second
+    double inlet_speed_m_s = 0.08; // downwards (Section 3.2)
+};
+
+struct RunSpec {
+    double dt_s = 0.0;               // 0: the default (Rayleigh time and the verify 1% rule)
+    double max_time_s = 60.0;        // simulated time limit
+    double holdup_interval_s = 1e-3; // sampling of the hold-up
+    long vtk_every_steps = 0;        // 0: no VTK snapshots
+    double impact_speed_bound_m_s = 2.0;  // speed at which the default dt keeps dA within 1%
+    double stall_time_s = 2.0;       // particles inside but none left for this long: the charger clogged
+};
+
+// Seeds are whole numbers in [0, 2^63 - 1]: TOML's integer range, read without a double.
+inline constexpr std::uint64_t max_seed = 9'223'372'036'854'775'807ULL;
+
+struct DemCase {
+    std::string path;
+    std::string name;
+    std::uint64_t seed = 1;
+    std::string materials_path;  // resolved (relative paths are relative to the case file)
+    std::vector<SpeciesSpec> species;
+    ChargerSpec charger;
+    FeedSpec feed;
+    RunSpec run;
+    ChargingSpec charging;
+
+    long long total_particles() const {
+        long long n = 0;
+        for (const SpeciesSpec& s : species) n += s.count;
+        return n;
+    }
+};
+
+}  // namespace tribo::model
