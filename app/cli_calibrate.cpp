@@ -1,6 +1,6 @@
 #include "app/cli_calibrate.h"
 
-#include "app/calibrate_tables.h"
+#include "study/calibrate_tables.h"
 #include "model/input_error.h"
 
 #include <fmt/format.h>
@@ -9,6 +9,9 @@
 #include <memory>
 
 namespace tribo::app {
+
+using namespace tribo::study;  // the studies each subcommand runs
+using namespace tribo::io;
 
 void add_calibrate_command(CLI::App& app, const Context& ctx, std::function<void()>& action) {
     struct Options {

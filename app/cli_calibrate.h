@@ -1,5 +1,5 @@
 #pragma once
-#include "app/context.h"
+#include "study/context.h"
 
 #include <CLI/CLI.hpp>
 
@@ -7,5 +7,5 @@
 
 namespace tribo::app {
 // `calibrate`: Eq. 15 fits to the paper's Table 1 (or a user's CSV) and the parameters that follow.
-void add_calibrate_command(CLI::App& app, const Context& ctx, std::function<void()>& action);
+void add_calibrate_command(CLI::App& app, const study::Context& ctx, std::function<void()>& action);
 }

@@ -3,12 +3,12 @@
 #include "cases/dem_case.h"
 #include "cases/toml_lines.h"
 
-#include "app/dem_all.h"
-#include "app/dem_job.h"
-#include "app/output.h"
-#include "app/parallel.h"
-#include "app/exit_status.h"
-#include "app/interrupt.h"
+#include "study/dem_all.h"
+#include "study/dem_job.h"
+#include "io/output.h"
+#include "study/parallel.h"
+#include "io/exit_status.h"
+#include "io/interrupt.h"
 #include "model/input_error.h"
 #include "dem/geometry/stl_writer.h"
 
@@ -24,6 +24,9 @@
 #include <optional>
 
 namespace tribo::app {
+
+using namespace tribo::study;  // the studies each subcommand runs
+using namespace tribo::io;
 
 namespace {
 struct DemOptions {

@@ -1,5 +1,5 @@
 #pragma once
-#include "app/context.h"
+#include "study/context.h"
 
 #include <CLI/CLI.hpp>
 
@@ -7,5 +7,5 @@
 
 namespace tribo::app {
 // `dem CASE --out DIR` and `geometry --stl FILE --pitch ANGLE`.
-void add_dem_commands(CLI::App& app, const Context& ctx, std::function<void()>& action);
+void add_dem_commands(CLI::App& app, const study::Context& ctx, std::function<void()>& action);
 }

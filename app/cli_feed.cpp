@@ -2,8 +2,8 @@
 
 #include "cases/toml_lines.h"
 
-#include "app/feed_study.h"
-#include "app/output.h"
+#include "study/feed_study.h"
+#include "io/output.h"
 
 #include <fmt/format.h>
 
@@ -11,6 +11,9 @@
 #include <memory>
 
 namespace tribo::app {
+
+using namespace tribo::study;  // the studies each subcommand runs
+using namespace tribo::io;
 
 void add_feed_command(CLI::App& app, const Context& ctx, std::function<void()>& action) {
     struct Options {

@@ -1,11 +1,11 @@
 #pragma once
 // `tribo feed CASE --dem DIR...`: bulk charge versus feed rate (app/feed_study.h).
-#include "app/context.h"
+#include "study/context.h"
 
 #include <CLI/CLI.hpp>
 
 #include <functional>
 
 namespace tribo::app {
-void add_feed_command(CLI::App& app, const Context& ctx, std::function<void()>& action);
+void add_feed_command(CLI::App& app, const study::Context& ctx, std::function<void()>& action);
 }

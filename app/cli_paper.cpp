@@ -1,7 +1,7 @@
 #include "app/cli_paper.h"
 
-#include "app/interrupt.h"
-#include "app/paper_report.h"
+#include "io/interrupt.h"
+#include "study/paper_report.h"
 
 #include <fmt/format.h>
 
@@ -9,6 +9,9 @@
 #include <memory>
 
 namespace tribo::app {
+
+using namespace tribo::study;  // the studies each subcommand runs
+using namespace tribo::io;
 
 void add_paper_command(CLI::App& app, const Context& ctx, std::function<void()>& action) {
     auto o = std::make_shared<PaperOptions>();

@@ -1,5 +1,5 @@
 #pragma once
-#include "app/context.h"
+#include "study/context.h"
 
 #include <CLI/CLI.hpp>
 
@@ -8,5 +8,5 @@
 namespace tribo::app {
 // Adds `paper --out DIR`: the main job. For now it runs the verification suite and writes
 // DIR/report.md with its tables, the CSVs beside it, and the provenance files.
-void add_paper_command(CLI::App& app, const Context& ctx, std::function<void()>& action);
+void add_paper_command(CLI::App& app, const study::Context& ctx, std::function<void()>& action);
 }

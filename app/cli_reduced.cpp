@@ -3,8 +3,8 @@
 
 #include "cases/toml_lines.h"
 
-#include "app/output.h"
-#include "app/reduced_all.h"
+#include "io/output.h"
+#include "study/reduced_all.h"
 #include "cases/csv_formats.h"
 #include "model/input_error.h"
 
@@ -16,6 +16,9 @@
 #include <memory>
 
 namespace tribo::app {
+
+using namespace tribo::study;  // the studies each subcommand runs
+using namespace tribo::io;
 
 namespace {
 struct Options {

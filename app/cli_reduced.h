@@ -1,5 +1,5 @@
 #pragma once
-#include "app/context.h"
+#include "study/context.h"
 
 #include <CLI/CLI.hpp>
 
@@ -8,5 +8,5 @@
 namespace tribo::app {
 // `reduced CASE --dem DIR`: the population balance driven by a DEM run's statistics, beside the
 // DEM's own bulk charge and the experiment.
-void add_reduced_command(CLI::App& app, const Context& ctx, std::function<void()>& action);
+void add_reduced_command(CLI::App& app, const study::Context& ctx, std::function<void()>& action);
 }

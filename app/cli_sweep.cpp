@@ -1,9 +1,9 @@
 #include "app/cli_sweep.h"
 #include "cases/dem_case.h"
 
-#include "app/interrupt.h"
-#include "app/output.h"
-#include "app/sweep.h"
+#include "io/interrupt.h"
+#include "io/output.h"
+#include "study/sweep.h"
 #include "model/input_error.h"
 
 #include <fmt/format.h>
@@ -12,6 +12,9 @@
 #include <memory>
 
 namespace tribo::app {
+
+using namespace tribo::study;  // the studies each subcommand runs
+using namespace tribo::io;
 
 void add_sweep_command(CLI::App& app, const Context& ctx, std::function<void()>& action) {
     struct Options {

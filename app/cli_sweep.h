@@ -1,5 +1,5 @@
 #pragma once
-#include "app/context.h"
+#include "study/context.h"
 
 #include <CLI/CLI.hpp>
 
@@ -7,5 +7,5 @@
 
 namespace tribo::app {
 // `sweep`: the pitch sweep of Section 3.3 (Fig. 6), replicate seeds run in parallel.
-void add_sweep_command(CLI::App& app, const Context& ctx, std::function<void()>& action);
+void add_sweep_command(CLI::App& app, const study::Context& ctx, std::function<void()>& action);
 }

@@ -1,7 +1,7 @@
 #include "app/cli_verify.h"
 
-#include "app/collision_setup.h"
-#include "app/verify_tables.h"
+#include "study/collision_setup.h"
+#include "study/verify_tables.h"
 #include "model/input_error.h"
 #include "verify/golden.h"
 
@@ -14,6 +14,9 @@
 #include <memory>
 
 namespace tribo::app {
+
+using namespace tribo::study;  // the studies each subcommand runs
+using namespace tribo::io;
 
 namespace {
 

@@ -1,5 +1,5 @@
 #pragma once
-#include "app/context.h"
+#include "study/context.h"
 
 #include <CLI/CLI.hpp>
 
@@ -7,5 +7,5 @@
 
 namespace tribo::app {
 // Adds `verify normal|oblique|convergence|timestep|apparatus`; returns the action to run after parsing.
-void add_verify_commands(CLI::App& app, const Context& ctx, std::function<void()>& action);
+void add_verify_commands(CLI::App& app, const study::Context& ctx, std::function<void()>& action);
 }

@@ -2,19 +2,20 @@
 // printed once with the file or option, the key and the value, and a non-zero exit code:
 // 2 bad input, 1 a result that cannot be written (or another failure), 128 + signal when stopped
 // by SIGINT, SIGTERM or SIGHUP, 3 when a run finished but its physical checks failed.
-#include "app/bench_dem.h"
+#include "app/cli_bench.h"
+#include "app/cli_dem_results.h"
 #include "app/cli_calibrate.h"
 #include "app/cli_dem.h"
 #include "app/cli_feed.h"
-#include "app/dem_results.h"
+
 #include "app/cli_paper.h"
 #include "app/cli_reduced.h"
 #include "app/cli_sweep.h"
 #include "app/cli_verify.h"
-#include "app/context.h"
-#include "app/exit_status.h"
-#include "app/interrupt.h"
-#include "app/output.h"
+#include "study/context.h"
+#include "io/exit_status.h"
+#include "io/interrupt.h"
+#include "io/output.h"
 #include "model/input_error.h"
 
 #include <CLI/CLI.hpp>
@@ -24,7 +25,8 @@
 
 int main(int argc, char** argv) {
     using namespace tribo::app;
-    Context ctx;
+    using namespace tribo::io;
+    tribo::study::Context ctx;
     const char* env = std::getenv("TRIBO_CASES");
     ctx.cases_dir = env ? env : TRIBO_DEFAULT_CASES_DIR;
     for (int i = 0; i < argc; ++i) ctx.command_line += (i ? " " : "") + std::string(argv[i]);

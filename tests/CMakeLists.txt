@@ -42,12 +42,12 @@ add_subdirectory(plots)
 
 tribo_test_executable(test_engine
   SOURCES test_engine.cpp
-  LIBS tribo_app tribo_run tribo_records tribo_verify
+  LIBS tribo_study tribo_run tribo_records tribo_verify
   SUITES engine_physics charger_run case_validation parallel_runs contact_statistics)
 
 tribo_test_executable(test_calibration
   SOURCES test_calibration.cpp
-  LIBS tribo_app tribo_charging
+  LIBS tribo_study tribo_charging
   SUITES eq15_fit paper_tables)
 
 tribo_test_executable(test_charging
@@ -57,7 +57,7 @@ tribo_test_executable(test_charging
 
 tribo_test_executable(test_samples
   SOURCES test_samples.cpp
-  LIBS tribo_app tribo_charging
+  LIBS tribo_study tribo_charging
   SUITES sample_cases comparison)
 
 tribo_test_executable(test_reduced
@@ -67,7 +67,7 @@ tribo_test_executable(test_reduced
 
 tribo_test_executable(test_paper
   SOURCES test_paper.cpp
-  LIBS tribo_app tribo_plots GSL::gsl
+  LIBS tribo_study tribo_plots GSL::gsl
   SUITES paper_report paper_errors shipped_results)
 
 tribo_test_executable(test_reliability
@@ -78,7 +78,7 @@ add_dependencies(test_reliability tribo)
 
 tribo_test_executable(test_regression
   SOURCES test_regression.cpp
-  LIBS tribo_app
+  LIBS tribo_study
   SUITES dem_cases)
 target_compile_definitions(test_regression PRIVATE TRIBO_TEST_REGRESSION_DIR="${CMAKE_CURRENT_SOURCE_DIR}/regression")
 

@@ -2,7 +2,7 @@
 #define BOOST_TEST_MODULE calibration
 #include <boost/test/unit_test.hpp>
 
-#include "app/calibrate_tables.h"
+#include "study/calibrate_tables.h"
 #include "dem/charging/calibration.h"
 
 #include <cmath>
@@ -37,7 +37,7 @@ BOOST_AUTO_TEST_CASE(table2_table3_table4_are_reproduced) {
     // Published numbers: Table 2's same-material and aluminium rows within 2.5%, Table 3's
     // Gamma_PW within 3%, Table 4's Gamma_PP within 5% (the paper's three-digit rounding of
     // Tables 1-2 propagates to about 3%, more for differences of nearby densities).
-    const app::Calibration cal = app::calibrate_paper(std::string(TRIBO_TEST_CASES_DIR) + "/paper");
+    const study::Calibration cal = study::calibrate_paper(std::string(TRIBO_TEST_CASES_DIR) + "/paper");
     BOOST_TEST(cal.checks.size() == 14u + 7u + 2u);
     for (const auto& c : cal.checks) BOOST_TEST(c.passes(), c.what << ": " << c.rel_diff << " > " << c.tolerance);
 }

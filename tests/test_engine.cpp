@@ -313,7 +313,7 @@ BOOST_AUTO_TEST_CASE(unknown_key_and_unknown_material) {
 
 BOOST_AUTO_TEST_SUITE_END()
 
-#include "app/sweep.h"
+#include "study/sweep.h"
 
 BOOST_AUTO_TEST_SUITE(parallel_runs)
 
@@ -321,15 +321,15 @@ BOOST_AUTO_TEST_CASE(thread_count_does_not_change_the_sweep) {
     // Runs are independent and each is deterministic: one worker or two give identical figures.
     model::DemCase base = cases::load_dem_case(cases_dir + "/sweep/ptfe-3.18.toml");
     base.species[0].count = 12;
-    app::SweepSettings s;
+    study::SweepSettings s;
     s.pitches_deg = {180, 360};
     s.replicates = 2;
     s.quiet = true;
     s.jobs = 1;
-    const auto one = app::run_sweep(base, s, nullptr);
+    const auto one = study::run_sweep(base, s, nullptr);
     s.jobs = 2;
-    const auto two = app::run_sweep(base, s, nullptr);
-    BOOST_TEST(app::sweep_csv(one).find("nan") == std::string::npos);
+    const auto two = study::run_sweep(base, s, nullptr);
+    BOOST_TEST(study::sweep_csv(one).find("nan") == std::string::npos);
     // Exact equality of every printed number (the wall times aside).
     auto strip_wall = [](std::string csv) {
         std::string out;
@@ -344,8 +344,8 @@ BOOST_AUTO_TEST_CASE(thread_count_does_not_change_the_sweep) {
         }
         return out;
     };
-    BOOST_TEST(strip_wall(app::sweep_csv(one)) == strip_wall(app::sweep_csv(two)));
-    BOOST_TEST(app::welch_csv(one) == app::welch_csv(two));
+    BOOST_TEST(strip_wall(study::sweep_csv(one)) == strip_wall(study::sweep_csv(two)));
+    BOOST_TEST(study::welch_csv(one) == study::welch_csv(two));
 }
 
 BOOST_AUTO_TEST_SUITE_END()

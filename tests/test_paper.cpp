@@ -4,8 +4,8 @@
 #define BOOST_TEST_MODULE paper
 #include <boost/test/unit_test.hpp>
 
-#include "app/dem_job.h"
-#include "app/paper_report.h"
+#include "study/dem_job.h"
+#include "study/paper_report.h"
 #include "cases/csv_table.h"
 #include "cases/dem_case.h"
 #include "model/input_error.h"
@@ -24,8 +24,8 @@ using namespace tribo;
 namespace fs = std::filesystem;
 
 namespace {
-app::Context context() {
-    app::Context c;
+study::Context context() {
+    study::Context c;
     c.cases_dir = TRIBO_TEST_CASES_DIR;
     c.command_line = "test_paper";
     return c;
@@ -41,8 +41,8 @@ std::string read(const fs::path& p) {
     s << in.rdbuf();
     return s.str();
 }
-app::PaperOptions quick(const fs::path& out) {
-    app::PaperOptions o;
+study::PaperOptions quick(const fs::path& out) {
+    study::PaperOptions o;
     o.out = out.string();
     o.quiet = true;
     o.replicates = 4;       // fewer than the default: the checks here are structural
@@ -55,8 +55,8 @@ BOOST_AUTO_TEST_SUITE(paper_report)
 
 BOOST_AUTO_TEST_CASE(report_sections_figures_and_determinism) {
     const fs::path a = scratch("a"), b = scratch("b");
-    const app::PaperSummary s = app::run_paper(quick(a), context(), nullptr);
-    app::run_paper(quick(b), context(), nullptr);
+    const study::PaperSummary s = study::run_paper(quick(a), context(), nullptr);
+    study::run_paper(quick(b), context(), nullptr);
     const std::string report = read(a / "report.md");
     for (const char* heading : {"## Agreement counts", "## 1. Verification", "## 2. Calibration", "## 3. The DEM charger",
                                 "### 3.1 Pitch sweep", "### 3.2 Bulk charge", "## 4. The reduced models", "### 4.3 Linear-combination",
@@ -100,7 +100,7 @@ BOOST_AUTO_TEST_CASE(unwritable_output_is_a_clear_error_and_writes_nothing) {
     // /proc refuses new entries even to root (permission bits do not stop root).
     const fs::path out = "/proc/tribo-no-such-dir/results";
     try {
-        app::run_paper(quick(out), context(), nullptr);
+        study::run_paper(quick(out), context(), nullptr);
         BOOST_FAIL("an unwritable output folder must throw");
     } catch (const std::exception& e) {
         BOOST_TEST(std::string(e.what()).find("/proc/tribo-no-such-dir") != std::string::npos, e.what());
@@ -114,10 +114,10 @@ BOOST_AUTO_TEST_CASE(missing_statistics_file_is_a_clear_error_and_writes_nothing
     const fs::path results = scratch("results"), out = scratch("out");
     fs::copy(fs::path(TRIBO_TEST_CASES_DIR) / "dem-results", results, fs::copy_options::recursive);
     fs::remove(results / "samples" / "ssss-ptfe-1.59-baffle" / "dA_distribution.csv");
-    app::PaperOptions o = quick(out);
+    study::PaperOptions o = quick(out);
     o.dem_results = results.string();
     try {
-        app::run_paper(o, context(), nullptr);
+        study::run_paper(o, context(), nullptr);
         BOOST_FAIL("a missing statistics file must throw");
     } catch (const InputError& e) {
         BOOST_TEST(std::string(e.what()).find("ssss-ptfe-1.59-baffle/dA_distribution.csv") != std::string::npos, e.what());
@@ -141,9 +141,9 @@ BOOST_AUTO_TEST_CASE(a_fresh_dem_run_agrees_with_the_shipped_one) {
     model::DemCase c = cases::load_dem_case(std::string(TRIBO_TEST_CASES_DIR) + "/samples/ssss-ptfe-1.59.toml");
     c.seed = 977;
     c.species[0].count = 120;
-    app::DemJobOptions jo;
+    study::DemJobOptions jo;
     jo.quiet = true;
-    const app::DemJobResult fresh = app::run_dem_job(c, jo);
+    const study::DemJobResult fresh = study::run_dem_job(c, jo);
     const cases::CsvTable shipped = cases::CsvTable::load(std::string(TRIBO_TEST_CASES_DIR) +
                                                           "/dem-results/samples/ssss-ptfe-1.59-baffle/particles.csv");
     auto column = [&](const std::string& name) {

@@ -10,8 +10,8 @@
 #define BOOST_TEST_MODULE regression
 #include <boost/test/unit_test.hpp>
 
-#include "app/byte_digest.h"
-#include "app/dem_job.h"
+#include "numerics/byte_digest.h"
+#include "study/dem_job.h"
 #include "cases/dem_case.h"
 
 #include <fmt/format.h>
@@ -52,7 +52,7 @@ std::string read(const fs::path& p) {
 // Digest of the records of one run folder, in a fixed order. Left out: what differs between two
 // identical runs (wall time; run.toml's command line and case.toml's source path).
 std::string records_digest(const fs::path& dir) {
-    app::ByteDigest d;
+    numerics::ByteDigest d;
     for (const char* name : {"events.csv", "particles.csv", "holdup.csv", "contact_stats.csv", "dA_distribution.csv",
                              "charge.txt", "summary.csv"}) {
         if (!fs::exists(dir / name)) continue;
@@ -76,10 +76,10 @@ std::map<std::string, std::string> run_all() {
     for (const fs::path& file : shipped_cases()) {
         model::DemCase c = cases::load_dem_case(file.string());
         c.run.max_time_s = simulated_s;
-        app::DemJobOptions o;
+        study::DemJobOptions o;
         o.out = (scratch / (file.parent_path().filename().string() + "-" + file.stem().string())).string();
         o.quiet = true;
-        app::run_dem_job(c, o);
+        study::run_dem_job(c, o);
         digests[file.parent_path().filename().string() + "/" + file.filename().string()] = records_digest(o.out);
     }
     fs::remove_all(scratch);

@@ -3,7 +3,7 @@
 #define BOOST_TEST_MODULE samples
 #include <boost/test/unit_test.hpp>
 
-#include "app/dem_all.h"
+#include "study/dem_all.h"
 #include "cases/dem_case.h"
 #include "model/input_error.h"
 #include "dem/charging/charging_setup.h"
@@ -49,7 +49,7 @@ BOOST_AUTO_TEST_CASE(criteria_are_counted_as_defined) {
     // Range [-3, -1] nC. Experiment -2 +- 0.1 (inside), -0.5 +- 0.6 (CI intersects only),
     // +1 +- 0.5 (neither), and one without a number (not counted).
     auto sample = [](double exp, double ci, bool has) {
-        app::SampleResult s;
+        study::SampleResult s;
         s.id = "x";
         s.condition = "baffle";
         s.has_experiment = has;
@@ -58,7 +58,7 @@ BOOST_AUTO_TEST_CASE(criteria_are_counted_as_defined) {
         s.r.charges = {{"min", -1e-9, {}, {}}, {"avg", -2e-9, {}, {}}, {"max", -3e-9, {}, {}}};
         return s;
     };
-    const app::Table t = app::comparison_table(
+    const io::Table t = study::comparison_table(
         {sample(-2e-9, 0.1e-9, true), sample(-0.5e-9, 0.6e-9, true), sample(1e-9, 0.5e-9, true), sample(0, 0, false)});
     BOOST_TEST(t.notes[0].find("published number: 3.") != std::string::npos);
     BOOST_TEST(t.notes[0].find("criterion): 1 of 3") != std::string::npos);

@@ -1,0 +1,71 @@
+#include "app/cli_bench.h"
+
+#include "bench/bench_dem.h"
+#include "bench/bench_kernels.h"
+#include "bench/bench_reduced.h"
+
+#include <memory>
+
+namespace tribo::app {
+
+using namespace tribo::study;  // the studies each subcommand runs
+using namespace tribo::io;
+
+namespace {
+
+void add_kernels_command(CLI::App* bench, const Context& ctx, std::function<void()>& action) {
+    auto o = std::make_shared<bench::BenchKernelsOptions>();
+    CLI::App* cmd = bench->add_subcommand(
+        "kernels", "the contact kernels alone on every SIMD path, data in L1 cache: ns per contact");
+    cmd->add_option("--rounds", o->rounds, "alternating rounds over the paths; the fastest of each is reported")
+        ->check(CLI::Range(1, 100))
+        ->capture_default_str();
+    cmd->add_option("--repeats", o->repeats, "evaluations of the block per round and path")
+        ->check(CLI::Range(1L, 100000000L))
+        ->capture_default_str();
+    cmd->callback([o, &ctx, &action] {
+        action = [o, &ctx] { bench::run_bench_kernels(ctx, *o); };
+    });
+}
+
+void add_reduced_command(CLI::App* bench, const Context& ctx, std::function<void()>& action) {
+    auto o = std::make_shared<bench::BenchReducedOptions>();
+    CLI::App* cmd = bench->add_subcommand("reduced", "population balance for all samples x 3 sets: wall time and ratio to the DEM");
+    cmd->add_option("--dem", o->dem_dir, "DEM results of tribo dem --all (default: CASES/dem-results/samples)");
+    cmd->add_option("--repeats", o->repeats, "timed repetitions (the median is reported)")->capture_default_str()->check(CLI::Range(1, 10000));
+    cmd->callback([o, &ctx, &action] {
+        action = [o, &ctx] { bench::run_bench_reduced(ctx, *o); };
+    });
+}
+
+}  // namespace
+
+void add_bench_commands(CLI::App& app, const Context& ctx, std::function<void()>& action) {
+    auto o = std::make_shared<bench::BenchDemOptions>();
+    CLI::App* bench = app.add_subcommand("bench", "benchmarks that print figures (never timing asserts)");
+    bench->require_subcommand(1);
+    add_reduced_command(bench, ctx, action);
+    add_kernels_command(bench, ctx, action);
+    CLI::App* dem = bench->add_subcommand("dem", "DEM workloads: particle-steps/s and contacts/s, beside LIGGGHTS if installed");
+    dem->add_option("--workload", o->workload, "charger, bed or all")->capture_default_str();
+    dem->add_flag("--no-liggghts", o->no_liggghts, "do not run LIGGGHTS even if it is installed");
+    dem->add_option("--decks", o->decks, "folder with the LIGGGHTS decks (default: CASES/../bench/liggghts)");
+    dem->add_flag("--quiet", o->quiet, "no progress on stderr");
+    dem->add_option("--bed-cache", o->bed_cache,
+                    "file for the settled bed: read if present, else written after settling (quick iterations)");
+    dem->add_option("--steps", o->steps, "time this many steps instead of the fixed count (quick iterations; no LIGGGHTS)")
+        ->check(CLI::PositiveNumber);
+    dem->add_option("--repeat", o->repeat,
+                    "runs of each code per workload, alternating tribo and LIGGGHTS; the fastest of each is reported "
+                    "(the machine is shared: the best run is the one least disturbed)")
+        ->check(CLI::Range(1, 20))
+        ->capture_default_str();
+    dem->add_option("--lanes", o->lanes, "SIMD path of the contact kernels: 0 the default (4 lanes, in AVX-512VL's 32 registers where present, else AVX2's), 2 SSE2, 4 AVX2, 8 AVX-512 (same results)")
+        ->check(CLI::IsMember({0, 2, 4, 8}))
+        ->capture_default_str();
+    dem->callback([o, &ctx, &action] {
+        action = [o, &ctx] { bench::run_bench_dem(ctx, *o); };
+    });
+}
+
+}  // namespace tribo::app

@@ -1,0 +1,88 @@
+#pragma once
+// Output that is never half-written: files go to a temporary name and are renamed into place;
+// result folders are staged beside their final name and renamed when complete.
+
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace tribo::io {
+
+// A result could not be written (disk full, file-size limit, permissions): exit code 1, naming the path.
+class OutputError : public std::runtime_error {
+public:
+    OutputError(const std::string& path, const std::string& problem) : std::runtime_error(path + ": " + problem) {}
+};
+
+// Writes `content` to `path` atomically (temporary file in the same folder, then rename).
+// Throws OutputError naming the path (and the system's reason) if it cannot be written.
+void write_file_atomically(const std::filesystem::path& path, const std::string& content);
+
+// How a result folder may treat what is already at its final name.
+enum class Replace { refuse_complete, overwrite };
+
+// A result folder: files are written into a staging folder (`FINAL.partial-PID`); commit() moves it
+// to `final`, commit_interrupted() to `FINAL.interrupted`, so that a partial result is never
+// taken for a complete one and never replaces one.
+// Every folder tribo writes holds a marker file (`.tribo-result`, with a run id and a state). tribo
+// replaces only folders that hold it, and a complete result only with Replace::overwrite
+// (`--overwrite`): a folder of the user's that merely holds a file named run.toml is never touched.
+// If no commit is made (an error), the staging folder is removed; staging folders left by a
+// process that was killed outright are removed by the next run writing to the same name.
+class StagedDirectory {
+public:
+    explicit StagedDirectory(std::filesystem::path final_path, Replace replace = Replace::refuse_complete);
+    ~StagedDirectory();
+    StagedDirectory(const StagedDirectory&) = delete;
+    StagedDirectory& operator=(const StagedDirectory&) = delete;
+    std::filesystem::path file(const std::string& name) const { return staging_ / name; }
+    void write(const std::string& name, const std::string& content) const;
+    void commit();
+    // Keeps what was computed under FINAL.interrupted (replacing an earlier interrupted result);
+    // returns that path.
+    std::filesystem::path commit_interrupted();
+    const std::filesystem::path& final_path() const { return final_; }
+    const std::string& run_id() const { return run_id_; }
+
+private:
+    void move_into_place(const std::filesystem::path& target, const std::string& state);
+    std::filesystem::path final_, staging_;
+    std::string run_id_;
+    bool committed_ = false;
+};
+
+// The marker's file name, and whether `folder` holds a marker tribo wrote.
+inline constexpr const char* result_marker = ".tribo-result";
+bool holds_result_marker(const std::filesystem::path& folder);
+
+// A CSV table: header of column names with units, rows of numbers or text.
+struct CsvTable {
+    std::vector<std::string> columns;
+    std::vector<std::vector<std::string>> rows;
+    std::string comment;  // written as leading '# ' lines
+    std::string str() const;
+};
+
+// A fixed-width text table for the terminal and for Markdown reports.
+struct TextTable {
+    std::vector<std::string> header;
+    std::vector<std::vector<std::string>> rows;
+    std::string str() const;       // aligned columns
+    std::string markdown() const;  // | a | b |
+};
+
+// A titled table as text, Markdown and CSV, with findings printed under it.
+struct Table {
+    std::string title;
+    TextTable text;
+    CsvTable csv;
+    std::vector<std::string> notes;
+};
+std::string print(const Table& t);     // title, aligned table, notes
+std::string markdown(const Table& t);  // ### title, Markdown table, notes
+
+std::string sci(double v, int digits = 4);  // 1.2345e-05
+std::string fixed(double v, int digits = 3);
+
+}  // namespace tribo::io

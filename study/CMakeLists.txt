@@ -1,0 +1,26 @@
+# tribo_study: the studies of the paper built from the physics libraries: DEM jobs and their
+# result folders, the pitch sweep, the reduced models beside the DEM, the feed study, the
+# calibration and verification tables, the agreement criteria and the report with its figures.
+# The program (app/) parses options and calls these; tests assert on their numbers.
+find_package(Threads REQUIRED)
+add_library(tribo_study STATIC
+  context.cpp
+  collision_setup.cpp
+  verify_tables.cpp
+  dem_job.cpp
+  parallel.cpp
+  dem_all.cpp
+  sweep.cpp
+  calibrate_tables.cpp
+  reduced_all.cpp
+  feed_study.cpp
+  dem_results.cpp
+  paper_figures.cpp
+  report_figure.cpp
+  paper_verification.cpp
+  paper_report.cpp
+)
+target_include_directories(tribo_study PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(tribo_study PUBLIC Threads::Threads tribo_io tribo_plots tribo_reduced tribo_charging tribo_records
+  tribo_run tribo_verify tribo_cases fmt::fmt)
+target_compile_definitions(tribo_study PUBLIC TRIBO_VERSION="${PROJECT_VERSION}")

@@ -1,0 +1,33 @@
+#pragma once
+// `tribo dem --all`: every sample of Table 7 (cases/samples/*.toml) through the DEM in parallel,
+// the bulk charge at the exit for the min/avg/max parameter sets beside the experiments of
+// Tables 8-9, with both agreement criteria; and the no-baffle check of Table 8 (neutralised PTFE
+// through the same tube without the baffle).
+#include "study/dem_job.h"
+#include "io/output.h"
+
+#include <string>
+#include <vector>
+
+namespace tribo::study {
+
+struct SampleResult {
+    std::string id;
+    model::DemCase c;
+    DemJobResult r;
+    bool has_experiment = false;
+    double experiment_C = 0.0, ci95_C = 0.0;
+    std::string condition;  // baffle, no-baffle
+};
+
+struct AllOptions {
+    std::string out;
+    int jobs = 0;
+    bool quiet = false;
+    std::string command_line;
+};
+
+std::vector<SampleResult> run_all_samples(const std::string& cases_dir, const AllOptions& o, const std::atomic<bool>* stop);
+io::Table comparison_table(const std::vector<SampleResult>& results);
+
+}  // namespace tribo::study

@@ -1,0 +1,323 @@
+#include "study/dem_job.h"
+#include "cases/dem_case.h"
+
+#include "cases/toml_lines.h"
+
+#include "numerics/byte_digest.h"
+#include "study/context.h"
+#include "io/output.h"
+#include "io/progress.h"
+#include "dem/charging/charging_setup.h"
+#include "dem/geometry/stl_writer.h"
+#include "dem/records/contact_stats.h"
+#include "dem/records/event_log.h"
+#include "dem/records/vtk_writer.h"
+#include "dem/run/charger_setup.h"
+#include "verify/time_step.h"
+#include "dem/engine/state_io.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <string_view>
+
+namespace tribo::study {
+
+using namespace tribo::io;  // result folders, interruption, progress
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Restart file: a magic line, then the FNV-1a digest and size of the payload, then the payload:
+// program version, case file, seed, feed rate, time step, resolved case, materials file bytes,
+// the run's state (dem/run), the charges (dem/charging) and the contact events so far.
+constexpr std::string_view restart_magic = "tribo restart file, version 1\n";
+
+std::string read_bytes(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+struct Restart {
+    std::string version, case_path, resolved_case, materials, run_state, charges;
+    std::uint64_t seed = 0;
+    double feed_rate = 0.0, dt_s = 0.0;
+    std::vector<engine::ContactEventRecord> events;
+};
+
+std::string restart_bytes(const Restart& s) {
+    engine::StateWriter w;
+    w.str(s.version), w.str(s.case_path), w.pod(s.seed), w.pod(s.feed_rate), w.pod(s.dt_s), w.str(s.resolved_case);
+    w.str(s.materials), w.str(s.run_state), w.str(s.charges), w.vec(s.events);
+    numerics::ByteDigest d;
+    d.add(w.bytes().data(), w.bytes().size());
+    engine::StateWriter head;
+    head.pod(d.h), head.pod(static_cast<std::uint64_t>(w.bytes().size()));
+    return std::string(restart_magic) + head.bytes() + w.bytes();
+}
+
+Restart read_restart(const std::string& out) {
+    const std::string path = restart_path(out);
+    std::error_code ec;
+    if (!fs::is_regular_file(path, ec)) throw InputError(path, "--resume", out, "no restart file beside this result folder");
+    const std::string bytes = read_bytes(path);
+    const auto bad = [&](const std::string& why) { return InputError(path, "(restart file)", out, why); };
+    if (bytes.compare(0, restart_magic.size(), restart_magic) != 0) throw bad("is not a tribo restart file of this version");
+    const std::string rest = bytes.substr(restart_magic.size());
+    Restart s;
+    try {
+        engine::StateReader head(rest);
+        std::uint64_t digest = 0, size = 0;
+        head.pod(digest), head.pod(size);
+        const std::size_t at = 2 * sizeof(std::uint64_t);
+        if (rest.size() - at != size) throw bad("is truncated or has trailing bytes");
+        const std::string payload = rest.substr(at);
+        numerics::ByteDigest d;
+        d.add(payload.data(), payload.size());
+        if (d.h != digest) throw bad("fails its checksum (corrupted)");
+        engine::StateReader r(payload);
+        r.str(s.version), r.str(s.case_path), r.pod(s.seed), r.pod(s.feed_rate), r.pod(s.dt_s), r.str(s.resolved_case);
+        r.str(s.materials), r.str(s.run_state), r.str(s.charges), r.vec(s.events);
+        if (!r.done()) throw bad("has trailing bytes");
+    } catch (const std::runtime_error& e) {
+        if (dynamic_cast<const InputError*>(&e)) throw;
+        throw bad(e.what());
+    }
+    if (s.version != program_version())
+        throw bad("was written by tribo " + s.version + ", this is " + program_version() + ": rerun from the start");
+    return s;
+}
+
+}  // namespace
+
+std::string restart_path(const std::string& out) {
+    fs::path p = out;
+    if (p.filename().empty()) p = p.parent_path();
+    return p.string() + ".checkpoint";
+}
+
+model::DemCase case_of_restart(const std::string& out, double& dt_s) {
+    const Restart s = read_restart(out);
+    model::DemCase c = cases::load_dem_case(s.case_path);
+    c.seed = s.seed;
+    c.feed.rate_per_s = s.feed_rate;
+    dt_s = s.dt_s;
+    return c;
+}
+
+DemJobResult run_dem_job(const model::DemCase& c, const DemJobOptions& o) {
+    const cases::MaterialLibrary lib = cases::MaterialLibrary::load(c.materials_path);
+    const run::ChargerModel model = run::build_charger(c, lib);
+    engine::EngineSettings settings;
+    DemJobResult result;
+    const double dt_case = o.dt_s >= 0.0 ? o.dt_s : c.run.dt_s;
+    const verify::TimeStepChoice t =
+        verify::default_time_step(model, c.run.impact_speed_bound_m_s, settings.contact, settings.dashpot_velocity);
+    if (dt_case > 0.0) {
+        // Above twice the rule the contacts are resolved by too few steps for the area bookkeeping
+        // (verify's 1% rule) or for stability (Rayleigh): refused unless the user insists.
+        if (dt_case > 2.0 * t.dt_s && !o.force_dt)
+            throw InputError(o.dt_s >= 0.0 ? "command line" : c.path, o.dt_s >= 0.0 ? "--dt-s" : "run.dt_s",
+                             fmt::format("{}", dt_case),
+                             fmt::format("is {:.3g} times the default rule's {:.4e} s (0.2 Rayleigh times and the 1% "
+                                         "contact-area rule); at most twice it, or pass --force-dt",
+                                         dt_case / t.dt_s, t.dt_s));
+        settings.dt_s = dt_case;
+        result.dt_rule = "given";
+    } else {
+        settings.dt_s = t.dt_s;
+        result.dt_rule = fmt::format("default: min(0.2 Rayleigh = {:.4e} s, contact-area rule = {:.4e} s), set by {}",
+                                     t.rayleigh_limit_s, t.contact_limit_s, t.binding);
+    }
+    if (!o.quiet)
+        std::cerr << fmt::format("{}{}: dt = {:.4e} s ({}), {} particles, seed {}\n", o.progress_label, c.name,
+                                 settings.dt_s, result.dt_rule, c.total_particles(), c.seed);
+
+    std::unique_ptr<StagedDirectory> dir;
+    std::unique_ptr<records::EventLog> events;
+    std::vector<std::string> names;
+    for (const auto& s : model.species) names.push_back(s.name);
+    if (!o.out.empty()) {
+        dir = std::make_unique<StagedDirectory>(o.out, o.replace);
+        events = std::make_unique<records::EventLog>(dir->file("events.csv").string(), names, &model.walls);
+    }
+    run::RunOptions ro;
+    ro.seed = c.seed;
+    ro.stop = o.stop;
+    Restart saved;
+    if (o.resume) {
+        saved = read_restart(o.out);
+        if (saved.resolved_case != cases::resolved_toml(c) || saved.materials != read_bytes(c.materials_path) ||
+            saved.dt_s != settings.dt_s)
+            throw InputError(restart_path(o.out), "(restart file)", saved.case_path,
+                             "the case, its materials file or the time step changed since the checkpoint: rerun from the start");
+        ro.resume = &saved.run_state;
+    }
+    if (!o.quiet) {
+        const std::string label = o.progress_label;
+        ro.progress = [label](const run::RunProgress& p) {
+            std::cerr << label
+                      << progress_line(double(p.exited) / std::max(1, p.total), p.wall_seconds,
+                                       fmt::format("{}/{} out, t = {:.3f} s", p.exited, p.total, p.sim_time_s))
+                      << std::flush;
+        };
+    }
+    const long vtk_every = o.vtk_every >= 0 ? o.vtk_every : c.run.vtk_every_steps;
+    if (dir && vtk_every > 0) {
+        fs::create_directories(dir->file("vtk"));
+        ro.snapshot_every = vtk_every;
+        const fs::path vtk = dir->file("vtk");
+        ro.snapshot = [vtk](const engine::Engine& e) {
+            records::write_vtk_particles((vtk / fmt::format("particles_{:09d}.vtk", e.steps())).string(), e);
+        };
+        if (model.walls.baffle) geometry::write_baffle_stl(dir->file("baffle.stl"), *model.walls.baffle);
+        geometry::write_tube_stl(dir->file("tube.stl"), *model.walls.tube);
+    }
+    std::unique_ptr<charging::ChargeTracker> tracker;
+    if (c.charging.enabled) {
+        charging::NearFieldSettings nf;
+        nf.enabled = c.charging.near_field;
+        nf.cutoff_m = c.charging.near_field_cutoff_m;
+        nf.baffle_images = c.charging.baffle_images;
+        nf.tube_images = c.charging.tube_images;
+        tracker = std::make_unique<charging::ChargeTracker>(charging::load_channels(c), true, nf);
+        if (c.charging.electrostatic_forces) tracker->enable_forces(c.charging.force_update_steps);
+    }
+    records::ObserverList observers;
+    records::EventCollector collected;
+    if (events) observers.add(events.get());
+    if (dir) observers.add(&collected);
+    if (tracker) observers.add(tracker.get());
+    if (o.resume) {
+        // The records of the steps before the checkpoint, as the first run had them.
+        for (const engine::ContactEventRecord& e : saved.events) {
+            if (events) events->on_contact_end(e);
+            if (dir) collected.events.push_back(e);
+        }
+        if (tracker) {
+            engine::StateReader r(saved.charges);
+            tracker->load_state(r);
+        }
+    }
+    if (o.checkpoint_every_s > 0.0) {
+        if (!dir) throw InputError("command line", "--checkpoint-every-s", fmt::format("{}", o.checkpoint_every_s), "needs --out");
+        if (vtk_every > 0)
+            throw InputError("command line", "--checkpoint-every-s", fmt::format("{}", o.checkpoint_every_s),
+                             "VTK snapshots are not kept across a restart: give --vtk-every 0");
+        ro.checkpoint_every_s = o.checkpoint_every_s;
+        const std::string file = restart_path(o.out);
+        // What does not change during the run, gathered once.
+        Restart fixed;
+        fixed.version = program_version();
+        fixed.case_path = c.path;
+        fixed.seed = c.seed;
+        fixed.feed_rate = c.feed.rate_per_s;
+        fixed.dt_s = settings.dt_s;
+        fixed.resolved_case = cases::resolved_toml(c);
+        fixed.materials = read_bytes(c.materials_path);
+        ro.checkpoint = [&, file, fixed](const std::string& run_state) {
+            Restart s = fixed;
+            s.run_state = run_state;
+            if (tracker) {
+                engine::StateWriter w;
+                tracker->save_state(w);
+                s.charges = w.bytes();
+            }
+            s.events = collected.events;
+            write_file_atomically(file, restart_bytes(s));
+        };
+    }
+    result.run = run::run_charger(c, model, settings, &observers, ro);
+    if (tracker) {
+        for (int ch = 0; ch < tracker->channels(); ++ch) {
+            ChargeResult cr;
+            cr.channel = tracker->channel(ch).name;
+            std::vector<double> sum(c.species.size(), 0.0);
+            std::vector<int> count(c.species.size(), 0);
+            for (const engine::ParticleStats& p : result.run.particles) {
+                // Only particles that left through the bottom have an exit charge (escaped ones: NaN).
+                const double q = p.t_exit >= 0.0 ? tracker->exit_charge(ch, p.id) : std::nan("");
+                cr.exit_C.push_back(q);
+                if (std::isnan(q)) continue;
+                cr.bulk_exit_C += q;
+                sum[p.species] += q;
+                ++count[p.species];
+            }
+            for (std::size_t s2 = 0; s2 < sum.size(); ++s2)
+                cr.species_mean_exit_C.push_back(count[s2] ? sum[s2] / count[s2] : std::nan(""));
+            result.charges.push_back(cr);
+        }
+        result.max_force_to_weight = tracker->max_force_to_weight();
+        result.near_field = c.charging.near_field || c.charging.electrostatic_forces;
+        result.forces_applied = c.charging.electrostatic_forces;
+    }
+    if (!o.quiet) std::cerr << "\n";
+    result.summary = records::summarize(result.run);
+    if (dir) {
+        events->flush();
+        std::vector<std::string> extra_names;
+        std::vector<std::vector<double>> extra;
+        for (const ChargeResult& cr : result.charges) {
+            extra_names.push_back("q_exit_" + cr.channel + "_C");
+            extra.push_back(cr.exit_C);
+        }
+        dir->write("particles.csv", records::particles_csv(result.run, names, extra_names, extra));
+        if (!result.charges.empty()) dir->write("charge.txt", charge_text(c, result));
+        dir->write("holdup.csv", records::holdup_csv(result.run));
+        dir->write("contact_stats.csv", records::contact_stats_csv(result.run, collected.events, names));
+        dir->write("dA_distribution.csv", records::dA_distribution_csv(result.run, collected.events, names));
+        dir->write("summary.csv", records::summary_csv(result.summary, result.run));
+        dir->write("summary.txt", records::summary_text(result.summary, result.run));
+        dir->write("case.toml", cases::resolved_toml(c));
+        dir->write("materials.toml", read_bytes(c.materials_path));
+        dir->write("run.toml", cases::TomlLines()
+                                   .comment("provenance")
+                                   .add("program", "tribo")
+                                   .add("version", program_version())
+                                   .add("command_line", o.command_line)
+                                   .add("seed", c.seed)
+                                   .add("dt_s", settings.dt_s, 9)
+                                   .add("dt_rule", result.dt_rule)
+                                   .add("interrupted", result.run.interrupted)
+                                   .str());
+        if (result.run.interrupted) {
+            result.folder = dir->commit_interrupted().string();
+        } else {
+            dir->commit();
+            result.folder = dir->final_path().string();
+            std::error_code ec;
+            fs::remove(restart_path(o.out), ec);  // the run is complete: nothing to resume
+        }
+    }
+    return result;
+}
+
+std::string charge_text(const model::DemCase& c, const DemJobResult& r) {
+    if (r.charges.empty()) return "";
+    std::string s = "bulk charge at the exit (particles that left), per parameter set:\n";
+    for (const ChargeResult& cr : r.charges) {
+        s += fmt::format("  {:3}  {:.4e} C", cr.channel, cr.bulk_exit_C);
+        for (std::size_t k = 0; k < c.species.size(); ++k)
+            s += std::isfinite(cr.species_mean_exit_C[k])
+                     ? fmt::format("   {} mean {:.4e} C", c.species[k].name, cr.species_mean_exit_C[k])
+                     : fmt::format("   {} mean - (none left)", c.species[k].name);
+        s += "\n";
+    }
+    s += r.near_field ? fmt::format("near field (Eq. 22, modified direct truncation with baffle screening and images) "
+                                    "included; largest |q E_near| / weight at a contact: {:.3e} (electrostatic forces "
+                                    "{})\n",
+                                    r.max_force_to_weight,
+                                    r.forces_applied ? "act on the motion" : "are not applied to the motion")
+                      : "near field off: E_contact is the self field of Eq. 21\n";
+    return s;
+}
+
+}  // namespace tribo::study

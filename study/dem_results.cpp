@@ -1,0 +1,132 @@
+#include "study/dem_results.h"
+#include "cases/dem_case.h"
+
+#include "cases/toml_lines.h"
+
+#include "study/dem_all.h"
+#include "study/dem_job.h"
+#include "io/interrupt.h"
+#include "io/output.h"
+#include "study/parallel.h"
+#include "study/sweep.h"
+#include "model/input_error.h"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+
+namespace tribo::study {
+
+using namespace tribo::io;  // result folders, interruption, progress
+
+namespace fs = std::filesystem;
+
+namespace {
+const std::vector<std::string> kKept = {"particles.csv", "contact_stats.csv", "dA_distribution.csv", "summary.csv",
+                                        "charge.txt",    "case.toml",         "run.toml"};
+
+void keep_compact(const fs::path& from, const fs::path& to) {
+    fs::create_directories(to);
+    for (const auto& f : kKept) {
+        if (!fs::exists(from / f)) {
+            if (f == "charge.txt") continue;  // only runs with a [charging] section write it
+            throw InputError((from / f).string(), "dem results", f, "the DEM run did not write it");
+        }
+        fs::copy_file(from / f, to / f, fs::copy_options::overwrite_existing);
+    }
+}
+}  // namespace
+
+std::vector<std::string> feed_run_dirs(const std::string& results_dir) {
+    std::vector<std::pair<double, std::string>> runs;
+    const fs::path feed = fs::path(results_dir) / "feed";
+    if (!fs::is_directory(feed)) throw InputError(feed.string(), "feed", "", "no feed-rate runs (tribo paper --fresh makes them)");
+    for (const auto& d : fs::directory_iterator(feed)) {
+        const std::string name = d.path().filename().string();
+        const auto at = name.rfind("-feed-");
+        if (!d.is_directory() || at == std::string::npos) continue;
+        char* end = nullptr;
+        const std::string number = name.substr(at + 6);
+        const double feed = std::strtod(number.c_str(), &end);
+        if (number.empty() || *end != '\0' || !(feed > 0.0))
+            throw InputError(d.path().string(), "feed folder", name, "expected ...-feed-<particles per second>");
+        runs.push_back({feed, d.path().string()});
+    }
+    std::sort(runs.begin(), runs.end());
+    std::vector<std::string> dirs;
+    for (const auto& r : runs) dirs.push_back(r.second);
+    return dirs;
+}
+
+void produce_dem_results(const Context& ctx, const DemResultsOptions& o, const std::atomic<bool>* stop) {
+    StagedDirectory dir(o.out, replace_policy(ctx));
+    const fs::path root = dir.file("");
+    const fs::path raw = root / "raw";  // full result folders, removed before the commit
+    fs::create_directories(raw);
+
+    if (!o.quiet) std::cerr << "dem-results: every sample (tribo dem --all)\n";
+    AllOptions ao;
+    ao.out = (raw / "samples").string();
+    ao.jobs = o.jobs;
+    ao.quiet = o.quiet;
+    ao.command_line = ctx.command_line;
+    fs::create_directories(ao.out);
+    const auto samples = run_all_samples(ctx.cases_dir, ao, stop);
+    for (const auto& d : fs::directory_iterator(raw / "samples"))
+        if (d.is_directory()) keep_compact(d.path(), root / "samples" / d.path().filename());
+    const Table t = comparison_table(samples);
+    dir.write("samples/comparison.csv", t.csv.str());
+    dir.write("samples/comparison.txt", print(t));
+
+    if (!o.quiet) std::cerr << "dem-results: the pitch sweep (tribo sweep)\n";
+    const model::DemCase base = cases::load_dem_case(ctx.cases_dir + "/sweep/ptfe-3.18.toml");
+    SweepSettings s;
+    s.jobs = o.jobs;
+    s.quiet = o.quiet;
+    s.command_line = ctx.command_line;
+    const auto sweep = run_sweep(base, s, stop);
+    fs::create_directories(root / "sweep");
+    dir.write("sweep/sweep.txt", sweep_report(sweep));
+    dir.write("sweep/sweep.csv", sweep_csv(sweep));
+    dir.write("sweep/welch.csv", welch_csv(sweep));
+    dir.write("sweep/case.toml", cases::resolved_toml(base));
+    dir.write("sweep/run.toml", sweep_provenance(ctx, base.seed, s.replicates));
+
+    if (!o.quiet) std::cerr << "dem-results: 0.794 mm PTFE at several feed rates (tribo dem --feed-rate)\n";
+    const model::DemCase feed_case = cases::load_dem_case(ctx.cases_dir + "/samples/ssss-ptfe-0.794.toml");
+    parallel_for(o.feeds_per_s.size(), o.jobs, [&](std::size_t k) {
+        model::DemCase c = feed_case;
+        c.feed.rate_per_s = o.feeds_per_s[k];
+        const std::string name = fmt::format("ptfe-0.794-feed-{}", o.feeds_per_s[k]);
+        DemJobOptions jo;
+        jo.out = (raw / "feed" / name).string();
+        jo.quiet = true;
+        jo.command_line = ctx.command_line + fmt::format(" (feed run {})", o.feeds_per_s[k]);
+        jo.stop = stop;
+        fs::create_directories(raw / "feed");
+        run_dem_job(c, jo);
+        keep_compact(jo.out, root / "feed" / name);
+    }, stop);
+    fs::remove_all(raw);
+    dir.write("README.md",
+              "# DEM results read by `tribo paper`\n\n"
+              "Made by our own DEM with `" + ctx.command_line + "` (equivalently: `tribo dem --all`, `tribo sweep`, and `tribo dem "
+              "cases/samples/ssss-ptfe-0.794.toml --feed-rate F` for F in the feed/ folder names). Each run folder holds its "
+              "resolved case (`case.toml`, with the seed) and `run.toml`. Formats: docs/formats.md. The raw event logs are "
+              "left out; rerun a case with `tribo dem CASE --out DIR` to get them.\n");
+    dir.write("run.toml", cases::TomlLines()
+                              .comment("provenance: each run folder holds its resolved case (with the seed) and run.toml")
+                              .add("program", "tribo")
+                              .add("version", program_version())
+                              .add("command_line", ctx.command_line)
+                              .str() +
+                              fmt::format("feeds_per_s = [{}]\n", fmt::join(o.feeds_per_s, ", ")));
+    throw_if_interrupted("interrupted: nothing was replaced");
+    dir.commit();
+}
+
+}  // namespace tribo::study

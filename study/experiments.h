@@ -1,0 +1,26 @@
+#pragma once
+// The published bulk-charge experiments (Tables 8-9, cases/paper/experiments.csv), by case id
+// and condition (baffle, no-baffle).
+#include "cases/csv_table.h"
+
+#include <string>
+
+namespace tribo::study {
+
+struct Experiment {
+    bool has = false;
+    double value_C = 0.0, ci95_C = 0.0;
+    bool inside(double lo, double hi) const { return has && value_C >= lo && value_C <= hi; }
+    bool intersects(double lo, double hi) const { return has && value_C + ci95_C >= lo && value_C - ci95_C <= hi; }
+};
+
+inline Experiment find_experiment(const cases::CsvTable& experiments, const std::string& case_id,
+                                  const std::string& condition = "baffle") {
+    Experiment e;
+    for (std::size_t k = 0; k < experiments.rows(); ++k)
+        if (experiments.text(k, "case_id") == case_id && experiments.text(k, "condition") == condition)
+            e = {true, experiments.number(k, "bulk_charge_C"), experiments.number(k, "ci95_C")};
+    return e;
+}
+
+}  // namespace tribo::study

@@ -1,0 +1,177 @@
+#include "study/sweep.h"
+
+#include "cases/toml_lines.h"
+
+#include "io/output.h"
+#include "study/parallel.h"
+#include "numerics/statistics.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <atomic>
+#include <iostream>
+
+namespace tribo::study {
+
+using namespace tribo::io;  // result folders, interruption, progress
+
+namespace {
+using numerics::MeanCI;
+
+struct Metric {
+    const char* name;
+    const char* unit;
+    double (*get)(const records::RunSummary&);
+};
+const Metric metrics[] = {
+    {"pw_area_rate", "m2_s", [](const records::RunSummary& s) { return s.pw_area_rate_m2_s.mean; }},
+    {"pp_area_rate", "m2_s", [](const records::RunSummary& s) { return s.pp_area_rate_m2_s.mean; }},
+    {"pw_over_pp", "1", [](const records::RunSummary& s) { return s.pw_over_pp; }},
+    {"residence", "s", [](const records::RunSummary& s) { return s.residence_s.mean; }},
+};
+
+std::vector<double> values(const DesignResult& d, const Metric& m) {
+    std::vector<double> v;
+    for (const auto& r : d.runs) v.push_back(m.get(r));
+    return v;
+}
+}  // namespace
+
+std::vector<DesignResult> run_sweep(const model::DemCase& base, const SweepSettings& s, const std::atomic<bool>* stop) {
+    struct Job {
+        std::size_t design;
+        int replicate;
+    };
+    std::vector<Job> jobs;
+    std::vector<DesignResult> out(s.pitches_deg.size());
+    for (std::size_t d = 0; d < s.pitches_deg.size(); ++d) {
+        out[d].pitch_deg = s.pitches_deg[d];
+        out[d].runs.resize(s.replicates);
+        out[d].wall_seconds.resize(s.replicates);
+        for (int r = 0; r < s.replicates; ++r) jobs.push_back({d, r});
+    }
+    const int threads = worker_count(s.jobs);
+    parallel_for(
+        jobs.size(), s.jobs,
+        [&](std::size_t k) {
+            const Job& j = jobs[k];
+            model::DemCase c = base;
+            c.charger.pitch_angle_deg = s.pitches_deg[j.design];
+            c.seed = base.seed + static_cast<std::uint64_t>(j.replicate);
+            c.name = fmt::format("{} at {} deg, seed {}", base.name, c.charger.pitch_angle_deg, c.seed);
+            DemJobOptions o;
+            o.quiet = true;
+            o.stop = stop;
+            o.command_line = s.command_line;
+            if (!s.out.empty()) o.out = fmt::format("{}/runs/pitch-{}-seed-{}", s.out, c.charger.pitch_angle_deg, c.seed);
+            const DemJobResult r = run_dem_job(c, o);
+            out[j.design].runs[j.replicate] = r.summary;
+            out[j.design].wall_seconds[j.replicate] = r.run.wall_seconds;
+        },
+        stop,
+        [&](std::size_t done, std::size_t n) {
+            if (!s.quiet) std::cerr << fmt::format("\r  sweep: {}/{} runs done ({} threads)   ", done, n, threads) << std::flush;
+        });
+    if (!s.quiet) std::cerr << "\n";
+    return out;
+}
+
+std::string sweep_report(const std::vector<DesignResult>& d) {
+    TextTable t;
+    t.header = {"pitch [deg]", "runs", "clogged", "PW area rate [m2/s]", "PP area rate [m2/s]", "PW/PP", "residence [s]"};
+    auto ci = [](const MeanCI& m, int digits) { return sci(m.mean, digits) + " +- " + sci(m.half_width, 1); };
+    std::vector<MeanCI> pw, ratio;
+    for (const DesignResult& r : d) {
+        const MeanCI a = numerics::mean_ci95(values(r, metrics[0])), b = numerics::mean_ci95(values(r, metrics[1]));
+        const MeanCI c = numerics::mean_ci95(values(r, metrics[2])), e = numerics::mean_ci95(values(r, metrics[3]));
+        pw.push_back(a);
+        ratio.push_back(c);
+        int clogged = 0;
+        for (const auto& run : r.runs) clogged += run.clogged ? 1 : 0;
+        t.rows.push_back({fixed(r.pitch_deg, 0), std::to_string(r.runs.size()), std::to_string(clogged), ci(a, 3), ci(b, 3),
+                          fixed(c.mean, 2) + " +- " + fixed(c.half_width, 2), fixed(e.mean, 4) + " +- " + fixed(e.half_width, 4)});
+    }
+    std::string s = "Pitch sweep (Fig. 6): means over replicate runs of each run's per-particle means, +- 95% CI over runs.\n"
+                    "A clogged run (particles inside, none leaving for the stall time) counts the particles that left.\n";
+    s += t.str();
+    for (int m = 0; m < 4; ++m) {
+        s += fmt::format("\nWelch t-tests, {} (two-sided p; * p < 0.05):\n", metrics[m].name);
+        TextTable w;
+        w.header = {"pitch [deg]"};
+        for (const auto& r : d) w.header.push_back(fixed(r.pitch_deg, 0));
+        for (const auto& a : d) {
+            std::vector<std::string> row{fixed(a.pitch_deg, 0)};
+            for (const auto& b : d) {
+                if (&a == &b) {
+                    row.push_back("-");
+                    continue;
+                }
+                const auto test = numerics::welch_t_test(values(a, metrics[m]), values(b, metrics[m]));
+                row.push_back(fmt::format("{:.3f}{}", test.p_value, test.p_value < 0.05 ? "*" : ""));
+            }
+            w.rows.push_back(row);
+        }
+        s += w.str();
+    }
+    auto best = [&](const std::vector<MeanCI>& m, const Metric& metric) {
+        std::size_t k = 0;
+        for (std::size_t i = 1; i < m.size(); ++i)
+            if (m[i].mean > m[k].mean) k = i;
+        std::string tied;
+        for (std::size_t i = 0; i < m.size(); ++i) {
+            if (i == k) continue;
+            if (numerics::welch_t_test(values(d[k], metric), values(d[i], metric)).p_value >= 0.05)
+                tied += (tied.empty() ? "" : ", ") + fixed(d[i].pitch_deg, 0);
+        }
+        return fmt::format("{} deg{}", fixed(d[k].pitch_deg, 0),
+                           tied.empty() ? " (significantly above every other design at p < 0.05)"
+                                        : " (not significantly different at p < 0.05 from: " + tied + " deg)");
+    };
+    s += "\nLargest particle-wall contact area per particle per second: " + best(pw, metrics[0]) + "\n";
+    s += "Largest PW/PP ratio: " + best(ratio, metrics[2]) + "\n";
+    return s;
+}
+
+std::string sweep_csv(const std::vector<DesignResult>& d) {
+    std::string s = "# pitch sweep: per design, mean over replicate runs and 95% CI half-width over runs\n"
+                    "pitch_deg,runs,pw_area_rate_mean_m2_s,pw_area_rate_ci95_m2_s,pp_area_rate_mean_m2_s,"
+                    "pp_area_rate_ci95_m2_s,pw_over_pp_mean,pw_over_pp_ci95,residence_mean_s,residence_ci95_s,"
+                    "wall_time_mean_s,clogged_runs\n";
+    for (const DesignResult& r : d) {
+        s += fmt::format("{},{}", r.pitch_deg, r.runs.size());
+        for (const Metric& m : metrics) {
+            const MeanCI c = numerics::mean_ci95(values(r, m));
+            s += fmt::format(",{:.6e},{:.6e}", c.mean, c.half_width);
+        }
+        double w = 0;
+        for (double x : r.wall_seconds) w += x;
+        int clogged = 0;
+        for (const auto& run : r.runs) clogged += run.clogged ? 1 : 0;
+        s += fmt::format(",{:.3f},{}\n", w / std::max<std::size_t>(1, r.wall_seconds.size()), clogged);
+    }
+    return s;
+}
+
+std::string welch_csv(const std::vector<DesignResult>& d) {
+    std::string s = "# Welch t-tests between designs on the run means\nmetric,pitch_a_deg,pitch_b_deg,t,dof,p_value\n";
+    for (const Metric& m : metrics)
+        for (std::size_t a = 0; a < d.size(); ++a)
+            for (std::size_t b = a + 1; b < d.size(); ++b) {
+                const auto t = numerics::welch_t_test(values(d[a], m), values(d[b], m));
+                s += fmt::format("{},{},{},{:.6f},{:.3f},{:.6g}\n", m.name, d[a].pitch_deg, d[b].pitch_deg, t.t, t.dof,
+                                 t.p_value);
+            }
+    return s;
+}
+
+std::string sweep_provenance(const Context& ctx, std::uint64_t first_seed, int replicates) {
+    return cases::TomlLines()
+        .add("program", "tribo")
+        .add("version", program_version())
+        .add("command_line", ctx.command_line)
+        .add("seeds", fmt::format("{} to {}", first_seed, first_seed + static_cast<std::uint64_t>(replicates) - 1))
+        .str();
+}
+
+}  // namespace tribo::study
