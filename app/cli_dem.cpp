@@ -1,26 +1,19 @@
 #include "app/cli_dem.h"
 
 #include "cases/dem_case.h"
-#include "cases/toml_lines.h"
 
 #include "study/dem_all.h"
 #include "study/dem_job.h"
-#include "io/output.h"
-#include "study/parallel.h"
 #include "io/exit_status.h"
 #include "io/interrupt.h"
 #include "model/input_error.h"
-#include "dem/geometry/stl_writer.h"
 
 #include <fmt/format.h>
 
-#include <chrono>
 #include <cmath>
 #include <cstdint>
-#include <filesystem>
 #include <iostream>
 #include <memory>
-#include <numbers>
 #include <optional>
 
 namespace tribo::app {
@@ -86,49 +79,9 @@ void add_dem_commands(CLI::App& app, const Context& ctx, std::function<void()>& 
     dem->callback([o, &ctx, &action] {
         action = [o, &ctx] {
             if (o->all) {
-                if (o->job.out.empty()) throw InputError("command line", "--out", "", "give the result folder");
                 if (!o->case_file.empty())
                     throw InputError("command line", "case", o->case_file, "give a case file or --all, not both");
-                StagedDirectory dir(o->job.out, replace_policy(ctx));
-                AllOptions ao;
-                ao.out = dir.file("").string();
-                if (!ao.out.empty() && ao.out.back() == '/') ao.out.pop_back();
-                ao.jobs = o->jobs;
-                ao.quiet = o->job.quiet;
-                ao.command_line = ctx.command_line;
-                const auto t0 = std::chrono::steady_clock::now();
-                const auto results = run_all_samples(ctx.cases_dir, ao, &install_interrupt_handler());
-                const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-                const Table t = comparison_table(results);
-                double worst_ratio = 0.0;
-                for (const auto& r : results) worst_ratio = std::max(worst_ratio, r.r.max_force_to_weight);
-                std::string text = print(t) + fmt::format("Largest electrostatic force / weight at a contact: {:.3e}. "
-                                                          "Wall time of --all: {:.1f} s on {} threads.\n"
-                                                          "Predictor-only: cases/predictor/five-part.toml (no particle-"
-                                                          "particle parameters for most pairs).\n",
-                                                          worst_ratio, wall, worker_count(o->jobs));
-                std::cout << text;
-                dir.write("comparison.txt", text);
-                dir.write("comparison.csv", t.csv.str());
-                dir.write("run.toml", cases::TomlLines()
-                                          .comment("provenance: every sample's own folder holds its resolved case and seed")
-                                          .add("program", "tribo")
-                                          .add("version", program_version())
-                                          .add("command_line", ctx.command_line)
-                                          .str());
-                if (install_interrupt_handler().load()) {
-                    const auto kept = dir.commit_interrupted();
-                    throw Interrupted("interrupted: what was computed is in " + kept.string() + " (" + o->job.out +
-                                      " was not touched)");
-                }
-                dir.commit();
-                std::cout << "wrote " << dir.final_path().string() << "\n";
-                int failing = 0;
-                for (const auto& r : results) failing += !r.r.summary.failed_checks.empty();
-                if (failing > 0)
-                    throw ChecksFailed(fmt::format("{} of {} runs failed a physical check (see their summary.txt)", failing,
-                                                   results.size()));
-                return;
+                return write_all_samples(ctx, o->job.out, o->jobs, o->job.quiet);
             }
             if (!(o->job.checkpoint_every_s >= 0.0 && std::isfinite(o->job.checkpoint_every_s)))
                 throw InputError("command line", "--checkpoint-every-s", fmt::format("{}", o->job.checkpoint_every_s),
@@ -170,28 +123,7 @@ void add_dem_commands(CLI::App& app, const Context& ctx, std::function<void()>& 
     geo->add_option("--thickness-mm", g->thickness_mm, "baffle thickness [mm]")->capture_default_str();
     geo->add_option("--angle-step-deg", g->step_deg, "mesh resolution: twist per slice [deg]")->capture_default_str();
     geo->callback([g, &action] {
-        action = [g] {
-            if (g->pitch_deg == 0.0) throw InputError("command line", "--pitch", "0", "the baffle needs a nonzero twist");
-            if (!(g->thickness_mm > 0.0 && g->thickness_mm < 9.5))
-                throw InputError("command line", "--thickness-mm", fmt::format("{}", g->thickness_mm), "must lie in (0, 9.5)");
-            if (!(g->step_deg > 0.0 && g->step_deg <= 90.0))
-                throw InputError("command line", "--angle-step-deg", fmt::format("{}", g->step_deg), "must lie in (0, 90]");
-            geometry::HelicoidBaffleParams p;
-            p.twist = g->pitch_deg * std::numbers::pi / 180.0;
-            p.thickness = g->thickness_mm * 1e-3;
-            const geometry::HelicoidBaffle baffle(p);
-            geometry::BaffleMeshOptions mesh;
-            mesh.angle_step_deg = g->step_deg;
-            try {
-                geometry::write_baffle_stl(g->stl, baffle, mesh);
-                std::filesystem::path tube = g->stl;
-                tube.replace_filename(tube.stem().string() + "-tube.stl");
-                geometry::write_tube_stl(tube, geometry::Tube(9.5e-3, 0.0, 75e-3), g->step_deg);
-                std::cout << "wrote " << g->stl << " and " << tube.string() << "\n";
-            } catch (const std::runtime_error& e) {
-                throw InputError(g->stl, "--stl", g->stl, e.what());
-            }
-        };
+        action = [g] { write_geometry_stl(g->stl, g->pitch_deg, g->thickness_mm, g->step_deg); };
     });
 }
 

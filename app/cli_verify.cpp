@@ -1,22 +1,13 @@
 #include "app/cli_verify.h"
 
-#include "study/collision_setup.h"
-#include "study/verify_tables.h"
-#include "model/input_error.h"
-#include "verify/golden.h"
-
-#include <fmt/format.h>
+#include "study/verify_runs.h"
 
 #include <array>
-#include <cmath>
-#include <iostream>
-#include <limits>
 #include <memory>
 
 namespace tribo::app {
 
 using namespace tribo::study;  // the studies each subcommand runs
-using namespace tribo::io;
 
 namespace {
 
@@ -118,17 +109,6 @@ CollisionChoice resolved(const VerifyOptions& o) {
     return c;
 }
 
-void emit(const std::vector<Table>& tables, const std::string& csv) {
-    for (const Table& t : tables) std::cout << print(t) << "\n";
-    if (!csv.empty()) {
-        // The last table holds the numbers the command is about.
-        CsvTable out = tables.back().csv;
-        out.comment = tables.back().title;
-        write_file_atomically(csv, out.str());
-        std::cout << "wrote " << csv << "\n";
-    }
-}
-
 }  // namespace
 
 void add_verify_commands(CLI::App& app, const Context& ctx, std::function<void()>& action) {
@@ -136,29 +116,19 @@ void add_verify_commands(CLI::App& app, const Context& ctx, std::function<void()
     verify->require_subcommand(1);
 
     // `normal` and `oblique`: one collision, CVODE beside the stepper; they differ in their table.
-    using ImpactTable = Table (*)(const verify::StepperCollisionInput&, double);
-    auto add_impact = [&](const char* name, const char* help, bool oblique, ImpactTable table) {
+    auto add_impact = [&](const char* name, const char* help, bool oblique) {
         auto o = std::make_shared<VerifyOptions>();
         if (oblique) o->collision.angle_deg = 45.0;
         CLI::App* cmd = verify->add_subcommand(name, help);
         add_collision_options(cmd, *o, oblique);
         cmd->add_option("--dt-s", o->dt_s, "stepper time step [s] (default: the largest safe dt)");
         add_csv_option(cmd, *o);
-        cmd->callback([o, &ctx, &action, table] {
-            action = [o, &ctx, table] {
-                const auto lib = cases::MaterialLibrary::load(ctx.materials_path());
-                const CollisionChoice ch = resolved(*o);
-                const auto c = make_collision(lib, ch);
-                if (o->dt_s != 0.0) check_time_step(c, o->dt_s, "--dt-s");
-                const std::vector<Table> tables =
-                    naming_inputs(ch, [&] { return std::vector<Table>{pair_parameters_table(c), table(c, o->dt_s)}; });
-                std::cout << describe(ch) << "\n\n";
-                emit(tables, o->csv);
-            };
+        cmd->callback([o, &ctx, &action, oblique] {
+            action = [o, &ctx, oblique] { run_verify_impact(ctx, resolved(*o), oblique, o->dt_s, o->csv); };
         });
     };
-    add_impact("normal", "normal impact: delta_max, F_max, t_c, e_n, dA (CVODE and stepper)", false, normal_table);
-    add_impact("oblique", "oblique impact with stick/slip events: e_t, spin, rebound angle, dA", true, oblique_table);
+    add_impact("normal", "normal impact: delta_max, F_max, t_c, e_n, dA (CVODE and stepper)", false);
+    add_impact("oblique", "oblique impact with stick/slip events: e_t, spin, rebound angle, dA", true);
 
     auto o = std::make_shared<VerifyOptions>();
     o->collision.radius_mm = 0.794;
@@ -170,28 +140,7 @@ void add_verify_commands(CLI::App& app, const Context& ctx, std::function<void()
     conv->add_option("--phase", o->phase, "first touch at phase * dt within the first step, in [0, 1)")->capture_default_str();
     add_csv_option(conv, *o);
     conv->callback([o, &ctx, &action] {
-        action = [o, &ctx] {
-            const auto lib = cases::MaterialLibrary::load(ctx.materials_path());
-            CollisionChoice ch = resolved(*o);
-            if (!(o->phase >= 0.0 && o->phase < 1.0))
-                throw InputError("command line", "--phase", std::to_string(o->phase), "must lie in [0, 1)");
-            const auto c = make_collision(lib, ch);
-            if (o->dt0_s != 0.0) {
-                check_time_step(c, o->dt0_s, "--dt0-s");  // the coarsest and the finest level
-                check_time_step(c, o->dt0_s / std::pow(2.0, o->levels - 1), "--dt0-s");
-            }
-            std::vector<Table> tables = naming_inputs(ch, [&] {
-                std::vector<Table> t{pair_parameters_table(c)};
-                // Both dashpot velocities, the chosen one (--dashpot, whose numbers go to --csv) last.
-                CollisionChoice other = ch;
-                other.dashpot_velocity = ch.dashpot_velocity == "half-step" ? "full-step" : "half-step";
-                t.push_back(convergence_table(make_collision(lib, other), o->dt0_s, o->levels, o->phase));
-                t.push_back(convergence_table(c, o->dt0_s, o->levels, o->phase));
-                return t;
-            });
-            std::cout << describe(ch) << "\n\n";
-            emit(tables, o->csv);
-        };
+        action = [o, &ctx] { run_verify_convergence(ctx, resolved(*o), o->dt0_s, o->levels, o->phase, o->csv); };
     });
     o = std::make_shared<VerifyOptions>();
     CLI::App* ts = verify->add_subcommand("timestep", "largest dt keeping dA within 1% for every phase, per material");
@@ -201,15 +150,7 @@ void add_verify_commands(CLI::App& app, const Context& ctx, std::function<void()
     ts->add_option("--materials-list", o->timestep.materials, "materials to tabulate")->capture_default_str();
     add_csv_option(ts, *o);
     ts->callback([o, &ctx, &action] {
-        action = [o, &ctx] {
-            const auto lib = cases::MaterialLibrary::load(ctx.materials_path());
-            require_positive(o->timestep_radius_mm, "--radius-mm");
-            require_positive(o->timestep.speed_m_s, "--speed-m-s");
-            require_positive(o->timestep.tolerance, "--tolerance");
-            TimestepSettings s = o->timestep;
-            s.radius_m = o->timestep_radius_mm * 1e-3;
-            emit({timestep_table(lib, s)}, o->csv);
-        };
+        action = [o, &ctx] { run_verify_timestep(ctx, o->timestep, o->timestep_radius_mm, o->csv); };
     });
 
     auto golden_dir = std::make_shared<std::string>();
@@ -218,13 +159,7 @@ void add_verify_commands(CLI::App& app, const Context& ctx, std::function<void()
     golden->add_option("--write", *golden_dir, "folder to write into (the repository keeps them in verify/golden)")
         ->required();
     golden->callback([golden_dir, &action] {
-        action = [golden_dir] {
-            for (const bool oblique : {false, true}) {
-                const std::string path = *golden_dir + (oblique ? "/oblique.out" : "/normal.out");
-                write_file_atomically(path, verify::golden_file_text(oblique));
-                std::cout << "wrote " << path << "\n";
-            }
-        };
+        action = [golden_dir] { write_verify_golden(*golden_dir); };
     });
 
     o = std::make_shared<VerifyOptions>();
@@ -236,23 +171,7 @@ void add_verify_commands(CLI::App& app, const Context& ctx, std::function<void()
     app_cmd->add_option("--dt-s", o->apparatus.dt_s, "stepper dt [s] (default: the largest safe dt of each collision)");
     add_csv_option(app_cmd, *o);
     app_cmd->callback([o, &ctx, &action] {
-        action = [o, &ctx] {
-            const auto lib = cases::MaterialLibrary::load(ctx.materials_path());
-            require_positive(o->apparatus.pp_drop_height_m, "--pp-drop-height-m");
-            // The apparatus drops from centimetres; 10 m is an impact at 14 m/s, far above it
-            // and still inside the overlap range of verify/validity.h for these polymers.
-            if (!(o->apparatus.pp_drop_height_m <= 10.0))
-                throw InputError("command line", "--pp-drop-height-m", fmt::format("{}", o->apparatus.pp_drop_height_m),
-                                 "must be at most 10 m");
-            if (!(o->apparatus.pp_impact_angle_deg >= 0.0 && o->apparatus.pp_impact_angle_deg < 90.0))
-                throw InputError("command line", "--pp-angle-deg", fmt::format("{}", o->apparatus.pp_impact_angle_deg),
-                                 "must lie in [0, 90)");
-            if (o->apparatus.dt_s != 0.0) require_positive(o->apparatus.dt_s, "--dt-s");
-            const std::vector<std::string> mats{"PTFE", "PA66", "PVC"};
-            Table t3 = table3_table(lib, ctx.paper_data("species_params.csv"), o->apparatus);
-            Table rows = apparatus_rows_table(lib, mats, o->apparatus);
-            emit({t3, rows}, o->csv);
-        };
+        action = [o, &ctx] { run_verify_apparatus(ctx, o->apparatus, o->csv); };
     });
 }
 

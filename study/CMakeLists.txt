@@ -7,6 +7,7 @@ add_library(tribo_study STATIC
   context.cpp
   collision_setup.cpp
   verify_tables.cpp
+  verify_runs.cpp
   dem_job.cpp
   parallel.cpp
   dem_all.cpp

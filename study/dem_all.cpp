@@ -3,10 +3,17 @@
 
 #include "study/parallel.h"
 #include "cases/csv_table.h"
+#include "cases/toml_lines.h"
+#include "dem/geometry/stl_writer.h"
+#include "io/exit_status.h"
+#include "io/interrupt.h"
+#include "model/input_error.h"
 
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <chrono>
+#include <numbers>
 #include <filesystem>
 #include <iostream>
 
@@ -106,6 +113,72 @@ Table comparison_table(const std::vector<SampleResult>& results) {
                                   "{}, CI intersecting {} of {}.",
                                   nb_inside, nb_n, nb_intersects, nb_n));
     return t;
+}
+
+void write_all_samples(const Context& ctx, const std::string& out, int jobs, bool quiet) {
+    if (out.empty()) throw InputError("command line", "--out", "", "give the result folder");
+    StagedDirectory dir(out, replace_policy(ctx));
+    AllOptions ao;
+    ao.out = dir.file("").string();
+    if (!ao.out.empty() && ao.out.back() == '/') ao.out.pop_back();
+    ao.jobs = jobs;
+    ao.quiet = quiet;
+    ao.command_line = ctx.command_line;
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto results = run_all_samples(ctx.cases_dir, ao, &install_interrupt_handler());
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const Table t = comparison_table(results);
+    double worst_ratio = 0.0;
+    for (const auto& r : results) worst_ratio = std::max(worst_ratio, r.r.max_force_to_weight);
+    std::string text = print(t) + fmt::format("Largest electrostatic force / weight at a contact: {:.3e}. "
+                                              "Wall time of --all: {:.1f} s on {} threads.\n"
+                                              "Predictor-only: cases/predictor/five-part.toml (no particle-"
+                                              "particle parameters for most pairs).\n",
+                                              worst_ratio, wall, worker_count(jobs));
+    std::cout << text;
+    dir.write("comparison.txt", text);
+    dir.write("comparison.csv", t.csv.str());
+    dir.write("run.toml", cases::TomlLines()
+                              .comment("provenance: every sample's own folder holds its resolved case and seed")
+                              .add("program", "tribo")
+                              .add("version", program_version())
+                              .add("command_line", ctx.command_line)
+                              .str());
+    if (install_interrupt_handler().load()) {
+        const auto kept = dir.commit_interrupted();
+        throw Interrupted("interrupted: what was computed is in " + kept.string() + " (" + out +
+                          " was not touched)");
+    }
+    dir.commit();
+    std::cout << "wrote " << dir.final_path().string() << "\n";
+    int failing = 0;
+    for (const auto& r : results) failing += !r.r.summary.failed_checks.empty();
+    if (failing > 0)
+        throw ChecksFailed(fmt::format("{} of {} runs failed a physical check (see their summary.txt)", failing,
+                                       results.size()));
+}
+
+void write_geometry_stl(const std::string& stl, double pitch_deg, double thickness_mm, double step_deg) {
+    if (pitch_deg == 0.0) throw InputError("command line", "--pitch", "0", "the baffle needs a nonzero twist");
+    if (!(thickness_mm > 0.0 && thickness_mm < 9.5))
+        throw InputError("command line", "--thickness-mm", fmt::format("{}", thickness_mm), "must lie in (0, 9.5)");
+    if (!(step_deg > 0.0 && step_deg <= 90.0))
+        throw InputError("command line", "--angle-step-deg", fmt::format("{}", step_deg), "must lie in (0, 90]");
+    geometry::HelicoidBaffleParams p;
+    p.twist = pitch_deg * std::numbers::pi / 180.0;
+    p.thickness = thickness_mm * 1e-3;
+    const geometry::HelicoidBaffle baffle(p);
+    geometry::BaffleMeshOptions mesh;
+    mesh.angle_step_deg = step_deg;
+    try {
+        geometry::write_baffle_stl(stl, baffle, mesh);
+        std::filesystem::path tube = stl;
+        tube.replace_filename(tube.stem().string() + "-tube.stl");
+        geometry::write_tube_stl(tube, geometry::Tube(9.5e-3, 0.0, 75e-3), step_deg);
+        std::cout << "wrote " << stl << " and " << tube.string() << "\n";
+    } catch (const std::runtime_error& e) {
+        throw InputError(stl, "--stl", stl, e.what());
+    }
 }
 
 }  // namespace tribo::study

@@ -3,6 +3,7 @@
 // the bulk charge at the exit for the min/avg/max parameter sets beside the experiments of
 // Tables 8-9, with both agreement criteria; and the no-baffle check of Table 8 (neutralised PTFE
 // through the same tube without the baffle).
+#include "study/context.h"
 #include "study/dem_job.h"
 #include "io/output.h"
 
@@ -29,5 +30,13 @@ struct AllOptions {
 
 std::vector<SampleResult> run_all_samples(const std::string& cases_dir, const AllOptions& o, const std::atomic<bool>* stop);
 io::Table comparison_table(const std::vector<SampleResult>& results);
+
+// `tribo dem --all --out OUT`: every sample run into one staged folder with the comparison table
+// (comparison.txt, comparison.csv) and run.toml; ChecksFailed when a run failed a physical check.
+void write_all_samples(const Context& ctx, const std::string& out, int jobs, bool quiet);
+
+// `tribo geometry --stl FILE`: the baffle (pitch [deg], thickness [mm], slices of step [deg]) and
+// the tube (FILE with -tube before .stl) as ASCII STL in metres.
+void write_geometry_stl(const std::string& stl, double pitch_deg, double thickness_mm, double step_deg);
 
 }  // namespace tribo::study
