@@ -1,4 +1,5 @@
 #include "study/dem_all.h"
+#include "study/agreement.h"
 #include "cases/dem_case.h"
 
 #include "study/parallel.h"
@@ -82,7 +83,7 @@ Table comparison_table(const std::vector<SampleResult>& results) {
                      "avg inside", "CI intersects", "run"};
     t.csv.columns = {"sample", "condition", "dem_min_C", "dem_avg_C", "dem_max_C", "experiment_C", "experiment_ci95_C",
                      "experiment_avg_inside_range", "experiment_ci_intersects_range", "clogged_or_time_limit"};
-    int n = 0, inside = 0, intersects = 0, nb_n = 0, nb_inside = 0, nb_intersects = 0;
+    AgreementCount baffle, no_baffle;
     for (const SampleResult& s : results) {
         double lo = 0, av = 0, hi = 0;
         for (const ChargeResult& c : s.r.charges) {
@@ -90,12 +91,10 @@ Table comparison_table(const std::vector<SampleResult>& results) {
             if (c.channel == "avg") av = c.bulk_exit_C;
             if (c.channel == "max") hi = c.bulk_exit_C;
         }
-        const double a = std::min(lo, hi), b = std::max(lo, hi);
-        const bool in = s.has_experiment && s.experiment_C >= a && s.experiment_C <= b;
-        const bool cross = s.has_experiment && s.experiment_C + s.ci95_C >= a && s.experiment_C - s.ci95_C <= b;
+        const Agreement g = agreement(s.experiment_C, s.ci95_C, lo, hi);
+        const bool in = s.has_experiment && g.inside, cross = s.has_experiment && g.intersects;
         const bool bad_run = s.r.run.clogged || s.r.run.time_limit_reached;
-        if (s.has_experiment && s.condition == "baffle") ++n, inside += in, intersects += cross;
-        if (s.has_experiment && s.condition == "no-baffle") ++nb_n, nb_inside += in, nb_intersects += cross;
+        if (s.has_experiment) (s.condition == "baffle" ? baffle : no_baffle).add(g);
         t.text.rows.push_back({s.id, s.condition, sci(lo, 3), sci(av, 3), sci(hi, 3),
                                s.has_experiment ? sci(s.experiment_C, 3) : "not published",
                                s.has_experiment ? sci(s.ci95_C, 2) : "-", s.has_experiment ? (in ? "yes" : "no") : "-",
@@ -108,10 +107,10 @@ Table comparison_table(const std::vector<SampleResult>& results) {
     t.notes.push_back(fmt::format("Samples with a published number: {}. Experimental average inside the DEM's min-max "
                                   "range (the paper's criterion): {} of {} (the paper's own model: 8 of 11). "
                                   "Experimental 95% CI intersecting the range: {} of {}.",
-                                  n, inside, n, intersects, n));
+                                  baffle.n, baffle.inside, baffle.n, baffle.intersects, baffle.n));
     t.notes.push_back(fmt::format("No-baffle check (Table 8, neutralised PTFE through the bare tube): average inside {} of "
                                   "{}, CI intersecting {} of {}.",
-                                  nb_inside, nb_n, nb_intersects, nb_n));
+                                  no_baffle.inside, no_baffle.n, no_baffle.intersects, no_baffle.n));
     return t;
 }
 

@@ -2,6 +2,7 @@
 // The published bulk-charge experiments (Tables 8-9, cases/paper/experiments.csv), by case id
 // and condition (baffle, no-baffle).
 #include "cases/csv_table.h"
+#include "study/agreement.h"
 
 #include <string>
 
@@ -10,8 +11,8 @@ namespace tribo::study {
 struct Experiment {
     bool has = false;
     double value_C = 0.0, ci95_C = 0.0;
-    bool inside(double lo, double hi) const { return has && value_C >= lo && value_C <= hi; }
-    bool intersects(double lo, double hi) const { return has && value_C + ci95_C >= lo && value_C - ci95_C <= hi; }
+    bool inside(double lo, double hi) const { return has && agreement(value_C, ci95_C, lo, hi).inside; }
+    bool intersects(double lo, double hi) const { return has && agreement(value_C, ci95_C, lo, hi).intersects; }
 };
 
 inline Experiment find_experiment(const cases::CsvTable& experiments, const std::string& case_id,

@@ -1,4 +1,5 @@
 #include "study/paper_report.h"
+#include "study/agreement.h"
 #include "cases/dem_case.h"
 
 #include "cases/toml_lines.h"
@@ -53,7 +54,8 @@ void write_csv(const StagedDirectory& dir, const std::string& name, const Table&
     dir.write(name, c.str());
 }
 
-// The DEM comparison from the shipped comparison.csv (written by tribo dem --all).
+// The DEM comparison from the shipped comparison.csv (written by tribo dem --all): its ranges and
+// experiments, with the agreement criteria applied here once more.
 struct DemComparison {
     Table table;
     std::map<std::string, std::array<double, 3>> baffle_range;  // sample -> min, avg, max [C]
@@ -72,8 +74,9 @@ DemComparison dem_comparison(const std::string& samples_dir) {
         const std::string id = c.text(k, "sample"), cond = c.text(k, "condition");
         const std::array<double, 3> r{c.number(k, "dem_min_C"), c.number(k, "dem_avg_C"), c.number(k, "dem_max_C")};
         const bool has = !c.text(k, "experiment_C").empty();
-        const bool in = has && c.text(k, "experiment_avg_inside_range") == "1";
-        const bool x = has && c.text(k, "experiment_ci_intersects_range") == "1";
+        // The criteria recomputed from the numbers (agreement.h), not read back from the flags.
+        const Agreement g = has ? agreement(c.number(k, "experiment_C"), c.number(k, "experiment_ci95_C"), r[0], r[2]) : Agreement{};
+        const bool in = g.inside, x = g.intersects;
         if (cond == "baffle") d.baffle_range[id] = r;
         if (has && cond == "baffle") ++d.n, d.inside += in, d.intersect += x;
         if (has && cond == "no-baffle") ++d.nb_n, d.nb_inside += in, d.nb_intersect += x;
