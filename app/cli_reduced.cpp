@@ -1,4 +1,5 @@
 #include "app/cli_reduced.h"
+#include "study/samples.h"
 #include "cases/dem_case.h"
 
 #include "cases/toml_lines.h"
@@ -115,7 +116,7 @@ void add_reduced_command(CLI::App& app, const Context& ctx, std::function<void()
                 const auto t0 = std::chrono::steady_clock::now();
                 const cases::CsvTable exp = cases::load_experiments(ctx.cases_dir + "/paper/experiments.csv");
                 const model::DemCase c = cases::load_dem_case(o->case_file);
-                if (shipped) o->r.dem_dir += "/" + c.name + (c.charger.baffle ? "-baffle" : "-no-baffle");
+                if (shipped) o->r.dem_dir += "/" + sample_folder_name(c);
                 const SampleSurrogate s = reduce_sample(c, o->r.dem_dir, exp, o->r);
                 Table t = sample_table(s, o->r.replicates);
                 t.notes.push_back(fmt::format("Wall time {:.3f} s (reading, {} replicates of 3 sets, {} interval draws).",

@@ -1,5 +1,6 @@
 #include "bench/bench_reduced.h"
 
+#include "study/samples.h"
 #include "io/output.h"
 #include "cases/csv_table.h"
 #include "cases/dem_case.h"
@@ -37,15 +38,12 @@ struct Sample {
 
 void run_bench_reduced(const study::Context& ctx, const BenchReducedOptions& o) {
     const std::string dem = o.dem_dir.empty() ? ctx.cases_dir + "/dem-results/samples" : o.dem_dir;
-    std::vector<std::string> files;
-    for (const auto& f : std::filesystem::directory_iterator(ctx.cases_dir + "/samples"))
-        if (f.path().extension() == ".toml") files.push_back(f.path().string());
-    std::sort(files.begin(), files.end());
+    const std::vector<std::string> files = sample_case_files(ctx.cases_dir);
     const auto t_read = Clock::now();
     std::vector<Sample> samples;
     for (const auto& f : files) {
         const model::DemCase c = cases::load_dem_case(f);
-        const std::string dir = dem + "/" + c.name + "-baffle";
+        const std::string dir = dem + "/" + sample_folder_name(c);
         Sample s;
         s.name = c.name;
         s.input = reduced::read_dem_statistics(dir, c);

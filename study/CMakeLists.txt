@@ -5,6 +5,7 @@
 find_package(Threads REQUIRED)
 add_library(tribo_study STATIC
   context.cpp
+  samples.cpp
   collision_setup.cpp
   verify_tables.cpp
   verify_runs.cpp

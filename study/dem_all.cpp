@@ -1,4 +1,5 @@
 #include "study/dem_all.h"
+#include "study/samples.h"
 #include "study/agreement.h"
 #include "cases/dem_case.h"
 
@@ -25,10 +26,7 @@ using namespace tribo::io;  // result folders, interruption, progress
 namespace fs = std::filesystem;
 
 std::vector<SampleResult> run_all_samples(const std::string& cases_dir, const AllOptions& o, const std::atomic<bool>* stop) {
-    std::vector<std::string> files;
-    for (const auto& f : fs::directory_iterator(fs::path(cases_dir) / "samples"))
-        if (f.path().extension() == ".toml") files.push_back(f.path().string());
-    std::sort(files.begin(), files.end());
+    const std::vector<std::string> files = sample_case_files(cases_dir);
     const cases::CsvTable exp = cases::CsvTable::load(cases_dir + "/paper/experiments.csv");
     auto experiment = [&](SampleResult& s) {
         for (std::size_t k = 0; k < exp.rows(); ++k)
@@ -43,7 +41,7 @@ std::vector<SampleResult> run_all_samples(const std::string& cases_dir, const Al
         SampleResult s;
         s.c = cases::load_dem_case(f);
         s.id = s.c.name;
-        s.condition = "baffle";
+        s.condition = condition_of(s.c);
         experiment(s);
         all.push_back(s);
         // Table 8's no-baffle column: the neutralised SSSS PTFE samples through the bare tube.
@@ -51,7 +49,7 @@ std::vector<SampleResult> run_all_samples(const std::string& cases_dir, const Al
             SampleResult nb = s;
             nb.c.charger.baffle = false;
             for (auto& sp : nb.c.species) sp.has_initial_charge = true, sp.initial_charge_C = 0.0;
-            nb.condition = "no-baffle";
+            nb.condition = condition_of(nb.c);
             nb.has_experiment = false;
             experiment(nb);
             all.push_back(nb);
@@ -65,7 +63,7 @@ std::vector<SampleResult> run_all_samples(const std::string& cases_dir, const Al
             jo.quiet = true;
             jo.stop = stop;
             jo.command_line = o.command_line;
-            if (!o.out.empty()) jo.out = fmt::format("{}/{}-{}", o.out, all[k].id, all[k].condition);
+            if (!o.out.empty()) jo.out = o.out + "/" + sample_folder_name(all[k].id, all[k].condition);
             all[k].r = run_dem_job(all[k].c, jo);
         },
         stop,

@@ -1,4 +1,5 @@
 #include "study/paper_report.h"
+#include "study/samples.h"
 #include "study/agreement.h"
 #include "cases/dem_case.h"
 
@@ -127,11 +128,10 @@ PaperSummary run_paper(const PaperOptions& o, const Context& ctx, const std::ato
     }
     // Every input is checked before any work, so a missing file is reported at once.
     std::vector<std::string> needed = {"samples/comparison.csv", "sweep/sweep.csv", "sweep/welch.csv", "sweep/sweep.txt"};
-    for (const auto& f : fs::directory_iterator(fs::path(ctx.cases_dir) / "samples")) {
-        if (f.path().extension() != ".toml") continue;
-        const model::DemCase c = cases::load_dem_case(f.path().string());
+    for (const std::string& f : sample_case_files(ctx.cases_dir)) {
+        const model::DemCase c = cases::load_dem_case(f);
         for (const char* file : {"particles.csv", "contact_stats.csv", "dA_distribution.csv", "summary.csv"})
-            needed.push_back("samples/" + c.name + (c.charger.baffle ? "-baffle/" : "-no-baffle/") + file);
+            needed.push_back("samples/" + sample_folder_name(c) + "/" + file);
     }
     for (const auto& need : needed)
         if (!fs::exists(fs::path(results) / need))

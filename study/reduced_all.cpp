@@ -1,4 +1,5 @@
 #include "study/reduced_all.h"
+#include "study/samples.h"
 #include "cases/dem_case.h"
 
 #include "cases/csv_formats.h"
@@ -30,14 +31,6 @@ double summary_value(const std::string& dir, const std::string& key) {
     throw InputError(dir + "/summary.csv", key, "", "missing");
 }
 
-std::vector<std::string> case_files(const fs::path& dir) {
-    std::vector<std::string> files;
-    for (const auto& f : fs::directory_iterator(dir))
-        if (f.path().extension() == ".toml") files.push_back(f.path().string());
-    std::sort(files.begin(), files.end());
-    return files;
-}
-
 void mean_cv(const std::vector<double>& v, double& mean, double& cv) {
     mean = v.empty() ? 0.0 : gsl_stats_mean(v.data(), 1, v.size());
     cv = v.size() > 1 && mean != 0.0 ? gsl_stats_sd(v.data(), 1, v.size()) / mean : 0.0;
@@ -61,7 +54,7 @@ SampleSurrogate reduce_sample(const model::DemCase& c, const std::string& dir, c
     const auto channels = charging::load_channels(c);
     s.input = reduced::read_dem_statistics(dir, c);
     s.dem = reduced::read_dem_bulk(dir, c);
-    s.experiment = find_experiment(experiments, c.name, c.charger.baffle ? "baffle" : "no-baffle");
+    s.experiment = find_experiment(experiments, c.name, condition_of(c));
     s.dem_wall_s = summary_value(dir, "wall_time_s");
     reduced::PredictionOptions po;
     po.replicates = o.replicates;
@@ -131,7 +124,7 @@ CsvTable exit_distribution_csv(const std::vector<SampleSurrogate>& samples) {
 
 ReducedAllResult reduced_all(const ReducedAllOptions& o) {
     const cases::CsvTable exp = cases::load_experiments(o.cases_dir + "/paper/experiments.csv");
-    const std::vector<std::string> files = case_files(fs::path(o.cases_dir) / "samples");
+    const std::vector<std::string> files = sample_case_files(o.cases_dir);
     ReducedAllResult out;
     Table& t = out.surrogate;
     t.title = fmt::format("Population balance (mean +- SE over {} seeds) against the DEM, bulk charge at the exit [C]", o.replicates);
@@ -151,7 +144,7 @@ ReducedAllResult reduced_all(const ReducedAllOptions& o) {
     double worst_z = 0.0, worst_moment = 0.0;
     for (const std::string& f : files) {
         const model::DemCase c = cases::load_dem_case(f);
-        const std::string dir = o.dem_dir + "/" + c.name + (c.charger.baffle ? "-baffle" : "-no-baffle");
+        const std::string dir = o.dem_dir + "/" + sample_folder_name(c);
         SampleSurrogate s = reduce_sample(c, dir, exp, o);
         const Experiment& e = s.experiment;
         const std::string e_text = e.has ? sci(e.value_C, 3) + " +- " + sci(e.ci95_C, 1) : "not published";
