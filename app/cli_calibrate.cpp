@@ -11,7 +11,6 @@
 namespace tribo::app {
 
 using namespace tribo::study;  // the studies each subcommand runs
-using namespace tribo::io;
 
 void add_calibrate_command(CLI::App& app, const Context& ctx, std::function<void()>& action) {
     struct Options {
@@ -35,13 +34,13 @@ void add_calibrate_command(CLI::App& app, const Context& ctx, std::function<void
                     if (!(r > 0.0)) throw InputError("command line", "--radii-mm", fmt::format("{}", r), "must be positive");
                     radii.push_back(r * 1e-3);
                 }
-                const Table t = calibrate_user(o->saturation, radii, o->wall_cup);
-                std::cout << print(t);
-                if (!o->csv.empty()) write_file_atomically(o->csv, t.csv.str());
+                const io::Table t = calibrate_user(o->saturation, radii, o->wall_cup);
+                std::cout << io::print(t);
+                if (!o->csv.empty()) io::write_file_atomically(o->csv, t.csv.str());
                 return;
             }
             const Calibration cal = calibrate_paper(ctx.cases_dir + "/paper");
-            for (const Table& t : cal.tables) std::cout << print(t) << "\n";
+            for (const io::Table& t : cal.tables) std::cout << io::print(t) << "\n";
             int pass = 0;
             for (const auto& c : cal.checks) pass += c.passes() ? 1 : 0;
             std::cout << fmt::format("Checks: {} of {} within tolerance (Table 2 same-material and aluminium rows 2.5%, "
@@ -49,7 +48,7 @@ void add_calibrate_command(CLI::App& app, const Context& ctx, std::function<void
                                      pass, cal.checks.size());
             for (const auto& c : cal.checks)
                 if (!c.passes()) std::cout << "  outside tolerance: " << c.what << fmt::format(" ({:.4f})\n", c.rel_diff);
-            if (!o->csv.empty()) write_file_atomically(o->csv, cal.tables.back().csv.str());
+            if (!o->csv.empty()) io::write_file_atomically(o->csv, cal.tables.back().csv.str());
         };
     });
 }

@@ -19,7 +19,6 @@
 namespace tribo::app {
 
 using namespace tribo::study;  // the studies each subcommand runs
-using namespace tribo::io;
 
 namespace {
 struct DemOptions {
@@ -88,7 +87,7 @@ void add_dem_commands(CLI::App& app, const Context& ctx, std::function<void()>& 
                                  "must be a finite number of seconds >= 0");
             DemJobOptions job = o->job;
             job.command_line = ctx.command_line;
-            job.stop = &install_interrupt_handler();
+            job.stop = &io::install_interrupt_handler();
             job.replace = replace_policy(ctx);
             model::DemCase c;
             if (!o->resume.empty()) {
@@ -108,11 +107,11 @@ void add_dem_commands(CLI::App& app, const Context& ctx, std::function<void()>& 
             const DemJobResult r = run_dem_job(c, job);
             std::cout << records::summary_text(r.summary, r.run) << charge_text(c, r);
             if (r.run.interrupted)
-                throw Interrupted("interrupted: what was computed is in " + r.folder + " (" + job.out + " was not touched)" +
+                throw io::Interrupted("interrupted: what was computed is in " + r.folder + " (" + job.out + " was not touched)" +
                                   (job.checkpoint_every_s > 0.0 ? "; continue with --resume " + job.out : ""));
             std::cout << "wrote " << r.folder << "\n";
             if (!r.summary.failed_checks.empty())
-                throw ChecksFailed("the run failed a physical check: " + r.summary.failed_checks.front());
+                throw io::ChecksFailed("the run failed a physical check: " + r.summary.failed_checks.front());
         };
     });
 

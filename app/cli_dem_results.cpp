@@ -9,7 +9,6 @@
 namespace tribo::app {
 
 using namespace tribo::study;  // the studies each subcommand runs
-using namespace tribo::io;
 
 void add_dem_results_command(CLI::App& app, const Context& ctx, std::function<void()>& action) {
     auto o = std::make_shared<study::DemResultsOptions>();

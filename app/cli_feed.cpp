@@ -13,7 +13,6 @@
 namespace tribo::app {
 
 using namespace tribo::study;  // the studies each subcommand runs
-using namespace tribo::io;
 
 void add_feed_command(CLI::App& app, const Context& ctx, std::function<void()>& action) {
     struct Options {
@@ -35,9 +34,9 @@ void add_feed_command(CLI::App& app, const Context& ctx, std::function<void()>& 
         action = [o, &ctx] {
             o->f.cases_dir = ctx.cases_dir;
             const FeedStudyResult r = feed_study(o->case_file, o->f);
-            std::cout << print(r.runs_table) << "\n" << print(r.fit_table) << "\n" << print(r.prediction_table);
+            std::cout << io::print(r.runs_table) << "\n" << io::print(r.fit_table) << "\n" << io::print(r.prediction_table);
             if (o->out.empty()) return;
-            StagedDirectory dir(o->out, replace_policy(ctx));
+            io::StagedDirectory dir(o->out, replace_policy(ctx));
             dir.write("feed_runs.csv", r.runs_table.csv.str());
             dir.write("feed_prediction.csv", r.prediction_table.csv.str());
             dir.write("run.toml", cases::TomlLines()

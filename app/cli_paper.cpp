@@ -11,7 +11,6 @@
 namespace tribo::app {
 
 using namespace tribo::study;  // the studies each subcommand runs
-using namespace tribo::io;
 
 void add_paper_command(CLI::App& app, const Context& ctx, std::function<void()>& action) {
     auto o = std::make_shared<PaperOptions>();
@@ -29,7 +28,7 @@ void add_paper_command(CLI::App& app, const Context& ctx, std::function<void()>&
     cmd->add_flag("--quiet", o->quiet, "no progress on stderr");
     cmd->callback([o, &ctx, &action] {
         action = [o, &ctx] {
-            const PaperSummary s = run_paper(*o, ctx, &install_interrupt_handler());
+            const PaperSummary s = run_paper(*o, ctx, &io::install_interrupt_handler());
             std::cout << fmt::format("wrote {}/report.md ({} figures, {:.1f} s). DEM: experiment inside {} of {}, CI "
                                      "intersecting {} of {}; predictor: inside {} of {}, intersecting {} of {}; population "
                                      "balance beyond 3 sigma of the DEM: {} of {} rows; calibration checks {} of {}.\n",

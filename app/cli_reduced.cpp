@@ -19,7 +19,6 @@
 namespace tribo::app {
 
 using namespace tribo::study;  // the studies each subcommand runs
-using namespace tribo::io;
 
 namespace {
 struct Options {
@@ -42,8 +41,8 @@ std::string resolved(const Options& o, const Context& ctx) {
         .str();
 }
 
-Table sample_table(const SampleSurrogate& s, int replicates) {
-    Table t;
+io::Table sample_table(const SampleSurrogate& s, int replicates) {
+    io::Table t;
     t.title = fmt::format("Bulk charge at the exit of {}: population balance ({} replicates, +- standard error) beside the "
                           "DEM run in {} and the experiment",
                           s.c.name, replicates, s.dem_dir);
@@ -54,9 +53,9 @@ Table sample_table(const SampleSurrogate& s, int replicates) {
         const auto& set = s.prediction.sets[k];
         const double dem_value = s.dem.of(set.channel);
         const double sigma = std::hypot(set.bulk_se_C, set.bulk_sd_C);
-        t.text.rows.push_back({set.channel, sci(set.bulk_mean_C, 4) + " +- " + sci(set.bulk_se_C, 2), sci(s.moments_bulk_C.at(k), 4),
-                               sci(dem_value, 4),
-                               sigma > 0 ? fixed((set.bulk_mean_C - dem_value) / sigma, 1) : "-", e});
+        t.text.rows.push_back({set.channel, io::sci(set.bulk_mean_C, 4) + " +- " + io::sci(set.bulk_se_C, 2), io::sci(s.moments_bulk_C.at(k), 4),
+                               io::sci(dem_value, 4),
+                               sigma > 0 ? io::fixed((set.bulk_mean_C - dem_value) / sigma, 1) : "-", e});
         t.csv.rows.push_back({set.channel, fmt::format("{:.6e}", set.bulk_mean_C), fmt::format("{:.6e}", set.bulk_se_C),
                               fmt::format("{:.6e}", s.moments_bulk_C.at(k)), fmt::format("{:.6e}", dem_value)});
     }
@@ -65,13 +64,13 @@ Table sample_table(const SampleSurrogate& s, int replicates) {
     if (s.interval.draws > 0)
         t.notes.push_back(fmt::format("95% prediction interval with the parameters drawn within their confidence intervals "
                                       "({} draws): [{}, {}] C, median {} C.",
-                                      s.interval.draws, sci(s.interval.low_C, 3), sci(s.interval.high_C, 3), sci(s.interval.median_C, 3)));
+                                      s.interval.draws, io::sci(s.interval.low_C, 3), io::sci(s.interval.high_C, 3), io::sci(s.interval.median_C, 3)));
     for (std::size_t sp = 0; sp < s.c.species.size(); ++sp) {
         const auto& avg = s.prediction.sets[s.prediction.sets.size() / 2];
         const auto& q = avg.exit_quantile_C[sp];
         t.notes.push_back(fmt::format("{} exit charge ({} set): mean {} C; 5/25/50/75/95% quantiles {} / {} / {} / {} / {} C.",
-                                      s.c.species[sp].name, avg.channel, sci(avg.exit_mean_C[sp], 3), sci(q[0], 3), sci(q[1], 3),
-                                      sci(q[2], 3), sci(q[3], 3), sci(q[4], 3)));
+                                      s.c.species[sp].name, avg.channel, io::sci(avg.exit_mean_C[sp], 3), io::sci(q[0], 3), io::sci(q[1], 3),
+                                      io::sci(q[2], 3), io::sci(q[3], 3), io::sci(q[4], 3)));
     }
     return t;
 }
@@ -97,11 +96,11 @@ void add_reduced_command(CLI::App& app, const Context& ctx, std::function<void()
             o->r.cases_dir = ctx.cases_dir;
             const bool shipped = o->r.dem_dir.empty();
             if (shipped) o->r.dem_dir = ctx.cases_dir + "/dem-results/samples";
-            std::unique_ptr<StagedDirectory> dir;
-            if (!o->out.empty()) dir = std::make_unique<StagedDirectory>(o->out, replace_policy(ctx));
+            std::unique_ptr<io::StagedDirectory> dir;
+            if (!o->out.empty()) dir = std::make_unique<io::StagedDirectory>(o->out, replace_policy(ctx));
             if (o->all) {
                 const ReducedAllResult r = reduced_all(o->r);
-                std::cout << print(r.surrogate) << "\n" << print(r.interval) << "\n" << print(r.assumptions) << "\n" << print(r.predictor);
+                std::cout << io::print(r.surrogate) << "\n" << io::print(r.interval) << "\n" << io::print(r.assumptions) << "\n" << io::print(r.predictor);
                 std::cout << "Speed against the DEM: tribo bench reduced.\n";
                 if (dir) {
                     dir->write("surrogate.csv", r.surrogate.csv.str());
@@ -118,11 +117,11 @@ void add_reduced_command(CLI::App& app, const Context& ctx, std::function<void()
                 const model::DemCase c = cases::load_dem_case(o->case_file);
                 if (shipped) o->r.dem_dir += "/" + sample_folder_name(c);
                 const SampleSurrogate s = reduce_sample(c, o->r.dem_dir, exp, o->r);
-                Table t = sample_table(s, o->r.replicates);
+                io::Table t = sample_table(s, o->r.replicates);
                 t.notes.push_back(fmt::format("Wall time {:.3f} s (reading, {} replicates of 3 sets, {} interval draws).",
                                               std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
                                               o->r.replicates, o->r.interval_draws));
-                std::cout << print(t);
+                std::cout << io::print(t);
                 if (dir) {
                     dir->write("bulk.csv", t.csv.str());
                     dir->write("bands.csv", bands_csv(s).str());

@@ -14,7 +14,6 @@
 namespace tribo::app {
 
 using namespace tribo::study;  // the studies each subcommand runs
-using namespace tribo::io;
 
 void add_sweep_command(CLI::App& app, const Context& ctx, std::function<void()>& action) {
     struct Options {
@@ -45,18 +44,18 @@ void add_sweep_command(CLI::App& app, const Context& ctx, std::function<void()>&
             if (o->s.jobs < 0) throw InputError("command line", "--jobs", std::to_string(o->s.jobs), "must be >= 0");
             SweepSettings s = o->s;
             s.command_line = ctx.command_line;
-            std::unique_ptr<StagedDirectory> dir;
+            std::unique_ptr<io::StagedDirectory> dir;
             if (!s.out.empty()) {
-                dir = std::make_unique<StagedDirectory>(s.out, replace_policy(ctx));
+                dir = std::make_unique<io::StagedDirectory>(s.out, replace_policy(ctx));
                 s.out = dir->file("").string();
                 if (!s.out.empty() && s.out.back() == '/') s.out.pop_back();
             }
-            const auto results = run_sweep(base, s, &install_interrupt_handler());
-            if (dir && install_interrupt_handler().load()) {
+            const auto results = run_sweep(base, s, &io::install_interrupt_handler());
+            if (dir && io::install_interrupt_handler().load()) {
                 const auto kept = dir->commit_interrupted();
-                throw Interrupted("interrupted: the runs done so far are in " + kept.string());
+                throw io::Interrupted("interrupted: the runs done so far are in " + kept.string());
             }
-            throw_if_interrupted("interrupted");
+            io::throw_if_interrupted("interrupted");
             const std::string report = sweep_report(results);
             std::cout << report;
             if (dir) {

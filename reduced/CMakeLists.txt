@@ -14,4 +14,4 @@ add_library(tribo_reduced
   dem_statistics.cpp
 )
 target_include_directories(tribo_reduced PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(tribo_reduced PUBLIC tribo_numerics tribo_verify tribo_charging GSL::gsl)
+target_link_libraries(tribo_reduced PUBLIC tribo_numerics tribo_charging tribo_cases GSL::gsl)
