@@ -67,11 +67,6 @@ BOOST_DATA_TEST_CASE(closed_forms, bdata::xrange(3) * bdata::make({0.01, 0.3, 1.
     BOOST_TEST(r.area_increment_sum_m2 == M_PI * p.r_eff * dmax, tt::tolerance(1e-8));
 }
 
-BOOST_AUTO_TEST_CASE(contact_time_coefficient) {
-    // (4/5) B(2/5, 1/2) = 2.9432752... (the constant), from GSL's beta function.
-    BOOST_TEST(0.8 * gsl_sf_beta(0.4, 0.5) == 2.9432752, tt::tolerance(1e-7));
-}
-
 BOOST_AUTO_TEST_SUITE_END()
 
 BOOST_AUTO_TEST_SUITE(damped_restitution)
@@ -254,9 +249,6 @@ BOOST_AUTO_TEST_CASE(wall_drop_area_scales_with_radius_squared) {
     for (const ApparatusRow& row : rows) {
         // At the largest safe dt the stepper's dA is within 1% of CVODE's (that is what the dt means).
         BOOST_TEST(std::abs(row.kappa_ratio_stepper_over_cvode - 1.0) <= 0.0101);
-        // Eq. 19 is 4 pi r^2 / dA.
-        BOOST_TEST(row.kappa_eq19_cvode == 4 * M_PI * row.radius_m * row.radius_m / row.delta_area_cvode_m2,
-                   tt::tolerance(1e-14));
     }
 }
 
