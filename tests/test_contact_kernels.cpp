@@ -119,24 +119,25 @@ BOOST_AUTO_TEST_SUITE(tangential_kernels)
 BOOST_AUTO_TEST_CASE(rotation_keeps_magnitude_and_lies_in_plane) {
     const Vec3 f(3.0, -1.0, 2.0);
     const Vec3 n = Vec3(1.0, 2.0, 0.5).normalized();
-    const Vec3 r = rotate_into_plane(f, n);
+    const Vec3 r = rotate_into_plane<double>(f, n);
     BOOST_TEST(r.norm() == f.norm(), tt::tolerance(1e-14));      // magnitude kept, round-off only
     BOOST_TEST(std::abs(r.dot(n)) < 1e-14 * f.norm());           // in the contact plane
 }
 
 BOOST_AUTO_TEST_CASE(sticking_spring_is_the_trial_force) {
     const Vec3 du(1e-8, 0.0, 0.0);
-    const ShearSpringUpdate u = update_shear_spring(Vec3::Zero(), 1e5, du, 0.5, 1.0);
+    const ShearSpring<double> u = mindlin_spring<double>(Vec3::Zero(), 1e5, du, coulomb_limit(0.5, 1.0));
     BOOST_TEST(!u.sliding);
-    BOOST_TEST(u.force.x() == -1e-3, tt::tolerance(1e-14));  // Eq. 6: -S_t du
+    BOOST_TEST(u.force.x == -1e-3, tt::tolerance(1e-14));  // Eq. 6: -S_t du
 }
 
 BOOST_AUTO_TEST_CASE(sliding_spring_sits_on_the_coulomb_limit) {
     const Vec3 du(1e-4, 2e-4, 0.0);
-    const ShearSpringUpdate u = update_shear_spring(Vec3::Zero(), 1e5, du, 0.3, 2.0);
-    BOOST_TEST(u.sliding);
-    BOOST_TEST(u.force.norm() == 0.3 * 2.0, tt::tolerance(1e-14));  // Eq. 5: |F_s| = mu F_n
-    BOOST_TEST(u.force.normalized().dot(-du.normalized()) == 1.0, tt::tolerance(1e-14));  // opposes the slip
+    const ShearSpring<double> s = mindlin_spring<double>(Vec3::Zero(), 1e5, du, coulomb_limit(0.3, 2.0));
+    const Vec3 force = s.force;
+    BOOST_TEST(s.sliding);
+    BOOST_TEST(force.norm() == 0.3 * 2.0, tt::tolerance(1e-14));  // Eq. 5: |F_s| = mu F_n
+    BOOST_TEST(force.normalized().dot(-du.normalized()) == 1.0, tt::tolerance(1e-14));  // opposes the slip
 }
 
 BOOST_AUTO_TEST_SUITE_END()
@@ -145,57 +146,60 @@ BOOST_AUTO_TEST_SUITE(contact_law)
 
 BOOST_AUTO_TEST_CASE(normal_force_pushes_i_away_and_dashpot_resists_approach) {
     const PairParameters p = particle_wall(ptfe, 1e-3, alu, 0.1, 0.5);
-    ContactKinematics k;
-    k.normal = Vec3::UnitZ();
+    ContactGeometry<double> k{};
+    k.normal = Vec3(Vec3::UnitZ());
     k.overlap = 1e-6;
-    k.overlap_before = 0.5e-6;
-    k.slip_displacement = Vec3::Zero();
+    k.slip_displacement = Vec3(Vec3::Zero());
     k.relative_velocity = Vec3(0, 0, -0.5);  // approaching
     ContactHistory h;
-    const ContactForces f = evaluate_contact(p, k, h, ContactOptions{});
+    h.overlap = 0.5e-6;  // the overlap before the step
+    const ContactForces f = tribo::contact::contact_law(p, k, h, ContactOptions{}).forces;
     BOOST_TEST(f.normal_hertz == hertz_normal_force(p.Y_eff, p.r_eff, 1e-6), tt::tolerance(1e-15));
     BOOST_TEST(f.normal_damping > 0.0);           // opposes approach
-    BOOST_TEST(f.on_i.z() == f.normal_hertz + f.normal_damping, tt::tolerance(1e-15));
+    BOOST_TEST(f.on_i.z == f.normal_hertz + f.normal_damping, tt::tolerance(1e-15));
     // Eq. 7 power: c v_n^2 >= 0 taken out of the motion.
     BOOST_TEST(f.damping_power == f.normal_damping * 0.5, tt::tolerance(1e-14));
 }
 
 BOOST_AUTO_TEST_CASE(no_tension_rule_clips_attraction) {
     const PairParameters p = particle_wall(ptfe, 1e-3, alu, 0.1, 0.2);
-    ContactKinematics k;
-    k.normal = Vec3::UnitZ();
+    ContactGeometry<double> k{};
+    k.normal = Vec3(Vec3::UnitZ());
     k.overlap = 1e-9;  // nearly separated, moving apart fast: the dashpot would pull
-    k.overlap_before = 2e-9;
-    k.slip_displacement = Vec3::Zero();
+    k.slip_displacement = Vec3(Vec3::Zero());
     k.relative_velocity = Vec3(0, 0, 1.0);
     ContactHistory h;
+    h.overlap = 2e-9;
     ContactOptions attract, no_tension;
     no_tension.contact_end = ContactEnd::no_tension;
-    BOOST_TEST(evaluate_contact(p, k, h, attract).on_i.z() < 0.0);
-    BOOST_TEST(evaluate_contact(p, k, h, no_tension).on_i.z() == 0.0);
+    ContactHistory h2 = h;
+    BOOST_TEST(tribo::contact::contact_law(p, k, h, attract).forces.on_i.z < 0.0);
+    BOOST_TEST(tribo::contact::contact_law(p, k, h2, no_tension).forces.on_i.z == 0.0);
 }
 
 BOOST_AUTO_TEST_CASE(shear_dashpot_readings) {
     const PairParameters p = particle_wall(ptfe, 1e-3, alu, 0.1, 0.5);
-    ContactKinematics k;
-    k.normal = Vec3::UnitZ();
+    ContactGeometry<double> k{};
+    k.normal = Vec3(Vec3::UnitZ());
     k.overlap = 1e-6;
-    k.overlap_before = 1e-6;
     k.relative_velocity = Vec3(0.01, 0, 0);
     ContactOptions sticking, slipping;
     slipping.shear_dashpot = ShearDashpot::while_slipping;
     // A small slip sticks: default adds the dashpot, the printed reading does not.
     k.slip_displacement = Vec3(1e-12, 0, 0);
     ContactHistory h1, h2;
-    const ContactForces a = evaluate_contact(p, k, h1, sticking), b = evaluate_contact(p, k, h2, slipping);
+    h1.overlap = h2.overlap = 1e-6;  // the overlap before the step
+    const ContactForces a = tribo::contact::contact_law(p, k, h1, sticking).forces;
+    const ContactForces b = tribo::contact::contact_law(p, k, h2, slipping).forces;
     BOOST_TEST(!a.sliding);
-    BOOST_TEST(std::abs(a.tangential.x()) > std::abs(b.tangential.x()));
+    BOOST_TEST(std::abs(a.tangential.x) > std::abs(b.tangential.x));
     // A large slip slides: the default keeps |F_t| = mu F_n^h exactly.
     k.slip_displacement = Vec3(1e-5, 0, 0);
     ContactHistory h3;
-    const ContactForces c = evaluate_contact(p, k, h3, sticking);
+    h3.overlap = 1e-6;
+    const ContactForces c = tribo::contact::contact_law(p, k, h3, sticking).forces;
     BOOST_TEST(c.sliding);
-    BOOST_TEST(c.tangential.norm() == 0.1 * c.normal_hertz, tt::tolerance(1e-14));
+    BOOST_TEST(std::sqrt(squared_norm(c.tangential)) == 0.1 * c.normal_hertz, tt::tolerance(1e-14));
 }
 
 BOOST_AUTO_TEST_CASE(sphere_sphere_and_wall_share_the_law) {
@@ -211,10 +215,10 @@ BOOST_AUTO_TEST_CASE(sphere_sphere_and_wall_share_the_law) {
     pp.r_eff = effective_radius(r, big);
     pp = with_coefficients(pp);
     ContactHistory h1, h2;
-    const auto gw = sphere_wall_geometry(i, Vec3::Zero(), Vec3::UnitZ(), 0.0, 1e-7, DashpotVelocity::half_step);
-    const auto gs = sphere_sphere_geometry(i, j, 0.0, 1e-7, DashpotVelocity::half_step);
-    const double fw = evaluate_contact(pw, gw.kinematics, h1, {}).on_i.z();
-    const double fs = evaluate_contact(pp, gs.kinematics, h2, {}).on_i.z();
+    const auto gw = sphere_wall_geometry(i, Vec3(Vec3::Zero()), Vec3(Vec3::UnitZ()), 1e-7, DashpotVelocity::half_step);
+    const auto gs = sphere_sphere_geometry(i, j, 1e-7, DashpotVelocity::half_step);
+    const double fw = tribo::contact::contact_law(pw, gw, h1, {}).forces.on_i.z;
+    const double fs = tribo::contact::contact_law(pp, gs, h2, {}).forces.on_i.z;
     // r*/r = 1 - 1e-6 here: force ~ sqrt(r*) and dashpot ~ r*^(1/4) differ by < 1e-6 relative.
     BOOST_TEST(fs == fw, tt::tolerance(1e-6));
 }
@@ -344,7 +348,7 @@ BOOST_AUTO_TEST_CASE(wall_lanes_equal_one_contact_bit_for_bit) {
             }
 }
 
-// lane_hypot_common repeats libm's hypot (glibc 2.35+, no FMA) operation by operation, so in its
+// numerics::hypot_common repeats libm's hypot (glibc 2.35+, no FMA) operation by operation, so in its
 // range it must give std::hypot's result bit for bit, over magnitudes from 1e-160 to 1e160 and
 // ratios up to 1e20; outside that range (one side 2^54 times the other, tiny or huge values) it
 // must say so. A libm with another algorithm fails here rather than in the engine's results.
@@ -357,7 +361,7 @@ BOOST_AUTO_TEST_CASE(lane_hypot_equals_libm_bit_for_bit) {
         const double x = sign(rng) < 0 ? -a : a, y = sign(rng) < 0 ? -b : b;
         for (const auto& [p, q] : {std::pair{x, y}, std::pair{y, x}}) {
             bool ok = false;
-            const double h = lane_hypot_common(p, q, ok);
+            const double h = tribo::numerics::hypot_common(p, q, ok);
             const double ax = std::max(std::fabs(p), std::fabs(q)), ay = std::min(std::fabs(p), std::fabs(q));
             const bool expected_ok = ay >= 0x1p-511 && ax <= 0x1p+511 && ay > 0x1p-54 * ax;
             wrong_range += ok != expected_ok;
@@ -369,8 +373,8 @@ BOOST_AUTO_TEST_CASE(lane_hypot_equals_libm_bit_for_bit) {
         }
     }
     bool ok_zero = true, ok_equal = false;
-    lane_hypot_common(3e-3, 0.0, ok_zero);
-    const double h_equal = lane_hypot_common(2e-3, -2e-3, ok_equal);
+    tribo::numerics::hypot_common(3e-3, 0.0, ok_zero);
+    const double h_equal = tribo::numerics::hypot_common(2e-3, -2e-3, ok_equal);
     BOOST_TEST(!ok_zero);  // y = 0 is below 2^-511: libm's tiny branch
     BOOST_TEST(ok_equal);
     BOOST_TEST(same(h_equal, std::hypot(2e-3, -2e-3)));

@@ -13,6 +13,9 @@
 // Reference: undamped, delta_max = (15 m* v^2 / (16 Y* sqrt(r*)))^(2/5) and
 // t_c = (4/5) B(2/5, 1/2) delta_max / v; damped with the zero-overlap end, e_n = e exactly
 // (Antypov & Elliott 2011).
+// An independent oracle on purpose: this right-hand side is written from Eqs. 2 and 7 with the
+// closed forms in Y*, r* and delta (hertz_normal.h, damping.h), not with the DEM's contact law
+// (dem/contact/law.h, its coefficient form over lanes), so that agreeing with it means something.
 #include "dem/contact/contact_law.h"
 
 #include <string>

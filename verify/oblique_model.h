@@ -2,7 +2,9 @@
 // The right-hand side, the event functions and the Coulomb mode rules of the CVODE oblique
 // impact (oblique_impact.h has the mathematics). Internal to verify/; written from the paper's
 // equations with the scalar helpers of dem/contact (hertz_normal.h, damping.h), not from the
-// DEM's contact kernels, so that it stays an independent oracle of them.
+// DEM's contact kernels, so that it stays an independent oracle of them: on purpose, the DEM's
+// law (dem/contact/law.h) and this right-hand side are two implementations of Eqs. 2, 5-7 and 9,
+// and the cross-check between them is what proves the DEM's.
 #include "verify/oblique_impact.h"
 
 namespace tribo::verify::oblique {

@@ -1,5 +1,10 @@
 #pragma once
 // Viscous dashpots of the Hertz-Mindlin model, paper Eqs. 7 and 9, and the damping ratio beta.
+// The coefficient c = 2 sqrt(5/6) beta sqrt(m* S) scales as delta^(1/4) (S ~ sqrt(delta)): the
+// DEM derives it once per pair at delta = 1 (pair_parameters.cpp) and the law (law.h) scales it
+// by delta^(1/4) over T; verify/'s CVODE right-hand sides take it at the current stiffness.
+#include "dem/contact/lanes.h"
+
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -25,6 +30,18 @@ inline double restitution_from_damping_ratio(double beta) {
 // S_t = 8 G* sqrt(r* delta) for Eq. 9). The force opposes the relative velocity: F_d = -c v.
 inline double dashpot_coefficient(double beta, double m_eff, double stiffness) {
     return 2.0 * std::sqrt(5.0 / 6.0) * beta * std::sqrt(m_eff * stiffness);
+}
+
+// Eq. 7, normal dashpot: F = -c_n v_n with c_n = c_n(1) delta^(1/4), where c_n(1) is the
+// coefficient at delta = 1 [kg/s] and v_n the normal relative velocity [m/s] (> 0: separating).
+template <class T> inline T normal_dashpot_force(const T& c_at_unit_overlap, const T& fourth_root_overlap, const T& v_n) {
+    return -c_at_unit_overlap * fourth_root_overlap * v_n;
+}
+
+// Eq. 9, shear dashpot coefficient c_t = c_t(1) delta^(1/4) where it acts, else zero [kg/s].
+template <class T>
+inline T shear_dashpot_coefficient(const T& c_at_unit_overlap, const T& fourth_root_overlap, const MaskOf<T>& acts) {
+    return where(acts, c_at_unit_overlap * fourth_root_overlap, T{});
 }
 
 }  // namespace tribo::contact

@@ -1,12 +1,24 @@
 #pragma once
 // Hertz normal contact, paper Eq. 2, with the overlap delta > 0 while in contact
-// (the paper's contact gap delta_c is -delta). Pure functions, SI units.
+// (the paper's contact gap delta_c is -delta), and its elastic energy. Pure functions, SI units.
+//
+// Two forms, on purpose:
+// - the DEM's (the contact law, law.h, and nothing else): the coefficient k_n = (4/3) Y* sqrt(r*)
+//   derived once per pair of species, and the force k_n delta^(3/2) over T (numerics/lanes.h);
+// - the closed forms in Y*, r* and delta below them, which verify/'s CVODE right-hand sides
+//   (an independent oracle for the DEM's law), the energy diagnostics and the tests use.
 #include "dem/contact/lanes.h"
 
 #include <cmath>
-#include <numbers>
 
 namespace tribo::contact {
+
+// Eq. 2, the coefficient of the DEM's form: k_n = (4/3) Y* sqrt(r*) [N/m^(3/2)].
+inline double hertz_coefficient(double Y_eff, double sqrt_r_eff) { return 4.0 / 3.0 * Y_eff * sqrt_r_eff; }
+// Eq. 2: F_n^h = k_n delta^(3/2) [N], given delta > 0 and its square root.
+template <class T> inline T hertz_force(const T& k_n, const T& overlap, const T& sqrt_overlap) {
+    return k_n * overlap * sqrt_overlap;
+}
 
 // Eq. 2: F_n^h = (4/3) Y* sqrt(r*) delta^(3/2) [N]; zero without overlap.
 inline double hertz_normal_force(double Y_eff, double r_eff, double overlap) {
@@ -26,21 +38,6 @@ inline double hertz_elastic_energy(double Y_eff, double r_eff, double overlap) {
 // Mindlin tangent shear stiffness S_t = 8 G* sqrt(r* delta) [N/m] (reading notes, Eqs. 6, 9).
 inline double mindlin_shear_stiffness(double G_eff, double r_eff, double overlap) {
     return overlap > 0.0 ? 8.0 * G_eff * std::sqrt(r_eff * overlap) : 0.0;
-}
-
-// Contact area A = pi r* delta [m^2] (Section 2.2, after Eq. 12); T: double or lanes (lanes.h).
-template <class T> inline T contact_area_lanes(const T& r_eff, const T& overlap) {
-    const T zero = broadcast<T>(0.0);
-    return select(less(zero, overlap), broadcast<T>(std::numbers::pi) * r_eff * overlap, zero);
-}
-inline double contact_area(double r_eff, double overlap) { return contact_area_lanes(r_eff, overlap); }
-
-// Area increase over one step, dA = max(0, A(t+dt) - A(t)) (reading notes, Charging).
-template <class T> inline T contact_area_increase_lanes(const T& area_before, const T& area_after) {
-    return select(less(area_before, area_after), area_after - area_before, broadcast<T>(0.0));
-}
-inline double contact_area_increase(double area_before, double area_after) {
-    return contact_area_increase_lanes(area_before, area_after);
 }
 
 // Closed forms of the undamped Hertz impact at approach speed v (used by tests and as scales):

@@ -2,7 +2,7 @@
 // A contact event runs from first touch to separation. Its state lives with the interaction
 // (a pair entry of the neighbour list, or a particle's wall slot); when it ends, the engine
 // hands a record to its observer.
-#include "dem/contact/contact_law.h"
+#include "dem/contact/law.h"
 
 #include <vector>
 

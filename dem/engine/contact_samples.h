@@ -5,7 +5,7 @@
 // accelerations up to 10 m/s^2 and 1e4 rad/s^2, and one contact in three each with a fresh
 // history, a sticking spring (1 mN) and one beyond the Coulomb limit (1 N). Odd contacts have
 // the second radius, so that a caller can use two pair parameter sets (or one, with equal radii).
-#include "dem/contact/contact_law.h"
+#include "dem/contact/law.h"
 #include "dem/engine/verlet.h"
 
 #include <cstdint>

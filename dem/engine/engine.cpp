@@ -1,6 +1,5 @@
 #include "dem/engine/engine.h"
 
-#include "dem/engine/contact_step.h"
 #include "dem/engine/pair_batch.h"
 
 #include <algorithm>

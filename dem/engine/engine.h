@@ -7,7 +7,7 @@
 //   4. second half kick.
 // Insertion and exit are the caller's (see charger_run.h). Single-threaded and deterministic:
 // every loop runs in slot order.
-#include "dem/contact/contact_law.h"
+#include "dem/contact/law.h"
 #include "dem/engine/neighbour_list.h"
 #include "dem/engine/pair_batch.h"
 #include "dem/engine/pair_scan.h"

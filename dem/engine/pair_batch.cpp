@@ -5,16 +5,14 @@
 
 #include "dem/engine/pair_batch.h"
 
-#include "dem/contact/kinematics.h"
-#include "dem/engine/contact_step.h"
+#include "dem/contact/law.h"
 #include "dem/engine/lane_block.h"
-
 
 namespace tribo::engine {
 
 namespace {
 
-using contact::V3;
+using numerics::V3;
 
 // Contacts m, m+1, ..., m+W-1 of the block in the W lanes of T; lanes past the block's end
 // repeat its last contact and are not written back.
@@ -31,12 +29,11 @@ template <class T, int W>
     const lane_block::Gather<T, W> in(m, b.n);
     // The geometry first, then the coefficients and histories it does not need (read in that
     // order, so that fewer values are alive at once).
-    contact::LaneGeometry<T> g =
-        contact::sphere_sphere_geometry_lanes(in.body(motion, radius, b.i), in.body(motion, radius, b.j), dt, mode);
-    const contact::LaneCoefficients<T> p = in.coefficients(b.params);
-    contact::LaneHistory<T> h = in.history(b.history);
-    g.kinematics.overlap_before = h.overlap;
-    const LaneStepResult<T> r = finish_contact_lanes(g, p, h, options);
+    const contact::ContactGeometry<T> g =
+        contact::sphere_sphere_geometry(in.body(motion, radius, b.i), in.body(motion, radius, b.j), dt, mode);
+    const contact::Coefficients<T> p = in.coefficients(b.params);
+    contact::History<T> h = in.history(b.history);
+    const contact::ContactResult<T> r = contact::contact_law(p, g, h, options);
 
     lane_block::put3(b.tix, b.tiy, b.tiz, m, r.torque_i);
     lane_block::put3(b.tjx, b.tjy, b.tjz, m, r.torque_j);

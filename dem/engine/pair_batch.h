@@ -5,7 +5,7 @@
 // to sphere_sphere_contact(). The
 // engine fills a block with overlapping pairs, evaluates it here, then books the contacts one by
 // one in pair order (forces, events, observers).
-#include "dem/contact/contact_law.h"
+#include "dem/contact/law.h"
 #include "dem/contact/options.h"
 #include "dem/engine/lane_path.h"
 #include "dem/engine/verlet.h"

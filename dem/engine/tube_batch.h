@@ -2,9 +2,9 @@
 // The tube's contact surface nearest to many sphere centres, several at a time in SIMD lanes
 // (lanes.h), as WallSet::query gives it for the tube: inside the tube (its wall part) the
 // cylinder, beyond its ends the rim circle. Every result is bit-identical to
-// geometry::Tube::closest_point: the lanes compute the wall part with the same operations
-// (std::hypot through lane_hypot_common), and a lane outside it (a rim, the axis, hypot's rare
-// ranges) is answered by Tube::closest_point itself.
+// geometry::Tube::closest_point: the lanes run the same template (tube.h) with std::hypot's
+// operations (numerics::hypot_common), and a lane outside hypot's common range (the axis,
+// extreme magnitudes) is answered by Tube::closest_point itself.
 #include "dem/engine/lane_path.h"
 #include "dem/geometry/tube.h"
 

@@ -5,16 +5,14 @@
 
 #include "dem/engine/wall_batch.h"
 
-#include "dem/contact/kinematics.h"
-#include "dem/engine/contact_step.h"
+#include "dem/contact/law.h"
 #include "dem/engine/lane_block.h"
-
 
 namespace tribo::engine {
 
 namespace {
 
-using contact::V3;
+using numerics::V3;
 
 // Contacts m, ..., m+W-1 of the block in the W lanes of T; lanes past the block's end repeat
 // its last contact and are not written back.
@@ -34,11 +32,10 @@ template <class T, int W>
     const V3<T> normal{in.lanes([&](int k) { return b.nx[k]; }), in.lanes([&](int k) { return b.ny[k]; }),
                        in.lanes([&](int k) { return b.nz[k]; })};
     // The geometry first, then what it does not need (as in pair_batch.cpp).
-    contact::LaneGeometry<T> g = contact::sphere_wall_geometry_lanes(in.body(motion, radius, b.slot), point, normal, dt, mode);
-    const contact::LaneCoefficients<T> p = in.coefficients(b.params);
-    contact::LaneHistory<T> h = in.history(b.history);
-    g.kinematics.overlap_before = h.overlap;
-    const LaneStepResult<T> r = finish_contact_lanes(g, p, h, options);
+    const contact::ContactGeometry<T> g = contact::sphere_wall_geometry(in.body(motion, radius, b.slot), point, normal, dt, mode);
+    const contact::Coefficients<T> p = in.coefficients(b.params);
+    contact::History<T> h = in.history(b.history);
+    const contact::ContactResult<T> r = contact::contact_law(p, g, h, options);
 
     lane_block::put3(b.tx, b.ty, b.tz, m, r.torque_i);
     lane_block::store_common<T, W>(b, m, r, h);

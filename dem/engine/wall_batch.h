@@ -4,7 +4,7 @@
 // kernels as one contact, so every result is bit-identical to sphere_wall_contact(). The engine
 // queries the walls (the tube a batch at a time, tube_batch.h), fills a block with the
 // overlapping ones, evaluates it here, then books them in its usual order.
-#include "dem/contact/contact_law.h"
+#include "dem/contact/law.h"
 #include "dem/contact/options.h"
 #include "dem/engine/lane_path.h"
 #include "dem/engine/verlet.h"

@@ -6,9 +6,7 @@ namespace tribo::engine {
 
 WallQuery query_tube(const geometry::Tube& tube, const Vec3& p) {
     const geometry::TubeClosestPoint c = tube.closest_point(p);
-    // Inside the tube the contact surface is the cylinder; beyond its ends, the rim circle.
-    const double d = c.part == geometry::TubePart::Wall ? c.radial_gap : c.distance;
-    return {d, c.point, c.normal, static_cast<int>(c.part), true};
+    return {c.surface_distance, c.point, c.normal, static_cast<int>(c.part), true};
 }
 
 WallQuery WallSet::query(int w, const Vec3& p, double horizon) const {

@@ -1,7 +1,6 @@
 // Tube: closest point on an open finite cylinder.
 #include "dem/geometry/tube.h"
 
-#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -10,8 +9,6 @@
 namespace tribo::geometry {
 
 namespace {
-
-constexpr double kTinyDistance = 1e-15;  // [m] below this p - q has no usable direction
 
 [[noreturn]] void reject(const std::string& parameter, double value, const std::string& rule) {
     std::ostringstream message;
@@ -41,23 +38,10 @@ Tube::Tube(double radius, double z_bottom, double z_top)
     }
 }
 
-// With rho = |(px, py)| and e = (px, py, 0) / rho the radial unit vector, the closest point is
-// q = R e + clamp(pz, z_bottom, z_top) e_z and the distance sqrt((R - rho)^2 + (pz - q_z)^2).
 TubeClosestPoint Tube::closest_point(const Eigen::Vector3d& p) const {
-    const double rho = std::hypot(p.x(), p.y());
-    const Eigen::Vector3d e = rho > 0.0 ? Eigen::Vector3d(p.x() / rho, p.y() / rho, 0.0)
-                                        : Eigen::Vector3d::UnitX();
-    const double z = std::clamp(p.z(), z_bottom_, z_top_);
-    TubeClosestPoint out;
-    out.point = Eigen::Vector3d(radius_ * e.x(), radius_ * e.y(), z);
-    const Eigen::Vector3d diff = p - out.point;
-    out.distance = diff.norm();
-    out.normal = out.distance > kTinyDistance ? Eigen::Vector3d(diff / out.distance) : Eigen::Vector3d(-e);
-    out.radial_gap = radius_ - rho;
-    out.part = p.z() < z_bottom_ ? TubePart::BottomRim
-             : p.z() > z_top_    ? TubePart::TopRim
-                                 : TubePart::Wall;
-    return out;
+    const TubeClosestPointLanes<double> c = closest_point(numerics::V3<double>(p), std::hypot(p.x(), p.y()));
+    return {c.point, c.distance, c.normal, c.radial_gap, c.surface_distance,
+            c.below ? TubePart::BottomRim : c.above ? TubePart::TopRim : TubePart::Wall};
 }
 
 }  // namespace tribo::geometry

@@ -1,4 +1,9 @@
-#include "dem/contact/contact_law.h"
+#include "dem/contact/pair_parameters.h"
+
+#include "dem/contact/damping.h"
+#include "dem/contact/hertz_normal.h"
+
+#include <cmath>
 
 namespace tribo::contact {
 
@@ -28,7 +33,7 @@ PairParameters particle_wall(const Material& mi, double ri, const Material& wall
 
 PairParameters with_coefficients(PairParameters p) {
     const double sr = std::sqrt(p.r_eff);
-    p.hertz_k = 4.0 / 3.0 * p.Y_eff * sr;                          // Eq. 2
+    p.hertz_k = hertz_coefficient(p.Y_eff, sr);                    // Eq. 2
     p.shear_k = 8.0 * p.G_eff * sr;                                // Eq. 6 (S_t = 8 G* sqrt(r* delta))
     p.normal_c = dashpot_coefficient(p.beta, p.m_eff, 2.0 * p.Y_eff * sr);  // Eq. 7 at delta = 1
     p.shear_c = dashpot_coefficient(p.beta, p.m_eff, p.shear_k);             // Eq. 9 at delta = 1
