@@ -44,6 +44,7 @@ set(TRIBO_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 
 add_subdirectory(cases)
 add_subdirectory(dem)
+add_subdirectory(bench)
 add_subdirectory(verify)
 add_subdirectory(reduced)
 add_subdirectory(plots)

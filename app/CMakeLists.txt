@@ -31,7 +31,7 @@ add_library(tribo_app STATIC
 )
 target_include_directories(tribo_app PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(Threads REQUIRED)
-target_link_libraries(tribo_app PUBLIC Threads::Threads tribo_plots tribo_reduced tribo_charging tribo_records tribo_run tribo_verify tribo_cases CLI11::CLI11 fmt::fmt)
+target_link_libraries(tribo_app PUBLIC Threads::Threads tribo_plots tribo_reduced tribo_charging tribo_records tribo_run tribo_verify tribo_cases tribo_contact_samples CLI11::CLI11 fmt::fmt)
 
 add_executable(tribo main.cpp)
 target_link_libraries(tribo PRIVATE tribo_app)

@@ -4,7 +4,7 @@
 #include "app/byte_digest.h"
 #include "app/output.h"
 #include "dem/contact/effective.h"
-#include "dem/engine/contact_samples.h"
+#include "bench/contact_samples.h"
 #include "dem/engine/lane_path.h"
 #include "dem/engine/pair_batch.h"
 #include "dem/engine/wall_batch.h"

@@ -11,7 +11,6 @@ add_library(tribo_dem
   engine/pair_scan.cpp
   engine/wall_batch.cpp
   engine/tube_batch.cpp
-  engine/contact_samples.cpp
 )
 # The SIMD lane files (and the pair scan): no fused multiply-adds (AVX-512 has them), so every
 # lane rounds as the one-contact code does (numerics/lanes.h).

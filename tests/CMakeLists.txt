@@ -17,7 +17,7 @@ endfunction()
 
 tribo_test_executable(test_contact
   SOURCES test_contact_kernels.cpp
-  LIBS tribo_dem tribo_verify GSL::gsl
+  LIBS tribo_dem tribo_contact_samples tribo_verify GSL::gsl
   SUITES effective_properties hertz_kernels damping_kernels tangential_kernels contact_law lane_kernels)
 
 tribo_test_executable(test_verify

@@ -4,7 +4,7 @@
 
 #include "dem/contact/contact_law.h"
 #include "dem/contact/kinematics.h"
-#include "dem/engine/contact_samples.h"
+#include "bench/contact_samples.h"
 #include "dem/engine/contact_step.h"
 #include "dem/engine/pair_batch.h"
 #include "dem/engine/tube_batch.h"

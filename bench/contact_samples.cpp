@@ -1,4 +1,4 @@
-#include "dem/engine/contact_samples.h"
+#include "bench/contact_samples.h"
 
 #include <random>
 

@@ -1,0 +1,5 @@
+# tribo_contact_samples: reproducible overlapping contacts for the lane kernels, the fixtures of
+# `tribo bench kernels` and of the bit-for-bit lane tests (not part of the DEM library).
+add_library(tribo_contact_samples STATIC contact_samples.cpp)
+target_include_directories(tribo_contact_samples PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(tribo_contact_samples PUBLIC tribo_dem)
