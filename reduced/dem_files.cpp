@@ -1,5 +1,11 @@
 #include "reduced/dem_files.h"
 
+#include <fmt/format.h>
+
+#include <array>
+#include <cmath>
+#include <map>
+
 #include "model/input_error.h"
 
 #include <set>
@@ -61,7 +67,7 @@ cases::CsvTable load_particles(const std::string& path, const model::DemCase& c)
     return t;
 }
 
-cases::CsvTable load_contact_stats(const std::string& path, const model::DemCase& c) {
+model::ContactStatistics load_contact_stats(const std::string& path, const model::DemCase& c) {
     cases::CsvTable t = cases::CsvTable::load(path);
     t.require_rows("rates per species, partner and bin of time since entry");
     t.check({text_column("species"),
@@ -72,25 +78,50 @@ cases::CsvTable load_contact_stats(const std::string& path, const model::DemCase
              number_column("events", range::count),
              number_column("rate_per_s", contact_rate, true),
              number_column("dA_*", range::non_negative, true)});
+    model::ContactStatistics stats;
+    for (const model::SpeciesSpec& s : c.species) stats.species.push_back(s.name);
     std::vector<bool> has_rates(c.species.size(), false);
+    double bin_s = -1.0;                          // one width for the whole file
+    std::map<std::pair<int, int>, std::size_t> bins;  // binned rows so far per species and partner
     for (std::size_t k = 0; k < t.rows(); ++k) {
-        const int s = species_of(t, k, "species", c);
-        partner_of(t, k, "partner", c);
-        const double lo = t.number(k, "t_since_entry_lo_s");
+        model::ContactStatisticsRow r;
+        r.species = species_of(t, k, "species", c);
+        r.partner = partner_of(t, k, "partner", c);
+        r.t_lo_s = t.number(k, "t_since_entry_lo_s");
         if (all_times_row(t, k)) {
-            if (lo != 0.0) t.fail(k, "t_since_entry_lo_s", "must be 0 on the all-times row (t_since_entry_hi_s = inf)");
+            if (r.t_lo_s != 0.0) t.fail(k, "t_since_entry_lo_s", "must be 0 on the all-times row (t_since_entry_hi_s = inf)");
         } else {
-            if (!(t.number(k, "t_since_entry_hi_s", range::positive) > lo)) t.fail(k, "t_since_entry_hi_s", "must be above t_since_entry_lo_s");
-            has_rates[s] = true;
+            r.t_hi_s = t.number(k, "t_since_entry_hi_s", range::positive);
+            if (!(r.t_hi_s > r.t_lo_s)) t.fail(k, "t_since_entry_hi_s", "must be above t_since_entry_lo_s");
+            has_rates[r.species] = true;
         }
-        if (t.empty(k, "rate_per_s") && t.number(k, "exposure_particle_s") > 0.0)
-            t.fail(k, "rate_per_s", "is empty although exposure_particle_s > 0");
+        r.exposure_particle_s = t.number(k, "exposure_particle_s");
+        r.events = static_cast<long long>(t.number(k, "events"));
+        r.rate_per_s = t.optional_number(k, "rate_per_s");
+        if (!r.rate_per_s && r.exposure_particle_s > 0.0) t.fail(k, "rate_per_s", "is empty although exposure_particle_s > 0");
+        if (!r.all_times()) {
+            if (bin_s < 0.0) bin_s = r.t_hi_s - r.t_lo_s;
+            std::size_t& n = bins[{r.species, r.partner}];
+            if (std::abs((r.t_hi_s - r.t_lo_s) - bin_s) > 1e-9 || std::abs(r.t_lo_s - n * bin_s) > 1e-9)
+                t.fail(k, "t_since_entry_lo_s", fmt::format("bins must be of one width ({} s) and follow each other from 0", bin_s));
+            ++n;
+        }
+        std::array<double, 6> dA{};
+        bool all_dA = true;  // the dA columns are optional (the reduced model draws dA from dA_distribution.csv)
+        for (std::size_t q = 0; q < dA.size(); ++q) {
+            const std::string& column = model::contact_stats_columns[7 + q];
+            const auto v = t.has_column(column) ? t.optional_number(k, column) : std::nullopt;
+            all_dA = all_dA && v.has_value();
+            if (v) dA[q] = *v;
+        }
+        if (all_dA) r.dA_m2 = dA;
+        stats.rows.push_back(r);
     }
     for (std::size_t s = 0; s < c.species.size(); ++s)
         if (!has_rates[s])
             throw InputError(path, "species", c.species[s].name,
                              "has no rate rows (a bin of time since entry with t_since_entry_hi_s < inf)");
-    return t;
+    return stats;
 }
 
 cases::CsvTable load_dA_distribution(const std::string& path, const model::DemCase& c) {

@@ -4,6 +4,7 @@
 // least the rows a run always writes. Refusals are InputErrors naming the file, "row R (line L),
 // COLUMN" and the cell (cases/csv_table.h).
 #include "cases/csv_table.h"
+#include "model/contact_statistics.h"
 #include "model/dem_case.h"
 
 #include <string>
@@ -20,8 +21,9 @@ cases::CsvTable load_particles(const std::string& path, const model::DemCase& c)
 // species; t_since_entry_lo_s >= 0; t_since_entry_hi_s > t_since_entry_lo_s, or "inf" on the
 // all-times row (lo = 0); exposure_particle_s >= 0; events whole and >= 0; rate_per_s >= 0,
 // empty only with no exposure; dA_*_m2 >= 0 or empty. At least one rate row (a bin of time since
-// entry) for every species of the case.
-cases::CsvTable load_contact_stats(const std::string& path, const model::DemCase& c);
+// entry) for every species of the case; the bins of one width, following each other from 0 in each
+// group.
+model::ContactStatistics load_contact_stats(const std::string& path, const model::DemCase& c);
 
 // dA_distribution.csv (dem/records/contact_stats.cpp): species of the case, partner "wall" or a
 // species; events whole and >= 0; level in [0, 1]; dA_m2 >= 0. May hold no rows (a run without

@@ -16,7 +16,7 @@ PopulationInput read_dem_statistics(const std::string& dir, const model::DemCase
     const std::string pfile = dir + "/particles.csv", sfile = dir + "/contact_stats.csv",
                       dfile = dir + "/dA_distribution.csv";
     const cases::CsvTable parts = load_particles(pfile, c);
-    const cases::CsvTable stats = load_contact_stats(sfile, c);
+    const model::ContactStatistics stats = load_contact_stats(sfile, c);
     const cases::CsvTable dist = load_dA_distribution(dfile, c);
     const std::size_t ns = c.species.size();
     PopulationInput in;
@@ -35,22 +35,17 @@ PopulationInput read_dem_statistics(const std::string& dir, const model::DemCase
     }
     std::stable_sort(feed.begin(), feed.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
     for (const auto& [t, s] : feed) in.feed_time_s.push_back(t), in.feed_species.push_back(s);
-    // Event rates per bin of time since entry (the all-times rows, t_hi = inf, are skipped).
-    double bin_s = -1.0;
-    for (std::size_t k = 0; k < stats.rows(); ++k) {
-        if (all_times_row(stats, k)) continue;
-        const int s = species_of(stats, k, "species", c);
-        const int p = partner_of(stats, k, "partner", c);
-        // load_contact_stats has checked 0 <= lo < hi < inf and rate >= 0 (empty only where exposure_particle_s = 0).
-        const double lo = stats.number(k, "t_since_entry_lo_s"), hi = stats.number(k, "t_since_entry_hi_s");
-        const double rate = stats.optional_number(k, "rate_per_s").value_or(0.0);
-        SpeciesStatistics& st = in.species[s];
-        std::vector<double>& rates = p < 0 ? st.wall_rate_per_s : st.pair_rate_per_s[p];
-        if (bin_s < 0.0) bin_s = hi - lo;  // one width for the whole file
-        if (std::abs((hi - lo) - bin_s) > 1e-9 || std::abs(lo - rates.size() * bin_s) > 1e-9)
-            stats.fail(k, "t_since_entry_lo_s", fmt::format("bins must be of one width ({} s) and follow each other from 0", bin_s));
+    // Event rates per bin of time since entry (the all-times rows, t_hi = inf, are skipped);
+    // load_contact_stats has checked the bins (one width, following each other from 0) and the
+    // rates (>= 0, empty only without exposure).
+    double bin_s = -1.0;  // the width of the file's first bin, for every species
+    for (const model::ContactStatisticsRow& row : stats.rows) {
+        if (row.all_times()) continue;
+        if (bin_s < 0.0) bin_s = row.t_hi_s - row.t_lo_s;
+        SpeciesStatistics& st = in.species[row.species];
+        std::vector<double>& rates = row.partner < 0 ? st.wall_rate_per_s : st.pair_rate_per_s[row.partner];
         st.bin_s = bin_s;
-        rates.push_back(rate);
+        rates.push_back(row.rate_per_s.value_or(0.0));
     }
     // dA per event: the quantile function per species and partner.
     std::map<std::pair<int, int>, std::vector<double>> quantiles, levels;

@@ -55,15 +55,13 @@ FeedRun read_feed_run(const std::string& dir, const model::DemCase& c) {
     // The all-times rows (t_hi = inf) of contact_stats.csv: events per second of residence.
     r.wall_rate_per_s.assign(ns, 0.0);
     r.pair_rate_per_s.assign(ns, std::vector<double>(ns, 0.0));
-    const cases::CsvTable stats = load_contact_stats(sfile, c);
+    const model::ContactStatistics stats = load_contact_stats(sfile, c);
     std::vector<bool> has_wall(ns, false);
-    for (std::size_t k = 0; k < stats.rows(); ++k) {
-        if (!all_times_row(stats, k)) continue;
-        const int s = species_of(stats, k, "species", c), p = partner_of(stats, k, "partner", c);
-        const auto rate = stats.optional_number(k, "rate_per_s");  // checked >= 0; empty: no exposure
-        if (p < 0) has_wall[s] = true;
-        if (!rate) continue;
-        (p < 0 ? r.wall_rate_per_s[s] : r.pair_rate_per_s[s][p]) = *rate;
+    for (const model::ContactStatisticsRow& row : stats.rows) {
+        if (!row.all_times()) continue;
+        if (row.partner < 0) has_wall[row.species] = true;
+        if (!row.rate_per_s) continue;  // no exposure
+        (row.partner < 0 ? r.wall_rate_per_s[row.species] : r.pair_rate_per_s[row.species][row.partner]) = *row.rate_per_s;
     }
     // Without its all-times wall row a species would seem never to touch the wall.
     for (std::size_t s = 0; s < ns; ++s)

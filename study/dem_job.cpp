@@ -272,7 +272,7 @@ DemJobResult run_dem_job(const model::DemCase& c, const DemJobOptions& o) {
         dir->write("particles.csv", records::particles_csv(result.run, names, extra_names, extra));
         if (!result.charges.empty()) dir->write("charge.txt", charge_text(c, result));
         dir->write("holdup.csv", records::holdup_csv(result.run));
-        dir->write("contact_stats.csv", records::contact_stats_csv(result.run, collected.events, names));
+        dir->write("contact_stats.csv", records::contact_stats_csv(records::contact_statistics(result.run, collected.events, names)));
         dir->write("dA_distribution.csv", records::dA_distribution_csv(result.run, collected.events, names));
         dir->write("summary.csv", records::summary_csv(result.summary, result.run));
         dir->write("summary.txt", records::summary_text(result.summary, result.run));

@@ -368,20 +368,13 @@ BOOST_AUTO_TEST_CASE(counts_and_exposure_add_up) {
     run::RunOptions o;
     o.seed = c.seed;
     const run::RunResult r = run::run_charger(c, m, s, &events, o);
-    const std::string csv = records::contact_stats_csv(r, events.events, {"PTFE-1.59"}, 0.02);
-    long pw_binned = 0, pw_all = 0;
+    const model::ContactStatistics stats = records::contact_statistics(r, events.events, {"PTFE-1.59"}, 0.02);
+    long long pw_binned = 0, pw_all = 0;
     double exposure_all = 0.0;
-    std::istringstream in(csv);
-    std::string line;
-    while (std::getline(in, line)) {
-        if (line.empty() || line[0] == '#' || line.rfind("species", 0) == 0) continue;
-        std::vector<std::string> f;
-        std::stringstream ss(line);
-        std::string cell;
-        while (std::getline(ss, cell, ',')) f.push_back(cell);
-        if (f[1] != "wall") continue;
-        if (f[3] == "inf") pw_all += std::stol(f[5]), exposure_all = std::stod(f[4]);
-        else pw_binned += std::stol(f[5]);
+    for (const model::ContactStatisticsRow& row : stats.rows) {
+        if (row.partner >= 0) continue;
+        if (row.all_times()) pw_all += row.events, exposure_all = row.exposure_particle_s;
+        else pw_binned += row.events;
     }
     long pw_events = 0;
     for (const auto& e : events.events) pw_events += e.wall ? 1 : 0;
@@ -390,7 +383,7 @@ BOOST_AUTO_TEST_CASE(counts_and_exposure_add_up) {
     BOOST_TEST(r.exited == 40);
     BOOST_TEST(pw_all == pw_events);  // every particle left, so every event counts
     BOOST_TEST(pw_binned == pw_all);
-    BOOST_TEST(exposure_all == residence, tt::tolerance(1e-6));  // printed with 7 digits
+    BOOST_TEST(exposure_all == residence, tt::tolerance(1e-12));  // the same sum, in another order
 }
 
 BOOST_AUTO_TEST_SUITE_END()

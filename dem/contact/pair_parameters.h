@@ -24,9 +24,9 @@ struct PairParameters {
 PairParameters with_coefficients(PairParameters p);
 
 // Pair parameters of two spheres (i, j) or of sphere i on a wall of material `wall`.
-PairParameters particle_pair(const Material& mi, double ri, const Material& mj, double rj,
+PairParameters particle_pair(const model::Material& mi, double ri, const model::Material& mj, double rj,
                              double friction, double restitution);
-PairParameters particle_wall(const Material& mi, double ri, const Material& wall, double friction,
+PairParameters particle_wall(const model::Material& mi, double ri, const model::Material& wall, double friction,
                              double restitution);
 
 }  // namespace tribo::contact

@@ -1,12 +1,14 @@
 #include "dem/records/contact_stats.h"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <gsl/gsl_sort.h>
 #include <gsl/gsl_statistics_double.h>
 
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <ranges>
 
 namespace tribo::records {
 
@@ -53,8 +55,8 @@ EventSamples collect(const run::RunResult& run, const std::vector<engine::Contac
 }
 }  // namespace
 
-std::string contact_stats_csv(const run::RunResult& run, const std::vector<engine::ContactEventRecord>& events,
-                              const std::vector<std::string>& names, double bin_s) {
+model::ContactStatistics contact_statistics(const run::RunResult& run, const std::vector<engine::ContactEventRecord>& events,
+                                           const std::vector<std::string>& names, double bin_s) {
     const int ns = static_cast<int>(names.size());
     const int np = ns + 1;
     EventSamples es = collect(run, events, bin_s);
@@ -69,10 +71,8 @@ std::string contact_stats_csv(const run::RunResult& run, const std::vector<engin
         for (int b = 0; b < bins; ++b) exposure[species[id]][b] += std::max(0.0, std::min((b + 1) * bin_s, residence[id]) - b * bin_s);
         exposure[species[id]][bins] += residence[id];
     }
-    std::string s = "# contact statistics per species and partner: events per second of residence and dA per event,\n"
-                    "# in bins of time since entry (last row of each group: all times, t_hi_s = inf); SI units\n"
-                    "species,partner,t_since_entry_lo_s,t_since_entry_hi_s,exposure_particle_s,events,rate_per_s,"
-                    "dA_mean_m2,dA_p05_m2,dA_p25_m2,dA_p50_m2,dA_p75_m2,dA_p95_m2\n";
+    model::ContactStatistics stats;
+    stats.species = names;
     for (int sp = 0; sp < ns; ++sp)
         for (int partner = 0; partner < np; ++partner) {
             auto it = dA.find({sp, partner});
@@ -81,18 +81,37 @@ std::string contact_stats_csv(const run::RunResult& run, const std::vector<engin
             for (int b = 0; b <= bins; ++b) {
                 std::vector<double>& v = samples[b];
                 std::sort(v.begin(), v.end());
-                const double exp = exposure[sp][b];
-                auto q = [&](double f) {
-                    return v.empty() ? std::string("") : fmt::format("{:.6e}", gsl_stats_quantile_from_sorted_data(v.data(), 1, v.size(), f));
-                };
-                const std::string mean = v.empty() ? "" : fmt::format("{:.6e}", gsl_stats_mean(v.data(), 1, v.size()));
-                s += fmt::format("{},{},{:.4f},{},{:.6e},{},{},{},{},{},{},{},{}\n", names[sp],
-                                 partner == 0 ? "wall" : names[partner - 1], b < bins ? b * bin_s : 0.0,
-                                 b < bins ? fmt::format("{:.4f}", (b + 1) * bin_s) : "inf", exp, v.size(),
-                                 exp > 0 ? fmt::format("{:.6e}", v.size() / exp) : "", mean, q(0.05), q(0.25), q(0.5), q(0.75),
-                                 q(0.95));
+                model::ContactStatisticsRow row;
+                row.species = sp;
+                row.partner = partner - 1;
+                row.t_lo_s = b < bins ? b * bin_s : 0.0;
+                row.t_hi_s = b < bins ? (b + 1) * bin_s : INFINITY;
+                row.exposure_particle_s = exposure[sp][b];
+                row.events = static_cast<long long>(v.size());
+                if (row.exposure_particle_s > 0) row.rate_per_s = v.size() / row.exposure_particle_s;
+                if (!v.empty()) {
+                    auto q = [&](double f) { return gsl_stats_quantile_from_sorted_data(v.data(), 1, v.size(), f); };
+                    row.dA_m2 = std::array<double, 6>{gsl_stats_mean(v.data(), 1, v.size()), q(0.05), q(0.25), q(0.5), q(0.75), q(0.95)};
+                }
+                stats.rows.push_back(row);
             }
         }
+    return stats;
+}
+
+std::string contact_stats_csv(const model::ContactStatistics& stats) {
+    std::string s = "# contact statistics per species and partner: events per second of residence and dA per event,\n"
+                    "# in bins of time since entry (last row of each group: all times, t_hi_s = inf); SI units\n" +
+                    fmt::format("{}\n", fmt::join(model::contact_stats_columns, ","));
+    auto e6 = [](double x) { return fmt::format("{:.6e}", x); };
+    for (const model::ContactStatisticsRow& r : stats.rows) {
+        std::string dA = ",,,,,";
+        if (r.dA_m2) dA = fmt::format("{}", fmt::join(*r.dA_m2 | std::views::transform(e6), ","));
+        s += fmt::format("{},{},{:.4f},{},{:.6e},{},{},{}\n", stats.species[r.species],
+                         r.partner < 0 ? "wall" : stats.species[r.partner], r.t_lo_s,
+                         r.all_times() ? "inf" : fmt::format("{:.4f}", r.t_hi_s), r.exposure_particle_s, r.events,
+                         r.rate_per_s ? e6(*r.rate_per_s) : "", dA);
+    }
     return s;
 }
 

@@ -5,6 +5,7 @@
 // records and per-particle residence times. Format: docs/formats.md (contact_stats.csv).
 #include "dem/engine/contact_event.h"
 #include "dem/run/charger_run.h"
+#include "model/contact_statistics.h"
 
 #include <string>
 #include <vector>
@@ -18,9 +19,12 @@ public:
     std::vector<engine::ContactEventRecord> events;
 };
 
-// bin_s: width of the time-since-entry bins [s].
-std::string contact_stats_csv(const run::RunResult& run, const std::vector<engine::ContactEventRecord>& events,
-                              const std::vector<std::string>& species_names, double bin_s = 0.02);
+// The statistics of the particles that left; bin_s: width of the time-since-entry bins [s].
+model::ContactStatistics contact_statistics(const run::RunResult& run, const std::vector<engine::ContactEventRecord>& events,
+                                           const std::vector<std::string>& species_names,
+                                           double bin_s = model::contact_stats_bin_s);
+// contact_stats.csv (docs/formats.md).
+std::string contact_stats_csv(const model::ContactStatistics& stats);
 
 // The distribution of dA per event over all times, per species and partner, as its quantile
 // function at `levels` evenly spaced levels (dA_distribution.csv; the reduced model draws from it).
