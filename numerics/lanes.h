@@ -124,20 +124,17 @@ template <class T> inline T hypot_common(T x, T y, MaskOf<T>& ok) {
     return h;
 }
 
-// A 3-vector of lanes. It converts from and to any 3-vector type with x(), y(), z() and a
-// constructor from three components (Eigen's Vector3d), so that the one-value code (T = double)
-// takes and gives the caller's vectors without copies written out field by field.
+// A 3-vector of lanes, a plain aggregate (constructors would cost the lane kernels register
+// spills). A V3<double> converts to any 3-vector type with a constructor from three components
+// (Eigen's Vector3d), and to_v3 reads one from any type with x(), y(), z(), so that the
+// one-value code (T = double) takes and gives the caller's vectors without field-by-field copies.
 template <class T> struct V3 {
     T x, y, z;
-    V3() = default;
-    constexpr V3(T x_, T y_, T z_) : x(x_), y(y_), z(z_) {}
-    template <class E>
-        requires requires(const E& e) { T(e.x()); T(e.y()); T(e.z()); }
-    constexpr V3(const E& e) : x(e.x()), y(e.y()), z(e.z()) {}
     template <class E>
         requires(!requires(const E& e) { e.x; }) && requires(T a) { E(a, a, a); }
     constexpr operator E() const { return E(x, y, z); }
 };
+template <class E> constexpr V3<double> to_v3(const E& e) { return {e.x(), e.y(), e.z()}; }
 template <class T> inline V3<T> operator+(const V3<T>& a, const V3<T>& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
 template <class T> inline V3<T> operator-(const V3<T>& a, const V3<T>& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
 template <class T> inline V3<T> operator-(const V3<T>& a) { return {-a.x, -a.y, -a.z}; }

@@ -119,21 +119,21 @@ BOOST_AUTO_TEST_SUITE(tangential_kernels)
 BOOST_AUTO_TEST_CASE(rotation_keeps_magnitude_and_lies_in_plane) {
     const Vec3 f(3.0, -1.0, 2.0);
     const Vec3 n = Vec3(1.0, 2.0, 0.5).normalized();
-    const Vec3 r = rotate_into_plane<double>(f, n);
+    const Vec3 r = rotate_into_plane(to_v3(f), to_v3(n));
     BOOST_TEST(r.norm() == f.norm(), tt::tolerance(1e-14));      // magnitude kept, round-off only
     BOOST_TEST(std::abs(r.dot(n)) < 1e-14 * f.norm());           // in the contact plane
 }
 
 BOOST_AUTO_TEST_CASE(sticking_spring_is_the_trial_force) {
     const Vec3 du(1e-8, 0.0, 0.0);
-    const ShearSpring<double> u = mindlin_spring<double>(Vec3::Zero(), 1e5, du, coulomb_limit(0.5, 1.0));
+    const ShearSpring<double> u = mindlin_spring(V3<double>{}, 1e5, to_v3(du), coulomb_limit(0.5, 1.0));
     BOOST_TEST(!u.sliding);
     BOOST_TEST(u.force.x == -1e-3, tt::tolerance(1e-14));  // Eq. 6: -S_t du
 }
 
 BOOST_AUTO_TEST_CASE(sliding_spring_sits_on_the_coulomb_limit) {
     const Vec3 du(1e-4, 2e-4, 0.0);
-    const ShearSpring<double> s = mindlin_spring<double>(Vec3::Zero(), 1e5, du, coulomb_limit(0.3, 2.0));
+    const ShearSpring<double> s = mindlin_spring(V3<double>{}, 1e5, to_v3(du), coulomb_limit(0.3, 2.0));
     const Vec3 force = s.force;
     BOOST_TEST(s.sliding);
     BOOST_TEST(force.norm() == 0.3 * 2.0, tt::tolerance(1e-14));  // Eq. 5: |F_s| = mu F_n
@@ -147,10 +147,10 @@ BOOST_AUTO_TEST_SUITE(contact_law)
 BOOST_AUTO_TEST_CASE(normal_force_pushes_i_away_and_dashpot_resists_approach) {
     const PairParameters p = particle_wall(ptfe, 1e-3, alu, 0.1, 0.5);
     ContactGeometry<double> k{};
-    k.normal = Vec3(Vec3::UnitZ());
+    k.normal = {0, 0, 1};
     k.overlap = 1e-6;
-    k.slip_displacement = Vec3(Vec3::Zero());
-    k.relative_velocity = Vec3(0, 0, -0.5);  // approaching
+    k.slip_displacement = {0, 0, 0};
+    k.relative_velocity = {0, 0, -0.5};  // approaching
     ContactHistory h;
     h.overlap = 0.5e-6;  // the overlap before the step
     const ContactForces f = tribo::contact::contact_law(p, k, h, ContactOptions{}).forces;
@@ -164,10 +164,10 @@ BOOST_AUTO_TEST_CASE(normal_force_pushes_i_away_and_dashpot_resists_approach) {
 BOOST_AUTO_TEST_CASE(no_tension_rule_clips_attraction) {
     const PairParameters p = particle_wall(ptfe, 1e-3, alu, 0.1, 0.2);
     ContactGeometry<double> k{};
-    k.normal = Vec3(Vec3::UnitZ());
+    k.normal = {0, 0, 1};
     k.overlap = 1e-9;  // nearly separated, moving apart fast: the dashpot would pull
-    k.slip_displacement = Vec3(Vec3::Zero());
-    k.relative_velocity = Vec3(0, 0, 1.0);
+    k.slip_displacement = {0, 0, 0};
+    k.relative_velocity = {0, 0, 1.0};
     ContactHistory h;
     h.overlap = 2e-9;
     ContactOptions attract, no_tension;
@@ -180,13 +180,13 @@ BOOST_AUTO_TEST_CASE(no_tension_rule_clips_attraction) {
 BOOST_AUTO_TEST_CASE(shear_dashpot_readings) {
     const PairParameters p = particle_wall(ptfe, 1e-3, alu, 0.1, 0.5);
     ContactGeometry<double> k{};
-    k.normal = Vec3(Vec3::UnitZ());
+    k.normal = {0, 0, 1};
     k.overlap = 1e-6;
-    k.relative_velocity = Vec3(0.01, 0, 0);
+    k.relative_velocity = {0.01, 0, 0};
     ContactOptions sticking, slipping;
     slipping.shear_dashpot = ShearDashpot::while_slipping;
     // A small slip sticks: default adds the dashpot, the printed reading does not.
-    k.slip_displacement = Vec3(1e-12, 0, 0);
+    k.slip_displacement = {1e-12, 0, 0};
     ContactHistory h1, h2;
     h1.overlap = h2.overlap = 1e-6;  // the overlap before the step
     const ContactForces a = tribo::contact::contact_law(p, k, h1, sticking).forces;
@@ -194,7 +194,7 @@ BOOST_AUTO_TEST_CASE(shear_dashpot_readings) {
     BOOST_TEST(!a.sliding);
     BOOST_TEST(std::abs(a.tangential.x) > std::abs(b.tangential.x));
     // A large slip slides: the default keeps |F_t| = mu F_n^h exactly.
-    k.slip_displacement = Vec3(1e-5, 0, 0);
+    k.slip_displacement = {1e-5, 0, 0};
     ContactHistory h3;
     h3.overlap = 1e-6;
     const ContactForces c = tribo::contact::contact_law(p, k, h3, sticking).forces;
@@ -208,14 +208,14 @@ BOOST_AUTO_TEST_CASE(sphere_sphere_and_wall_share_the_law) {
     const Vec3 xi(0, 0, r - 1e-6), vi(0, 0, -0.1), zero = Vec3::Zero();
     const double big = 1e3;
     const Vec3 xj(0, 0, -big);
-    const BodyKinematics i{xi, vi, zero, zero, zero, r};
-    const BodyKinematics j{xj, zero, zero, zero, zero, big};
+    const BodyKinematics i{to_v3(xi), to_v3(vi), to_v3(zero), to_v3(zero), to_v3(zero), r};
+    const BodyKinematics j{to_v3(xj), to_v3(zero), to_v3(zero), to_v3(zero), to_v3(zero), big};
     const PairParameters pw = particle_wall(ptfe, r, alu, 0.1, 0.5);
     PairParameters pp = pw;
     pp.r_eff = effective_radius(r, big);
     pp = with_coefficients(pp);
     ContactHistory h1, h2;
-    const auto gw = sphere_wall_geometry(i, Vec3(Vec3::Zero()), Vec3(Vec3::UnitZ()), 1e-7, DashpotVelocity::half_step);
+    const auto gw = sphere_wall_geometry(i, V3<double>{0, 0, 0}, V3<double>{0, 0, 1}, 1e-7, DashpotVelocity::half_step);
     const auto gs = sphere_sphere_geometry(i, j, 1e-7, DashpotVelocity::half_step);
     const double fw = tribo::contact::contact_law(pw, gw, h1, {}).forces.on_i.z;
     const double fs = tribo::contact::contact_law(pp, gs, h2, {}).forces.on_i.z;

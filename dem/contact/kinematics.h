@@ -40,19 +40,6 @@ template <class T> struct LaneBody {
 // One body (the engine's scalar path, verify's stepper, tests): {x, v, omega, a, alpha, r}.
 using BodyKinematics = LaneBody<double>;
 
-// The dashpots see v(t + dt/2) (Fig. 1) or the full-step estimate v(t) + a(t) dt =
-// v(t + dt/2) + a(t) dt/2 (options.h); the shear spring's increment always uses v(t + dt/2) dt.
-// a_rel() is asked for only in the second case.
-template <class T, class AccelerationOf>
-inline void set_velocities(ContactGeometry<T>& g, const V3<T>& v_half, AccelerationOf a_rel, double dt,
-                           DashpotVelocity mode) {
-    g.slip_displacement = broadcast<T>(dt) * v_half;
-    if (mode == DashpotVelocity::half_step)
-        g.relative_velocity = v_half;
-    else
-        g.relative_velocity = v_half + broadcast<T>(0.5 * dt) * a_rel();
-}
-
 // Sphere i against sphere j. Only meaningful when the centres are closer than r_i + r_j.
 template <class Body, class T = typename Body::Lanes>
 inline ContactGeometry<T> sphere_sphere_geometry(const Body& i, const Body& j, double dt, DashpotVelocity mode) {
@@ -67,20 +54,26 @@ inline ContactGeometry<T> sphere_sphere_geometry(const Body& i, const Body& j, d
     // Both levers lie along n: v_i + w_i x (l_i n) - v_j - w_j x (l_j n) = v_i - v_j + (l_i w_i - l_j w_j) x n.
     const V3<T> v_half = i.velocity_half() - j.velocity_half() +
                          cross(li * i.angular_velocity_half() - lj * j.angular_velocity_half(), g.normal);
-    set_velocities(g, v_half, [&] {
-        return i.acceleration() - j.acceleration() +
-               cross(li * i.angular_acceleration() - lj * j.angular_acceleration(), g.normal);
-    }, dt, mode);
+    // The dashpots see v(t + dt/2) (Fig. 1) or the full-step estimate v(t) + a(t) dt =
+    // v(t + dt/2) + a(t) dt/2 (options.h); the shear spring's increment always uses v(t + dt/2) dt.
+    // (Written out rather than through a shared helper taking a_rel as a lambda: that one cost
+    // the AVX2 kernels about 50 more register spills.)
+    g.slip_displacement = broadcast<T>(dt) * v_half;
+    if (mode == DashpotVelocity::half_step) {
+        g.relative_velocity = v_half;
+    } else {
+        const V3<T> a_rel = i.acceleration() - j.acceleration() +
+                            cross(li * i.angular_acceleration() - lj * j.angular_acceleration(), g.normal);
+        g.relative_velocity = v_half + broadcast<T>(0.5 * dt) * a_rel;
+    }
     return g;
 }
 
 // Sphere i against a static wall whose closest point to i's centre is `wall_point` (the wall
 // surface, or the surface of a rounded edge) and whose outward normal there is `wall_normal`
-// (any 3-vector type for T = double: V3 converts from Eigen's).
 template <class Body, class T = typename Body::Lanes>
-inline ContactGeometry<T> sphere_wall_geometry(const Body& i, const V3<typename Body::Lanes>& wall_point,
-                                               const V3<typename Body::Lanes>& wall_normal, double dt,
-                                               DashpotVelocity mode) {
+inline ContactGeometry<T> sphere_wall_geometry(const Body& i, const V3<T>& wall_point, const V3<T>& wall_normal,
+                                               double dt, DashpotVelocity mode) {
     ContactGeometry<T> g;
     g.normal = wall_normal;
     g.overlap = i.radius() - dot(i.position() - wall_point, wall_normal);
@@ -88,7 +81,13 @@ inline ContactGeometry<T> sphere_wall_geometry(const Body& i, const V3<typename 
     g.lever_j = zero_vector<T>();
     // Velocity of i's contact point, and for the full-step estimate its acceleration likewise.
     const V3<T> v_half = i.velocity_half() + cross(i.angular_velocity_half(), g.lever_i);
-    set_velocities(g, v_half, [&] { return i.acceleration() + cross(i.angular_acceleration(), g.lever_i); }, dt, mode);
+    g.slip_displacement = broadcast<T>(dt) * v_half;
+    if (mode == DashpotVelocity::half_step) {
+        g.relative_velocity = v_half;
+    } else {
+        const V3<T> a_rel = i.acceleration() + cross(i.angular_acceleration(), g.lever_i);
+        g.relative_velocity = v_half + broadcast<T>(0.5 * dt) * a_rel;
+    }
     return g;
 }
 

@@ -74,8 +74,7 @@ inline ContactResult<T> contact_law(const Coefficients<T>& p, const ContactGeome
     ContactResult<T> out;
 
     // 1. Contact area and its increase over the step, Eq. 11.
-    out.area = contact_area(p.r_eff, d);
-    out.area_increase = contact_area_increase(contact_area(p.r_eff, d_before), out.area);
+    const T area_before = contact_area(p.r_eff, d_before);
 
     // 2. Hertz normal force, Eq. 2: F_n^h = (4/3) Y* sqrt(r*) delta^(3/2).
     const T f_hertz = hertz_force(p.hertz_k, d, sqrt_d);
@@ -137,6 +136,8 @@ inline ContactResult<T> contact_law(const Coefficients<T>& p, const ContactGeome
     const V3<T> n_cross_f = cross(n, f_tangential);
     out.torque_i = dot(g.lever_i, n) * n_cross_f;
     out.torque_j = -dot(g.lever_j, n) * n_cross_f;
+    out.area = contact_area(p.r_eff, d);
+    out.area_increase = contact_area_increase(area_before, out.area);
     out.overlap = d;
     out.normal = n;
     out.approach_speed = -v_n;
@@ -151,7 +152,7 @@ inline ContactResult<T> contact_law(const Coefficients<T>& p, const ContactGeome
 // The law for one contact on its stored history (updated in place).
 inline ContactResult<double> contact_law(const PairParameters& p, const ContactGeometry<double>& g, ContactHistory& h,
                                          const ContactOptions& options) {
-    History<double> lane{h.shear_spring, h.overlap, h.shear_compliance};
+    History<double> lane{to_v3(h.shear_spring), h.overlap, h.shear_compliance};
     const ContactResult<double> r = contact_law(coefficients(p), g, lane, options);
     h = {lane.shear_spring, lane.overlap, lane.shear_compliance};
     return r;

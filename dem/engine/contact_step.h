@@ -11,7 +11,9 @@ using ContactStepResult = contact::ContactResult<double>;
 
 // Kinematics of a body while it holds v(t + dt/2) and a(t) (between steps 3 and 5 of Fig. 1).
 inline contact::BodyKinematics body_kinematics(const SphereMotion& s, double radius) {
-    return {s.position, s.velocity, s.angular_velocity, s.acceleration, s.angular_acceleration, radius};
+    using numerics::to_v3;
+    return {to_v3(s.position),     to_v3(s.velocity),           to_v3(s.angular_velocity),
+            to_v3(s.acceleration), to_v3(s.angular_acceleration), radius};
 }
 
 // Sphere i on sphere j; call only while they overlap.
@@ -27,7 +29,7 @@ inline ContactStepResult sphere_wall_contact(const contact::BodyKinematics& i, c
                                              const Vec3& wall_normal, const contact::PairParameters& p,
                                              contact::ContactHistory& h, const contact::ContactOptions& options,
                                              double dt, contact::DashpotVelocity mode) {
-    return contact::contact_law(p, contact::sphere_wall_geometry(i, wall_point, wall_normal, dt, mode), h, options);
+    return contact::contact_law(p, contact::sphere_wall_geometry(i, numerics::to_v3(wall_point), numerics::to_v3(wall_normal), dt, mode), h, options);
 }
 
 }  // namespace tribo::engine

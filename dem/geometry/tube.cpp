@@ -39,7 +39,7 @@ Tube::Tube(double radius, double z_bottom, double z_top)
 }
 
 TubeClosestPoint Tube::closest_point(const Eigen::Vector3d& p) const {
-    const TubeClosestPointLanes<double> c = closest_point(numerics::V3<double>(p), std::hypot(p.x(), p.y()));
+    const TubeClosestPointLanes<double> c = closest_point(numerics::to_v3(p), std::hypot(p.x(), p.y()));
     return {c.point, c.distance, c.normal, c.radial_gap, c.surface_distance,
             c.below ? TubePart::BottomRim : c.above ? TubePart::TopRim : TubePart::Wall};
 }
