@@ -1,4 +1,11 @@
 # Boost.Test executables; one ctest entry per suite (--run_test=SUITE) for readable reports.
+# unit/: input files, command line, result folders, plots, the fuzz test; physics/: the physics
+# libraries against analytic solutions, conservation laws and published numbers; regression/:
+# golden answers (verify/golden/*.out) and the digests of every shipped DEM case; support/: what
+# the tests share (running the program).
+add_library(tribo_test_support STATIC support/run_tribo.cpp)
+target_include_directories(tribo_test_support PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(tribo_test_support PRIVATE TRIBO_EXECUTABLE="$<TARGET_FILE:tribo>")
 function(tribo_test_executable name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS;SUITES" ${ARGN})
   add_executable(${name} ${T_SOURCES})
@@ -16,76 +23,76 @@ function(tribo_test_executable name)
 endfunction()
 
 tribo_test_executable(test_contact
-  SOURCES test_contact_kernels.cpp
+  SOURCES physics/test_contact_kernels.cpp
   LIBS tribo_dem tribo_contact_samples tribo_verify GSL::gsl
   SUITES effective_properties hertz_kernels damping_kernels tangential_kernels contact_law lane_kernels)
 
 tribo_test_executable(test_verify
-  SOURCES test_verify.cpp test_verify_sweeps.cpp test_verify_golden.cpp
+  SOURCES physics/test_verify.cpp physics/test_verify_sweeps.cpp regression/test_verify_golden.cpp
   LIBS tribo_verify GSL::gsl
   SUITES undamped_hertz damped_restitution energy verlet_order oblique_sliding apparatus event_sweeps golden_answers)
 
 tribo_test_executable(test_verify_cli
-  SOURCES test_verify_cli.cpp
-  LIBS tribo_cases
+  SOURCES unit/test_verify_cli.cpp
+  LIBS tribo_test_support tribo_cases
   SUITES verify_input_validity)
 add_dependencies(test_verify_cli tribo)
 
 tribo_test_executable(test_inputs
-  SOURCES test_inputs.cpp
-  LIBS tribo_cases
+  SOURCES unit/test_inputs.cpp
+  LIBS tribo_test_support tribo_cases
   SUITES material_file command_line)
 add_dependencies(test_inputs tribo)
 
-add_subdirectory(geometry)
-add_subdirectory(plots)
+add_subdirectory(physics/geometry)
+add_subdirectory(unit/plots)
 
 tribo_test_executable(test_engine
-  SOURCES test_engine.cpp
+  SOURCES physics/test_engine.cpp
   LIBS tribo_study tribo_run tribo_records tribo_verify
   SUITES engine_physics charger_run case_validation parallel_runs contact_statistics)
 
 tribo_test_executable(test_calibration
-  SOURCES test_calibration.cpp
+  SOURCES physics/test_calibration.cpp
   LIBS tribo_study tribo_charging
   SUITES eq15_fit paper_tables)
 
 tribo_test_executable(test_charging
-  SOURCES test_charging.cpp
+  SOURCES physics/test_charging.cpp
   LIBS tribo_charging tribo_dem
   SUITES transfer_kernels charging_in_the_dem near_field_suite electrostatic_forces)
 
 tribo_test_executable(test_samples
-  SOURCES test_samples.cpp
+  SOURCES physics/test_samples.cpp
   LIBS tribo_study tribo_charging
   SUITES sample_cases comparison)
 
 tribo_test_executable(test_reduced
-  SOURCES test_reduced.cpp
+  SOURCES physics/test_reduced.cpp
   LIBS tribo_reduced tribo_cases GSL::gsl
   SUITES moment_equations monte_carlo predictor population dem_statistics feed_and_uncertainty exchange_moment_equations)
 
 tribo_test_executable(test_paper
-  SOURCES test_paper.cpp
+  SOURCES physics/test_paper.cpp
   LIBS tribo_study tribo_plots GSL::gsl
   SUITES paper_report paper_errors shipped_results)
 
 tribo_test_executable(test_reliability
-  SOURCES test_reliability.cpp
-  LIBS tribo_cases
+  SOURCES unit/test_reliability.cpp
+  LIBS tribo_test_support tribo_cases
   SUITES case_limits provenance_toml result_folders interruption)
 add_dependencies(test_reliability tribo)
 
 tribo_test_executable(test_regression
-  SOURCES test_regression.cpp
+  SOURCES regression/test_regression.cpp
   LIBS tribo_study
   SUITES dem_cases)
 target_compile_definitions(test_regression PRIVATE TRIBO_TEST_REGRESSION_DIR="${CMAKE_CURRENT_SOURCE_DIR}/regression")
 
 tribo_test_executable(test_csv_input
-  SOURCES test_csv_input.cpp
+  SOURCES unit/test_csv_input.cpp
   LIBS tribo_reduced tribo_cases
   SUITES number_parsing csv_reading paper_tables dem_files executable)
 add_dependencies(test_csv_input tribo)
 
-add_subdirectory(fuzz)
+add_subdirectory(unit/fuzz)

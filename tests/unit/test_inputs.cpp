@@ -2,6 +2,7 @@
 // non-zero exit; good input loads. Runs the materials loader directly and the tribo program.
 #define BOOST_TEST_MODULE inputs
 #include <boost/test/unit_test.hpp>
+#include "tests/support/run_tribo.h"
 
 #include "model/input_error.h"
 #include "cases/material_library.h"
@@ -53,20 +54,9 @@ std::string load_error(const std::string& text) {
     return "";
 }
 
-struct Run {
-    int exit_code;
-    std::string output;
-};
-Run run_tribo(const std::string& args) {
-    const std::string cmd = std::string(TRIBO_EXECUTABLE) + " " + args + " 2>&1";
-    FILE* pipe = ::popen(cmd.c_str(), "r");
-    std::string out;
-    std::array<char, 4096> buf{};
-    while (pipe && std::fgets(buf.data(), buf.size(), pipe)) out += buf.data();
-    const int status = pipe ? ::pclose(pipe) : -1;
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
-bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+using tribo::test::contains;
+using tribo::test::run_tribo;
+using Run = tribo::test::TriboRun;
 
 }  // namespace
 

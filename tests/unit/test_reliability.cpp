@@ -4,6 +4,7 @@
 // stop a run without touching a complete result. The program is run as a user would run it.
 #define BOOST_TEST_MODULE reliability
 #include <boost/test/unit_test.hpp>
+#include "tests/support/run_tribo.h"
 
 #include "cases/dem_case.h"
 #include "model/input_error.h"
@@ -75,36 +76,11 @@ Refusal case_refusal(const std::string& text) {
     return {};
 }
 
-struct Run {
-    int exit_code;  // 128 + signal if killed by one
-    std::string output;
-};
+using Run = test::TriboRun;
 
 // Runs tribo with `args`; if `signal_after_s` >= 0, sends `sig` that long after the start.
 Run run_tribo(const std::vector<std::string>& args, double signal_after_s = -1.0, int sig = SIGTERM) {
-    const std::string log = (scratch() / "child-output.txt").string();
-    const pid_t pid = ::fork();
-    if (pid == 0) {
-        const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-        ::dup2(fd, 1);
-        ::dup2(fd, 2);
-        std::vector<char*> argv;
-        std::string exe = TRIBO_EXECUTABLE;
-        argv.push_back(exe.data());
-        std::vector<std::string> copy = args;
-        for (std::string& a : copy) argv.push_back(a.data());
-        argv.push_back(nullptr);
-        ::execv(exe.c_str(), argv.data());
-        ::_exit(127);
-    }
-    if (signal_after_s >= 0.0) {
-        std::this_thread::sleep_for(std::chrono::duration<double>(signal_after_s));
-        ::kill(pid, sig);
-    }
-    int status = 0;
-    ::waitpid(pid, &status, 0);
-    const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    return {code, read_file(log)};
+    return test::run_tribo(args, scratch().string(), signal_after_s, sig);
 }
 
 std::vector<std::string> staging_debris(const fs::path& folder) {

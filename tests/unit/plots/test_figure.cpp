@@ -5,7 +5,7 @@
 
 #include "plots/figure.h"
 #include "plots/validate.h"
-#include "tests/plots/temp_dir.h"
+#include "tests/unit/plots/temp_dir.h"
 
 #include <cmath>
 #include <cstdlib>

@@ -2,6 +2,7 @@
 // value; good input of the new kinds (spin, tangential speed, per-body velocities) runs.
 #define BOOST_TEST_MODULE verify_cli
 #include <boost/test/unit_test.hpp>
+#include "tests/support/run_tribo.h"
 
 #include <array>
 #include <cstdio>
@@ -9,20 +10,9 @@
 #include <sys/wait.h>
 
 namespace {
-struct Run {
-    int exit_code;
-    std::string output;
-};
-Run run_tribo(const std::string& args) {
-    const std::string cmd = std::string(TRIBO_EXECUTABLE) + " " + args + " 2>&1";
-    FILE* pipe = popen(cmd.c_str(), "r");
-    std::string out;
-    std::array<char, 4096> buf{};
-    while (pipe && fgets(buf.data(), buf.size(), pipe)) out += buf.data();
-    const int status = pipe ? pclose(pipe) : -1;
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
-bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+using tribo::test::contains;
+using tribo::test::run_tribo;
+using Run = tribo::test::TriboRun;
 
 // An InputError from the command line: exit 2, the option and the value named.
 void refused(const std::string& args, const std::string& option, const std::string& value) {

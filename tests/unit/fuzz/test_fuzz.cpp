@@ -16,7 +16,7 @@ using namespace tribo::fuzz;
 
 namespace {
 
-// Per-run time limit (tests/fuzz/CMakeLists.txt: 10 s, 40 s in the sanitizer tree): far beyond
+// Per-run time limit (tests/unit/fuzz/CMakeLists.txt: 10 s, 40 s in the sanitizer tree): far beyond
 // a sound run, short enough to tell a hang.
 constexpr double kTimeoutS = TRIBO_FUZZ_TIMEOUT_S;
 

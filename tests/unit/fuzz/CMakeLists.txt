@@ -1,4 +1,4 @@
-# Fuzz test of the input files through the real tribo program (tests/fuzz/test_fuzz.cpp); one
+# Fuzz test of the input files through the real tribo program (tests/unit/fuzz/test_fuzz.cpp); one
 # ctest entry per input family, as for the other Boost.Test executables.
 add_executable(test_fuzz
   test_fuzz.cpp corpus.cpp scenario.cpp oracle.cpp child_process.cpp

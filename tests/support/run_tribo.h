@@ -1,0 +1,25 @@
+#pragma once
+// Runs the tribo program built beside the tests (TRIBO_EXECUTABLE) and captures what it printed,
+// for the tests that check an exit code and the file, key and value of an error.
+#include <csignal>
+#include <string>
+#include <vector>
+
+namespace tribo::test {
+
+struct TriboRun {
+    int exit_code = -1;  // 128 + signal if killed by one
+    std::string output;  // stdout and stderr together
+};
+
+// `args` split by the shell (quotes and redirections as typed).
+TriboRun run_tribo(const std::string& args);
+
+// `args` passed as they are (no shell); if signal_after_s >= 0, `sig` is sent that long after the
+// start. The output goes through a file in scratch_dir.
+TriboRun run_tribo(const std::vector<std::string>& args, const std::string& scratch_dir, double signal_after_s = -1.0,
+                   int sig = SIGTERM);
+
+inline bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+
+}  // namespace tribo::test
