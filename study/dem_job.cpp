@@ -37,7 +37,7 @@ namespace {
 // Restart file: a magic line, then the FNV-1a digest and size of the payload, then the payload:
 // program version, case file, seed, feed rate, time step, resolved case, materials file bytes,
 // the run's state (dem/run), the charges (dem/charging) and the contact events so far.
-constexpr std::string_view restart_magic = "tribo restart file, version 1\n";
+constexpr std::string_view restart_magic = "tribo restart file, version 2\n";  // 2: contact events carry their overlap
 
 std::string read_bytes(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
@@ -191,7 +191,7 @@ DemJobResult run_dem_job(const model::DemCase& c, const DemJobOptions& o) {
         tracker = std::make_unique<charging::ChargeTracker>(charging::load_channels(c), true, nf);
         if (c.charging.electrostatic_forces) tracker->enable_forces(c.charging.force_update_steps);
     }
-    records::ObserverList observers;
+    engine::ObserverList observers;
     records::EventCollector collected;
     if (events) observers.add(events.get());
     if (dir) observers.add(&collected);
@@ -235,6 +235,7 @@ DemJobResult run_dem_job(const model::DemCase& c, const DemJobOptions& o) {
             write_file_atomically(file, restart_bytes(s));
         };
     }
+    ro.body_forces = tracker.get();  // electrostatic forces, when the case enables them
     result.run = run::run_charger(c, model, settings, &observers, ro);
     if (tracker) {
         for (int ch = 0; ch < tracker->channels(); ++ch) {

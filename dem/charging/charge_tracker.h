@@ -17,7 +17,7 @@
 
 namespace tribo::charging {
 
-class ChargeTracker : public engine::EngineObserver {
+class ChargeTracker : public engine::EngineObserver, public engine::BodyForces {
 public:
     // walls_charge = false: walls take no charge (for checks of particle-particle exchange).
     explicit ChargeTracker(std::vector<model::ChargeChannel> channels, bool walls_charge = true,

@@ -28,6 +28,8 @@ struct ContactEventRecord {
     int wall_index;     // -1 for particle-particle
     int wall_part;      // part code at first touch
     double t_start_s, t_end_s, area_sum_m2, area_max_m2, impact_speed_m_s, relative_speed_m_s;
+    double overlap_max_m;  // largest overlap of the event [m]
+    bool isolated;         // neither body touched anything else during the event
 };
 
 class Engine;
@@ -44,11 +46,42 @@ public:
     // j_slot < 0 means a wall (wall_index >= 0). normal points from j (or the wall) to i.
     virtual void on_area_increase(int /*i_slot*/, int /*j_slot*/, int /*wall_index*/, double /*dA*/,
                                   const Eigen::Vector3d& /*normal*/) {}
-    // Adds body forces (e.g. electrostatic) to `force` [N] per slot, after gravity and before the
-    // contacts of a step, with the particles at x(t + dt).
-    virtual void add_forces(std::vector<Eigen::Vector3d>& /*force*/) {}
     virtual void on_insert(int /*slot*/) {}
     virtual void on_exit(int /*slot*/) {}
+};
+
+// Forwards every call to several observers, in order.
+class ObserverList : public EngineObserver {
+public:
+    void add(EngineObserver* o) { list_.push_back(o); }
+    void attach(const Engine& e) override {
+        for (auto* o : list_) o->attach(e);
+    }
+    void on_contact_end(const ContactEventRecord& r) override {
+        for (auto* o : list_) o->on_contact_end(r);
+    }
+    void on_area_increase(int i, int j, int w, double dA, const Eigen::Vector3d& n) override {
+        for (auto* o : list_) o->on_area_increase(i, j, w, dA, n);
+    }
+    void on_insert(int s) override {
+        for (auto* o : list_) o->on_insert(s);
+    }
+    void on_exit(int s) override {
+        for (auto* o : list_) o->on_exit(s);
+    }
+
+private:
+    std::vector<EngineObserver*> list_;
+};
+
+// Forces on the bodies other than gravity and the contacts (the electrostatic forces of Eq. 22):
+// a model of the physics, set on the engine apart from the observers, which never change the
+// motion. Called once per step, after gravity and before the contacts, with the particles at
+// x(t + dt); adds to `force` [N] per slot.
+class BodyForces {
+public:
+    virtual ~BodyForces() = default;
+    virtual void add_forces(std::vector<Eigen::Vector3d>& force) = 0;
 };
 
 }  // namespace tribo::engine

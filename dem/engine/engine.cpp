@@ -122,19 +122,6 @@ bool Engine::overlaps(int species, const Vec3& x) const {
 void Engine::end_event(ContactState& st, int i, int j, int wall, int part) {
     --p_.contacts_now[i];
     if (j >= 0) --p_.contacts_now[j];
-    if (st.isolated) {
-        // Energy bound of an isolated contact: the relative kinetic energy at first touch plus
-        // the work of one particle weight along the normal, stored elastically (no damping).
-        const double g = settings_.gravity.norm();
-        const PairParameters& p = j >= 0 ? pair_table_[p_.species[i] * species_.size() + p_.species[j]]
-                                         : wall_table_[p_.species[i]];
-        const double load = g / (j >= 0 ? std::min(p_.inv_mass[i], p_.inv_mass[j]) : p_.inv_mass[i]);
-        const double bound = contact::hertz_max_overlap_with_load(p.m_eff, p.Y_eff, p.r_eff, st.relative_speed, load);
-        worst_overlap_ratio_ = std::max(worst_overlap_ratio_, st.overlap_max / bound);
-        ++isolated_contacts_;
-    } else {
-        ++shared_contacts_;
-    }
     if (observer_) {
         ContactEventRecord rec;
         rec.wall = wall >= 0;
@@ -150,6 +137,8 @@ void Engine::end_event(ContactState& st, int i, int j, int wall, int part) {
         rec.area_max_m2 = st.area_max;
         rec.impact_speed_m_s = st.impact_speed;
         rec.relative_speed_m_s = st.relative_speed;
+        rec.overlap_max_m = st.overlap_max;
+        rec.isolated = st.isolated;
         observer_->on_contact_end(rec);
     }
     st = ContactState{};
@@ -391,7 +380,7 @@ void Engine::step() {
         nlist_.build(p_, max_radius_);
         rebuild_ = false;
     }
-    if (observer_) observer_->add_forces(p_.force);
+    if (body_forces_) body_forces_->add_forces(p_.force);
     // 3. Overlaps, area changes and forces (Fig. 1 step 4).
     pair_contacts();
     wall_contacts();
@@ -442,7 +431,6 @@ void Engine::state_fields(Archive& a, Self& e) {
     e.nlist_.state_fields(a, e.nlist_);
     a.pod(e.time_), a.pod(e.steps_), a.pod(e.max_radius_), a.pod(e.rebuild_), a.vec(e.wall_part_at_touch_);
     a.pod(e.contact_evaluations_), a.pod(e.wall_queries_), a.pod(e.work_), a.pod(e.inflow_), a.pod(e.outflow_);
-    a.pod(e.worst_overlap_ratio_), a.pod(e.isolated_contacts_), a.pod(e.shared_contacts_);
 }
 
 void Engine::save_state(StateWriter& w) const { state_fields(w, *this); }

@@ -58,6 +58,8 @@ public:
     Engine(std::vector<model::Species> species, std::vector<contact::PairParameters> pair_table,
            std::vector<contact::PairParameters> wall_table, WallSet walls, EngineSettings settings);
 
+    // Body forces beyond gravity and the contacts (none by default).
+    void set_body_forces(BodyForces* forces) { body_forces_ = forces; }
     void set_observer(EngineObserver* observer) {
         observer_ = observer;
         if (observer_) observer_->attach(*this);
@@ -94,9 +96,6 @@ public:
     // Over the ended contacts during which neither body touched anything else: the largest
     // overlap divided by the deepest that energy allows (relative speed at first touch, plus one
     // particle weight pressing). Contacts shared with a third body have no such bound.
-    double worst_overlap_ratio() const { return worst_overlap_ratio_; }
-    long isolated_contacts() const { return isolated_contacts_; }
-    long shared_contacts() const { return shared_contacts_; }
 
 private:
     void pair_contacts();
@@ -125,6 +124,7 @@ private:
     ParticleStore p_;
     NeighbourList nlist_;
     EngineObserver* observer_ = nullptr;
+    BodyForces* body_forces_ = nullptr;
     double time_ = 0.0;
     long steps_ = 0;
     double max_radius_ = 0.0;
@@ -134,8 +134,6 @@ private:
     long contact_evaluations_ = 0, wall_queries_ = 0;
     WorkTally work_;  // since the start
     double inflow_ = 0.0, outflow_ = 0.0;
-    double worst_overlap_ratio_ = 0.0;
-    long isolated_contacts_ = 0, shared_contacts_ = 0;
     LanePath lane_path_ = LanePath::sse2_2;
     PairBlock block_;        // scratch of pair_contacts()
     // Centre and radius of each slot, copied in the drift pass of step() so that the scan over

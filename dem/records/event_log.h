@@ -28,31 +28,4 @@ private:
     long events_ = 0;
 };
 
-// Forwards every call to several observers, in order.
-class ObserverList : public engine::EngineObserver {
-public:
-    void add(engine::EngineObserver* o) { list_.push_back(o); }
-    void attach(const engine::Engine& e) override {
-        for (auto* o : list_) o->attach(e);
-    }
-    void on_contact_end(const engine::ContactEventRecord& r) override {
-        for (auto* o : list_) o->on_contact_end(r);
-    }
-    void on_area_increase(int i, int j, int w, double dA, const Eigen::Vector3d& n) override {
-        for (auto* o : list_) o->on_area_increase(i, j, w, dA, n);
-    }
-    void on_insert(int s) override {
-        for (auto* o : list_) o->on_insert(s);
-    }
-    void add_forces(std::vector<Eigen::Vector3d>& f) override {
-        for (auto* o : list_) o->add_forces(f);
-    }
-    void on_exit(int s) override {
-        for (auto* o : list_) o->on_exit(s);
-    }
-
-private:
-    std::vector<engine::EngineObserver*> list_;
-};
-
 }  // namespace tribo::records

@@ -2,6 +2,7 @@
 add_library(tribo_run
   charger_setup.cpp
   charger_run.cpp
+  overlap_check.cpp
 )
 target_include_directories(tribo_run PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tribo_run PUBLIC tribo_dem tribo_cases GSL::gsl fmt::fmt)

@@ -1,5 +1,7 @@
 #include "dem/run/charger_run.h"
 
+#include "dem/run/overlap_check.h"
+
 #include <gsl/gsl_randist.h>
 #include <gsl/gsl_rng.h>
 
@@ -31,7 +33,13 @@ RunResult run_charger(const model::DemCase& c, const ChargerModel& m, const engi
     using clock = std::chrono::steady_clock;
     const auto start = clock::now();
     engine::Engine eng(m.species, m.pair_table, m.wall_table, m.walls, settings);
-    eng.set_observer(observer);
+    // The run's own diagnostic watches first, then the caller's observers.
+    OverlapCheck overlap(m.species, m.pair_table, m.wall_table, settings.gravity.norm());
+    engine::ObserverList observers;
+    observers.add(&overlap);
+    if (observer) observers.add(observer);
+    eng.set_observer(&observers);
+    eng.set_body_forces(options.body_forces);
 
     Rng rng(gsl_rng_alloc(gsl_rng_mt19937));
     gsl_rng_set(rng.get(), options.seed);
@@ -59,6 +67,7 @@ RunResult run_charger(const model::DemCase& c, const ChargerModel& m, const engi
         engine::StateWriter w;
         w.str(std::string(static_cast<const char*>(gsl_rng_state(rng.get())), gsl_rng_size(rng.get())));
         eng.save_state(w);
+        OverlapCheck::state_fields(w, overlap);
         w.vec(r.particles), w.vec(r.holdup), w.pod(r.energy_start), w.pod(r.inserted), w.pod(r.exited);
         w.pod(r.escaped), w.vec(r.escaped_ids), w.pod(r.delayed_insertions), w.vec(slot_of_id), w.pod(next);
         w.pod(last_exit), w.pod(next_holdup);
@@ -72,6 +81,7 @@ RunResult run_charger(const model::DemCase& c, const ChargerModel& m, const engi
         if (rng_state.size() != gsl_rng_size(rng.get())) throw std::runtime_error("restart state: another random generator");
         std::memcpy(gsl_rng_state(rng.get()), rng_state.data(), rng_state.size());
         eng.load_state(in);
+        OverlapCheck::state_fields(in, overlap);
         in.vec(r.particles), in.vec(r.holdup), in.pod(r.energy_start), in.pod(r.inserted), in.pod(r.exited);
         in.pod(r.escaped), in.vec(r.escaped_ids), in.pod(r.delayed_insertions), in.vec(slot_of_id), in.pod(next);
         in.pod(last_exit), in.pod(next_holdup), in.pod(wall_before);
@@ -175,9 +185,9 @@ RunResult run_charger(const model::DemCase& c, const ChargerModel& m, const engi
     r.contact_evaluations = eng.contact_evaluations();
     r.wall_queries = eng.wall_queries();
     r.neighbour_builds = eng.neighbour_builds();
-    r.worst_overlap_ratio = eng.worst_overlap_ratio();
-    r.isolated_contacts = eng.isolated_contacts();
-    r.shared_contacts = eng.shared_contacts();
+    r.worst_overlap_ratio = overlap.worst_ratio();
+    r.isolated_contacts = overlap.isolated_contacts();
+    r.shared_contacts = overlap.shared_contacts();
     r.wall_seconds = wall_before + std::chrono::duration<double>(clock::now() - start).count();
     if (options.progress) options.progress({eng.time(), r.inserted, r.exited + r.escaped, total, r.wall_seconds});
     return r;

@@ -38,6 +38,8 @@ struct RunOptions {
     double checkpoint_every_s = 0.0;
     std::function<void(const std::string& state)> checkpoint;
     const std::string* resume = nullptr;
+    // Body forces beyond gravity and the contacts (the charge tracker's electrostatic forces).
+    engine::BodyForces* body_forces = nullptr;
 };
 
 struct RunResult {
@@ -52,7 +54,7 @@ struct RunResult {
     bool interrupted = false, time_limit_reached = false;
     bool clogged = false;  // particles inside, none left for the case's stall time
     long contact_evaluations = 0, wall_queries = 0, neighbour_builds = 0;
-    double worst_overlap_ratio = 0.0;        // over isolated contacts (see Engine)
+    double worst_overlap_ratio = 0.0;        // over isolated contacts (overlap_check.h)
     long isolated_contacts = 0, shared_contacts = 0;
 };
 

@@ -227,6 +227,7 @@ BOOST_AUTO_TEST_CASE(two_like_charges_repel_with_coulombs_law) {
     ChargeTracker tracker({channel(10.0, -1e6, 2700.0, q)}, true, nf);
     tracker.enable_forces(1);
     e.set_observer(&tracker);
+    e.set_body_forces(&tracker);
     e.insert(0, 0, Vec3(-d / 2, 0, 0), Vec3::Zero());
     e.insert(0, 1, Vec3(d / 2, 0, 0), Vec3::Zero());
     const int steps = 200;
