@@ -186,7 +186,7 @@ fs::path StagedDirectory::commit_interrupted() {
     return target;
 }
 
-std::string CsvTable::str() const {
+std::string CsvRows::str() const {
     std::string s;
     std::string c = comment;
     while (!c.empty()) {

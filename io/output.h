@@ -56,8 +56,9 @@ private:
 inline constexpr const char* result_marker = ".tribo-result";
 bool holds_result_marker(const std::filesystem::path& folder);
 
-// A CSV table: header of column names with units, rows of numbers or text.
-struct CsvTable {
+// Rows to write as CSV: header of column names with units, rows of numbers or text (the reader of
+// CSV files is cases::CsvTable).
+struct CsvRows {
     std::vector<std::string> columns;
     std::vector<std::vector<std::string>> rows;
     std::string comment;  // written as leading '# ' lines
@@ -76,7 +77,7 @@ struct TextTable {
 struct Table {
     std::string title;
     TextTable text;
-    CsvTable csv;
+    CsvRows csv;
     std::vector<std::string> notes;
 };
 std::string print(const Table& t);     // title, aligned table, notes

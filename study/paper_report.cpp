@@ -50,7 +50,7 @@ std::string tables_markdown(const std::vector<const Table*>& tables) {
 }
 
 void write_csv(const StagedDirectory& dir, const std::string& name, const Table& t) {
-    CsvTable c = t.csv;
+    CsvRows c = t.csv;
     c.comment = t.title + "; SI units";
     dir.write(name, c.str());
 }
@@ -150,7 +150,7 @@ PaperSummary run_paper(const PaperOptions& o, const Context& ctx, const std::ato
     std::string cal_csv;
     for (const Table& t : cal.tables) {
         body += markdown(t);
-        CsvTable c = t.csv;
+        CsvRows c = t.csv;
         c.comment = t.title;
         cal_csv += c.str() + "\n";
     }

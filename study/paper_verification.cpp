@@ -102,7 +102,7 @@ std::string verification_section(const cases::MaterialLibrary& lib, const Contex
         std::string csv;
         for (const Table& t : tables) {
             report += markdown(t);
-            CsvTable c = t.csv;
+            CsvRows c = t.csv;
             c.comment = t.title;
             csv += c.str() + "\n";
         }

@@ -88,8 +88,8 @@ SampleSurrogate reduce_sample(const model::DemCase& c, const std::string& dir, c
     return s;
 }
 
-CsvTable bands_csv(const SampleSurrogate& s) {
-    CsvTable t;
+CsvRows bands_csv(const SampleSurrogate& s) {
+    CsvRows t;
     t.comment = fmt::format("population balance of {}: charge versus time since entry per species and parameter set, "
                             "over the particles still inside ({} replicates pooled); SI units",
                             s.c.name, s.prediction.sets.empty() ? 0 : s.prediction.sets[0].bulk_C.size());
@@ -108,8 +108,8 @@ CsvTable bands_csv(const SampleSurrogate& s) {
     return t;
 }
 
-CsvTable exit_distribution_csv(const std::vector<SampleSurrogate>& samples) {
-    CsvTable t;
+CsvRows exit_distribution_csv(const std::vector<SampleSurrogate>& samples) {
+    CsvRows t;
     t.comment = "population balance: exit charge per particle, by sample, species and parameter set (replicates pooled); SI units";
     t.columns = {"sample", "species", "set", "mean_C", "q05_C", "q25_C", "q50_C", "q75_C", "q95_C"};
     for (const auto& s : samples)

@@ -73,8 +73,8 @@ SampleSurrogate reduce_sample(const model::DemCase& c, const std::string& dem_di
                               const ReducedAllOptions& o);
 
 // The sample's charge-versus-residence bands as a CSV.
-io::CsvTable bands_csv(const SampleSurrogate& s);
+io::CsvRows bands_csv(const SampleSurrogate& s);
 // The distribution of exit charges per sample, species and set (mean and quantiles) as a CSV.
-io::CsvTable exit_distribution_csv(const std::vector<SampleSurrogate>& samples);
+io::CsvRows exit_distribution_csv(const std::vector<SampleSurrogate>& samples);
 
 }  // namespace tribo::study

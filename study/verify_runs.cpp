@@ -16,7 +16,7 @@ namespace {
 void emit(const std::vector<io::Table>& tables, const std::string& csv) {
     for (const io::Table& t : tables) std::cout << io::print(t) << "\n";
     if (!csv.empty()) {
-        io::CsvTable out = tables.back().csv;
+        io::CsvRows out = tables.back().csv;
         out.comment = tables.back().title;
         io::write_file_atomically(csv, out.str());
         std::cout << "wrote " << csv << "\n";
