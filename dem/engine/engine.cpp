@@ -122,25 +122,13 @@ bool Engine::overlaps(int species, const Vec3& x) const {
 void Engine::end_event(ContactState& st, int i, int j, int wall, int part) {
     --p_.contacts_now[i];
     if (j >= 0) --p_.contacts_now[j];
-    if (observer_) {
-        ContactEventRecord rec;
-        rec.wall = wall >= 0;
-        rec.particle_i = p_.stats[i].id;
-        rec.particle_j = j >= 0 ? p_.stats[j].id : -1;
-        rec.species_i = p_.species[i];
-        rec.species_j = j >= 0 ? p_.species[j] : -1;
-        rec.wall_index = wall;
-        rec.wall_part = part;
-        rec.t_start_s = st.t_start;
-        rec.t_end_s = time_;
-        rec.area_sum_m2 = st.area_sum;
-        rec.area_max_m2 = st.area_max;
-        rec.impact_speed_m_s = st.impact_speed;
-        rec.relative_speed_m_s = st.relative_speed;
-        rec.overlap_max_m = st.overlap_max;
-        rec.isolated = st.isolated;
-        observer_->on_contact_end(rec);
-    }
+    if (observer_)
+        observer_->on_contact_end({.wall = wall >= 0, .particle_i = p_.stats[i].id, .particle_j = j >= 0 ? p_.stats[j].id : -1,
+                                   .species_i = p_.species[i], .species_j = j >= 0 ? p_.species[j] : -1,
+                                   .wall_index = wall, .wall_part = part, .t_start_s = st.t_start, .t_end_s = time_,
+                                   .area_sum_m2 = st.area_sum, .area_max_m2 = st.area_max,
+                                   .impact_speed_m_s = st.impact_speed, .relative_speed_m_s = st.relative_speed,
+                                   .overlap_max_m = st.overlap_max, .isolated = st.isolated});
     st = ContactState{};
 }
 

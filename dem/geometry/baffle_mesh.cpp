@@ -1,5 +1,6 @@
 // mesh_baffle: closed, outward-oriented triangle mesh of the solid helicoid baffle.
 #include "dem/geometry/baffle_mesh.h"
+#include "dem/geometry/parameter_error.h"
 
 #include "dem/geometry/angles.h"
 
@@ -17,10 +18,8 @@ namespace {
 constexpr int kMaxCount = 100000;       // per direction; guards against absurd step values
 constexpr double kCountSlack = 1e-9;    // so that 540 deg / 3 deg gives 180, not 181
 
-[[noreturn]] void reject(const std::string& option, double value, const std::string& rule) {
-    std::ostringstream message;
-    message << "BaffleMeshOptions: " << option << " must be " << rule << ", got " << value;
-    throw std::invalid_argument(message.str());
+[[noreturn]] void reject(const std::string& parameter, double value, const std::string& rule) {
+    reject_parameter("BaffleMeshOptions", parameter, value, rule);
 }
 
 // ceil(span / step) with a little slack for rounding, at least `minimum`.

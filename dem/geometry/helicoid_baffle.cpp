@@ -1,6 +1,7 @@
 // HelicoidBaffle: input validation and evaluation of the mid-surface and its frame.
 // The closest-point query lives in helicoid_closest_point.cpp.
 #include "dem/geometry/helicoid_baffle.h"
+#include "dem/geometry/parameter_error.h"
 
 #include <cmath>
 #include <sstream>
@@ -12,9 +13,7 @@ namespace tribo::geometry {
 namespace {
 
 [[noreturn]] void reject(const std::string& parameter, double value, const std::string& rule) {
-    std::ostringstream message;
-    message << "HelicoidBaffle: " << parameter << " must be " << rule << ", got " << value;
-    throw std::invalid_argument(message.str());
+    reject_parameter("HelicoidBaffle", parameter, value, rule);
 }
 
 }  // namespace

@@ -1,6 +1,8 @@
 // Tube: closest point on an open finite cylinder.
 #include "dem/geometry/tube.h"
 
+#include "dem/geometry/parameter_error.h"
+
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -11,9 +13,7 @@ namespace tribo::geometry {
 namespace {
 
 [[noreturn]] void reject(const std::string& parameter, double value, const std::string& rule) {
-    std::ostringstream message;
-    message << "Tube: " << parameter << " must be " << rule << ", got " << value;
-    throw std::invalid_argument(message.str());
+    reject_parameter("Tube", parameter, value, rule);
 }
 
 }  // namespace
