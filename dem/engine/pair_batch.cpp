@@ -28,8 +28,11 @@ template <class T, int W>
                                                contact::DashpotVelocity mode) {
     const lane_block::Gather<T, W> in(m, b.n);
     // The geometry first, then the coefficients and histories it does not need (read in that
-    // order, so that fewer values are alive at once).
-    const contact::ContactGeometry<T> g =
+    // order, so that fewer values are alive at once). g is not const on purpose: GCC 12 keeps a
+    // const local struct in memory (its scalar replacement refuses "a store to a read-only decl",
+    // the returned geometry being built in place), and the law then copies it through the stack,
+    // some 60 more stack accesses in the AVX2 kernel and 31 instead of 24.5 ns per contact.
+    contact::ContactGeometry<T> g =
         contact::sphere_sphere_geometry(in.body(motion, radius, b.i), in.body(motion, radius, b.j), dt, mode);
     const contact::Coefficients<T> p = in.coefficients(b.params);
     contact::History<T> h = in.history(b.history);

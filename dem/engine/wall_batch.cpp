@@ -31,8 +31,8 @@ template <class T, int W>
                       in.lanes([&](int k) { return b.pz[k]; })};
     const V3<T> normal{in.lanes([&](int k) { return b.nx[k]; }), in.lanes([&](int k) { return b.ny[k]; }),
                        in.lanes([&](int k) { return b.nz[k]; })};
-    // The geometry first, then what it does not need (as in pair_batch.cpp).
-    const contact::ContactGeometry<T> g = contact::sphere_wall_geometry(in.body(motion, radius, b.slot), point, normal, dt, mode);
+    // The geometry first, then what it does not need; g not const (both as in pair_batch.cpp).
+    contact::ContactGeometry<T> g = contact::sphere_wall_geometry(in.body(motion, radius, b.slot), point, normal, dt, mode);
     const contact::Coefficients<T> p = in.coefficients(b.params);
     contact::History<T> h = in.history(b.history);
     const contact::ContactResult<T> r = contact::contact_law(p, g, h, options);
