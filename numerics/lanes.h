@@ -80,7 +80,7 @@ TRIBO_AVX512 inline Lanes8 where(Mask8 m, Lanes8 a, Lanes8 b) {
 template <class T> inline MaskOf<T> all_true() { return T{} == T{}; }
 
 inline double abs(double x) { return std::fabs(x); }
-template <class T> inline T abs(T x) {
+template <class T> inline T abs(const T& x) {
     return where(x < 0.0, -x, x);  // -0.0 keeps its sign: only its square is used
 }
 
@@ -107,9 +107,9 @@ TRIBO_AVX2 inline void transpose4(const double* r0, const double* r1, const doub
 // correction step h -= (t1 + t2) / (2 h), so that lanes give std::hypot's result bit for bit.
 // Only the common range (2^-511 <= ay, ax <= 2^511, ay > 2^-54 ax; libm scales or returns
 // ax + ay outside it): `ok` is false in the other lanes, whose caller must call std::hypot.
-template <class T> inline T hypot_common(T x, T y, MaskOf<T>& ok) {
-    x = abs(x);
-    y = abs(y);
+// x and y by reference: a Lanes8 by value outside an AVX-512 function draws GCC's -Wpsabi note.
+template <class T> inline T hypot_common(const T& x_in, const T& y_in, MaskOf<T>& ok) {
+    const T x = abs(x_in), y = abs(y_in);
     const MaskOf<T> y_larger = x < y;
     const T ax = where(y_larger, y, x), ay = where(y_larger, x, y);
     ok = 0x1p-511 <= ay && ax <= 0x1p+511 && 0x1p-54 * ax < ay;
