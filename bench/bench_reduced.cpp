@@ -1,5 +1,6 @@
 #include "bench/bench_reduced.h"
 
+#include "model/dem_result_files.h"
 #include "study/samples.h"
 #include "io/output.h"
 #include "cases/csv_table.h"
@@ -48,7 +49,7 @@ void run_bench_reduced(const study::Context& ctx, const BenchReducedOptions& o) 
         s.name = c.name;
         s.input = reduced::read_dem_statistics(dir, c);
         s.channels = charging::load_channels(c);
-        const cases::CsvTable summary = cases::CsvTable::load(dir + "/summary.csv");
+        const cases::CsvTable summary = cases::CsvTable::load(dir + "/" + std::string(model::summary_file));
         for (std::size_t k = 0; k < summary.rows(); ++k)
             if (summary.text(k, "key") == "wall_time_s") s.dem_wall_s = summary.number(k, "value");
         samples.push_back(std::move(s));

@@ -1,5 +1,6 @@
 #include "reduced/dem_statistics.h"
 
+#include "model/dem_result_files.h"
 #include "model/input_error.h"
 #include "reduced/dem_files.h"
 
@@ -13,8 +14,9 @@
 namespace tribo::reduced {
 
 PopulationInput read_dem_statistics(const std::string& dir, const model::DemCase& c) {
-    const std::string pfile = dir + "/particles.csv", sfile = dir + "/contact_stats.csv",
-                      dfile = dir + "/dA_distribution.csv";
+    const std::string pfile = dir + "/" + std::string(model::particles_file),
+                      sfile = dir + "/" + std::string(model::contact_stats_file),
+                      dfile = dir + "/" + std::string(model::dA_distribution_file);
     const cases::CsvTable parts = load_particles(pfile, c);
     const model::ContactStatistics stats = load_contact_stats(sfile, c);
     const cases::CsvTable dist = load_dA_distribution(dfile, c);
@@ -99,7 +101,7 @@ double DemBulk::of(const std::string& channel) const {
 }
 
 DemBulk read_dem_bulk(const std::string& dir, const model::DemCase& c) {
-    const cases::CsvTable parts = load_particles(dir + "/particles.csv", c);
+    const cases::CsvTable parts = load_particles(dir + "/" + std::string(model::particles_file), c);
     DemBulk b;
     for (const char* ch : {"min", "avg", "max"}) {
         const std::string col = std::string("q_exit_") + ch + "_C";

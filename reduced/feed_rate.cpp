@@ -1,5 +1,6 @@
 #include "reduced/feed_rate.h"
 
+#include "model/dem_result_files.h"
 #include "model/input_error.h"
 #include "cases/toml_access.h"
 #include "reduced/dem_files.h"
@@ -42,7 +43,8 @@ FeedRun read_feed_run(const std::string& dir, const model::DemCase& c) {
     const cases::TomlDocument doc = cases::parse_toml_file(dir + "/case.toml");
     r.feed_rate_per_s = cases::require_number(doc, cases::require_table(doc, doc.root, "", "feed"), "feed", "rate_per_s");
     const std::size_t ns = c.species.size();
-    const std::string pfile = dir + "/particles.csv", sfile = dir + "/contact_stats.csv";
+    const std::string pfile = dir + "/" + std::string(model::particles_file),
+                      sfile = dir + "/" + std::string(model::contact_stats_file);
     const cases::CsvTable parts = load_particles(pfile, c);
     std::vector<double> entry, exit;
     for (std::size_t k = 0; k < parts.rows(); ++k)

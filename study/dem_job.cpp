@@ -1,4 +1,5 @@
 #include "study/dem_job.h"
+#include "model/dem_result_files.h"
 #include "cases/dem_case.h"
 
 #include "cases/toml_lines.h"
@@ -270,12 +271,12 @@ DemJobResult run_dem_job(const model::DemCase& c, const DemJobOptions& o) {
             extra_names.push_back("q_exit_" + cr.channel + "_C");
             extra.push_back(cr.exit_C);
         }
-        dir->write("particles.csv", records::particles_csv(result.run, names, extra_names, extra));
+        dir->write(std::string(model::particles_file), records::particles_csv(result.run, names, extra_names, extra));
         if (!result.charges.empty()) dir->write("charge.txt", charge_text(c, result));
         dir->write("holdup.csv", records::holdup_csv(result.run));
-        dir->write("contact_stats.csv", records::contact_stats_csv(records::contact_statistics(result.run, collected.events, names)));
-        dir->write("dA_distribution.csv", records::dA_distribution_csv(result.run, collected.events, names));
-        dir->write("summary.csv", records::summary_csv(result.summary, result.run));
+        dir->write(std::string(model::contact_stats_file), records::contact_stats_csv(records::contact_statistics(result.run, collected.events, names)));
+        dir->write(std::string(model::dA_distribution_file), records::dA_distribution_csv(result.run, collected.events, names));
+        dir->write(std::string(model::summary_file), records::summary_csv(result.summary, result.run));
         dir->write("summary.txt", records::summary_text(result.summary, result.run));
         dir->write("case.toml", cases::resolved_toml(c));
         dir->write("materials.toml", read_bytes(c.materials_path));

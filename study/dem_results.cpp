@@ -1,4 +1,5 @@
 #include "study/dem_results.h"
+#include "model/dem_result_files.h"
 #include "cases/dem_case.h"
 
 #include "cases/toml_lines.h"
@@ -26,8 +27,9 @@ using namespace tribo::io;  // result folders, interruption, progress
 namespace fs = std::filesystem;
 
 namespace {
-const std::vector<std::string> kKept = {"particles.csv", "contact_stats.csv", "dA_distribution.csv", "summary.csv",
-                                        "charge.txt",    "case.toml",         "run.toml"};
+const std::vector<std::string> kKept = {std::string(model::particles_file), std::string(model::contact_stats_file),
+                                        std::string(model::dA_distribution_file), std::string(model::summary_file),
+                                        "charge.txt", "case.toml", "run.toml"};
 
 void keep_compact(const fs::path& from, const fs::path& to) {
     fs::create_directories(to);

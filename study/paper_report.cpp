@@ -1,4 +1,5 @@
 #include "study/paper_report.h"
+#include "model/dem_result_files.h"
 #include "study/samples.h"
 #include "study/agreement.h"
 #include "cases/dem_case.h"
@@ -130,8 +131,8 @@ PaperSummary run_paper(const PaperOptions& o, const Context& ctx, const std::ato
     std::vector<std::string> needed = {"samples/comparison.csv", "sweep/sweep.csv", "sweep/welch.csv", "sweep/sweep.txt"};
     for (const std::string& f : sample_case_files(ctx.cases_dir)) {
         const model::DemCase c = cases::load_dem_case(f);
-        for (const char* file : {"particles.csv", "contact_stats.csv", "dA_distribution.csv", "summary.csv"})
-            needed.push_back("samples/" + sample_folder_name(c) + "/" + file);
+        for (const std::string_view file : model::statistics_files)
+            needed.push_back("samples/" + sample_folder_name(c) + "/" + std::string(file));
     }
     for (const auto& need : needed)
         if (!fs::exists(fs::path(results) / need))

@@ -1,4 +1,5 @@
 #include "study/reduced_all.h"
+#include "model/dem_result_files.h"
 #include "study/samples.h"
 #include "cases/dem_case.h"
 
@@ -25,10 +26,11 @@ namespace fs = std::filesystem;
 namespace {
 double summary_value(const std::string& dir, const std::string& key) {
     // Only the row asked for is read: other values may be nan (a mean over no particles).
-    const cases::CsvTable t = cases::CsvTable::load(dir + "/summary.csv");
+    const std::string file = dir + "/" + std::string(model::summary_file);
+    const cases::CsvTable t = cases::CsvTable::load(file);
     for (std::size_t k = 0; k < t.rows(); ++k)
         if (t.text(k, "key") == key) return t.number(k, "value", cases::range::non_negative);
-    throw InputError(dir + "/summary.csv", key, "", "missing");
+    throw InputError(file, key, "", "missing");
 }
 
 void mean_cv(const std::vector<double>& v, double& mean, double& cv) {
@@ -68,7 +70,7 @@ SampleSurrogate reduce_sample(const model::DemCase& c, const std::string& dir, c
         s.interval = reduced::prediction_interval(s.input, channels, o.interval_draws, static_cast<std::uint64_t>(o.seed) + 7919);
 
     // The DEM's particles (exit charges per channel, wall dA) and the surrogate's wall dA per particle.
-    const cases::CsvTable parts = reduced::load_particles(dir + "/particles.csv", c);
+    const cases::CsvTable parts = reduced::load_particles(dir + "/" + std::string(model::particles_file), c);
     std::vector<double> dem_pw;
     for (std::size_t k = 0; k < parts.rows(); ++k) {
         if (parts.empty(k, "residence_s")) continue;
