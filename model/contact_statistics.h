@@ -30,6 +30,7 @@ struct ContactStatisticsRow {
 
 struct ContactStatistics {
     std::vector<std::string> species;  // names, in the case's order
+    double bin_s = 0.0;                // width of the time-since-entry bins [s]
     std::vector<ContactStatisticsRow> rows;
 };
 

@@ -81,7 +81,6 @@ model::ContactStatistics load_contact_stats(const std::string& path, const model
     model::ContactStatistics stats;
     for (const model::SpeciesSpec& s : c.species) stats.species.push_back(s.name);
     std::vector<bool> has_rates(c.species.size(), false);
-    double bin_s = -1.0;                          // one width for the whole file
     std::map<std::pair<int, int>, std::size_t> bins;  // binned rows so far per species and partner
     for (std::size_t k = 0; k < t.rows(); ++k) {
         model::ContactStatisticsRow r;
@@ -100,10 +99,11 @@ model::ContactStatistics load_contact_stats(const std::string& path, const model
         r.rate_per_s = t.optional_number(k, "rate_per_s");
         if (!r.rate_per_s && r.exposure_particle_s > 0.0) t.fail(k, "rate_per_s", "is empty although exposure_particle_s > 0");
         if (!r.all_times()) {
-            if (bin_s < 0.0) bin_s = r.t_hi_s - r.t_lo_s;
+            if (stats.bin_s == 0.0) stats.bin_s = r.t_hi_s - r.t_lo_s;  // one width for the whole file (> 0: hi > lo)
             std::size_t& n = bins[{r.species, r.partner}];
-            if (std::abs((r.t_hi_s - r.t_lo_s) - bin_s) > 1e-9 || std::abs(r.t_lo_s - n * bin_s) > 1e-9)
-                t.fail(k, "t_since_entry_lo_s", fmt::format("bins must be of one width ({} s) and follow each other from 0", bin_s));
+            if (std::abs((r.t_hi_s - r.t_lo_s) - stats.bin_s) > 1e-9 || std::abs(r.t_lo_s - n * stats.bin_s) > 1e-9)
+                t.fail(k, "t_since_entry_lo_s",
+                       fmt::format("bins must be of one width ({} s) and follow each other from 0", stats.bin_s));
             ++n;
         }
         std::array<double, 6> dA{};

@@ -40,13 +40,11 @@ PopulationInput read_dem_statistics(const std::string& dir, const model::DemCase
     // Event rates per bin of time since entry (the all-times rows, t_hi = inf, are skipped);
     // load_contact_stats has checked the bins (one width, following each other from 0) and the
     // rates (>= 0, empty only without exposure).
-    double bin_s = -1.0;  // the width of the file's first bin, for every species
     for (const model::ContactStatisticsRow& row : stats.rows) {
         if (row.all_times()) continue;
-        if (bin_s < 0.0) bin_s = row.t_hi_s - row.t_lo_s;
         SpeciesStatistics& st = in.species[row.species];
         std::vector<double>& rates = row.partner < 0 ? st.wall_rate_per_s : st.pair_rate_per_s[row.partner];
-        st.bin_s = bin_s;
+        st.bin_s = stats.bin_s;
         rates.push_back(row.rate_per_s.value_or(0.0));
     }
     // dA per event: the quantile function per species and partner.

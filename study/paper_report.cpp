@@ -61,7 +61,7 @@ void write_csv(const StagedDirectory& dir, const std::string& name, const Table&
 struct DemComparison {
     Table table;
     std::map<std::string, std::array<double, 3>> baffle_range;  // sample -> min, avg, max [C]
-    int n = 0, inside = 0, intersect = 0, nb_n = 0, nb_inside = 0, nb_intersect = 0;
+    AgreementCount baffle, no_baffle;  // rows with an experiment
 };
 
 DemComparison dem_comparison(const std::string& samples_dir) {
@@ -80,8 +80,8 @@ DemComparison dem_comparison(const std::string& samples_dir) {
         const Agreement g = has ? agreement(c.number(k, "experiment_C"), c.number(k, "experiment_ci95_C"), r[0], r[2]) : Agreement{};
         const bool in = g.inside, x = g.intersects;
         if (cond == "baffle") d.baffle_range[id] = r;
-        if (has && cond == "baffle") ++d.n, d.inside += in, d.intersect += x;
-        if (has && cond == "no-baffle") ++d.nb_n, d.nb_inside += in, d.nb_intersect += x;
+        if (has && cond == "baffle") d.baffle.add(g);
+        if (has && cond == "no-baffle") d.no_baffle.add(g);
         t.text.rows.push_back({id, cond, sci(r[0], 3), sci(r[1], 3), sci(r[2], 3), has ? sci(c.number(k, "experiment_C"), 3) : "not published",
                                has ? sci(c.number(k, "experiment_ci95_C"), 2) : "-", has ? (in ? "yes" : "no") : "-",
                                has ? (x ? "yes" : "no") : "-"});
@@ -91,7 +91,8 @@ DemComparison dem_comparison(const std::string& samples_dir) {
     t.notes.push_back(fmt::format("Experimental average inside the DEM's min-max range (the paper's criterion): {} of {} (the "
                                   "paper's own model: 8 of 11). Experimental 95% CI intersecting the range: {} of {}. "
                                   "No-baffle runs (neutralised PTFE, bare tube): inside {} of {}, intersecting {} of {}.",
-                                  d.inside, d.n, d.intersect, d.n, d.nb_inside, d.nb_n, d.nb_intersect, d.nb_n));
+                                  d.baffle.inside, d.baffle.n, d.baffle.intersects, d.baffle.n, d.no_baffle.inside,
+                                  d.no_baffle.n, d.no_baffle.intersects, d.no_baffle.n));
     return d;
 }
 
@@ -182,7 +183,7 @@ PaperSummary run_paper(const PaperOptions& o, const Context& ctx, const std::ato
 
     progress("DEM: bulk charges against the experiments");
     const DemComparison dem = dem_comparison(results + "/samples");
-    sum.dem_samples = dem.n, sum.dem_inside = dem.inside, sum.dem_intersect = dem.intersect;
+    sum.dem_samples = dem.baffle.n, sum.dem_inside = dem.baffle.inside, sum.dem_intersect = dem.baffle.intersects;
     body += "### 3.2 Bulk charge of every sample\n\n" + markdown(dem.table);
     write_csv(dir, "dem_bulk.csv", dem.table);
 
@@ -293,8 +294,8 @@ PaperSummary run_paper(const PaperOptions& o, const Context& ctx, const std::ato
                         "materials `{}` (copied beside this report). Wall time {:.1f} s.\n\n",
                         program_version(), ctx.command_line, results, o.seed, o.replicates, ctx.materials_path(), sum.wall_s);
     head += "## Agreement counts\n\n| comparison | count |\n|---|---|\n";
-    head += fmt::format("| DEM: experimental average inside the min-max range (paper's model: 8 of 11) | {} of {} |\n", dem.inside, dem.n);
-    head += fmt::format("| DEM: experimental 95% CI intersecting the range | {} of {} |\n", dem.intersect, dem.n);
+    head += fmt::format("| DEM: experimental average inside the min-max range (paper's model: 8 of 11) | {} of {} |\n", dem.baffle.inside, dem.baffle.n);
+    head += fmt::format("| DEM: experimental 95% CI intersecting the range | {} of {} |\n", dem.baffle.intersects, dem.baffle.n);
     head += fmt::format("| Predictor: experimental average inside the predicted range | {} of {} |\n", red.mixtures_inside,
                         red.mixtures_with_experiment);
     head += fmt::format("| Predictor: experimental CI intersecting the range (paper: all 8) | {} of {} |\n", red.mixtures_intersect,

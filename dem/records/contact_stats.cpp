@@ -73,6 +73,7 @@ model::ContactStatistics contact_statistics(const run::RunResult& run, const std
     }
     model::ContactStatistics stats;
     stats.species = names;
+    stats.bin_s = bin_s;
     for (int sp = 0; sp < ns; ++sp)
         for (int partner = 0; partner < np; ++partner) {
             auto it = dA.find({sp, partner});
