@@ -3,7 +3,8 @@
 #include "cases/number_parse.h"
 
 #include "model/input_error.h"
-#include "dem/contact/contact_law.h"
+#include "dem/contact/options.h"
+#include "dem/contact/pair_parameters.h"
 #include "numerics/cvode_solver.h"
 #include "verify/validity.h"
 

@@ -1,5 +1,6 @@
 #include "study/verify_tables.h"
 
+#include "dem/contact/damping.h"
 #include "verify/convergence.h"
 #include "verify/normal_impact.h"
 #include "verify/oblique_impact.h"

@@ -6,7 +6,8 @@
 #include "verify/convergence.h"
 #include "verify/oblique_impact.h"
 
-#include "dem/contact/contact_law.h"
+#include "dem/contact/options.h"
+#include "dem/contact/pair_parameters.h"
 
 #include <cmath>
 #include <numbers>

@@ -1,5 +1,9 @@
 #include "verify/normal_impact.h"
 
+#include "dem/contact/contact_area.h"
+#include "dem/contact/damping.h"
+#include "dem/contact/hertz_normal.h"
+
 #include "numerics/cvode_solver.h"
 
 #include <algorithm>

@@ -16,7 +16,8 @@
 // An independent oracle on purpose: this right-hand side is written from Eqs. 2 and 7 with the
 // closed forms in Y*, r* and delta (hertz_normal.h, damping.h), not with the DEM's contact law
 // (dem/contact/law.h, its coefficient form over lanes), so that agreeing with it means something.
-#include "dem/contact/contact_law.h"
+#include "dem/contact/options.h"
+#include "dem/contact/pair_parameters.h"
 
 #include <string>
 #include <vector>

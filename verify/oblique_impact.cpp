@@ -1,5 +1,8 @@
 #include "verify/oblique_impact.h"
 
+#include "dem/contact/contact_area.h"
+#include "dem/contact/hertz_normal.h"
+
 #include "numerics/cvode_solver.h"
 #include "verify/oblique_model.h"
 

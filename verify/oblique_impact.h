@@ -19,7 +19,8 @@
 // as the DEM's incremental update does (its component along t is kept).
 // Reference: in gross sliding, e_t = 1 - mu (1 + e)/tan(theta) and w' = (5/2) mu (1 + e) v_n / R
 // for a sphere on a wall.
-#include "dem/contact/contact_law.h"
+#include "dem/contact/options.h"
+#include "dem/contact/pair_parameters.h"
 
 #include <string>
 #include <vector>

@@ -1,5 +1,9 @@
 #include "verify/oblique_model.h"
 
+#include "dem/contact/damping.h"
+#include "dem/contact/hertz_normal.h"
+#include "dem/contact/tangential.h"
+
 #include "verify/normal_impact.h"
 
 #include <algorithm>

@@ -1,5 +1,7 @@
 #include "verify/validity.h"
 
+#include "dem/contact/hertz_normal.h"
+
 #include <fmt/format.h>
 
 #include <algorithm>

@@ -3,7 +3,8 @@
 // velocity Verlet (Fig. 1) and contact step (dem/engine/contact_step.h) at a fixed time step.
 // No gravity: the exact moment of first touch is known, t_0 = phase * dt, so the impact's phase
 // relative to the step grid is a controlled input.
-#include "dem/contact/contact_law.h"
+#include "dem/contact/options.h"
+#include "dem/contact/pair_parameters.h"
 
 #include <array>
 #include <optional>

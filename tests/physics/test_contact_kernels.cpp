@@ -2,7 +2,8 @@
 #define BOOST_TEST_MODULE contact_kernels
 #include <boost/test/unit_test.hpp>
 
-#include "dem/contact/contact_law.h"
+#include "dem/contact/options.h"
+#include "dem/contact/pair_parameters.h"
 #include "dem/contact/kinematics.h"
 #include "bench/contact_samples.h"
 #include "dem/engine/contact_step.h"

@@ -4,6 +4,7 @@
 #include <boost/test/unit_test.hpp>
 
 #include "cases/material_library.h"
+#include "dem/contact/hertz_normal.h"
 #include "verify/apparatus.h"
 #include "verify/convergence.h"
 #include "verify/normal_impact.h"
