@@ -1,6 +1,7 @@
 #include "app/cli_dem.h"
 
 #include "cases/dem_case.h"
+#include "cases/unpublished.h"
 
 #include "study/dem_all.h"
 #include "study/dem_job.h"
@@ -42,7 +43,7 @@ model::DemCase single_case(const DemOptions& o) {
         if (!(o.feed_rate > 0.0) || !std::isfinite(o.feed_rate))
             throw InputError("command line", "--feed-rate", fmt::format("{}", o.feed_rate), "must be positive and finite");
         c.feed.rate_per_s = o.feed_rate;
-        cases::validate(c, cases::MaterialLibrary::load(c.materials_path));  // the whole feed must fit the time limit
+        cases::validate(c, cases::case_library(c));  // the whole feed must fit the time limit
     }
     if (o.job.dt_s != -1.0 && !(o.job.dt_s > 0.0 && std::isfinite(o.job.dt_s)))
         throw InputError("command line", "--dt-s", fmt::format("{}", o.job.dt_s), "must be positive and finite");

@@ -1,5 +1,6 @@
 #include "app/cli_sweep.h"
 #include "cases/dem_case.h"
+#include "cases/unpublished.h"
 
 #include "io/interrupt.h"
 #include "io/output.h"
@@ -36,7 +37,7 @@ void add_sweep_command(CLI::App& app, const Context& ctx, std::function<void()>&
                 model::DemCase at = base;  // each design must be a valid case (finite, nonzero, at most 3600 deg)
                 at.charger.pitch_angle_deg = p;
                 try {
-                    cases::validate(at, cases::MaterialLibrary::load(at.materials_path));
+                    cases::validate(at, cases::case_library(at));
                 } catch (const InputError& e) {
                     throw InputError("command line", "--pitches", fmt::format("{}", p), e.what());
                 }

@@ -3,6 +3,7 @@ add_library(tribo_cases
   toml_access.cpp
   material_library.cpp
   dem_case.cpp
+  unpublished.cpp
   csv_table.cpp
   csv_formats.cpp
   number_parse.cpp

@@ -1,7 +1,8 @@
 #include "cases/dem_case.h"
 
-#include "model/input_error.h"
 #include "cases/toml_access.h"
+#include "cases/unpublished.h"
+#include "model/input_error.h"
 
 #include <filesystem>
 #include <fmt/format.h>
@@ -9,6 +10,8 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <limits>
+#include <map>
 #include <numbers>
 
 namespace tribo::cases {
@@ -179,9 +182,9 @@ model::DemCase load_dem_case(const std::string& path) {
     const TomlDocument doc = parse_toml_file(path);
     model::DemCase c;
     c.path = path;
-    reject_unknown_keys(doc, doc.root, "", {"case", "species", "charger", "feed", "run", "charging"});
+    reject_unknown_keys(doc, doc.root, "", {"case", "species", "charger", "feed", "run", "charging", "contact", "inputs"});
     const toml::value& k = require_table(doc, doc.root, "", "case");
-    reject_unknown_keys(doc, k, "case", {"name", "seed", "materials", "description"});
+    reject_unknown_keys(doc, k, "case", {"name", "seed", "materials", "description", "unpublished"});
     c.name = require_string(doc, k, "case", "name");
     c.seed = static_cast<std::uint64_t>(require_integer(doc, k, "case", "seed", 0, model::max_seed));
     const std::string materials = has_key(k, "materials") ? require_string(doc, k, "case", "materials") : "../materials.toml";
@@ -281,16 +284,64 @@ model::DemCase load_dem_case(const std::string& path) {
             throw InputError(path, "charging.channels", std::to_string(c.charging.channels.size()) + " channels",
                              "with electrostatic_forces = true the charges act on the motion: give exactly one channel");
     }
+    if (has_key(doc.root, "contact")) {
+        const toml::value& t = require_table(doc, doc.root, "", "contact");
+        reject_unknown_keys(doc, t, "contact", {"shear_dashpot"});
+        if (has_key(t, "shear_dashpot")) {
+            c.contact.shear_dashpot = require_string(doc, t, "contact", "shear_dashpot");
+            const std::string& v = c.contact.shear_dashpot;
+            if (v != "while_sticking" && v != "while_slipping" && v != "always" && v != "never")
+                throw InputError(path, "contact.shear_dashpot", v, "expected while_sticking, while_slipping, always or never");
+        }
+    }
     const MaterialLibrary lib = MaterialLibrary::load(c.materials_path);
-    validate(c, lib);
+    // The declared unpublished inputs: their values go into the case (and, for materials, into
+    // case_library), each recorded with its origin.
+    std::map<std::string, double> given;
+    if (has_key(doc.root, "inputs")) {
+        const toml::value& t = require_table(doc, doc.root, "", "inputs");
+        for (const std::string& key : sorted_keys(t)) {
+            const toml::value& v = t.at(key);
+            if (v.is_string()) {
+                given[key] = std::numeric_limits<double>::quiet_NaN();  // a reading: resolved below by name
+            } else {
+                given[key] = require_number(doc, t, "inputs", key);
+            }
+        }
+    }
+    if (has_key(k, "unpublished")) {
+        const std::string v = require_string(doc, k, "case", "unpublished");
+        const fs::path p = fs::path(v).is_absolute() ? fs::path(v) : fs::path(path).parent_path() / v;
+        const model::DeclaredInputs decl = load_declared_inputs(p.lexically_normal().string());
+        for (auto& [key, value] : given) {
+            const model::DeclaredInput* d = find_input(decl, key);
+            const toml::value& tv = doc.root.at("inputs").at(key);
+            if (d && d->categorical() != tv.is_string())
+                throw InputError(path, "inputs." + key, toml_text(tv),
+                                 d->categorical() ? "a reading: give one of its choices as a string" : "must be a number");
+            if (d && d->categorical()) {
+                std::size_t idx = 0;
+                while (idx < d->choices.size() && d->choices[idx] != tv.as_string().str) ++idx;
+                if (idx == d->choices.size()) throw InputError(path, "inputs." + key, tv.as_string().str, "is not one of the declared choices");
+                value = static_cast<double>(idx);
+            }
+        }
+        apply_declared_inputs(c, decl, lib, given, path);
+    } else if (!given.empty()) {
+        throw InputError(path, "inputs." + given.begin()->first, "", "an [inputs] table needs [case] unpublished = \"...\"");
+    }
+    validate(c, case_library(c));
     return c;
 }
 
 std::string resolved_toml(const model::DemCase& dem_case) {
-    const auto& [path, name, seed, materials_path, species, charger, feed, run, charging] = dem_case;
+    const auto& [path, name, seed, materials_path, species, charger, feed, run, charging, contact, unpublished_path,
+                 inputs] = dem_case;
     std::string s = "# resolved case: every value in force, defaults included (SI in names)\n";
-    s += fmt::format("[case]\nname = {}\nseed = {}\nsource_file = {}\nmaterials = {}\n\n", toml_string(name), seed,
+    s += fmt::format("[case]\nname = {}\nseed = {}\nsource_file = {}\nmaterials = {}\n", toml_string(name), seed,
                      toml_string(path), toml_string(materials_path));
+    if (!unpublished_path.empty()) s += fmt::format("unpublished = {}\n", toml_string(unpublished_path));
+    s += "\n";
     for (const model::SpeciesSpec& sp : species)
         s += fmt::format("[[species]]\nname = {}\nmaterial = {}\nradius_mm = {}\ncount = {}\n{}\n", toml_string(sp.name),
                          toml_string(sp.material), sp.radius_m * 1e3, sp.count,
@@ -311,6 +362,18 @@ std::string resolved_toml(const model::DemCase& dem_case) {
                          "electrostatic_forces = {}\nforce_update_steps = {}\n\n",
                          charging.near_field, charging.near_field_cutoff_m * 1e3, charging.baffle_images,
                          charging.tube_images, charging.electrostatic_forces, charging.force_update_steps);
+    }
+    s += fmt::format("[contact]\nshear_dashpot = {}\n\n", toml_string(contact.shear_dashpot));
+    if (!inputs.empty()) {
+        // Every declared unpublished input in force, with where its value came from.
+        const model::DeclaredInputs decl = load_declared_inputs(unpublished_path);
+        s += "[inputs]\n";
+        for (const model::InputValue& v : inputs) {
+            const model::DeclaredInput* d = find_input(decl, v.name);
+            const std::string value = d && d->categorical() ? toml_string(input_value_text(*d, v.value)) : fmt::format("{}", v.value);
+            s += fmt::format("{} = {}  # {} [{}]: {}\n", toml_string(v.name), value, v.target, d ? d->unit : "?", v.origin);
+        }
+        s += "\n";
     }
     s += fmt::format("[run]\ndt_s = {}\nmax_time_s = {}\nholdup_interval_s = {}\nvtk_every_steps = {}\n"
                      "impact_speed_bound_m_s = {}\nstall_time_s = {}\n",

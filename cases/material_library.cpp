@@ -129,4 +129,25 @@ PairProperties MaterialLibrary::pair(const std::string& a, const std::string& b)
     return p;
 }
 
+void MaterialLibrary::set_youngs_modulus(const std::string& name, double value, const std::string& source,
+                                         const std::string& key) {
+    material(name);
+    check_youngs_modulus(value, source, key);
+    materials_[name].youngs_modulus_Pa = value;
+}
+
+void MaterialLibrary::set_pair_friction(const std::string& a, const std::string& b, double value, const std::string& source,
+                                        const std::string& key) {
+    pair(a, b);  // the pair exists, with a restitution
+    check_friction(value, source, key);
+    pairs_[ordered(a, b)].friction = value;
+}
+
+void MaterialLibrary::set_pair_restitution(const std::string& a, const std::string& b, double value,
+                                           const std::string& source, const std::string& key) {
+    pair(a, b);
+    check_restitution(value, source, key);
+    pairs_[ordered(a, b)].restitution = value;
+}
+
 }  // namespace tribo::cases

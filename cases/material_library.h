@@ -29,6 +29,14 @@ public:
     const std::string& path() const { return path_; }
     std::map<std::string, model::Material> const& materials() const { return materials_; }
 
+    // A value set in code (a declared unpublished input in force: cases/unpublished.h), checked
+    // as the file's value would be; `source` and `key` name where it came from for errors.
+    void set_youngs_modulus(const std::string& name, double value, const std::string& source, const std::string& key);
+    void set_pair_friction(const std::string& a, const std::string& b, double value, const std::string& source,
+                           const std::string& key);
+    void set_pair_restitution(const std::string& a, const std::string& b, double value, const std::string& source,
+                              const std::string& key);
+
 private:
     struct PairEntry {
         std::optional<double> friction;

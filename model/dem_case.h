@@ -3,6 +3,8 @@
 // Lengths are millimetres in the file (named *_mm) and metres here. Plain data: cases/dem_case.h loads
 // and validates it (every error names the file, the key and the value); the DEM, the reduced
 // models and the studies read it.
+#include "model/unpublished.h"
+
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -31,6 +33,15 @@ struct ChargingSpec {
     bool tube_images = false;             // option, off by default (issue text, reading notes)
     bool electrostatic_forces = false;    // q E_near on the motion; then exactly one channel
     long force_update_steps = 50;         // the forces are recomputed every this many steps
+    // The paper's particle-wall contact area over ours, dA_paper / dA_ours. Eq. 16 makes kappa_c
+    // proportional to 1/dA, so the area-consistent kappa_c,PW = kappa_c,PW(table) * this ratio.
+    // 1: the tables as published. A declared unpublished input (cases/unpublished.toml).
+    double wall_area_ratio = 1.0;
+};
+
+// Readings of the contact law where the paper admits two (docs/reading-decisions.md).
+struct ContactSpec {
+    std::string shear_dashpot = "while_sticking";  // while_sticking | while_slipping | always | never (Eq. 9)
 };
 
 struct ChargerSpec {
@@ -72,6 +83,9 @@ struct DemCase {
     FeedSpec feed;
     RunSpec run;
     ChargingSpec charging;
+    ContactSpec contact;
+    std::string unpublished_path;            // the declared unpublished inputs (empty: none declared)
+    std::vector<InputValue> inputs;          // every declared input's value in force, with its origin
 
     long long total_particles() const {
         long long n = 0;

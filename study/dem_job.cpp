@@ -1,6 +1,7 @@
 #include "study/dem_job.h"
 #include "model/dem_result_files.h"
 #include "cases/dem_case.h"
+#include "cases/unpublished.h"
 
 #include "cases/toml_lines.h"
 
@@ -34,6 +35,14 @@ using namespace tribo::io;  // result folders, interruption, progress
 namespace fs = std::filesystem;
 
 namespace {
+
+// The case's reading of Eq. 9 (validated by the case loader).
+contact::ShearDashpot shear_dashpot_of(const std::string& name) {
+    if (name == "while_slipping") return contact::ShearDashpot::while_slipping;
+    if (name == "always") return contact::ShearDashpot::always;
+    if (name == "never") return contact::ShearDashpot::never;
+    return contact::ShearDashpot::while_sticking;
+}
 
 // Restart file: a magic line, then the FNV-1a digest and size of the payload, then the payload:
 // program version, case file, seed, feed rate, time step, resolved case, materials file bytes,
@@ -115,9 +124,10 @@ model::DemCase case_of_restart(const std::string& out, double& dt_s) {
 }
 
 DemJobResult run_dem_job(const model::DemCase& c, const DemJobOptions& o) {
-    const cases::MaterialLibrary lib = cases::MaterialLibrary::load(c.materials_path);
+    const cases::MaterialLibrary lib = cases::case_library(c);  // the declared inputs in force
     const run::ChargerModel model = run::build_charger(c, lib);
     engine::EngineSettings settings;
+    settings.contact.shear_dashpot = shear_dashpot_of(c.contact.shear_dashpot);
     DemJobResult result;
     const double dt_case = o.dt_s >= 0.0 ? o.dt_s : c.run.dt_s;
     const verify::TimeStepChoice t =

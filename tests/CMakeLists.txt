@@ -44,6 +44,11 @@ tribo_test_executable(test_inputs
   SUITES material_file command_line)
 add_dependencies(test_inputs tribo)
 
+tribo_test_executable(test_unpublished
+  SOURCES unit/test_unpublished.cpp
+  LIBS tribo_cases
+  SUITES declared_inputs)
+
 add_subdirectory(physics/geometry)
 add_subdirectory(unit/plots)
 

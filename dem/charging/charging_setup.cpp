@@ -33,7 +33,9 @@ std::vector<model::ChargeChannel> load_channels(const model::DemCase& c) {
                 throw InputError(sp.path(), "material/radius_mm", fmt::format("{}/{}", spec.material, r_mm),
                                  "no charging parameters for this species (needed by " + c.path + ")");
             model::SpeciesCharging& out = ch.species[s];
-            out.kappa_pw = sp.number(row, "kappa_pw_" + name);                       // Eq. 16
+            // Eq. 16; kappa_c is proportional to 1/dA, so the table's value times dA_paper/dA_ours
+            // is the area-consistent one (1: the table as published; exact, bits unchanged).
+            out.kappa_pw = sp.number(row, "kappa_pw_" + name) * c.charging.wall_area_ratio;
             out.sigma_sat_pw = epsilon0 * sp.number(row, "gamma_pw_" + name);       // Eq. 13
             out.kappa_pp_self = sp.number(row, "kappa_pp_self_" + name);             // Eq. 18
             out.initial_charge = spec.has_initial_charge ? spec.initial_charge_C : sp.number(row, "q0_avg_C");

@@ -117,6 +117,8 @@ Scenario::Scenario(Command command) : command_(command) {
         std::string c = read_file(cases / "samples/ssss-ptfe-1.59.toml");
         c = replace_all(c, "\"../materials.toml\"", "\"materials.toml\"");
         c = replace_all(c, "\"../paper/", "\"");
+        // The declared unpublished inputs stay the shipped file (test_unpublished covers its errors).
+        c = replace_all(c, "\"../unpublished.toml\"", "\"" + (cases / "unpublished.toml").string() + "\"");
         base_[InputFile::case_file] = c;
         for (InputFile f : {InputFile::contact_stats, InputFile::particles, InputFile::dA_distribution})
             base_[f] = read_file(cases / kShippedRun / fs::path(relative_path(f)).filename());

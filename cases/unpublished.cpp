@@ -1,0 +1,219 @@
+#include "cases/unpublished.h"
+
+#include "cases/toml_access.h"
+#include "model/input_error.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <set>
+#include <sstream>
+
+namespace tribo::cases {
+
+namespace {
+
+std::string num(double v) { return fmt::format("{}", v); }
+
+std::vector<std::string> split(const std::string& s, char sep) {
+    std::vector<std::string> out;
+    std::stringstream in(s);
+    for (std::string part; std::getline(in, part, sep);) out.push_back(part);
+    return out;
+}
+
+// The numeric fields of a case a declared input may act on (SI).
+double* case_field(model::DemCase& c, const std::string& target) {
+    if (target == "feed.rate_per_s") return &c.feed.rate_per_s;
+    if (target == "charger.baffle_thickness_m") return &c.charger.baffle_thickness_m;
+    if (target == "charger.collar_height_above_inlet_m") return &c.charger.collar_height_above_inlet_m;
+    if (target == "charger.tube_length_below_baffle_m") return &c.charger.tube_length_below_baffle_m;
+    if (target == "charging.wall_area_ratio") return &c.charging.wall_area_ratio;
+    return nullptr;
+}
+
+// The reading fields (a choice among names).
+std::string* case_choice(model::DemCase& c, const std::string& target) {
+    if (target == "contact.shear_dashpot") return &c.contact.shear_dashpot;
+    return nullptr;
+}
+
+const std::set<std::string> shear_dashpot_choices{"while_sticking", "while_slipping", "always", "never"};
+
+// Whether `target` names something a case can hold; `why` says what is wrong otherwise.
+bool known_target(const std::string& target, std::string& why) {
+    model::DemCase probe;
+    if (case_field(probe, target) || case_choice(probe, target)) return true;
+    const auto parts = split(target, '.');
+    if (parts.size() == 3 && parts[0] == "material" && parts[2] == "youngs_modulus_Pa") return true;
+    if (parts.size() == 4 && parts[0] == "pair" && (parts[3] == "restitution" || parts[3] == "friction")) return true;
+    why = "unknown target (known: material.<M>.youngs_modulus_Pa, pair.<A>.<B>.restitution|friction, feed.rate_per_s, "
+          "charger.baffle_thickness_m, charger.collar_height_above_inlet_m, charger.tube_length_below_baffle_m, "
+          "charging.wall_area_ratio, contact.shear_dashpot)";
+    return false;
+}
+
+}  // namespace
+
+const model::DeclaredInput* find_input(const model::DeclaredInputs& decl, const std::string& name) {
+    for (const model::DeclaredInput& d : decl.inputs)
+        if (d.name == name) return &d;
+    return nullptr;
+}
+
+std::string input_value_text(const model::DeclaredInput& d, double value) {
+    if (d.categorical()) {
+        const auto k = static_cast<std::size_t>(value);
+        return k < d.choices.size() ? d.choices[k] : num(value);
+    }
+    return num(value);
+}
+
+model::DeclaredInputs load_declared_inputs(const std::string& path) {
+    const TomlDocument doc = parse_toml_file(path);
+    model::DeclaredInputs out;
+    out.path = path;
+    reject_unknown_keys(doc, doc.root, "", {"input"});
+    if (!has_key(doc.root, "input") || !doc.root.at("input").is_array())
+        throw InputError(path, "input", "", "missing: declare each input as an [[input]] table");
+    const auto& arr = doc.root.at("input").as_array();
+    std::set<std::string> names, targets;
+    for (std::size_t i = 0; i < arr.size(); ++i) {
+        const std::string where = fmt::format("input[{}]", i);
+        const toml::value& t = arr[i];
+        if (!t.is_table()) throw InputError(path, where, toml_text(t), "must be a table");
+        reject_unknown_keys(doc, t, where,
+                            {"name", "target", "unit", "scale", "low", "high", "default", "choices", "default_source",
+                             "range_source"});
+        model::DeclaredInput d;
+        d.name = require_string(doc, t, where, "name");
+        if (d.name.empty() || d.name.find_first_of(" \t\"'=[]#") != std::string::npos)
+            throw InputError(path, where + ".name", d.name, "must be a non-empty name without spaces, quotes, '=', brackets or '#'");
+        if (!names.insert(d.name).second) throw InputError(path, where + ".name", d.name, "declared twice");
+        d.target = require_string(doc, t, where, "target");
+        std::string why;
+        if (!known_target(d.target, why)) throw InputError(path, where + ".target", d.target, why);
+        if (!targets.insert(d.target).second) throw InputError(path, where + ".target", d.target, "a second input acts on it");
+        d.default_source = require_string(doc, t, where, "default_source");
+        d.range_source = require_string(doc, t, where, "range_source");
+        model::DemCase probe;
+        if (case_choice(probe, d.target)) {
+            if (!has_key(t, "choices") || !t.at("choices").is_array() || t.at("choices").as_array().size() < 2)
+                throw InputError(path, where + ".choices", has_key(t, "choices") ? toml_text(t.at("choices")) : "",
+                                 "a reading needs at least two choices");
+            for (const toml::value& v : t.at("choices").as_array()) {
+                const std::string ch = v.is_string() ? v.as_string().str : toml_text(v);
+                if (!shear_dashpot_choices.count(ch))
+                    throw InputError(path, where + ".choices", ch, "expected while_sticking, while_slipping, always or never");
+                d.choices.push_back(ch);
+            }
+            d.unit = "-";
+            d.low = 0.0;
+            d.high = static_cast<double>(d.choices.size() - 1);
+            if (has_key(t, "default")) {
+                const std::string v = require_string(doc, t, where, "default");
+                std::size_t k = 0;
+                while (k < d.choices.size() && d.choices[k] != v) ++k;
+                if (k == d.choices.size()) throw InputError(path, where + ".default", v, "is not one of the choices");
+                d.default_value = static_cast<double>(k);
+            }
+            for (const char* key : {"low", "high", "scale"})
+                if (has_key(t, key)) throw InputError(path, join_key(where, key), toml_text(t.at(key)), "a reading has choices, not a range");
+        } else {
+            if (has_key(t, "choices")) throw InputError(path, where + ".choices", toml_text(t.at("choices")), "only a reading has choices");
+            d.unit = require_string(doc, t, where, "unit");
+            const std::string scale = has_key(t, "scale") ? require_string(doc, t, where, "scale") : "linear";
+            if (scale != "linear" && scale != "log") throw InputError(path, where + ".scale", scale, "expected linear or log");
+            d.log_scale = scale == "log";
+            d.low = require_number(doc, t, where, "low");
+            d.high = require_number(doc, t, where, "high");
+            if (!std::isfinite(d.low)) throw InputError(path, where + ".low", num(d.low), "must be finite");
+            if (!std::isfinite(d.high)) throw InputError(path, where + ".high", num(d.high), "must be finite");
+            if (!(d.low < d.high))
+                throw InputError(path, where + ".low", num(d.low), fmt::format("must be below high = {}", num(d.high)));
+            if (d.log_scale && !(d.low > 0.0))
+                throw InputError(path, where + ".low", num(d.low), "a log-scale range must be positive");
+            if (has_key(t, "default")) {
+                const double v = require_number(doc, t, where, "default");
+                if (!(v >= d.low && v <= d.high))
+                    throw InputError(path, where + ".default", num(v), fmt::format("outside the range [{}, {}]", num(d.low), num(d.high)));
+                d.default_value = v;
+            }
+        }
+        out.inputs.push_back(d);
+    }
+    return out;
+}
+
+void apply_declared_inputs(model::DemCase& c, const model::DeclaredInputs& decl, const MaterialLibrary& lib,
+                           const std::map<std::string, double>& given, const std::string& given_source) {
+    for (const auto& [name, value] : given)
+        if (!find_input(decl, name))
+            throw InputError(given_source, "inputs." + name, num(value), "not a declared input of " + decl.path);
+    c.unpublished_path = decl.path;
+    c.inputs.clear();
+    for (const model::DeclaredInput& d : decl.inputs) {
+        model::InputValue v{d.name, d.target, 0.0, ""};
+        const auto parts = split(d.target, '.');
+        double* field = case_field(c, d.target);
+        std::string* choice = case_choice(c, d.target);
+        // The value where the target lives today (the case, or the materials file).
+        double current = 0.0;
+        std::string home = "case file";
+        if (field) {
+            current = *field;
+        } else if (choice) {
+            std::size_t k = 0;
+            while (k < d.choices.size() && d.choices[k] != *choice) ++k;
+            if (k == d.choices.size())
+                throw InputError(decl.path, d.name + ".choices", *choice, "the case's reading is not among the declared choices");
+            current = static_cast<double>(k);
+        } else if (parts[0] == "material") {
+            if (!lib.has_material(parts[1])) continue;  // a material this library does not hold: nothing to act on
+            current = lib.material(parts[1]).youngs_modulus_Pa;
+            home = "materials file";
+        } else {
+            if (!lib.has_material(parts[1]) || !lib.has_material(parts[2])) continue;
+            const PairProperties p = lib.pair(parts[1], parts[2]);
+            current = parts[3] == "restitution" ? p.restitution : p.friction;
+            home = "materials file";
+        }
+        if (auto it = given.find(d.name); it != given.end()) {
+            v.value = it->second;
+            v.origin = "case [inputs]";
+            const bool in_range = d.categorical() ? (v.value == std::floor(v.value) && v.value >= 0 && v.value <= d.high)
+                                                  : (v.value >= d.low && v.value <= d.high);
+            if (!std::isfinite(v.value) || !in_range)
+                throw InputError(given_source, "inputs." + d.name, num(v.value),
+                                 fmt::format("outside the declared range [{}, {}] of {}", num(d.low), num(d.high), decl.path));
+        } else if (d.default_value) {
+            v.value = *d.default_value;
+            v.origin = "declared default";
+        } else {
+            v.value = current;
+            v.origin = home;
+            // A default that lives elsewhere must still lie in the declared range, or the
+            // declaration and the value disagree about what is plausible.
+            if (!d.categorical() && !(v.value >= d.low && v.value <= d.high))
+                throw InputError(decl.path, d.name, num(v.value),
+                                 fmt::format("the {} value lies outside the declared range [{}, {}]", home, num(d.low), num(d.high)));
+        }
+        if (field) *field = v.value;
+        if (choice) *choice = d.choices[static_cast<std::size_t>(v.value)];
+        c.inputs.push_back(v);
+    }
+}
+
+MaterialLibrary case_library(const model::DemCase& c) {
+    MaterialLibrary lib = MaterialLibrary::load(c.materials_path);
+    const std::string source = c.unpublished_path.empty() ? c.path : c.unpublished_path;
+    for (const model::InputValue& v : c.inputs) {
+        const auto parts = split(v.target, '.');
+        if (parts[0] == "material") lib.set_youngs_modulus(parts[1], v.value, source, v.name);
+        if (parts[0] == "pair" && parts[3] == "restitution") lib.set_pair_restitution(parts[1], parts[2], v.value, source, v.name);
+        if (parts[0] == "pair" && parts[3] == "friction") lib.set_pair_friction(parts[1], parts[2], v.value, source, v.name);
+    }
+    return lib;
+}
+
+}  // namespace tribo::cases

@@ -1,0 +1,43 @@
+#pragma once
+// The declared unpublished inputs (cases/unpublished.toml; model/unpublished.h) and how a case
+// takes its values from them.
+//
+// Targets (where a value acts):
+//   material.<M>.youngs_modulus_Pa              the materials file's Young's modulus of M
+//   pair.<A>.<B>.restitution | .friction         the materials file's [[pair]] A-B (either order)
+//   feed.rate_per_s                              the simulation's feed (the case's [feed])
+//   charger.baffle_thickness_m | charger.collar_height_above_inlet_m | charger.tube_length_below_baffle_m
+//   charging.wall_area_ratio                     dA_paper / dA_ours of wall contacts (Eq. 16)
+//   contact.shear_dashpot                        a reading (choices), Eq. 9
+// A case names the file with [case] unpublished = "..." and may set any declared input by name
+// in an [inputs] table (within its declared range). Every error names the file, the key and
+// the value.
+#include "cases/material_library.h"
+#include "model/dem_case.h"
+#include "model/unpublished.h"
+
+#include <map>
+#include <string>
+
+namespace tribo::cases {
+
+model::DeclaredInputs load_declared_inputs(const std::string& path);
+
+// Sets every declared input on the case (and records it in c.inputs): the [inputs] value if the
+// case gives one (`given`, by name; `given_source` names where it was read), else the declared
+// default, else the value already in the case or the materials file. `lib` is the case's
+// materials file, for the defaults that live there and to check material and pair names.
+void apply_declared_inputs(model::DemCase& c, const model::DeclaredInputs& decl, const MaterialLibrary& lib,
+                           const std::map<std::string, double>& given, const std::string& given_source);
+
+// The case's materials file with the case's declared material and pair inputs in force. Every
+// run of a case loads its materials through this, never the file alone.
+MaterialLibrary case_library(const model::DemCase& c);
+
+// A declared input's value as written in run.toml and reports (a reading by its name).
+std::string input_value_text(const model::DeclaredInput& d, double value);
+
+// The declaration of `name`, or nullptr.
+const model::DeclaredInput* find_input(const model::DeclaredInputs& decl, const std::string& name);
+
+}  // namespace tribo::cases

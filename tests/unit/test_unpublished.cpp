@@ -1,0 +1,172 @@
+// The declared unpublished inputs (cases/unpublished.toml): every shipped case takes its values
+// from them and records them; a case's [inputs] value acts where its target lives; bad
+// declarations and bad values get an InputError naming the file, the key and the value.
+#define BOOST_TEST_MODULE unpublished
+#include <boost/test/unit_test.hpp>
+
+#include "cases/dem_case.h"
+#include "cases/unpublished.h"
+#include "model/input_error.h"
+
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <unistd.h>
+#include <string>
+
+namespace fs = std::filesystem;
+using tribo::InputError;
+
+namespace {
+
+const std::string cases_dir = TRIBO_TEST_CASES_DIR;
+
+// A scratch folder beside which the shipped materials and declarations are referenced by path.
+struct Scratch {
+    fs::path dir = fs::temp_directory_path() / ("tribo-unpub-" + std::to_string(::getpid()));
+    Scratch() { fs::create_directories(dir); }
+    ~Scratch() { fs::remove_all(dir); }
+    std::string write(const std::string& name, const std::string& text) const {
+        const fs::path p = dir / name;
+        std::ofstream(p) << text;
+        return p.string();
+    }
+};
+
+std::string case_text(const std::string& unpublished, const std::string& inputs) {
+    return "[case]\nname = \"t\"\nseed = 1\nmaterials = \"" + cases_dir + "/materials.toml\"\nunpublished = \"" + unpublished +
+           "\"\n[[species]]\nmaterial = \"PTFE\"\nradius_mm = 1.59\ncount = 10\n[feed]\nrate_per_s = 46\n" + inputs;
+}
+
+const tribo::model::InputValue& value_of(const tribo::model::DemCase& c, const std::string& name) {
+    for (const auto& v : c.inputs)
+        if (v.name == name) return v;
+    BOOST_FAIL("input " + name + " not recorded");
+    return c.inputs.front();
+}
+
+std::string error_of(const std::function<void()>& f) {
+    try {
+        f();
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+const std::string one_input = R"([[input]]
+name = "stiff"
+target = "material.PTFE.youngs_modulus_Pa"
+unit = "Pa"
+scale = "log"
+low = LOW
+high = HIGH
+default_source = "test"
+range_source = "test"
+)";
+
+std::string declaration(const std::string& low, const std::string& high) {
+    std::string s = one_input;
+    s.replace(s.find("LOW"), 3, low);
+    s.replace(s.find("HIGH"), 4, high);
+    return s;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_SUITE(declared_inputs)
+
+BOOST_AUTO_TEST_CASE(every_shipped_sample_records_every_declared_input) {
+    // Each shipped sample names cases/unpublished.toml; its resolved case holds one value per
+    // declared input, each inside its declared range (the loader refuses anything else).
+    const auto decl = tribo::cases::load_declared_inputs(cases_dir + "/unpublished.toml");
+    BOOST_TEST(decl.inputs.size() >= 20u);  // moduli, 9 pairs x 2, feed, geometry, wall area, reading
+    for (const auto& entry : fs::directory_iterator(cases_dir + "/samples")) {
+        const auto c = tribo::cases::load_dem_case(entry.path().string());
+        BOOST_TEST(c.inputs.size() == decl.inputs.size());
+        const std::string resolved = tribo::cases::resolved_toml(c);
+        for (const auto& d : decl.inputs) BOOST_TEST(has(resolved, "\"" + d.name + "\" = "), d.name);
+    }
+}
+
+BOOST_AUTO_TEST_CASE(an_input_value_acts_where_its_target_lives) {
+    Scratch s;
+    const std::string decl = cases_dir + "/unpublished.toml";
+    // A material input goes into the case's library (not into the materials file).
+    const auto c = tribo::cases::load_dem_case(s.write("a.toml", case_text(decl, "[inputs]\n\"youngs_modulus.PTFE\" = 2.5e9\n"
+                                                                                 "feed_rate = 250\nwall_area_ratio = 0.5\n"
+                                                                                 "shear_dashpot = \"never\"\n")));
+    BOOST_TEST(value_of(c, "youngs_modulus.PTFE").value == 2.5e9);
+    BOOST_TEST(value_of(c, "youngs_modulus.PTFE").origin == "case [inputs]");
+    BOOST_TEST(tribo::cases::case_library(c).material("PTFE").youngs_modulus_Pa == 2.5e9);
+    BOOST_TEST(tribo::cases::MaterialLibrary::load(c.materials_path).material("PTFE").youngs_modulus_Pa == 0.5e9);
+    BOOST_TEST(c.feed.rate_per_s == 250.0);
+    BOOST_TEST(c.charging.wall_area_ratio == 0.5);
+    BOOST_TEST(c.contact.shear_dashpot == "never");
+    // Without an [inputs] value: the materials file's value, named as such.
+    BOOST_TEST(value_of(c, "friction.PTFE-Aluminium").origin == "materials file");
+    BOOST_TEST(value_of(c, "wall_area_ratio").target == "charging.wall_area_ratio");
+    // The resolved case (case.toml of a result) reads back as the same inputs, once its
+    // provenance line is taken out.
+    std::string resolved = tribo::cases::resolved_toml(c);
+    const auto at = resolved.find("source_file = ");
+    resolved.erase(at, resolved.find('\n', at) + 1 - at);
+    const auto back = tribo::cases::load_dem_case(s.write("b.toml", resolved));
+    BOOST_TEST(back.inputs.size() == c.inputs.size());
+    for (std::size_t k = 0; k < c.inputs.size(); ++k) BOOST_TEST(back.inputs[k].value == c.inputs[k].value, c.inputs[k].name);
+}
+
+BOOST_AUTO_TEST_CASE(bad_inputs_name_the_file_the_key_and_the_value) {
+    Scratch s;
+    const std::string decl = cases_dir + "/unpublished.toml";
+    // An unknown input name in a case.
+    const std::string unknown = s.write("u.toml", case_text(decl, "[inputs]\nno_such_input = 3\n"));
+    std::string e = error_of([&] { tribo::cases::load_dem_case(unknown); });
+    BOOST_TEST(has(e, unknown));
+    BOOST_TEST(has(e, "inputs.no_such_input"));
+    BOOST_TEST(has(e, "3"));
+    // A value outside its declared range.
+    const std::string outside = s.write("o.toml", case_text(decl, "[inputs]\nfeed_rate = 5000\n"));
+    e = error_of([&] { tribo::cases::load_dem_case(outside); });
+    BOOST_TEST(has(e, outside));
+    BOOST_TEST(has(e, "inputs.feed_rate"));
+    BOOST_TEST(has(e, "5000"));
+    // A reading given a name it does not have.
+    const std::string reading = s.write("r.toml", case_text(decl, "[inputs]\nshear_dashpot = \"sometimes\"\n"));
+    e = error_of([&] { tribo::cases::load_dem_case(reading); });
+    BOOST_TEST(has(e, "inputs.shear_dashpot"));
+    BOOST_TEST(has(e, "sometimes"));
+    // A range with low > high.
+    const std::string inverted = s.write("d1.toml", declaration("5e9", "1e9"));
+    e = error_of([&] { tribo::cases::load_declared_inputs(inverted); });
+    BOOST_TEST(has(e, inverted));
+    BOOST_TEST(has(e, "input[0].low"));
+    BOOST_TEST(has(e, "5000000000"));
+    // A log range that is not positive.
+    const std::string nonpositive = s.write("d2.toml", declaration("0", "1e9"));
+    e = error_of([&] { tribo::cases::load_declared_inputs(nonpositive); });
+    BOOST_TEST(has(e, "input[0].low"));
+    // A library value outside the declared range: the declaration and the data disagree.
+    const std::string narrow = s.write("d3.toml", declaration("1e9", "2e9"));
+    e = error_of([&] { tribo::cases::load_dem_case(s.write("n.toml", case_text(narrow, ""))); });
+    BOOST_TEST(has(e, narrow));
+    BOOST_TEST(has(e, "stiff"));
+    BOOST_TEST(has(e, "500000000"));
+    // An unknown target.
+    std::string bad_target = declaration("1e8", "1e10");
+    bad_target.replace(bad_target.find("material.PTFE.youngs_modulus_Pa"), 31, "material.PTFE.colour");
+    const std::string target = s.write("d4.toml", bad_target);
+    e = error_of([&] { tribo::cases::load_declared_inputs(target); });
+    BOOST_TEST(has(e, "input[0].target"));
+    BOOST_TEST(has(e, "material.PTFE.colour"));
+    // [inputs] without a declaration file.
+    const std::string orphan =
+        s.write("p.toml", "[case]\nname = \"t\"\nseed = 1\nmaterials = \"" + cases_dir +
+                              "/materials.toml\"\n[[species]]\nmaterial = \"PTFE\"\nradius_mm = 1.59\ncount = 10\n[inputs]\nfeed_rate = 50\n");
+    e = error_of([&] { tribo::cases::load_dem_case(orphan); });
+    BOOST_TEST(has(e, "inputs.feed_rate"));
+}
+
+BOOST_AUTO_TEST_SUITE_END()
