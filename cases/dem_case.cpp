@@ -286,7 +286,12 @@ model::DemCase load_dem_case(const std::string& path) {
     }
     if (has_key(doc.root, "contact")) {
         const toml::value& t = require_table(doc, doc.root, "", "contact");
-        reject_unknown_keys(doc, t, "contact", {"shear_dashpot"});
+        reject_unknown_keys(doc, t, "contact", {"shear_dashpot", "wall_curvature"});
+        if (has_key(t, "wall_curvature")) {
+            c.contact.wall_curvature = require_string(doc, t, "contact", "wall_curvature");
+            if (c.contact.wall_curvature != "flat" && c.contact.wall_curvature != "curved")
+                throw InputError(path, "contact.wall_curvature", c.contact.wall_curvature, "expected flat or curved");
+        }
         if (has_key(t, "shear_dashpot")) {
             c.contact.shear_dashpot = require_string(doc, t, "contact", "shear_dashpot");
             const std::string& v = c.contact.shear_dashpot;
@@ -363,7 +368,8 @@ std::string resolved_toml(const model::DemCase& dem_case) {
                          charging.near_field, charging.near_field_cutoff_m * 1e3, charging.baffle_images,
                          charging.tube_images, charging.electrostatic_forces, charging.force_update_steps);
     }
-    s += fmt::format("[contact]\nshear_dashpot = {}\n\n", toml_string(contact.shear_dashpot));
+    s += fmt::format("[contact]\nshear_dashpot = {}\nwall_curvature = {}\n\n", toml_string(contact.shear_dashpot),
+                     toml_string(contact.wall_curvature));
     if (!inputs.empty()) {
         // Every declared unpublished input in force, with where its value came from.
         const model::DeclaredInputs decl = load_declared_inputs(unpublished_path);

@@ -35,10 +35,16 @@ double* case_field(model::DemCase& c, const std::string& target) {
 // The reading fields (a choice among names).
 std::string* case_choice(model::DemCase& c, const std::string& target) {
     if (target == "contact.shear_dashpot") return &c.contact.shear_dashpot;
+    if (target == "contact.wall_curvature") return &c.contact.wall_curvature;
     return nullptr;
 }
 
-const std::set<std::string> shear_dashpot_choices{"while_sticking", "while_slipping", "always", "never"};
+// The names a reading's target accepts.
+std::set<std::string> allowed_choices(const std::string& target) {
+    if (target == "contact.shear_dashpot") return {"while_sticking", "while_slipping", "always", "never"};
+    if (target == "contact.wall_curvature") return {"flat", "curved"};
+    return {};
+}
 
 // Whether `target` names something a case can hold; `why` says what is wrong otherwise.
 bool known_target(const std::string& target, std::string& why) {
@@ -49,7 +55,7 @@ bool known_target(const std::string& target, std::string& why) {
     if (parts.size() == 4 && parts[0] == "pair" && (parts[3] == "restitution" || parts[3] == "friction")) return true;
     why = "unknown target (known: material.<M>.youngs_modulus_Pa, pair.<A>.<B>.restitution|friction, feed.rate_per_s, "
           "charger.baffle_thickness_m, charger.collar_height_above_inlet_m, charger.tube_length_below_baffle_m, "
-          "charging.wall_area_ratio, contact.shear_dashpot)";
+          "charging.wall_area_ratio, contact.shear_dashpot, contact.wall_curvature)";
     return false;
 }
 
@@ -103,8 +109,12 @@ model::DeclaredInputs load_declared_inputs(const std::string& path) {
                                  "a reading needs at least two choices");
             for (const toml::value& v : t.at("choices").as_array()) {
                 const std::string ch = v.is_string() ? v.as_string().str : toml_text(v);
-                if (!shear_dashpot_choices.count(ch))
-                    throw InputError(path, where + ".choices", ch, "expected while_sticking, while_slipping, always or never");
+                const std::set<std::string> allowed = allowed_choices(d.target);
+                if (!allowed.count(ch)) {
+                    std::string list;
+                    for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + a;
+                    throw InputError(path, where + ".choices", ch, "expected one of " + list);
+                }
                 d.choices.push_back(ch);
             }
             d.unit = "-";

@@ -42,6 +42,9 @@ struct ChargingSpec {
 // Readings of the contact law where the paper admits two (docs/reading-decisions.md).
 struct ContactSpec {
     std::string shear_dashpot = "while_sticking";  // while_sticking | while_slipping | always | never (Eq. 9)
+    // flat: r* = r for every wall contact (the paper's reading, reading notes); curved: the tube's
+    // inside concave (r* = r R/(R - r)) and the baffle's rounded edges convex (r* = r (t/2)/(r + t/2)).
+    std::string wall_curvature = "flat";
 };
 
 struct ChargerSpec {

@@ -31,6 +31,13 @@ PairParameters particle_wall(const model::Material& mi, double ri, const model::
     return with_coefficients(p);
 }
 
+PairParameters particle_curved_wall(const model::Material& mi, double ri, const model::Material& wall, double friction,
+                                    double restitution, double R) {
+    PairParameters p = particle_wall(mi, ri, wall, friction, restitution);
+    p.r_eff = effective_radius_curved_wall(ri, R);  // Eq. 3 with the wall's curvature
+    return with_coefficients(p);
+}
+
 PairParameters with_coefficients(PairParameters p) {
     const double sr = std::sqrt(p.r_eff);
     p.hertz_k = hertz_coefficient(p.Y_eff, sr);                    // Eq. 2

@@ -28,5 +28,8 @@ PairParameters particle_pair(const model::Material& mi, double ri, const model::
                              double friction, double restitution);
 PairParameters particle_wall(const model::Material& mi, double ri, const model::Material& wall, double friction,
                              double restitution);
+// The same on a curved wall of radius of curvature R (effective.h: R > 0 convex, R < 0 concave).
+PairParameters particle_curved_wall(const model::Material& mi, double ri, const model::Material& wall, double friction,
+                                    double restitution, double R);
 
 }  // namespace tribo::contact

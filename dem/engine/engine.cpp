@@ -33,7 +33,8 @@ Engine::Engine(std::vector<model::Species> species, std::vector<PairParameters> 
       walls_(std::move(walls)), settings_(settings), nlist_(0.0) {
     const std::size_t n = species_.size();
     if (n == 0) throw std::invalid_argument("engine: no species");
-    if (pair_table_.size() != n * n || wall_table_.size() != n)
+    if (pair_table_.size() != n * n ||
+        (wall_table_.size() != n && wall_table_.size() != n * WallSet::curvature_classes))
         throw std::invalid_argument("engine: pair tables do not match the species");
     if (!(settings_.dt_s > 0.0)) throw std::invalid_argument("engine: dt must be positive");
     double r_min = species_[0].radius_m;
@@ -321,7 +322,9 @@ void Engine::book_wall(const WallBooking& e, WorkTally& work) {
                 const int m = block.n++;
                 block.slot[m] = s;
                 store_point_and_normal(block, m, q);
-                block.params[m] = &wall_table_[p_.species[s]];
+                // The part at first touch fixes the parameters for the whole event, so that a
+                // sphere sliding from a face onto an edge does not jump in r* and area (Eq. 11).
+                block.params[m] = &wall_parameters(p_.species[s], w, st.touching ? wall_part_at_touch_[k] : q.part);
                 block.history[m] = &st.history;
                 booked[nb++] = {s, w, q.part, m};
             }
@@ -399,7 +402,8 @@ EnergyAccount Engine::energy() const {
         if (pe.state >= 0) elastic(nlist_.states()[pe.state], pair_table_[p_.species[pe.i] * ns + p_.species[pe.j]]);
     }
     for (int s : p_.active_slots)
-        for (int w = 0; w < n_walls_; ++w) elastic(p_.wall_contact[s * n_walls_ + w], wall_table_[p_.species[s]]);
+        for (int w = 0; w < n_walls_; ++w)
+            elastic(p_.wall_contact[s * n_walls_ + w], wall_parameters(p_.species[s], w, wall_part_at_touch_[s * n_walls_ + w]));
     e.damping_work = work_.damping;
     e.friction_work = work_.friction;
     e.stiffness_work = work_.stiffness;

@@ -54,9 +54,18 @@ struct ContactBooking {
 
 class Engine {
 public:
-    // pair_table[si * n + sj]: particle-particle parameters; wall_table[si]: particle-wall.
+    // pair_table[si * n + sj]: particle-particle parameters; wall_table[si]: particle-wall, the
+    // same for every wall part, or wall_table[c * n + si] with c a WallSet::CurvatureClass (size
+    // 3 n) when the walls' curvature enters r* (Eq. 3 with the wall's radius).
     Engine(std::vector<model::Species> species, std::vector<contact::PairParameters> pair_table,
            std::vector<contact::PairParameters> wall_table, WallSet walls, EngineSettings settings);
+
+    // The particle-wall parameters of a contact of species s on wall w at `part`.
+    const contact::PairParameters& wall_parameters(int s, int w, int part) const {
+        return wall_table_.size() == species_.size()
+                   ? wall_table_[s]
+                   : wall_table_[walls_.curvature_class(w, part) * species_.size() + s];
+    }
 
     // Body forces beyond gravity and the contacts (none by default).
     void set_body_forces(BodyForces* forces) { body_forces_ = forces; }

@@ -41,4 +41,10 @@ std::string WallSet::part_name(int w, int part) const {
     return name;
 }
 
+int WallSet::curvature_class(int w, int part) const {
+    if (tube && w == 0) return part == static_cast<int>(geometry::TubePart::Wall) ? concave_tube : flat;
+    if (is_baffle(w)) return part == static_cast<int>(geometry::BafflePart::Face) ? flat : convex_edge;
+    return flat;
+}
+
 }  // namespace tribo::engine

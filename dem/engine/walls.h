@@ -53,6 +53,11 @@ public:
     // "tube", "tube-rim", "plane", "baffle-face", "baffle-top-edge", ...
     std::string part_name(int w, int part) const;
     bool is_baffle(int w) const { return baffle && w == count() - 1; }
+    // The curvature class of a contact on wall w at `part`, which picks its particle-wall
+    // parameters (Engine): the tube's inside is concave, the baffle's rounded edges (radius t/2)
+    // are convex, everything else (baffle faces, planes, the tube's rims) is taken as flat.
+    enum CurvatureClass { flat = 0, concave_tube = 1, convex_edge = 2, curvature_classes = 3 };
+    int curvature_class(int w, int part) const;
 };
 
 }  // namespace tribo::engine

@@ -34,6 +34,17 @@ ChargerModel build_charger(const model::DemCase& c, const cases::MaterialLibrary
         }
     }
     const model::ChargerSpec& ch = c.charger;
+    if (c.contact.wall_curvature == "curved") {
+        // Three classes (engine::WallSet::CurvatureClass): flat, the concave tube, the convex edges.
+        const double R_tube = ch.tube_inner_diameter_m / 2, R_edge = ch.baffle_thickness_m / 2;
+        for (double R : {-R_tube, R_edge})
+            for (std::size_t i = 0; i < n; ++i) {
+                const auto& si = c.species[i];
+                const auto pw = lib.pair(si.material, c.charger.wall_material);
+                m.wall_table.push_back(contact::particle_curved_wall(lib.material(si.material), si.radius_m, wall, pw.friction,
+                                                                     pw.restitution, R));
+            }
+    }
     m.tube_radius = ch.tube_inner_diameter_m / 2;
     m.z_inlet = ch.baffle_height_m + ch.inlet_height_above_baffle_m;
     m.z_top = m.z_inlet + ch.collar_height_above_inlet_m;

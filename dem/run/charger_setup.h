@@ -14,7 +14,7 @@ struct ChargerModel {
     std::vector<model::Species> species;
     std::vector<model::Material> species_material;  // [si]
     std::vector<contact::PairParameters> pair_table;  // [si * n + sj]
-    std::vector<contact::PairParameters> wall_table;  // [si]
+    std::vector<contact::PairParameters> wall_table;  // [si]; [c * n + si] with curved walls (engine.h)
     engine::WallSet walls;
     double tube_radius = 0.0;
     double z_inlet = 0.0;   // insertion height of the centres [m]

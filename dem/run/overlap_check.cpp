@@ -19,7 +19,8 @@ void OverlapCheck::on_contact_end(const engine::ContactEventRecord& r) {
     }
     const bool pair = !r.wall;
     const contact::PairParameters& p =
-        pair ? pair_table_[r.species_i * inv_mass_.size() + r.species_j] : wall_table_[r.species_i];
+        pair ? pair_table_[r.species_i * inv_mass_.size() + r.species_j]
+             : engine_ ? engine_->wall_parameters(r.species_i, r.wall_index, r.wall_part) : wall_table_[r.species_i];
     // The load of one particle weight: of the heavier body for a pair.
     const double load = gravity_ / (pair ? std::min(inv_mass_[r.species_i], inv_mass_[r.species_j]) : inv_mass_[r.species_i]);
     const double bound = contact::hertz_max_overlap_with_load(p.m_eff, p.Y_eff, p.r_eff, r.relative_speed_m_s, load);

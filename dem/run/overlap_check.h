@@ -6,6 +6,7 @@
 // above 1 means the time step or the contact law lost energy conservation somewhere.
 #include "dem/contact/pair_parameters.h"
 #include "dem/engine/contact_event.h"
+#include "dem/engine/engine.h"
 #include "dem/engine/state_io.h"
 #include "model/species.h"
 
@@ -19,6 +20,7 @@ public:
     OverlapCheck(const std::vector<model::Species>& species, const std::vector<contact::PairParameters>& pair_table,
                  const std::vector<contact::PairParameters>& wall_table, double gravity_m_s2);
 
+    void attach(const engine::Engine& e) override { engine_ = &e; }
     void on_contact_end(const engine::ContactEventRecord& r) override;
 
     double worst_ratio() const { return worst_ratio_; }  // largest overlap / bound over isolated contacts
@@ -34,6 +36,7 @@ private:
     std::vector<double> inv_mass_;  // per species, as the engine computes it
     std::vector<contact::PairParameters> pair_table_, wall_table_;
     double gravity_;
+    const engine::Engine* engine_ = nullptr;  // for the wall parameters of a contact's part
     double worst_ratio_ = 0.0;
     long isolated_ = 0, shared_ = 0;
 };

@@ -41,6 +41,22 @@ BOOST_AUTO_TEST_CASE(a_huge_sphere_acts_as_a_wall) {
     BOOST_TEST(effective_radius(1e-3, 1e6) == effective_radius_wall(1e-3), tt::tolerance(2e-9));
 }
 
+BOOST_AUTO_TEST_CASE(curved_walls_follow_hertz_with_the_wall_radius) {
+    // Hertz with a second body of radius R (1/r* = 1/r + 1/R): inside the 9.5 mm tube a 1.59 mm
+    // sphere has r* = r R/(R - r) (concave, R < 0 in the formula); on the baffle's rounded edge of
+    // radius t/2 = 0.5 mm, r* = r (t/2)/(r + t/2); a wall of huge radius is flat to r/R. Tolerances:
+    // round-off of two divisions, and r/R = 1.6e-9 for the flat limit.
+    const double r = 1.59e-3, R = 9.5e-3, e = 0.5e-3;
+    BOOST_TEST(effective_radius_curved_wall(r, -R) == r * R / (R - r), tt::tolerance(1e-15));
+    BOOST_TEST(effective_radius_curved_wall(r, e) == r * e / (r + e), tt::tolerance(1e-15));
+    BOOST_TEST(effective_radius_curved_wall(r, 1e6) == effective_radius_wall(r), tt::tolerance(2e-9));
+    // The parameters carry it into the Hertz coefficient (Eq. 2: k proportional to sqrt(r*)).
+    const auto flat = tribo::contact::particle_wall(ptfe, r, alu, 0.1, 0.5);
+    const auto tube = tribo::contact::particle_curved_wall(ptfe, r, alu, 0.1, 0.5, -R);
+    BOOST_TEST(tube.hertz_k / flat.hertz_k == std::sqrt(R / (R - r)), tt::tolerance(1e-14));
+    BOOST_TEST(tube.m_eff == flat.m_eff);  // the wall's mass is infinite either way (Eq. 8)
+}
+
 BOOST_AUTO_TEST_CASE(moduli_of_identical_materials) {
     // Eq. 4 with (1-nu)/(2G) = (1-nu^2)/Y: Y* = Y / (2 (1 - nu^2)); Eq. 10: G* = G / (2 (2 - nu)).
     BOOST_TEST(effective_youngs_modulus(ptfe, ptfe) == ptfe.youngs_modulus_Pa / (2 * (1 - 0.46 * 0.46)), tt::tolerance(1e-14));
