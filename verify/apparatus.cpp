@@ -46,38 +46,67 @@ ApparatusRow run_row(const std::string& kind, const std::string& material, doubl
     return row;
 }
 
+// The settings' fixed-dt apparatus drops as generalised collisions.
 StepperCollisionInput wall_drop(const cases::MaterialLibrary& lib, const std::string& mat, double r,
                                 const ApparatusSettings& s) {
-    const model::Material& m = lib.material(mat);
-    const auto pp = lib.pair(mat, "Aluminium");
-    StepperCollisionInput c;
-    c.pair = particle_wall(m, r, lib.material("Aluminium"), pp.friction, pp.restitution);
-    c.radius_i = r, c.mass_i = sphere_mass(r, m.density_kg_m3);
-    c.wall = true;
-    const double v = std::sqrt(2.0 * s.gravity_m_s2 * s.pw_drop_height_m);  // free fall from rest
-    const double a = s.pw_plate_angle_deg * std::numbers::pi / 180.0;      // plate inclination = incidence angle
-    c.normal_speed = v * std::cos(a);
-    c.tangential_speed = v * std::sin(a);
-    return c;
+    return wall_drop_collision(lib, {mat, "Aluminium", r, s.pw_drop_height_m, s.pw_plate_angle_deg}, s);
 }
 
 StepperCollisionInput particle_drop(const cases::MaterialLibrary& lib, const std::string& mat, double r_i, double r_j,
                                     const ApparatusSettings& s) {
-    const model::Material& m = lib.material(mat);
-    const auto pp = lib.pair(mat, mat);
-    StepperCollisionInput c;
-    c.pair = particle_pair(m, r_i, m, r_j, pp.friction, pp.restitution);
-    c.radius_i = r_i, c.mass_i = sphere_mass(r_i, m.density_kg_m3);
-    c.wall = false;
-    c.radius_j = r_j, c.mass_j = sphere_mass(r_j, m.density_kg_m3);
-    const double v = std::sqrt(2.0 * s.gravity_m_s2 * s.pp_drop_height_m);
-    const double a = s.pp_impact_angle_deg * std::numbers::pi / 180.0;
+    return particle_impact_collision(lib, {mat, mat, r_i, r_j, s.pp_drop_height_m, s.pp_impact_angle_deg}, s);
+}
+
+// Free fall from rest through h: v = sqrt(2 g h), split along the contact normal at `angle_deg`.
+void set_impact(StepperCollisionInput& c, double g, double h, double angle_deg) {
+    const double v = std::sqrt(2.0 * g * h);
+    const double a = angle_deg * std::numbers::pi / 180.0;
     c.normal_speed = v * std::cos(a);
     c.tangential_speed = v * std::sin(a);
-    return c;
 }
 
 }  // namespace
+
+StepperCollisionInput wall_drop_collision(const cases::MaterialLibrary& lib, const WallDrop& d, const ApparatusSettings& s) {
+    const model::Material& m = lib.material(d.material);
+    const auto pp = lib.pair(d.material, d.wall_material);
+    StepperCollisionInput c;
+    c.pair = particle_wall(m, d.radius_m, lib.material(d.wall_material), pp.friction, pp.restitution);
+    c.radius_i = d.radius_m, c.mass_i = sphere_mass(d.radius_m, m.density_kg_m3);
+    c.wall = true;
+    set_impact(c, s.gravity_m_s2, d.drop_height_m, d.plate_angle_deg);  // plate inclination = incidence angle
+    c.options = s.options;
+    c.dashpot_velocity = s.dashpot_velocity;
+    return c;
+}
+
+StepperCollisionInput particle_impact_collision(const cases::MaterialLibrary& lib, const ParticleImpact& d,
+                                                const ApparatusSettings& s) {
+    const model::Material& mi = lib.material(d.impactor_material);
+    const model::Material& mj = lib.material(d.target_material);
+    const auto pp = lib.pair(d.impactor_material, d.target_material);
+    StepperCollisionInput c;
+    c.pair = particle_pair(mi, d.impactor_radius_m, mj, d.target_radius_m, pp.friction, pp.restitution);
+    c.radius_i = d.impactor_radius_m, c.mass_i = sphere_mass(d.impactor_radius_m, mi.density_kg_m3);
+    c.wall = false;
+    c.radius_j = d.target_radius_m, c.mass_j = sphere_mass(d.target_radius_m, mj.density_kg_m3);
+    set_impact(c, s.gravity_m_s2, d.drop_height_m, d.impact_angle_deg);
+    c.options = s.options;
+    c.dashpot_velocity = s.dashpot_velocity;
+    return c;
+}
+
+ContactAreas contact_areas(const StepperCollisionInput& collision, const ApparatusSettings& s, bool with_stepper) {
+    ContactAreas a;
+    a.cvode_m2 = cvode_reference(collision).delta_area_m2;
+    if (!with_stepper) return a;
+    StepperCollisionInput c = collision;
+    c.dt = s.dt_s > 0.0 ? s.dt_s : largest_safe_dt(c).dt_s;
+    c.phase = 0.5;
+    a.dt_s = c.dt;
+    a.stepper_m2 = verlet_collision(c).delta_area_sum_m2;
+    return a;
+}
 
 std::vector<ApparatusRow> apparatus_table(const cases::MaterialLibrary& lib, const std::vector<std::string>& materials,
                                           const ApparatusSettings& s) {

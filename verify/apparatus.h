@@ -4,6 +4,7 @@
 // kappa_c = 4 pi r^2 / dA for neutral similar particles.
 #include "model/material.h"
 #include "dem/contact/options.h"
+#include "verify/verlet_collision.h"
 
 #include <string>
 #include <vector>
@@ -38,6 +39,33 @@ struct ApparatusRow {
     double kappa_ratio_stepper_over_cvode;  // kappa_c(stepper dA) / kappa_c(CVODE dA) = dA_cvode / dA_stepper
     double kappa_eq19_cvode, kappa_eq19_stepper;  // 4 pi r^2 / dA
 };
+
+// One single-contact measurement's apparatus, as a row of a user's file gives it (SI units).
+// PW: a particle dropped from rest onto a plate inclined at plate_angle_deg (= the angle of incidence
+// from the plate's normal). PP: an impactor dropped from rest onto a free target, the line of
+// centres at impact_angle_deg from the vertical.
+struct WallDrop {
+    std::string material, wall_material;
+    double radius_m = 0.0, drop_height_m = 0.0, plate_angle_deg = 45.0;
+};
+struct ParticleImpact {
+    std::string impactor_material, target_material;
+    double impactor_radius_m = 0.0, target_radius_m = 0.0, drop_height_m = 0.0, impact_angle_deg = 45.0;
+};
+// The collisions (gravity, options and dashpot velocity from the settings; materials from the library,
+// which throws InputError for an unknown one).
+StepperCollisionInput wall_drop_collision(const cases::MaterialLibrary& lib, const WallDrop& d, const ApparatusSettings& s);
+StepperCollisionInput particle_impact_collision(const cases::MaterialLibrary& lib, const ParticleImpact& d,
+                                                const ApparatusSettings& s);
+
+// The contact area swept by one collision: pi r* delta_max by CVODE, and the DEM stepper's sum of
+// dA = max(0, A(t+dt) - A(t)) at s.dt_s (0: the largest safe dt, 1% rule) when with_stepper.
+struct ContactAreas {
+    double cvode_m2 = 0.0;
+    double stepper_m2 = 0.0;  // 0 without the stepper
+    double dt_s = 0.0;        // the stepper's dt; 0 without the stepper
+};
+ContactAreas contact_areas(const StepperCollisionInput& c, const ApparatusSettings& s, bool with_stepper = true);
 
 // One row per material and size: PW drops onto the 45 degree plate; PP impactor onto target.
 std::vector<ApparatusRow> apparatus_table(const cases::MaterialLibrary& lib, const std::vector<std::string>& materials,
