@@ -14,6 +14,11 @@ add_library(tribo_study STATIC
   dem_all.cpp
   sweep.cpp
   calibrate_tables.cpp
+  charging_table_rows.cpp
+  single_contact_input.cpp
+  single_contact.cpp
+  area_consistent.cpp
+  area_consistent_tables.cpp
   reduced_all.cpp
   feed_study.cpp
   dem_results.cpp

@@ -96,3 +96,8 @@ tribo_test_executable(test_csv_input
 add_dependencies(test_csv_input tribo)
 
 add_subdirectory(unit/fuzz)
+
+tribo_test_executable(test_single_contact
+  SOURCES physics/test_single_contact.cpp
+  LIBS tribo_study tribo_charging
+  SUITES single_contact_fit area_consistent single_contact_errors)

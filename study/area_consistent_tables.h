@@ -1,0 +1,36 @@
+#pragma once
+// `tribo calibrate --area-consistent`: the paper's Tables 3-6 rescaled to this code's contact areas
+// (study/area_consistent.h), with our areas from the apparatus collisions of verify/apparatus (CVODE).
+#include "study/charging_table_rows.h"
+#include "verify/apparatus.h"
+
+#include <string>
+#include <vector>
+
+namespace tribo::cases { class MaterialLibrary; }
+
+namespace tribo::study {
+
+struct AreaConsistentSpecies {
+    SpeciesRow paper, consistent;
+    double paper_area_m2, our_area_m2, self_ratio;  // Eq. 19 area, our same-species collision, their ratio
+};
+struct AreaConsistentPair {
+    PairRow paper, consistent;
+    double ratio;
+};
+
+struct AreaConsistentTables {
+    std::vector<AreaConsistentSpecies> species;
+    std::vector<AreaConsistentPair> pairs;
+    std::vector<io::Table> tables;  // side by side: species, pairs
+    io::CsvRows species_csv, pair_csv;  // the consistent tables in the Table 3 and Tables 4-6 formats
+};
+
+// wall_area_ratio: dA_paper / dA_ours of wall contacts (declared; the paper gives no wall area), > 0.
+// The same-species collisions are the PP apparatus impact of `s` (drop height and angle).
+AreaConsistentTables area_consistent_tables(const cases::MaterialLibrary& lib, const std::string& species_csv,
+                                            const std::string& pair_csv, double wall_area_ratio,
+                                            const verify::ApparatusSettings& s);
+
+}  // namespace tribo::study
