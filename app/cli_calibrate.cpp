@@ -43,18 +43,18 @@ void write_out(const Context& ctx, const KappaOptions& o, const std::vector<std:
                const std::string& input) {
     io::StagedDirectory dir(o.out, replace_policy(ctx));
     for (const auto& [file, text] : files) dir.write(file, text);
-    dir.write("run.toml", cases::TomlLines()
-                              .comment("resolved configuration")
-                              .add("program", "tribo")
-                              .add("version", program_version())
-                              .add("command_line", ctx.command_line)
-                              .add("materials", ctx.materials_path())
-                              .add("input", input)
-                              .add("wall_area_ratio", o.wall_area_ratio)
-                              .add("pp_drop_height_m", o.apparatus.pp_drop_height_m)
-                              .add("pp_impact_angle_deg", o.apparatus.pp_impact_angle_deg)
-                              .add("stepper_dt_s", o.apparatus.dt_s)
-                              .str());
+    cases::TomlLines run;
+    run.comment("resolved configuration")
+        .add("program", "tribo")
+        .add("version", program_version())
+        .add("command_line", ctx.command_line)
+        .add("materials", ctx.materials_path())
+        .add("input", input)
+        .add("pp_drop_height_m", o.apparatus.pp_drop_height_m)
+        .add("pp_impact_angle_deg", o.apparatus.pp_impact_angle_deg);
+    if (o.area_consistent) run.add("wall_area_ratio", o.wall_area_ratio);
+    else run.add("stepper_dt_s", o.apparatus.dt_s).comment("stepper_dt_s = 0: the largest safe dt of each collision");
+    dir.write("run.toml", run.str());
     dir.commit();
     std::cout << "wrote " << dir.final_path().string() << "\n";
 }
