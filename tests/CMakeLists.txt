@@ -99,5 +99,6 @@ add_subdirectory(unit/fuzz)
 
 tribo_test_executable(test_single_contact
   SOURCES physics/test_single_contact.cpp
-  LIBS tribo_study tribo_charging
-  SUITES single_contact_fit area_consistent single_contact_errors)
+  LIBS tribo_study tribo_charging tribo_test_support
+  SUITES single_contact_fit area_consistent single_contact_errors calibrate_cli)
+add_dependencies(test_single_contact tribo)

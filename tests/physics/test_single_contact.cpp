@@ -16,6 +16,7 @@
 #include "study/single_contact.h"
 #include "verify/apparatus.h"
 #include "verify/kappa_fit.h"
+#include "tests/support/run_tribo.h"
 
 #include <fmt/format.h>
 
@@ -264,6 +265,43 @@ BOOST_AUTO_TEST_CASE(missing_column_is_refused) {
         BOOST_TEST(e.key() == "column partner_material", e.what());
     }
     fs::remove(path);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(calibrate_cli)
+
+BOOST_AUTO_TEST_CASE(example_file_gives_its_stated_kappa_and_a_complete_folder) {
+    const fs::path out = scratch("cli-out");
+    const std::string example = std::string(TRIBO_TEST_CASES_DIR) + "/calibration/single_contact_example.csv";
+    const test::TriboRun r = test::run_tribo("calibrate --single-contact " + example + " --out " + out.string());
+    BOOST_REQUIRE_MESSAGE(r.exit_code == 0, r.output);
+    const auto species = study::species_rows(cases::load_species_parameters((out / "species_params.csv").string()));
+    BOOST_REQUIRE_EQUAL(species.size(), 3u);
+    // The example's dq were generated from these stated kappa_c and rounded to 5 digits (kappa ~ dq): 1e-4.
+    BOOST_TEST(species[0].kappa_pw.avg == 14.265, tt::tolerance(1e-4));
+    BOOST_TEST(species[2].kappa_pw.avg == 16.847, tt::tolerance(1e-4));
+    BOOST_TEST(species[2].kappa_pp_self.avg == 1639.0, tt::tolerance(1e-4));
+    const auto pairs = study::pair_rows(cases::load_pair_parameters((out / "pair_params.csv").string()));
+    BOOST_REQUIRE_EQUAL(pairs.size(), 1u);
+    BOOST_TEST(pairs[0].kappa_pp.avg == 2.611, tt::tolerance(1e-4));
+    BOOST_TEST(fs::exists(out / "run.toml"));
+    fs::remove_all(out);
+}
+
+BOOST_AUTO_TEST_CASE(bad_input_exits_non_zero_and_writes_nothing) {
+    const fs::path out = scratch("cli-bad");
+    const std::string bad = write("cli-bad.csv", header + "PW,Unobtainium,3.18,Aluminium,,125,45,0,,-1.51e-9,,,-1e-11,1e-12\n");
+    const test::TriboRun r = test::run_tribo("calibrate --single-contact " + bad + " --out " + out.string());
+    BOOST_TEST(r.exit_code != 0);
+    BOOST_TEST(test::contains(r.output, bad), r.output);
+    BOOST_TEST(test::contains(r.output, "material = 'Unobtainium'"), r.output);
+    BOOST_TEST(!fs::exists(out));
+    fs::remove(bad);
+    BOOST_TEST(test::run_tribo("calibrate --wall-area-ratio 2").exit_code != 0);  // needs --area-consistent
+    const test::TriboRun w = test::run_tribo("calibrate --area-consistent --wall-area-ratio -1");
+    BOOST_TEST(w.exit_code != 0);
+    BOOST_TEST(test::contains(w.output, "--wall-area-ratio = '-1'"), w.output);
 }
 
 BOOST_AUTO_TEST_SUITE_END()
