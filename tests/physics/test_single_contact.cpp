@@ -174,7 +174,8 @@ BOOST_AUTO_TEST_CASE(written_tables_load_as_a_case_s_charging_parameters) {
     c.charging.pair_parameters = pp2;
     const auto channels = charging::load_channels(c);
     BOOST_REQUIRE_EQUAL(channels.size(), 3u);
-    BOOST_TEST(channels[1].species[0].kappa_pw == k_pw, tt::tolerance(1e-12));  // written so that it reads back exactly
+    // The tables are written so that they read back exactly; 1e-12 is the recovery's round-off (above).
+    BOOST_TEST(channels[1].species[0].kappa_pw == k_pw, tt::tolerance(1e-12));
     BOOST_TEST(channels[2].species[1].kappa_pp_self == 1.1 * k_self, tt::tolerance(1e-12));
     for (const auto& p : {sp, pp, pp2}) fs::remove(p);
 }
@@ -191,7 +192,7 @@ BOOST_AUTO_TEST_CASE(stepper_area_beside_cvode) {
     const auto& f = cal.fits.at(0);
     BOOST_TEST(f.areas.dt_s == 1e-7);
     BOOST_TEST(std::abs(f.areas.stepper_m2 / f.areas.cvode_m2 - 1.0) < 0.01);
-    BOOST_TEST(f.kappa_avg_stepper * f.areas.stepper_m2 == f.kappa.avg * f.areas.cvode_m2, tt::tolerance(1e-12));  // kappa ~ 1/dA
+    BOOST_TEST(f.kappa_avg_stepper * f.areas.stepper_m2 == f.kappa.avg * f.areas.cvode_m2, tt::tolerance(1e-12));  // kappa ~ 1/dA: two products, round-off
 }
 
 BOOST_AUTO_TEST_SUITE_END()
@@ -205,6 +206,7 @@ BOOST_AUTO_TEST_CASE(identity_when_the_areas_are_equal) {
         const double ratio = study::self_area_ratio(p, same_area);
         BOOST_TEST(ratio == 1.0, tt::tolerance(1e-15));  // the same expression: round-off only
         const study::SpeciesRow c = study::consistent_species(p, ratio, 1.0);
+        // A product with a ratio of 1 +- 1 ulp: round-off.
         BOOST_TEST(c.kappa_pp_self.min == p.kappa_pp_self.min, tt::tolerance(1e-15));
         BOOST_TEST(c.kappa_pp_self.max == p.kappa_pp_self.max, tt::tolerance(1e-15));
         BOOST_TEST(c.kappa_pw.avg == p.kappa_pw.avg);
@@ -214,7 +216,7 @@ BOOST_AUTO_TEST_CASE(identity_when_the_areas_are_equal) {
     p.kappa_pp = {1.0, 2.0, 3.0};
     BOOST_TEST(study::consistent_pair(p, 1.0, 1.0).kappa_pp.avg == 2.0);
     BOOST_TEST(study::pair_area_ratio(2.0, 8.0) == 4.0, tt::tolerance(1e-15));  // geometric mean
-    BOOST_TEST(study::pair_area_ratio(3.0, 3.0) == 3.0, tt::tolerance(1e-15));
+    BOOST_TEST(study::pair_area_ratio(3.0, 3.0) == 3.0, tt::tolerance(1e-15));  // sqrt of a product: round-off
 }
 
 BOOST_AUTO_TEST_CASE(paper_tables_rescaled_and_loadable) {
@@ -226,11 +228,12 @@ BOOST_AUTO_TEST_CASE(paper_tables_rescaled_and_loadable) {
     BOOST_REQUIRE_EQUAL(t.species.size(), 7u);
     for (const auto& s : t.species) {
         // The consistent kappa_pp_self,avg is Eq. 19 with our area; the spread is the paper's.
+        // Two algebraically equal chains of a few operations: round-off (1e-12).
         BOOST_TEST(s.consistent.kappa_pp_self.avg == verify::kappa_similar_neutral(s.paper.radius_m, s.our_area_m2),
                    tt::tolerance(1e-12));
         BOOST_TEST(s.consistent.kappa_pp_self.max / s.consistent.kappa_pp_self.min ==
                        s.paper.kappa_pp_self.max / s.paper.kappa_pp_self.min, tt::tolerance(1e-12));
-        BOOST_TEST(s.consistent.kappa_pw.avg == wall * s.paper.kappa_pw.avg, tt::tolerance(1e-15));
+        BOOST_TEST(s.consistent.kappa_pw.avg == wall * s.paper.kappa_pw.avg, tt::tolerance(1e-15));  // one product
     }
     BOOST_TEST(t.pairs.size() == 7u);
     const std::string sp = write("consistent-species.csv", t.species_csv.str()), pp = write("consistent-pairs.csv", t.pair_csv.str());
