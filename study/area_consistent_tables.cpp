@@ -95,7 +95,13 @@ AreaConsistentTables area_consistent_tables(const cases::MaterialLibrary& lib, c
     const std::string how = fmt::format("kappa_c rescaled to tribo's contact areas (tribo calibrate --area-consistent, "
                                         "wall_area_ratio = {}; PP impact {} m at {} deg)",
                                         wall_area_ratio, s.pp_drop_height_m, s.pp_impact_angle_deg);
-    out.species_csv = species_csv(consistent_species_rows, "Table 3 of the reference paper (" + species_path + ") with " + how);
+    // A case may scale kappa_pw by a declared wall-area ratio of its own at run time: say that this
+    // table already holds one, so that it is not applied twice.
+    const std::string wall_note = fmt::format("\nkappa_pw already includes wall_area_ratio = {}: a case using this table "
+                                              "must not scale kappa_pw by a wall-area ratio again",
+                                              wall_area_ratio);
+    out.species_csv = species_csv(consistent_species_rows,
+                                  "Table 3 of the reference paper (" + species_path + ") with " + how + wall_note);
     out.pair_csv = pair_csv(consistent_pair_rows, "Tables 4-6 of the reference paper (" + pair_path + ") with " + how);
     return out;
 }
