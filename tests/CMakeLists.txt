@@ -101,3 +101,9 @@ tribo_test_executable(test_csv_input
 add_dependencies(test_csv_input tribo)
 
 add_subdirectory(unit/fuzz)
+
+tribo_test_executable(test_single_contact
+  SOURCES physics/test_single_contact.cpp
+  LIBS tribo_study tribo_charging tribo_test_support
+  SUITES single_contact_fit area_consistent single_contact_errors calibrate_cli)
+add_dependencies(test_single_contact tribo)
