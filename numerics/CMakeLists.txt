@@ -6,6 +6,7 @@ add_library(tribo_numerics
   cvode_solver.cpp
   statistics.cpp
   evaluation_cache.cpp
+  morris.cpp
 )
 target_include_directories(tribo_numerics PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tribo_numerics PUBLIC
