@@ -7,6 +7,8 @@ add_library(tribo_numerics
   statistics.cpp
   evaluation_cache.cpp
   morris.cpp
+  sobol_design.cpp
+  least_squares.cpp
 )
 target_include_directories(tribo_numerics PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tribo_numerics PUBLIC
