@@ -6,6 +6,7 @@ add_library(tribo_cases
   csv_table.cpp
   csv_formats.cpp
   number_parse.cpp
+  calibration_targets.cpp
 )
 target_include_directories(tribo_cases PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tribo_cases PUBLIC toml11::toml11 fmt::fmt Eigen3::Eigen)
