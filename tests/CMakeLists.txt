@@ -96,3 +96,8 @@ tribo_test_executable(test_csv_input
 add_dependencies(test_csv_input tribo)
 
 add_subdirectory(unit/fuzz)
+
+tribo_test_executable(test_fit_numerics
+  SOURCES unit/test_fit_numerics.cpp unit/test_calibration_targets.cpp
+  LIBS tribo_numerics tribo_cases GSL::gsl
+  SUITES morris_screening evaluation_cache least_squares_fit response_surface calibration_targets)
