@@ -108,6 +108,9 @@ const Evaluation* EvaluationCache::find(const std::vector<double>& x) const {
 
 void EvaluationCache::insert(const std::vector<double>& x, Evaluation e) {
     check_evaluation(e);
+    // A NaN key would break the map's ordering (NaN compares unequal to itself).
+    for (double v : x)
+        if (std::isnan(v)) throw std::invalid_argument("evaluation cache: an input is NaN");
     if (out_.is_open()) {
         out_ << join(x) << ';' << join(e.values) << ';' << join(e.std_errors) << '\n';
         out_.flush();

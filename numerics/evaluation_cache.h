@@ -43,7 +43,8 @@ public:
 
     // The stored evaluation at exactly x, or nullptr.
     const Evaluation* find(const std::vector<double>& x) const;
-    // Stores (and appends to the file) an evaluation; std_errors must be empty or as long as values.
+    // Stores (and appends to the file) an evaluation; std_errors must be empty or as long as values,
+    // no input may be NaN (std::invalid_argument).
     void insert(const std::vector<double>& x, Evaluation e);
     // The stored evaluation at x, else model(x), stored.
     const Evaluation& evaluate(const std::vector<double>& x, const Model& model);

@@ -33,6 +33,11 @@
 // (cheap), with the surface's residual RMS as the model's standard error; the true model is then
 // evaluated once at the surface's optimum as a check (Box & Wilson 1951; Myers, Montgomery &
 // Anderson-Cook, Response Surface Methodology).
+//
+// Both methods remember their own evaluations (no point is computed twice within one call); for a
+// study that must survive an interruption, pass a model wrapped by cached(model, file_cache)
+// (numerics/evaluation_cache.h): the surface's design is deterministic, and a rerun of either
+// method retraces the same points, so it finds them in the file.
 #include "numerics/evaluation_cache.h"
 #include "numerics/input_range.h"
 

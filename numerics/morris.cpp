@@ -20,7 +20,60 @@ struct RngFree {
 };
 }  // namespace
 
-MorrisDesign morris_design(int k, int r, int p, std::uint64_t seed) {
+namespace {
+using Points = std::vector<std::vector<double>>;
+
+// Campolongo's distance between trajectories a and b (each k + 1 points from `first`).
+double trajectory_distance(const Points& pts, std::size_t a, std::size_t b, std::size_t len) {
+    double d = 0.0;
+    for (std::size_t i = 0; i < len; ++i)
+        for (std::size_t j = 0; j < len; ++j) {
+            double s = 0.0;
+            const auto& x = pts[a * len + i];
+            const auto& y = pts[b * len + j];
+            for (std::size_t c = 0; c < x.size(); ++c) s += (x[c] - y[c]) * (x[c] - y[c]);
+            d += std::sqrt(s);
+        }
+    return d;
+}
+}  // namespace
+
+MorrisDesign morris_design(int k, int r, int p, std::uint64_t seed, int candidates) {
+    if (candidates > r) {
+        if (r < 2) throw std::invalid_argument("morris_design: needs r >= 2 trajectories (sigma needs two effects)");
+        const MorrisDesign all = morris_design(k, candidates, p, seed, 0);
+        const std::size_t m = static_cast<std::size_t>(candidates), len = static_cast<std::size_t>(k) + 1;
+        std::vector<std::vector<double>> d2(m, std::vector<double>(m, 0.0));
+        for (std::size_t a = 0; a < m; ++a)
+            for (std::size_t b = a + 1; b < m; ++b) d2[a][b] = d2[b][a] = std::pow(trajectory_distance(all.points, a, b, len), 2);
+        std::vector<bool> kept(m, true);
+        for (std::size_t left = m; left > static_cast<std::size_t>(r); --left) {
+            std::size_t worst = m;
+            double least = std::numeric_limits<double>::infinity();
+            for (std::size_t a = 0; a < m; ++a) {
+                if (!kept[a]) continue;
+                double s = 0.0;
+                for (std::size_t b = 0; b < m; ++b)
+                    if (kept[b]) s += d2[a][b];
+                if (s < least) {
+                    least = s;
+                    worst = a;
+                }
+            }
+            kept[worst] = false;
+        }
+        MorrisDesign d = all;
+        d.r = r;
+        d.points.clear();
+        d.moved.clear();
+        for (std::size_t t = 0; t < m; ++t) {
+            if (!kept[t]) continue;
+            d.points.insert(d.points.end(), all.points.begin() + t * len, all.points.begin() + (t + 1) * len);
+            d.moved.insert(d.moved.end(), all.moved.begin() + t * k, all.moved.begin() + (t + 1) * k);
+        }
+        return d;
+    }
+
     if (k < 1) throw std::invalid_argument("morris_design: needs k >= 1 inputs");
     if (r < 2) throw std::invalid_argument("morris_design: needs r >= 2 trajectories (sigma needs two effects)");
     if (p < 2 || p % 2 != 0) throw std::invalid_argument("morris_design: needs an even number p >= 2 of levels");
@@ -109,6 +162,14 @@ MorrisResult morris_analyse(const MorrisDesign& d, const std::vector<std::vector
             e.mu_star_ci95 = gsl_cdf_tdist_Pinv(0.975, e.n - 1.0) * std::sqrt(va / (e.n - 1)) / std::sqrt(double(e.n));
         }
     return res;
+}
+
+double morris_spread(const MorrisDesign& d) {
+    const std::size_t len = static_cast<std::size_t>(d.k) + 1;
+    double s = 0.0;
+    for (std::size_t a = 0; a < static_cast<std::size_t>(d.r); ++a)
+        for (std::size_t b = a + 1; b < static_cast<std::size_t>(d.r); ++b) s += std::pow(trajectory_distance(d.points, a, b, len), 2);
+    return std::sqrt(s);
 }
 
 std::vector<int> morris_ranking(const MorrisResult& result, int q) {

@@ -18,6 +18,14 @@
 // and a between-trajectory 95% CI of mu*: t_{0.975, n-1} sd(|EE|) / sqrt(n). A step whose either
 // output is not finite (a failed evaluation) gives no effect; n counts the effects used.
 //
+// Spread (Campolongo et al. 2007): with `candidates` > r, that many trajectories are drawn and r
+// kept that lie far apart, so the few affordable trajectories cover the cube better. The distance
+// of two trajectories is the sum of the Euclidean distances between all pairs of their points,
+// and the spread of a design sqrt(sum of squared distances over its pairs). Campolongo's exact
+// choice (the best r of M) is combinatorial; here the candidates are pruned greedily, each time
+// dropping the one whose squared distances to the rest sum least (the backward elimination of
+// Ruano, Ocon & Gavilan, Environ. Model. Softw. 37 (2012) 103-109, in spirit).
+//
 // Design and analysis are apart so that a study can evaluate the points resumably between them.
 #include <cstdint>
 #include <vector>
@@ -36,8 +44,12 @@ struct MorrisDesign {
     std::vector<int> moved;
 };
 
-// Throws std::invalid_argument unless k >= 1, r >= 2, p >= 2 and even.
-MorrisDesign morris_design(int k, int r, int p, std::uint64_t seed);
+// Throws std::invalid_argument unless k >= 1, r >= 2, p >= 2 and even. candidates <= r: no pruning
+// (the first r trajectories of the seed's sequence); candidates > r: r of that many, kept in order.
+MorrisDesign morris_design(int k, int r, int p, std::uint64_t seed, int candidates = 0);
+
+// The spread of a design's trajectories, as defined above.
+double morris_spread(const MorrisDesign& design);
 
 struct MorrisEffect {
     double mu = 0.0;

@@ -118,6 +118,32 @@ BOOST_AUTO_TEST_CASE(design_is_a_set_of_one_at_a_time_trajectories_on_the_grid) 
     BOOST_CHECK_THROW(morris_design(0, 4, 4, 1), std::invalid_argument);
 }
 
+BOOST_AUTO_TEST_CASE(pruned_candidates_spread_wider_and_stay_trajectories) {
+    const int k = 4, r = 8, p = 4;
+    const MorrisDesign plain_design = morris_design(k, r, p, 9);  // the first 8 of the seed's sequence
+    const MorrisDesign spread = morris_design(k, r, p, 9, 60);  // 8 of 60 candidates
+    BOOST_TEST(spread.r == r);
+    BOOST_REQUIRE(spread.points.size() == std::size_t(r * (k + 1)));
+    // Elimination keeps the far-apart ones: well above the first 8 (by 10% or more for this seed;
+    // any subset of 8 is a fair draw of the 60, the pruned one is near the best).
+    BOOST_TEST(morris_spread(spread) > 1.1 * morris_spread(plain_design));
+    BOOST_TEST_MESSAGE("spread of 8 of 60: " << morris_spread(spread) << ", of the first 8: " << morris_spread(plain_design));
+    // Still one-at-a-time steps of Delta, and still exact on a linear model.
+    for (int t = 0; t < r; ++t)
+        for (int j = 0; j < k; ++j) {
+            const int i = spread.moved[t * k + j];
+            const auto& a = spread.points[t * (k + 1) + j];
+            const auto& b = spread.points[t * (k + 1) + j + 1];
+            BOOST_TEST(std::abs(std::abs(b[i] - a[i]) - spread.delta) < 1e-15);
+        }
+    const auto in = unit_inputs(k);
+    const MorrisResult m = morris_analyse(spread, run_design(spread, in, [](const std::vector<double>& x) {
+        return std::vector<double>{x[0] - 2 * x[1] + 3 * x[2] + 0.5 * x[3]};
+    }));
+    const std::vector<double> a{1.0, 2.0, 3.0, 0.5};
+    for (int i = 0; i < k; ++i) BOOST_TEST(m.effects[0][i].mu_star == a[i], boost::test_tools::tolerance(1e-12));
+}
+
 BOOST_AUTO_TEST_CASE(linear_model_effects_are_coefficient_times_range_with_zero_spread) {
     // f = sum a_i x_i (the last input through log10 on a log scale): every elementary effect is
     // a_i (high - low), a_4 log10(high / low) for the log input, whatever the trajectory.
