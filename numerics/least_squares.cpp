@@ -6,6 +6,7 @@
 #include <gsl/gsl_cdf.h>
 #include <gsl/gsl_eigen.h>
 #include <gsl/gsl_errno.h>
+#include <gsl/gsl_linalg.h>
 #include <gsl/gsl_multifit.h>
 #include <gsl/gsl_multifit_nlinear.h>
 
@@ -414,6 +415,19 @@ QuadraticSurface fit_quadratic_surface(const std::vector<std::vector<double>>& u
         const std::vector<double> row = quadratic_row(u[j]);
         for (std::size_t t = 0; t < terms; ++t) gsl_matrix_set(X.get(), j, t, row[t]);
     }
+    // Leverages h_jj = sum_t U_jt^2 over the singular values above rounding (X = U S V^T, thin SVD;
+    // the same cut-off as gsl_multifit_linear's, epsilon times the largest).
+    std::vector<double> leverage(n, 0.0);
+    {
+        GslMatrix U(gsl_matrix_alloc(n, terms)), V(gsl_matrix_alloc(terms, terms));
+        GslVector S(gsl_vector_alloc(terms)), work(gsl_vector_alloc(terms));
+        gsl_matrix_memcpy(U.get(), X.get());
+        gsl_linalg_SV_decomp(U.get(), V.get(), S.get(), work.get());
+        const double cut = std::numeric_limits<double>::epsilon() * gsl_vector_get(S.get(), 0);
+        for (std::size_t j = 0; j < n; ++j)
+            for (std::size_t t = 0; t < terms; ++t)
+                if (gsl_vector_get(S.get(), t) > cut) leverage[j] += gsl_matrix_get(U.get(), j, t) * gsl_matrix_get(U.get(), j, t);
+    }
     std::unique_ptr<gsl_multifit_linear_workspace, LinearFree> w(gsl_multifit_linear_alloc(n, terms));
     QuadraticSurface s;
     s.k = k;
@@ -428,6 +442,15 @@ QuadraticSurface fit_quadratic_surface(const std::vector<std::vector<double>>& u
         for (std::size_t j = 0; j < n; ++j) sst += (outputs[j][q] - mean) * (outputs[j][q] - mean);
         std::vector<double> coef(terms);
         for (std::size_t t = 0; t < terms; ++t) coef[t] = gsl_vector_get(c.get(), t);
+        double press = 0.0;
+        for (std::size_t j = 0; j < n; ++j) {
+            double fitted = 0.0;
+            for (std::size_t t = 0; t < terms; ++t) fitted += gsl_matrix_get(X.get(), j, t) * coef[t];
+            const double e = outputs[j][q] - fitted, one_minus_h = 1.0 - leverage[j];
+            // A point that alone fixes a term predicts nothing when left out (h_jj = 1 to rounding).
+            press += one_minus_h > 1e-10 ? (e / one_minus_h) * (e / one_minus_h) : inf;
+        }
+        s.loo_rms.push_back(std::sqrt(press / static_cast<double>(n)));
         s.coefficients.push_back(std::move(coef));
         s.rms_residual.push_back(n > terms ? std::sqrt(ssr / static_cast<double>(n - terms)) : 0.0);
         s.r_squared.push_back(sst > 0.0 ? 1.0 - ssr / sst : (ssr == 0.0 ? 1.0 : nan));

@@ -124,6 +124,10 @@ struct QuadraticSurface {
     std::vector<std::vector<double>> coefficients;  // [output][term], terms in the order above
     std::vector<double> rms_residual;  // sqrt(SSR / (n - terms)); 0 when n = terms
     std::vector<double> r_squared;
+    // Leave-one-out prediction error (PRESS, Allen 1974): sqrt(mean (e_j / (1 - h_jj))^2), h the hat
+    // matrix; what the surface predicts at a point it was not fitted to, unlike rms_residual.
+    // Infinite when a point alone fixes a term (h_jj = 1, e.g. n = terms).
+    std::vector<double> loo_rms;
     std::vector<double> evaluate(const std::vector<double>& u) const;
 };
 int quadratic_terms(int k);

@@ -412,6 +412,28 @@ BOOST_AUTO_TEST_CASE(model_noise_enters_the_weights) {
     for (int j = 0; j < 3; ++j) BOOST_TEST(r.std_errors[j] == 1.25 * only_target.std_errors[j], boost::test_tools::tolerance(1e-6));
 }
 
+BOOST_AUTO_TEST_CASE(a_log_scale_input_gets_a_ci_that_is_a_factor) {
+    // A on [0.1, 10] on a log scale: the CI is u +- q sigma_u, i.e. A / f to A f with one factor f.
+    const FitResult r = fit_least_squares({decay_inputs, {}, targets_of(decay({2.0, 1.7, 0.3}), 0.05, 5), plain(decay)});
+    BOOST_TEST(r.values[0] / r.ci95_low[0] == r.ci95_high[0] / r.values[0], boost::test_tools::tolerance(1e-12));
+    // tau linear: symmetric about the value, q sigma either side.
+    BOOST_TEST(r.ci95_high[1] - r.values[1] == r.values[1] - r.ci95_low[1], boost::test_tools::tolerance(1e-9));
+    BOOST_TEST(r.ci95_high[1] - r.values[1] == r.quantile * r.std_errors[1], boost::test_tools::tolerance(1e-9));
+    // The delta method: sigma_A = A ln(100) sigma_u, so ln(f) = q sigma_A / A.
+    BOOST_TEST(std::log(r.ci95_high[0] / r.values[0]) == r.quantile * r.std_errors[0] / r.values[0], boost::test_tools::tolerance(1e-9));
+}
+
+BOOST_AUTO_TEST_CASE(a_model_noise_that_depends_on_the_inputs_is_refreshed_at_the_solution) {
+    // sigma_model = 0.05 c: from the start (c = 0) to the truth (c = 0.3) the weights change by
+    // far more than 1%, so a second solve follows; the reported sigma is the one at the solution.
+    const std::vector<double> truth{2.0, 1.7, 0.3};
+    const Model noisy = [](const std::vector<double>& x) { return Evaluation{decay(x), std::vector<double>(10, 0.05 * std::abs(x[2]))}; };
+    const FitResult r = fit_least_squares({decay_inputs, {}, targets_of(decay(truth), 0.01, 5), noisy});
+    BOOST_TEST(r.passes >= 2);
+    for (int j = 0; j < 3; ++j) BOOST_TEST(r.values[j] == truth[j], boost::test_tools::tolerance(1e-8));
+    for (const auto& t : r.residuals) BOOST_TEST(t.sigma == std::hypot(0.01, 0.05 * 0.3), boost::test_tools::tolerance(1e-6));
+}
+
 BOOST_AUTO_TEST_CASE(leave_one_group_out_barely_moves_a_consistent_fit_and_flags_an_inconsistent_group) {
     // Four groups of three, as four cases of three targets each.
     const std::vector<double> truth{2.0, 1.7, 0.3};
@@ -499,7 +521,26 @@ BOOST_AUTO_TEST_CASE(a_quadratic_model_is_reproduced_exactly) {
         for (std::size_t q = 0; q < exact.size(); ++q) BOOST_TEST(std::abs(fitted[q] - exact[q]) < 1e-12);
     }
     for (double rms : s.rms_residual) BOOST_TEST(rms < 1e-12);
+    for (double loo : s.loo_rms) BOOST_TEST(loo < 1e-11);  // exact surface: a left-out point is predicted too
     BOOST_CHECK_THROW(fit_quadratic_surface({u.begin(), u.begin() + 5}, {y.begin(), y.begin() + 5}), std::invalid_argument);
+}
+
+BOOST_AUTO_TEST_CASE(a_cubic_model_shows_its_lack_of_fit_and_predicts_worse_than_it_fits) {
+    // y = u^3 on [0, 1]: the best quadratic misses by up to about 0.02; the leave-one-out error
+    // exceeds the in-sample one (PRESS >= SSR term by term since 0 <= h_jj < 1).
+    std::vector<std::vector<double>> u, y;
+    for (int j = 0; j <= 10; ++j) {
+        u.push_back({j / 10.0});
+        y.push_back({std::pow(j / 10.0, 3)});
+    }
+    const QuadraticSurface s = fit_quadratic_surface(u, y);
+    BOOST_TEST(s.rms_residual[0] > 1e-3);
+    BOOST_TEST(s.r_squared[0] < 1.0);
+    BOOST_TEST(s.r_squared[0] > 0.99);  // a cubic on [0, 1] is nearly quadratic
+    BOOST_TEST(s.loo_rms[0] > s.rms_residual[0] * std::sqrt(8.0 / 11.0));  // sqrt(SSR/n) <= loo_rms
+    // Three points, three terms: each fixes the curve alone, nothing is predicted.
+    const QuadraticSurface exact = fit_quadratic_surface({{0.0}, {0.5}, {1.0}}, {{0.0}, {0.125}, {1.0}});
+    BOOST_TEST(std::isinf(exact.loo_rms[0]));
 }
 
 BOOST_AUTO_TEST_CASE(the_surface_method_on_a_quadratic_model_recovers_the_inputs) {
