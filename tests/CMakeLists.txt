@@ -107,3 +107,8 @@ tribo_test_executable(test_single_contact
   LIBS tribo_study tribo_charging tribo_test_support
   SUITES single_contact_fit area_consistent single_contact_errors calibrate_cli)
 add_dependencies(test_single_contact tribo)
+
+tribo_test_executable(test_fit_numerics
+  SOURCES unit/test_fit_numerics.cpp unit/test_calibration_targets.cpp
+  LIBS tribo_numerics tribo_cases GSL::gsl
+  SUITES morris_screening evaluation_cache least_squares_fit response_surface calibration_targets)
