@@ -10,6 +10,7 @@ add_library(tribo_study STATIC
   verify_tables.cpp
   verify_runs.cpp
   dem_job.cpp
+  input_runs.cpp
   parallel.cpp
   dem_all.cpp
   sweep.cpp
@@ -29,5 +30,5 @@ add_library(tribo_study STATIC
 )
 target_include_directories(tribo_study PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tribo_study PUBLIC Threads::Threads tribo_io tribo_plots tribo_reduced tribo_charging tribo_records
-  tribo_run tribo_verify tribo_cases fmt::fmt)
+  tribo_run tribo_verify tribo_cases tribo_numerics fmt::fmt)
 target_compile_definitions(tribo_study PUBLIC TRIBO_VERSION="${PROJECT_VERSION}")
