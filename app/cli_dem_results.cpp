@@ -16,6 +16,8 @@ void add_dem_results_command(CLI::App& app, const Context& ctx, std::function<vo
                                                       "into one compact folder, e.g. cases/dem-results");
     cmd->add_option("--out", o->out, "result folder (replaced as a whole when complete)")->required();
     cmd->add_option("--jobs", o->jobs, "worker threads (default: all cores)");
+    cmd->add_option("--inputs", o->inputs_file,
+                    "declared input values for every run (tribo fit's calibrated_inputs.toml; with its CIs also the honest interval)");
     cmd->add_flag("--quiet", o->quiet, "no progress on stderr");
     cmd->callback([o, &ctx, &action] {
         action = [o, &ctx] {

@@ -376,8 +376,13 @@ std::string resolved_toml(const model::DemCase& dem_case) {
         s += "[inputs]\n";
         for (const model::InputValue& v : inputs) {
             const model::DeclaredInput* d = find_input(decl, v.name);
-            const std::string value = d && d->categorical() ? toml_string(input_value_text(*d, v.value)) : fmt::format("{}", v.value);
-            s += fmt::format("{} = {}  # {} [{}]: {}\n", toml_string(v.name), value, v.target, d ? d->unit : "?", v.origin);
+            // A value changed after loading (a study's feed-rate run) is the one the run used.
+            const std::optional<double> now = case_value(dem_case, v.target);
+            const bool changed = now && *now != v.value;
+            const double used = changed ? *now : v.value;
+            const std::string value = d && d->categorical() ? toml_string(input_value_text(*d, used)) : fmt::format("{}", used);
+            s += fmt::format("{} = {}  # {} [{}]: {}\n", toml_string(v.name), value, v.target, d ? d->unit : "?",
+                             changed ? "set by the command or study after loading" : v.origin);
         }
         s += "\n";
     }

@@ -32,6 +32,10 @@ double* case_field(model::DemCase& c, const std::string& target) {
     return nullptr;
 }
 
+const double* case_field(const model::DemCase& c, const std::string& target) {
+    return case_field(const_cast<model::DemCase&>(c), target);  // read only
+}
+
 // The reading fields (a choice among names).
 std::string* case_choice(model::DemCase& c, const std::string& target) {
     if (target == "contact.shear_dashpot") return &c.contact.shear_dashpot;
@@ -60,6 +64,11 @@ bool known_target(const std::string& target, std::string& why) {
 }
 
 }  // namespace
+
+std::optional<double> case_value(const model::DemCase& c, const std::string& target) {
+    if (const double* f = case_field(c, target)) return *f;
+    return std::nullopt;
+}
 
 const model::DeclaredInput* find_input(const model::DeclaredInputs& decl, const std::string& name) {
     for (const model::DeclaredInput& d : decl.inputs)
@@ -224,6 +233,58 @@ MaterialLibrary case_library(const model::DemCase& c) {
         if (parts[0] == "pair" && parts[3] == "friction") lib.set_pair_friction(parts[1], parts[2], v.value, source, v.name);
     }
     return lib;
+}
+
+void set_input(model::DemCase& c, const model::DeclaredInputs& decl, const std::string& name, double value,
+               const std::string& source) {
+    const model::DeclaredInput* d = find_input(decl, name);
+    if (!d) throw InputError(source, name, num(value), "not a declared input of " + decl.path);
+    if (d->categorical()) throw InputError(source, name, num(value), "a reading: set it by name in a case's [inputs]");
+    if (!(value >= d->low && value <= d->high))
+        throw InputError(source, name, num(value), fmt::format("outside the declared range [{}, {}]", num(d->low), num(d->high)));
+    for (model::InputValue& v : c.inputs)
+        if (v.name == name) {
+            v.value = value;
+            v.origin = source;
+            if (double* f = case_field(c, d->target)) *f = value;
+            return;
+        }
+    throw InputError(source, name, num(value), "the case does not record this input (no [case] unpublished?)");
+}
+
+InputOverlay load_input_overlay(const std::string& path, const model::DeclaredInputs& decl) {
+    const TomlDocument doc = parse_toml_file(path);
+    reject_unknown_keys(doc, doc.root, "", {"inputs", "ci95_low", "ci95_high"});
+    InputOverlay o;
+    o.path = path;
+    auto table = [&](const std::string& name, std::map<std::string, double>& out) {
+        if (!has_key(doc.root, name)) return;
+        const toml::value& t = require_table(doc, doc.root, "", name);
+        for (const std::string& key : sorted_keys(t)) {
+            const model::DeclaredInput* d = find_input(decl, key);
+            if (!d) throw InputError(path, name + "." + key, toml_text(t.at(key)), "not a declared input of " + decl.path);
+            if (d->categorical()) throw InputError(path, name + "." + key, toml_text(t.at(key)), "a reading: set it in a case's [inputs]");
+            const double v = require_number(doc, t, name, key);
+            if (!(v >= d->low && v <= d->high))
+                throw InputError(path, name + "." + key, num(v), fmt::format("outside the declared range [{}, {}]", num(d->low), num(d->high)));
+            out[key] = v;
+        }
+    };
+    if (!has_key(doc.root, "inputs")) throw InputError(path, "inputs", "", "missing: give the values as an [inputs] table");
+    table("inputs", o.values);
+    table("ci95_low", o.ci95_low);
+    table("ci95_high", o.ci95_high);
+    for (const auto& [name, lo] : o.ci95_low) {
+        const auto v = o.values.find(name);
+        if (v == o.values.end() || lo > v->second)
+            throw InputError(path, "ci95_low." + name, num(lo), "needs a value in [inputs] at or above it");
+    }
+    for (const auto& [name, hi] : o.ci95_high) {
+        const auto v = o.values.find(name);
+        if (v == o.values.end() || hi < v->second)
+            throw InputError(path, "ci95_high." + name, num(hi), "needs a value in [inputs] at or below it");
+    }
+    return o;
 }
 
 }  // namespace tribo::cases

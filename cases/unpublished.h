@@ -18,6 +18,7 @@
 #include "model/unpublished.h"
 
 #include <map>
+#include <optional>
 #include <string>
 
 namespace tribo::cases {
@@ -37,6 +38,27 @@ MaterialLibrary case_library(const model::DemCase& c);
 
 // A declared input's value as written in run.toml and reports (a reading by its name).
 std::string input_value_text(const model::DeclaredInput& d, double value);
+
+// The value a case holds now at a numeric case target (feed, charger, charging), or none for a
+// material, pair or reading target. A study may change a case after loading it (a feed-rate run):
+// run.toml then records the value the run used.
+std::optional<double> case_value(const model::DemCase& c, const std::string& target);
+
+// Sets declared input `name` of an already resolved case to `value` (inside its range): the case
+// field for a case target, the recorded value (read by case_library) for a material or pair one.
+// InputError naming `source` for an unknown name or a value outside the range.
+void set_input(model::DemCase& c, const model::DeclaredInputs& decl, const std::string& name, double value,
+               const std::string& source);
+
+// A file of declared input values for every sample (tribo fit's calibrated_inputs.toml): an
+// [inputs] table of values, and optional [ci95_low] / [ci95_high] tables with their 95% CIs
+// (the unpublished-input uncertainty of the honest interval). Names must be declared, values
+// inside their ranges and inside their CIs.
+struct InputOverlay {
+    std::string path;
+    std::map<std::string, double> values, ci95_low, ci95_high;
+};
+InputOverlay load_input_overlay(const std::string& path, const model::DeclaredInputs& decl);
 
 // The declaration of `name`, or nullptr.
 const model::DeclaredInput* find_input(const model::DeclaredInputs& decl, const std::string& name);

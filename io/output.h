@@ -17,6 +17,8 @@ public:
 
 // Writes `content` to `path` atomically (temporary file in the same folder, then rename).
 // Throws OutputError naming the path (and the system's reason) if it cannot be written.
+// The whole file as bytes; InputError naming it if it cannot be read.
+std::string read_whole_file(const std::string& path);
 void write_file_atomically(const std::filesystem::path& path, const std::string& content);
 
 // How a result folder may treat what is already at its final name.

@@ -11,6 +11,8 @@ add_library(tribo_study STATIC
   verify_runs.cpp
   dem_job.cpp
   input_runs.cpp
+  fit_study.cpp
+  honest_interval.cpp
   parallel.cpp
   dem_all.cpp
   sweep.cpp

@@ -1,6 +1,7 @@
 #include "study/dem_all.h"
 #include "study/samples.h"
 #include "study/agreement.h"
+#include "study/input_runs.h"
 #include "cases/dem_case.h"
 
 #include "study/parallel.h"
@@ -39,7 +40,7 @@ std::vector<SampleResult> run_all_samples(const std::string& cases_dir, const Al
     std::vector<SampleResult> all;
     for (const std::string& f : files) {
         SampleResult s;
-        s.c = cases::load_dem_case(f);
+        s.c = o.overlay ? case_at(f, o.overlay->values, o.overlay->path) : cases::load_dem_case(f);
         s.id = s.c.name;
         s.condition = condition_of(s.c);
         experiment(s);

@@ -3,6 +3,7 @@
 // the bulk charge at the exit for the min/avg/max parameter sets beside the experiments of
 // Tables 8-9, with both agreement criteria; and the no-baffle check of Table 8 (neutralised PTFE
 // through the same tube without the baffle).
+#include "cases/unpublished.h"
 #include "study/context.h"
 #include "study/dem_job.h"
 #include "io/output.h"
@@ -23,6 +24,7 @@ struct SampleResult {
 
 struct AllOptions {
     std::string out;
+    const cases::InputOverlay* overlay = nullptr;  // declared input values for every sample (tribo fit's)
     int jobs = 0;
     bool quiet = false;
     std::string command_line;

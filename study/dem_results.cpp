@@ -6,6 +6,8 @@
 
 #include "study/dem_all.h"
 #include "study/dem_job.h"
+#include "study/honest_interval.h"
+#include "study/input_runs.h"
 #include "io/interrupt.h"
 #include "io/output.h"
 #include "study/parallel.h"
@@ -19,6 +21,8 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <map>
+#include <memory>
 
 namespace tribo::study {
 
@@ -70,8 +74,16 @@ void produce_dem_results(const Context& ctx, const DemResultsOptions& o, const s
     const fs::path raw = root / "raw";  // full result folders, removed before the commit
     fs::create_directories(raw);
 
+    std::unique_ptr<cases::InputOverlay> overlay;
+    if (!o.inputs_file.empty())
+        overlay = std::make_unique<cases::InputOverlay>(
+            cases::load_input_overlay(o.inputs_file, cases::load_declared_inputs(ctx.cases_dir + "/unpublished.toml")));
+    const std::map<std::string, double> values = overlay ? overlay->values : std::map<std::string, double>{};
+    if (overlay) dir.write("calibrated_inputs.toml", read_whole_file(o.inputs_file));
+
     if (!o.quiet) std::cerr << "dem-results: every sample (tribo dem --all)\n";
     AllOptions ao;
+    ao.overlay = overlay.get();
     ao.out = (raw / "samples").string();
     ao.jobs = o.jobs;
     ao.quiet = o.quiet;
@@ -83,9 +95,15 @@ void produce_dem_results(const Context& ctx, const DemResultsOptions& o, const s
     const Table t = comparison_table(samples);
     dir.write("samples/comparison.csv", t.csv.str());
     dir.write("samples/comparison.txt", print(t));
+    if (overlay && !overlay->ci95_low.empty()) {
+        if (!o.quiet) std::cerr << "dem-results: the honest interval (calibrated inputs at their 95% CI ends)\n";
+        const Table h = honest_table(honest_ranges(samples, *overlay, o.jobs, o.quiet, stop));
+        dir.write("samples/comparison_honest.csv", h.csv.str());
+        dir.write("samples/comparison_honest.txt", print(h));
+    }
 
     if (!o.quiet) std::cerr << "dem-results: the pitch sweep (tribo sweep)\n";
-    const model::DemCase base = cases::load_dem_case(ctx.cases_dir + "/sweep/ptfe-3.18.toml");
+    const model::DemCase base = case_at(ctx.cases_dir + "/sweep/ptfe-3.18.toml", values, "tribo dem-results");
     SweepSettings s;
     s.jobs = o.jobs;
     s.quiet = o.quiet;
@@ -99,10 +117,10 @@ void produce_dem_results(const Context& ctx, const DemResultsOptions& o, const s
     dir.write("sweep/run.toml", sweep_provenance(ctx, base.seed, s.replicates));
 
     if (!o.quiet) std::cerr << "dem-results: 0.794 mm PTFE at several feed rates (tribo dem --feed-rate)\n";
-    const model::DemCase feed_case = cases::load_dem_case(ctx.cases_dir + "/samples/ssss-ptfe-0.794.toml");
     parallel_for(o.feeds_per_s.size(), o.jobs, [&](std::size_t k) {
-        model::DemCase c = feed_case;
-        c.feed.rate_per_s = o.feeds_per_s[k];
+        std::map<std::string, double> at = values;
+        at["feed_rate"] = o.feeds_per_s[k];  // the feed study's own feed, recorded as the run's input
+        const model::DemCase c = case_at(ctx.cases_dir + "/samples/ssss-ptfe-0.794.toml", at, "tribo dem-results feed run");
         const std::string name = fmt::format("ptfe-0.794-feed-{}", o.feeds_per_s[k]);
         DemJobOptions jo;
         jo.out = (raw / "feed" / name).string();

@@ -23,6 +23,10 @@ struct DemResultsOptions {
     int jobs = 0;
     bool quiet = false;
     std::vector<double> feeds_per_s{23, 46, 76, 107, 150};
+    // Declared input values for every run (tribo fit's calibrated_inputs.toml); empty: the
+    // defaults (the literature column). With CIs in the file, samples/ also gets the honest
+    // interval (comparison_honest.csv, .txt).
+    std::string inputs_file;
 };
 
 // Writes the folder atomically (staged, renamed when complete).

@@ -3,6 +3,7 @@
 #include "cases/dem_case.h"
 #include "cases/unpublished.h"
 #include "model/input_error.h"
+#include "numerics/statistics.h"
 #include "study/dem_job.h"
 
 #include <fmt/format.h>
@@ -18,15 +19,12 @@ model::DemCase case_at(const std::string& path, const std::map<std::string, doub
     if (c.unpublished_path.empty())
         throw InputError(path, "case.unpublished", "", "this case declares no unpublished inputs to set");
     const model::DeclaredInputs decl = cases::load_declared_inputs(c.unpublished_path);
-    std::map<std::string, double> given;
-    for (const model::InputValue& v : c.inputs) given[v.name] = v.value;  // the case's own values first
     for (const auto& [name, value] : values) {
         const model::DeclaredInput* d = cases::find_input(decl, name);
-        if (!d) throw InputError(source, name, fmt::format("{}", value), "not a declared input of " + decl.path);
         // A design point at the end of a log range may round a few ulps past it.
-        given[name] = d->categorical() ? value : std::clamp(value, d->low, d->high);
+        const double v = d && !d->categorical() ? std::clamp(value, d->low, d->high) : value;
+        cases::set_input(c, decl, name, v, source);
     }
-    cases::apply_declared_inputs(c, decl, cases::MaterialLibrary::load(c.materials_path), given, source);
     cases::validate(c, cases::case_library(c));
     return c;
 }
@@ -74,9 +72,13 @@ RunFigures run_figures(const model::DemCase& c, const std::atomic<bool>* stop) {
     const double nan = std::numeric_limits<double>::quiet_NaN();
     f.bulk_min_C = f.bulk_avg_C = f.bulk_max_C = nan;
     for (const ChargeResult& q : r.charges) {
-        if (q.channel == "min") f.bulk_min_C = q.bulk_exit_C;
-        if (q.channel == "avg") f.bulk_avg_C = q.bulk_exit_C;
-        if (q.channel == "max") f.bulk_max_C = q.bulk_exit_C;
+        std::vector<double> left;
+        for (double v : q.exit_C)
+            if (std::isfinite(v)) left.push_back(v);
+        const double se = left.size() > 1 ? std::sqrt(static_cast<double>(left.size())) * numerics::mean_ci95(left).stddev : nan;
+        if (q.channel == "min") f.bulk_min_C = q.bulk_exit_C, f.bulk_min_se_C = se;
+        if (q.channel == "avg") f.bulk_avg_C = q.bulk_exit_C, f.bulk_avg_se_C = se;
+        if (q.channel == "max") f.bulk_max_C = q.bulk_exit_C, f.bulk_max_se_C = se;
     }
     f.wall_s = r.run.wall_seconds;
     f.checks_passed = s.failed_checks.empty();

@@ -28,6 +28,9 @@ struct RunFigures {
     double pp_over_pw_se = 0.0;  // standard error from the two rates' CIs (delta method)
     double residence_s = 0.0, holdup = 0.0;
     double bulk_min_C = 0.0, bulk_avg_C = 0.0, bulk_max_C = 0.0;
+    // Standard error of a bulk charge from run to run, sqrt(N) sd(q_i) over the N particles that
+    // left (their exit charges taken independent), per set.
+    double bulk_min_se_C = 0.0, bulk_avg_se_C = 0.0, bulk_max_se_C = 0.0;
     double wall_s = 0.0;
     bool checks_passed = true;
 };

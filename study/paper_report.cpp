@@ -36,14 +36,6 @@ using namespace tribo::io;  // result folders, interruption, progress
 namespace fs = std::filesystem;
 
 namespace {
-std::string read_text(const std::string& path) {
-    std::ifstream in(path);
-    if (!in) throw InputError(path, "file", path, "cannot be read");
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
 std::string tables_markdown(const std::vector<const Table*>& tables) {
     std::string s;
     for (const Table* t : tables) s += markdown(*t);
@@ -166,10 +158,10 @@ PaperSummary run_paper(const PaperOptions& o, const Context& ctx, const std::ato
     progress("DEM: the pitch sweep (Fig. 6)");
     body += fmt::format("## 3. The DEM charger\n\nDEM results read from `{}` (produced by our own DEM; see its README.md "
                         "for the commands and seeds).\n\n### 3.1 Pitch sweep (Section 3.3, Fig. 6)\n\n```\n{}```\n\n",
-                        results, read_text(results + "/sweep/sweep.txt"));
+                        results, read_whole_file(results + "/sweep/sweep.txt"));
     const cases::CsvTable sweep = cases::CsvTable::load(results + "/sweep/sweep.csv");
-    dir.write("sweep.csv", read_text(results + "/sweep/sweep.csv"));
-    dir.write("welch.csv", read_text(results + "/sweep/welch.csv"));
+    dir.write("sweep.csv", read_whole_file(results + "/sweep/sweep.csv"));
+    dir.write("welch.csv", read_whole_file(results + "/sweep/welch.csv"));
     for (const auto& f :
          {figures::sweep_metric(sweep, "fig6-pw-area", "pw_area_rate_mean_m2_s", "pw_area_rate_ci95_m2_s", 1e6,
                                 "particle-wall contact area per particle per second (mm²/s)", "Particle-wall contact area (Fig. 6)"),
@@ -306,7 +298,7 @@ PaperSummary run_paper(const PaperOptions& o, const Context& ctx, const std::ato
                         red.rows_beyond_3sigma, red.rows, red.rows_beyond_3se, red.rows);
     head += fmt::format("| Calibration checks within tolerance | {} of {} |\n\n", sum.calibration_pass, sum.calibration_checks);
     dir.write("report.md", head + body);
-    dir.write("materials.toml", read_text(ctx.materials_path()));
+    dir.write("materials.toml", read_whole_file(ctx.materials_path()));
     dir.write("run.toml", cases::TomlLines()
                               .comment("provenance of this result folder")
                               .add("program", "tribo")

@@ -1,0 +1,355 @@
+#include "study/fit_study.h"
+
+#include "cases/calibration_targets.h"
+#include "cases/toml_lines.h"
+#include "cases/unpublished.h"
+#include "io/interrupt.h"
+#include "io/output.h"
+#include "io/progress.h"
+#include "model/input_error.h"
+#include "numerics/byte_digest.h"
+#include "numerics/sobol_design.h"
+#include "study/parallel.h"
+#include "study/samples.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <mutex>
+#include <sstream>
+
+namespace tribo::study {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Table 9 prints three significant digits in nC: half the last digit, as a uniform error.
+constexpr double printed_range_sd_C = 0.005e-9 / 1.7320508075688772;
+
+std::string hex_digest(const std::vector<std::string>& parts) {
+    numerics::ByteDigest d;
+    for (const std::string& p : parts) d.add(p.data(), p.size());
+    return fmt::format("{:016x}", d.h);
+}
+
+// The three outputs of a case at one point: sorted range ends and PP/PW, with standard errors.
+numerics::Evaluation case_outputs(const RunFigures& f) {
+    numerics::Evaluation e;
+    const bool min_is_low = f.bulk_min_C <= f.bulk_max_C;
+    e.values = {std::min(f.bulk_min_C, f.bulk_max_C), std::max(f.bulk_min_C, f.bulk_max_C), f.pp_over_pw};
+    e.std_errors = {min_is_low ? f.bulk_min_se_C : f.bulk_max_se_C, min_is_low ? f.bulk_max_se_C : f.bulk_min_se_C,
+                    f.pp_over_pw_se};
+    for (double& s : e.std_errors)
+        if (!std::isfinite(s)) s = 0.0;
+    return e;
+}
+
+// Per-case caches of runs, safe to use from the worker threads.
+class CaseCaches {
+public:
+    CaseCaches(const std::vector<std::string>& cases, const std::vector<std::string>& inputs, const std::string& dir,
+               const std::string& fingerprint) {
+        std::string names;
+        for (const auto& n : inputs) names += n + ",";
+        for (const std::string& c : cases) {
+            if (dir.empty()) {
+                caches_[c] = std::make_unique<numerics::EvaluationCache>();
+            } else {
+                fs::create_directories(dir);
+                caches_[c] = std::make_unique<numerics::EvaluationCache>(
+                    dir + "/" + c + ".cache", fmt::format("tribo fit v1; case {}; inputs {}; data {}", c, names, fingerprint));
+            }
+        }
+    }
+    // The cached outputs of case c at x, or the model's (run outside the lock).
+    numerics::Evaluation get(const std::string& c, const std::vector<double>& x, const std::function<numerics::Evaluation()>& run) {
+        {
+            std::lock_guard<std::mutex> lock(mutex_);
+            if (const numerics::Evaluation* e = caches_.at(c)->find(x)) return *e;
+        }
+        numerics::Evaluation e = run();
+        std::lock_guard<std::mutex> lock(mutex_);
+        if (!caches_.at(c)->find(x)) {
+            caches_.at(c)->insert(x, e);
+            ++runs_;
+        }
+        return e;
+    }
+    int runs() const { return runs_; }
+
+private:
+    std::map<std::string, std::unique_ptr<numerics::EvaluationCache>> caches_;
+    std::mutex mutex_;
+    int runs_ = 0;
+};
+
+}  // namespace
+
+bool FitRow::pp_inside_ci() const { return std::abs(pp_over_pw - target.pp_over_pw) <= target.pp_over_pw_ci95; }
+
+double FitRow::end_error(bool high) const {
+    const double paper = high ? target.sim_range_high_C : target.sim_range_low_C;
+    return ((high ? high_C : low_C) - paper) / std::abs(paper);
+}
+
+std::vector<numerics::Target> fit_targets(const std::vector<model::CalibrationTarget>& t) {
+    std::vector<numerics::Target> out;
+    for (const auto& r : t) {
+        out.push_back({r.case_id, r.case_id + " range low", r.sim_range_low_C, printed_range_sd_C});
+        out.push_back({r.case_id, r.case_id + " range high", r.sim_range_high_C, printed_range_sd_C});
+        out.push_back({r.case_id, r.case_id + " PP/PW", r.pp_over_pw, r.pp_over_pw_ci95 / 1.959964});
+    }
+    return out;
+}
+
+CaseModel dem_case_model(const std::string& cases_dir, const std::atomic<bool>* stop) {
+    return [cases_dir, stop](const std::string& case_id, const std::map<std::string, double>& values) {
+        return run_figures(case_at(cases_dir + "/samples/" + case_id + ".toml", values, "tribo fit"), stop);
+    };
+}
+
+FitOutcome run_fit(const Context& ctx, const FitSettings& s, const CaseModel& model, const std::atomic<bool>* stop) {
+    using clock = std::chrono::steady_clock;
+    const auto start = clock::now();
+    const std::string cli = "command line";
+    if (s.inputs.empty() || s.inputs.size() > 4)
+        throw InputError(cli, "--inputs", fmt::format("{} inputs", s.inputs.size()), "fit one to four declared inputs (issue 15)");
+    if (s.method != "surface" && s.method != "direct")
+        throw InputError(cli, "--method", s.method, "expected surface or direct");
+    std::vector<std::string> known;
+    for (const std::string& f : sample_case_files(ctx.cases_dir)) known.push_back(fs::path(f).stem().string());
+    const auto targets = cases::load_calibration_targets(s.targets_path, known);
+    const std::string decl_path = ctx.cases_dir + "/unpublished.toml";
+    const model::DeclaredInputs decl = cases::load_declared_inputs(decl_path);
+    FitOutcome o;
+    o.ranges = numeric_ranges(decl, s.inputs, cli + " --inputs");
+    if (s.points < 0) throw InputError(cli, "--points", std::to_string(s.points), "must be 0 (automatic) or positive");
+    const int k = static_cast<int>(o.ranges.size());
+    if (s.method == "surface" && s.points > 0 && s.points < numerics::quadratic_terms(k))
+        throw InputError(cli, "--points", std::to_string(s.points),
+                         fmt::format("a quadratic in {} inputs needs at least {} points", k, numerics::quadratic_terms(k)));
+
+    std::vector<std::string> case_ids;
+    std::vector<std::string> fingerprint_parts{io::read_whole_file(decl_path), io::read_whole_file(ctx.materials_path())};
+    for (const auto& t : targets) {
+        case_ids.push_back(t.case_id);
+        fingerprint_parts.push_back(io::read_whole_file(ctx.cases_dir + "/samples/" + t.case_id + ".toml"));
+    }
+    CaseCaches caches(case_ids, s.inputs, s.out.empty() ? "" : s.out + ".cache", hex_digest(fingerprint_parts));
+    auto values_of = [&](const std::vector<double>& x) {
+        std::map<std::string, double> v;
+        for (int i = 0; i < k; ++i) v[o.ranges[i].name] = x[i];
+        return v;
+    };
+    auto case_eval = [&](const std::string& c, const std::vector<double>& x) {
+        return caches.get(c, x, [&] { return case_outputs(model(c, values_of(x))); });
+    };
+    // The model of the numerics: every case at x, in the targets' order (the cases in parallel).
+    const numerics::Model full = [&](const std::vector<double>& x) {
+        std::vector<numerics::Evaluation> per(case_ids.size());
+        parallel_for(case_ids.size(), s.jobs, [&](std::size_t c) { per[c] = case_eval(case_ids[c], x); }, stop);
+        numerics::Evaluation e;
+        for (const auto& p : per) {
+            e.values.insert(e.values.end(), p.values.begin(), p.values.end());
+            e.std_errors.insert(e.std_errors.end(), p.std_errors.begin(), p.std_errors.end());
+        }
+        return e;
+    };
+    numerics::FitProblem problem{o.ranges, {}, fit_targets(targets), full};
+    numerics::FitOptions fo;
+    if (s.method == "surface") {
+        numerics::SurfaceOptions so;
+        so.points = s.points;
+        // The design the surface method evaluates (numerics/least_squares.cpp), run here first
+        // with every (point, case) as one job of the pool, so that both cores work.
+        const int n = s.points > 0 ? s.points : 3 * numerics::quadratic_terms(k);
+        std::vector<std::vector<double>> design = numerics::sobol_design(k, n, 0);
+        const std::vector<double> centre(k, 0.5);
+        if (std::find(design.begin(), design.end(), centre) == design.end()) design.insert(design.begin(), centre);
+        const std::size_t jobs = design.size() * case_ids.size();
+        parallel_for(
+            jobs, s.jobs,
+            [&](std::size_t j) {
+                case_eval(case_ids[j % case_ids.size()], numerics::from_unit(o.ranges, design[j / case_ids.size()]));
+            },
+            stop,
+            [&](std::size_t done, std::size_t all) {
+                if (!s.quiet)
+                    std::cerr << "\r" << io::progress_line(double(done) / double(all),
+                                                           std::chrono::duration<double>(clock::now() - start).count(),
+                                                           fmt::format("fit design: {}/{} runs", done, all))
+                              << std::flush;
+            });
+        if (!s.quiet) std::cerr << "\n";
+        if (stop && stop->load()) throw io::Interrupted("interrupted: the runs done are cached in " + s.out + ".cache; rerun to resume");
+        const numerics::SurfaceFit sf = numerics::fit_via_surface(problem, so, fo);
+        o.fit = sf.fit;
+        o.design = sf.design;
+        for (const auto& u : sf.design) o.design_outputs.push_back(full(numerics::from_unit(o.ranges, u)).values);
+        for (std::size_t q = 0; q < sf.surface.loo_rms.size(); ++q) {
+            double scale = 0.0;
+            for (const auto& row : o.design_outputs) scale += std::abs(row[q]) / double(o.design_outputs.size());
+            if (scale > 0.0) o.surface_loo_rms_max_rel = std::max(o.surface_loo_rms_max_rel, sf.surface.loo_rms[q] / scale);
+        }
+    } else {
+        fo.fd_step = 0.05;  // the DEM is repeatable for a seed but not smooth below a few % of a range
+        o.fit = numerics::fit_least_squares(problem, fo);
+    }
+    // The DEM at the fitted values: the check of every target.
+    const numerics::Evaluation at = full(o.fit.values);
+    for (std::size_t c = 0; c < targets.size(); ++c) {
+        FitRow r;
+        r.target = targets[c];
+        r.low_C = at.values[3 * c];
+        r.high_C = at.values[3 * c + 1];
+        r.pp_over_pw = at.values[3 * c + 2];
+        r.pp_over_pw_se = at.std_errors[3 * c + 2];
+        o.rows.push_back(r);
+    }
+    o.runs = caches.runs();
+    o.wall_s = std::chrono::duration<double>(clock::now() - start).count();
+    return o;
+}
+
+std::string fit_text(const FitOutcome& o) {
+    const numerics::FitResult& f = o.fit;
+    std::string s = "Fit of declared unpublished inputs against the paper's own simulation (simulation_calibration.csv; never "
+                    "against experiments)\n\n";
+    s += fmt::format("{:<22} {:>12} {:>12} {:>25}  {}\n", "input", "value", "std error", "95% CI", "range");
+    for (std::size_t i = 0; i < f.names.size(); ++i)
+        s += fmt::format("{:<22} {:>12.4g} {:>12.3g} {:>12.4g} .. {:<10.4g}  [{:.4g}, {:.4g}] {}{}\n", f.names[i], f.values[i],
+                         f.std_errors[i], f.ci95_low[i], f.ci95_high[i], o.ranges[i].low, o.ranges[i].high,
+                         o.ranges[i].log_scale ? "log" : "linear", f.at_bound[i] ? "  AT A BOUND" : "");
+    s += fmt::format("\nchi^2 {:.3g} on {} degrees of freedom; {} iterations, {}converged ({})\n", f.chi2, f.dof, f.iterations,
+                     f.converged ? "" : "not ", f.stop);
+    if (!o.design.empty())
+        s += fmt::format("response surface: {} design points; largest leave-one-out RMS / output scale {:.3f}\n", o.design.size(),
+                         o.surface_loo_rms_max_rel);
+    s += "\nCorrelation of the fitted inputs (how well they are identified; near +-1: only a combination is):\n";
+    for (std::size_t i = 0; i < f.names.size(); ++i) {
+        s += fmt::format("  {:<22}", f.names[i]);
+        for (std::size_t j = 0; j < f.names.size(); ++j) s += fmt::format(" {:>7.3f}", f.correlation[i][j]);
+        s += "\n";
+    }
+    if (!f.unidentified.empty()) s += fmt::format("  {} direction(s) not identified by the targets\n", f.unidentified.size());
+    s += "\nThe DEM at the fitted values against each target (ends sorted; issue 15: PP/PW inside its CI, ends within 25%):\n";
+    s += fmt::format("{:<18} {:>11} {:>11} {:>8} {:>11} {:>11} {:>8} {:>16} {:>16} {:>7}\n", "case", "low [nC]", "paper", "error",
+                     "high [nC]", "paper", "error", "PP/PW", "paper +- CI", "inside");
+    int pp_inside = 0, ends_within = 0;
+    for (const FitRow& r : o.rows) {
+        pp_inside += r.pp_inside_ci() ? 1 : 0;
+        ends_within += (std::abs(r.end_error(false)) <= 0.25 && std::abs(r.end_error(true)) <= 0.25) ? 1 : 0;
+        s += fmt::format("{:<18} {:>11.3f} {:>11.3f} {:>7.1f}% {:>11.3f} {:>11.3f} {:>7.1f}% {:>9.4f}+-{:.4f} {:>9.4f}+-{:.4f} {:>7}\n",
+                         r.target.case_id, r.low_C * 1e9, r.target.sim_range_low_C * 1e9, 100 * r.end_error(false),
+                         r.high_C * 1e9, r.target.sim_range_high_C * 1e9, 100 * r.end_error(true), r.pp_over_pw,
+                         1.96 * r.pp_over_pw_se, r.target.pp_over_pw, r.target.pp_over_pw_ci95, r.pp_inside_ci() ? "yes" : "no");
+    }
+    s += fmt::format("PP/PW inside its CI: {} of {} rows; both range ends within 25%: {} of {} rows\n", pp_inside, o.rows.size(),
+                     ends_within, o.rows.size());
+    s += "\nLeave one case out (refit without it; the shift of each input in units of its standard error, and the chi^2 the "
+         "refit predicts for the case left out):\n";
+    for (const auto& l : f.leave_one_out) {
+        s += fmt::format("  without {:<18}", l.group);
+        if (!l.refitted) {
+            s += " not refitted (too few targets left)\n";
+            continue;
+        }
+        for (std::size_t i = 0; i < l.values.size(); ++i) s += fmt::format(" {}={:.4g} ({:+.2f} sd)", f.names[i], l.values[i], l.shift_in_sigma[i]);
+        s += fmt::format("; predicted chi^2 {:.3g}\n", l.predicted_chi2);
+    }
+    s += fmt::format("\n{} DEM runs made by this call (any others came from the cache), {:.0f} s wall\n", o.runs, o.wall_s);
+    return s;
+}
+
+void write_fit(const Context& ctx, const FitSettings& s, const std::atomic<bool>* stop) {
+    if (s.out.empty()) throw InputError("command line", "--out", "", "tribo fit writes a result folder: give --out DIR");
+    io::StagedDirectory dir(s.out, replace_policy(ctx));
+    const FitOutcome o = run_fit(ctx, s, dem_case_model(ctx.cases_dir, stop), stop);
+    const numerics::FitResult& f = o.fit;
+    const std::string text = fit_text(o);
+    if (!s.quiet) std::cout << text;
+    dir.write("fit.txt", text);
+
+    std::string csv = "# fitted declared inputs (SI units of each input), 95% CI (numerics/least_squares.h)\n"
+                      "input,value,std_error,ci95_low,ci95_high,at_bound,range_low,range_high,scale\n";
+    for (std::size_t i = 0; i < f.names.size(); ++i)
+        csv += fmt::format("{},{:.9g},{:.6g},{:.9g},{:.9g},{},{},{},{}\n", f.names[i], f.values[i], f.std_errors[i], f.ci95_low[i],
+                           f.ci95_high[i], f.at_bound[i] ? 1 : 0, o.ranges[i].low, o.ranges[i].high,
+                           o.ranges[i].log_scale ? "log" : "linear");
+    dir.write("fit.csv", csv);
+
+    std::string res = "# residual per target at the fit (on the surface) and of the DEM run at the fitted values\n"
+                      "case,target,paper,surface,sigma,weighted_residual,dem_check\n";
+    for (std::size_t t = 0; t < f.residuals.size(); ++t) {
+        const auto& r = f.residuals[t];
+        const FitRow& row = o.rows[t / 3];
+        const double check = t % 3 == 0 ? row.low_C : t % 3 == 1 ? row.high_C : row.pp_over_pw;
+        res += fmt::format("{},{},{:.6g},{:.6g},{:.4g},{:.4g},{:.6g}\n", r.group, r.name, r.target, r.model, r.sigma, r.weighted, check);
+    }
+    dir.write("residuals.csv", res);
+
+    std::string loo = "# leave one case out: refit without it\nleft_out,input,refit_value,shift,shift_in_sd,predicted_chi2\n";
+    for (const auto& l : f.leave_one_out)
+        for (std::size_t i = 0; i < l.values.size(); ++i)
+            loo += fmt::format("{},{},{:.9g},{:.6g},{:.4g},{:.4g}\n", l.group, f.names[i], l.values[i], l.shift[i],
+                               l.shift_in_sigma[i], l.predicted_chi2);
+    dir.write("leave_one_out.csv", loo);
+
+    std::string cor = "input";
+    for (const auto& n : f.names) cor += "," + n;
+    cor += "\n";
+    for (std::size_t i = 0; i < f.names.size(); ++i) {
+        cor += f.names[i];
+        for (double v : f.correlation[i]) cor += fmt::format(",{:.6f}", v);
+        cor += "\n";
+    }
+    dir.write("correlation.csv", cor);
+
+    std::string runs = "# the design's DEM runs: unit coordinates, input values, then per case low_C,high_C,pp_over_pw\npoint";
+    for (const auto& n : f.names) runs += ",u_" + n;
+    for (const auto& n : f.names) runs += "," + n;
+    for (const FitRow& r : o.rows) runs += fmt::format(",{0}_low_C,{0}_high_C,{0}_pp_over_pw", r.target.case_id);
+    runs += "\n";
+    for (std::size_t p = 0; p < o.design.size(); ++p) {
+        runs += std::to_string(p);
+        for (double u : o.design[p]) runs += fmt::format(",{:.9g}", u);
+        for (double x : numerics::from_unit(o.ranges, o.design[p])) runs += fmt::format(",{:.9g}", x);
+        for (double y : o.design_outputs[p]) runs += fmt::format(",{:.6g}", y);
+        runs += "\n";
+    }
+    dir.write("design_runs.csv", runs);
+
+    // The calibrated inputs as a case's [inputs] table (tribo dem-results --inputs FILE).
+    std::string inputs = "# Calibrated declared inputs: tribo fit against the paper's own simulation only.\n"
+                         "# Use: tribo dem-results --inputs FILE (every sample with these values in force).\n[inputs]\n";
+    for (std::size_t i = 0; i < f.names.size(); ++i) inputs += fmt::format("{} = {:.9g}\n", cases::toml_string(f.names[i]), f.values[i]);
+    inputs += "\n# 95% confidence intervals of the fit (numerics/least_squares.h), for the honest interval\n[ci95_low]\n";
+    for (std::size_t i = 0; i < f.names.size(); ++i) inputs += fmt::format("{} = {:.9g}\n", cases::toml_string(f.names[i]), f.ci95_low[i]);
+    inputs += "\n[ci95_high]\n";
+    for (std::size_t i = 0; i < f.names.size(); ++i) inputs += fmt::format("{} = {:.9g}\n", cases::toml_string(f.names[i]), f.ci95_high[i]);
+    dir.write("calibrated_inputs.toml", inputs);
+
+    dir.write("run.toml", cases::TomlLines()
+                              .add("program", "tribo")
+                              .add("version", program_version())
+                              .add("command_line", s.command_line)
+                              .add("targets", s.targets_path)
+                              .add("unpublished", ctx.cases_dir + "/unpublished.toml")
+                              .add("inputs", s.inputs)
+                              .add("method", s.method)
+                              .add("design_points", static_cast<int>(o.design.size()))
+                              .add("dem_runs_made", o.runs)
+                              .add("wall_s", o.wall_s, 4)
+                              .comment("each run uses its sample's own seed (cases/samples/*.toml); runs cached in OUT.cache/")
+                              .str());
+    dir.commit();
+}
+
+}  // namespace tribo::study
