@@ -28,6 +28,8 @@ add_library(tribo_study STATIC
   paper_figures.cpp
   report_figure.cpp
   paper_verification.cpp
+  dem_comparison.cpp
+  paper_unpublished.cpp
   paper_report.cpp
 )
 target_include_directories(tribo_study PUBLIC ${PROJECT_SOURCE_DIR})

@@ -8,6 +8,8 @@
 #include "io/interrupt.h"
 
 #include "study/calibrate_tables.h"
+#include "study/dem_comparison.h"
+#include "study/paper_unpublished.h"
 #include "study/dem_results.h"
 #include "study/feed_study.h"
 #include "io/output.h"
@@ -48,46 +50,6 @@ void write_csv(const StagedDirectory& dir, const std::string& name, const Table&
     dir.write(name, c.str());
 }
 
-// The DEM comparison from the shipped comparison.csv (written by tribo dem --all): its ranges and
-// experiments, with the agreement criteria applied here once more.
-struct DemComparison {
-    Table table;
-    std::map<std::string, std::array<double, 3>> baffle_range;  // sample -> min, avg, max [C]
-    AgreementCount baffle, no_baffle;  // rows with an experiment
-};
-
-DemComparison dem_comparison(const std::string& samples_dir) {
-    const cases::CsvTable c = cases::CsvTable::load(samples_dir + "/comparison.csv");
-    DemComparison d;
-    Table& t = d.table;
-    t.title = "Bulk charge at the exit: DEM (min / avg / max parameter sets) against the experiments (Tables 8-9)";
-    t.text.header = {"sample", "condition", "DEM min [C]", "DEM avg [C]", "DEM max [C]", "experiment [C]", "+- 95% CI [C]",
-                     "avg inside", "CI intersects"};
-    t.csv.columns = {"sample", "condition", "dem_min_C", "dem_avg_C", "dem_max_C", "experiment_C", "experiment_ci95_C"};
-    for (std::size_t k = 0; k < c.rows(); ++k) {
-        const std::string id = c.text(k, "sample"), cond = c.text(k, "condition");
-        const std::array<double, 3> r{c.number(k, "dem_min_C"), c.number(k, "dem_avg_C"), c.number(k, "dem_max_C")};
-        const bool has = !c.text(k, "experiment_C").empty();
-        // The criteria recomputed from the numbers (agreement.h), not read back from the flags.
-        const Agreement g = has ? agreement(c.number(k, "experiment_C"), c.number(k, "experiment_ci95_C"), r[0], r[2]) : Agreement{};
-        const bool in = g.inside, x = g.intersects;
-        if (cond == "baffle") d.baffle_range[id] = r;
-        if (has && cond == "baffle") d.baffle.add(g);
-        if (has && cond == "no-baffle") d.no_baffle.add(g);
-        t.text.rows.push_back({id, cond, sci(r[0], 3), sci(r[1], 3), sci(r[2], 3), has ? sci(c.number(k, "experiment_C"), 3) : "not published",
-                               has ? sci(c.number(k, "experiment_ci95_C"), 2) : "-", has ? (in ? "yes" : "no") : "-",
-                               has ? (x ? "yes" : "no") : "-"});
-        t.csv.rows.push_back({id, cond, fmt::format("{:.6e}", r[0]), fmt::format("{:.6e}", r[1]), fmt::format("{:.6e}", r[2]),
-                              c.text(k, "experiment_C"), c.text(k, "experiment_ci95_C")});
-    }
-    t.notes.push_back(fmt::format("Experimental average inside the DEM's min-max range (the paper's criterion): {} of {} (the "
-                                  "paper's own model: 8 of 11). Experimental 95% CI intersecting the range: {} of {}. "
-                                  "No-baffle runs (neutralised PTFE, bare tube): inside {} of {}, intersecting {} of {}.",
-                                  d.baffle.inside, d.baffle.n, d.baffle.intersects, d.baffle.n, d.no_baffle.inside,
-                                  d.no_baffle.n, d.no_baffle.intersects, d.no_baffle.n));
-    return d;
-}
-
 std::string class_of(const std::string& id) { return id.substr(0, 4); }
 std::array<double, 3> to_array(const double (&v)[3]) { return {v[0], v[1], v[2]}; }
 }  // namespace
@@ -96,7 +58,7 @@ PaperSummary run_paper(const PaperOptions& o, const Context& ctx, const std::ato
     const auto start = std::chrono::steady_clock::now();
     PaperSummary sum;
     int step = 0;
-    const int steps = 15 + (o.fresh ? 1 : 0);
+    const int steps = 16 + (o.fresh ? 1 : 0);
     auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
     const PaperProgress progress = [&](const std::string& what) {
         throw_if_interrupted("interrupted: nothing was written");
@@ -278,6 +240,13 @@ PaperSummary run_paper(const PaperOptions& o, const Context& ctx, const std::ato
     write_csv(dir, "feed_prediction.csv", feed.prediction_table);
     body += embed_figure(figures::feed_rate(feed, "ssss-ptfe-0.794"), dir);
 
+    // 6. What the paper does not publish.
+    progress("what the paper does not publish: declared inputs, screening, fit, three columns");
+    UnpublishedCounts un;
+    body += unpublished_section(ctx, results, dir, un);
+    if (un.calibrated) sum.calibrated_inside = un.calibrated_inside;
+    if (un.honest) sum.honest_inside = un.honest_inside;
+
     progress("report");
     sum.wall_s = elapsed();
     for (const auto& f : fs::directory_iterator(dir.file("figures"))) sum.figures += f.path().extension() == ".png";
@@ -288,6 +257,12 @@ PaperSummary run_paper(const PaperOptions& o, const Context& ctx, const std::ato
     head += "## Agreement counts\n\n| comparison | count |\n|---|---|\n";
     head += fmt::format("| DEM: experimental average inside the min-max range (paper's model: 8 of 11) | {} of {} |\n", dem.baffle.inside, dem.baffle.n);
     head += fmt::format("| DEM: experimental 95% CI intersecting the range | {} of {} |\n", dem.baffle.intersects, dem.baffle.n);
+    if (un.calibrated)
+        head += fmt::format("| DEM with calibrated inputs (Section 6): average inside the min-max range | {} of {} |\n",
+                            un.calibrated_inside, un.n);
+    if (un.honest)
+        head += fmt::format("| DEM with calibrated inputs and their uncertainty: average inside the range | {} of {} |\n",
+                            un.honest_inside, un.n);
     head += fmt::format("| Predictor: experimental average inside the predicted range | {} of {} |\n", red.mixtures_inside,
                         red.mixtures_with_experiment);
     head += fmt::format("| Predictor: experimental CI intersecting the range (paper: all 8) | {} of {} |\n", red.mixtures_intersect,

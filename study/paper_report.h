@@ -25,6 +25,7 @@ struct PaperOptions {
 
 struct PaperSummary {
     int dem_samples = 0, dem_inside = 0, dem_intersect = 0;
+    int calibrated_inside = -1, honest_inside = -1;  // -1: no calibrated results shipped (Section 6)
     int predictor_mixtures = 0, predictor_inside = 0, predictor_intersect = 0;
     int interval_samples = 0, interval_inside = 0;
     int surrogate_rows = 0, surrogate_beyond_3se = 0;

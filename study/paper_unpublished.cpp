@@ -1,0 +1,197 @@
+#include "study/paper_unpublished.h"
+
+#include "cases/csv_table.h"
+#include "cases/material_library.h"
+#include "cases/unpublished.h"
+#include "study/agreement.h"
+#include "study/area_consistent_tables.h"
+#include "study/dem_comparison.h"
+
+#include <fmt/format.h>
+
+#include <filesystem>
+
+namespace tribo::study {
+
+using namespace tribo::io;  // tables, result folders
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string short_text(const std::string& s, std::size_t n) { return s.size() <= n ? s : s.substr(0, n - 3) + "..."; }
+
+Table declared_table(const model::DeclaredInputs& decl) {
+    Table t;
+    t.title = "The declared unpublished inputs (cases/unpublished.toml): default, plausible range and sources";
+    t.text.header = {"input", "target", "unit", "default", "range", "scale", "range source"};
+    t.csv.columns = {"input", "target", "unit", "default", "low", "high", "scale", "default_source", "range_source"};
+    for (const auto& d : decl.inputs) {
+        const std::string def = d.default_value ? cases::input_value_text(d, *d.default_value) : "where it lives (" + short_text(d.default_source, 40) + ")";
+        const std::string range = d.categorical() ? [&] {
+            std::string c;
+            for (const auto& x : d.choices) c += (c.empty() ? "" : " | ") + x;
+            return c;
+        }() : fmt::format("{:.4g} .. {:.4g}", d.low, d.high);
+        t.text.rows.push_back({d.name, d.target, d.unit, def, range, d.categorical() ? "reading" : (d.log_scale ? "log" : "linear"),
+                               short_text(d.range_source, 90)});
+        t.csv.rows.push_back({d.name, d.target, d.unit, d.default_value ? fmt::format("{}", *d.default_value) : "",
+                              d.categorical() ? "" : fmt::format("{}", d.low), d.categorical() ? "" : fmt::format("{}", d.high),
+                              d.categorical() ? "reading" : (d.log_scale ? "log" : "linear"), d.default_source, d.range_source});
+    }
+    return t;
+}
+
+// The fitted wall-area ratio of RESULTS/calibrated (1 without calibrated results).
+double fitted_wall_area_ratio(const std::string& calibrated, const model::DeclaredInputs& decl) {
+    const std::string f = calibrated + "/calibrated_inputs.toml";
+    if (!fs::exists(f)) return 1.0;
+    const cases::InputOverlay o = cases::load_input_overlay(f, decl);
+    const auto it = o.values.find("wall_area_ratio");
+    return it == o.values.end() ? 1.0 : it->second;
+}
+
+std::string range_text(const std::array<double, 3>& r) {
+    return fmt::format("{:.2f} : {:.2f}", std::min(r[0], r[2]) * 1e9, std::max(r[0], r[2]) * 1e9);
+}
+
+}  // namespace
+
+std::string unpublished_section(const Context& ctx, const std::string& results, const StagedDirectory& dir,
+                                UnpublishedCounts& counts) {
+    const model::DeclaredInputs decl = cases::load_declared_inputs(ctx.cases_dir + "/unpublished.toml");
+    const std::string calibrated = results + "/calibrated";
+    std::string s = "## 6. What the paper does not publish\n\n"
+                    "Every input the paper leaves out is declared once, with a default, a plausible range and the source of "
+                    "both. The literature column below runs with the defaults. The calibrated column runs with the values "
+                    "`tribo fit` found against the paper's own simulation outputs (`cases/paper/simulation_calibration.csv`, "
+                    "four mixtures) only; the experiments were never used to choose or fit anything.\n\n";
+    const Table declared = declared_table(decl);
+    s += "### 6.1 The declared inputs\n\n" + markdown(declared);
+    CsvRows dc = declared.csv;
+    dc.comment = declared.title;
+    dir.write("unpublished_inputs.csv", dc.str());
+
+    // kappa_c consistent with our own contact areas (Eqs. 16-19 with this code's dA).
+    const double ratio = fitted_wall_area_ratio(calibrated, decl);
+    const auto lib = cases::MaterialLibrary::load(ctx.materials_path());
+    const AreaConsistentTables act = area_consistent_tables(lib, ctx.paper_data("species_params.csv"), ctx.paper_data("pair_params.csv"),
+                                                            ratio, verify::ApparatusSettings{});
+    s += fmt::format("### 6.2 kappa_c consistent with our contact areas\n\nTable 3's kappa_c was fitted through the paper's own "
+                     "contact areas (kappa_c proportional to 1/dA, Eqs. 16-19). Particle-particle: rescaled by the paper's area "
+                     "(Eq. 19) over ours (the apparatus collision, CVODE); particle-wall: by the declared wall_area_ratio, here "
+                     "{:.4g} ({}).\n\n",
+                     ratio, ratio == 1.0 ? "its default: no calibrated results" : "the calibrated value");
+    for (const Table& t : act.tables) s += markdown(t);
+
+    // Screening.
+    const fs::path sens = fs::path(results) / "sensitivity";
+    s += "### 6.3 Screening of every declared input (tribo sensitivity)\n\n";
+    if (fs::is_directory(sens)) {
+        for (const char* txt : {"sensitivity.txt", "ranking.txt", "summary.txt"})
+            if (fs::exists(sens / txt)) s += "```\n" + read_whole_file((sens / txt).string()) + "```\n\n";
+        fs::create_directories(dir.file("figures"));
+        for (const auto& f : fs::directory_iterator(sens))
+            if (f.path().extension() == ".png") {
+                const std::string name = "sensitivity-" + f.path().filename().string();
+                fs::copy_file(f.path(), dir.file("figures/" + name), fs::copy_options::overwrite_existing);
+                s += fmt::format("![{}](figures/{})\n\n", f.path().stem().string(), name);
+            }
+    } else {
+        s += "Not shipped: `tribo sensitivity --out " + sens.string() + "` makes it.\n\n";
+    }
+
+    // The fit.
+    const fs::path fit = fs::path(results) / "fit";
+    s += "### 6.4 Calibration against the paper's own simulation (tribo fit)\n\n";
+    if (fs::exists(fit / "fit.txt")) {
+        s += "```\n" + read_whole_file((fit / "fit.txt").string()) + "```\n\n";
+        dir.write("fit.csv", read_whole_file((fit / "fit.csv").string()));
+        dir.write("fit_residuals.csv", read_whole_file((fit / "residuals.csv").string()));
+    } else {
+        s += "Not shipped: `tribo fit --inputs ... --out " + fit.string() + "` makes it.\n\n";
+    }
+
+    // The experiments in three columns.
+    s += "### 6.5 The experiments in three columns\n\n";
+    const DemComparison lit = dem_comparison(results + "/samples");
+    const bool has_cal = fs::exists(calibrated + "/samples/comparison.csv");
+    const bool has_honest = fs::exists(calibrated + "/samples/comparison_honest.csv");
+    counts.calibrated = has_cal, counts.honest = has_honest;
+    if (!has_cal) {
+        s += "Calibrated results not shipped: `tribo dem-results --inputs FIT/calibrated_inputs.toml --out " + calibrated +
+             "` makes them.\n\n";
+        return s;
+    }
+    const DemComparison cal = dem_comparison(calibrated + "/samples");
+    std::map<std::string, std::array<double, 2>> honest;
+    if (has_honest) {
+        const cases::CsvTable h = cases::CsvTable::load(calibrated + "/samples/comparison_honest.csv");
+        for (std::size_t k = 0; k < h.rows(); ++k)
+            if (h.text(k, "condition") == "baffle") honest[h.text(k, "sample")] = {h.number(k, "honest_low_C"), h.number(k, "honest_high_C")};
+    }
+    const cases::CsvTable exp = cases::CsvTable::load(ctx.paper_data("experiments.csv"));
+    Table t;
+    t.title = "Bulk charge [nC]: the experiments against the DEM with literature inputs, calibrated inputs, and calibrated "
+              "inputs with their uncertainty (ranges sorted low : high)";
+    t.text.header = {"sample", "experiment +- 95% CI", "literature", "inside", "calibrated", "inside", "calibrated + uncertainty",
+                     "inside"};
+    t.csv.columns = {"sample", "experiment_C", "experiment_ci95_C", "literature_low_C", "literature_high_C", "literature_inside",
+                     "calibrated_low_C", "calibrated_high_C", "calibrated_inside", "honest_low_C", "honest_high_C", "honest_inside"};
+    for (std::size_t k = 0; k < exp.rows(); ++k) {
+        if (exp.text(k, "condition") != "baffle") continue;
+        const std::string id = exp.text(k, "case_id");
+        const double e = exp.number(k, "bulk_charge_C"), ci = exp.number(k, "ci95_C");
+        const auto l = lit.baffle_range.find(id);
+        const auto c = cal.baffle_range.find(id);
+        if (l == lit.baffle_range.end() || c == cal.baffle_range.end()) continue;
+        const bool li = agreement(e, ci, l->second[0], l->second[2]).inside;
+        const bool ci_in = agreement(e, ci, c->second[0], c->second[2]).inside;
+        const auto h = honest.find(id);
+        const bool hi = h != honest.end() && agreement(e, ci, h->second[0], h->second[1]).inside;
+        ++counts.n;
+        counts.literature_inside += li, counts.calibrated_inside += ci_in, counts.honest_inside += hi;
+        t.text.rows.push_back({id, fmt::format("{:.2f} +- {:.2f}", e * 1e9, ci * 1e9), range_text(l->second), li ? "yes" : "no",
+                               range_text(c->second), ci_in ? "yes" : "no",
+                               h != honest.end() ? fmt::format("{:.2f} : {:.2f}", h->second[0] * 1e9, h->second[1] * 1e9) : "-",
+                               h != honest.end() ? (hi ? "yes" : "no") : "-"});
+        auto sorted = [](const std::array<double, 3>& r) {
+            return std::array<std::string, 2>{fmt::format("{:.6e}", std::min(r[0], r[2])), fmt::format("{:.6e}", std::max(r[0], r[2]))};
+        };
+        const auto ls = sorted(l->second), cs = sorted(c->second);
+        t.csv.rows.push_back({id, fmt::format("{:.6e}", e), fmt::format("{:.6e}", ci), ls[0], ls[1], li ? "1" : "0", cs[0], cs[1],
+                              ci_in ? "1" : "0", h != honest.end() ? fmt::format("{:.6e}", h->second[0]) : "",
+                              h != honest.end() ? fmt::format("{:.6e}", h->second[1]) : "", h != honest.end() ? (hi ? "1" : "0") : ""});
+    }
+    t.notes.push_back(fmt::format("Experimental average inside the range: literature {} of {}, calibrated {} of {}, calibrated with "
+                                  "uncertainty {} of {} (the paper's own model: 8 of 11). The uncertainty is each calibrated "
+                                  "input at the ends of its 95% CI, one at a time (study/honest_interval.h).",
+                                  counts.literature_inside, counts.n, counts.calibrated_inside, counts.n, counts.honest_inside,
+                                  counts.n));
+    s += markdown(t);
+    CsvRows tc = t.csv;
+    tc.comment = t.title + "; SI units";
+    dir.write("experiments_three_columns.csv", tc.str());
+
+    // The bare tube and the sweep with calibrated inputs.
+    Table nb;
+    nb.title = "The bare tube (Table 8, neutralised PTFE) with calibrated inputs [nC]";
+    nb.text.header = {"sample", "experiment +- 95% CI", "literature", "calibrated", "inside (calibrated)"};
+    for (std::size_t k = 0; k < exp.rows(); ++k) {
+        if (exp.text(k, "condition") != "no-baffle") continue;
+        const std::string id = exp.text(k, "case_id");
+        const auto l = lit.no_baffle_range.find(id);
+        const auto c = cal.no_baffle_range.find(id);
+        if (c == cal.no_baffle_range.end()) continue;
+        const double e = exp.number(k, "bulk_charge_C"), ci = exp.number(k, "ci95_C");
+        const bool in = agreement(e, ci, c->second[0], c->second[2]).inside;
+        ++counts.bare_tube_n, counts.bare_tube_inside_calibrated += in;
+        nb.text.rows.push_back({id, fmt::format("{:.2f} +- {:.2f}", e * 1e9, ci * 1e9),
+                                l != lit.no_baffle_range.end() ? range_text(l->second) : "-", range_text(c->second), in ? "yes" : "no"});
+    }
+    s += "### 6.6 The bare tube and the pitch sweep with calibrated inputs\n\n" + markdown(nb);
+    if (fs::exists(calibrated + "/sweep/sweep.txt")) s += "```\n" + read_whole_file(calibrated + "/sweep/sweep.txt") + "```\n\n";
+    return s;
+}
+
+}  // namespace tribo::study

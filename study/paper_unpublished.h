@@ -1,0 +1,27 @@
+#pragma once
+// Section 6 of `tribo paper`: what the paper does not publish (issue 15, item 8). Read from the
+// shipped results folder (nothing is rerun): the declared inputs (cases/unpublished.toml), kappa_c
+// consistent with our contact areas, the screening (RESULTS/sensitivity, tribo sensitivity), the
+// fit against the paper's own simulation (RESULTS/fit, tribo fit), and the comparison with the
+// experiments in three columns: literature inputs (RESULTS/samples), calibrated inputs and
+// calibrated with their uncertainty (RESULTS/calibrated, tribo dem-results --inputs), with the
+// pitch sweep and the bare tube at the calibrated inputs. A part whose folder is missing says
+// which command makes it.
+#include "io/output.h"
+#include "study/context.h"
+
+#include <string>
+
+namespace tribo::study {
+
+struct UnpublishedCounts {
+    bool calibrated = false, honest = false;  // whether those results were there
+    int n = 0;                                // samples with an experiment (with baffle)
+    int literature_inside = 0, calibrated_inside = 0, honest_inside = 0;
+    int bare_tube_n = 0, bare_tube_inside_calibrated = 0;
+};
+
+std::string unpublished_section(const Context& ctx, const std::string& results, const io::StagedDirectory& dir,
+                                UnpublishedCounts& counts);
+
+}  // namespace tribo::study
