@@ -113,6 +113,14 @@ void validate(const model::DemCase& c, const MaterialLibrary& lib) {
     if (!lib.has_material(ch.wall_material))
         throw InputError(f, "charger.wall_material", ch.wall_material, "unknown material (not in " + lib.path() + ")");
     require_range(f, "feed.inlet_speed_m_s", c.feed.inlet_speed_m_s, 0.0, max_speed_m_s, 1.0, "[m/s]");
+    require_range(f, "feed.inlet_lateral_speed_m_s", c.feed.inlet_lateral_speed_m_s, 0.0, max_speed_m_s, 1.0, "[m/s]");
+    // The slab a due particle falls back to when the plane is full lies inside the collar.
+    require_range(f, "feed.stream_height_mm", c.feed.stream_height_m, 0.0, ch.collar_height_above_inlet_m, 1e3,
+                  "[mm] (at most charger.collar_height_above_inlet_mm)");
+    // Random sequential addition of equal spheres jams at a solid fraction of 0.384 (Zhang and
+    // Torquato 2013, Phys. Rev. E 88, 053312); the tube wall lowers it: 0.35 at most keeps the
+    // region fill within its attempts.
+    require_range(f, "feed.region_solid_fraction", c.feed.region_solid_fraction, 0.0, 0.35, 1.0, "", true);
     if (!(c.run.dt_s == 0.0))
         require_range(f, "run.dt_s", c.run.dt_s, 0.0, 1.0, 1.0, "[s] (or 0 for the default rule)", true);
     require_range(f, "run.max_time_s", c.run.max_time_s, 0.0, max_time_s, 1.0, "[s]", true);
@@ -167,9 +175,18 @@ void validate(const model::DemCase& c, const MaterialLibrary& lib) {
     if (n > max_total_particles)
         throw InputError(f, "species.count", fmt::format("{} in all", n), fmt::format("at most {} particles in all", max_total_particles));
     require_range(f, "feed.rate_per_s", c.feed.rate_per_s, 0.0, 1e9, 1.0, "[1/s]", true);
+    if (c.feed.mode == model::FeedMode::holdup) {
+        if (c.feed.target_holdup < 1 || c.feed.target_holdup > n)
+            throw InputError(f, "feed.target_holdup", fmt::format("{}", c.feed.target_holdup),
+                             fmt::format("must be a whole number in [1, {}] (the particles of the case) with mode = \"holdup\"", n));
+    } else if (c.feed.target_holdup != 0) {
+        throw InputError(f, "feed.target_holdup", fmt::format("{}", c.feed.target_holdup),
+                         fmt::format("applies only to mode = \"holdup\" (this case has mode = \"{}\"; 0 = unused)",
+                                     model::feed_mode_name(c.feed.mode)));
+    }
     // The plane feed inserts the sample at this rate: all of it must be in before the time limit.
     const double insertion_s = static_cast<double>(n) / c.feed.rate_per_s;
-    if (!(insertion_s < c.run.max_time_s))
+    if (c.feed.mode == model::FeedMode::plane && !(insertion_s < c.run.max_time_s))
         throw InputError(f, "feed.rate_per_s", num(c.feed.rate_per_s),
                          fmt::format("inserting {} particles takes {} s, not less than run.max_time_s = {} s", n,
                                      num(insertion_s), num(c.run.max_time_s)));
@@ -228,10 +245,33 @@ model::DemCase load_dem_case(const std::string& path) {
     }
     if (has_key(doc.root, "feed")) {
         const toml::value& t = require_table(doc, doc.root, "", "feed");
-        reject_unknown_keys(doc, t, "feed", {"rate_per_s", "inlet_speed_m_s"});
+        reject_unknown_keys(doc, t, "feed",
+                            {"mode", "rate_per_s", "inlet_speed_m_s", "inlet_lateral_speed_m_s", "inlet_position",
+                             "stream_height_mm", "target_holdup", "region_solid_fraction"});
+        if (has_key(t, "mode")) {
+            const std::string mode = require_string(doc, t, "feed", "mode");
+            if (mode == "plane") c.feed.mode = model::FeedMode::plane;
+            else if (mode == "region") c.feed.mode = model::FeedMode::region;
+            else if (mode == "holdup") c.feed.mode = model::FeedMode::holdup;
+            else throw InputError(path, "feed.mode", mode, "expected \"plane\", \"region\" or \"holdup\"");
+        }
         c.feed.rate_per_s = optional_number(doc, t, "feed", "rate_per_s", c.feed.rate_per_s);
         c.feed.inlet_speed_m_s = optional_number(doc, t, "feed", "inlet_speed_m_s", c.feed.inlet_speed_m_s);
+        c.feed.inlet_lateral_speed_m_s =
+            optional_number(doc, t, "feed", "inlet_lateral_speed_m_s", c.feed.inlet_lateral_speed_m_s);
+        if (has_key(t, "inlet_position")) {
+            const std::string pos = require_string(doc, t, "feed", "inlet_position");
+            if (pos != "uniform")
+                throw InputError(path, "feed.inlet_position", pos,
+                                 "expected \"uniform\" (centres uniform by area over the free cross-section)");
+        }
+        if (has_key(t, "stream_height_mm")) c.feed.stream_height_m = require_number(doc, t, "feed", "stream_height_mm") * 1e-3;
+        if (has_key(t, "target_holdup")) c.feed.target_holdup = require_integer(doc, t, "feed", "target_holdup", 0, max_total_particles);
+        c.feed.region_solid_fraction = optional_number(doc, t, "feed", "region_solid_fraction", c.feed.region_solid_fraction);
     }
+    // The slab above the inlet plane: by default the whole collar (dem/run/insertion.h).
+    if (!has_key(doc.root, "feed") || !has_key(doc.root.at("feed"), "stream_height_mm"))
+        c.feed.stream_height_m = c.charger.collar_height_above_inlet_m;
     if (has_key(doc.root, "run")) {
         const toml::value& t = require_table(doc, doc.root, "", "run");
         reject_unknown_keys(doc, t, "run", {"dt_s", "max_time_s", "holdup_interval_s", "vtk_every_steps", "impact_speed_bound_m_s",
@@ -302,7 +342,11 @@ std::string resolved_toml(const model::DemCase& dem_case) {
                      c.baffle, c.pitch_angle_deg, c.baffle_height_m * 1e3, c.baffle_thickness_m * 1e3,
                      c.tube_inner_diameter_m * 1e3, c.tube_length_below_baffle_m * 1e3,
                      c.inlet_height_above_baffle_m * 1e3, c.collar_height_above_inlet_m * 1e3, toml_string(c.wall_material));
-    s += fmt::format("[feed]\nrate_per_s = {}\ninlet_speed_m_s = {}\n\n", feed.rate_per_s, feed.inlet_speed_m_s);
+    s += fmt::format("[feed]\nmode = {}\nrate_per_s = {}\ninlet_speed_m_s = {}\ninlet_lateral_speed_m_s = {}\n"
+                     "inlet_position = {}\nstream_height_mm = {}\ntarget_holdup = {}\nregion_solid_fraction = {}\n\n",
+                     toml_string(model::feed_mode_name(feed.mode)), feed.rate_per_s, feed.inlet_speed_m_s,
+                     feed.inlet_lateral_speed_m_s, toml_string(model::inlet_position_name(feed.inlet_position)),
+                     feed.stream_height_m * 1e3, feed.target_holdup, feed.region_solid_fraction);
     if (charging.enabled) {
         s += fmt::format("[charging]\nspecies_parameters = {}\npair_parameters = {}\nchannels = [",
                          toml_string(charging.species_parameters), toml_string(charging.pair_parameters));

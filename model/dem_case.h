@@ -45,10 +45,34 @@ struct ChargerSpec {
     std::string wall_material = "Aluminium";
 };
 
+// How the sample enters the charger (dem/run/insertion.h has the algorithms, docs/formats.md the keys).
+//   plane:  a stream; particle k is due at t = k / rate_per_s, placed at the inlet plane, or, when the
+//           plane has no room, in the slab z_inlet .. z_inlet + stream_height above it.
+//   region: the whole sample generated at t = 0 without overlap above the baffle, released from rest.
+//   holdup: a particle is due whenever fewer than target_holdup are inside (placed as in plane).
+enum class FeedMode { plane, region, holdup };
+enum class InletPosition { uniform };  // centres uniform over the disc of radius R - r (by area)
+
 struct FeedSpec {
-    double rate_per_s = 50.0;      // particles per second
+    FeedMode mode = FeedMode::plane;
+    double rate_per_s = 50.0;      // particles per second (plane mode)
     double inlet_speed_m_s = 0.08; // downwards (Section 3.2)
+    double inlet_lateral_speed_m_s = 0.0;  // std of a Gaussian on each horizontal velocity component
+    InletPosition inlet_position = InletPosition::uniform;
+    double stream_height_m = 20e-3;        // slab above the inlet plane; the loader's default: the collar height
+    long long target_holdup = 0;           // holdup mode: particles kept inside (0 in the other modes)
+    double region_solid_fraction = 0.25;   // region mode: solid volume / region volume the region is sized for
 };
+
+inline const char* feed_mode_name(FeedMode m) {
+    switch (m) {
+        case FeedMode::region: return "region";
+        case FeedMode::holdup: return "holdup";
+        case FeedMode::plane: break;
+    }
+    return "plane";
+}
+inline const char* inlet_position_name(InletPosition) { return "uniform"; }
 
 struct RunSpec {
     double dt_s = 0.0;               // 0: the default (Rayleigh time and the verify 1% rule)
