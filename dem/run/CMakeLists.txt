@@ -1,7 +1,8 @@
-# tribo_run: cases turned into DEM runs of the charger (setup, feeding, exit; dt given by the caller).
+# tribo_run: cases turned into DEM runs of the charger (setup, insertion, exit; dt given by the caller).
 add_library(tribo_run
   charger_setup.cpp
   charger_run.cpp
+  insertion.cpp
   overlap_check.cpp
 )
 target_include_directories(tribo_run PUBLIC ${PROJECT_SOURCE_DIR})

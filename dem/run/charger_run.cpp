@@ -1,6 +1,10 @@
 #include "dem/run/charger_run.h"
 
+#include "dem/run/insertion.h"
 #include "dem/run/overlap_check.h"
+#include "model/input_error.h"
+
+#include <fmt/format.h>
 
 #include <gsl/gsl_randist.h>
 #include <gsl/gsl_rng.h>
@@ -10,7 +14,7 @@
 #include <stdexcept>
 #include <cmath>
 #include <memory>
-#include <numbers>
+#include <optional>
 
 namespace tribo::run {
 
@@ -19,13 +23,6 @@ struct RngDeleter {
     void operator()(gsl_rng* r) const { gsl_rng_free(r); }
 };
 using Rng = std::unique_ptr<gsl_rng, RngDeleter>;
-
-// Uniform over the disc of radius `radius`: rho = radius sqrt(u1), theta = 2 pi u2.
-Eigen::Vector2d uniform_in_disc(gsl_rng* rng, double radius) {
-    const double rho = radius * std::sqrt(gsl_rng_uniform(rng));
-    const double theta = 2.0 * std::numbers::pi * gsl_rng_uniform(rng);
-    return {rho * std::cos(theta), rho * std::sin(theta)};
-}
 }  // namespace
 
 RunResult run_charger(const model::DemCase& c, const ChargerModel& m, const engine::EngineSettings& settings,
@@ -53,7 +50,7 @@ RunResult run_charger(const model::DemCase& c, const ChargerModel& m, const engi
     const int total = static_cast<int>(order.size());
     r.particles.resize(total);
     std::vector<int> slot_of_id(total, -1);
-    const Eigen::Vector3d inlet_velocity(0.0, 0.0, -c.feed.inlet_speed_m_s);
+    const InletGeometry inlet{m.tube_radius, m.z_inlet, m.z_top, c.feed.stream_height_m};
     double next_holdup = 0.0;
     auto last_report = start;
     r.energy_start = eng.energy();
@@ -88,24 +85,33 @@ RunResult run_charger(const model::DemCase& c, const ChargerModel& m, const engi
         if (!in.done() || slot_of_id.size() != static_cast<std::size_t>(total))
             throw std::runtime_error("restart state: it does not belong to this case");
     }
+    if (c.feed.mode == model::FeedMode::region && !options.resume) {
+        // The whole sample at t = 0, released from rest (insertion.h); a resumed run has it already.
+        std::vector<double> radii(total);
+        for (int id = 0; id < total; ++id) radii[id] = m.species[order[id]].radius_m;
+        std::vector<Eigen::Vector3d> x;
+        try {
+            x = fill_region(rng.get(), radii, region_of(c));
+        } catch (const std::runtime_error& e) {
+            throw InputError(c.path, "feed.region_solid_fraction", fmt::format("{}", c.feed.region_solid_fraction), e.what());
+        }
+        for (int id = 0; id < total; ++id) slot_of_id[id] = eng.insert(order[id], id, x[id], Eigen::Vector3d::Zero());
+        next = total;
+        r.inserted = total;
+    }
     auto last_checkpoint = clock::now();
     for (;;) {
-        // Feed: particle k is due at t = k / rate; it waits while the inlet has no room for it.
-        while (next < total && eng.time() + 1e-12 >= next / c.feed.rate_per_s) {
+        // Feed (insertion.h): a due particle goes to the plane, or the slab above it; it waits
+        // for the next step while neither has room.
+        while (next < total && particle_due(c.feed, next, eng.time(), eng.active_count())) {
             const int sp = order[next];
-            const double free_radius = m.tube_radius - m.species[sp].radius_m - 1e-9;
-            bool placed = false;
-            for (int attempt = 0; attempt < 50 && !placed; ++attempt) {
-                const Eigen::Vector2d xy = uniform_in_disc(rng.get(), free_radius);
-                const Eigen::Vector3d x(xy.x(), xy.y(), m.z_inlet);
-                if (eng.overlaps(sp, x)) continue;
-                slot_of_id[next] = eng.insert(sp, next, x, inlet_velocity);
-                placed = true;
-            }
-            if (!placed) {
+            const std::optional<Eigen::Vector3d> x = place_stream_particle(
+                rng.get(), inlet, m.species[sp].radius_m, [&](const Eigen::Vector3d& p) { return eng.overlaps(sp, p); });
+            if (!x) {
                 ++r.delayed_insertions;
                 break;
             }
+            slot_of_id[next] = eng.insert(sp, next, *x, inlet_velocity(rng.get(), c.feed));
             ++next;
             ++r.inserted;
         }

@@ -1,6 +1,7 @@
 #pragma once
-// One charger run: particles fed at the inlet at the case's rate (random, non-overlapping
-// positions over the cross-section, moving down at the inlet speed), the engine stepped until
+// One charger run: particles fed as the case's [feed] says (insertion.h: a stream at the inlet
+// plane, falling back to the slab above it when the plane is full; the whole sample generated
+// above the baffle at t = 0; or a target hold-up kept inside), the engine stepped until
 // every particle has dropped out of the tube's open bottom (or the time limit), with the hold-up
 // sampled and progress reported. Deterministic for a given seed.
 #include "dem/engine/engine.h"
@@ -50,7 +51,7 @@ struct RunResult {
     double dt_s = 0.0, sim_time_s = 0.0, wall_seconds = 0.0;
     int inserted = 0, exited = 0, escaped = 0;  // escaped: left other than through the bottom
     std::vector<int> escaped_ids;               // ids of the escaped particles (their t_exit stays < 0)
-    long delayed_insertions = 0;                // insertions that waited for room at the inlet
+    long delayed_insertions = 0;                // steps at which a due particle found no room (plane and slab)
     bool interrupted = false, time_limit_reached = false;
     bool clogged = false;  // particles inside, none left for the case's stall time
     long contact_evaluations = 0, wall_queries = 0, neighbour_builds = 0;

@@ -1,5 +1,8 @@
 #include "dem/run/charger_setup.h"
 
+#include "dem/run/insertion.h"
+
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -37,6 +40,9 @@ ChargerModel build_charger(const model::DemCase& c, const cases::MaterialLibrary
     m.tube_radius = ch.tube_inner_diameter_m / 2;
     m.z_inlet = ch.baffle_height_m + ch.inlet_height_above_baffle_m;
     m.z_top = m.z_inlet + ch.collar_height_above_inlet_m;
+    // The region feed generates the sample inside the collar; a collar too short for it at the
+    // stated solid fraction is extended upwards (insertion.h).
+    if (c.feed.mode == model::FeedMode::region) m.z_top = std::max(m.z_top, region_of(c).z_top);
     m.z_exit = -ch.tube_length_below_baffle_m;
     m.walls.tube.emplace(m.tube_radius, m.z_exit, m.z_top);  // tube and collar: one aluminium cylinder
     if (ch.baffle) {

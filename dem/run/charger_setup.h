@@ -19,7 +19,7 @@ struct ChargerModel {
     double tube_radius = 0.0;
     double z_inlet = 0.0;   // insertion height of the centres [m]
     double z_exit = 0.0;    // a particle has left once z + r < z_exit (the tube's open bottom) [m]
-    double z_top = 0.0;     // top of the collar [m]
+    double z_top = 0.0;     // top of the collar [m] (raised for a region feed that needs it, insertion.h)
 };
 
 ChargerModel build_charger(const model::DemCase& c, const cases::MaterialLibrary& lib);
