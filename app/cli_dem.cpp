@@ -105,7 +105,7 @@ void add_dem_commands(CLI::App& app, const Context& ctx, std::function<void()>& 
                 c = single_case(*o);
             }
             const DemJobResult r = run_dem_job(c, job);
-            std::cout << records::summary_text(r.summary, r.run) << charge_text(c, r);
+            std::cout << records::summary_text(r.summary, r.run) << feed_text(c, r) << charge_text(c, r);
             if (r.run.interrupted)
                 throw io::Interrupted("interrupted: what was computed is in " + r.folder + " (" + job.out + " was not touched)" +
                                   (job.checkpoint_every_s > 0.0 ? "; continue with --resume " + job.out : ""));

@@ -14,6 +14,7 @@
 #include "dem/records/event_log.h"
 #include "dem/records/vtk_writer.h"
 #include "dem/run/charger_setup.h"
+#include "dem/run/insertion.h"
 #include "verify/time_step.h"
 #include "dem/engine/state_io.h"
 
@@ -277,7 +278,7 @@ DemJobResult run_dem_job(const model::DemCase& c, const DemJobOptions& o) {
         dir->write(std::string(model::contact_stats_file), records::contact_stats_csv(records::contact_statistics(result.run, collected.events, names)));
         dir->write(std::string(model::dA_distribution_file), records::dA_distribution_csv(result.run, collected.events, names));
         dir->write(std::string(model::summary_file), records::summary_csv(result.summary, result.run));
-        dir->write("summary.txt", records::summary_text(result.summary, result.run));
+        dir->write("summary.txt", records::summary_text(result.summary, result.run) + feed_text(c, result));
         dir->write("case.toml", cases::resolved_toml(c));
         dir->write("materials.toml", read_bytes(c.materials_path));
         dir->write("run.toml", cases::TomlLines()
@@ -300,6 +301,32 @@ DemJobResult run_dem_job(const model::DemCase& c, const DemJobOptions& o) {
         }
     }
     return result;
+}
+
+std::string feed_text(const model::DemCase& c, const DemJobResult& r) {
+    const model::FeedSpec& f = c.feed;
+    std::string mode;
+    switch (f.mode) {
+        case model::FeedMode::plane:
+            mode = fmt::format("plane, {} particles/s, slab {} mm above the inlet when the plane is full", f.rate_per_s,
+                               f.stream_height_m * 1e3);
+            break;
+        case model::FeedMode::holdup:
+            mode = fmt::format("holdup, {} particles kept inside", f.target_holdup);
+            break;
+        case model::FeedMode::region: {
+            const run::Region g = run::region_of(c);
+            mode = fmt::format("region, the sample generated at t = 0 in z = {:.2f}..{:.2f} mm (solid fraction {}), "
+                               "released from rest",
+                               g.z_bottom * 1e3, g.z_top * 1e3, f.region_solid_fraction);
+            break;
+        }
+    }
+    if (f.inlet_lateral_speed_m_s > 0.0) mode += fmt::format(", lateral spread {} m/s", f.inlet_lateral_speed_m_s);
+    const double per_s = r.run.sim_time_s > 0.0 ? r.run.wall_seconds / r.run.sim_time_s : std::nan("");
+    return fmt::format("feed                 mode {}; {} delayed insertions\n"
+                       "speed                {} s wall per simulated second\n",
+                       mode, r.run.delayed_insertions, std::isfinite(per_s) ? fmt::format("{:.2f}", per_s) : "-");
 }
 
 std::string charge_text(const model::DemCase& c, const DemJobResult& r) {

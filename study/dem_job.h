@@ -51,6 +51,10 @@ struct DemJobResult {
 // Text block of the charge results (bulk and per-species, per channel).
 std::string charge_text(const model::DemCase& c, const DemJobResult& r);
 
+// Text block of the feed: the insertion mode and its figures, the insertions that waited for
+// room, and the wall time per simulated second.
+std::string feed_text(const model::DemCase& c, const DemJobResult& r);
+
 DemJobResult run_dem_job(const model::DemCase& c, const DemJobOptions& o);
 
 }  // namespace tribo::study
