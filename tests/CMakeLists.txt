@@ -52,6 +52,11 @@ tribo_test_executable(test_engine
   LIBS tribo_study tribo_run tribo_records tribo_verify
   SUITES engine_physics charger_run case_validation parallel_runs contact_statistics)
 
+tribo_test_executable(test_insertion
+  SOURCES physics/test_insertion.cpp
+  LIBS tribo_run tribo_cases GSL::gsl
+  SUITES region_fill holdup_target stream_feed restart_of_every_mode feed_input)
+
 tribo_test_executable(test_calibration
   SOURCES physics/test_calibration.cpp
   LIBS tribo_study tribo_charging
