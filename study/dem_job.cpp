@@ -308,8 +308,10 @@ std::string feed_text(const model::DemCase& c, const DemJobResult& r) {
     std::string mode;
     switch (f.mode) {
         case model::FeedMode::plane:
-            mode = fmt::format("plane, {} particles/s, slab {} mm above the inlet when the plane is full", f.rate_per_s,
-                               f.stream_height_m * 1e3);
+            mode = f.stream_height_m > 0.0
+                       ? fmt::format("plane, {} particles/s, slab {} mm above the inlet when the plane is full",
+                                     f.rate_per_s, f.stream_height_m * 1e3)
+                       : fmt::format("plane, {} particles/s, the plane only (no slab)", f.rate_per_s);
             break;
         case model::FeedMode::holdup:
             mode = fmt::format("holdup, {} particles kept inside", f.target_holdup);
