@@ -56,6 +56,12 @@ std::optional<NumberDomain> number_domain(InputFile f, const std::string& key) {
             if (key == "tube_length_below_baffle_mm" || key == "collar_height_above_inlet_mm" || key == "inlet_speed_m_s" ||
                 key == "dt_s")  // dt_s = 0: the default rule
                 return non_negative();
+            // The feed's slab (at most the collar), spread and region fraction (at most 0.35), the
+            // hold-up target (0 outside holdup mode): the bounds that depend on other keys are
+            // "either outcome" inside these domains.
+            if (key == "inlet_lateral_speed_m_s" || key == "stream_height_mm") return non_negative();
+            if (key == "region_solid_fraction") return positive();
+            if (key == "target_holdup") return whole(0.0, 1e7);
             if (key == "force_update_steps") return whole(1.0, 9.2e18);  // a step count held in a long
             if (key == "vtk_every_steps") return whole(0.0, 9.2e18);
             if (key == "baffle_height_mm" || key == "inlet_height_above_baffle_mm" || key == "rate_per_s" ||

@@ -62,8 +62,14 @@ collar_height_above_inlet_mm = 20
 wall_material = "Aluminium"
 
 [feed]
+mode = "plane"
 rate_per_s = 400
 inlet_speed_m_s = 0.5
+inlet_lateral_speed_m_s = 0
+inlet_position = "uniform"
+stream_height_mm = 20
+target_holdup = 0
+region_solid_fraction = 0.25
 
 [charging]
 species_parameters = "species_params.csv"
