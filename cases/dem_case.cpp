@@ -118,8 +118,8 @@ void validate(const model::DemCase& c, const MaterialLibrary& lib) {
     require_range(f, "feed.stream_height_mm", c.feed.stream_height_m, 0.0, ch.collar_height_above_inlet_m, 1e3,
                   "[mm] (at most charger.collar_height_above_inlet_mm)");
     // Random sequential addition of equal spheres jams at a solid fraction of 0.384 (Zhang and
-    // Torquato 2013, Phys. Rev. E 88, 053312); the tube wall lowers it: 0.35 at most keeps the
-    // region fill within its attempts.
+    // Torquato 2013, Phys. Rev. E 88, 053312); 0.35 at most (measured against the cylinder the
+    // centres reach, insertion.h) filled every sample tried, up to 4 mm spheres in the 19 mm tube.
     require_range(f, "feed.region_solid_fraction", c.feed.region_solid_fraction, 0.0, 0.35, 1.0, "", true);
     if (!(c.run.dt_s == 0.0))
         require_range(f, "run.dt_s", c.run.dt_s, 0.0, 1.0, 1.0, "[s] (or 0 for the default rule)", true);

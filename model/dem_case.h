@@ -61,7 +61,7 @@ struct FeedSpec {
     InletPosition inlet_position = InletPosition::uniform;
     double stream_height_m = 20e-3;        // slab above the inlet plane; the loader's default: the collar height
     long long target_holdup = 0;           // holdup mode: particles kept inside (0 in the other modes)
-    double region_solid_fraction = 0.25;   // region mode: solid volume / region volume the region is sized for
+    double region_solid_fraction = 0.3;    // region mode: per species, solid volume / volume its centres reach
 };
 
 inline const char* feed_mode_name(FeedMode m) {

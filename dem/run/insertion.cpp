@@ -60,16 +60,20 @@ Region region_of(const model::DemCase& c) {
     const model::ChargerSpec& ch = c.charger;
     Region g;
     g.radius = ch.tube_inner_diameter_m / 2;
-    double r_max = 0.0, solid = 0.0;
+    // Height at which each species fills the cylinder its centres can reach (radius R - r_s, the
+    // tube wall excludes the rest) at the solid fraction phi:
+    //   H = sum_s N_s (4/3) pi r_s^3 / (phi pi (R - r_s)^2).
+    // Measured against R - r_s, not R, so that large spheres in a narrow tube (whose random
+    // packing the wall limits most) get the room they need.
+    double r_max = 0.0, needed = 0.0;
     for (const model::SpeciesSpec& s : c.species) {
         r_max = std::max(r_max, s.radius_m);
-        solid += static_cast<double>(s.count) * 4.0 / 3.0 * std::numbers::pi * std::pow(s.radius_m, 3);
+        const double reach = g.radius - s.radius_m;
+        needed += static_cast<double>(s.count) * 4.0 / 3.0 * std::numbers::pi * std::pow(s.radius_m, 3) /
+                  (c.feed.region_solid_fraction * std::numbers::pi * reach * reach);
     }
     g.z_bottom = ch.baffle_height_m + r_max;  // one largest radius of air above the baffle's top edge
     const double collar_top = ch.baffle_height_m + ch.inlet_height_above_baffle_m + ch.collar_height_above_inlet_m;
-    // Height at which the sample fills the cylinder at the stated solid fraction phi:
-    // V_solid = phi pi R^2 H.
-    const double needed = solid / (c.feed.region_solid_fraction * std::numbers::pi * g.radius * g.radius);
     g.z_top = std::max({collar_top, g.z_bottom + needed, g.z_bottom + 2.0 * r_max});
     return g;
 }
@@ -121,7 +125,7 @@ std::vector<Eigen::Vector3d> fill_region(gsl_rng* rng, const std::vector<double>
         }
         if (!placed)
             throw std::runtime_error(fmt::format(
-                "region fill: particle {} (radius {} mm) found no free place in {} attempts in z = {}..{} mm; lower "
+                "region fill: particle {} (radius {} mm) found no free place in {} attempts in z = {:.2f}..{:.2f} mm; lower "
                 "feed.region_solid_fraction (the region grows to hold the sample)",
                 id, r * 1e3, attempts, region.z_bottom * 1e3, region.z_top * 1e3));
     }

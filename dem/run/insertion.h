@@ -21,7 +21,9 @@
 //   is generated at t = 0 without overlap by random sequential addition in the cylinder of radius
 //   R above the baffle, from z = baffle top + r_max to the collar top, largest spheres first;
 //   released from rest. The collar is extended upwards (charger_setup.cpp) when the sample does
-//   not fit that cylinder at the case's region_solid_fraction: height = V_solid / (phi pi R^2).
+//   not fit that cylinder at the case's region_solid_fraction phi, to the height
+//   H = sum_s N_s (4/3 pi r_s^3) / (phi pi (R - r_s)^2) (each species' solid volume against the
+//   cylinder its centres can reach).
 // holdup: a particle is due whenever fewer than target_holdup are inside, until the sample is
 //   used up; placed as in plane (plane, then slab, else it waits).
 // Lateral spread: with inlet_lateral_speed_m_s = sigma > 0 each horizontal velocity component of
@@ -73,8 +75,7 @@ struct Region {
     double z_bottom = 0.0;  // lowest sphere surface (baffle top + largest radius)
     double z_top = 0.0;     // highest sphere surface (the collar top, or the extended collar)
 };
-// The region a case needs: its bottom above the baffle, its top the collar's or higher, so that
-// the solid volume is at most region_solid_fraction of pi R^2 (z_top - z_bottom).
+// The region a case needs: its bottom above the baffle, its top the collar's or the height H above.
 Region region_of(const model::DemCase& c);
 
 // Random sequential addition of spheres of the given radii (index = particle id) in the region:

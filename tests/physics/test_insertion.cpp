@@ -71,26 +71,30 @@ void same_particles(const run::RunResult& a, const run::RunResult& b) {
 BOOST_AUTO_TEST_SUITE(region_fill)
 
 BOOST_AUTO_TEST_CASE(exact_count_no_overlap_inside_the_tube) {
-    const model::DemCase c = ssms();
-    const run::Region g = run::region_of(c);
-    // 5.2 cm^3 of PTFE does not fit the 30 mm above the baffle at a solid fraction of 0.25: the
-    // region (and the collar) grows above the case's collar top at 75 mm.
-    BOOST_TEST(g.z_top > 75e-3);
-    std::vector<double> radii;
-    for (const model::SpeciesSpec& s : c.species) radii.insert(radii.end(), s.count, s.radius_m);
-    auto rng = rng_of(c.seed);
-    const std::vector<Eigen::Vector3d> x = run::fill_region(rng.get(), radii, g);
-    BOOST_REQUIRE_EQUAL(x.size(), radii.size());  // the exact count
-    long overlaps = 0, outside = 0;
-    for (std::size_t i = 0; i < x.size(); ++i) {
-        // Inside the tube and the region: exact inequalities, the fill keeps 1 nm off the wall.
-        if (std::hypot(x[i].x(), x[i].y()) + radii[i] > g.radius) ++outside;
-        if (x[i].z() - radii[i] < g.z_bottom || x[i].z() + radii[i] > g.z_top) ++outside;
-        for (std::size_t j = 0; j < i; ++j)
-            if ((x[i] - x[j]).norm() < radii[i] + radii[j]) ++overlaps;  // every pair, no tolerance
+    // The default solid fraction and the largest the loader accepts.
+    for (const double phi : {0.3, 0.35}) {
+        model::DemCase c = ssms();
+        c.feed.region_solid_fraction = phi;
+        const run::Region g = run::region_of(c);
+        // 5.2 cm^3 of PTFE does not fit the 30 mm above the baffle at a solid fraction of 0.3: the
+        // region (and the collar) grows above the case's collar top at 75 mm.
+        BOOST_TEST(g.z_top > 75e-3);
+        std::vector<double> radii;
+        for (const model::SpeciesSpec& s : c.species) radii.insert(radii.end(), s.count, s.radius_m);
+        auto rng = rng_of(c.seed);
+        const std::vector<Eigen::Vector3d> x = run::fill_region(rng.get(), radii, g);
+        BOOST_REQUIRE_EQUAL(x.size(), radii.size());  // the exact count
+        long overlaps = 0, outside = 0;
+        for (std::size_t i = 0; i < x.size(); ++i) {
+            // Inside the tube and the region: exact inequalities, the fill keeps 1 nm off the wall.
+            if (std::hypot(x[i].x(), x[i].y()) + radii[i] > g.radius) ++outside;
+            if (x[i].z() - radii[i] < g.z_bottom || x[i].z() + radii[i] > g.z_top) ++outside;
+            for (std::size_t j = 0; j < i; ++j)
+                if ((x[i] - x[j]).norm() < radii[i] + radii[j]) ++overlaps;  // every pair, no tolerance
+        }
+        BOOST_TEST(overlaps == 0);
+        BOOST_TEST(outside == 0);
     }
-    BOOST_TEST(overlaps == 0);
-    BOOST_TEST(outside == 0);
 }
 
 BOOST_AUTO_TEST_CASE(a_region_run_holds_the_whole_sample_at_the_start_and_the_collar_holds_it) {
