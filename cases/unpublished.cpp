@@ -25,6 +25,7 @@ std::vector<std::string> split(const std::string& s, char sep) {
 // The numeric fields of a case a declared input may act on (SI).
 double* case_field(model::DemCase& c, const std::string& target) {
     if (target == "feed.rate_per_s") return &c.feed.rate_per_s;
+    if (target == "feed.inlet_lateral_speed_m_s") return &c.feed.inlet_lateral_speed_m_s;
     if (target == "charger.baffle_thickness_m") return &c.charger.baffle_thickness_m;
     if (target == "charger.collar_height_above_inlet_m") return &c.charger.collar_height_above_inlet_m;
     if (target == "charger.tube_length_below_baffle_m") return &c.charger.tube_length_below_baffle_m;
@@ -58,7 +59,7 @@ bool known_target(const std::string& target, std::string& why) {
     if (parts.size() == 3 && parts[0] == "material" && parts[2] == "youngs_modulus_Pa") return true;
     if (parts.size() == 4 && parts[0] == "pair" && (parts[3] == "restitution" || parts[3] == "friction")) return true;
     why = "unknown target (known: material.<M>.youngs_modulus_Pa, pair.<A>.<B>.restitution|friction, feed.rate_per_s, "
-          "charger.baffle_thickness_m, charger.collar_height_above_inlet_m, charger.tube_length_below_baffle_m, "
+          "feed.inlet_lateral_speed_m_s, charger.baffle_thickness_m, charger.collar_height_above_inlet_m, charger.tube_length_below_baffle_m, "
           "charging.wall_area_ratio, contact.shear_dashpot, contact.wall_curvature)";
     return false;
 }

@@ -6,6 +6,7 @@
 //   material.<M>.youngs_modulus_Pa              the materials file's Young's modulus of M
 //   pair.<A>.<B>.restitution | .friction         the materials file's [[pair]] A-B (either order)
 //   feed.rate_per_s                              the simulation's feed (the case's [feed])
+//   feed.inlet_lateral_speed_m_s                 sd of the inlet's horizontal velocity components
 //   charger.baffle_thickness_m | charger.collar_height_above_inlet_m | charger.tube_length_below_baffle_m
 //   charging.wall_area_ratio                     dA_paper / dA_ours of wall contacts (Eq. 16)
 //   contact.shear_dashpot                        a reading (choices), Eq. 9
