@@ -6,6 +6,7 @@ add_executable(tribo
   cli_paper.cpp
   cli_dem.cpp
   cli_sweep.cpp
+  cli_sensitivity.cpp
   cli_bench.cpp
   cli_calibrate.cpp
   cli_reduced.cpp

@@ -10,6 +10,7 @@
 
 #include "app/cli_paper.h"
 #include "app/cli_reduced.h"
+#include "app/cli_sensitivity.h"
 #include "app/cli_sweep.h"
 #include "app/cli_verify.h"
 #include "study/context.h"
@@ -43,6 +44,7 @@ int main(int argc, char** argv) {
     add_verify_commands(app, ctx, action);
     add_dem_commands(app, ctx, action);
     add_sweep_command(app, ctx, action);
+    add_sensitivity_command(app, ctx, action);
     add_calibrate_command(app, ctx, action);
     add_reduced_command(app, ctx, action);
     add_feed_command(app, ctx, action);

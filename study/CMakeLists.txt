@@ -14,6 +14,8 @@ add_library(tribo_study STATIC
   parallel.cpp
   dem_all.cpp
   sweep.cpp
+  sensitivity.cpp
+  tornado_figure.cpp
   calibrate_tables.cpp
   charging_table_rows.cpp
   single_contact_input.cpp

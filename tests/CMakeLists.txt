@@ -112,3 +112,9 @@ tribo_test_executable(test_fit_numerics
   SOURCES unit/test_fit_numerics.cpp unit/test_calibration_targets.cpp
   LIBS tribo_numerics tribo_cases GSL::gsl
   SUITES morris_screening evaluation_cache least_squares_fit response_surface calibration_targets)
+
+tribo_test_executable(test_sensitivity
+  SOURCES unit/test_sensitivity.cpp
+  LIBS tribo_study tribo_test_support
+  SUITES sensitivity_effects sensitivity_resume sensitivity_errors)
+add_dependencies(test_sensitivity tribo)
