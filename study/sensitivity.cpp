@@ -387,9 +387,9 @@ std::vector<std::string> write_tornado_figures(const SensitivityPlan& plan, cons
         const std::string& quantity = figure_names()[q];
         const plots::Figure f = tornado_figure(
             "tornado-" + quantity,
-            fmt::format("Morris screening of {} (seed {}, r = {}, p = {}): mu* ± 95% CI", quantity, plan.designs[0].seed,
+            fmt::format("Morris screening of {} (seed {}, r = {}, p = {}): μ* ± 95% CI", quantity, plan.designs[0].seed,
                         plan.r, plan.p),
-            fmt::format("mu* of {} per whole declared range", quantity), inputs, samples);
+            fmt::format("μ* of {} per whole declared range", quantity), inputs, samples);
         if (f.series.empty()) continue;
         plots::write_figure(f, dir);
         written.push_back(f.name);

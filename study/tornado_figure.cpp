@@ -22,7 +22,7 @@ plots::Figure tornado_figure(const std::string& name, const std::string& title, 
     plots::Figure f;
     f.name = name;
     f.title = title;
-    f.x_label = "declared input (largest mu* first)";
+    f.x_label = "declared input (largest μ* first)";
     f.y_label = y_label;
     const std::vector<int> order = tornado_order(samples, inputs.size());
     for (int i : order) f.x_tick_labels.push_back(inputs[i]);
@@ -31,8 +31,8 @@ plots::Figure tornado_figure(const std::string& name, const std::string& title, 
     for (std::size_t s = 0; s < samples.size(); ++s) {
         // A bar is a band from 0 to mu* over [x - half, x + half]; consecutive bars of one series
         // are joined at height zero, so one series (one colour) draws every bar of a sample.
-        plots::Series bars{samples[s].label + ": mu*", plots::Style::band, {}, {}, {}, {}};
-        plots::Series ci{samples[s].label + ": 95% CI of mu*", plots::Style::y_error_bars, {}, {}, {}, {}};
+        plots::Series bars{samples[s].label + ": μ*", plots::Style::band, {}, {}, {}, {}};
+        plots::Series ci{samples[s].label + ": 95% CI of μ*", plots::Style::y_error_bars, {}, {}, {}, {}};
         for (std::size_t k = 0; k < order.size(); ++k) {
             const int i = order[k];
             const double m = samples[s].mu_star.at(i), c = samples[s].ci95.at(i);

@@ -146,6 +146,18 @@ BOOST_AUTO_TEST_CASE(tornado_ranks_the_acting_inputs_first) {
     BOOST_TEST(effects.find("3,one,bulk_avg_C,c,true,-8,8,") != std::string::npos, effects);
 }
 
+// The tornado plots render for every quantity (also one whose mu* are all zero).
+BOOST_AUTO_TEST_CASE(tornado_figures_are_written) {
+    const TempDir tmp("figures");
+    const SensitivityPlan plan = analytic_plan(true, 2);
+    CountingEvaluator ev;
+    const SensitivityOutcome o = run_sensitivity(plan, ev.get(), "", 1, nullptr, true);
+    const std::vector<std::string> written = write_tornado_figures(plan, o, tmp.path.string());
+    BOOST_TEST(written.size() == figure_names().size());
+    for (const std::string& name : written)
+        for (const char* ext : {".png", ".svg", ".csv", ".gp"}) BOOST_TEST(fs::is_regular_file(tmp.path / (name + ext)), name + ext);
+}
+
 // An input that cannot act on a sample is left out of its runs: the points that differ only in
 // it are one run, and its effect is exactly zero.
 BOOST_AUTO_TEST_CASE(inputs_that_cannot_act_share_runs) {
