@@ -241,8 +241,12 @@ SensitivityOutcome run_sensitivity(const SensitivityPlan& plan, const Evaluator&
             out.evaluated_wall_s += f.wall_s;
         },
         stop,
-        [&](std::size_t done, std::size_t n) {
-            if (!quiet) std::cerr << io::progress_line(double(done) / double(n), elapsed(), fmt::format("{}/{} runs", done, n)) << std::flush;
+        [&](std::size_t, std::size_t n) {
+            // Runs kept (a run cut short by a stop is not), read under the lock that counts them.
+            std::lock_guard<std::mutex> g(lock);
+            const int kept = out.runs_evaluated + out.runs_failed;
+            if (!quiet)
+                std::cerr << io::progress_line(double(kept) / double(n), elapsed(), fmt::format("{}/{} runs", kept, n)) << std::flush;
         });
     if (!quiet && !jobs_todo.empty()) std::cerr << "\n";
     out.wall_s = elapsed();
