@@ -97,10 +97,10 @@ void add_sensitivity_command(CLI::App& app, const study::Context& ctx, std::func
             dir.write("run.toml", study::sensitivity_provenance(plan, r, ctx.command_line, cache_dir));
             dir.commit();
             std::cout << ranking;
-            std::cout << fmt::format("\n{} distinct runs: {} from the cache, {} run now (mean {:.1f} s of wall time each), "
-                                     "{} failed; study wall time {:.1f} s\n",
-                                     r.runs_needed, r.runs_from_cache, r.runs_evaluated,
-                                     r.runs_evaluated ? r.evaluated_wall_s / r.runs_evaluated : 0.0, r.runs_failed, r.wall_s);
+            std::cout << fmt::format("\n{} distinct runs: {} from the cache, {} run now, {} failed; a run took {:.1f} s of "
+                                     "wall time on average; study wall time {:.1f} s\n",
+                                     r.runs_needed, r.runs_from_cache, r.runs_evaluated, r.runs_failed,
+                                     r.runs_needed > r.runs_failed ? r.all_runs_wall_s / (r.runs_needed - r.runs_failed) : 0.0, r.wall_s);
             for (const std::string& f : r.failures) std::cout << "  failed: " << f << "\n";
             std::cout << "wrote " << dir.final_path().string() << "\n";
         };

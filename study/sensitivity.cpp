@@ -267,6 +267,9 @@ SensitivityOutcome run_sensitivity(const SensitivityPlan& plan, const Evaluator&
             eff.push_back(numerics::morris_analyse(d, figures));
         }
     }
+    for (std::size_t s = 0; s < ns; ++s)
+        for (const auto& key : distinct[s])
+            if (const numerics::Evaluation* e = caches[s]->find(key)) out.all_runs_wall_s += e->values.at(figure_names().size());
     out.complete = true;
     return out;
 }
@@ -433,7 +436,9 @@ std::string sensitivity_provenance(const SensitivityPlan& plan, const Sensitivit
         .add("runs_evaluated", o.runs_evaluated)
         .add("runs_failed", o.runs_failed)
         .add("wall_s", o.wall_s, 4)
-        .add("mean_run_wall_s", o.runs_evaluated > 0 ? o.evaluated_wall_s / o.runs_evaluated : 0.0, 4);
+        .add("mean_run_wall_s", o.runs_needed > o.runs_failed ? o.all_runs_wall_s / (o.runs_needed - o.runs_failed) : 0.0, 4)
+        .add("mean_run_wall_s_note", "each distinct run's own wall time as measured when it ran (cached runs included), "
+                                     "with --jobs runs sharing the cores");
     std::string s = t.str();
     for (std::size_t i = 0; i < plan.ranges.size(); ++i) {
         std::vector<std::string> acts_on;

@@ -81,6 +81,7 @@ struct SensitivityOutcome {
     int runs_failed = 0;      // evaluations that threw (figures NaN, not cached: retried next time)
     std::vector<std::string> failures;
     double evaluated_wall_s = 0.0;  // sum of the evaluated runs' own wall times
+    double all_runs_wall_s = 0.0;   // sum of the own wall times of every distinct run (cached ones as stored)
     double wall_s = 0.0;            // the study's wall time
     bool complete = false;          // false: stopped; outputs and effects are empty then
 };
