@@ -367,12 +367,14 @@ std::vector<std::vector<double>> seed_spearman(const SensitivityPlan& plan, cons
 std::string seed_check_csv(const SensitivityPlan& plan, const SensitivityOutcome& o) {
     const auto rho = seed_spearman(plan, o);
     io::CsvRows t;
-    t.comment = fmt::format("tribo sensitivity: Spearman rank correlation of mu* over the {} inputs between seeds {} and {}",
+    t.comment = fmt::format("tribo sensitivity: Spearman rank correlation of mu* over the {} inputs between seeds {} and {};\n"
+                            "nan: no ranking to compare (mu* all equal, e.g. all zero, or not finite)",
                             plan.ranges.size(), plan.designs[0].seed, plan.designs[1].seed);
     t.columns = {"sample", "quantity", "spearman_mu_star"};
     for (std::size_t s = 0; s < plan.samples.size(); ++s)
         for (std::size_t q = 0; q < figure_names().size(); ++q)
-            t.rows.push_back({plan.samples[s].name, figure_names()[q], fmt::format("{:.4f}", rho[s][q])});
+            t.rows.push_back({plan.samples[s].name, figure_names()[q],
+                              std::isfinite(rho[s][q]) ? fmt::format("{:.4f}", rho[s][q]) : "nan"});
     return t.str();
 }
 
