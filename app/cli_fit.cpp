@@ -25,6 +25,8 @@ void add_fit_command(CLI::App& app, const Context& ctx, std::function<void()>& a
     cmd->add_option("--jobs", s->jobs, "worker threads (default: all cores)");
     cmd->add_option("--out", s->out, "result folder; the runs are cached in OUT.cache/ so that a rerun resumes")->required();
     cmd->add_flag("--quiet", s->quiet, "no progress on stderr");
+    cmd->add_flag("!--no-near-field", s->near_field,
+                  "leave Eq. 22's near field out of the runs (13x faster at a hold-up of 30; stated in fit.txt and run.toml)");
     cmd->callback([s, &ctx, &action] {
         action = [s, &ctx] {
             FitSettings run = *s;

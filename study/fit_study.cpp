@@ -64,7 +64,7 @@ public:
             } else {
                 fs::create_directories(dir);
                 caches_[c] = std::make_unique<numerics::EvaluationCache>(
-                    dir + "/" + c + ".cache", fmt::format("tribo fit v1; case {}; inputs {}; data {}", c, names, fingerprint));
+                    dir + "/" + c + ".cache", fmt::format("tribo fit v1; case {}; inputs {}; {}", c, names, fingerprint));
             }
         }
     }
@@ -109,9 +109,9 @@ std::vector<numerics::Target> fit_targets(const std::vector<model::CalibrationTa
     return out;
 }
 
-CaseModel dem_case_model(const std::string& cases_dir, const std::atomic<bool>* stop) {
-    return [cases_dir, stop](const std::string& case_id, const std::map<std::string, double>& values) {
-        return run_figures(case_at(cases_dir + "/samples/" + case_id + ".toml", values, "tribo fit"), stop);
+CaseModel dem_case_model(const std::string& cases_dir, const std::atomic<bool>* stop, bool near_field) {
+    return [cases_dir, stop, near_field](const std::string& case_id, const std::map<std::string, double>& values) {
+        return run_figures(case_at(cases_dir + "/samples/" + case_id + ".toml", values, "tribo fit"), stop, near_field);
     };
 }
 
@@ -142,7 +142,7 @@ FitOutcome run_fit(const Context& ctx, const FitSettings& s, const CaseModel& mo
         case_ids.push_back(t.case_id);
         fingerprint_parts.push_back(io::read_whole_file(ctx.cases_dir + "/samples/" + t.case_id + ".toml"));
     }
-    CaseCaches caches(case_ids, s.inputs, s.out.empty() ? "" : s.out + ".cache", hex_digest(fingerprint_parts));
+    CaseCaches caches(case_ids, s.inputs, s.out.empty() ? "" : s.out + ".cache", fmt::format("data {}; near field {}", hex_digest(fingerprint_parts), s.near_field ? "on" : "off"));
     auto values_of = [&](const std::vector<double>& x) {
         std::map<std::string, double> v;
         for (int i = 0; i < k; ++i) v[o.ranges[i].name] = x[i];
@@ -214,6 +214,7 @@ FitOutcome run_fit(const Context& ctx, const FitSettings& s, const CaseModel& mo
         o.rows.push_back(r);
     }
     o.runs = caches.runs();
+    o.near_field = s.near_field;
     o.wall_s = std::chrono::duration<double>(clock::now() - start).count();
     return o;
 }
@@ -221,7 +222,8 @@ FitOutcome run_fit(const Context& ctx, const FitSettings& s, const CaseModel& mo
 std::string fit_text(const FitOutcome& o) {
     const numerics::FitResult& f = o.fit;
     std::string s = "Fit of declared unpublished inputs against the paper's own simulation (simulation_calibration.csv; never "
-                    "against experiments)\n\n";
+                    "against experiments)\n";
+    s += o.near_field ? "\n" : "The runs leave out the near field of Eq. 22 (--no-near-field; study/input_runs.h says why).\n\n";
     s += fmt::format("{:<22} {:>12} {:>12} {:>25}  {}\n", "input", "value", "std error", "95% CI", "range");
     for (std::size_t i = 0; i < f.names.size(); ++i)
         s += fmt::format("{:<22} {:>12.4g} {:>12.3g} {:>12.4g} .. {:<10.4g}  [{:.4g}, {:.4g}] {}{}\n", f.names[i], f.values[i],
@@ -271,7 +273,7 @@ std::string fit_text(const FitOutcome& o) {
 void write_fit(const Context& ctx, const FitSettings& s, const std::atomic<bool>* stop) {
     if (s.out.empty()) throw InputError("command line", "--out", "", "tribo fit writes a result folder: give --out DIR");
     io::StagedDirectory dir(s.out, replace_policy(ctx));
-    const FitOutcome o = run_fit(ctx, s, dem_case_model(ctx.cases_dir, stop), stop);
+    const FitOutcome o = run_fit(ctx, s, dem_case_model(ctx.cases_dir, stop, s.near_field), stop);
     const numerics::FitResult& f = o.fit;
     const std::string text = fit_text(o);
     if (!s.quiet) std::cout << text;
@@ -344,6 +346,7 @@ void write_fit(const Context& ctx, const FitSettings& s, const std::atomic<bool>
                               .add("unpublished", ctx.cases_dir + "/unpublished.toml")
                               .add("inputs", s.inputs)
                               .add("method", s.method)
+                              .add("near_field", s.near_field)
                               .add("design_points", static_cast<int>(o.design.size()))
                               .add("dem_runs_made", o.runs)
                               .add("wall_s", o.wall_s, 4)

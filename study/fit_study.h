@@ -38,6 +38,7 @@ struct FitSettings {
     int jobs = 0;
     std::string out;                  // result folder; its runs are cached in OUT.cache/
     bool quiet = false;
+    bool near_field = true;           // false: the runs leave out Eq. 22's near field (input_runs.h)
     std::string command_line;
 };
 
@@ -56,6 +57,7 @@ struct FitOutcome {
     std::vector<std::vector<double>> design_outputs;
     double surface_loo_rms_max_rel = 0.0; // largest leave-one-out RMS / output scale (surface quality)
     int runs = 0;                         // DEM runs made (not from the cache)
+    bool near_field = true;
     double wall_s = 0.0;
 };
 
@@ -65,7 +67,7 @@ std::vector<numerics::Target> fit_targets(const std::vector<model::CalibrationTa
 FitOutcome run_fit(const Context& ctx, const FitSettings& s, const CaseModel& model, const std::atomic<bool>* stop);
 
 // The DEM as a CaseModel: the sample case of cases_dir/samples/<case_id>.toml at `values`.
-CaseModel dem_case_model(const std::string& cases_dir, const std::atomic<bool>* stop);
+CaseModel dem_case_model(const std::string& cases_dir, const std::atomic<bool>* stop, bool near_field = true);
 
 // `tribo fit`: runs the fit and writes its result folder (fit.csv, residuals.csv,
 // leave_one_out.csv, correlation.csv, design_runs.csv, calibrated_inputs.toml, fit.txt, run.toml).

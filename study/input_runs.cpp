@@ -52,11 +52,13 @@ std::vector<double> figure_values(const RunFigures& f) {
     return {f.pw_area_rate, f.pp_area_rate, f.pp_over_pw, f.residence_s, f.holdup, f.bulk_min_C, f.bulk_avg_C, f.bulk_max_C};
 }
 
-RunFigures run_figures(const model::DemCase& c, const std::atomic<bool>* stop) {
+RunFigures run_figures(const model::DemCase& c, const std::atomic<bool>* stop, bool near_field) {
     DemJobOptions o;
     o.quiet = true;
     o.stop = stop;
-    const DemJobResult r = run_dem_job(c, o);
+    model::DemCase run = c;
+    if (!near_field) run.charging.near_field = false;
+    const DemJobResult r = run_dem_job(run, o);
     RunFigures f;
     const auto& s = r.summary;
     f.pw_area_rate = s.pw_area_rate_m2_s.mean;

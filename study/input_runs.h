@@ -38,7 +38,10 @@ struct RunFigures {
 const std::vector<std::string>& figure_names();
 std::vector<double> figure_values(const RunFigures& f);
 
-// One DEM run of `c`, nothing written.
-RunFigures run_figures(const model::DemCase& c, const std::atomic<bool>* stop);
+// One DEM run of `c`, nothing written. near_field = false runs it without the near field of
+// Eq. 22 (E_contact is then the self field, Eq. 21): at a hold-up of 30 the near field costs 13x
+// the run's time and moved ssms-ptfe's bulk charges by 0.3% (docs/performance.md), so the
+// studies may leave it out when they say so; their results state it.
+RunFigures run_figures(const model::DemCase& c, const std::atomic<bool>* stop, bool near_field = true);
 
 }  // namespace tribo::study

@@ -163,9 +163,9 @@ SensitivityPlan plan_sensitivity(const std::string& cases_dir, const Sensitivity
     return plan;
 }
 
-Evaluator dem_evaluator() {
-    return [](const SensitivitySample& s, const std::map<std::string, double>& values, const std::atomic<bool>* stop) {
-        return run_figures(case_at(s.case_path, values, "tribo sensitivity"), stop);
+Evaluator dem_evaluator(bool near_field) {
+    return [near_field](const SensitivitySample& s, const std::map<std::string, double>& values, const std::atomic<bool>* stop) {
+        return run_figures(case_at(s.case_path, values, "tribo sensitivity"), stop, near_field);
     };
 }
 

@@ -35,6 +35,7 @@ struct SensitivitySettings {
     std::uint64_t check_seed = 2;
     int jobs = 0;                     // 0: all cores
     bool quiet = false;
+    bool near_field = true;           // false: the runs leave out Eq. 22's near field (input_runs.h)
 };
 
 struct SensitivitySample {
@@ -68,7 +69,7 @@ using Evaluator = std::function<RunFigures(const SensitivitySample& sample, cons
                                            const std::atomic<bool>* stop)>;
 
 // The DEM evaluator: case_at(sample.case_path, values) and run_figures.
-Evaluator dem_evaluator();
+Evaluator dem_evaluator(bool near_field = true);
 
 struct SensitivityOutcome {
     // outputs[d][s][j]: design d, sample s, point j: figure_values, then wall_s, checks (1/0).
