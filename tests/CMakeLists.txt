@@ -123,3 +123,8 @@ tribo_test_executable(test_sensitivity
   LIBS tribo_study tribo_test_support
   SUITES sensitivity_effects sensitivity_resume sensitivity_errors)
 add_dependencies(test_sensitivity tribo)
+
+tribo_test_executable(test_fit_study
+  SOURCES unit/test_fit_study.cpp
+  LIBS tribo_study
+  SUITES fit_recovers_inputs fit_errors)
