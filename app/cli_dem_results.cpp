@@ -19,6 +19,7 @@ void add_dem_results_command(CLI::App& app, const Context& ctx, std::function<vo
     cmd->add_option("--inputs", o->inputs_file,
                     "declared input values for every run (tribo fit's calibrated_inputs.toml; with its CIs also the honest interval)");
     cmd->add_flag("--quiet", o->quiet, "no progress on stderr");
+    cmd->add_flag("!--no-near-field", o->near_field, "every run without Eq. 22's near field (stated in run.toml)");
     cmd->callback([o, &ctx, &action] {
         action = [o, &ctx] {
             study::produce_dem_results(ctx, *o, &io::install_interrupt_handler());

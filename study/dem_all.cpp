@@ -41,6 +41,7 @@ std::vector<SampleResult> run_all_samples(const std::string& cases_dir, const Al
     for (const std::string& f : files) {
         SampleResult s;
         s.c = o.overlay ? case_at(f, o.overlay->values, o.overlay->path) : cases::load_dem_case(f);
+        if (!o.near_field) s.c.charging.near_field = false;
         s.id = s.c.name;
         s.condition = condition_of(s.c);
         experiment(s);

@@ -25,6 +25,7 @@ struct SampleResult {
 struct AllOptions {
     std::string out;
     const cases::InputOverlay* overlay = nullptr;  // declared input values for every sample (tribo fit's)
+    bool near_field = true;                         // false: every run without Eq. 22's near field
     int jobs = 0;
     bool quiet = false;
     std::string command_line;

@@ -84,6 +84,7 @@ void produce_dem_results(const Context& ctx, const DemResultsOptions& o, const s
     if (!o.quiet) std::cerr << "dem-results: every sample (tribo dem --all)\n";
     AllOptions ao;
     ao.overlay = overlay.get();
+    ao.near_field = o.near_field;
     ao.out = (raw / "samples").string();
     ao.jobs = o.jobs;
     ao.quiet = o.quiet;
@@ -103,7 +104,8 @@ void produce_dem_results(const Context& ctx, const DemResultsOptions& o, const s
     }
 
     if (!o.quiet) std::cerr << "dem-results: the pitch sweep (tribo sweep)\n";
-    const model::DemCase base = case_at(ctx.cases_dir + "/sweep/ptfe-3.18.toml", values, "tribo dem-results");
+    model::DemCase base = case_at(ctx.cases_dir + "/sweep/ptfe-3.18.toml", values, "tribo dem-results");
+    if (!o.near_field) base.charging.near_field = false;
     SweepSettings s;
     s.jobs = o.jobs;
     s.quiet = o.quiet;
@@ -120,7 +122,8 @@ void produce_dem_results(const Context& ctx, const DemResultsOptions& o, const s
     parallel_for(o.feeds_per_s.size(), o.jobs, [&](std::size_t k) {
         std::map<std::string, double> at = values;
         at["feed_rate"] = o.feeds_per_s[k];  // the feed study's own feed, recorded as the run's input
-        const model::DemCase c = case_at(ctx.cases_dir + "/samples/ssss-ptfe-0.794.toml", at, "tribo dem-results feed run");
+        model::DemCase c = case_at(ctx.cases_dir + "/samples/ssss-ptfe-0.794.toml", at, "tribo dem-results feed run");
+        if (!o.near_field) c.charging.near_field = false;
         const std::string name = fmt::format("ptfe-0.794-feed-{}", o.feeds_per_s[k]);
         DemJobOptions jo;
         jo.out = (raw / "feed" / name).string();
@@ -143,6 +146,7 @@ void produce_dem_results(const Context& ctx, const DemResultsOptions& o, const s
                               .add("program", "tribo")
                               .add("version", program_version())
                               .add("command_line", ctx.command_line)
+                              .add("near_field", o.near_field)
                               .str() +
                               fmt::format("feeds_per_s = [{}]\n", fmt::join(o.feeds_per_s, ", ")));
     throw_if_interrupted("interrupted: nothing was replaced");

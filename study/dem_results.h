@@ -27,6 +27,7 @@ struct DemResultsOptions {
     // defaults (the literature column). With CIs in the file, samples/ also gets the honest
     // interval (comparison_honest.csv, .txt).
     std::string inputs_file;
+    bool near_field = true;  // false: every run without Eq. 22's near field (study/input_runs.h says why)
 };
 
 // Writes the folder atomically (staged, renamed when complete).
