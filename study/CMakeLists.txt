@@ -13,6 +13,7 @@ add_library(tribo_study STATIC
   input_runs.cpp
   fit_study.cpp
   honest_interval.cpp
+  bare_tube.cpp
   parallel.cpp
   dem_all.cpp
   sweep.cpp

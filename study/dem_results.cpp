@@ -4,6 +4,7 @@
 
 #include "cases/toml_lines.h"
 
+#include "study/bare_tube.h"
 #include "study/dem_all.h"
 #include "study/dem_job.h"
 #include "study/honest_interval.h"
@@ -102,6 +103,15 @@ void produce_dem_results(const Context& ctx, const DemResultsOptions& o, const s
         dir.write("samples/comparison_honest.csv", h.csv.str());
         dir.write("samples/comparison_honest.txt", print(h));
     }
+
+    if (!o.quiet) std::cerr << "dem-results: the bare tube with the inlet's lateral spread (its declared range)\n";
+    fs::create_directories(raw / "bare-tube");
+    const auto bare = run_bare_tube(samples, (raw / "bare-tube").string(), o.jobs, o.quiet, stop);
+    for (const auto& d : fs::directory_iterator(raw / "bare-tube"))
+        if (d.is_directory()) keep_compact(d.path(), root / "bare-tube" / d.path().filename());
+    const Table bt = bare_tube_table(bare);
+    dir.write("bare-tube/bare_tube.csv", bt.csv.str());
+    dir.write("bare-tube/bare_tube.txt", print(bt));
 
     if (!o.quiet) std::cerr << "dem-results: the pitch sweep (tribo sweep)\n";
     model::DemCase base = case_at(ctx.cases_dir + "/sweep/ptfe-3.18.toml", values, "tribo dem-results");

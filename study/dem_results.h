@@ -5,6 +5,8 @@
 // only the compact files the reduced model and the report need:
 //   samples/<id>-<condition>/{particles,contact_stats,dA_distribution,summary}.csv, charge.txt,
 //                           case.toml, run.toml;  samples/comparison.{csv,txt}
+//   bare-tube/<id>-no-baffle-lateral-<v>mm_s/ (as samples), bare_tube.{csv,txt}: the no-baffle
+//                           samples with the inlet's lateral spread at its declared range's ends and middle
 //   sweep/{sweep,welch}.csv, sweep.txt, case.toml, run.toml
 //   feed/ptfe-0.794-feed-<F>/ (as samples)
 // The raw event logs stay out (0.5 MB per run): `tribo dem CASE --out DIR` writes them.

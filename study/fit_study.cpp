@@ -200,6 +200,9 @@ FitOutcome run_fit(const Context& ctx, const FitSettings& s, const CaseModel& mo
         }
     } else {
         fo.fd_step = 0.05;  // the DEM is repeatable for a seed but not smooth below a few % of a range
+        // Steps far below the finite-difference step only chase that roughness (a 2-input fit on
+        // the samples crawled through 30 DEM points with steps of 1e-5 of a range): stop there.
+        fo.xtol = 1e-3;
         o.fit = numerics::fit_least_squares(problem, fo);
     }
     // The DEM at the fitted values: the check of every target.
@@ -296,6 +299,17 @@ void write_fit(const Context& ctx, const FitSettings& s, const std::atomic<bool>
         res += fmt::format("{},{},{:.6g},{:.6g},{:.4g},{:.4g},{:.6g}\n", r.group, r.name, r.target, r.model, r.sigma, r.weighted, check);
     }
     dir.write("residuals.csv", res);
+
+    // The figures per target row, as the DEM at the fitted values gives them (read by tribo paper).
+    std::string chk = "# the DEM at the fitted values per target case: PP/PW inside the paper's 95% CI; both sorted range ends "
+                      "within 25% of the paper's\ncase,pp_over_pw,pp_over_pw_ci95,paper_pp_over_pw,paper_ci95,pp_inside_ci,"
+                      "low_error,high_error,ends_within_25pct\n";
+    for (const FitRow& r : o.rows)
+        chk += fmt::format("{},{:.6g},{:.4g},{:.6g},{:.4g},{},{:.4f},{:.4f},{}\n", r.target.case_id, r.pp_over_pw, 1.96 * r.pp_over_pw_se,
+                           r.target.pp_over_pw, r.target.pp_over_pw_ci95, r.pp_inside_ci() ? 1 : 0, r.end_error(false),
+                           r.end_error(true),
+                           (std::abs(r.end_error(false)) <= 0.25 && std::abs(r.end_error(true)) <= 0.25) ? 1 : 0);
+    dir.write("targets_check.csv", chk);
 
     std::string loo = "# leave one case out: refit without it\nleft_out,input,refit_value,shift,shift_in_sd,predicted_chi2\n";
     for (const auto& l : f.leave_one_out)

@@ -263,6 +263,14 @@ PaperSummary run_paper(const PaperOptions& o, const Context& ctx, const std::ato
     if (un.honest)
         head += fmt::format("| DEM with calibrated inputs and their uncertainty: average inside the range | {} of {} |\n",
                             un.honest_inside, un.n);
+    if (un.fit) {
+        head += fmt::format("| Calibration targets (paper's own simulation), fitted inputs: PP/PW inside its 95% CI | {} of {} |\n",
+                            un.fit_pp_inside, un.fit_rows);
+        head += fmt::format("| Calibration targets: both sorted range ends within 25% | {} of {} |\n", un.fit_ends_within, un.fit_rows);
+    }
+    if (un.bare_tube_spread)
+        head += fmt::format("| Bare tube (Table 8), calibrated inputs, inlet spread at its report value: average inside | {} of {} |\n",
+                            un.bare_tube_spread_inside, un.bare_tube_spread_n);
     head += fmt::format("| Predictor: experimental average inside the predicted range | {} of {} |\n", red.mixtures_inside,
                         red.mixtures_with_experiment);
     head += fmt::format("| Predictor: experimental CI intersecting the range (paper: all 8) | {} of {} |\n", red.mixtures_intersect,

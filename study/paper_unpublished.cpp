@@ -108,6 +108,15 @@ std::string unpublished_section(const Context& ctx, const std::string& results, 
         s += "```\n" + read_whole_file((fit / "fit.txt").string()) + "```\n\n";
         dir.write("fit.csv", read_whole_file((fit / "fit.csv").string()));
         dir.write("fit_residuals.csv", read_whole_file((fit / "residuals.csv").string()));
+        if (fs::exists(fit / "targets_check.csv")) {
+            const cases::CsvTable c = cases::CsvTable::load((fit / "targets_check.csv").string());
+            counts.fit = true;
+            for (std::size_t k = 0; k < c.rows(); ++k) {
+                ++counts.fit_rows;
+                counts.fit_pp_inside += c.text(k, "pp_inside_ci") == "1";
+                counts.fit_ends_within += c.text(k, "ends_within_25pct") == "1";
+            }
+        }
     } else {
         s += "Not shipped: `tribo fit --inputs ... --out " + fit.string() + "` makes it.\n\n";
     }
@@ -190,6 +199,22 @@ std::string unpublished_section(const Context& ctx, const std::string& results, 
                                 l != lit.no_baffle_range.end() ? range_text(l->second) : "-", range_text(c->second), in ? "yes" : "no"});
     }
     s += "### 6.6 The bare tube and the pitch sweep with calibrated inputs\n\n" + markdown(nb);
+    // The bare tube with the inlet's lateral spread over its declared range (study/bare_tube.h).
+    const std::string spread = calibrated + "/bare-tube/bare_tube.csv";
+    if (fs::exists(spread)) {
+        const cases::CsvTable b = cases::CsvTable::load(spread);
+        for (std::size_t k = 0; k < b.rows(); ++k) {
+            if (b.text(k, "role").rfind("report", 0) != 0 || b.text(k, "experiment_avg_inside_range").empty()) continue;
+            ++counts.bare_tube_spread_n;
+            counts.bare_tube_spread_inside += b.text(k, "experiment_avg_inside_range") == "1";
+        }
+        counts.bare_tube_spread = true;
+        s += "The paper's inlet moves straight down, so the bare tube hardly charges. With the declared lateral spread of the "
+             "inlet (`inlet_lateral_speed`, calibrated inputs otherwise; the middle of its range is the report value, chosen "
+             "before any run):\n\n```\n" + read_whole_file(calibrated + "/bare-tube/bare_tube.txt") + "```\n\n";
+    } else {
+        s += "The bare tube with the inlet's lateral spread: not in `" + calibrated + "` (tribo dem-results --inputs makes it).\n\n";
+    }
     if (fs::exists(calibrated + "/sweep/sweep.txt")) s += "```\n" + read_whole_file(calibrated + "/sweep/sweep.txt") + "```\n\n";
     return s;
 }

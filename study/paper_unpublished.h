@@ -19,6 +19,10 @@ struct UnpublishedCounts {
     int n = 0;                                // samples with an experiment (with baffle)
     int literature_inside = 0, calibrated_inside = 0, honest_inside = 0;
     int bare_tube_n = 0, bare_tube_inside_calibrated = 0;
+    bool fit = false;  // the fit's DEM check of the calibration targets (RESULTS/fit/targets_check.csv)
+    int fit_rows = 0, fit_pp_inside = 0, fit_ends_within = 0;
+    bool bare_tube_spread = false;  // the bare tube with the inlet's lateral spread (report value)
+    int bare_tube_spread_n = 0, bare_tube_spread_inside = 0;
 };
 
 std::string unpublished_section(const Context& ctx, const std::string& results, const io::StagedDirectory& dir,

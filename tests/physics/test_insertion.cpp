@@ -189,6 +189,26 @@ BOOST_AUTO_TEST_CASE(a_zero_lateral_spread_draws_nothing_and_a_spread_moves_the_
     BOOST_TEST(std::sqrt(sum2 / (2 * n)) == 0.02, boost::test_tools::tolerance(0.02));
 }
 
+// Table 8's bare tube (study/bare_tube.h): with the paper's inlet straight down a sphere falls
+// along a vertical line and meets the wall only if another sphere deflects it; the declared
+// lateral spread sends it to the wall. The fixed seed's 40 spheres at 46/s barely meet each other
+// (hold-up about 6), so the spread must raise the wall contact area many times over: 10x is far
+// below what a sideways speed up to the downward one gives over a fall of several tube radii.
+BOOST_AUTO_TEST_CASE(the_bare_tube_meets_the_wall_only_with_a_lateral_spread) {
+    model::DemCase c = mono(40);
+    c.charger.baffle = false;
+    auto wall_area = [&](double spread) {
+        c.feed.inlet_lateral_speed_m_s = spread;
+        double a = 0.0;
+        for (const auto& p : run_case(c).particles) a += p.area_wall;
+        return a;
+    };
+    const double straight = wall_area(0.0), spread = wall_area(0.08);
+    BOOST_TEST_MESSAGE("wall contact area summed over the spheres: " << straight << " m^2 straight down, " << spread << " m^2 with the spread");
+    BOOST_TEST(spread > 0.0);
+    BOOST_TEST(spread > 10.0 * straight);
+}
+
 BOOST_AUTO_TEST_SUITE_END()
 
 BOOST_AUTO_TEST_SUITE(restart_of_every_mode)
