@@ -22,6 +22,9 @@ std::vector<std::string> split(const std::string& s, char sep) {
     return out;
 }
 
+// charging.wall_area_factor.<M>: the wall-area ratio's factor for the species of material M.
+const std::string kWallFactor = "charging.wall_area_factor.";
+
 // The numeric fields of a case a declared input may act on (SI).
 double* case_field(model::DemCase& c, const std::string& target) {
     if (target == "feed.rate_per_s") return &c.feed.rate_per_s;
@@ -30,11 +33,18 @@ double* case_field(model::DemCase& c, const std::string& target) {
     if (target == "charger.collar_height_above_inlet_m") return &c.charger.collar_height_above_inlet_m;
     if (target == "charger.tube_length_below_baffle_m") return &c.charger.tube_length_below_baffle_m;
     if (target == "charging.wall_area_ratio") return &c.charging.wall_area_ratio;
+    if (target.rfind(kWallFactor, 0) == 0 && target.size() > kWallFactor.size())
+        return &c.charging.wall_area_factor[target.substr(kWallFactor.size())];
     return nullptr;
 }
 
 const double* case_field(const model::DemCase& c, const std::string& target) {
-    return case_field(const_cast<model::DemCase&>(c), target);  // read only
+    if (target.rfind(kWallFactor, 0) == 0 && target.size() > kWallFactor.size()) {
+        static const double unset = 1.0;  // a material without a factor: the ratio alone (model/dem_case.h)
+        const auto it = c.charging.wall_area_factor.find(target.substr(kWallFactor.size()));
+        return it == c.charging.wall_area_factor.end() ? &unset : &it->second;
+    }
+    return case_field(const_cast<model::DemCase&>(c), target);  // read only: no other target inserts
 }
 
 // The reading fields (a choice among names).
@@ -60,7 +70,7 @@ bool known_target(const std::string& target, std::string& why) {
     if (parts.size() == 4 && parts[0] == "pair" && (parts[3] == "restitution" || parts[3] == "friction")) return true;
     why = "unknown target (known: material.<M>.youngs_modulus_Pa, pair.<A>.<B>.restitution|friction, feed.rate_per_s, "
           "feed.inlet_lateral_speed_m_s, charger.baffle_thickness_m, charger.collar_height_above_inlet_m, charger.tube_length_below_baffle_m, "
-          "charging.wall_area_ratio, contact.shear_dashpot, contact.wall_curvature)";
+          "charging.wall_area_ratio, charging.wall_area_factor.<M>, contact.shear_dashpot, contact.wall_curvature)";
     return false;
 }
 
@@ -175,6 +185,8 @@ void apply_declared_inputs(model::DemCase& c, const model::DeclaredInputs& decl,
     for (const model::DeclaredInput& d : decl.inputs) {
         model::InputValue v{d.name, d.target, 0.0, ""};
         const auto parts = split(d.target, '.');
+        if (d.target.rfind(kWallFactor, 0) == 0 && !lib.has_material(d.target.substr(kWallFactor.size())))
+            continue;  // a material this library does not hold: nothing to act on
         double* field = case_field(c, d.target);
         std::string* choice = case_choice(c, d.target);
         // The value where the target lives today (the case, or the materials file).

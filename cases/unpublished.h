@@ -9,6 +9,7 @@
 //   feed.inlet_lateral_speed_m_s                 sd of the inlet's horizontal velocity components
 //   charger.baffle_thickness_m | charger.collar_height_above_inlet_m | charger.tube_length_below_baffle_m
 //   charging.wall_area_ratio                     dA_paper / dA_ours of wall contacts (Eq. 16)
+//   charging.wall_area_factor.<M>                that ratio's factor for the species of material M
 //   contact.shear_dashpot                        a reading (choices), Eq. 9
 //   contact.wall_curvature                       a reading: flat (r* = r) or curved walls (Eq. 3)
 // A case names the file with [case] unpublished = "..." and may set any declared input by name

@@ -6,6 +6,7 @@
 #include "model/unpublished.h"
 
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,10 @@ struct ChargingSpec {
     // proportional to 1/dA, so the area-consistent kappa_c,PW = kappa_c,PW(table) * this ratio.
     // 1: the tables as published. A declared unpublished input (cases/unpublished.toml).
     double wall_area_ratio = 1.0;
+    // Its factor per material (name -> factor; absent: 1): Hertz areas go as E*^(-2/5) (Eq. 1 with
+    // Eq. 11), so a model whose stiffness differs from ours by a different factor per material has
+    // a different area ratio per material. A declared unpublished input per material.
+    std::map<std::string, double> wall_area_factor;
 };
 
 // Readings of the contact law where the paper admits two (docs/reading-decisions.md).

@@ -150,6 +150,8 @@ public:
         if (status != GSL_SUCCESS) throw std::runtime_error(std::string("fit: ") + gsl_strerror(status));
         Solved s;
         s.stop = "iteration limit";
+        int small_steps = 0;  // consecutive steps below step_tol_u (FitOptions)
+        std::vector<double> u_before = u_of_z(z0);
         for (int it = 0; it < o_.max_iterations; ++it) {
             status = gsl_multifit_nlinear_iterate(w.get());
             if (error_) std::rethrow_exception(error_);
@@ -162,6 +164,21 @@ public:
             if (status != GSL_SUCCESS) {
                 s.stop = gsl_strerror(status);
                 break;
+            }
+            if (o_.step_tol_u > 0.0) {
+                const gsl_vector* zn = gsl_multifit_nlinear_position(w.get());
+                std::vector<double> zs(k_);
+                for (std::size_t j = 0; j < k_; ++j) zs[j] = gsl_vector_get(zn, j);
+                const std::vector<double> u_now = u_of_z(zs);
+                double step = 0.0;
+                for (std::size_t j = 0; j < k_; ++j) step = std::max(step, std::abs(u_now[j] - u_before[j]));
+                u_before = u_now;
+                small_steps = step < o_.step_tol_u ? small_steps + 1 : 0;
+                if (small_steps >= 2) {
+                    s.converged = true;
+                    s.stop = "small step (step_tol_u, twice)";
+                    break;
+                }
             }
             int info = 0;
             if (gsl_multifit_nlinear_test(o_.xtol, o_.gtol, o_.ftol, &info, w.get()) == GSL_SUCCESS) {

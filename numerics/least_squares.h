@@ -63,6 +63,10 @@ struct FitProblem {
 struct FitOptions {
     int max_iterations = 100;
     double xtol = 1e-10, gtol = 1e-10, ftol = 0.0;  // gsl_multifit_nlinear_test's
+    // Also stop after two consecutive steps below this in unit coordinates (largest component);
+    // 0: off. For a model that is rough below some scale (a DEM) GSL's relative xtol either stops
+    // at the first short trust-region step or lets the solver crawl through that roughness.
+    double step_tol_u = 0.0;
     // Finite-difference step in unit coordinates: 1e-6 suits a smooth model in double precision
     // (about sqrt(epsilon)); for a noisy model choose a step whose output change is well above the noise.
     double fd_step = 1e-6;

@@ -202,7 +202,7 @@ FitOutcome run_fit(const Context& ctx, const FitSettings& s, const CaseModel& mo
         fo.fd_step = 0.05;  // the DEM is repeatable for a seed but not smooth below a few % of a range
         // Steps far below the finite-difference step only chase that roughness (a 2-input fit on
         // the samples crawled through 30 DEM points with steps of 1e-5 of a range): stop there.
-        fo.xtol = 1e-3;
+        fo.step_tol_u = 1e-3;
         o.fit = numerics::fit_least_squares(problem, fo);
     }
     // The DEM at the fitted values: the check of every target.

@@ -46,7 +46,7 @@ add_dependencies(test_inputs tribo)
 
 tribo_test_executable(test_unpublished
   SOURCES unit/test_unpublished.cpp
-  LIBS tribo_cases
+  LIBS tribo_cases tribo_charging
   SUITES declared_inputs)
 
 add_subdirectory(physics/geometry)

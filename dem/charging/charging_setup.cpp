@@ -35,7 +35,10 @@ std::vector<model::ChargeChannel> load_channels(const model::DemCase& c) {
             model::SpeciesCharging& out = ch.species[s];
             // Eq. 16; kappa_c is proportional to 1/dA, so the table's value times dA_paper/dA_ours
             // is the area-consistent one (1: the table as published; exact, bits unchanged).
-            out.kappa_pw = sp.number(row, "kappa_pw_" + name) * c.charging.wall_area_ratio;
+            // The material's factor on that ratio (model/dem_case.h; absent: 1, bits unchanged).
+            const auto factor = c.charging.wall_area_factor.find(spec.material);
+            out.kappa_pw = sp.number(row, "kappa_pw_" + name) * c.charging.wall_area_ratio *
+                           (factor == c.charging.wall_area_factor.end() ? 1.0 : factor->second);
             out.sigma_sat_pw = epsilon0 * sp.number(row, "gamma_pw_" + name);       // Eq. 13
             out.kappa_pp_self = sp.number(row, "kappa_pp_self_" + name);             // Eq. 18
             out.initial_charge = spec.has_initial_charge ? spec.initial_charge_C : sp.number(row, "q0_avg_C");

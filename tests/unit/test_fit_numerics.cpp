@@ -466,6 +466,42 @@ BOOST_AUTO_TEST_CASE(leave_one_group_out_barely_moves_a_consistent_fit_and_flags
     BOOST_TEST(std::abs(g3.values[2] - truth[2]) < 1e-6);  // without g3 the rest fit the truth again
 }
 
+BOOST_AUTO_TEST_CASE(the_step_tolerance_stops_early_and_leave_one_out_still_moves) {
+    // Group g3 inconsistent (c off by 20 sigma in one target): the leave-one-out refit without
+    // it must still move c back to the truth when the fit stops at the step test (met twice in
+    // a row, absolute in unit coordinates), as tribo fit's direct method on the DEM uses it.
+    const std::vector<double> truth{2.0, 1.7, 0.3};
+    std::vector<double> y = decay(truth);
+    y.push_back(truth[0] + truth[2]);
+    y.push_back(truth[2]);
+    y[11] += 0.2;
+    int calls = 0;
+    const Model m = [&](const std::vector<double>& x) {
+        ++calls;
+        Evaluation e{decay(x), {}};
+        e.values.push_back(x[0] + x[2]);
+        e.values.push_back(x[2]);
+        return e;
+    };
+    FitOptions o;
+    o.fd_step = 0.05;  // as tribo fit's direct method on the DEM
+    const FitResult tight = fit_least_squares({decay_inputs, {}, targets_of(y, 0.01, 3), m}, o);
+    const int tight_calls = calls;
+    calls = 0;
+    o.step_tol_u = 1e-3;
+    const FitResult r = fit_least_squares({decay_inputs, {}, targets_of(y, 0.01, 3), m}, o);
+    BOOST_TEST(r.converged);
+    BOOST_TEST(calls < tight_calls);  // it stops earlier than xtol = 1e-10 ...
+    for (int j = 0; j < 3; ++j)
+        // ... where the steps are below 1e-3 of a range (2 to 10 in these units) twice running,
+        // and Gauss-Newton converges faster than geometrically: 1e-2 of the value is ample.
+        BOOST_TEST(r.values[j] == tight.values[j], boost::test_tools::tolerance(1e-2));
+    const LeaveOneOut& g3 = r.leave_one_out[3];
+    BOOST_TEST(g3.group == "g3");
+    BOOST_TEST(std::abs(r.values[2] - truth[2]) > 0.02);   // the full fit is pulled by g3 ...
+    BOOST_TEST(std::abs(g3.values[2] - truth[2]) < 0.01);  // ... the refit without it is not
+}
+
 BOOST_AUTO_TEST_CASE(ill_posed_problems_are_refused) {
     const auto y = targets_of(decay({2.0, 1.7, 0.3}), 0.01, 5);
     BOOST_CHECK_THROW(fit_least_squares({decay_inputs, {}, {y.begin(), y.begin() + 2}, plain(decay)}), std::invalid_argument);

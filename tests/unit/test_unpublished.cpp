@@ -6,6 +6,7 @@
 
 #include "cases/dem_case.h"
 #include "cases/unpublished.h"
+#include "dem/charging/charging_setup.h"
 #include "model/input_error.h"
 
 #include <filesystem>
@@ -116,6 +117,31 @@ BOOST_AUTO_TEST_CASE(an_input_value_acts_where_its_target_lives) {
     const auto back = tribo::cases::load_dem_case(s.write("b.toml", resolved));
     BOOST_TEST(back.inputs.size() == c.inputs.size());
     for (std::size_t k = 0; k < c.inputs.size(); ++k) BOOST_TEST(back.inputs[k].value == c.inputs[k].value, c.inputs[k].name);
+}
+
+BOOST_AUTO_TEST_CASE(the_wall_area_ratio_and_a_material_factor_scale_exactly_that_materials_kappa_pw) {
+    // Eq. 16: kappa_c,PW is proportional to 1/dA, so the area-consistent kappa is the table's
+    // times dA_paper/dA_ours: the ratio for every species, times the factor of PA66 for PA66's.
+    // Products of binary doubles by 0.5 and 2 are exact: equality, not a tolerance.
+    const auto c = tribo::cases::load_dem_case(cases_dir + "/samples/msms-lpa66-sptfe.toml");
+    auto scaled = c;
+    const auto decl = tribo::cases::load_declared_inputs(c.unpublished_path);
+    tribo::cases::set_input(scaled, decl, "wall_area_ratio", 0.5, "test");
+    tribo::cases::set_input(scaled, decl, "wall_area_factor_PA66", 2.0, "test");
+    BOOST_TEST(*tribo::cases::case_value(scaled, "charging.wall_area_factor.PA66") == 2.0);
+    BOOST_TEST(*tribo::cases::case_value(c, "charging.wall_area_factor.PA66") == 1.0);  // the declared default
+    const auto before = tribo::charging::load_channels(c), after = tribo::charging::load_channels(scaled);
+    BOOST_REQUIRE(before.size() == after.size());
+    int pa66 = 0, other = 0;
+    for (std::size_t ch = 0; ch < before.size(); ++ch)
+        for (std::size_t k = 0; k < c.species.size(); ++k) {
+            const bool is_pa66 = c.species[k].material == "PA66";
+            (is_pa66 ? pa66 : other) += 1;
+            BOOST_TEST(after[ch].species[k].kappa_pw == before[ch].species[k].kappa_pw * (is_pa66 ? 1.0 : 0.5));
+            BOOST_TEST(after[ch].species[k].kappa_pp_self == before[ch].species[k].kappa_pp_self);  // walls only
+        }
+    BOOST_TEST(pa66 > 0);
+    BOOST_TEST(other > 0);
 }
 
 BOOST_AUTO_TEST_CASE(bad_inputs_name_the_file_the_key_and_the_value) {
