@@ -4,6 +4,7 @@
 #include "study/charging_table_rows.h"
 #include "verify/apparatus.h"
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -27,10 +28,12 @@ struct AreaConsistentTables {
     io::CsvRows species_csv, pair_csv;  // the consistent tables in the Table 3 and Tables 4-6 formats
 };
 
-// wall_area_ratio: dA_paper / dA_ours of wall contacts (declared; the paper gives no wall area), > 0.
+// wall_area_ratio: dA_paper / dA_ours of wall contacts (declared; the paper gives no wall area), > 0;
+// wall_area_factor: its factor per material (absent: 1; the declared wall_area_factor_<M>).
 // The same-species collisions are the PP apparatus impact of `s` (drop height and angle).
 AreaConsistentTables area_consistent_tables(const cases::MaterialLibrary& lib, const std::string& species_csv,
                                             const std::string& pair_csv, double wall_area_ratio,
-                                            const verify::ApparatusSettings& s);
+                                            const verify::ApparatusSettings& s,
+                                            const std::map<std::string, double>& wall_area_factor = {});
 
 }  // namespace tribo::study

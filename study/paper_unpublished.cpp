@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include <filesystem>
+#include <map>
 
 namespace tribo::study {
 
@@ -42,13 +43,24 @@ Table declared_table(const model::DeclaredInputs& decl) {
     return t;
 }
 
-// The fitted wall-area ratio of RESULTS/calibrated (1 without calibrated results).
-double fitted_wall_area_ratio(const std::string& calibrated, const model::DeclaredInputs& decl) {
+// The fitted wall-area ratio of RESULTS/calibrated (1 without calibrated results) and its
+// fitted factors per material (charging.wall_area_factor.<M>).
+struct WallAreaInputs {
+    double ratio = 1.0;
+    std::map<std::string, double> factor;
+};
+WallAreaInputs fitted_wall_area(const std::string& calibrated, const model::DeclaredInputs& decl) {
+    WallAreaInputs w;
     const std::string f = calibrated + "/calibrated_inputs.toml";
-    if (!fs::exists(f)) return 1.0;
+    if (!fs::exists(f)) return w;
     const cases::InputOverlay o = cases::load_input_overlay(f, decl);
-    const auto it = o.values.find("wall_area_ratio");
-    return it == o.values.end() ? 1.0 : it->second;
+    for (const auto& [name, v] : o.values) {
+        const model::DeclaredInput* d = cases::find_input(decl, name);
+        const std::string prefix = "charging.wall_area_factor.";
+        if (d->target == "charging.wall_area_ratio") w.ratio = v;
+        if (d->target.rfind(prefix, 0) == 0) w.factor[d->target.substr(prefix.size())] = v;
+    }
+    return w;
 }
 
 std::string range_text(const std::array<double, 3>& r) {
@@ -73,15 +85,19 @@ std::string unpublished_section(const Context& ctx, const std::string& results, 
     dir.write("unpublished_inputs.csv", dc.str());
 
     // kappa_c consistent with our own contact areas (Eqs. 16-19 with this code's dA).
-    const double ratio = fitted_wall_area_ratio(calibrated, decl);
+    const WallAreaInputs wall = fitted_wall_area(calibrated, decl);
+    const double ratio = wall.ratio;
     const auto lib = cases::MaterialLibrary::load(ctx.materials_path());
     const AreaConsistentTables act = area_consistent_tables(lib, ctx.paper_data("species_params.csv"), ctx.paper_data("pair_params.csv"),
-                                                            ratio, verify::ApparatusSettings{});
+                                                            ratio, verify::ApparatusSettings{}, wall.factor);
+    std::string factors;
+    for (const auto& [m, f] : wall.factor) factors += fmt::format(", times {:.4g} for {}", f, m);
     s += fmt::format("### 6.2 kappa_c consistent with our contact areas\n\nTable 3's kappa_c was fitted through the paper's own "
                      "contact areas (kappa_c proportional to 1/dA, Eqs. 16-19). Particle-particle: rescaled by the paper's area "
                      "(Eq. 19) over ours (the apparatus collision, CVODE); particle-wall: by the declared wall_area_ratio, here "
-                     "{:.4g} ({}).\n\n",
-                     ratio, ratio == 1.0 ? "its default: no calibrated results" : "the calibrated value");
+                     "{:.4g}{} ({}). The calibrated DEM runs use the paper's particle-particle kappa_c with the fitted "
+                     "wall values: the particle-particle rescaling is shown, not used.\n\n",
+                     ratio, factors, ratio == 1.0 ? "its default: no calibrated results" : "the calibrated values");
     for (const Table& t : act.tables) s += markdown(t);
 
     // Screening.
