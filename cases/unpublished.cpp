@@ -47,6 +47,14 @@ const double* case_field(const model::DemCase& c, const std::string& target) {
     return case_field(const_cast<model::DemCase&>(c), target);  // read only: no other target inserts
 }
 
+// Writes a numeric case field. The feed's fallback slab defaults to the whole collar (the
+// loader's default, dem/run/insertion.h): a slab that filled the collar follows a new collar
+// height, or a lower collar would leave it taller than the collar and the case invalid.
+void set_case_field(model::DemCase& c, const std::string& target, double* field, double value) {
+    if (target == "charger.collar_height_above_inlet_m" && c.feed.stream_height_m == *field) c.feed.stream_height_m = value;
+    *field = value;
+}
+
 // The reading fields (a choice among names).
 std::string* case_choice(model::DemCase& c, const std::string& target) {
     if (target == "contact.shear_dashpot") return &c.contact.shear_dashpot;
@@ -230,7 +238,7 @@ void apply_declared_inputs(model::DemCase& c, const model::DeclaredInputs& decl,
                 throw InputError(decl.path, d.name, num(v.value),
                                  fmt::format("the {} value lies outside the declared range [{}, {}]", home, num(d.low), num(d.high)));
         }
-        if (field) *field = v.value;
+        if (field) set_case_field(c, d.target, field, v.value);
         if (choice) *choice = d.choices[static_cast<std::size_t>(v.value)];
         c.inputs.push_back(v);
     }
@@ -259,7 +267,7 @@ void set_input(model::DemCase& c, const model::DeclaredInputs& decl, const std::
         if (v.name == name) {
             v.value = value;
             v.origin = source;
-            if (double* f = case_field(c, d->target)) *f = value;
+            if (double* f = case_field(c, d->target)) set_case_field(c, d->target, f, value);
             return;
         }
     throw InputError(source, name, num(value), "the case does not record this input (no [case] unpublished?)");

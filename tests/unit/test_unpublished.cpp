@@ -144,6 +144,21 @@ BOOST_AUTO_TEST_CASE(the_wall_area_ratio_and_a_material_factor_scale_exactly_tha
     BOOST_TEST(other > 0);
 }
 
+BOOST_AUTO_TEST_CASE(a_lower_collar_takes_the_default_feed_slab_with_it) {
+    // The slab a due particle falls back to defaults to the whole collar (20 mm); the declared
+    // collar range reaches down to 5 mm, where a slab left at 20 mm would stick out of the collar.
+    auto c = tribo::cases::load_dem_case(cases_dir + "/samples/ssms-ptfe.toml");
+    BOOST_REQUIRE(c.feed.stream_height_m == c.charger.collar_height_above_inlet_m);
+    const auto decl = tribo::cases::load_declared_inputs(c.unpublished_path);
+    tribo::cases::set_input(c, decl, "collar_height", 5e-3, "test");
+    BOOST_TEST(c.feed.stream_height_m == 5e-3);
+    tribo::cases::validate(c, tribo::cases::case_library(c));  // throws if the slab were taller than the collar
+    // A slab the case set itself below the collar stays where it was.
+    c.feed.stream_height_m = 2e-3;
+    tribo::cases::set_input(c, decl, "collar_height", 30e-3, "test");
+    BOOST_TEST(c.feed.stream_height_m == 2e-3);
+}
+
 BOOST_AUTO_TEST_CASE(bad_inputs_name_the_file_the_key_and_the_value) {
     Scratch s;
     const std::string decl = cases_dir + "/unpublished.toml";
