@@ -109,9 +109,14 @@ std::string unpublished_section(const Context& ctx, const std::string& results, 
         fs::create_directories(dir.file("figures"));
         for (const auto& f : fs::directory_iterator(sens))
             if (f.path().extension() == ".png") {
-                const std::string name = "sensitivity-" + f.path().filename().string();
-                fs::copy_file(f.path(), dir.file("figures/" + name), fs::copy_options::overwrite_existing);
-                s += fmt::format("![{}](figures/{})\n\n", f.path().stem().string(), name);
+                // The figure with its siblings (vector copy, gnuplot script and data), as every figure of the report.
+                const std::string stem = "sensitivity-" + f.path().stem().string();
+                for (const char* ext : {".png", ".svg", ".gp", ".csv"}) {
+                    const fs::path from = fs::path(f.path()).replace_extension(ext);
+                    if (fs::exists(from))
+                        fs::copy_file(from, dir.file("figures/" + stem + ext), fs::copy_options::overwrite_existing);
+                }
+                s += fmt::format("![{}](figures/{}.png)\n\n", f.path().stem().string(), stem);
             }
     } else {
         s += "Not shipped: `tribo sensitivity --out " + sens.string() + "` makes it.\n\n";
