@@ -230,7 +230,7 @@ std::string unpublished_section(const Context& ctx, const std::string& results, 
             counts.bare_tube_spread_inside += b.text(k, "experiment_avg_inside_range") == "1";
         }
         counts.bare_tube_spread = true;
-        s += "The paper's inlet moves straight down, so the bare tube hardly charges. With the declared lateral spread of the "
+        s += "The paper's inlet moves straight down, so no sphere meets the bare tube's wall and nothing charges (0 above). With the declared lateral spread of the "
              "inlet (`inlet_lateral_speed`, calibrated inputs otherwise; the middle of its range is the report value, chosen "
              "before any run):\n\n```\n" + read_whole_file(calibrated + "/bare-tube/bare_tube.txt") + "```\n\n";
     } else {
