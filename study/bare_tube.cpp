@@ -18,16 +18,6 @@ using namespace tribo::io;  // tables
 
 namespace {
 constexpr const char* kInput = "inlet_lateral_speed";
-
-std::array<double, 3> bulk_sets(const DemJobResult& r) {
-    std::array<double, 3> b{0.0, 0.0, 0.0};
-    for (const ChargeResult& c : r.charges) {
-        if (c.channel == "min") b[0] = c.bulk_exit_C;
-        if (c.channel == "avg") b[1] = c.bulk_exit_C;
-        if (c.channel == "max") b[2] = c.bulk_exit_C;
-    }
-    return b;
-}
 }  // namespace
 
 std::vector<BareTubeRun> run_bare_tube(const std::vector<SampleResult>& samples, const std::string& out, int jobs, bool quiet,
@@ -75,7 +65,7 @@ Table bare_tube_table(const std::vector<BareTubeRun>& runs) {
                      "experiment_ci95_C", "experiment_avg_inside_range", "pw_area_rate_m2_s"};
     AgreementCount at_report;
     for (const BareTubeRun& b : runs) {
-        const auto q = bulk_sets(b.s.r);
+        const auto q = bulk_by_set(b.s.r);
         const Agreement g = agreement(b.s.experiment_C, b.s.ci95_C, std::min(q[0], q[2]), std::max(q[0], q[2]));
         const bool report = b.role.rfind("report", 0) == 0;
         if (report && b.s.has_experiment) at_report.add(g);

@@ -76,6 +76,16 @@ std::vector<SampleResult> run_all_samples(const std::string& cases_dir, const Al
     return all;
 }
 
+std::array<double, 3> bulk_by_set(const DemJobResult& r) {
+    std::array<double, 3> b{0.0, 0.0, 0.0};
+    for (const ChargeResult& c : r.charges) {
+        if (c.channel == "min") b[0] = c.bulk_exit_C;
+        if (c.channel == "avg") b[1] = c.bulk_exit_C;
+        if (c.channel == "max") b[2] = c.bulk_exit_C;
+    }
+    return b;
+}
+
 Table comparison_table(const std::vector<SampleResult>& results) {
     Table t;
     t.title = "Bulk charge at the exit: DEM (min / avg / max parameter sets) against the experiments (Tables 8-9)";
@@ -85,12 +95,7 @@ Table comparison_table(const std::vector<SampleResult>& results) {
                      "experiment_avg_inside_range", "experiment_ci_intersects_range", "clogged_or_time_limit"};
     AgreementCount baffle, no_baffle;
     for (const SampleResult& s : results) {
-        double lo = 0, av = 0, hi = 0;
-        for (const ChargeResult& c : s.r.charges) {
-            if (c.channel == "min") lo = c.bulk_exit_C;
-            if (c.channel == "avg") av = c.bulk_exit_C;
-            if (c.channel == "max") hi = c.bulk_exit_C;
-        }
+        const auto [lo, av, hi] = bulk_by_set(s.r);
         const Agreement g = agreement(s.experiment_C, s.ci95_C, lo, hi);
         const bool in = s.has_experiment && g.inside, cross = s.has_experiment && g.intersects;
         const bool bad_run = s.r.run.clogged || s.r.run.time_limit_reached;

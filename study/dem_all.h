@@ -8,6 +8,7 @@
 #include "study/dem_job.h"
 #include "io/output.h"
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,9 @@ struct AllOptions {
     bool quiet = false;
     std::string command_line;
 };
+
+// The bulk charge at the exit of the min, avg and max parameter sets [C] (0 for a channel the run lacks).
+std::array<double, 3> bulk_by_set(const DemJobResult& r);
 
 std::vector<SampleResult> run_all_samples(const std::string& cases_dir, const AllOptions& o, const std::atomic<bool>* stop);
 io::Table comparison_table(const std::vector<SampleResult>& results);

@@ -14,11 +14,9 @@ using namespace tribo::io;  // tables
 
 namespace {
 void widen(HonestRange& h, const DemJobResult& r) {
-    for (const ChargeResult& c : r.charges) {
-        if (c.channel != "min" && c.channel != "max") continue;
-        h.honest_low_C = std::min(h.honest_low_C, c.bulk_exit_C);
-        h.honest_high_C = std::max(h.honest_high_C, c.bulk_exit_C);
-    }
+    const auto q = bulk_by_set(r);
+    h.honest_low_C = std::min({h.honest_low_C, q[0], q[2]});
+    h.honest_high_C = std::max({h.honest_high_C, q[0], q[2]});
     ++h.runs;
 }
 }  // namespace
@@ -30,11 +28,8 @@ std::vector<HonestRange> honest_ranges(const std::vector<SampleResult>& samples,
         HonestRange h;
         h.id = s.id, h.condition = s.condition, h.has_experiment = s.has_experiment;
         h.experiment_C = s.experiment_C, h.ci95_C = s.ci95_C;
-        double lo = 0, hi = 0;
-        for (const ChargeResult& c : s.r.charges) {
-            if (c.channel == "min") lo = c.bulk_exit_C;
-            if (c.channel == "max") hi = c.bulk_exit_C;
-        }
+        const auto q = bulk_by_set(s.r);
+        const double lo = q[0], hi = q[2];  // the interval spans the min and max sets only
         h.narrow_low_C = h.honest_low_C = std::min(lo, hi);
         h.narrow_high_C = h.honest_high_C = std::max(lo, hi);
         h.runs = 1;
