@@ -8,6 +8,7 @@ add_library(tribo_geometry
   baffle_mesh.cpp
   tube_mesh.cpp
   stl_writer.cpp
+  mesh_distance.cpp
 )
 target_include_directories(tribo_geometry PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tribo_geometry PUBLIC Eigen3::Eigen)
