@@ -38,7 +38,7 @@ RunSummary summarize(const run::RunResult& r) {
     const engine::EnergyAccount& b = r.energy_end;
     const double balance = b.balance() - a.balance();
     const double scale = std::max(b.inflow, a.mechanical());
-    s.energy_residual = scale > 0 ? balance / scale : 0.0;
+    s.energy_residual = !r.engine_diagnostics ? std::nan("") : scale > 0 ? balance / scale : 0.0;
     s.failed_checks = physical_checks(s, r);
     return s;
 }
@@ -52,6 +52,11 @@ std::vector<std::string> physical_checks(const RunSummary& s, const run::RunResu
     if (r.escaped > 0)
         failed.push_back(fmt::format("{} particles escaped through a wall (a time step too large, or a geometry fault)",
                                      r.escaped));
+    if (!r.engine_diagnostics) {  // another engine: no energy account or overlap check to test
+        if (s.particles == 0 && !r.interrupted)
+            failed.push_back("no particle left through the bottom: the run gives no residence time or area rate");
+        return failed;
+    }
     if (!(std::abs(s.energy_residual) <= max_energy_residual))
         failed.push_back(fmt::format("energy residual {:.3g} of the energy fed in (limit {})", s.energy_residual,
                                      max_energy_residual));
@@ -101,7 +106,7 @@ std::string summary_csv(const RunSummary& s, const run::RunResult& r) {
     kv("simulated_time_s", r.sim_time_s);
     kv("wall_time_s", r.wall_seconds);
     kv("contact_evaluations", static_cast<double>(r.contact_evaluations));
-    kv("worst_overlap_over_energy_bound", r.worst_overlap_ratio);
+    kv("worst_overlap_over_energy_bound", r.engine_diagnostics ? r.worst_overlap_ratio : std::nan(""));
     kv("isolated_contacts", static_cast<double>(r.isolated_contacts));
     kv("shared_contacts", static_cast<double>(r.shared_contacts));
     kv("energy_stiffness_work_J", r.energy_end.stiffness_work);
@@ -127,13 +132,21 @@ std::string summary_text(const RunSummary& s, const run::RunResult& r) {
     o += fmt::format("residence time       {} s\n", ci(s.residence_s, "{:.4f}"));
     o += "contacts per second  PW " + shown(s.pw_contacts_per_s.mean, "{:.2f}") + ", PP " + shown(s.pp_contacts_per_s.mean, "{:.2f}") + "\n";
     o += fmt::format("hold-up              mean {:.1f}, max {}\n", s.mean_holdup, s.max_holdup);
-    o += fmt::format("energy balance       residual {:.2e} of the energy fed in (damping {:.3e} J, friction {:.3e} J)\n",
-                     s.energy_residual, r.energy_end.damping_work, r.energy_end.friction_work);
-    o += fmt::format("run                  dt {:.4e} s, {} steps, {:.3f} s simulated, {:.2f} s wall, worst overlap / "
-                     "energy bound {:.3f} (over {} isolated contacts; {} shared with a third body)\n",
-                     r.dt_s, r.steps, r.sim_time_s, r.wall_seconds, r.worst_overlap_ratio, r.isolated_contacts,
-                     r.shared_contacts);
-    if (s.failed_checks.empty()) {
+    if (!r.engine_diagnostics) {
+        o += "energy balance       - (not kept on this engine)\n";
+        o += fmt::format("run                  dt {:.4e} s, {} steps, {:.3f} s simulated, {:.2f} s wall\n", r.dt_s, r.steps,
+                         r.sim_time_s, r.wall_seconds);
+    } else {
+        o += fmt::format("energy balance       residual {:.2e} of the energy fed in (damping {:.3e} J, friction {:.3e} J)\n",
+                         s.energy_residual, r.energy_end.damping_work, r.energy_end.friction_work);
+        o += fmt::format("run                  dt {:.4e} s, {} steps, {:.3f} s simulated, {:.2f} s wall, worst overlap / "
+                         "energy bound {:.3f} (over {} isolated contacts; {} shared with a third body)\n",
+                         r.dt_s, r.steps, r.sim_time_s, r.wall_seconds, r.worst_overlap_ratio, r.isolated_contacts,
+                         r.shared_contacts);
+    }
+    if (s.failed_checks.empty() && !r.engine_diagnostics) {
+        o += "physical checks      passed (no escapes; energy and overlap checks are our engine's)\n";
+    } else if (s.failed_checks.empty()) {
         o += "physical checks      passed (no escapes, energy residual and overlaps within their limits)\n";
     } else {
         for (const std::string& f : s.failed_checks) o += "PHYSICAL CHECK FAILED: " + f + "\n";

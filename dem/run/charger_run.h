@@ -57,6 +57,9 @@ struct RunResult {
     long contact_evaluations = 0, wall_queries = 0, neighbour_builds = 0;
     double worst_overlap_ratio = 0.0;        // over isolated contacts (overlap_check.h)
     long isolated_contacts = 0, shared_contacts = 0;
+    // The energy account and the overlap check above are our engine's; false for a run on
+    // another engine (LIGGGHTS), whose records then leave them empty rather than show zeros.
+    bool engine_diagnostics = true;
 };
 
 RunResult run_charger(const model::DemCase& c, const ChargerModel& m, const engine::EngineSettings& settings,
