@@ -39,6 +39,33 @@ if(TRIBO_SANITIZE)
   add_link_options(${TRIBO_SANITIZER_FLAGS})
 endif()
 
+# The LIGGGHTS engine (issue 16): libliggghts-dev (headers in /usr/include/liggghts, no CMake or
+# pkg-config file) and MPI. Optional: without them tribo builds, and `--engine liggghts` says it
+# is not available. LIGGGHTS is GPL-2+, so a tribo binary linked to it is GPL-bound.
+option(TRIBO_WITH_LIGGGHTS "build the LIGGGHTS engine when libliggghts-dev and MPI are found" ON)
+set(TRIBO_HAVE_LIGGGHTS OFF)
+# Not in the sanitizer tree: the Debian MPI and LIGGGHTS libraries are not instrumented. That
+# tree checks instead that `--engine liggghts` is refused clearly when the engine is absent.
+if(TRIBO_WITH_LIGGGHTS AND NOT TRIBO_SANITIZE)
+  find_package(MPI COMPONENTS CXX QUIET)
+  find_path(LIGGGHTS_INCLUDE_DIR NAMES lammps.h library.h PATH_SUFFIXES liggghts)
+  find_library(LIGGGHTS_LIBRARY NAMES liggghts)
+  if(MPI_CXX_FOUND AND LIGGGHTS_INCLUDE_DIR AND LIGGGHTS_LIBRARY)
+    add_library(liggghts::liggghts UNKNOWN IMPORTED)
+    # Imported, so its headers are system headers (they are not -Wextra clean). LAMMPS_SMALLBIG:
+    # the integer sizes the Debian library was built with; OMPI_SKIP_MPICXX: no MPI C++ bindings.
+    set_target_properties(liggghts::liggghts PROPERTIES
+      IMPORTED_LOCATION "${LIGGGHTS_LIBRARY}"
+      INTERFACE_INCLUDE_DIRECTORIES "${LIGGGHTS_INCLUDE_DIR}"
+      INTERFACE_COMPILE_DEFINITIONS "LAMMPS_SMALLBIG;OMPI_SKIP_MPICXX=1"
+      INTERFACE_LINK_LIBRARIES MPI::MPI_CXX)
+    set(TRIBO_HAVE_LIGGGHTS ON)
+    message(STATUS "LIGGGHTS engine: ${LIGGGHTS_LIBRARY}")
+  else()
+    message(STATUS "LIGGGHTS engine: not built (libliggghts-dev or MPI not found)")
+  endif()
+endif()
+
 # Where the program looks for cases/ when no --cases option is given.
 set(TRIBO_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 

@@ -30,6 +30,8 @@ struct DemOptions {
     bool all = false;
     std::string resume;
     int jobs = 0;
+    std::string engine = "tribo";
+    bool no_near_field = false;
 };
 // The case of `tribo dem CASE`, with the command line's overrides, checked.
 model::DemCase single_case(const DemOptions& o) {
@@ -47,6 +49,7 @@ model::DemCase single_case(const DemOptions& o) {
     }
     if (o.job.dt_s != -1.0 && !(o.job.dt_s > 0.0 && std::isfinite(o.job.dt_s)))
         throw InputError("command line", "--dt-s", fmt::format("{}", o.job.dt_s), "must be positive and finite");
+    if (o.no_near_field) c.charging.near_field = false;
     if (o.job.vtk_every < -1) throw InputError("command line", "--vtk-every", fmt::format("{}", o.job.vtk_every), "must be >= 0");
     return c;
 }
@@ -74,11 +77,17 @@ void add_dem_commands(CLI::App& app, const Context& ctx, std::function<void()>& 
     dem->add_flag("--force-dt", o->job.force_dt, "run a --dt-s or run.dt_s above twice the default rule anyway");
     dem->add_option("--checkpoint-every-s", o->job.checkpoint_every_s,
                     "write a restart file OUT.checkpoint every this many seconds of wall time, and when stopped by a signal");
+    dem->add_option("--engine", o->engine, "tribo (ours, one core) or liggghts (LIGGGHTS in-process; under mpirun -np N "
+                                          "it runs on N ranks, rank 0 writes)")
+        ->check(CLI::IsMember({"tribo", "liggghts"}))
+        ->capture_default_str();
+    dem->add_flag("--no-near-field", o->no_near_field, "leave out the near field of Eq. 22 (E_contact = the self field of Eq. 21)");
     dem->add_option("--resume", o->resume, "continue the run of result folder DIR from DIR.checkpoint (same records as "
                                            "an uninterrupted run)");
     dem->callback([o, &ctx, &action] {
         action = [o, &ctx] {
             if (o->all) {
+                if (o->engine != "tribo") throw InputError("command line", "--engine", o->engine, "--all runs on our engine only");
                 if (!o->case_file.empty())
                     throw InputError("command line", "case", o->case_file, "give a case file or --all, not both");
                 return write_all_samples(ctx, o->job.out, o->jobs, o->job.quiet);
@@ -87,6 +96,7 @@ void add_dem_commands(CLI::App& app, const Context& ctx, std::function<void()>& 
                 throw InputError("command line", "--checkpoint-every-s", fmt::format("{}", o->job.checkpoint_every_s),
                                  "must be a finite number of seconds >= 0");
             DemJobOptions job = o->job;
+            job.engine = o->engine == "liggghts" ? DemEngine::liggghts : DemEngine::tribo;
             job.command_line = ctx.command_line;
             job.stop = &io::install_interrupt_handler();
             job.replace = replace_policy(ctx);
@@ -106,6 +116,7 @@ void add_dem_commands(CLI::App& app, const Context& ctx, std::function<void()>& 
                 c = single_case(*o);
             }
             const DemJobResult r = run_dem_job(c, job);
+            if (!r.writer) return;  // another MPI rank: rank 0 reports
             std::cout << records::summary_text(r.summary, r.run) << feed_text(c, r) << charge_text(c, r);
             if (r.run.interrupted)
                 throw io::Interrupted("interrupted: what was computed is in " + r.folder + " (" + job.out + " was not touched)" +

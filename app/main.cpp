@@ -15,6 +15,7 @@
 #include "app/cli_fit.h"
 #include "app/cli_verify.h"
 #include "study/context.h"
+#include "study/dem_job.h"
 #include "io/exit_status.h"
 #include "io/interrupt.h"
 #include "io/output.h"
@@ -25,7 +26,11 @@
 #include <cstdlib>
 #include <iostream>
 
-int main(int argc, char** argv) {
+int run(int argc, char** argv);
+
+int main(int argc, char** argv) { return tribo::study::exit_code_for_all_ranks(run(argc, argv)); }
+
+int run(int argc, char** argv) {
     using namespace tribo::app;
     using namespace tribo::io;
     tribo::study::Context ctx;

@@ -10,6 +10,7 @@ add_library(tribo_study STATIC
   verify_tables.cpp
   verify_runs.cpp
   dem_job.cpp
+  dem_job_liggghts.cpp
   input_runs.cpp
   fit_study.cpp
   honest_interval.cpp
@@ -39,3 +40,7 @@ target_include_directories(tribo_study PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tribo_study PUBLIC Threads::Threads tribo_io tribo_plots tribo_reduced tribo_charging tribo_records
   tribo_run tribo_verify tribo_cases tribo_numerics fmt::fmt)
 target_compile_definitions(tribo_study PUBLIC TRIBO_VERSION="${PROJECT_VERSION}")
+if(TRIBO_HAVE_LIGGGHTS)
+  target_link_libraries(tribo_study PUBLIC tribo_liggghts)
+  target_compile_definitions(tribo_study PRIVATE TRIBO_HAVE_LIGGGHTS)
+endif()

@@ -1,4 +1,5 @@
 #include "study/dem_job.h"
+#include "study/dem_job_detail.h"
 #include "model/dem_result_files.h"
 #include "cases/dem_case.h"
 #include "cases/unpublished.h"
@@ -109,6 +110,108 @@ Restart read_restart(const std::string& out) {
 
 }  // namespace
 
+namespace detail {
+
+// The time step of a job: the user's (checked against the default rule) or the rule's.
+void choose_time_step(const model::DemCase& c, const DemJobOptions& o, const run::ChargerModel& model,
+                      engine::EngineSettings& settings, DemJobResult& result) {
+    const double dt_case = o.dt_s >= 0.0 ? o.dt_s : c.run.dt_s;
+    const verify::TimeStepChoice t =
+        verify::default_time_step(model, c.run.impact_speed_bound_m_s, settings.contact, settings.dashpot_velocity);
+    if (dt_case > 0.0) {
+        // Above twice the rule the contacts are resolved by too few steps for the area bookkeeping
+        // (verify's 1% rule) or for stability (Rayleigh): refused unless the user insists.
+        if (dt_case > 2.0 * t.dt_s && !o.force_dt)
+            throw InputError(o.dt_s >= 0.0 ? "command line" : c.path, o.dt_s >= 0.0 ? "--dt-s" : "run.dt_s",
+                             fmt::format("{}", dt_case),
+                             fmt::format("is {:.3g} times the default rule's {:.4e} s (0.2 Rayleigh times and the 1% "
+                                         "contact-area rule); at most twice it, or pass --force-dt",
+                                         dt_case / t.dt_s, t.dt_s));
+        settings.dt_s = dt_case;
+        result.dt_rule = "given";
+    } else {
+        settings.dt_s = t.dt_s;
+        result.dt_rule = fmt::format("default: min(0.2 Rayleigh = {:.4e} s, contact-area rule = {:.4e} s), set by {}",
+                                     t.rayleigh_limit_s, t.contact_limit_s, t.binding);
+    }
+}
+
+// The bulk and per-species exit charges of each channel, from the charge of each particle id.
+void collect_charges(const model::DemCase& c, const std::vector<std::string>& channel_names,
+                     const std::function<double(int channel, int id)>& exit_charge, DemJobResult& result) {
+    for (std::size_t ch = 0; ch < channel_names.size(); ++ch) {
+        ChargeResult cr;
+        cr.channel = channel_names[ch];
+        std::vector<double> sum(c.species.size(), 0.0);
+        std::vector<int> count(c.species.size(), 0);
+        for (const engine::ParticleStats& p : result.run.particles) {
+            // Only particles that left through the bottom have an exit charge (escaped ones: NaN).
+            const double q = p.t_exit >= 0.0 ? exit_charge(static_cast<int>(ch), p.id) : std::nan("");
+            cr.exit_C.push_back(q);
+            if (std::isnan(q)) continue;
+            cr.bulk_exit_C += q;
+            sum[p.species] += q;
+            ++count[p.species];
+        }
+        for (std::size_t s2 = 0; s2 < sum.size(); ++s2)
+            cr.species_mean_exit_C.push_back(count[s2] ? sum[s2] / count[s2] : std::nan(""));
+        result.charges.push_back(cr);
+    }
+}
+
+// The records of a finished (or interrupted) run into its staged folder, then the folder put in place.
+void write_records(StagedDirectory& dir, const model::DemCase& c, const DemJobOptions& o,
+                   const std::vector<std::string>& names, const std::vector<engine::ContactEventRecord>& events,
+                   double dt_s, const std::string& engine_name, DemJobResult& result) {
+    std::vector<std::string> extra_names;
+    std::vector<std::vector<double>> extra;
+    for (const ChargeResult& cr : result.charges) {
+        extra_names.push_back("q_exit_" + cr.channel + "_C");
+        extra.push_back(cr.exit_C);
+    }
+    dir.write(std::string(model::particles_file), records::particles_csv(result.run, names, extra_names, extra));
+    if (!result.charges.empty()) dir.write("charge.txt", charge_text(c, result));
+    dir.write("holdup.csv", records::holdup_csv(result.run));
+    dir.write(std::string(model::contact_stats_file), records::contact_stats_csv(records::contact_statistics(result.run, events, names)));
+    dir.write(std::string(model::dA_distribution_file), records::dA_distribution_csv(result.run, events, names));
+    dir.write(std::string(model::summary_file), records::summary_csv(result.summary, result.run));
+    dir.write("summary.txt", records::summary_text(result.summary, result.run) + feed_text(c, result));
+    dir.write("case.toml", cases::resolved_toml(c));
+    dir.write("materials.toml", read_bytes(c.materials_path));
+    cases::TomlLines run_toml;
+    run_toml.comment("provenance")
+        .add("program", "tribo")
+        .add("version", program_version())
+        .add("command_line", o.command_line)
+        .add("seed", c.seed)
+        .add("dt_s", dt_s, 9)
+        .add("dt_rule", result.dt_rule)
+        .add("interrupted", result.run.interrupted);
+    run_toml.add("engine", engine_name).add("ranks", result.ranks);
+    dir.write("run.toml", run_toml.str());
+    if (result.run.interrupted) {
+        result.folder = dir.commit_interrupted().string();
+    } else {
+        dir.commit();
+        result.folder = dir.final_path().string();
+        std::error_code ec;
+        fs::remove(restart_path(o.out), ec);  // the run is complete: nothing to resume
+    }
+}
+
+charging::NearFieldSettings near_field_of(const model::DemCase& c) {
+    charging::NearFieldSettings nf;
+    nf.enabled = c.charging.near_field;
+    nf.cutoff_m = c.charging.near_field_cutoff_m;
+    nf.baffle_images = c.charging.baffle_images;
+    nf.tube_images = c.charging.tube_images;
+    return nf;
+}
+
+}  // namespace detail
+
+using namespace detail;
+
 std::string restart_path(const std::string& out) {
     fs::path p = out;
     if (p.filename().empty()) p = p.parent_path();
@@ -130,29 +233,11 @@ DemJobResult run_dem_job(const model::DemCase& c, const DemJobOptions& o) {
     engine::EngineSettings settings;
     settings.contact.shear_dashpot = shear_dashpot_of(c.contact.shear_dashpot);
     DemJobResult result;
-    const double dt_case = o.dt_s >= 0.0 ? o.dt_s : c.run.dt_s;
-    const verify::TimeStepChoice t =
-        verify::default_time_step(model, c.run.impact_speed_bound_m_s, settings.contact, settings.dashpot_velocity);
-    if (dt_case > 0.0) {
-        // Above twice the rule the contacts are resolved by too few steps for the area bookkeeping
-        // (verify's 1% rule) or for stability (Rayleigh): refused unless the user insists.
-        if (dt_case > 2.0 * t.dt_s && !o.force_dt)
-            throw InputError(o.dt_s >= 0.0 ? "command line" : c.path, o.dt_s >= 0.0 ? "--dt-s" : "run.dt_s",
-                             fmt::format("{}", dt_case),
-                             fmt::format("is {:.3g} times the default rule's {:.4e} s (0.2 Rayleigh times and the 1% "
-                                         "contact-area rule); at most twice it, or pass --force-dt",
-                                         dt_case / t.dt_s, t.dt_s));
-        settings.dt_s = dt_case;
-        result.dt_rule = "given";
-    } else {
-        settings.dt_s = t.dt_s;
-        result.dt_rule = fmt::format("default: min(0.2 Rayleigh = {:.4e} s, contact-area rule = {:.4e} s), set by {}",
-                                     t.rayleigh_limit_s, t.contact_limit_s, t.binding);
-    }
+    choose_time_step(c, o, model, settings, result);
+    if (o.engine == DemEngine::liggghts) return run_liggghts_job(c, o, lib, model, settings.dt_s, std::move(result));
     if (!o.quiet)
         std::cerr << fmt::format("{}{}: dt = {:.4e} s ({}), {} particles, seed {}\n", o.progress_label, c.name,
                                  settings.dt_s, result.dt_rule, c.total_particles(), c.seed);
-
     std::unique_ptr<StagedDirectory> dir;
     std::unique_ptr<records::EventLog> events;
     std::vector<std::string> names;
@@ -195,12 +280,7 @@ DemJobResult run_dem_job(const model::DemCase& c, const DemJobOptions& o) {
     }
     std::unique_ptr<charging::ChargeTracker> tracker;
     if (c.charging.enabled) {
-        charging::NearFieldSettings nf;
-        nf.enabled = c.charging.near_field;
-        nf.cutoff_m = c.charging.near_field_cutoff_m;
-        nf.baffle_images = c.charging.baffle_images;
-        nf.tube_images = c.charging.tube_images;
-        tracker = std::make_unique<charging::ChargeTracker>(charging::load_channels(c), true, nf);
+        tracker = std::make_unique<charging::ChargeTracker>(charging::load_channels(c), true, near_field_of(c));
         if (c.charging.electrostatic_forces) tracker->enable_forces(c.charging.force_update_steps);
     }
     engine::ObserverList observers;
@@ -250,24 +330,9 @@ DemJobResult run_dem_job(const model::DemCase& c, const DemJobOptions& o) {
     ro.body_forces = tracker.get();  // electrostatic forces, when the case enables them
     result.run = run::run_charger(c, model, settings, &observers, ro);
     if (tracker) {
-        for (int ch = 0; ch < tracker->channels(); ++ch) {
-            ChargeResult cr;
-            cr.channel = tracker->channel(ch).name;
-            std::vector<double> sum(c.species.size(), 0.0);
-            std::vector<int> count(c.species.size(), 0);
-            for (const engine::ParticleStats& p : result.run.particles) {
-                // Only particles that left through the bottom have an exit charge (escaped ones: NaN).
-                const double q = p.t_exit >= 0.0 ? tracker->exit_charge(ch, p.id) : std::nan("");
-                cr.exit_C.push_back(q);
-                if (std::isnan(q)) continue;
-                cr.bulk_exit_C += q;
-                sum[p.species] += q;
-                ++count[p.species];
-            }
-            for (std::size_t s2 = 0; s2 < sum.size(); ++s2)
-                cr.species_mean_exit_C.push_back(count[s2] ? sum[s2] / count[s2] : std::nan(""));
-            result.charges.push_back(cr);
-        }
+        std::vector<std::string> channel_names;
+        for (int ch = 0; ch < tracker->channels(); ++ch) channel_names.push_back(tracker->channel(ch).name);
+        collect_charges(c, channel_names, [&](int ch, int id) { return tracker->exit_charge(ch, id); }, result);
         result.max_force_to_weight = tracker->max_force_to_weight();
         result.near_field = c.charging.near_field || c.charging.electrostatic_forces;
         result.forces_applied = c.charging.electrostatic_forces;
@@ -276,42 +341,11 @@ DemJobResult run_dem_job(const model::DemCase& c, const DemJobOptions& o) {
     result.summary = records::summarize(result.run);
     if (dir) {
         events->flush();
-        std::vector<std::string> extra_names;
-        std::vector<std::vector<double>> extra;
-        for (const ChargeResult& cr : result.charges) {
-            extra_names.push_back("q_exit_" + cr.channel + "_C");
-            extra.push_back(cr.exit_C);
-        }
-        dir->write(std::string(model::particles_file), records::particles_csv(result.run, names, extra_names, extra));
-        if (!result.charges.empty()) dir->write("charge.txt", charge_text(c, result));
-        dir->write("holdup.csv", records::holdup_csv(result.run));
-        dir->write(std::string(model::contact_stats_file), records::contact_stats_csv(records::contact_statistics(result.run, collected.events, names)));
-        dir->write(std::string(model::dA_distribution_file), records::dA_distribution_csv(result.run, collected.events, names));
-        dir->write(std::string(model::summary_file), records::summary_csv(result.summary, result.run));
-        dir->write("summary.txt", records::summary_text(result.summary, result.run) + feed_text(c, result));
-        dir->write("case.toml", cases::resolved_toml(c));
-        dir->write("materials.toml", read_bytes(c.materials_path));
-        dir->write("run.toml", cases::TomlLines()
-                                   .comment("provenance")
-                                   .add("program", "tribo")
-                                   .add("version", program_version())
-                                   .add("command_line", o.command_line)
-                                   .add("seed", c.seed)
-                                   .add("dt_s", settings.dt_s, 9)
-                                   .add("dt_rule", result.dt_rule)
-                                   .add("interrupted", result.run.interrupted)
-                                   .str());
-        if (result.run.interrupted) {
-            result.folder = dir->commit_interrupted().string();
-        } else {
-            dir->commit();
-            result.folder = dir->final_path().string();
-            std::error_code ec;
-            fs::remove(restart_path(o.out), ec);  // the run is complete: nothing to resume
-        }
+        write_records(*dir, c, o, names, collected.events, settings.dt_s, "tribo", result);
     }
     return result;
 }
+
 
 std::string feed_text(const model::DemCase& c, const DemJobResult& r) {
     const model::FeedSpec& f = c.feed;

@@ -9,7 +9,11 @@
 
 namespace tribo::study {
 
+// The engine a job runs on: ours, or LIGGGHTS in-process under MPI (dem/liggghts, issue 16).
+enum class DemEngine { tribo, liggghts };
+
 struct DemJobOptions {
+    DemEngine engine = DemEngine::tribo;
     std::string out;              // result folder; empty: write nothing (the run's figures only)
     bool quiet = false;
     long vtk_every = -1;          // <0: the case's value
@@ -46,7 +50,18 @@ struct DemJobResult {
     bool near_field = false;
     bool forces_applied = false;
     double max_force_to_weight = 0.0;       // largest |q E_near| / (m g) at a contact evaluation
+    // Under MPI (the LIGGGHTS engine) only rank 0 holds the result and writes; other ranks
+    // get writer = false and print nothing.
+    bool writer = true;
+    int ranks = 1;
+    double bookkeeping_seconds = 0.0;       // LIGGGHTS: wall time in our per-step fixes, summed over ranks
 };
+
+// Whether this program was built with the LIGGGHTS engine.
+bool liggghts_available();
+// The exit code, after making sure that a failing rank does not leave the others waiting: under
+// MPI with several ranks a non-zero code aborts them all (MPI_Abort); otherwise it is returned.
+int exit_code_for_all_ranks(int code);
 
 // Text block of the charge results (bulk and per-species, per channel).
 std::string charge_text(const model::DemCase& c, const DemJobResult& r);

@@ -128,3 +128,25 @@ tribo_test_executable(test_fit_study
   SOURCES unit/test_fit_study.cpp
   LIBS tribo_study
   SUITES fit_recovers_inputs fit_errors)
+
+tribo_test_executable(test_liggghts_deck
+  SOURCES unit/test_liggghts_deck.cpp
+  LIBS tribo_liggghts_deck tribo_cases tribo_run tribo_study tribo_test_support
+  SUITES liggghts_deck liggghts_command_line)
+add_dependencies(test_liggghts_deck tribo)
+
+# The LIGGGHTS engine under MPI on 1 and 2 ranks (outside the sanitizer tree: the Debian MPI and
+# LIGGGHTS libraries are not instrumented). CI runs as root, which Open MPI refuses unless told
+# otherwise by its documented variables: set for these tests only.
+if(TRIBO_HAVE_LIGGGHTS AND NOT TRIBO_SANITIZE)
+  add_executable(test_liggghts_mpi physics/test_liggghts_mpi.cpp)
+  target_link_libraries(test_liggghts_mpi PRIVATE tribo_study tribo_liggghts Boost::unit_test_framework)
+  target_compile_options(test_liggghts_mpi PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
+  target_compile_definitions(test_liggghts_mpi PRIVATE TRIBO_TEST_CASES_DIR="${PROJECT_SOURCE_DIR}/cases")
+  foreach(n 1 2)
+    add_test(NAME liggghts_mpi.ranks_${n}
+      COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${n} --oversubscribe $<TARGET_FILE:test_liggghts_mpi> --log_level=message)
+    set_tests_properties(liggghts_mpi.ranks_${n} PROPERTIES PROCESSORS ${n} COST 1000  # the longest: started first
+      ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+  endforeach()
+endif()

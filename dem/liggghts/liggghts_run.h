@@ -1,0 +1,46 @@
+#pragma once
+// One charger run on LIGGGHTS, in-process through its library interface, on an MPI
+// communicator (issue 16): the deck of deck.h, our two fixes (contact_fix.h, feed_fix.h), and a
+// driver that runs LIGGGHTS in chunks of one hold-up interval, samples the hold-up, reports
+// progress, and stops as our engine's run does (all left, clogged, time limit, a signal). The
+// records made on each rank are gathered on rank 0, which alone gets a complete result.
+#include "cases/material_library.h"
+#include "dem/engine/contact_event.h"
+#include "dem/run/charger_run.h"
+#include "model/charge_channel.h"
+#include "dem/liggghts/deck.h"
+
+#include <mpi.h>
+
+#include <atomic>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace tribo::liggghts {
+
+struct LiggghtsOptions {
+    MPI_Comm comm = MPI_COMM_WORLD;
+    double dt_s = 0.0;
+    std::string work_dir;   // where the baffle mesh and LIGGGHTS' log go (rank 0 writes the mesh)
+    const std::atomic<bool>* stop = nullptr;  // rank 0's flag; every rank stops with it
+    std::function<void(const run::RunProgress&)> progress;  // rank 0 only
+    std::vector<model::ChargeChannel> channels;              // empty: no charging
+    bool walls_charge = true;   // false: the walls move no charge (checks of particle-particle exchange)
+    geometry::BaffleMeshOptions mesh = baffle_mesh_options();  // the baffle LIGGGHTS meshes
+};
+
+struct LiggghtsResult {
+    run::RunResult run;                              // complete on rank 0
+    std::vector<engine::ContactEventRecord> events;  // every contact event, rank 0 (in end-time order)
+    std::vector<std::vector<double>> exit_charge;    // [channel][id] [C], NaN if not left; rank 0
+    int ranks = 1;
+    double bookkeeping_seconds = 0.0;                // in our fixes, summed over the ranks
+    long transfers = 0;
+    long migrations = 0;                             // particles that changed rank, summed
+};
+
+LiggghtsResult run_liggghts(const model::DemCase& c, const run::ChargerModel& m, const cases::MaterialLibrary& lib,
+                            const LiggghtsOptions& o);
+
+}  // namespace tribo::liggghts

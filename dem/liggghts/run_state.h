@@ -1,0 +1,69 @@
+#pragma once
+// What the LIGGGHTS run's two fixes (contact_fix.h, feed_fix.h) and its driver (liggghts_run.h)
+// share on one rank: the case's fixed data, and the records made on this rank. Plain data.
+#include "dem/engine/contact_event.h"
+#include "dem/engine/particle_store.h"
+#include "dem/engine/walls.h"
+#include "dem/geometry/mesh_distance.h"
+#include "model/charge_channel.h"
+#include "model/dem_case.h"
+#include "model/species.h"
+
+#include <optional>
+#include <vector>
+
+namespace tribo::liggghts {
+
+// Layout of the per-atom arrays (deck.h: charge_property, wall_property).
+struct AtomLayout {
+    int channels = 0;
+    int walls = 0;
+    // charge_property: q of each channel [C], then:
+    int id() const { return channels; }          // our particle id (LIGGGHTS tag = id + 1)
+    int exited() const { return channels + 1; }  // 1 once the particle has left (or escaped)
+    int charge_size() const { return channels + 2; }
+    // wall_property: per wall a block of wall_block doubles, then the particle's tallies.
+    static constexpr int wall_block = 12;
+    enum WallSlot { overlap = 0, t_start, area_sum, area_max, impact_speed, relative_speed, overlap_max, part,
+                    check_x, check_y, check_z, clearance };
+    int stats() const { return walls * wall_block; }
+    enum StatSlot { t_insert = 0, n_wall, n_particle, area_wall, area_particle, max_impact, rank_plus_one, stat_count };
+    int wall_size() const { return stats() + stat_count; }
+};
+
+// The per-contact history slots of a particle-particle contact (fix contacthistory keeps them
+// with the pair through re-neighbouring and migration).
+enum PairSlot { pp_overlap = 0, pp_t_start, pp_area_sum, pp_area_max, pp_impact_speed, pp_relative_speed,
+                pp_overlap_max, pair_slots };
+
+// A particle that left (or escaped) on this rank, or one still inside at the end.
+struct FinishedParticle {
+    engine::ParticleStats stats;
+    std::vector<double> exit_charge;  // [channel] [C]; empty for an escaped particle
+    bool escaped = false;
+};
+
+struct RunState {
+    // fixed for the run
+    std::vector<model::Species> species;     // [type - 1]
+    std::vector<model::ChargeChannel> channels;
+    engine::WallSet walls;
+    // The baffle as LIGGGHTS meshes it: its wall contacts are booked on this surface, the one
+    // LIGGGHTS' forces act on (the exact helicoid names the part at first touch).
+    std::optional<geometry::MeshDistance> baffle_mesh;
+    AtomLayout layout;
+    double dt_s = 0.0, z_exit = 0.0, z_top = 0.0, tube_radius = 0.0, wall_horizon_m = 0.0;
+    bool walls_charge = true;
+    // counts, the same on every rank
+    int inserted = 0, exited = 0, escaped = 0;
+    long delayed_insertions = 0;
+    double last_exit_s = 0.0;
+    // this rank's records
+    std::vector<engine::ContactEventRecord> events;
+    std::vector<FinishedParticle> finished;
+    long transfers = 0;
+    long migrations = 0;               // particles seen on this rank after another had them
+    double bookkeeping_seconds = 0.0;  // wall time spent in the two fixes on this rank
+};
+
+}  // namespace tribo::liggghts

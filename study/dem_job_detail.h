@@ -1,0 +1,34 @@
+#pragma once
+// The parts of a DEM job shared by its two engines (dem_job.cpp, dem_job_liggghts.cpp).
+#include "cases/material_library.h"
+#include "dem/charging/near_field.h"
+#include "dem/engine/contact_event.h"
+#include "dem/run/charger_setup.h"
+#include "io/output.h"
+#include "study/dem_job.h"
+
+#include <functional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace tribo::study::detail {
+
+// The user's time step (checked against the default rule) or the rule's, into settings.dt_s.
+void choose_time_step(const model::DemCase& c, const DemJobOptions& o, const run::ChargerModel& model,
+                      engine::EngineSettings& settings, DemJobResult& result);
+// The bulk and per-species exit charges of each channel into result.charges.
+void collect_charges(const model::DemCase& c, const std::vector<std::string>& channel_names,
+                     const std::function<double(int channel, int id)>& exit_charge, DemJobResult& result);
+// The records of a run into its staged folder, then the folder put in place (result.folder).
+// run.toml names the engine and the MPI ranks it ran on.
+void write_records(io::StagedDirectory& dir, const model::DemCase& c, const DemJobOptions& o,
+                   const std::vector<std::string>& names, const std::vector<engine::ContactEventRecord>& events,
+                   double dt_s, const std::string& engine_name, DemJobResult& result);
+charging::NearFieldSettings near_field_of(const model::DemCase& c);
+
+// The job on LIGGGHTS (dem_job_liggghts.cpp); refused with a clear error if not built with it.
+DemJobResult run_liggghts_job(const model::DemCase& c, const DemJobOptions& o, const cases::MaterialLibrary& lib,
+                              const run::ChargerModel& model, double dt_s, DemJobResult result);
+
+}  // namespace tribo::study::detail

@@ -1,0 +1,143 @@
+// A DEM job on the LIGGGHTS engine (issue 16): the same case, time step and records as our
+// engine's job (dem_job.cpp), the run itself in dem/liggghts under MPI. Rank 0 alone writes.
+#include "study/dem_job_detail.h"
+
+#include "dem/charging/charging_setup.h"
+#include "io/progress.h"
+#include "model/input_error.h"
+
+#ifdef TRIBO_HAVE_LIGGGHTS
+#include "dem/liggghts/deck.h"
+#include "dem/liggghts/liggghts_run.h"
+#include "dem/records/event_log.h"
+#include "dem/records/run_summary.h"
+#endif
+
+#include <fmt/format.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+namespace tribo::study {
+
+#ifdef TRIBO_HAVE_LIGGGHTS
+
+bool liggghts_available() { return true; }
+
+int exit_code_for_all_ranks(int code) {
+    int started = 0, ended = 0, size = 1;
+    MPI_Initialized(&started);
+    MPI_Finalized(&ended);
+    if (code == 0 || !started || ended) return code;
+    MPI_Comm_size(MPI_COMM_WORLD, &size);
+    if (size > 1) MPI_Abort(MPI_COMM_WORLD, code);
+    return code;
+}
+
+namespace detail {
+
+namespace {
+// MPI is started on this path only (our engine never needs it), and ended at exit.
+void ensure_mpi() {
+    int started = 0;
+    MPI_Initialized(&started);
+    if (started) return;
+    MPI_Init(nullptr, nullptr);
+    std::atexit([] {
+        int ended = 0;
+        MPI_Finalized(&ended);
+        if (!ended) MPI_Finalize();
+    });
+}
+}  // namespace
+
+DemJobResult run_liggghts_job(const model::DemCase& c, const DemJobOptions& o, const cases::MaterialLibrary& lib,
+                              const run::ChargerModel& model, double dt_s, DemJobResult result) {
+    const auto refuse = [](const std::string& key, const std::string& value, const std::string& why) {
+        throw InputError("command line", key, value, "with --engine liggghts: " + why);
+    };
+    if (o.resume) refuse("--resume", o.out, "restart files are not written on this engine yet: rerun from the start");
+    if (o.checkpoint_every_s > 0.0)
+        refuse("--checkpoint-every-s", fmt::format("{}", o.checkpoint_every_s), "restart files are not written on this engine yet");
+    const long vtk_every = o.vtk_every >= 0 ? o.vtk_every : c.run.vtk_every_steps;
+    if (vtk_every > 0) refuse("--vtk-every", fmt::format("{}", vtk_every), "snapshots are not written on this engine yet: give 0");
+    if (o.out.empty()) refuse("--out", "", "give the result folder (the LIGGGHTS log and mesh go there)");
+    liggghts::check_liggghts_case(c, lib);  // before anything is written or started
+    ensure_mpi();
+    int rank = 0;
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+    MPI_Comm_size(MPI_COMM_WORLD, &result.ranks);
+    result.writer = rank == 0;
+    const bool talk = rank == 0 && !o.quiet;
+    if (talk)
+        std::cerr << fmt::format("{}{}: LIGGGHTS on {} rank(s), dt = {:.4e} s ({}), {} particles, seed {}\n",
+                                 o.progress_label, c.name, result.ranks, dt_s, result.dt_rule, c.total_particles(), c.seed);
+
+    // Rank 0 stages the result folder; LIGGGHTS' log and the baffle mesh are written into it.
+    std::unique_ptr<io::StagedDirectory> dir;
+    std::string work;
+    if (rank == 0) {
+        dir = std::make_unique<io::StagedDirectory>(o.out, o.replace);
+        work = dir->file("").string();
+    }
+    int n = static_cast<int>(work.size());
+    MPI_Bcast(&n, 1, MPI_INT, 0, MPI_COMM_WORLD);
+    work.resize(n);
+    MPI_Bcast(work.data(), n, MPI_CHAR, 0, MPI_COMM_WORLD);
+
+    liggghts::LiggghtsOptions lo;
+    lo.dt_s = dt_s;
+    lo.work_dir = work;
+    lo.stop = o.stop;
+    if (c.charging.enabled) lo.channels = charging::load_channels(c);
+    if (talk) {
+        const std::string label = o.progress_label;
+        lo.progress = [label](const run::RunProgress& p) {
+            std::cerr << label
+                      << io::progress_line(double(p.exited) / std::max(1, p.total), p.wall_seconds,
+                                           fmt::format("{}/{} out, t = {:.3f} s", p.exited, p.total, p.sim_time_s))
+                      << std::flush;
+        };
+    }
+    liggghts::LiggghtsResult lr = liggghts::run_liggghts(c, model, lib, lo);
+    if (talk) std::cerr << "\n";
+    if (rank != 0) return result;  // rank 0 holds the gathered records
+    result.run = std::move(lr.run);
+    result.bookkeeping_seconds = lr.bookkeeping_seconds;
+    std::vector<std::string> channel_names;
+    for (const model::ChargeChannel& ch : lo.channels) channel_names.push_back(ch.name);
+    collect_charges(c, channel_names, [&](int ch, int id) { return lr.exit_charge[ch][id]; }, result);
+    result.near_field = false;
+    result.summary = records::summarize(result.run);
+    std::vector<std::string> names;
+    for (const auto& s : model.species) names.push_back(s.name);
+    {
+        records::EventLog log(dir->file("events.csv").string(), names, &model.walls);
+        for (const engine::ContactEventRecord& e : lr.events) log.on_contact_end(e);
+        log.flush();
+    }
+    write_records(*dir, c, o, names, lr.events, dt_s, "liggghts", result);
+    return result;
+}
+
+}  // namespace detail
+
+#else
+
+bool liggghts_available() { return false; }
+int exit_code_for_all_ranks(int code) { return code; }
+
+namespace detail {
+DemJobResult run_liggghts_job(const model::DemCase&, const DemJobOptions&, const cases::MaterialLibrary&,
+                              const run::ChargerModel&, double, DemJobResult) {
+    throw InputError("command line", "--engine", "liggghts",
+                     "this tribo was built without the LIGGGHTS engine (libliggghts-dev and MPI were not found): "
+                     "run tools/bootstrap.sh, which installs them, and rebuild");
+}
+}  // namespace detail
+
+#endif
+
+}  // namespace tribo::study
