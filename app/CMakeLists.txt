@@ -7,6 +7,7 @@ add_executable(tribo
   cli_dem.cpp
   cli_sweep.cpp
   cli_fit.cpp
+  cli_crosscheck.cpp
   cli_sensitivity.cpp
   cli_bench.cpp
   cli_calibrate.cpp

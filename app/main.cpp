@@ -13,6 +13,7 @@
 #include "app/cli_sensitivity.h"
 #include "app/cli_sweep.h"
 #include "app/cli_fit.h"
+#include "app/cli_crosscheck.h"
 #include "app/cli_verify.h"
 #include "study/context.h"
 #include "study/dem_job.h"
@@ -51,6 +52,7 @@ int run(int argc, char** argv) {
     add_dem_commands(app, ctx, action);
     add_sweep_command(app, ctx, action);
     add_fit_command(app, ctx, action);
+    add_crosscheck_command(app, ctx, action);
     add_sensitivity_command(app, ctx, action);
     add_calibrate_command(app, ctx, action);
     add_reduced_command(app, ctx, action);

@@ -11,6 +11,7 @@ add_library(tribo_study STATIC
   verify_runs.cpp
   dem_job.cpp
   dem_job_liggghts.cpp
+  crosscheck.cpp
   input_runs.cpp
   fit_study.cpp
   honest_interval.cpp

@@ -14,7 +14,7 @@
 #include "dem/geometry/stl_writer.h"
 #include "dem/records/contact_stats.h"
 #include "dem/records/event_log.h"
-#include "dem/records/vtk_writer.h"
+#include "dem/records/vtu_writer.h"
 #include "dem/run/charger_setup.h"
 #include "dem/run/insertion.h"
 #include "verify/time_step.h"
@@ -105,6 +105,27 @@ Restart read_restart(const std::string& out) {
     }
     if (s.version != program_version())
         throw bad("was written by tribo " + s.version + ", this is " + program_version() + ": rerun from the start");
+    return s;
+}
+
+// A snapshot of the particles inside, with each channel's charge (dem/records/vtu_writer.h).
+records::ParticleSnapshot snapshot_of(const engine::Engine& e, const charging::ChargeTracker* charges) {
+    const auto& p = e.particles();
+    records::ParticleSnapshot s;
+    s.t_s = e.time();
+    if (charges)
+        for (int c = 0; c < charges->channels(); ++c) s.channels.push_back(charges->channel(c).name);
+    s.charge.resize(s.channels.size());
+    for (int slot : p.active_slots) {
+        s.position.push_back(p.motion[slot].position);
+        s.velocity.push_back(p.motion[slot].velocity);
+        s.radius.push_back(p.radius[slot]);
+        s.species.push_back(p.species[slot]);
+        s.id.push_back(p.stats[slot].id);
+        s.n_pw_contacts.push_back(p.stats[slot].n_wall_contacts);
+        s.n_pp_contacts.push_back(p.stats[slot].n_particle_contacts);
+        for (std::size_t c = 0; c < s.channels.size(); ++c) s.charge[c].push_back(charges->charge(static_cast<int>(c), slot));
+    }
     return s;
 }
 
@@ -267,21 +288,26 @@ DemJobResult run_dem_job(const model::DemCase& c, const DemJobOptions& o) {
                       << std::flush;
         };
     }
-    const long vtk_every = o.vtk_every >= 0 ? o.vtk_every : c.run.vtk_every_steps;
-    if (dir && vtk_every > 0) {
-        fs::create_directories(dir->file("vtk"));
-        ro.snapshot_every = vtk_every;
-        const fs::path vtk = dir->file("vtk");
-        ro.snapshot = [vtk](const engine::Engine& e) {
-            records::write_vtk_particles((vtk / fmt::format("particles_{:09d}.vtk", e.steps())).string(), e);
-        };
-        if (model.walls.baffle) geometry::write_baffle_stl(dir->file("baffle.stl"), *model.walls.baffle);
-        geometry::write_tube_stl(dir->file("tube.stl"), *model.walls.tube);
-    }
     std::unique_ptr<charging::ChargeTracker> tracker;
     if (c.charging.enabled) {
         tracker = std::make_unique<charging::ChargeTracker>(charging::load_channels(c), true, near_field_of(c));
         if (c.charging.electrostatic_forces) tracker->enable_forces(c.charging.force_update_steps);
+    }
+    const long vtk_every = o.vtk_every >= 0 ? o.vtk_every : c.run.vtk_every_steps;
+    auto series = std::make_shared<records::PvdSeries>();
+    if (dir && vtk_every > 0) {
+        fs::create_directories(dir->file("vtk"));
+        ro.snapshot_every = vtk_every;
+        const fs::path vtk = dir->file("vtk");
+        const charging::ChargeTracker* charges = tracker.get();
+        ro.snapshot = [vtk, charges, series](const engine::Engine& e) {
+            const std::string name = fmt::format("particles_{:09d}.vtu", e.steps());
+            records::write_vtu((vtk / name).string(), snapshot_of(e, charges));
+            series->add("vtk/" + name, e.time());
+            series->write((vtk.parent_path() / "particles.pvd").string());  // a series whole after every snapshot
+        };
+        if (model.walls.baffle) geometry::write_baffle_stl(dir->file("baffle.stl"), *model.walls.baffle);
+        geometry::write_tube_stl(dir->file("tube.stl"), *model.walls.tube);
     }
     engine::ObserverList observers;
     records::EventCollector collected;

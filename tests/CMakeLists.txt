@@ -150,3 +150,8 @@ if(TRIBO_HAVE_LIGGGHTS AND NOT TRIBO_SANITIZE)
       ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
   endforeach()
 endif()
+
+tribo_test_executable(test_vtu
+  SOURCES unit/test_vtu.cpp
+  LIBS tribo_records
+  SUITES vtu_output)

@@ -1,6 +1,6 @@
 # tribo_records: observers of the DEM loop and what they write (events, snapshots, statistics).
 add_library(tribo_records
-  vtk_writer.cpp
+  vtu_writer.cpp
   event_log.cpp
   run_summary.cpp
   contact_stats.cpp

@@ -1,0 +1,271 @@
+#include "study/crosscheck.h"
+
+#include "cases/dem_case.h"
+#include "cases/toml_lines.h"
+#include "cases/unpublished.h"
+#include "dem/charging/charging_setup.h"
+#include "dem/records/run_summary.h"
+#include "dem/run/charger_setup.h"
+#include "io/output.h"
+#include "io/progress.h"
+#include "model/input_error.h"
+#include "numerics/statistics.h"
+#include "study/dem_job.h"
+#include "study/dem_job_detail.h"
+
+#ifdef TRIBO_HAVE_LIGGGHTS
+#include "dem/liggghts/liggghts_run.h"
+#include <mpi.h>
+#include <unistd.h>
+#endif
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+
+namespace tribo::study {
+
+double CrosscheckRow::combined_half() const { return std::hypot(tribo_half, liggghts_half); }
+bool CrosscheckRow::agree() const { return std::abs(difference()) <= combined_half(); }
+
+#ifndef TRIBO_HAVE_LIGGGHTS
+
+std::vector<CrosscheckRow> write_crosscheck(const Context&, const CrosscheckSettings&, const std::atomic<bool>*) {
+    throw InputError("command line", "crosscheck", "liggghts", "this tribo was built without the LIGGGHTS engine");
+}
+
+#else
+
+namespace {
+
+constexpr int quantities = 5;
+const char* quantity_name[quantities] = {"PW area rate", "PP area rate", "mean residence", "mean hold-up",
+                                         "bulk charge (avg set)"};
+const char* quantity_unit[quantities] = {"m^2/s", "m^2/s", "s", "particles", "C"};
+
+// The five values of one run, from its summary and its exit charges.
+std::array<double, quantities> values_of(const records::RunSummary& s, double bulk_avg_C) {
+    return {s.pw_area_rate_m2_s.mean, s.pp_area_rate_m2_s.mean, s.residence_s.mean, s.mean_holdup, bulk_avg_C};
+}
+
+struct RunValues {
+    int case_index, engine, seed;  // engine 0 tribo, 1 liggghts
+    std::array<double, quantities> v;
+    double wall_s;
+};
+
+RunValues run_one(const model::DemCase& base, int case_index, int engine, int seed, double mesh_step_deg) {
+    model::DemCase c = base;
+    c.seed = base.seed + static_cast<std::uint64_t>(seed);
+    const auto t0 = std::chrono::steady_clock::now();
+    RunValues out{case_index, engine, seed, {}, 0.0};
+    int avg = -1;
+    for (std::size_t k = 0; k < c.charging.channels.size(); ++k)
+        if (c.charging.channels[k] == "avg") avg = static_cast<int>(k);
+    if (engine == 0) {
+        DemJobOptions o;
+        o.quiet = true;
+        const DemJobResult r = run_dem_job(c, o);
+        out.v = values_of(r.summary, avg >= 0 ? r.charges[avg].bulk_exit_C : std::nan(""));
+    } else {
+        const cases::MaterialLibrary lib = cases::case_library(c);
+        const run::ChargerModel m = run::build_charger(c, lib);
+        DemJobOptions o;
+        DemJobResult dt;
+        engine::EngineSettings settings;
+        detail::choose_time_step(c, o, m, settings, dt);  // the same rule as our engine's
+        liggghts::LiggghtsOptions lo;
+        lo.comm = MPI_COMM_SELF;
+        lo.dt_s = settings.dt_s;
+        const std::filesystem::path work =
+            std::filesystem::temp_directory_path() / fmt::format("tribo-crosscheck-{}-{}-{}", ::getpid(), case_index, seed);
+        std::filesystem::create_directories(work);
+        lo.work_dir = work.string();
+        lo.channels = charging::load_channels(c);
+        lo.mesh.angle_step_deg = mesh_step_deg;
+        const liggghts::LiggghtsResult r = liggghts::run_liggghts(c, m, lib, lo);
+        std::filesystem::remove_all(work);
+        double bulk = 0.0;
+        for (std::size_t id = 0; id < r.run.particles.size(); ++id)
+            if (r.run.particles[id].t_exit >= 0.0 && avg >= 0) bulk += r.exit_charge[avg][id];
+        out.v = values_of(records::summarize(r.run), avg >= 0 ? bulk : std::nan(""));
+    }
+    out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return out;
+}
+
+}  // namespace
+
+std::vector<CrosscheckRow> write_crosscheck(const Context& ctx, const CrosscheckSettings& s, const std::atomic<bool>* stop) {
+    std::vector<std::string> files = s.cases;
+    if (files.empty()) files = {ctx.cases_dir + "/samples/ssss-ptfe-1.59.toml", ctx.cases_dir + "/samples/msss-ptfe-pvc.toml"};
+    if (s.min_seeds < 2) throw InputError("command line", "--min-seeds", std::to_string(s.min_seeds), "must be at least 2 (a CI)");
+    if (s.max_seeds < s.min_seeds)
+        throw InputError("command line", "--max-seeds", std::to_string(s.max_seeds), "must be at least --min-seeds");
+    if (!(s.target_fraction > 0.0 && s.target_fraction < 1.0))
+        throw InputError("command line", "--target", fmt::format("{}", s.target_fraction), "must lie in (0, 1)");
+    std::vector<model::DemCase> cases;
+    for (const std::string& f : files) {
+        model::DemCase c = cases::load_dem_case(f);
+        c.charging.near_field = false;  // the LIGGGHTS engine has none: both run without it
+        liggghts::check_liggghts_case(c, cases::case_library(c));
+        cases.push_back(c);
+    }
+    int started = 0;
+    MPI_Initialized(&started);
+    if (!started) {
+        MPI_Init(nullptr, nullptr);
+        std::atexit([] {
+            int ended = 0;
+            MPI_Finalized(&ended);
+            if (!ended) MPI_Finalize();
+        });
+    }
+    int rank = 0, ranks = 1;
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+    MPI_Comm_size(MPI_COMM_WORLD, &ranks);
+    std::unique_ptr<io::StagedDirectory> dir;
+    if (rank == 0) dir = std::make_unique<io::StagedDirectory>(s.out, replace_policy(ctx));
+
+    // Rounds: every (case, engine) gets `ranks` more seeds a round (one per rank), until each
+    // of its quantities has a CI half-width under the target, or max_seeds.
+    const int n_cases = static_cast<int>(cases.size());
+    std::vector<RunValues> all;
+    std::vector<int> seeds(n_cases * 2, 0);
+    const auto start = std::chrono::steady_clock::now();
+    const auto stats = [&](int ci, int engine, int q) {
+        std::vector<double> x;
+        for (const RunValues& r : all)
+            if (r.case_index == ci && r.engine == engine) x.push_back(r.v[q]);
+        return numerics::mean_ci95(x);
+    };
+    const auto converged = [&](int ci, int engine) {
+        if (seeds[ci * 2 + engine] < s.min_seeds) return false;
+        if (seeds[ci * 2 + engine] >= s.max_seeds) return true;
+        for (int q = 0; q < quantities; ++q) {
+            const numerics::MeanCI m = stats(ci, engine, q);
+            if (!(m.half_width <= s.target_fraction * std::abs(m.mean))) return false;
+        }
+        return true;
+    };
+    bool interrupted = false;
+    for (;;) {
+        std::vector<std::array<int, 3>> jobs;  // case, engine, seed
+        for (int ci = 0; ci < n_cases; ++ci)
+            for (int e = 0; e < 2; ++e)
+                if (!converged(ci, e))
+                    for (int k = 0; k < ranks && seeds[ci * 2 + e] + k < s.max_seeds; ++k) jobs.push_back({ci, e, seeds[ci * 2 + e] + k});
+        if (jobs.empty()) break;
+        // Each rank takes every ranks-th job; the values go to every rank (all decide alike).
+        std::vector<double> mine;
+        for (std::size_t j = rank; j < jobs.size(); j += ranks) {
+            const RunValues r = run_one(cases[jobs[j][0]], jobs[j][0], jobs[j][1], jobs[j][2], s.mesh_step_deg);
+            mine.insert(mine.end(), {double(r.case_index), double(r.engine), double(r.seed)});
+            mine.insert(mine.end(), r.v.begin(), r.v.end());
+            mine.push_back(r.wall_s);
+        }
+        int n = static_cast<int>(mine.size());
+        std::vector<int> counts(ranks), displs(ranks, 0);
+        MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, MPI_COMM_WORLD);
+        for (int r = 1; r < ranks; ++r) displs[r] = displs[r - 1] + counts[r - 1];
+        std::vector<double> got(displs.back() + counts.back());
+        MPI_Allgatherv(mine.data(), n, MPI_DOUBLE, got.data(), counts.data(), displs.data(), MPI_DOUBLE, MPI_COMM_WORLD);
+        constexpr int width = 3 + quantities + 1;
+        for (std::size_t k = 0; k + width <= got.size(); k += width) {
+            RunValues r{int(got[k]), int(got[k + 1]), int(got[k + 2]), {}, got[k + width - 1]};
+            for (int q = 0; q < quantities; ++q) r.v[q] = got[k + 3 + q];
+            all.push_back(r);
+        }
+        for (const auto& j : jobs) ++seeds[j[0] * 2 + j[1]];
+        if (rank == 0 && !s.quiet) {
+            int done = 0, total = 0;
+            for (int ci = 0; ci < n_cases; ++ci)
+                for (int e = 0; e < 2; ++e) done += converged(ci, e), ++total;
+            std::cerr << io::progress_line(double(done) / total,
+                                           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
+                                           fmt::format("{} runs, {}/{} engine-cases converged", all.size(), done, total))
+                      << std::flush;
+        }
+        int halt = stop && stop->load() ? 1 : 0;
+        MPI_Bcast(&halt, 1, MPI_INT, 0, MPI_COMM_WORLD);
+        if (halt) {
+            interrupted = true;
+            break;
+        }
+    }
+    if (rank == 0 && !s.quiet) std::cerr << "\n";
+    if (rank != 0) return {};
+
+    std::vector<CrosscheckRow> rows;
+    for (int ci = 0; ci < n_cases; ++ci)
+        for (int q = 0; q < quantities; ++q) {
+            const numerics::MeanCI a = stats(ci, 0, q), b = stats(ci, 1, q);
+            rows.push_back({cases[ci].name, quantity_name[q], quantity_unit[q], a.mean, a.half_width, b.mean, b.half_width,
+                            a.n, b.n});
+        }
+    io::CsvRows csv;
+    csv.comment = "tribo crosscheck: our engine against LIGGGHTS 3.8 on the same cases, over seeds; means with 95% CI "
+                  "half-widths over seeds (Student t); combined half-width sqrt(h_tribo^2 + h_liggghts^2); no near field";
+    csv.columns = {"case", "quantity", "unit", "tribo_mean", "tribo_ci95", "tribo_seeds", "liggghts_mean", "liggghts_ci95",
+                   "liggghts_seeds", "difference", "combined_ci95", "agree"};
+    io::TextTable text;
+    text.header = {"case", "quantity", "tribo", "LIGGGHTS", "LIGGGHTS - tribo", "agree"};
+    int agree = 0, narrow = 0;
+    for (const CrosscheckRow& r : rows) {
+        csv.rows.push_back({r.case_name, r.quantity, r.unit, fmt::format("{:.6e}", r.tribo_mean), fmt::format("{:.6e}", r.tribo_half),
+                            std::to_string(r.tribo_n), fmt::format("{:.6e}", r.liggghts_mean),
+                            fmt::format("{:.6e}", r.liggghts_half), std::to_string(r.liggghts_n),
+                            fmt::format("{:.6e}", r.difference()), fmt::format("{:.6e}", r.combined_half()), r.agree() ? "1" : "0"});
+        const auto pm = [&](double m, double h, int n) { return fmt::format("{:.4g} +- {:.2g} ({} seeds)", m, h, n); };
+        text.rows.push_back({r.case_name, r.quantity + " [" + r.unit + "]", pm(r.tribo_mean, r.tribo_half, r.tribo_n),
+                             pm(r.liggghts_mean, r.liggghts_half, r.liggghts_n),
+                             fmt::format("{:+.3g} +- {:.2g} ({:+.1f}%)", r.difference(), r.combined_half(),
+                                         100.0 * r.difference() / std::abs(r.tribo_mean)),
+                             r.agree() ? "yes" : "NO"});
+        agree += r.agree();
+        narrow += r.tribo_half <= s.target_fraction * std::abs(r.tribo_mean) &&
+                  r.liggghts_half <= s.target_fraction * std::abs(r.liggghts_mean);
+    }
+    const std::string summary = fmt::format(
+        "{} of {} quantities agree within their combined 95% CI; {} of {} have both CI half-widths under {:.0f}% of the "
+        "mean{}\n",
+        agree, rows.size(), narrow, rows.size(), 100.0 * s.target_fraction, interrupted ? " (INTERRUPTED)" : "");
+    io::CsvRows runs;
+    runs.comment = "one line per run: the five values (SI units) and the wall time";
+    runs.columns = {"case", "engine", "seed_offset", "pw_area_rate_m2_s", "pp_area_rate_m2_s", "residence_s", "holdup_mean",
+                    "bulk_avg_C", "wall_s"};
+    for (const RunValues& r : all) {
+        std::vector<std::string> row{cases[r.case_index].name, r.engine ? "liggghts" : "tribo", std::to_string(r.seed)};
+        for (double v : r.v) row.push_back(fmt::format("{:.9e}", v));
+        row.push_back(fmt::format("{:.2f}", r.wall_s));
+        runs.rows.push_back(row);
+    }
+    dir->write("crosscheck.csv", csv.str());
+    dir->write("crosscheck.txt", text.str() + summary);
+    dir->write("runs.csv", runs.str());
+    cases::TomlLines toml;
+    toml.comment("provenance")
+        .add("program", "tribo")
+        .add("version", program_version())
+        .add("command_line", s.command_line)
+        .add("ranks", ranks)
+        .add("min_seeds", s.min_seeds)
+        .add("max_seeds", s.max_seeds)
+        .add("target_fraction", s.target_fraction)
+        .add("baffle_mesh_step_deg", s.mesh_step_deg)
+        .add("near_field", false)
+        .add("cases", files)
+        .add("interrupted", interrupted);
+    dir->write("run.toml", toml.str());
+    if (interrupted) dir->commit_interrupted();
+    else dir->commit();
+    if (!s.quiet) std::cout << text.str() << summary;
+    return rows;
+}
+
+#endif
+
+}  // namespace tribo::study
