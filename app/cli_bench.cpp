@@ -1,6 +1,7 @@
 #include "app/cli_bench.h"
 
 #include "bench/bench_dem.h"
+#include "bench/bench_scale.h"
 #include "bench/bench_kernels.h"
 #include "bench/bench_reduced.h"
 
@@ -64,6 +65,18 @@ void add_bench_commands(CLI::App& app, const Context& ctx, std::function<void()>
         ->capture_default_str();
     dem->callback([o, &ctx, &action] {
         action = [o, &ctx] { bench::run_bench_dem(ctx, *o); };
+    });
+
+    auto so = std::make_shared<bench::BenchScaleOptions>();
+    CLI::App* scale = bench->add_subcommand(
+        "scale", "cost over size: our engine's dense bed at 3e3, 3e4, 1e5 particles; the large case on LIGGGHTS on 1 rank "
+                 "and, under mpiexec -n 2, on 2 ranks (efficiency, memory)");
+    scale->add_option("--steps", so->steps, "timed steps of each workload")->check(CLI::PositiveNumber)->capture_default_str();
+    scale->add_option("--case", so->large_case, "the LIGGGHTS workload (default: CASES/dem/large-column.toml)");
+    scale->add_flag("--no-liggghts", so->no_liggghts, "our engine only");
+    scale->add_flag("--quiet", so->quiet, "no progress on stderr");
+    scale->callback([so, &ctx, &action] {
+        action = [so, &ctx] { bench::run_bench_scale(ctx, *so); };
     });
 }
 

@@ -10,6 +10,10 @@ add_library(tribo_bench STATIC
   bench_dem.cpp
   bench_kernels.cpp
   bench_reduced.cpp
+  bench_scale.cpp
 )
 target_include_directories(tribo_bench PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tribo_bench PUBLIC tribo_study tribo_contact_samples GSL::gsl fmt::fmt)
+if(TRIBO_HAVE_LIGGGHTS)
+  target_compile_definitions(tribo_bench PRIVATE TRIBO_HAVE_LIGGGHTS)
+endif()

@@ -139,11 +139,17 @@ LiggghtsResult run_liggghts(const model::DemCase& c, const run::ChargerModel& m,
     run::RunResult& r = res.run;
     r.dt_s = o.dt_s;
     r.engine_diagnostics = false;
-    const long chunk = std::max(1L, std::lround(c.run.holdup_interval_s / o.dt_s));
-    auto last_report = start;
+    long chunk = std::max(1L, std::lround(c.run.holdup_interval_s / o.dt_s));
+    if (o.max_steps > 0) chunk = std::min(chunk, o.max_steps);
+    auto last_report = start, loop_start = start;
+    long long loop_first_step = 0;
     bool first = true;
     for (;;) {
         lg.command(fmt::format("run {}{}", chunk, first ? "" : " pre no post no"));
+        if (first) {
+            loop_start = clock::now();
+            loop_first_step = lg.lmp()->update->ntimestep;
+        }
         first = false;
         const double t = static_cast<double>(lg.lmp()->update->ntimestep) * o.dt_s;
         const int inside = s.inserted - s.exited - s.escaped;
@@ -160,7 +166,7 @@ LiggghtsResult run_liggghts(const model::DemCase& c, const run::ChargerModel& m,
             r.clogged = true;
             break;
         }
-        if (t >= c.run.max_time_s) {
+        if (t >= c.run.max_time_s || (o.max_steps > 0 && lg.lmp()->update->ntimestep >= o.max_steps)) {
             r.time_limit_reached = true;
             break;
         }
@@ -170,6 +176,8 @@ LiggghtsResult run_liggghts(const model::DemCase& c, const run::ChargerModel& m,
         }
     }
     r.steps = static_cast<long>(lg.lmp()->update->ntimestep);
+    res.timed_steps = r.steps - static_cast<long>(loop_first_step);
+    res.timed_seconds = std::chrono::duration<double>(clock::now() - loop_start).count();
     r.sim_time_s = static_cast<double>(r.steps) * o.dt_s;
 
     // Particles still inside: their tallies so far (t_exit < 0), as our engine reports them.

@@ -26,6 +26,7 @@ struct LiggghtsOptions {
     const std::atomic<bool>* stop = nullptr;  // rank 0's flag; every rank stops with it
     std::function<void(const run::RunProgress&)> progress;  // rank 0 only
     std::vector<model::ChargeChannel> channels;              // empty: no charging
+    long max_steps = 0;         // > 0: stop after this many steps (benchmarks), as at the time limit
     bool walls_charge = true;   // false: the walls move no charge (checks of particle-particle exchange)
     geometry::BaffleMeshOptions mesh = baffle_mesh_options();  // the baffle LIGGGHTS meshes
 };
@@ -38,6 +39,9 @@ struct LiggghtsResult {
     double bookkeeping_seconds = 0.0;                // in our fixes, summed over the ranks
     long transfers = 0;
     long migrations = 0;                             // particles that changed rank, summed
+    // The steps after the first chunk (whose `run` includes LIGGGHTS' set-up) and their wall time.
+    long timed_steps = 0;
+    double timed_seconds = 0.0;
 };
 
 LiggghtsResult run_liggghts(const model::DemCase& c, const run::ChargerModel& m, const cases::MaterialLibrary& lib,
