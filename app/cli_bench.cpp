@@ -72,7 +72,7 @@ void add_bench_commands(CLI::App& app, const Context& ctx, std::function<void()>
         "scale", "cost over size: our engine's dense bed at 3e3, 3e4, 1e5 particles; the large case on LIGGGHTS on 1 rank "
                  "and, under mpiexec -n 2, on 2 ranks (efficiency, memory)");
     scale->add_option("--steps", so->steps, "timed steps of each workload")->check(CLI::PositiveNumber)->capture_default_str();
-    scale->add_option("--case", so->large_case, "the LIGGGHTS workload (default: CASES/dem/large-column.toml)");
+    scale->add_option("--case", so->large_case, "the LIGGGHTS workload (default: CASES/scale/large-column.toml)");
     scale->add_flag("--no-liggghts", so->no_liggghts, "our engine only");
     scale->add_flag("--quiet", so->quiet, "no progress on stderr");
     scale->callback([so, &ctx, &action] {

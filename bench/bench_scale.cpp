@@ -110,7 +110,7 @@ void run_bench_scale(const study::Context& ctx, const BenchScaleOptions& o) {
     }
 #ifdef TRIBO_HAVE_LIGGGHTS
     if (o.no_liggghts) return;
-    const std::string file = o.large_case.empty() ? ctx.cases_dir + "/dem/large-column.toml" : o.large_case;
+    const std::string file = o.large_case.empty() ? ctx.cases_dir + "/scale/large-column.toml" : o.large_case;
     model::DemCase c = cases::load_dem_case(file);
     c.charging.near_field = false;
     const cases::MaterialLibrary lib = cases::case_library(c);
