@@ -89,10 +89,8 @@ BedTiming time_bed(int n, long steps) {
 void run_bench_scale(const study::Context& ctx, const BenchScaleOptions& o) {
     int rank = 0, ranks = 1;
 #ifdef TRIBO_HAVE_LIGGGHTS
-    int started = 0;
     if (!o.no_liggghts) {
-        MPI_Initialized(&started);
-        if (!started) MPI_Init(nullptr, nullptr);
+        study::ensure_mpi();
         MPI_Comm_rank(MPI_COMM_WORLD, &rank);
         MPI_Comm_size(MPI_COMM_WORLD, &ranks);
     }

@@ -114,16 +114,7 @@ std::vector<CrosscheckRow> write_crosscheck(const Context& ctx, const Crosscheck
         liggghts::check_liggghts_case(c, cases::case_library(c));
         cases.push_back(c);
     }
-    int started = 0;
-    MPI_Initialized(&started);
-    if (!started) {
-        MPI_Init(nullptr, nullptr);
-        std::atexit([] {
-            int ended = 0;
-            MPI_Finalized(&ended);
-            if (!ended) MPI_Finalize();
-        });
-    }
+    ensure_mpi();
     int rank = 0, ranks = 1;
     MPI_Comm_rank(MPI_COMM_WORLD, &rank);
     MPI_Comm_size(MPI_COMM_WORLD, &ranks);

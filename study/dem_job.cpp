@@ -209,6 +209,7 @@ void write_records(StagedDirectory& dir, const model::DemCase& c, const DemJobOp
         .add("dt_rule", result.dt_rule)
         .add("interrupted", result.run.interrupted);
     run_toml.add("engine", engine_name).add("ranks", result.ranks);
+    if (engine_name == "liggghts") run_toml.add("bookkeeping_seconds", result.bookkeeping_seconds, 4);  // in our fixes, over ranks
     dir.write("run.toml", run_toml.str());
     if (result.run.interrupted) {
         result.folder = dir.commit_interrupted().string();

@@ -62,6 +62,9 @@ bool liggghts_available();
 // The exit code, after making sure that a failing rank does not leave the others waiting: under
 // MPI with several ranks a non-zero code aborts them all (MPI_Abort); otherwise it is returned.
 int exit_code_for_all_ranks(int code);
+// Starts MPI on the paths that need it (the LIGGGHTS engine, the cross-check, the scale bench)
+// and ends it at exit; our engine never needs it. Does nothing without the LIGGGHTS engine.
+void ensure_mpi();
 
 // Text block of the charge results (bulk and per-species, per channel).
 std::string charge_text(const model::DemCase& c, const DemJobResult& r);

@@ -26,20 +26,6 @@ namespace tribo::study {
 
 bool liggghts_available() { return true; }
 
-int exit_code_for_all_ranks(int code) {
-    int started = 0, ended = 0, size = 1;
-    MPI_Initialized(&started);
-    MPI_Finalized(&ended);
-    if (code == 0 || !started || ended) return code;
-    MPI_Comm_size(MPI_COMM_WORLD, &size);
-    if (size > 1) MPI_Abort(MPI_COMM_WORLD, code);
-    return code;
-}
-
-namespace detail {
-
-namespace {
-// MPI is started on this path only (our engine never needs it), and ended at exit.
 void ensure_mpi() {
     int started = 0;
     MPI_Initialized(&started);
@@ -51,7 +37,18 @@ void ensure_mpi() {
         if (!ended) MPI_Finalize();
     });
 }
-}  // namespace
+
+int exit_code_for_all_ranks(int code) {
+    int started = 0, ended = 0, size = 1;
+    MPI_Initialized(&started);
+    MPI_Finalized(&ended);
+    if (code == 0 || !started || ended) return code;
+    MPI_Comm_size(MPI_COMM_WORLD, &size);
+    if (size > 1) MPI_Abort(MPI_COMM_WORLD, code);
+    return code;
+}
+
+namespace detail {
 
 DemJobResult run_liggghts_job(const model::DemCase& c, const DemJobOptions& o, const cases::MaterialLibrary& lib,
                               const run::ChargerModel& model, double dt_s, DemJobResult result) {
@@ -128,6 +125,7 @@ DemJobResult run_liggghts_job(const model::DemCase& c, const DemJobOptions& o, c
 
 bool liggghts_available() { return false; }
 int exit_code_for_all_ranks(int code) { return code; }
+void ensure_mpi() {}
 
 namespace detail {
 DemJobResult run_liggghts_job(const model::DemCase&, const DemJobOptions&, const cases::MaterialLibrary&,
