@@ -127,6 +127,7 @@ BOOST_AUTO_TEST_SUITE_END()
 #include "study/dem_job.h"
 #include "tests/support/run_tribo.h"
 
+#include <csignal>
 #include <filesystem>
 
 BOOST_AUTO_TEST_SUITE(liggghts_command_line)
@@ -144,6 +145,29 @@ BOOST_AUTO_TEST_CASE(an_inexpressible_case_is_refused_by_name_and_nothing_is_wri
     BOOST_TEST(!fs::exists(out));
     for (const auto& e : fs::directory_iterator(out.parent_path()))  // no staging folder left either
         BOOST_TEST(e.path().filename().string().rfind(out.filename().string(), 0) != 0, e.path());
+}
+
+BOOST_AUTO_TEST_CASE(a_signal_stops_a_liggghts_run_and_keeps_what_was_computed) {
+    // As our engine's runs (test_reliability): SIGTERM during the run gives exit 128 + 15, no
+    // folder under the final name, what was computed under OUT.interrupted, no staging debris.
+    if (!study::liggghts_available()) return;  // the sanitizer tree: refused above instead
+    namespace fs = std::filesystem;
+    const fs::path scratch = fs::temp_directory_path() / ("tribo-liggghts-signal-" + std::to_string(::getpid()));
+    fs::remove_all(scratch);
+    fs::create_directories(scratch);
+    const fs::path out = scratch / "run";
+    // 300 particles at 46/s: minutes on LIGGGHTS, so still running 4 s after the start.
+    const test::TriboRun r = test::run_tribo(
+        {"dem", std::string(TRIBO_TEST_CASES_DIR) + "/samples/ssss-ptfe-1.59.toml", "--engine", "liggghts", "--no-near-field",
+         "--quiet", "--out", out.string()},
+        scratch.string(), 4.0, SIGTERM);
+    BOOST_TEST(r.exit_code == 128 + SIGTERM, r.output);
+    BOOST_TEST(!fs::exists(out));
+    BOOST_TEST(fs::exists(out.string() + ".interrupted/summary.csv"));
+    BOOST_TEST(fs::exists(out.string() + ".interrupted/liggghts.log"));
+    for (const auto& e : fs::directory_iterator(scratch))
+        BOOST_TEST(e.path().filename().string().find(".partial") == std::string::npos, e.path());
+    fs::remove_all(scratch);
 }
 
 BOOST_AUTO_TEST_SUITE_END()
