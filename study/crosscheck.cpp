@@ -1,6 +1,7 @@
 #include "study/crosscheck.h"
 
 #include "cases/dem_case.h"
+#include "cases/csv_table.h"
 #include "cases/toml_lines.h"
 #include "cases/unpublished.h"
 #include "dem/charging/charging_setup.h"
@@ -97,6 +98,41 @@ RunValues run_one(const model::DemCase& base, int case_index, int engine, int se
     return out;
 }
 
+
+// Every run so far as CSV: the cache after each round (OUT.cache/runs.csv) and runs.csv.
+std::string runs_csv(const std::vector<RunValues>& all, const std::vector<model::DemCase>& cases) {
+    io::CsvRows runs;
+    runs.comment = "one line per run: the five values (SI units) and the wall time";
+    runs.columns = {"case", "engine", "seed_offset", "pw_area_rate_m2_s", "pp_area_rate_m2_s", "residence_s", "holdup_mean",
+                    "bulk_avg_C", "wall_s"};
+    for (const RunValues& r : all) {
+        std::vector<std::string> row{cases[r.case_index].name, r.engine ? "liggghts" : "tribo", std::to_string(r.seed)};
+        for (double v : r.v) row.push_back(fmt::format("{:.17g}", v));  // exact: the cache resumes bit for bit
+        row.push_back(fmt::format("{:.2f}", r.wall_s));
+        runs.rows.push_back(row);
+    }
+    return runs.str();
+}
+
+// The cached runs of an earlier, interrupted cross-check of the same cases (none if no cache).
+std::vector<RunValues> read_cache(const std::string& path, const std::vector<model::DemCase>& cases) {
+    std::vector<RunValues> out;
+    if (!std::filesystem::exists(path)) return out;
+    const cases::CsvTable t = cases::CsvTable::load(path);
+    const char* value_columns[quantities] = {"pw_area_rate_m2_s", "pp_area_rate_m2_s", "residence_s", "holdup_mean", "bulk_avg_C"};
+    for (std::size_t k = 0; k < t.rows(); ++k) {
+        int ci = -1;
+        for (std::size_t c = 0; c < cases.size(); ++c)
+            if (cases[c].name == t.text(k, "case")) ci = static_cast<int>(c);
+        if (ci < 0) continue;  // a case no longer asked for
+        RunValues r{ci, t.text(k, "engine") == "liggghts" ? 1 : 0, static_cast<int>(t.count(k, "seed_offset")), {}, 0.0};
+        for (int q = 0; q < quantities; ++q) r.v[q] = t.empty(k, value_columns[q]) ? std::nan("") : std::stod(t.text(k, value_columns[q]));
+        r.wall_s = t.number(k, "wall_s");
+        out.push_back(r);
+    }
+    return out;
+}
+
 }  // namespace
 
 std::vector<CrosscheckRow> write_crosscheck(const Context& ctx, const CrosscheckSettings& s, const std::atomic<bool>* stop) {
@@ -124,8 +160,12 @@ std::vector<CrosscheckRow> write_crosscheck(const Context& ctx, const Crosscheck
     // Rounds: every (case, engine) gets `ranks` more seeds a round (one per rank), until each
     // of its quantities has a CI half-width under the target, or max_seeds.
     const int n_cases = static_cast<int>(cases.size());
-    std::vector<RunValues> all;
+    // Runs already done by an interrupted cross-check into the same OUT are taken from its cache
+    // (every rank reads it, so all start alike); each round adds to it.
+    const std::string cache = s.out + ".cache/runs.csv";
+    std::vector<RunValues> all = read_cache(cache, cases);
     std::vector<int> seeds(n_cases * 2, 0);
+    for (const RunValues& r : all) seeds[r.case_index * 2 + r.engine] = std::max(seeds[r.case_index * 2 + r.engine], r.seed + 1);
     const auto start = std::chrono::steady_clock::now();
     const auto stats = [&](int ci, int engine, int q) {
         std::vector<double> x;
@@ -170,7 +210,11 @@ std::vector<CrosscheckRow> write_crosscheck(const Context& ctx, const Crosscheck
             for (int q = 0; q < quantities; ++q) r.v[q] = got[k + 3 + q];
             all.push_back(r);
         }
-        for (const auto& j : jobs) ++seeds[j[0] * 2 + j[1]];
+        for (const auto& j : jobs) seeds[j[0] * 2 + j[1]] = std::max(seeds[j[0] * 2 + j[1]], j[2] + 1);
+        if (rank == 0) {
+            std::filesystem::create_directories(s.out + ".cache");
+            io::write_file_atomically(cache, runs_csv(all, cases));
+        }
         if (rank == 0 && !s.quiet) {
             int done = 0, total = 0;
             for (int ci = 0; ci < n_cases; ++ci)
@@ -224,19 +268,9 @@ std::vector<CrosscheckRow> write_crosscheck(const Context& ctx, const Crosscheck
         "{} of {} quantities agree within their combined 95% CI; {} of {} have both CI half-widths under {:.0f}% of the "
         "mean{}\n",
         agree, rows.size(), narrow, rows.size(), 100.0 * s.target_fraction, interrupted ? " (INTERRUPTED)" : "");
-    io::CsvRows runs;
-    runs.comment = "one line per run: the five values (SI units) and the wall time";
-    runs.columns = {"case", "engine", "seed_offset", "pw_area_rate_m2_s", "pp_area_rate_m2_s", "residence_s", "holdup_mean",
-                    "bulk_avg_C", "wall_s"};
-    for (const RunValues& r : all) {
-        std::vector<std::string> row{cases[r.case_index].name, r.engine ? "liggghts" : "tribo", std::to_string(r.seed)};
-        for (double v : r.v) row.push_back(fmt::format("{:.9e}", v));
-        row.push_back(fmt::format("{:.2f}", r.wall_s));
-        runs.rows.push_back(row);
-    }
     dir->write("crosscheck.csv", csv.str());
     dir->write("crosscheck.txt", text.str() + summary);
-    dir->write("runs.csv", runs.str());
+    dir->write("runs.csv", runs_csv(all, cases));
     cases::TomlLines toml;
     toml.comment("provenance")
         .add("program", "tribo")
@@ -251,8 +285,12 @@ std::vector<CrosscheckRow> write_crosscheck(const Context& ctx, const Crosscheck
         .add("cases", files)
         .add("interrupted", interrupted);
     dir->write("run.toml", toml.str());
-    if (interrupted) dir->commit_interrupted();
-    else dir->commit();
+    if (interrupted) {
+        dir->commit_interrupted();
+    } else {
+        dir->commit();
+        std::filesystem::remove_all(s.out + ".cache");  // complete: nothing to resume
+    }
     if (!s.quiet) std::cout << text.str() << summary;
     return rows;
 }

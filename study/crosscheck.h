@@ -37,7 +37,8 @@ struct CrosscheckRow {
 };
 
 // Runs the cross-check and writes OUT/crosscheck.{csv,txt}, OUT/runs.csv and OUT/run.toml
-// (rank 0). Returns the rows (rank 0; empty on the other ranks).
+// (rank 0); the runs so far are cached in OUT.cache/runs.csv after every round, and a restart with
+// the same OUT resumes from them. Returns the rows (rank 0; empty on the other ranks).
 std::vector<CrosscheckRow> write_crosscheck(const Context& ctx, const CrosscheckSettings& s, const std::atomic<bool>* stop);
 
 }  // namespace tribo::study
