@@ -160,14 +160,16 @@ void run_bench_scale(const study::Context& ctx, const BenchScaleOptions& o) {
         t.rows.push_back({c.name, std::to_string(n), std::to_string(x.particles), std::to_string(x.steps),
                           fmt::format("{:.2f}", x.seconds), fmt::format("{:.3g}", double(x.particles) * x.steps / x.seconds),
                           fmt::format("{:.1f}%", 100.0 * x.bookkeeping / (n * x.total)),
-                          fmt::format("{:.2f}", one.seconds / (n * x.seconds)), fmt::format("{:.0f}", x.bytes)});
+                          fmt::format("{:.2f}", one.seconds / (n * x.seconds)),
+                          // After the 1-rank run rank 0's heap is reused, so only that run's growth is its own.
+                          n == 1 ? fmt::format("{:.0f}", x.bytes) : std::string("-")});
     };
     row(one, 1);
     if (ranks > 1) row(many, ranks);
     std::cout << t.str()
               << "efficiency = T_1 / (N T_N) over the timed steps (after the first hold-up interval, whose run holds "
                  "LIGGGHTS' set-up), LIGGGHTS, our fixes and the driver together; our bookkeeping: the share of the whole "
-                 "run's rank time spent in our fixes\n";
+                 "run's rank time spent in our fixes; memory: the growth of resident memory over the 1-rank run, per particle\n";
 #else
     (void)ctx;
     if (!o.no_liggghts) std::cout << "LIGGGHTS engine not built: no LIGGGHTS figures\n";
