@@ -35,6 +35,7 @@ add_library(tribo_study STATIC
   paper_verification.cpp
   dem_comparison.cpp
   paper_unpublished.cpp
+  paper_crosscheck.cpp
   paper_report.cpp
 )
 target_include_directories(tribo_study PUBLIC ${PROJECT_SOURCE_DIR})

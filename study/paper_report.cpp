@@ -1,4 +1,5 @@
 #include "study/paper_report.h"
+#include "study/paper_crosscheck.h"
 #include "model/dem_result_files.h"
 #include "study/samples.h"
 #include "study/agreement.h"
@@ -247,6 +248,10 @@ PaperSummary run_paper(const PaperOptions& o, const Context& ctx, const std::ato
     if (un.calibrated) sum.calibrated_inside = un.calibrated_inside;
     if (un.honest) sum.honest_inside = un.honest_inside;
 
+    // 7. The cross-check of our DEM by LIGGGHTS (shipped).
+    CrosscheckCounts xc;
+    body += crosscheck_section(results, dir, xc);
+
     progress("report");
     sum.wall_s = elapsed();
     for (const auto& f : fs::directory_iterator(dir.file("figures"))) sum.figures += f.path().extension() == ".png";
@@ -271,6 +276,10 @@ PaperSummary run_paper(const PaperOptions& o, const Context& ctx, const std::ato
     if (un.bare_tube_spread)
         head += fmt::format("| Bare tube (Table 8), calibrated inputs, inlet spread at its report value: average inside | {} of {} |\n",
                             un.bare_tube_spread_inside, un.bare_tube_spread_n);
+    if (xc.shipped)
+        head += fmt::format("| Our DEM against LIGGGHTS (Section 7): quantities agreeing within their combined 95% CI (CI "
+                            "half-widths under 5%: {} of {}) | {} of {} |\n",
+                            xc.narrow, xc.quantities, xc.agree, xc.quantities);
     head += fmt::format("| Predictor: experimental average inside the predicted range | {} of {} |\n", red.mixtures_inside,
                         red.mixtures_with_experiment);
     head += fmt::format("| Predictor: experimental CI intersecting the range (paper: all 8) | {} of {} |\n", red.mixtures_intersect,
