@@ -87,7 +87,8 @@ BedTiming time_bed(int n, long steps) {
 }  // namespace
 
 void run_bench_scale(const study::Context& ctx, const BenchScaleOptions& o) {
-    int rank = 0, ranks = 1;
+    int rank = 0;
+    [[maybe_unused]] int ranks = 1;  // MPI ranks (the LIGGGHTS part only)
 #ifdef TRIBO_HAVE_LIGGGHTS
     if (!o.no_liggghts) {
         study::ensure_mpi();
