@@ -94,6 +94,8 @@ Run run_small(MPI_Comm comm, bool walls_charge, const std::string& what) {
     o.walls_charge = walls_charge;
     o.mesh.angle_step_deg = 6.0;  // a coarser baffle keeps the test short; the checks hold on any mesh
     out.r = liggghts::run_liggghts(out.c, m, lib, o);
+    MPI_Barrier(comm);
+    if (rank_of(comm) == 0) fs::remove_all(o.work_dir);  // LIGGGHTS' log and mesh
     return out;
 }
 
@@ -193,6 +195,7 @@ BOOST_AUTO_TEST_CASE(the_records_of_both_engines_pass_the_same_reader) {
         }
     }
     BOOST_TEST(lr.run.exited == 60);
+    fs::remove_all(folder);
 }
 
 BOOST_AUTO_TEST_SUITE_END()
