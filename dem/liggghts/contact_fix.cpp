@@ -2,6 +2,7 @@
 
 #include "dem/charging/transfer.h"
 #include "dem/liggghts/deck.h"
+#include "dem/liggghts/properties.h"
 
 // LIGGGHTS 3.8 (libliggghts-dev), read through its public C++ classes.
 #include "atom.h"
@@ -30,11 +31,19 @@ using engine::Vec3;
 namespace {
 const char* fix_args[] = {"tribo_contacts", "all", "tribo/contacts"};
 
-FixPropertyAtom* property(LAMMPS* lmp, const char* id) {
-    const int k = lmp->modify->find_fix(id);
-    auto* f = k >= 0 ? dynamic_cast<FixPropertyAtom*>(lmp->modify->fix[k]) : nullptr;
-    if (!f) throw std::logic_error(std::string("LIGGGHTS deck: no fix property/atom ") + id);
-    return f;
+// Calls f(i, j, h) for every pair of LIGGGHTS' granular neighbour list (half list, newton off),
+// h the pair's extra history slots (PairSlot) that `fix` asked for.
+template <class F>
+void for_each_pair(LAMMPS* lmp, Fix* fix, F&& f) {
+    auto* pg = dynamic_cast<PairGran*>(lmp->force->pair);
+    NeighList* list = lmp->force->pair->list;
+    const int dnum = pg->dnum(), off = pg->fix_extra_dnum_index(fix);
+    for (int ii = 0; ii < list->inum; ++ii) {
+        const int i = list->ilist[ii];
+        const int* jl = list->firstneigh[i];
+        double* hist_i = list->listgranhistory->firstdouble[i];
+        for (int jj = 0; jj < list->numneigh[i]; ++jj) f(i, jl[jj] & NEIGHMASK, &hist_i[dnum * jj + off]);
+    }
 }
 
 // The rule of compute pair/gran/local for newton off: a pair with a ghost is handled on one
@@ -70,20 +79,12 @@ void ContactFix::pre_exchange() {
     const double t = static_cast<double>(update->ntimestep) * s_.dt_s;
     double** x = atom->x;
     const double* radius = atom->radius;
-    auto* pg = dynamic_cast<PairGran*>(force->pair);
-    NeighList* list = force->pair->list;
-    const int dnum = pg->dnum(), off = pg->fix_extra_dnum_index(this);
-    for (int ii = 0; ii < list->inum; ++ii) {
-        const int i = list->ilist[ii];
-        for (int jj = 0; jj < list->numneigh[i]; ++jj) {
-            const int j = list->firstneigh[i][jj] & NEIGHMASK;
-            double* h = &list->listgranhistory->firstdouble[i][dnum * jj + off];
-            if (h[pp_overlap] == 0.0) continue;
-            const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
-            const double rs = radius[i] + radius[j];
-            if (dx * dx + dy * dy + dz * dz >= rs * rs) end_pair_event(i, j, h, t);
-        }
-    }
+    for_each_pair(lmp, this, [&](int i, int j, double* h) {
+        if (h[pp_overlap] == 0.0) return;
+        const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+        const double rs = radius[i] + radius[j];
+        if (dx * dx + dy * dy + dz * dz >= rs * rs) end_pair_event(i, j, h, t);
+    });
     s_.bookkeeping_seconds += MPI_Wtime() - t0;
 }
 
@@ -98,8 +99,8 @@ bool ContactFix::history_args(char** args) {
 }
 
 void ContactFix::find_properties() {
-    charges_ = property(lmp, charge_property);
-    wall_ = property(lmp, wall_property);
+    charges_ = property_fix(lmp, charge_property);
+    wall_ = property_fix(lmp, wall_property);
 }
 
 void ContactFix::end_pair_event(int i, int j, double* h, double t) {
@@ -153,73 +154,63 @@ void ContactFix::post_force(int) {
     const int* type = a->type;
     double** q = charges_->array_atom;
     double** wl = wall_->array_atom;
-    std::vector<double> dq(static_cast<std::size_t>(nlocal) * C, 0.0);
+    std::vector<double>& dq = dq_;  // charge moved this step [local atom * C + channel]
+    dq.assign(static_cast<std::size_t>(nlocal) * C, 0.0);
     const double pi = std::numbers::pi;
 
     // Particle-particle contacts, over LIGGGHTS' neighbour list (half list, newton off).
-    auto* pg = dynamic_cast<PairGran*>(force->pair);
-    NeighList* list = force->pair->list;
-    const int dnum = pg->dnum(), off = pg->fix_extra_dnum_index(this);
-    double** firsthist = list->listgranhistory->firstdouble;
-    for (int ii = 0; ii < list->inum; ++ii) {
-        const int i = list->ilist[ii];
-        const int* jl = list->firstneigh[i];
-        double* hist_i = firsthist[i];
-        for (int jj = 0; jj < list->numneigh[i]; ++jj) {
-            const int j = jl[jj] & NEIGHMASK;
-            double* h = &hist_i[dnum * jj + off];
-            const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
-            const double rs = radius[i] + radius[j], rsq = dx * dx + dy * dy + dz * dz;
-            const bool gone = q[i][L.exited()] != 0.0 || q[j][L.exited()] != 0.0;
-            if (rsq >= rs * rs || gone) {
-                if (h[pp_overlap] > 0.0) end_pair_event(i, j, h, t);
-                continue;
-            }
-            const double dist = std::sqrt(rsq), delta = rs - dist;
-            const double r_star = radius[i] * radius[j] / rs;                   // Eq. 3
-            const double area = pi * r_star * delta;                            // Eq. 11
-            const double dA = pi * r_star * std::max(0.0, delta - h[pp_overlap]);  // growth this step
-            const bool local_j = j < nlocal;
-            if (h[pp_overlap] == 0.0) {  // first touch
-                const double nx = dx / dist, ny = dy / dist, nz = dz / dist;  // from j to i
-                const double vx = v[i][0] - v[j][0], vy = v[i][1] - v[j][1], vz = v[i][2] - v[j][2];
-                const double approach = -(vx * nx + vy * ny + vz * nz);
-                // Contact points: x_i - r_i n and x_j + r_j n; their velocities v + omega x (point - centre).
-                const double ri = radius[i], rj = radius[j];
-                const double cx = vx - ri * (omega[i][1] * nz - omega[i][2] * ny) - rj * (omega[j][1] * nz - omega[j][2] * ny);
-                const double cy = vy - ri * (omega[i][2] * nx - omega[i][0] * nz) - rj * (omega[j][2] * nx - omega[j][0] * nz);
-                const double cz = vz - ri * (omega[i][0] * ny - omega[i][1] * nx) - rj * (omega[j][0] * ny - omega[j][1] * nx);
-                h[pp_t_start] = t;
-                h[pp_impact_speed] = approach;
-                h[pp_relative_speed] = std::sqrt(cx * cx + cy * cy + cz * cz);
-                for (int k : {i, j}) {
-                    if (k >= nlocal) continue;
-                    double* st = wl[k] + L.stats();
-                    st[AtomLayout::n_particle] += 1.0;
-                    st[AtomLayout::max_impact] = std::max(st[AtomLayout::max_impact], approach);
-                }
-            }
-            h[pp_overlap] = delta;
-            h[pp_area_sum] += dA;
-            h[pp_area_max] = std::max(h[pp_area_max], area);
-            h[pp_overlap_max] = std::max(h[pp_overlap_max], delta);
-            wl[i][L.stats() + AtomLayout::area_particle] += dA;
-            if (local_j) wl[j][L.stats() + AtomLayout::area_particle] += dA;
-            if (dA <= 0.0) continue;
-            if (handles(i, j, nlocal, a->tag)) ++s_.transfers;
-            const int si = type[i] - 1, sj = type[j] - 1;
-            const double Si = charging::sphere_surface(radius[i]), Sj = charging::sphere_surface(radius[j]);
-            for (int c = 0; c < C; ++c) {
-                const model::ChargeChannel& ch = s_.channels[c];
-                const bool same = si == sj;
-                const double kappa = same ? ch.species[si].kappa_pp_self : ch.pairs[si * n_sp + sj].kappa_pp;  // Eqs. 17, 18
-                const double e0g = same ? 0.0 : ch.pairs[si * n_sp + sj].eps0_gamma;                          // Eq. 14
-                const double d = charging::pair_transfer(q[i][c], Si, q[j][c], Sj, e0g, 0.0, kappa, dA);
-                dq[static_cast<std::size_t>(i) * C + c] += d;
-                if (local_j) dq[static_cast<std::size_t>(j) * C + c] -= d;
+    for_each_pair(lmp, this, [&](int i, int j, double* h) {
+        const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+        const double rs = radius[i] + radius[j], rsq = dx * dx + dy * dy + dz * dz;
+        const bool gone = q[i][L.exited()] != 0.0 || q[j][L.exited()] != 0.0;
+        if (rsq >= rs * rs || gone) {
+            if (h[pp_overlap] > 0.0) end_pair_event(i, j, h, t);
+            return;
+        }
+        const double dist = std::sqrt(rsq), delta = rs - dist;
+        const double r_star = radius[i] * radius[j] / rs;                   // Eq. 3
+        const double area = pi * r_star * delta;                            // Eq. 11
+        const double dA = pi * r_star * std::max(0.0, delta - h[pp_overlap]);  // growth this step
+        const bool local_j = j < nlocal;
+        if (h[pp_overlap] == 0.0) {  // first touch
+            const double nx = dx / dist, ny = dy / dist, nz = dz / dist;  // from j to i
+            const double vx = v[i][0] - v[j][0], vy = v[i][1] - v[j][1], vz = v[i][2] - v[j][2];
+            const double approach = -(vx * nx + vy * ny + vz * nz);
+            // Contact points: x_i - r_i n and x_j + r_j n; their velocities v + omega x (point - centre).
+            const double ri = radius[i], rj = radius[j];
+            const double cx = vx - ri * (omega[i][1] * nz - omega[i][2] * ny) - rj * (omega[j][1] * nz - omega[j][2] * ny);
+            const double cy = vy - ri * (omega[i][2] * nx - omega[i][0] * nz) - rj * (omega[j][2] * nx - omega[j][0] * nz);
+            const double cz = vz - ri * (omega[i][0] * ny - omega[i][1] * nx) - rj * (omega[j][0] * ny - omega[j][1] * nx);
+            h[pp_t_start] = t;
+            h[pp_impact_speed] = approach;
+            h[pp_relative_speed] = std::sqrt(cx * cx + cy * cy + cz * cz);
+            for (int k : {i, j}) {
+                if (k >= nlocal) continue;
+                double* st = wl[k] + L.stats();
+                st[AtomLayout::n_particle] += 1.0;
+                st[AtomLayout::max_impact] = std::max(st[AtomLayout::max_impact], approach);
             }
         }
-    }
+        h[pp_overlap] = delta;
+        h[pp_area_sum] += dA;
+        h[pp_area_max] = std::max(h[pp_area_max], area);
+        h[pp_overlap_max] = std::max(h[pp_overlap_max], delta);
+        wl[i][L.stats() + AtomLayout::area_particle] += dA;
+        if (local_j) wl[j][L.stats() + AtomLayout::area_particle] += dA;
+        if (dA <= 0.0) return;
+        if (handles(i, j, nlocal, a->tag)) ++s_.transfers;
+        const int si = type[i] - 1, sj = type[j] - 1;
+        const double Si = charging::sphere_surface(radius[i]), Sj = charging::sphere_surface(radius[j]);
+        for (int c = 0; c < C; ++c) {
+            const model::ChargeChannel& ch = s_.channels[c];
+            const bool same = si == sj;
+            const double kappa = same ? ch.species[si].kappa_pp_self : ch.pairs[si * n_sp + sj].kappa_pp;  // Eqs. 17, 18
+            const double e0g = same ? 0.0 : ch.pairs[si * n_sp + sj].eps0_gamma;                          // Eq. 14
+            const double d = charging::pair_transfer(q[i][c], Si, q[j][c], Sj, e0g, 0.0, kappa, dA);
+            dq[static_cast<std::size_t>(i) * C + c] += d;
+            if (local_j) dq[static_cast<std::size_t>(j) * C + c] -= d;
+        }
+    });
 
     // Particle-wall contacts: our wall queries, per particle and wall (tube 0, baffle last).
     for (int i = 0; i < nlocal; ++i) {
@@ -332,18 +323,9 @@ void ContactFix::end_of_step() {
         // engine's removal; their partners' ranks learn of the exit through the ghosts.
         charges_->do_forward_comm();
         q = charges_->array_atom;
-        auto* pg = dynamic_cast<PairGran*>(force->pair);
-        NeighList* list = force->pair->list;
-        const int dnum = pg->dnum(), off = pg->fix_extra_dnum_index(this);
-        for (int ii = 0; ii < list->inum; ++ii) {
-            const int i = list->ilist[ii];
-            for (int jj = 0; jj < list->numneigh[i]; ++jj) {
-                const int j = list->firstneigh[i][jj] & NEIGHMASK;
-                double* h = &list->listgranhistory->firstdouble[i][dnum * jj + off];
-                if (h[pp_overlap] > 0.0 && (q[i][L.exited()] != 0.0 || q[j][L.exited()] != 0.0))
-                    end_pair_event(i, j, h, t);
-            }
-        }
+        for_each_pair(lmp, this, [&](int i, int j, double* h) {
+            if (h[pp_overlap] > 0.0 && (q[i][L.exited()] != 0.0 || q[j][L.exited()] != 0.0)) end_pair_event(i, j, h, t);
+        });
         s_.exited += global[0];
         s_.escaped += global[1];
         s_.last_exit_s = t;

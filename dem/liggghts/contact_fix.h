@@ -17,6 +17,8 @@
 
 #include "fix.h"
 
+#include <vector>
+
 namespace LAMMPS_NS {
 class FixPropertyAtom;
 }
@@ -48,6 +50,7 @@ private:
     }
     LAMMPS_NS::FixPropertyAtom* charges_ = nullptr;
     LAMMPS_NS::FixPropertyAtom* wall_ = nullptr;
+    std::vector<double> dq_;  // scratch of post_force, kept between steps (no allocation per step)
     void find_properties();
     void end_pair_event(int i, int j, double* h, double t);
     void end_wall_event(int i, int w, double* b, double t);

@@ -1,6 +1,7 @@
 #include "dem/liggghts/feed_fix.h"
 
 #include "dem/liggghts/deck.h"
+#include "dem/liggghts/properties.h"
 #include "dem/run/insertion.h"
 
 #include "atom.h"
@@ -21,12 +22,6 @@ using namespace LAMMPS_NS;
 namespace {
 const char* fix_args[] = {"tribo_feed", "all", "tribo/feed"};
 
-FixPropertyAtom* property(LAMMPS* lmp, const char* id) {
-    const int k = lmp->modify->find_fix(id);
-    auto* f = k >= 0 ? dynamic_cast<FixPropertyAtom*>(lmp->modify->fix[k]) : nullptr;
-    if (!f) throw std::logic_error(std::string("LIGGGHTS deck: no fix property/atom ") + id);
-    return f;
-}
 }  // namespace
 
 FeedFix::FeedFix(LAMMPS* lmp, RunState& state, const model::DemCase& c, const run::ChargerModel& m, gsl_rng* rng,
@@ -84,8 +79,8 @@ void FeedFix::create(int id, const Eigen::Vector3d& x, const Eigen::Vector3d& v,
     atom->density[k] = s.mass_kg / (4.0 / 3.0 * M_PI * s.radius_m * s.radius_m * s.radius_m);
     for (int j = 0; j < modify->nfix; ++j)
         if (modify->fix[j]->create_attribute) modify->fix[j]->set_arrays(k);
-    double* q = property(lmp, charge_property)->array_atom[k];
-    double* w = property(lmp, wall_property)->array_atom[k];
+    double* q = property_fix(lmp, charge_property)->array_atom[k];
+    double* w = property_fix(lmp, wall_property)->array_atom[k];
     const AtomLayout& L = s_.layout;
     for (int c = 0; c < L.channels; ++c) q[c] = s_.channels[c].species[sp].initial_charge;
     q[L.id()] = id;
@@ -109,7 +104,7 @@ void FeedFix::insert_due(double t) {
         double r_max = 0.0;
         for (const model::Species& s : s_.species) r_max = std::max(r_max, s.radius_m);
         std::vector<double> mine;
-        double** q = property(lmp, charge_property)->array_atom;
+        double** q = property_fix(lmp, charge_property)->array_atom;
         for (int i = 0; i < atom->nlocal; ++i)
             if (q[i][s_.layout.exited()] == 0.0 && atom->x[i][2] + atom->radius[i] + r_max > m_.z_inlet)
                 mine.insert(mine.end(), {atom->x[i][0], atom->x[i][1], atom->x[i][2], atom->radius[i]});
@@ -158,13 +153,13 @@ void FeedFix::insert_due(double t) {
 }
 
 void FeedFix::delete_exited() {
-    double** q = property(lmp, charge_property)->array_atom;
+    double** q = property_fix(lmp, charge_property)->array_atom;
     int nlocal = atom->nlocal;
     for (int i = 0; i < nlocal;) {
         if (q[i][s_.layout.exited()] != 0.0) {
             atom->avec->copy(nlocal - 1, i, 1);
             --nlocal;
-            q = property(lmp, charge_property)->array_atom;
+            q = property_fix(lmp, charge_property)->array_atom;
         } else {
             ++i;
         }

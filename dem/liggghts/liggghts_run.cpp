@@ -5,6 +5,7 @@
 #include "dem/liggghts/contact_fix.h"
 #include "dem/liggghts/deck.h"
 #include "dem/liggghts/feed_fix.h"
+#include "dem/liggghts/properties.h"
 #include "dem/run/insertion.h"
 #include "model/input_error.h"
 
@@ -183,11 +184,8 @@ LiggghtsResult run_liggghts(const model::DemCase& c, const run::ChargerModel& m,
     // Particles still inside: their tallies so far (t_exit < 0), as our engine reports them.
     {
         LAMMPS_NS::Atom* a = lg.lmp()->atom;
-        auto prop = [&](const char* id) {
-            return dynamic_cast<LAMMPS_NS::FixPropertyAtom*>(lg.lmp()->modify->fix[lg.lmp()->modify->find_fix(id)]);
-        };
-        double** q = prop(charge_property)->array_atom;
-        double** w = prop(wall_property)->array_atom;
+        double** q = property_fix(lg.lmp(), charge_property)->array_atom;
+        double** w = property_fix(lg.lmp(), wall_property)->array_atom;
         const AtomLayout& L = s.layout;
         for (int i = 0; i < a->nlocal; ++i) {
             if (q[i][L.exited()] != 0.0) continue;
