@@ -111,6 +111,9 @@ void validate(const model::DemCase& c, const MaterialLibrary& lib) {
             throw InputError(f, "charger.pitch_angle_deg", num(ch.pitch_angle_deg),
                              "must be a nonzero twist angle of at most 3600 in magnitude [deg]");
     }
+    // The mesh's triangles grow as the step^-2 (dem/geometry/baffle_mesh.h): 13.8 thousand at 3 deg,
+    // about half a million at 0.5 deg, the finest allowed.
+    require_range(f, "charger.baffle_mesh_step_deg", ch.baffle_mesh_step_deg, 0.5, 90.0, 1.0, "[deg]");
     if (ch.baffle_thickness_m >= ch.tube_inner_diameter_m / 2)
         throw InputError(f, "charger.baffle_thickness_mm", num(ch.baffle_thickness_m * 1e3), "must be below the tube radius");
     if (!lib.has_material(ch.wall_material))
@@ -231,7 +234,7 @@ model::DemCase load_dem_case(const std::string& path) {
         reject_unknown_keys(doc, t, "charger",
                             {"baffle", "pitch_angle_deg", "baffle_height_mm", "baffle_thickness_mm", "tube_inner_diameter_mm",
                              "tube_length_below_baffle_mm", "inlet_height_above_baffle_mm", "collar_height_above_inlet_mm",
-                             "wall_material"});
+                             "wall_material", "baffle_surface", "baffle_mesh_step_deg"});
         model::ChargerSpec& ch = c.charger;
         ch.baffle = optional_bool(doc, t, "charger", "baffle", ch.baffle);
         ch.pitch_angle_deg = optional_number(doc, t, "charger", "pitch_angle_deg", ch.pitch_angle_deg);
@@ -245,6 +248,12 @@ model::DemCase load_dem_case(const std::string& path) {
         mm("inlet_height_above_baffle_mm", ch.inlet_height_above_baffle_m);
         mm("collar_height_above_inlet_mm", ch.collar_height_above_inlet_m);
         if (has_key(t, "wall_material")) ch.wall_material = require_string(doc, t, "charger", "wall_material");
+        if (has_key(t, "baffle_surface")) {
+            ch.baffle_surface = require_string(doc, t, "charger", "baffle_surface");
+            if (ch.baffle_surface != "helicoid" && ch.baffle_surface != "mesh")
+                throw InputError(path, "charger.baffle_surface", ch.baffle_surface, "expected helicoid or mesh");
+        }
+        ch.baffle_mesh_step_deg = optional_number(doc, t, "charger", "baffle_mesh_step_deg", ch.baffle_mesh_step_deg);
     }
     if (has_key(doc.root, "feed")) {
         const toml::value& t = require_table(doc, doc.root, "", "feed");
@@ -394,10 +403,11 @@ std::string resolved_toml(const model::DemCase& dem_case) {
     const model::ChargerSpec& c = charger;
     s += fmt::format("[charger]\nbaffle = {}\npitch_angle_deg = {}\nbaffle_height_mm = {}\nbaffle_thickness_mm = {}\n"
                      "tube_inner_diameter_mm = {}\ntube_length_below_baffle_mm = {}\ninlet_height_above_baffle_mm = {}\n"
-                     "collar_height_above_inlet_mm = {}\nwall_material = {}\n\n",
+                     "collar_height_above_inlet_mm = {}\nwall_material = {}\nbaffle_surface = {}\nbaffle_mesh_step_deg = {}\n\n",
                      c.baffle, c.pitch_angle_deg, c.baffle_height_m * 1e3, c.baffle_thickness_m * 1e3,
                      c.tube_inner_diameter_m * 1e3, c.tube_length_below_baffle_m * 1e3,
-                     c.inlet_height_above_baffle_m * 1e3, c.collar_height_above_inlet_m * 1e3, toml_string(c.wall_material));
+                     c.inlet_height_above_baffle_m * 1e3, c.collar_height_above_inlet_m * 1e3, toml_string(c.wall_material),
+                     toml_string(c.baffle_surface), c.baffle_mesh_step_deg);
     s += fmt::format("[feed]\nmode = {}\nrate_per_s = {}\ninlet_speed_m_s = {}\ninlet_lateral_speed_m_s = {}\n"
                      "inlet_position = {}\nstream_height_mm = {}\ntarget_holdup = {}\nregion_solid_fraction = {}\n\n",
                      toml_string(model::feed_mode_name(feed.mode)), feed.rate_per_s, feed.inlet_speed_m_s,

@@ -62,6 +62,12 @@ struct ChargerSpec {
     double inlet_height_above_baffle_m = 10e-3;   // Section 3.2
     double collar_height_above_inlet_m = 20e-3;   // not published (reading notes)
     std::string wall_material = "Aluminium";
+    // The baffle's contact surface: "helicoid", the exact solid (our engine), or "mesh", its
+    // triangle mesh at baffle_mesh_step_deg, the surface the LIGGGHTS engine always gives LIGGGHTS
+    // (dem/geometry/baffle_mesh.h). Ours on the mesh separates the mesh from the engine in the
+    // cross-check (study/crosscheck.h).
+    std::string baffle_surface = "helicoid";
+    double baffle_mesh_step_deg = 3.0;      // twist per z slice and face-normal turn per segment [deg]
 };
 
 // How the sample enters the charger (dem/run/insertion.h has the algorithms, docs/formats.md the keys).

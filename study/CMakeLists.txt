@@ -11,7 +11,9 @@ add_library(tribo_study STATIC
   verify_runs.cpp
   dem_job.cpp
   dem_job_liggghts.cpp
+  dem_restart.cpp
   crosscheck.cpp
+  crosscheck_table.cpp
   input_runs.cpp
   fit_study.cpp
   honest_interval.cpp

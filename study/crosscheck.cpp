@@ -22,15 +22,13 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
 
 namespace tribo::study {
-
-double CrosscheckRow::combined_half() const { return std::hypot(tribo_half, liggghts_half); }
-bool CrosscheckRow::agree() const { return std::abs(difference()) <= combined_half(); }
 
 #ifndef TRIBO_HAVE_LIGGGHTS
 
@@ -52,13 +50,20 @@ std::array<double, quantities> values_of(const records::RunSummary& s, double bu
     return {s.pw_area_rate_m2_s.mean, s.pp_area_rate_m2_s.mean, s.residence_s.mean, s.mean_holdup, bulk_avg_C};
 }
 
+// The three series: ours on the exact helicoid, LIGGGHTS (on its baffle mesh), and ours on the
+// same mesh, which separates the mesh's effect (tribo-mesh - tribo) from the engines' (liggghts -
+// tribo-mesh).
+constexpr int engines = 3;
+const char* engine_name[engines] = {"tribo", "liggghts", "tribo-mesh"};
+bool uses_mesh(int engine) { return engine != 0; }
+
 struct RunValues {
-    int case_index, engine, seed;  // engine 0 tribo, 1 liggghts
+    int case_index, engine, seed;  // engine: index into engine_name
     std::array<double, quantities> v;
     double wall_s;
 };
 
-RunValues run_one(const model::DemCase& base, int case_index, int engine, int seed, double mesh_step_deg) {
+RunValues run_one(const model::DemCase& base, int case_index, int engine, int seed) {
     model::DemCase c = base;
     c.seed = base.seed + static_cast<std::uint64_t>(seed);
     const auto t0 = std::chrono::steady_clock::now();
@@ -66,7 +71,8 @@ RunValues run_one(const model::DemCase& base, int case_index, int engine, int se
     int avg = -1;
     for (std::size_t k = 0; k < c.charging.channels.size(); ++k)
         if (c.charging.channels[k] == "avg") avg = static_cast<int>(k);
-    if (engine == 0) {
+    if (engine != 1) {
+        if (engine == 2) c.charger.baffle_surface = "mesh";
         DemJobOptions o;
         o.quiet = true;
         const DemJobResult r = run_dem_job(c, o);
@@ -86,7 +92,6 @@ RunValues run_one(const model::DemCase& base, int case_index, int engine, int se
         std::filesystem::create_directories(work);
         lo.work_dir = work.string();
         lo.channels = charging::load_channels(c);
-        lo.mesh.angle_step_deg = mesh_step_deg;
         const liggghts::LiggghtsResult r = liggghts::run_liggghts(c, m, lib, lo);
         std::filesystem::remove_all(work);
         double bulk = 0.0;
@@ -99,14 +104,18 @@ RunValues run_one(const model::DemCase& base, int case_index, int engine, int se
 }
 
 
-// Every run so far as CSV: the cache after each round (OUT.cache/runs.csv) and runs.csv.
+// Every run so far as CSV: the cache after each round (OUT.cache/runs.csv) and runs.csv. The
+// mesh step is that of the baffle mesh (empty for ours on the helicoid).
 std::string runs_csv(const std::vector<RunValues>& all, const std::vector<model::DemCase>& cases) {
     io::CsvRows runs;
     runs.comment = "one line per run: the five values (SI units) and the wall time";
-    runs.columns = {"case", "engine", "seed_offset", "pw_area_rate_m2_s", "pp_area_rate_m2_s", "residence_s", "holdup_mean",
-                    "bulk_avg_C", "wall_s"};
+    runs.columns = {"case", "engine", "baffle_mesh_step_deg", "seed_offset", "pw_area_rate_m2_s", "pp_area_rate_m2_s",
+                    "residence_s", "holdup_mean", "bulk_avg_C", "wall_s"};
     for (const RunValues& r : all) {
-        std::vector<std::string> row{cases[r.case_index].name, r.engine ? "liggghts" : "tribo", std::to_string(r.seed)};
+        const model::DemCase& c = cases[r.case_index];
+        std::vector<std::string> row{c.name, engine_name[r.engine],
+                                     uses_mesh(r.engine) ? fmt::format("{}", c.charger.baffle_mesh_step_deg) : "",
+                                     std::to_string(r.seed)};
         for (double v : r.v) row.push_back(fmt::format("{:.17g}", v));  // exact: the cache resumes bit for bit
         row.push_back(fmt::format("{:.2f}", r.wall_s));
         runs.rows.push_back(row);
@@ -125,12 +134,34 @@ std::vector<RunValues> read_cache(const std::string& path, const std::vector<mod
         for (std::size_t c = 0; c < cases.size(); ++c)
             if (cases[c].name == t.text(k, "case")) ci = static_cast<int>(c);
         if (ci < 0) continue;  // a case no longer asked for
-        RunValues r{ci, t.text(k, "engine") == "liggghts" ? 1 : 0, static_cast<int>(t.count(k, "seed_offset")), {}, 0.0};
+        int e = -1;
+        for (int k2 = 0; k2 < engines; ++k2)
+            if (t.text(k, "engine") == engine_name[k2]) e = k2;
+        if (e < 0) throw InputError(path, "engine", t.text(k, "engine"), "expected tribo, liggghts or tribo-mesh");
+        // A run on another mesh is not one of this cross-check's.
+        if (uses_mesh(e) && t.number(k, "baffle_mesh_step_deg") != cases[ci].charger.baffle_mesh_step_deg) continue;
+        RunValues r{ci, e, static_cast<int>(t.count(k, "seed_offset")), {}, 0.0};
         for (int q = 0; q < quantities; ++q) r.v[q] = t.empty(k, value_columns[q]) ? std::nan("") : std::stod(t.text(k, value_columns[q]));
         r.wall_s = t.number(k, "wall_s");
         out.push_back(r);
     }
     return out;
+}
+
+// The case without its baffle and with the inlet's lateral spread at the middle of its declared
+// range, as the bare-tube report runs it (study/bare_tube.h); without a spread no sphere would
+// reach the tube wall from the straight inlet.
+model::DemCase bare_tube_of(const model::DemCase& base) {
+    constexpr const char* input = "inlet_lateral_speed";
+    model::DemCase c = base;
+    const model::DeclaredInputs decl = cases::load_declared_inputs(c.unpublished_path);
+    const model::DeclaredInput* d = cases::find_input(decl, input);
+    if (!d) throw InputError(c.unpublished_path, "input", input, "--bare-tube needs this declared input");
+    const double v = 0.5 * (d->low + d->high);
+    cases::set_input(c, decl, input, v, "tribo crosscheck --bare-tube (the middle of its declared range)");
+    c.charger.baffle = false;
+    c.name = fmt::format("{}-no-baffle-lateral-{:.0f}mm_s", base.name, 1e3 * v);
+    return c;
 }
 
 }  // namespace
@@ -147,9 +178,12 @@ std::vector<CrosscheckRow> write_crosscheck(const Context& ctx, const Crosscheck
     for (const std::string& f : files) {
         model::DemCase c = cases::load_dem_case(f);
         c.charging.near_field = false;  // the LIGGGHTS engine has none: both run without it
+        c.charger.baffle_mesh_step_deg = s.mesh_step_deg;  // the mesh LIGGGHTS gets
         liggghts::check_liggghts_case(c, cases::case_library(c));
         cases.push_back(c);
     }
+    if (s.bare_tube)
+        for (std::size_t k = 0, n = cases.size(); k < n; ++k) cases.push_back(bare_tube_of(cases[k]));
     ensure_mpi();
     int rank = 0, ranks = 1;
     MPI_Comm_rank(MPI_COMM_WORLD, &rank);
@@ -157,15 +191,16 @@ std::vector<CrosscheckRow> write_crosscheck(const Context& ctx, const Crosscheck
     std::unique_ptr<io::StagedDirectory> dir;
     if (rank == 0) dir = std::make_unique<io::StagedDirectory>(s.out, replace_policy(ctx));
 
-    // Rounds: every (case, engine) gets `ranks` more seeds a round (one per rank), until each
-    // of its quantities has a CI half-width under the target, or max_seeds.
+    // Rounds: every (case, series) gets `ranks` more seeds a round (one per rank; at first as many
+    // as min_seeds asks), until each of its quantities has a CI half-width under the target, or max_seeds.
     const int n_cases = static_cast<int>(cases.size());
     // Runs already done by an interrupted cross-check into the same OUT are taken from its cache
     // (every rank reads it, so all start alike); each round adds to it.
     const std::string cache = s.out + ".cache/runs.csv";
     std::vector<RunValues> all = read_cache(cache, cases);
-    std::vector<int> seeds(n_cases * 2, 0);
-    for (const RunValues& r : all) seeds[r.case_index * 2 + r.engine] = std::max(seeds[r.case_index * 2 + r.engine], r.seed + 1);
+    std::vector<int> seeds(n_cases * engines, 0);
+    for (const RunValues& r : all)
+        seeds[r.case_index * engines + r.engine] = std::max(seeds[r.case_index * engines + r.engine], r.seed + 1);
     const auto start = std::chrono::steady_clock::now();
     const auto stats = [&](int ci, int engine, int q) {
         std::vector<double> x;
@@ -174,8 +209,8 @@ std::vector<CrosscheckRow> write_crosscheck(const Context& ctx, const Crosscheck
         return numerics::mean_ci95(x);
     };
     const auto converged = [&](int ci, int engine) {
-        if (seeds[ci * 2 + engine] < s.min_seeds) return false;
-        if (seeds[ci * 2 + engine] >= s.max_seeds) return true;
+        if (seeds[ci * engines + engine] < s.min_seeds) return false;
+        if (seeds[ci * engines + engine] >= s.max_seeds) return true;
         for (int q = 0; q < quantities; ++q) {
             const numerics::MeanCI m = stats(ci, engine, q);
             if (!(m.half_width <= s.target_fraction * std::abs(m.mean))) return false;
@@ -186,14 +221,17 @@ std::vector<CrosscheckRow> write_crosscheck(const Context& ctx, const Crosscheck
     for (;;) {
         std::vector<std::array<int, 3>> jobs;  // case, engine, seed
         for (int ci = 0; ci < n_cases; ++ci)
-            for (int e = 0; e < 2; ++e)
-                if (!converged(ci, e))
-                    for (int k = 0; k < ranks && seeds[ci * 2 + e] + k < s.max_seeds; ++k) jobs.push_back({ci, e, seeds[ci * 2 + e] + k});
+            for (int e = 0; e < engines; ++e)
+                if (!converged(ci, e) && !(e == 2 && !cases[ci].charger.baffle))
+                    // A series below min_seeds gets there in one round; after that, one seed per rank.
+                    for (int k = 0, more = std::max(ranks, s.min_seeds - seeds[ci * engines + e]);
+                         k < more && seeds[ci * engines + e] + k < s.max_seeds; ++k)
+                        jobs.push_back({ci, e, seeds[ci * engines + e] + k});
         if (jobs.empty()) break;
         // Each rank takes every ranks-th job; the values go to every rank (all decide alike).
         std::vector<double> mine;
         for (std::size_t j = rank; j < jobs.size(); j += ranks) {
-            const RunValues r = run_one(cases[jobs[j][0]], jobs[j][0], jobs[j][1], jobs[j][2], s.mesh_step_deg);
+            const RunValues r = run_one(cases[jobs[j][0]], jobs[j][0], jobs[j][1], jobs[j][2]);
             mine.insert(mine.end(), {double(r.case_index), double(r.engine), double(r.seed)});
             mine.insert(mine.end(), r.v.begin(), r.v.end());
             mine.push_back(r.wall_s);
@@ -210,7 +248,7 @@ std::vector<CrosscheckRow> write_crosscheck(const Context& ctx, const Crosscheck
             for (int q = 0; q < quantities; ++q) r.v[q] = got[k + 3 + q];
             all.push_back(r);
         }
-        for (const auto& j : jobs) seeds[j[0] * 2 + j[1]] = std::max(seeds[j[0] * 2 + j[1]], j[2] + 1);
+        for (const auto& j : jobs) seeds[j[0] * engines + j[1]] = std::max(seeds[j[0] * engines + j[1]], j[2] + 1);
         if (rank == 0) {
             std::filesystem::create_directories(s.out + ".cache");
             io::write_file_atomically(cache, runs_csv(all, cases));
@@ -218,7 +256,8 @@ std::vector<CrosscheckRow> write_crosscheck(const Context& ctx, const Crosscheck
         if (rank == 0 && !s.quiet) {
             int done = 0, total = 0;
             for (int ci = 0; ci < n_cases; ++ci)
-                for (int e = 0; e < 2; ++e) done += converged(ci, e), ++total;
+                for (int e = 0; e < engines; ++e)
+                    if (e != 2 || cases[ci].charger.baffle) done += converged(ci, e), ++total;
             std::cerr << io::progress_line(double(done) / total,
                                            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
                                            fmt::format("{} runs, {}/{} engine-cases converged", all.size(), done, total))
@@ -237,38 +276,23 @@ std::vector<CrosscheckRow> write_crosscheck(const Context& ctx, const Crosscheck
     std::vector<CrosscheckRow> rows;
     for (int ci = 0; ci < n_cases; ++ci)
         for (int q = 0; q < quantities; ++q) {
-            const numerics::MeanCI a = stats(ci, 0, q), b = stats(ci, 1, q);
-            rows.push_back({cases[ci].name, quantity_name[q], quantity_unit[q], a.mean, a.half_width, b.mean, b.half_width,
-                            a.n, b.n});
+            CrosscheckRow r{cases[ci].name, quantity_name[q], quantity_unit[q], cases[ci].charger.baffle, {}, {}, {}};
+            SeriesMean* series[engines] = {&r.tribo, &r.liggghts, &r.tribo_mesh};
+            for (int e = 0; e < engines; ++e) {
+                // Without a baffle there is no mesh: ours on "the mesh" is ours.
+                const numerics::MeanCI m = stats(ci, e == 2 && !cases[ci].charger.baffle ? 0 : e, q);
+                *series[e] = {m.mean, m.half_width, m.n};
+            }
+            rows.push_back(r);
         }
-    io::CsvRows csv;
-    csv.comment = "tribo crosscheck: our engine against LIGGGHTS 3.8 on the same cases, over seeds; means with 95% CI "
-                  "half-widths over seeds (Student t); combined half-width sqrt(h_tribo^2 + h_liggghts^2); no near field";
-    csv.columns = {"case", "quantity", "unit", "tribo_mean", "tribo_ci95", "tribo_seeds", "liggghts_mean", "liggghts_ci95",
-                   "liggghts_seeds", "difference", "combined_ci95", "agree"};
-    io::TextTable text;
-    text.header = {"case", "quantity", "tribo", "LIGGGHTS", "LIGGGHTS - tribo", "agree"};
-    int agree = 0, narrow = 0;
-    for (const CrosscheckRow& r : rows) {
-        csv.rows.push_back({r.case_name, r.quantity, r.unit, fmt::format("{:.6e}", r.tribo_mean), fmt::format("{:.6e}", r.tribo_half),
-                            std::to_string(r.tribo_n), fmt::format("{:.6e}", r.liggghts_mean),
-                            fmt::format("{:.6e}", r.liggghts_half), std::to_string(r.liggghts_n),
-                            fmt::format("{:.6e}", r.difference()), fmt::format("{:.6e}", r.combined_half()), r.agree() ? "1" : "0"});
-        const auto pm = [&](double m, double h, int n) { return fmt::format("{:.4g} +- {:.2g} ({} seeds)", m, h, n); };
-        text.rows.push_back({r.case_name, r.quantity + " [" + r.unit + "]", pm(r.tribo_mean, r.tribo_half, r.tribo_n),
-                             pm(r.liggghts_mean, r.liggghts_half, r.liggghts_n),
-                             fmt::format("{:+.3g} +- {:.2g} ({:+.1f}%)", r.difference(), r.combined_half(),
-                                         100.0 * r.difference() / std::abs(r.tribo_mean)),
-                             r.agree() ? "yes" : "NO"});
-        agree += r.agree();
-        narrow += r.tribo_half <= s.target_fraction * std::abs(r.tribo_mean) &&
-                  r.liggghts_half <= s.target_fraction * std::abs(r.liggghts_mean);
+    std::string summary;
+    for (const bool baffle : {true, false}) {
+        const CrosscheckCounts n = count(rows, s.target_fraction, baffle);
+        if (n.quantities > 0) summary += counts_line(n, baffle, s.mesh_step_deg, s.target_fraction) + "\n";
     }
-    const std::string summary = fmt::format(
-        "{} of {} quantities agree within their combined 95% CI; {} of {} have both CI half-widths under {:.0f}% of the "
-        "mean{}\n",
-        agree, rows.size(), narrow, rows.size(), 100.0 * s.target_fraction, interrupted ? " (INTERRUPTED)" : "");
-    dir->write("crosscheck.csv", csv.str());
+    if (interrupted) summary += "INTERRUPTED: the runs so far are in " + s.out + ".cache\n";
+    const io::TextTable text = crosscheck_table(rows);
+    dir->write("crosscheck.csv", crosscheck_csv(rows));
     dir->write("crosscheck.txt", text.str() + summary);
     dir->write("runs.csv", runs_csv(all, cases));
     cases::TomlLines toml;
@@ -283,6 +307,7 @@ std::vector<CrosscheckRow> write_crosscheck(const Context& ctx, const Crosscheck
         .add("baffle_mesh_step_deg", s.mesh_step_deg)
         .add("near_field", false)
         .add("cases", files)
+        .add("bare_tube", s.bare_tube)
         .add("interrupted", interrupted);
     dir->write("run.toml", toml.str());
     if (interrupted) {

@@ -1,5 +1,6 @@
 #include "study/dem_job.h"
 #include "study/dem_job_detail.h"
+#include "study/dem_restart.h"
 #include "model/dem_result_files.h"
 #include "cases/dem_case.h"
 #include "cases/unpublished.h"
@@ -46,68 +47,6 @@ contact::ShearDashpot shear_dashpot_of(const std::string& name) {
     return contact::ShearDashpot::while_sticking;
 }
 
-// Restart file: a magic line, then the FNV-1a digest and size of the payload, then the payload:
-// program version, case file, seed, feed rate, time step, resolved case, materials file bytes,
-// the run's state (dem/run), the charges (dem/charging) and the contact events so far.
-constexpr std::string_view restart_magic = "tribo restart file, version 2\n";  // 2: contact events carry their overlap
-
-std::string read_bytes(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
-struct Restart {
-    std::string version, case_path, resolved_case, materials, run_state, charges;
-    std::uint64_t seed = 0;
-    double feed_rate = 0.0, dt_s = 0.0;
-    std::vector<engine::ContactEventRecord> events;
-};
-
-std::string restart_bytes(const Restart& s) {
-    engine::StateWriter w;
-    w.str(s.version), w.str(s.case_path), w.pod(s.seed), w.pod(s.feed_rate), w.pod(s.dt_s), w.str(s.resolved_case);
-    w.str(s.materials), w.str(s.run_state), w.str(s.charges), w.vec(s.events);
-    numerics::ByteDigest d;
-    d.add(w.bytes().data(), w.bytes().size());
-    engine::StateWriter head;
-    head.pod(d.h), head.pod(static_cast<std::uint64_t>(w.bytes().size()));
-    return std::string(restart_magic) + head.bytes() + w.bytes();
-}
-
-Restart read_restart(const std::string& out) {
-    const std::string path = restart_path(out);
-    std::error_code ec;
-    if (!fs::is_regular_file(path, ec)) throw InputError(path, "--resume", out, "no restart file beside this result folder");
-    const std::string bytes = read_bytes(path);
-    const auto bad = [&](const std::string& why) { return InputError(path, "(restart file)", out, why); };
-    if (bytes.compare(0, restart_magic.size(), restart_magic) != 0) throw bad("is not a tribo restart file of this version");
-    const std::string rest = bytes.substr(restart_magic.size());
-    Restart s;
-    try {
-        engine::StateReader head(rest);
-        std::uint64_t digest = 0, size = 0;
-        head.pod(digest), head.pod(size);
-        const std::size_t at = 2 * sizeof(std::uint64_t);
-        if (rest.size() - at != size) throw bad("is truncated or has trailing bytes");
-        const std::string payload = rest.substr(at);
-        numerics::ByteDigest d;
-        d.add(payload.data(), payload.size());
-        if (d.h != digest) throw bad("fails its checksum (corrupted)");
-        engine::StateReader r(payload);
-        r.str(s.version), r.str(s.case_path), r.pod(s.seed), r.pod(s.feed_rate), r.pod(s.dt_s), r.str(s.resolved_case);
-        r.str(s.materials), r.str(s.run_state), r.str(s.charges), r.vec(s.events);
-        if (!r.done()) throw bad("has trailing bytes");
-    } catch (const std::runtime_error& e) {
-        if (dynamic_cast<const InputError*>(&e)) throw;
-        throw bad(e.what());
-    }
-    if (s.version != program_version())
-        throw bad("was written by tribo " + s.version + ", this is " + program_version() + ": rerun from the start");
-    return s;
-}
-
 // A snapshot of the particles inside, with each channel's charge (dem/records/vtu_writer.h).
 records::ParticleSnapshot snapshot_of(const engine::Engine& e, const charging::ChargeTracker* charges) {
     const auto& p = e.particles();
@@ -132,6 +71,20 @@ records::ParticleSnapshot snapshot_of(const engine::Engine& e, const charging::C
 }  // namespace
 
 namespace detail {
+
+std::function<void(const records::ParticleSnapshot&, long)> vtu_series(const io::StagedDirectory& dir,
+                                                                         const run::ChargerModel& model) {
+    fs::create_directories(dir.file("vtk"));
+    if (model.walls.baffle) geometry::write_baffle_stl(dir.file("baffle.stl"), *model.walls.baffle);
+    geometry::write_tube_stl(dir.file("tube.stl"), *model.walls.tube);
+    auto series = std::make_shared<records::PvdSeries>();
+    return [vtk = dir.file("vtk"), series](const records::ParticleSnapshot& snap, long step) {
+        const std::string name = fmt::format("particles_{:09d}.vtu", step);
+        records::write_vtu((vtk / name).string(), snap);
+        series->add("vtk/" + name, snap.t_s);
+        series->write((vtk.parent_path() / "particles.pvd").string());  // a series whole after every snapshot
+    };
+}
 
 // The time step of a job: the user's (checked against the default rule) or the rule's.
 void choose_time_step(const model::DemCase& c, const DemJobOptions& o, const run::ChargerModel& model,
@@ -216,8 +169,7 @@ void write_records(StagedDirectory& dir, const model::DemCase& c, const DemJobOp
     } else {
         dir.commit();
         result.folder = dir.final_path().string();
-        std::error_code ec;
-        fs::remove(restart_path(o.out), ec);  // the run is complete: nothing to resume
+        remove_restart(o.out);  // the run is complete: nothing to resume
     }
 }
 
@@ -241,7 +193,7 @@ std::string restart_path(const std::string& out) {
 }
 
 model::DemCase case_of_restart(const std::string& out, double& dt_s) {
-    const Restart s = read_restart(out);
+    const Restart s = read_restart(out, "");  // either engine
     model::DemCase c = cases::load_dem_case(s.case_path);
     c.seed = s.seed;
     c.feed.rate_per_s = s.feed_rate;
@@ -273,11 +225,8 @@ DemJobResult run_dem_job(const model::DemCase& c, const DemJobOptions& o) {
     ro.stop = o.stop;
     Restart saved;
     if (o.resume) {
-        saved = read_restart(o.out);
-        if (saved.resolved_case != cases::resolved_toml(c) || saved.materials != read_bytes(c.materials_path) ||
-            saved.dt_s != settings.dt_s)
-            throw InputError(restart_path(o.out), "(restart file)", saved.case_path,
-                             "the case, its materials file or the time step changed since the checkpoint: rerun from the start");
+        saved = read_restart(o.out, "tribo");
+        check_restart_matches(saved, c, settings.dt_s, o.out);
         ro.resume = &saved.run_state;
     }
     if (!o.quiet) {
@@ -295,20 +244,12 @@ DemJobResult run_dem_job(const model::DemCase& c, const DemJobOptions& o) {
         if (c.charging.electrostatic_forces) tracker->enable_forces(c.charging.force_update_steps);
     }
     const long vtk_every = o.vtk_every >= 0 ? o.vtk_every : c.run.vtk_every_steps;
-    auto series = std::make_shared<records::PvdSeries>();
     if (dir && vtk_every > 0) {
-        fs::create_directories(dir->file("vtk"));
         ro.snapshot_every = vtk_every;
-        const fs::path vtk = dir->file("vtk");
         const charging::ChargeTracker* charges = tracker.get();
-        ro.snapshot = [vtk, charges, series](const engine::Engine& e) {
-            const std::string name = fmt::format("particles_{:09d}.vtu", e.steps());
-            records::write_vtu((vtk / name).string(), snapshot_of(e, charges));
-            series->add("vtk/" + name, e.time());
-            series->write((vtk.parent_path() / "particles.pvd").string());  // a series whole after every snapshot
+        ro.snapshot = [write = vtu_series(*dir, model), charges](const engine::Engine& e) {
+            write(snapshot_of(e, charges), e.steps());
         };
-        if (model.walls.baffle) geometry::write_baffle_stl(dir->file("baffle.stl"), *model.walls.baffle);
-        geometry::write_tube_stl(dir->file("tube.stl"), *model.walls.tube);
     }
     engine::ObserverList observers;
     records::EventCollector collected;
@@ -334,14 +275,7 @@ DemJobResult run_dem_job(const model::DemCase& c, const DemJobOptions& o) {
         ro.checkpoint_every_s = o.checkpoint_every_s;
         const std::string file = restart_path(o.out);
         // What does not change during the run, gathered once.
-        Restart fixed;
-        fixed.version = program_version();
-        fixed.case_path = c.path;
-        fixed.seed = c.seed;
-        fixed.feed_rate = c.feed.rate_per_s;
-        fixed.dt_s = settings.dt_s;
-        fixed.resolved_case = cases::resolved_toml(c);
-        fixed.materials = read_bytes(c.materials_path);
+        const Restart fixed = restart_header(c, settings.dt_s, "tribo");
         ro.checkpoint = [&, file, fixed](const std::string& run_state) {
             Restart s = fixed;
             s.run_state = run_state;

@@ -3,6 +3,7 @@
 #include "cases/material_library.h"
 #include "dem/charging/near_field.h"
 #include "dem/engine/contact_event.h"
+#include "dem/records/vtu_writer.h"
 #include "dem/run/charger_setup.h"
 #include "io/output.h"
 #include "study/dem_job.h"
@@ -26,6 +27,11 @@ void write_records(io::StagedDirectory& dir, const model::DemCase& c, const DemJ
                    const std::vector<std::string>& names, const std::vector<engine::ContactEventRecord>& events,
                    double dt_s, const std::string& engine_name, DemJobResult& result);
 charging::NearFieldSettings near_field_of(const model::DemCase& c);
+
+// The VTU series of a result folder: vtk/particles_STEP.vtu and particles.pvd, rewritten whole
+// after every snapshot, with the walls as STL beside them (baffle.stl, tube.stl).
+std::function<void(const records::ParticleSnapshot&, long step)> vtu_series(const io::StagedDirectory& dir,
+                                                                          const run::ChargerModel& model);
 
 // The job on LIGGGHTS (dem_job_liggghts.cpp); refused with a clear error if not built with it.
 DemJobResult run_liggghts_job(const model::DemCase& c, const DemJobOptions& o, const cases::MaterialLibrary& lib,

@@ -1,6 +1,7 @@
 // A DEM job on the LIGGGHTS engine (issue 16): the same case, time step and records as our
 // engine's job (dem_job.cpp), the run itself in dem/liggghts under MPI. Rank 0 alone writes.
 #include "study/dem_job_detail.h"
+#include "study/dem_restart.h"
 
 #include "dem/charging/charging_setup.h"
 #include "io/progress.h"
@@ -55,11 +56,10 @@ DemJobResult run_liggghts_job(const model::DemCase& c, const DemJobOptions& o, c
     const auto refuse = [](const std::string& key, const std::string& value, const std::string& why) {
         throw InputError("command line", key, value, "with --engine liggghts: " + why);
     };
-    if (o.resume) refuse("--resume", o.out, "restart files are not written on this engine yet: rerun from the start");
-    if (o.checkpoint_every_s > 0.0)
-        refuse("--checkpoint-every-s", fmt::format("{}", o.checkpoint_every_s), "restart files are not written on this engine yet");
     const long vtk_every = o.vtk_every >= 0 ? o.vtk_every : c.run.vtk_every_steps;
-    if (vtk_every > 0) refuse("--vtk-every", fmt::format("{}", vtk_every), "snapshots are not written on this engine yet: give 0");
+    if (o.checkpoint_every_s > 0.0 && vtk_every > 0)
+        throw InputError("command line", "--checkpoint-every-s", fmt::format("{}", o.checkpoint_every_s),
+                         "VTK snapshots are not kept across a restart: give --vtk-every 0");
     if (o.out.empty()) refuse("--out", "", "give the result folder (the LIGGGHTS log and mesh go there)");
     liggghts::check_liggghts_case(c, lib);  // before anything is written or started
     ensure_mpi();
@@ -89,6 +89,25 @@ DemJobResult run_liggghts_job(const model::DemCase& c, const DemJobOptions& o, c
     lo.work_dir = work;
     lo.stop = o.stop;
     if (c.charging.enabled) lo.channels = charging::load_channels(c);
+    lo.snapshot_every = vtk_every;
+    if (rank == 0 && lo.snapshot_every > 0) lo.snapshot = vtu_series(*dir, model);
+    // Restarts: LIGGGHTS' restart file plus our state (dem/liggghts/checkpoint.h) in the same
+    // restart file as our engine's (study/dem_restart.h); every rank reads it to resume.
+    lo.restart_base = restart_path(o.out);
+    Restart saved;
+    if (o.resume) {
+        saved = read_restart(o.out, "liggghts");
+        check_restart_matches(saved, c, dt_s, o.out);
+        lo.resume = &saved.run_state;
+    }
+    if (o.checkpoint_every_s > 0.0) {
+        lo.checkpoint_every_s = o.checkpoint_every_s;
+        lo.checkpoint = [file = restart_path(o.out), fixed = restart_header(c, dt_s, "liggghts")](const std::string& state) {
+            Restart s = fixed;
+            s.run_state = state;
+            io::write_file_atomically(file, restart_bytes(s));
+        };
+    }
     if (talk) {
         const std::string label = o.progress_label;
         lo.progress = [label](const run::RunProgress& p) {

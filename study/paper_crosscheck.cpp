@@ -3,6 +3,7 @@
 #include "cases/csv_table.h"
 
 #include <fmt/format.h>
+#include <toml.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -12,47 +13,42 @@
 
 namespace tribo::study {
 
-std::string crosscheck_section(const std::string& dem_results, const io::StagedDirectory& dir, CrosscheckCounts& counts) {
+std::string crosscheck_section(const std::string& dem_results, const io::StagedDirectory& dir, ShippedCrosscheck& counts) {
     const std::string folder = dem_results + "/crosscheck";
     std::string s = "## 7. Our DEM against LIGGGHTS (beyond the paper)\n\n";
     if (!std::filesystem::exists(folder + "/crosscheck.csv"))
         return s + "Not shipped: `mpiexec -n 2 tribo crosscheck --out " + folder + "` makes it (hours: LIGGGHTS' mesh).\n\n";
-    const cases::CsvTable t = cases::CsvTable::load(folder + "/crosscheck.csv");
+    const std::vector<CrosscheckRow> rows = read_crosscheck_csv(folder + "/crosscheck.csv");
+    counts.baffle = count(rows, 0.05, true);
+    counts.bare_tube = count(rows, 0.05, false);
     counts.shipped = true;
-    counts.min_seeds = 1 << 30;
-    io::TextTable md;
-    md.header = {"case", "quantity", "tribo", "LIGGGHTS", "LIGGGHTS - tribo", "agree"};
-    for (std::size_t k = 0; k < t.rows(); ++k) {
-        const double a = t.number(k, "tribo_mean"), ha = t.number(k, "tribo_ci95"), b = t.number(k, "liggghts_mean"),
-                     hb = t.number(k, "liggghts_ci95"), d = t.number(k, "difference"), hd = t.number(k, "combined_ci95");
-        const bool agree = std::abs(d) <= hd;  // recomputed from the numbers, not read from the flag
-        const int na = static_cast<int>(t.count(k, "tribo_seeds")), nb = static_cast<int>(t.count(k, "liggghts_seeds"));
-        counts.min_seeds = std::min({counts.min_seeds, na, nb});
-        ++counts.quantities;
-        counts.agree += agree;
-        counts.narrow += ha <= 0.05 * std::abs(a) && hb <= 0.05 * std::abs(b);
-        md.rows.push_back({t.text(k, "case"), t.text(k, "quantity") + " [" + t.text(k, "unit") + "]",
-                           fmt::format("{:.4g} +- {:.2g} ({})", a, ha, na), fmt::format("{:.4g} +- {:.2g} ({})", b, hb, nb),
-                           fmt::format("{:+.3g} +- {:.2g} ({:+.1f}%)", d, hd, 100.0 * d / std::abs(a)), agree ? "yes" : "NO"});
-    }
+    const toml::value step_value = toml::find(toml::parse(folder + "/run.toml"), "baffle_mesh_step_deg");
+    const double step = step_value.is_integer() ? static_cast<double>(step_value.as_integer()) : step_value.as_floating();
+    const io::TextTable md = crosscheck_table(rows);
     std::ifstream in(folder + "/crosscheck.csv");
     std::stringstream copy;
     copy << in.rdbuf();
     dir.write("crosscheck.csv", copy.str());
-    s += "The same cases on our engine and on LIGGGHTS 3.8 (`tribo dem --engine liggghts`: LIGGGHTS' Hertz contacts, "
-         "its primitive tube and a 3-degree mesh of our baffle, with our insertion, bookkeeping and charging in each "
-         "step), no near field on either, over seeds (means +- 95% CI half-widths over seeds, the seed count in "
-         "brackets); a quantity agrees when the difference lies within sqrt(h_tribo^2 + h_LIGGGHTS^2). Shipped from `" +
-         folder + "` (its `run.toml` has the command), not rerun.\n\n";
+    s += fmt::format(
+        "The same cases in three series over seeds, no near field in any: our engine on the exact helicoid (`tribo`), "
+        "LIGGGHTS 3.8 (`tribo dem --engine liggghts`: LIGGGHTS' Hertz contacts, its primitive tube and a {0}-degree "
+        "mesh of our baffle, with our insertion, bookkeeping and charging in each step), and our engine on the same "
+        "{0}-degree mesh (`charger.baffle_surface = \"mesh\"`). Means +- 95% CI half-widths over seeds, the seed count "
+        "in brackets; a difference agrees when it lies within sqrt(h_a^2 + h_b^2). The last column is the mesh's own "
+        "effect on our engine. Shipped from `{1}` (its `run.toml` has the command), not rerun.\n\n",
+        step, folder);
     s += md.markdown() + "\n";
-    s += fmt::format("{} of {} quantities agree; {} of {} have both CI half-widths under 5% of the mean; at least {} seeds "
-                     "per case and engine.\n\n",
-                     counts.agree, counts.quantities, counts.narrow, counts.quantities, counts.min_seeds);
-    s += "A difference is LIGGGHTS' contact model or geometry against ours, not bookkeeping: both engines book with the "
-         "same kernels. Candidates: the baffle's flat facets (up to about 8 um off the helicoid on the 3-degree mesh, "
-         "and a contact that slides across them books what the facets give: docs/performance.md), LIGGGHTS' shear "
-         "spring (total displacement, ours incremental), its infinite tube without rims, and within one step the "
-         "charges of the step's start for every contact (ours one contact after the other).\n\n";
+    s += counts_line(counts.baffle, true, step, 0.05) + "\n";
+    if (counts.bare_tube.quantities > 0) s += counts_line(counts.bare_tube, false, step, 0.05) + "\n";
+    s += "\n";
+    s += "Both engines book with the same kernels, so a difference is contact model or geometry. The baffle's mesh is "
+         "geometry, and the last column measures it on our engine alone: on the facets no sphere slides, because each kink "
+         "between two facets is a small impact that the area bookkeeping counts (docs/performance.md), and a finer mesh "
+         "makes the kinks smaller but more frequent. The engines also ride over the facets differently (ours: one contact "
+         "at the nearest point of the mesh; LIGGGHTS: a contact per triangle), so they need not agree on the same mesh "
+         "either. The bare-tube rows hold no mesh: there the remaining differences (LIGGGHTS' total-displacement shear "
+         "spring against our incremental one, its tube without rims, the charges of a step's start for every contact "
+         "against ours one contact after the other) are what is tested.\n\n";
     return s;
 }
 

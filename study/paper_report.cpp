@@ -249,7 +249,7 @@ PaperSummary run_paper(const PaperOptions& o, const Context& ctx, const std::ato
     if (un.honest) sum.honest_inside = un.honest_inside;
 
     // 7. The cross-check of our DEM by LIGGGHTS (shipped).
-    CrosscheckCounts xc;
+    ShippedCrosscheck xc;
     body += crosscheck_section(results, dir, xc);
 
     progress("report");
@@ -277,9 +277,11 @@ PaperSummary run_paper(const PaperOptions& o, const Context& ctx, const std::ato
         head += fmt::format("| Bare tube (Table 8), calibrated inputs, inlet spread at its report value: average inside | {} of {} |\n",
                             un.bare_tube_spread_inside, un.bare_tube_spread_n);
     if (xc.shipped)
-        head += fmt::format("| Our DEM against LIGGGHTS (Section 7): quantities agreeing within their combined 95% CI (CI "
-                            "half-widths under 5%: {} of {}) | {} of {} |\n",
-                            xc.narrow, xc.quantities, xc.agree, xc.quantities);
+        head += fmt::format("| Our DEM against LIGGGHTS (Section 7): quantities agreeing within their combined 95% CI, ours on "
+                            "the exact helicoid / on LIGGGHTS' baffle mesh (CI half-widths under 5%: {} of {}); the bare tube | "
+                            "{} / {} of {}; {} of {} |\n",
+                            xc.baffle.narrow, xc.baffle.quantities, xc.baffle.agree, xc.baffle.agree_same_surface,
+                            xc.baffle.quantities, xc.bare_tube.agree, xc.bare_tube.quantities);
     head += fmt::format("| Predictor: experimental average inside the predicted range | {} of {} |\n", red.mixtures_inside,
                         red.mixtures_with_experiment);
     head += fmt::format("| Predictor: experimental CI intersecting the range (paper: all 8) | {} of {} |\n", red.mixtures_intersect,

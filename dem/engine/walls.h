@@ -3,11 +3,13 @@
 // collar), any number of planes, and an optional helicoid baffle. Each wall answers one query:
 // where is its contact surface nearest to a sphere centre.
 #include "dem/geometry/helicoid_baffle.h"
+#include "dem/geometry/mesh_distance.h"
 #include "dem/geometry/plane.h"
 #include "dem/geometry/tube.h"
 
 #include <Eigen/Core>
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -45,6 +47,9 @@ public:
     std::optional<geometry::Tube> tube;
     std::vector<geometry::Plane> planes;
     std::optional<geometry::HelicoidBaffle> baffle;
+    // If set, the baffle's contact surface is this triangle mesh of it (charger.baffle_surface =
+    // "mesh"): distance, point and normal come from the mesh, the part from the helicoid.
+    std::shared_ptr<const geometry::MeshDistance> baffle_mesh;
 
     int count() const { return (tube ? 1 : 0) + static_cast<int>(planes.size()) + (baffle ? 1 : 0); }
     // Nearest contact surface of wall w to centre p; beyond `horizon` (distance from the
@@ -58,6 +63,9 @@ public:
     // are convex, everything else (baffle faces, planes, the tube's rims) is taken as flat.
     enum CurvatureClass { flat = 0, concave_tube = 1, convex_edge = 2, curvature_classes = 3 };
     int curvature_class(int w, int part) const;
+
+private:
+    WallQuery query_baffle_mesh(const Vec3& p, double horizon) const;
 };
 
 }  // namespace tribo::engine

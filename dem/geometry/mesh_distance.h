@@ -32,6 +32,7 @@ public:
     MeshPoint nearest(const Eigen::Vector3d& p) const;
     double horizon() const { return horizon_; }
     std::size_t triangles() const { return mesh_.triangles.size(); }
+    const TriangleMesh& mesh() const { return mesh_; }
 
 private:
     TriangleMesh mesh_;

@@ -227,17 +227,7 @@ void ContactFix::post_force(int) {
             if (b[AtomLayout::overlap] == 0.0 && b[AtomLayout::clearance] > 0.0 &&
                 (p - check).squaredNorm() < b[AtomLayout::clearance] * b[AtomLayout::clearance])
                 continue;
-            engine::WallQuery wq;
-            if (s_.baffle_mesh && s_.walls.is_baffle(w)) {
-                const geometry::MeshPoint mp = s_.baffle_mesh->nearest(p);
-                wq.exact = std::isfinite(mp.distance);
-                wq.surface_distance = wq.exact ? mp.distance : s_.baffle_mesh->horizon();
-                wq.point = mp.point;
-                wq.normal = wq.exact && mp.distance > 0.0 ? Vec3((p - mp.point) / mp.distance) : Vec3::UnitZ();
-                wq.part = -1;  // named at first touch
-            } else {
-                wq = s_.walls.query(w, p, s_.wall_horizon_m);
-            }
+            const engine::WallQuery wq = s_.walls.query(w, p, s_.wall_horizon_m);
             const double delta = r - wq.surface_distance;
             if (!wq.exact || delta <= 0.0) {
                 if (b[AtomLayout::overlap] > 0.0) end_wall_event(i, w, b, t);
@@ -253,7 +243,7 @@ void ContactFix::post_force(int) {
                 b[AtomLayout::t_start] = t;
                 b[AtomLayout::impact_speed] = -vi.dot(wq.normal);
                 b[AtomLayout::relative_speed] = (vi + wi.cross(-r * wq.normal)).norm();
-                b[AtomLayout::part] = wq.part >= 0 ? wq.part : s_.walls.query(w, p, s_.wall_horizon_m).part;
+                b[AtomLayout::part] = wq.part;
                 st[AtomLayout::n_wall] += 1.0;
                 st[AtomLayout::max_impact] = std::max(st[AtomLayout::max_impact], b[AtomLayout::impact_speed]);
             }

@@ -9,13 +9,6 @@
 
 namespace tribo::liggghts {
 
-geometry::BaffleMeshOptions baffle_mesh_options() {
-    geometry::BaffleMeshOptions o;
-    o.angle_step_deg = 3.0;
-    o.edge_step_deg = 30.0;
-    return o;
-}
-
 void check_liggghts_case(const model::DemCase& c, const cases::MaterialLibrary& lib) {
     const auto refuse = [&](const std::string& key, const std::string& value, const std::string& why) {
         throw InputError(c.path, key, value, "the LIGGGHTS engine cannot run this: " + why);

@@ -12,7 +12,6 @@
 // shear dashpot is cut (our while_sticking reading). What it cannot express is refused
 // (check_liggghts_case), never replaced.
 #include "cases/material_library.h"
-#include "dem/geometry/baffle_mesh.h"
 #include "dem/run/charger_setup.h"
 #include "model/dem_case.h"
 
@@ -20,11 +19,6 @@
 #include <vector>
 
 namespace tribo::liggghts {
-
-// The baffle's mesh for LIGGGHTS: 1 degree of twist per slice, so a chord of the helicoid's
-// outer helix (radius R) lies at most R (1 - cos 0.5 deg) = 3.8e-5 R (0.36 um at R = 9.5 mm)
-// inside the exact surface our engine and the bookkeeping use, against overlaps of about 10 um.
-geometry::BaffleMeshOptions baffle_mesh_options();
 
 // Refuses (InputError naming the file and the key) what the LIGGGHTS path cannot express:
 // the near field and electrostatic forces (not carried across ranks), the shear-dashpot

@@ -1,5 +1,7 @@
 #include "dem/liggghts/feed_fix.h"
 
+#include "dem/engine/state_io.h"
+
 #include "dem/liggghts/deck.h"
 #include "dem/liggghts/properties.h"
 #include "dem/run/insertion.h"
@@ -35,6 +37,22 @@ int FeedFix::setmask() { return FixConst::PRE_EXCHANGE | FixConst::END_OF_STEP; 
 
 bool FeedFix::due(double t) const {
     return next_ < total() && run::particle_due(c_.feed, next_, t, s_.inserted - s_.exited - s_.escaped);
+}
+
+std::string FeedFix::save_state() const {
+    engine::StateWriter w;
+    const char* g = static_cast<const char*>(gsl_rng_state(rng_));
+    w.pod(next_), w.pod(exits_pending_), w.pod(gone_seen_), w.str(std::string(g, gsl_rng_size(rng_)));
+    return w.bytes();
+}
+
+void FeedFix::load_state(const std::string& bytes) {
+    engine::StateReader r(bytes);
+    std::string g;
+    r.pod(next_), r.pod(exits_pending_), r.pod(gone_seen_), r.str(g);
+    if (!r.done() || g.size() != gsl_rng_size(rng_)) throw std::runtime_error("malformed feed state of a LIGGGHTS run");
+    std::copy(g.begin(), g.end(), static_cast<char*>(gsl_rng_state(rng_)));
+    if (exits_pending_) next_reneighbor = update->ntimestep + 1;
 }
 
 void FeedFix::setup_pre_exchange() {

@@ -14,6 +14,7 @@
 #include <gsl/gsl_rng.h>
 
 #include <memory>
+#include <string>
 
 namespace tribo::liggghts {
 
@@ -29,6 +30,10 @@ public:
     // Region mode: the whole sample's centres, generated before the first step (insertion.h).
     void set_region_sample(std::vector<Eigen::Vector3d> x) { region_x_ = std::move(x); }
     int next() const { return next_; }
+    // The feed's position and its generator's state, for a checkpoint (dem/liggghts/checkpoint.h),
+    // and back on resuming (after the fix is added: a pending deletion asks for the next step).
+    std::string save_state() const;
+    void load_state(const std::string& bytes);
     int total() const { return static_cast<int>(order_.size()); }
 
 private:

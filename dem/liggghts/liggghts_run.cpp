@@ -2,6 +2,7 @@
 
 #include "dem/engine/state_io.h"
 #include "dem/geometry/stl_writer.h"
+#include "dem/liggghts/checkpoint.h"
 #include "dem/liggghts/contact_fix.h"
 #include "dem/liggghts/deck.h"
 #include "dem/liggghts/feed_fix.h"
@@ -26,6 +27,8 @@
 #include <filesystem>
 #include <limits>
 #include <memory>
+#include <optional>
+#include <stdexcept>
 
 namespace tribo::liggghts {
 
@@ -43,6 +46,14 @@ struct Instance {
     LAMMPS_NS::LAMMPS* lmp() const { return static_cast<LAMMPS_NS::LAMMPS*>(handle); }
     void command(const std::string& s) const { lammps_command(handle, const_cast<char*>(s.c_str())); }
 };
+
+// read_restart of a file that is not there would end the process inside LIGGGHTS: say so first.
+void cmd_or_throw(const Instance& lg, const std::string& cmd) {
+    const std::string file = cmd.substr(cmd.find(' ') + 1);
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(file, ec)) throw std::runtime_error(file + ": LIGGGHTS' restart file is missing");
+    lg.command(cmd);
+}
 
 // Bytes of one rank's records, and all ranks' gathered on rank 0.
 std::vector<std::string> gather_bytes(const std::string& mine, MPI_Comm comm) {
@@ -63,6 +74,50 @@ std::vector<std::string> gather_bytes(const std::string& mine, MPI_Comm comm) {
         for (int r = 0; r < size; ++r) out.push_back(all.substr(displs[r], counts[r]));
     return out;
 }
+// The particles inside (not yet exited) on every rank, on rank 0 in id order: positions,
+// velocities, radii, species, ids, contact counts and each channel's charge.
+records::ParticleSnapshot gather_snapshot(LAMMPS_NS::LAMMPS* lmp, const RunState& s, double t, MPI_Comm comm) {
+    const LAMMPS_NS::Atom* a = lmp->atom;
+    double** q = property_fix(lmp, charge_property)->array_atom;
+    double** w = property_fix(lmp, wall_property)->array_atom;
+    const AtomLayout& L = s.layout;
+    std::vector<double> mine;  // per particle: id, species, r, x[3], v[3], n_pw, n_pp, q[channels]
+    const int width = 11 + L.channels;
+    for (int i = 0; i < a->nlocal; ++i) {
+        if (q[i][L.exited()] != 0.0) continue;
+        const double* st = w[i] + L.stats();
+        mine.insert(mine.end(), {q[i][L.id()], double(a->type[i] - 1), a->radius[i], a->x[i][0], a->x[i][1], a->x[i][2],
+                                 a->v[i][0], a->v[i][1], a->v[i][2], st[AtomLayout::n_wall], st[AtomLayout::n_particle]});
+        for (int c = 0; c < L.channels; ++c) mine.push_back(q[i][c]);
+    }
+    engine::StateWriter out;
+    out.vec(mine);
+    const std::vector<std::string> parts = gather_bytes(out.bytes(), comm);
+    records::ParticleSnapshot snap;
+    snap.t_s = t;
+    for (const model::ChargeChannel& ch : s.channels) snap.channels.push_back(ch.name);
+    snap.charge.resize(L.channels);
+    std::vector<std::vector<double>> rows;
+    for (const std::string& part : parts) {
+        engine::StateReader in(part);
+        std::vector<double> v;
+        in.vec(v);
+        for (std::size_t k = 0; k + width <= v.size(); k += width) rows.emplace_back(v.begin() + k, v.begin() + k + width);
+    }
+    std::sort(rows.begin(), rows.end(), [](const auto& x, const auto& y) { return x[0] < y[0]; });  // any rank count alike
+    for (const std::vector<double>& r : rows) {
+        snap.id.push_back(static_cast<int>(r[0]));
+        snap.species.push_back(static_cast<int>(r[1]));
+        snap.radius.push_back(r[2]);
+        snap.position.emplace_back(r[3], r[4], r[5]);
+        snap.velocity.emplace_back(r[6], r[7], r[8]);
+        snap.n_pw_contacts.push_back(static_cast<int>(r[9]));
+        snap.n_pp_contacts.push_back(static_cast<int>(r[10]));
+        for (int c = 0; c < L.channels; ++c) snap.charge[c].push_back(r[11 + c]);
+    }
+    return snap;
+}
+
 }  // namespace
 
 LiggghtsResult run_liggghts(const model::DemCase& c, const run::ChargerModel& m, const cases::MaterialLibrary& lib,
@@ -95,7 +150,11 @@ LiggghtsResult run_liggghts(const model::DemCase& c, const run::ChargerModel& m,
     if (order.size() > 1) gsl_ran_shuffle(rng.get(), order.data(), order.size(), sizeof(int));
     const int total = static_cast<int>(order.size());
     std::vector<Eigen::Vector3d> region_x;
-    if (c.feed.mode == model::FeedMode::region) {
+    // On resuming, the sample is inside (the region feed places it at t = 0) and the generator's
+    // state comes from the checkpoint.
+    std::optional<DriverState> resumed;
+    if (o.resume) resumed = DriverState::from_bytes(*o.resume);
+    if (c.feed.mode == model::FeedMode::region && !resumed) {
         std::vector<double> radii(total);
         for (int id = 0; id < total; ++id) radii[id] = m.species[order[id]].radius_m;
         try {
@@ -113,10 +172,10 @@ LiggghtsResult run_liggghts(const model::DemCase& c, const run::ChargerModel& m,
     const std::filesystem::path dir = o.work_dir;
     in.baffle_stl = (dir / "baffle-liggghts.stl").string();
     if (m.walls.baffle) {
-        // One mesh for LIGGGHTS' forces (the STL file) and for our bookkeeping of its contacts.
-        geometry::TriangleMesh mesh = geometry::mesh_baffle(*m.walls.baffle, o.mesh);
-        if (rank == 0) geometry::write_stl_ascii(in.baffle_stl, mesh, "baffle");
-        s.baffle_mesh.emplace(std::move(mesh), 2.0 * s.wall_horizon_m);
+        // One mesh for LIGGGHTS' forces (the STL file) and for our bookkeeping of its contacts,
+        // at charger.baffle_mesh_step_deg whatever charger.baffle_surface says.
+        if (!s.walls.baffle_mesh) s.walls.baffle_mesh = run::baffle_mesh_distance(m, c.charger);
+        if (rank == 0) geometry::write_stl_ascii(in.baffle_stl, s.walls.baffle_mesh->mesh(), "baffle");
     }
     MPI_Barrier(o.comm);
     const Deck deck = build_deck(c, m, lib, in);
@@ -126,7 +185,22 @@ LiggghtsResult run_liggghts(const model::DemCase& c, const run::ChargerModel& m,
     const char* args[] = {"tribo", "-log", log.c_str(), "-screen", "/dev/null"};
     Instance lg;
     lammps_open(5, const_cast<char**>(args), o.comm, &lg.handle);
-    for (const std::string& cmd : deck.commands) lg.command(cmd);
+    for (const std::string& cmd : deck.commands) {
+        // Resuming: the box and the atoms (with our per-atom properties and the contact
+        // histories) come from LIGGGHTS' restart file instead.
+        if (resumed && cmd.rfind("region tribo_box ", 0) == 0) continue;
+        if (resumed && cmd.rfind("create_box ", 0) == 0) cmd_or_throw(lg, "read_restart " + resumed->liggghts_file);
+        else lg.command(cmd);
+    }
+    if (resumed) {
+        if (lg.lmp()->update->ntimestep != resumed->step)
+            throw std::runtime_error(fmt::format("{}: written at step {}, the checkpoint says step {}", resumed->liggghts_file,
+                                                 static_cast<long long>(lg.lmp()->update->ntimestep), resumed->step));
+        s.inserted = resumed->inserted, s.exited = resumed->exited, s.escaped = resumed->escaped;
+        s.delayed_insertions = resumed->delayed_insertions, s.last_exit_s = resumed->last_exit_s;
+        if (rank == 0)  // the records so far, every rank's, on rank 0 (where they are gathered at the end)
+            for (const std::string& part : resumed->records) unpack_records(part, s);
+    }
     // Our contact fix before the first run (LIGGGHTS sizes the contact history then), the feed
     // after it (behind LIGGGHTS' contact history in the list).
     add_fix(lg.lmp(), new ContactFix(lg.lmp(), s));
@@ -134,24 +208,60 @@ LiggghtsResult run_liggghts(const model::DemCase& c, const run::ChargerModel& m,
     auto* feed = new FeedFix(lg.lmp(), s, c, m, rng.get(), order);
     feed->set_region_sample(region_x);
     add_fix(lg.lmp(), feed);
+    if (resumed) feed->load_state(resumed->feed);
 
     LiggghtsResult res;
     res.ranks = ranks;
     run::RunResult& r = res.run;
     r.dt_s = o.dt_s;
     r.engine_diagnostics = false;
+    if (resumed) r.holdup = resumed->holdup;
+    // A checkpoint: LIGGGHTS' restart file named by its step, then our state on rank 0 (the
+    // caller writes it atomically), then the restart file before it removed.
+    std::string last_restart = resumed ? resumed->liggghts_file : "";
+    auto last_checkpoint = start;
+    const auto write_checkpoint = [&] {
+        DriverState d;
+        d.step = lg.lmp()->update->ntimestep;
+        d.liggghts_file = fmt::format("{}.liggghts-{}", o.restart_base, d.step);
+        lg.command("write_restart " + d.liggghts_file);
+        d.records = gather_bytes(pack_records(s), o.comm);
+        if (rank == 0) {
+            d.inserted = s.inserted, d.exited = s.exited, d.escaped = s.escaped;
+            d.delayed_insertions = s.delayed_insertions, d.last_exit_s = s.last_exit_s;
+            d.holdup = r.holdup;
+            d.feed = feed->save_state();
+            o.checkpoint(d.bytes());
+            std::error_code ec;
+            if (!last_restart.empty() && last_restart != d.liggghts_file) std::filesystem::remove(last_restart, ec);
+        }
+        last_restart = d.liggghts_file;
+        last_checkpoint = clock::now();
+    };
+    const bool checkpoints = o.checkpoint_every_s > 0.0 && !o.restart_base.empty();
     long chunk = std::max(1L, std::lround(c.run.holdup_interval_s / o.dt_s));
     if (o.max_steps > 0) chunk = std::min(chunk, o.max_steps);
+    const long every = std::max(0L, o.snapshot_every);  // on every rank (the gather is collective)
     auto last_report = start, loop_start = start;
     long long loop_first_step = 0;
     bool first = true;
     for (;;) {
-        lg.command(fmt::format("run {}{}", chunk, first ? "" : " pre no post no"));
-        if (first) {
-            loop_start = clock::now();
-            loop_first_step = lg.lmp()->update->ntimestep;
+        // Up to the next hold-up sample, stopping on the way at every snapshot step.
+        const long step0 = static_cast<long>(lg.lmp()->update->ntimestep), sample = step0 + chunk;
+        for (long now = step0; now < sample;) {
+            const long next = every > 0 ? std::min(sample, (now / every + 1) * every) : sample;
+            lg.command(fmt::format("run {}{}", next - now, first ? "" : " pre no post no"));
+            if (first) {
+                loop_start = clock::now();
+                loop_first_step = lg.lmp()->update->ntimestep;
+            }
+            first = false;
+            now = next;
+            if (every > 0 && now % every == 0) {
+                const records::ParticleSnapshot snap = gather_snapshot(lg.lmp(), s, static_cast<double>(now) * o.dt_s, o.comm);
+                if (rank == 0 && o.snapshot) o.snapshot(snap, now);
+            }
         }
-        first = false;
         const double t = static_cast<double>(lg.lmp()->update->ntimestep) * o.dt_s;
         const int inside = s.inserted - s.exited - s.escaped;
         r.holdup.push_back({t, inside});
@@ -160,8 +270,12 @@ LiggghtsResult run_liggghts(const model::DemCase& c, const run::ChargerModel& m,
             o.progress({t, s.inserted, s.exited + s.escaped, total, std::chrono::duration<double>(last_report - start).count()});
         }
         if (inside == 0) s.last_exit_s = t;
-        int stop = o.stop && o.stop->load(std::memory_order_relaxed) ? 1 : 0;
-        MPI_Bcast(&stop, 1, MPI_INT, 0, o.comm);  // rank 0's signal stops every rank at the same step
+        // Rank 0's signal stops every rank at the same step; rank 0's clock times the checkpoints.
+        int flags[2] = {o.stop && o.stop->load(std::memory_order_relaxed) ? 1 : 0,
+                        checkpoints && std::chrono::duration<double>(clock::now() - last_checkpoint).count() >=
+                                           o.checkpoint_every_s};
+        MPI_Bcast(flags, 2, MPI_INT, 0, o.comm);
+        const bool stop = flags[0] != 0;
         if (feed->next() == total && inside == 0) break;
         if (t - s.last_exit_s > c.run.stall_time_s) {
             r.clogged = true;
@@ -171,6 +285,7 @@ LiggghtsResult run_liggghts(const model::DemCase& c, const run::ChargerModel& m,
             r.time_limit_reached = true;
             break;
         }
+        if (checkpoints && (stop || flags[1])) write_checkpoint();
         if (stop) {
             r.interrupted = true;
             break;
@@ -203,42 +318,24 @@ LiggghtsResult run_liggghts(const model::DemCase& c, const run::ChargerModel& m,
         }
     }
     // Every rank's records to rank 0.
-    engine::StateWriter w;
-    std::vector<engine::ParticleStats> stats;
-    std::vector<char> escaped;
-    std::vector<double> charges;
-    for (const FinishedParticle& f : s.finished) {
-        stats.push_back(f.stats);
-        escaped.push_back(f.escaped ? 1 : 0);
-        for (int ch = 0; ch < s.layout.channels; ++ch)
-            charges.push_back(f.exit_charge.empty() ? std::numeric_limits<double>::quiet_NaN() : f.exit_charge[ch]);
-    }
-    w.vec(stats), w.vec(escaped), w.vec(charges), w.vec(s.events), w.pod(s.bookkeeping_seconds), w.pod(s.transfers), w.pod(s.migrations);
-    const std::vector<std::string> parts = gather_bytes(w.bytes(), o.comm);
+    const std::vector<std::string> parts = gather_bytes(pack_records(s), o.comm);
     if (rank == 0) {
         r.inserted = s.inserted, r.exited = s.exited, r.escaped = s.escaped, r.delayed_insertions = s.delayed_insertions;
         r.particles.assign(s.inserted, engine::ParticleStats{});
         res.exit_charge.assign(s.layout.channels, std::vector<double>(s.inserted, std::numeric_limits<double>::quiet_NaN()));
-        for (const std::string& part : parts) {
-            engine::StateReader in(part);
-            std::vector<engine::ParticleStats> ps;
-            std::vector<char> esc;
-            std::vector<double> qs;
-            std::vector<engine::ContactEventRecord> ev;
-            double seconds = 0.0;
-            long transfers = 0, migrations = 0;
-            in.vec(ps), in.vec(esc), in.vec(qs), in.vec(ev), in.pod(seconds), in.pod(transfers), in.pod(migrations);
-            for (std::size_t k = 0; k < ps.size(); ++k) {
-                const int id = ps[k].id;
-                r.particles.at(id) = ps[k];
-                if (esc[k]) r.escaped_ids.push_back(id);
-                for (int ch = 0; ch < s.layout.channels; ++ch) res.exit_charge[ch][id] = qs[k * s.layout.channels + ch];
-            }
-            res.events.insert(res.events.end(), ev.begin(), ev.end());
-            res.bookkeeping_seconds += seconds;
-            res.transfers += transfers;
-            res.migrations += migrations;
+        RunState all;
+        all.layout = s.layout;
+        for (const std::string& part : parts) unpack_records(part, all);
+        for (const FinishedParticle& f : all.finished) {
+            const int id = f.stats.id;
+            r.particles.at(id) = f.stats;
+            if (f.escaped) r.escaped_ids.push_back(id);
+            for (std::size_t ch = 0; ch < f.exit_charge.size(); ++ch) res.exit_charge[ch][id] = f.exit_charge[ch];
         }
+        res.events = std::move(all.events);
+        res.bookkeeping_seconds = all.bookkeeping_seconds;
+        res.transfers = all.transfers;
+        res.migrations = all.migrations;
         std::sort(r.escaped_ids.begin(), r.escaped_ids.end());
         // One order whatever the rank count: by end time, then by the bodies.
         std::sort(res.events.begin(), res.events.end(), [](const auto& a, const auto& b) {

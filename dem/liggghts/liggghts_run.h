@@ -12,6 +12,8 @@
 
 #include <mpi.h>
 
+#include "dem/records/vtu_writer.h"
+
 #include <atomic>
 #include <functional>
 #include <string>
@@ -28,7 +30,18 @@ struct LiggghtsOptions {
     std::vector<model::ChargeChannel> channels;              // empty: no charging
     long max_steps = 0;         // > 0: stop after this many steps (benchmarks), as at the time limit
     bool walls_charge = true;   // false: the walls move no charge (checks of particle-particle exchange)
-    geometry::BaffleMeshOptions mesh = baffle_mesh_options();  // the baffle LIGGGHTS meshes
+    // > 0: every this many steps the particles inside, gathered from every rank in id order, go to
+    // `snapshot` on rank 0 with the step (the VTU series of our engine, dem/records/vtu_writer.h).
+    long snapshot_every = 0;
+    // Checkpoints (dem/liggghts/checkpoint.h): at a hold-up sample once `checkpoint_every_s` wall
+    // seconds (rank 0's clock) have passed since the last, and when stopped. LIGGGHTS writes its
+    // restart file as RESTART_BASE.liggghts-STEP (the one before is removed once the next state
+    // has been handed over); `checkpoint` gets our state on rank 0, to be written atomically.
+    double checkpoint_every_s = 0.0;
+    std::string restart_base;
+    std::function<void(const std::string& state)> checkpoint;
+    const std::string* resume = nullptr;  // every rank: a state `checkpoint` was given; the run goes on from it
+    std::function<void(const records::ParticleSnapshot&, long step)> snapshot;
 };
 
 struct LiggghtsResult {

@@ -47,10 +47,9 @@ struct RunState {
     // fixed for the run
     std::vector<model::Species> species;     // [type - 1]
     std::vector<model::ChargeChannel> channels;
+    // The walls, the baffle always as LIGGGHTS meshes it (walls.baffle_mesh): its contacts are
+    // booked on the surface LIGGGHTS' forces act on.
     engine::WallSet walls;
-    // The baffle as LIGGGHTS meshes it: its wall contacts are booked on this surface, the one
-    // LIGGGHTS' forces act on (the exact helicoid names the part at first touch).
-    std::optional<geometry::MeshDistance> baffle_mesh;
     AtomLayout layout;
     double dt_s = 0.0, z_exit = 0.0, z_top = 0.0, tube_radius = 0.0, wall_horizon_m = 0.0;
     bool walls_charge = true;

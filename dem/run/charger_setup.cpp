@@ -63,8 +63,26 @@ ChargerModel build_charger(const model::DemCase& c, const cases::MaterialLibrary
         b.height = ch.baffle_height_m;
         b.thickness = ch.baffle_thickness_m;
         m.walls.baffle.emplace(b);
+        if (ch.baffle_surface == "mesh") m.walls.baffle_mesh = baffle_mesh_distance(m, ch);
     }
     return m;
+}
+
+geometry::BaffleMeshOptions baffle_mesh_options(const model::ChargerSpec& ch) {
+    geometry::BaffleMeshOptions o;
+    o.angle_step_deg = ch.baffle_mesh_step_deg;
+    o.edge_step_deg = 30.0;  // the rounded edges: finer steps change no booked area measured (docs/performance.md)
+    return o;
+}
+
+geometry::TriangleMesh baffle_mesh_of(const ChargerModel& m, const model::ChargerSpec& ch) {
+    return geometry::mesh_baffle(*m.walls.baffle, baffle_mesh_options(ch));
+}
+
+std::shared_ptr<const geometry::MeshDistance> baffle_mesh_distance(const ChargerModel& m, const model::ChargerSpec& ch) {
+    double r_max = 0.0;
+    for (const model::Species& s : m.species) r_max = std::max(r_max, s.radius_m);
+    return std::make_shared<const geometry::MeshDistance>(baffle_mesh_of(m, ch), 2.0 * r_max);
 }
 
 }  // namespace tribo::run

@@ -5,6 +5,7 @@
 #include "cases/material_library.h"
 #include "model/dem_case.h"
 #include "dem/engine/engine.h"
+#include "dem/geometry/baffle_mesh.h"
 
 #include <string>
 
@@ -22,6 +23,16 @@ struct ChargerModel {
     double z_top = 0.0;     // top of the collar [m] (raised for a region feed that needs it, insertion.h)
 };
 
+// With charger.baffle_surface = "mesh", walls.baffle_mesh is the baffle's mesh (baffle_mesh_of).
 ChargerModel build_charger(const model::DemCase& c, const cases::MaterialLibrary& lib);
+
+// The baffle's triangle mesh at charger.baffle_mesh_step_deg (slices and face segments) and 30-degree
+// steps round its rounded edges: the one the LIGGGHTS engine gives LIGGGHTS, and the contact surface
+// of ours with baffle_surface = "mesh".
+geometry::BaffleMeshOptions baffle_mesh_options(const model::ChargerSpec& ch);
+geometry::TriangleMesh baffle_mesh_of(const ChargerModel& m, const model::ChargerSpec& ch);
+// The distance structure on it for spheres up to the largest radius of the case (its horizon
+// is twice that: a wall query beyond the horizon needs only a lower bound).
+std::shared_ptr<const geometry::MeshDistance> baffle_mesh_distance(const ChargerModel& m, const model::ChargerSpec& ch);
 
 }  // namespace tribo::run

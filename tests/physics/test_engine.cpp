@@ -12,6 +12,8 @@
 #include "verify/verlet_collision.h"
 
 #include <cmath>
+#include <numbers>
+#include <random>
 #include <filesystem>
 #include <fstream>
 
@@ -238,6 +240,68 @@ BOOST_AUTO_TEST_CASE(same_seed_same_result_bit_for_bit) {
     BOOST_TEST(d.particles[0].t_exit != a.particles[0].t_exit);  // the seed matters
 }
 
+// The baffle on its triangle mesh (charger.baffle_surface = "mesh", the surface LIGGGHTS gets):
+// a wall query answers within the facets' deviation from the helicoid, with a unit normal from
+// the mesh's nearest point to the centre, and a whole run keeps every sphere out of the mesh.
+BOOST_AUTO_TEST_CASE(the_mesh_baffle_answers_within_its_facets_and_holds_the_spheres) {
+    model::DemCase c = small_case(270.0, 30, 7);
+    c.charger.baffle_surface = "mesh";
+    const auto lib = cases::MaterialLibrary::load(c.materials_path);
+    const run::ChargerModel m = run::build_charger(c, lib);
+    BOOST_REQUIRE(m.walls.baffle_mesh);
+    WallSet exact = m.walls;
+    exact.baffle_mesh.reset();
+    const int w = m.walls.count() - 1;
+    const double r = c.species[0].radius_m, R = m.tube_radius, H = c.charger.baffle_height_m;
+    // The facets' largest deviation from the solid: the chord of the outer helix over one slice's
+    // twist dtheta, R (1 - cos(dtheta / 2)), plus the bilinear patch's twist k ds dz / 4 (k = twist / H,
+    // ds and dz one segment and one slice), the two parts of a ruled surface's interpolation error.
+    const geometry::BaffleMeshResolution res = geometry::baffle_mesh_resolution(*m.walls.baffle, run::baffle_mesh_options(c.charger));
+    const double twist = c.charger.pitch_angle_deg * std::numbers::pi / 180.0, k = twist / H;
+    const double dtheta = twist / res.z_slices, ds = 2.0 * R / res.s_segments, dz = H / res.z_slices;
+    const double bound = R * (1.0 - std::cos(dtheta / 2.0)) + k * ds * dz / 4.0;
+    std::mt19937_64 gen(9);  // a fixed seed: the same points every run
+    std::uniform_real_distribution<double> ux(-0.9 * R, 0.9 * R), uz(0.1 * H, 0.9 * H);
+    int near = 0;
+    double worst = 0.0;
+    for (int n = 0; n < 20000; ++n) {
+        const Vec3 p(ux(gen), ux(gen), uz(gen));
+        const WallQuery a = exact.query(w, p, 2.0 * r), b = m.walls.query(w, p, 2.0 * r);
+        // Face contacts (the rounded edges have their own 30-degree steps, edge_step_deg).
+        if (!a.exact || a.surface_distance > r || a.surface_distance < 0.1 * r ||
+            a.part != static_cast<int>(geometry::BafflePart::Face))
+            continue;
+        ++near;
+        BOOST_REQUIRE(b.exact);
+        worst = std::max(worst, std::abs(b.surface_distance - a.surface_distance));
+        BOOST_TEST(b.normal.norm() == 1.0, tt::tolerance(1e-14));
+        BOOST_TEST((b.point + b.surface_distance * b.normal - p).norm() <= 1e-15);  // the normal points at the centre
+        BOOST_TEST(b.part == a.part);  // parts named by the helicoid
+    }
+    BOOST_TEST(near > 1000);
+    BOOST_TEST(worst <= bound);
+    BOOST_TEST(worst >= 0.1 * bound);  // the facets are really there (the mesh is not the helicoid)
+    BOOST_TEST_MESSAGE("mesh - helicoid distance: worst " << worst << " m, bound " << bound << " m");
+
+    EngineSettings s;
+    s.dt_s = 2.3e-6;
+    run::RunOptions o;
+    o.seed = c.seed;
+    long violations = 0;
+    o.snapshot_every = 10;
+    o.snapshot = [&](const Engine& e) {
+        const auto& ps = e.particles();
+        for (int slot : ps.active_slots) {
+            const geometry::MeshPoint q = m.walls.baffle_mesh->nearest(ps.motion[slot].position);
+            if (q.distance < 0.9 * ps.radius[slot]) ++violations;  // the energy bound keeps overlaps far below 0.1 r
+        }
+    };
+    const run::RunResult run = run::run_charger(c, m, s, nullptr, o);
+    BOOST_TEST(violations == 0);
+    BOOST_TEST(run.exited == 30);
+    BOOST_TEST(run.escaped == 0);
+}
+
 // The SIMD path (lane_path.h: SSE2, AVX2, AVX2 in AVX-512VL's registers, AVX-512; the AVX2 pair
 // scan runs with four and eight lanes, the scalar one with two) only changes how many contacts
 // share a SIMD step and in which registers: a whole charger run is the same bit for bit.
@@ -303,6 +367,16 @@ BOOST_AUTO_TEST_CASE(negative_feed_rate) {
 BOOST_AUTO_TEST_CASE(zero_pitch_angle) {
     const std::string msg = case_error(one_species + "[charger]\npitch_angle_deg = 0\n");
     BOOST_TEST(has(msg, "charger.pitch_angle_deg"));
+}
+
+BOOST_AUTO_TEST_CASE(baffle_surface_and_mesh_step) {
+    const std::string bad_surface = case_error(one_species + "[charger]\nbaffle_surface = \"nurbs\"\n");
+    BOOST_TEST(has(bad_surface, "charger.baffle_surface"));
+    BOOST_TEST(has(bad_surface, "nurbs"));
+    const std::string fine_step = case_error(one_species + "[charger]\nbaffle_mesh_step_deg = 0.2\n");
+    BOOST_TEST(has(fine_step, "charger.baffle_mesh_step_deg"));
+    BOOST_TEST(has(fine_step, "0.2"));
+    BOOST_TEST(case_error(one_species + "[charger]\nbaffle_surface = \"mesh\"\nbaffle_mesh_step_deg = 2\n").empty());
 }
 
 BOOST_AUTO_TEST_CASE(unknown_key_and_unknown_material) {

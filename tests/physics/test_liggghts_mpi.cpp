@@ -21,9 +21,11 @@
 #include <mpi.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <string>
 
@@ -78,11 +80,14 @@ model::DemCase small_case() {
 struct Run {
     liggghts::LiggghtsResult r;
     model::DemCase c;
+    std::vector<std::pair<records::ParticleSnapshot, long>> snapshots;  // rank 0
 };
 
-Run run_small(MPI_Comm comm, bool walls_charge, const std::string& what) {
+Run run_small(MPI_Comm comm, bool walls_charge, const std::string& what, long snapshot_every = 0,
+              const std::function<void(liggghts::LiggghtsOptions&)>& more = {}) {
     Run out;
     out.c = small_case();
+    out.c.charger.baffle_mesh_step_deg = 6.0;  // a coarser baffle keeps the test short; the checks hold on any mesh
     const cases::MaterialLibrary lib = cases::case_library(out.c);
     const run::ChargerModel m = run::build_charger(out.c, lib);
     liggghts::LiggghtsOptions o;
@@ -92,7 +97,9 @@ Run run_small(MPI_Comm comm, bool walls_charge, const std::string& what) {
     o.work_dir = shared_folder(comm, what);
     o.channels = charging::load_channels(out.c);
     o.walls_charge = walls_charge;
-    o.mesh.angle_step_deg = 6.0;  // a coarser baffle keeps the test short; the checks hold on any mesh
+    o.snapshot_every = snapshot_every;
+    o.snapshot = [&out](const records::ParticleSnapshot& snap, long step) { out.snapshots.emplace_back(snap, step); };
+    if (more) more(o);
     out.r = liggghts::run_liggghts(out.c, m, lib, o);
     MPI_Barrier(comm);
     if (rank_of(comm) == 0) fs::remove_all(o.work_dir);  // LIGGGHTS' log and mesh
@@ -106,9 +113,27 @@ BOOST_TEST_GLOBAL_FIXTURE(Mpi);
 BOOST_AUTO_TEST_SUITE(liggghts_mpi)
 
 BOOST_AUTO_TEST_CASE(particle_exchanges_conserve_charge_and_migrating_particles_keep_their_history) {
-    const Run run = run_small(MPI_COMM_WORLD, false, "conservation");
+    constexpr long every = 20000;  // about 46 ms between snapshots
+    const Run run = run_small(MPI_COMM_WORLD, false, "conservation", every);
     if (rank_of(MPI_COMM_WORLD) != 0) return;  // rank 0 holds the gathered records
     const liggghts::LiggghtsResult& r = run.r;
+    // Snapshots (VTU on this engine): one every `every` steps, gathered from every rank in id
+    // order, every sphere inside the tube (its overlap with the wall a small fraction of r).
+    BOOST_TEST(run.snapshots.size() == static_cast<std::size_t>(r.run.steps / every));
+    const double R = run.c.charger.tube_inner_diameter_m / 2;
+    for (const auto& [snap, step] : run.snapshots) {
+        BOOST_TEST(step % every == 0);
+        BOOST_TEST(snap.t_s == step * r.run.dt_s, boost::test_tools::tolerance(1e-12));
+        for (std::size_t k = 0; k < snap.id.size(); ++k) {
+            if (k > 0) BOOST_TEST(snap.id[k] > snap.id[k - 1]);  // each particle once, sorted
+            BOOST_TEST(std::hypot(snap.position[k].x(), snap.position[k].y()) <= R - 0.9 * snap.radius[k]);
+        }
+    }
+    // The first snapshot comes before any sphere can fall out (45 mm of baffle): all 60 inside,
+    // and with no wall charging their charges still sum to the initial total (to round-off).
+    BOOST_REQUIRE(!run.snapshots.empty());
+    const records::ParticleSnapshot& first = run.snapshots.front().first;
+    BOOST_TEST(first.id.size() == 60u);
     BOOST_REQUIRE(r.run.exited == 60);  // every particle left: every charge is an exit charge
     double q0 = 0.0, q0_abs = 0.0;
     for (const auto& s : run.c.species) q0 += s.count * s.initial_charge_C, q0_abs += s.count * std::abs(s.initial_charge_C);
@@ -124,6 +149,9 @@ BOOST_AUTO_TEST_CASE(particle_exchanges_conserve_charge_and_migrating_particles_
         // ranks' d are each other's negatives to the bit), so only the summation rounds:
         // 60 terms of size <= sum |q|, relative 1e-13 is far above 60 eps.
         BOOST_TEST(std::abs(q - q0) <= 1e-13 * std::max(q_abs, q0_abs));
+        double q_first = 0.0;
+        for (double qi : first.charge[ch]) q_first += qi;
+        BOOST_TEST(std::abs(q_first - q0) <= 1e-13 * std::max(q_abs, q0_abs));  // the same 60-term bound
     }
     // The tallies migrate in per-atom properties, the event areas in LIGGGHTS' contact history:
     // per particle, the sum over its events equals its tally (two sums of the same dA, 1e-9).
@@ -168,6 +196,73 @@ BOOST_AUTO_TEST_CASE(one_and_two_ranks_give_the_same_statistics_within_their_cis
     BOOST_TEST(agree(a.pp_area_rate_m2_s, b.pp_area_rate_m2_s));
     BOOST_TEST(agree(a.residence_s, b.residence_s));
     BOOST_TEST(one.r.run.inserted == two.r.run.inserted);  // the same sample, placed by the same draws
+}
+
+// A run stopped with a checkpoint (LIGGGHTS' restart file plus our state) and resumed on the same
+// ranks ends like any run: every particle out, particle-particle exchanges conserving the total
+// charge, and per particle the events' dA (pair bookkeeping in the restored contact history)
+// equal to its tallies (in the restored per-atom properties), also for contacts open at the stop.
+BOOST_AUTO_TEST_CASE(a_checkpointed_run_resumes_with_its_charges_and_contact_history) {
+    const MPI_Comm comm = MPI_COMM_WORLD;
+    const std::string base = shared_folder(comm, "restart") + "/run";
+    std::atomic<bool> stop{false};
+    std::string state;
+    constexpr long stop_at = 100000;  // about 0.12 s of 0.25: the sample is on the baffle, in contact
+    const Run first = run_small(comm, false, "restart-a", stop_at, [&](liggghts::LiggghtsOptions& o) {
+        o.stop = &stop;
+        o.snapshot = [&](const records::ParticleSnapshot&, long step) { stop = step >= stop_at; };
+        o.checkpoint_every_s = 1e9;  // only when stopped
+        o.restart_base = base;
+        o.checkpoint = [&](const std::string& s) { state = s; };
+    });
+    // Every rank resumes from rank 0's state.
+    int n = static_cast<int>(state.size());
+    MPI_Bcast(&n, 1, MPI_INT, 0, comm);
+    state.resize(n);
+    MPI_Bcast(state.data(), n, MPI_CHAR, 0, comm);
+    const Run second = run_small(comm, false, "restart-b", 0, [&](liggghts::LiggghtsOptions& o) {
+        o.resume = &state;
+        o.restart_base = base;
+    });
+    if (rank_of(comm) == 0) fs::remove_all(fs::path(base).parent_path());
+    if (rank_of(comm) != 0) return;
+    BOOST_TEST(first.r.run.interrupted);
+    BOOST_TEST(first.r.run.steps >= stop_at);  // stopped at the first hold-up sample after the flag
+    const liggghts::LiggghtsResult& r = second.r;
+    BOOST_TEST(!r.run.interrupted);
+    BOOST_REQUIRE(r.run.exited == 60);
+    double q0 = 0.0, q_abs = 0.0;
+    for (const auto& sp : second.c.species) q0 += sp.count * sp.initial_charge_C, q_abs += sp.count * std::abs(sp.initial_charge_C);
+    for (const std::vector<double>& q : r.exit_charge) {
+        double sum = 0.0;
+        for (double qi : q) sum += qi;
+        BOOST_TEST(std::abs(sum - q0) <= 1e-13 * q_abs);  // 60 terms, as for an uninterrupted run
+    }
+    std::map<int, double> pp, pw;
+    std::map<int, int> n_pp, n_pw;
+    const double t_stop = first.r.run.steps * r.run.dt_s;
+    int spanning[2] = {0, 0};  // particle-particle, particle-wall
+    for (const engine::ContactEventRecord& e : r.events) {
+        spanning[e.wall ? 1 : 0] += e.t_start_s < t_stop && e.t_end_s > t_stop;
+        if (e.wall) {
+            pw[e.particle_i] += e.area_sum_m2;
+            ++n_pw[e.particle_i];
+        } else {
+            pp[e.particle_i] += e.area_sum_m2, pp[e.particle_j] += e.area_sum_m2;
+            ++n_pp[e.particle_i], ++n_pp[e.particle_j];
+        }
+    }
+    // Contacts open across the checkpoint of both kinds: the pair history (LIGGGHTS' contact
+    // history) and the wall blocks (per-atom properties) had to come back from the restart file.
+    BOOST_TEST_MESSAGE("contacts open at the checkpoint: " << spanning[0] << " particle-particle, " << spanning[1] << " particle-wall");
+    BOOST_TEST(spanning[0] >= 1);
+    BOOST_TEST(spanning[1] >= 1);
+    for (const engine::ParticleStats& p : r.run.particles) {
+        BOOST_TEST(pw[p.id] == p.area_wall, boost::test_tools::tolerance(1e-9));
+        BOOST_TEST(pp[p.id] == p.area_particle, boost::test_tools::tolerance(1e-9));
+        BOOST_TEST(n_pp[p.id] == p.n_particle_contacts);
+        BOOST_TEST(n_pw[p.id] == p.n_wall_contacts);
+    }
 }
 
 BOOST_AUTO_TEST_CASE(the_records_of_both_engines_pass_the_same_reader) {

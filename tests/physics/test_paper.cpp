@@ -6,11 +6,13 @@
 
 #include "study/dem_job.h"
 #include "study/paper_report.h"
+#include "study/crosscheck.h"
 #include "cases/csv_table.h"
 #include "cases/dem_case.h"
 #include "model/input_error.h"
 #include "plots/validate.h"
 
+#include <gsl/gsl_cdf.h>
 #include <gsl/gsl_statistics_double.h>
 
 #include <unistd.h>
@@ -18,6 +20,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 using namespace tribo;
@@ -50,6 +53,8 @@ study::PaperOptions quick(const fs::path& out) {
     return o;
 }
 }  // namespace
+
+namespace tt = boost::test_tools;
 
 BOOST_AUTO_TEST_SUITE(paper_report)
 
@@ -171,6 +176,42 @@ BOOST_AUTO_TEST_CASE(a_fresh_dem_run_agrees_with_the_shipped_one) {
     agree(res_s, res_f, "residence time");
     agree(pw_s, pw_f, "particle-wall dA per particle");
     agree(q_s, q_f, "exit charge (avg set)");
+}
+
+// The shipped cross-check (cases/dem-results/crosscheck) says what its own runs say: each series'
+// mean and 95% CI half-width (Student t over seeds) recomputed from runs.csv equal the table's to
+// its 10 printed digits, and every agreement follows from those numbers.
+BOOST_AUTO_TEST_CASE(the_shipped_crosscheck_follows_from_its_runs) {
+    const std::string dir = std::string(TRIBO_TEST_CASES_DIR) + "/dem-results/crosscheck";
+    const cases::CsvTable runs = cases::CsvTable::load(dir + "/runs.csv");
+    const std::vector<study::CrosscheckRow> rows = study::read_crosscheck_csv(dir + "/crosscheck.csv");
+    const std::map<std::string, std::string> column{{"PW area rate", "pw_area_rate_m2_s"},
+                                                    {"PP area rate", "pp_area_rate_m2_s"},
+                                                    {"mean residence", "residence_s"},
+                                                    {"mean hold-up", "holdup_mean"},
+                                                    {"bulk charge (avg set)", "bulk_avg_C"}};
+    BOOST_REQUIRE(!rows.empty());
+    for (const study::CrosscheckRow& r : rows) {
+        const std::pair<const char*, const study::SeriesMean*> series[] = {
+            {"tribo", &r.tribo}, {"liggghts", &r.liggghts}, {"tribo-mesh", &r.tribo_mesh}};
+        for (const auto& [engine, m] : series) {
+            std::vector<double> x;
+            for (std::size_t k = 0; k < runs.rows(); ++k) {
+                // A case without a baffle has no mesh series: ours stands for it (study/crosscheck.cpp).
+                const bool ours_for_mesh = std::string(engine) == "tribo-mesh" && !r.baffle;
+                if (runs.text(k, "case") == r.case_name && runs.text(k, "engine") == (ours_for_mesh ? "tribo" : engine))
+                    x.push_back(runs.number(k, column.at(r.quantity)));
+            }
+            BOOST_REQUIRE(x.size() >= 2);
+            const double mean = gsl_stats_mean(x.data(), 1, x.size());
+            const double half = gsl_cdf_tdist_Pinv(0.975, x.size() - 1.0) * gsl_stats_sd(x.data(), 1, x.size()) / std::sqrt(x.size());
+            BOOST_TEST(m->n == static_cast<int>(x.size()));
+            BOOST_TEST(m->mean == mean, tt::tolerance(1e-9));  // printed with 10 significant digits
+            BOOST_TEST(m->half == half, tt::tolerance(1e-9));
+        }
+        // The combined half-width of a difference is the root sum of squares of the two.
+        BOOST_TEST(r.engines().half == std::hypot(r.tribo.half, r.liggghts.half), tt::tolerance(1e-15));
+    }
 }
 
 BOOST_AUTO_TEST_SUITE_END()

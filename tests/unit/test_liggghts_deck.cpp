@@ -129,6 +129,7 @@ BOOST_AUTO_TEST_SUITE_END()
 
 #include <csignal>
 #include <filesystem>
+#include <fstream>
 
 BOOST_AUTO_TEST_SUITE(liggghts_command_line)
 
@@ -167,6 +168,52 @@ BOOST_AUTO_TEST_CASE(a_signal_stops_a_liggghts_run_and_keeps_what_was_computed) 
     BOOST_TEST(fs::exists(out.string() + ".interrupted/liggghts.log"));
     for (const auto& e : fs::directory_iterator(scratch))
         BOOST_TEST(e.path().filename().string().find(".partial") == std::string::npos, e.path());
+    fs::remove_all(scratch);
+}
+
+BOOST_AUTO_TEST_CASE(a_liggghts_run_stopped_with_a_checkpoint_resumes_to_a_complete_result) {
+    // As our engine's runs (test_reliability): a signal with --checkpoint-every-s leaves
+    // OUT.checkpoint (with LIGGGHTS' restart file beside it); --resume completes the run into OUT
+    // and removes both. Resuming on the other engine is refused by name, writing nothing.
+    if (!study::liggghts_available()) return;  // the sanitizer tree: refused above instead
+    namespace fs = std::filesystem;
+    const fs::path scratch = fs::temp_directory_path() / ("tribo-liggghts-resume-" + std::to_string(::getpid()));
+    fs::remove_all(scratch);
+    fs::create_directories(scratch);
+    const std::string cases = TRIBO_TEST_CASES_DIR;
+    const fs::path case_file = scratch / "case.toml";
+    // 12 PTFE spheres at the measured 46/s: about half a simulated second, tens of seconds on
+    // LIGGGHTS, so still running when the signal comes 4 s after the start.
+    std::ofstream(case_file) << "[case]\nname = \"resume\"\nseed = 5\nmaterials = \"" << cases << "/materials.toml\"\n"
+                             << "unpublished = \"" << cases << "/unpublished.toml\"\n"
+                             << "[[species]]\nname = \"PTFE-1.59\"\nmaterial = \"PTFE\"\nradius_mm = 1.59\ncount = 12\n"
+                             << "[feed]\nrate_per_s = 46\n[charging]\nspecies_parameters = \"" << cases
+                             << "/paper/species_params.csv\"\npair_parameters = \"" << cases
+                             << "/paper/pair_params.csv\"\nchannels = [\"avg\"]\nnear_field = false\n";
+    const fs::path out = scratch / "run";
+    const test::TriboRun first = test::run_tribo({"dem", case_file.string(), "--engine", "liggghts", "--quiet", "--out",
+                                                  out.string(), "--checkpoint-every-s", "1000"},
+                                                 scratch.string(), 4.0, SIGTERM);
+    BOOST_TEST(first.exit_code == 128 + SIGTERM, first.output);
+    BOOST_TEST(fs::exists(out.string() + ".checkpoint"));
+    int liggghts_files = 0;
+    for (const auto& e : fs::directory_iterator(scratch))
+        liggghts_files += e.path().filename().string().rfind("run.checkpoint.liggghts-", 0) == 0;
+    BOOST_TEST(liggghts_files == 1);  // the one the checkpoint names
+    const test::TriboRun wrong = test::run_tribo({"dem", "--resume", out.string(), "--quiet"}, scratch.string());
+    BOOST_TEST(wrong.exit_code != 0);
+    BOOST_TEST(test::contains(wrong.output, "--engine liggghts"), wrong.output);
+    BOOST_TEST(!fs::exists(out));
+    const test::TriboRun resumed =
+        test::run_tribo({"dem", "--resume", out.string(), "--engine", "liggghts", "--quiet"}, scratch.string());
+    BOOST_TEST(resumed.exit_code == 0, resumed.output);
+    BOOST_TEST(fs::exists(out / "summary.csv"));
+    BOOST_TEST(test::contains(resumed.output, "12 inserted, 12 left through the bottom"), resumed.output);
+    for (const auto& e : fs::directory_iterator(scratch)) {
+        const std::string name = e.path().filename().string();
+        BOOST_TEST(name.find(".checkpoint") == std::string::npos, name);  // complete: nothing to resume
+        BOOST_TEST(name.find(".partial") == std::string::npos, name);
+    }
     fs::remove_all(scratch);
 }
 
