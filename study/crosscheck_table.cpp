@@ -54,7 +54,7 @@ std::string series(const SeriesMean& m) { return fmt::format("{:.4g} +- {:.2g} (
 // The difference, its combined half-width and the difference relative to the reference a.
 std::string diff(const Difference& d, const SeriesMean& a) {
     if (a.mean == 0.0) return fmt::format("{:+.3g} +- {:.2g}", d.value, d.half);  // none at all (PP in the bare tube)
-    return fmt::format("{:+.3g} +- {:.2g} ({:+.1f}% +- {:.1f}%)", d.value, d.half, 100.0 * d.value / std::abs(a.mean),
+    return fmt::format("{:+.3g} +- {:.2g} ({:+.2g}% +- {:.2g}%)", d.value, d.half, 100.0 * d.value / std::abs(a.mean),
                        100.0 * d.half / std::abs(a.mean));
 }
 
