@@ -91,7 +91,7 @@ Deck build_deck(const model::DemCase& c, const run::ChargerModel& m, const cases
     k.push_back("pair_style gran model hertz tangential history");
     k.push_back("pair_coeff * *");
     k.push_back(fmt::format("timestep {}", in.dt_s));
-    const double g = 9.81;
+    const double g = -engine::EngineSettings{}.gravity.z();  // our engine's gravity, pointing down the axis
     k.push_back(fmt::format("fix tribo_gravity all gravity {} vector 0.0 0.0 -1.0", g));
     k.push_back(fmt::format("fix tribo_tube all wall/gran model hertz tangential history primitive type {} zcylinder {} 0.0 0.0",
                             d.wall_type, R));
