@@ -153,7 +153,12 @@ LiggghtsResult run_liggghts(const model::DemCase& c, const run::ChargerModel& m,
     // On resuming, the sample is inside (the region feed places it at t = 0) and the generator's
     // state comes from the checkpoint.
     std::optional<DriverState> resumed;
-    if (o.resume) resumed = DriverState::from_bytes(*o.resume);
+    if (o.resume) {
+        resumed = DriverState::from_bytes(*o.resume);
+        // LIGGGHTS' file beside the restart file as it is named now (the run may resume from
+        // another working directory than the one that wrote it).
+        if (!o.restart_base.empty()) resumed->liggghts_file = fmt::format("{}.liggghts-{}", o.restart_base, resumed->step);
+    }
     if (c.feed.mode == model::FeedMode::region && !resumed) {
         std::vector<double> radii(total);
         for (int id = 0; id < total; ++id) radii[id] = m.species[order[id]].radius_m;
