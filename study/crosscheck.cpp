@@ -53,9 +53,9 @@ std::array<double, quantities> values_of(const records::RunSummary& s, double bu
 // The three series: ours on the exact helicoid, LIGGGHTS (on its baffle mesh), and ours on the
 // same mesh, which separates the mesh's effect (tribo-mesh - tribo) from the engines' (liggghts -
 // tribo-mesh).
-constexpr int engines = 3;
+enum Series { ours = 0, on_liggghts = 1, ours_on_mesh = 2, engines = 3 };
 const char* engine_name[engines] = {"tribo", "liggghts", "tribo-mesh"};
-bool uses_mesh(int engine) { return engine != 0; }
+bool uses_mesh(int engine) { return engine != ours; }
 
 struct RunValues {
     int case_index, engine, seed;  // engine: index into engine_name
@@ -71,8 +71,8 @@ RunValues run_one(const model::DemCase& base, int case_index, int engine, int se
     int avg = -1;
     for (std::size_t k = 0; k < c.charging.channels.size(); ++k)
         if (c.charging.channels[k] == "avg") avg = static_cast<int>(k);
-    if (engine != 1) {
-        if (engine == 2) c.charger.baffle_surface = "mesh";
+    if (engine != on_liggghts) {
+        if (engine == ours_on_mesh) c.charger.baffle_surface = "mesh";
         DemJobOptions o;
         o.quiet = true;
         const DemJobResult r = run_dem_job(c, o);
@@ -222,7 +222,7 @@ std::vector<CrosscheckRow> write_crosscheck(const Context& ctx, const Crosscheck
         std::vector<std::array<int, 3>> jobs;  // case, engine, seed
         for (int ci = 0; ci < n_cases; ++ci)
             for (int e = 0; e < engines; ++e)
-                if (!converged(ci, e) && !(e == 2 && !cases[ci].charger.baffle))
+                if (!converged(ci, e) && !(e == ours_on_mesh && !cases[ci].charger.baffle))
                     // A series below min_seeds gets there in one round; after that, one seed per rank.
                     for (int k = 0, more = std::max(ranks, s.min_seeds - seeds[ci * engines + e]);
                          k < more && seeds[ci * engines + e] + k < s.max_seeds; ++k)
@@ -257,7 +257,7 @@ std::vector<CrosscheckRow> write_crosscheck(const Context& ctx, const Crosscheck
             int done = 0, total = 0;
             for (int ci = 0; ci < n_cases; ++ci)
                 for (int e = 0; e < engines; ++e)
-                    if (e != 2 || cases[ci].charger.baffle) done += converged(ci, e), ++total;
+                    if (e != ours_on_mesh || cases[ci].charger.baffle) done += converged(ci, e), ++total;
             std::cerr << io::progress_line(double(done) / total,
                                            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
                                            fmt::format("{} runs, {}/{} engine-cases converged", all.size(), done, total))
@@ -280,7 +280,7 @@ std::vector<CrosscheckRow> write_crosscheck(const Context& ctx, const Crosscheck
             SeriesMean* series[engines] = {&r.tribo, &r.liggghts, &r.tribo_mesh};
             for (int e = 0; e < engines; ++e) {
                 // Without a baffle there is no mesh: ours on "the mesh" is ours.
-                const numerics::MeanCI m = stats(ci, e == 2 && !cases[ci].charger.baffle ? 0 : e, q);
+                const numerics::MeanCI m = stats(ci, e == ours_on_mesh && !cases[ci].charger.baffle ? ours : e, q);
                 *series[e] = {m.mean, m.half_width, m.n};
             }
             rows.push_back(r);

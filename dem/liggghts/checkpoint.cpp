@@ -6,12 +6,12 @@
 namespace tribo::liggghts {
 
 namespace {
-constexpr const char* driver_magic = "tribo liggghts driver state 1";
+constexpr const char* driver_magic = "tribo liggghts driver state 2";  // 2: the restart file derived
 }
 
 std::string DriverState::bytes() const {
     engine::StateWriter w;
-    w.str(driver_magic), w.pod(step), w.str(liggghts_file), w.pod(inserted), w.pod(exited), w.pod(escaped);
+    w.str(driver_magic), w.pod(step), w.pod(inserted), w.pod(exited), w.pod(escaped);
     w.pod(delayed_insertions), w.pod(last_exit_s), w.vec(holdup), w.str(feed), w.pod(records.size());
     for (const std::string& r : records) w.str(r);
     return w.bytes();
@@ -24,12 +24,16 @@ DriverState DriverState::from_bytes(const std::string& bytes) {
     if (magic != driver_magic) throw std::runtime_error("not the state of a LIGGGHTS run");
     DriverState s;
     std::size_t n = 0;
-    r.pod(s.step), r.str(s.liggghts_file), r.pod(s.inserted), r.pod(s.exited), r.pod(s.escaped);
+    r.pod(s.step), r.pod(s.inserted), r.pod(s.exited), r.pod(s.escaped);
     r.pod(s.delayed_insertions), r.pod(s.last_exit_s), r.vec(s.holdup), r.str(s.feed), r.pod(n);
     s.records.resize(n);
     for (std::string& part : s.records) r.str(part);
     if (!r.done()) throw std::runtime_error("trailing bytes after the state of a LIGGGHTS run");
     return s;
+}
+
+std::string liggghts_restart_file(const std::string& restart_base, long long step) {
+    return restart_base + ".liggghts-" + std::to_string(step);
 }
 
 std::string pack_records(const RunState& s) {

@@ -14,7 +14,6 @@ namespace tribo::liggghts {
 
 struct DriverState {
     long long step = 0;               // the step LIGGGHTS' restart file was written at
-    std::string liggghts_file;        // that file
     int inserted = 0, exited = 0, escaped = 0;
     long delayed_insertions = 0;
     double last_exit_s = 0.0;
@@ -24,6 +23,10 @@ struct DriverState {
     std::string bytes() const;
     static DriverState from_bytes(const std::string& bytes);  // throws std::runtime_error if malformed
 };
+
+// LIGGGHTS' restart file of a checkpoint at `step`, beside our restart file RESTART_BASE
+// (LiggghtsOptions::restart_base): derived, never stored, so a run resumes from any working directory.
+std::string liggghts_restart_file(const std::string& restart_base, long long step);
 
 // This rank's finished particles, contact events and counters as bytes; appended back to a
 // RunState by unpack_records (every rank's, on rank 0: at the end of a run and on resuming).

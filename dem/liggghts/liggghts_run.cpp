@@ -153,11 +153,11 @@ LiggghtsResult run_liggghts(const model::DemCase& c, const run::ChargerModel& m,
     // On resuming, the sample is inside (the region feed places it at t = 0) and the generator's
     // state comes from the checkpoint.
     std::optional<DriverState> resumed;
+    std::string resumed_file;  // LIGGGHTS' restart file of the checkpoint resumed from
     if (o.resume) {
+        if (o.restart_base.empty()) throw std::invalid_argument("LiggghtsOptions: resume needs restart_base");
         resumed = DriverState::from_bytes(*o.resume);
-        // LIGGGHTS' file beside the restart file as it is named now (the run may resume from
-        // another working directory than the one that wrote it).
-        if (!o.restart_base.empty()) resumed->liggghts_file = fmt::format("{}.liggghts-{}", o.restart_base, resumed->step);
+        resumed_file = liggghts_restart_file(o.restart_base, resumed->step);
     }
     if (c.feed.mode == model::FeedMode::region && !resumed) {
         std::vector<double> radii(total);
@@ -194,12 +194,12 @@ LiggghtsResult run_liggghts(const model::DemCase& c, const run::ChargerModel& m,
         // Resuming: the box and the atoms (with our per-atom properties and the contact
         // histories) come from LIGGGHTS' restart file instead.
         if (resumed && cmd.rfind("region tribo_box ", 0) == 0) continue;
-        if (resumed && cmd.rfind("create_box ", 0) == 0) cmd_or_throw(lg, "read_restart " + resumed->liggghts_file);
+        if (resumed && cmd.rfind("create_box ", 0) == 0) cmd_or_throw(lg, "read_restart " + resumed_file);
         else lg.command(cmd);
     }
     if (resumed) {
         if (lg.lmp()->update->ntimestep != resumed->step)
-            throw std::runtime_error(fmt::format("{}: written at step {}, the checkpoint says step {}", resumed->liggghts_file,
+            throw std::runtime_error(fmt::format("{}: written at step {}, the checkpoint says step {}", resumed_file,
                                                  static_cast<long long>(lg.lmp()->update->ntimestep), resumed->step));
         s.inserted = resumed->inserted, s.exited = resumed->exited, s.escaped = resumed->escaped;
         s.delayed_insertions = resumed->delayed_insertions, s.last_exit_s = resumed->last_exit_s;
@@ -223,13 +223,13 @@ LiggghtsResult run_liggghts(const model::DemCase& c, const run::ChargerModel& m,
     if (resumed) r.holdup = resumed->holdup;
     // A checkpoint: LIGGGHTS' restart file named by its step, then our state on rank 0 (the
     // caller writes it atomically), then the restart file before it removed.
-    std::string last_restart = resumed ? resumed->liggghts_file : "";
+    std::string last_restart = resumed_file;
     auto last_checkpoint = start;
     const auto write_checkpoint = [&] {
         DriverState d;
         d.step = lg.lmp()->update->ntimestep;
-        d.liggghts_file = fmt::format("{}.liggghts-{}", o.restart_base, d.step);
-        lg.command("write_restart " + d.liggghts_file);
+        const std::string file = liggghts_restart_file(o.restart_base, d.step);
+        lg.command("write_restart " + file);
         d.records = gather_bytes(pack_records(s), o.comm);
         if (rank == 0) {
             d.inserted = s.inserted, d.exited = s.exited, d.escaped = s.escaped;
@@ -238,9 +238,9 @@ LiggghtsResult run_liggghts(const model::DemCase& c, const run::ChargerModel& m,
             d.feed = feed->save_state();
             o.checkpoint(d.bytes());
             std::error_code ec;
-            if (!last_restart.empty() && last_restart != d.liggghts_file) std::filesystem::remove(last_restart, ec);
+            if (!last_restart.empty() && last_restart != file) std::filesystem::remove(last_restart, ec);
         }
-        last_restart = d.liggghts_file;
+        last_restart = file;
         last_checkpoint = clock::now();
     };
     const bool checkpoints = o.checkpoint_every_s > 0.0 && !o.restart_base.empty();
