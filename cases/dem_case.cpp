@@ -300,7 +300,7 @@ model::DemCase load_dem_case(const std::string& path) {
         const toml::value& t = require_table(doc, doc.root, "", "charging");
         reject_unknown_keys(doc, t, "charging", {"species_parameters", "pair_parameters", "channels", "near_field",
                                                  "near_field_cutoff_mm", "baffle_images", "tube_images",
-                                                 "electrostatic_forces", "force_update_steps"});
+                                                 "electrostatic_forces", "force_update_steps", "pp_kappa"});
         c.charging.tube_images = optional_bool(doc, t, "charging", "tube_images", false);
         c.charging.electrostatic_forces = optional_bool(doc, t, "charging", "electrostatic_forces", false);
         if (has_key(t, "force_update_steps"))
@@ -314,6 +314,11 @@ model::DemCase load_dem_case(const std::string& path) {
             const fs::path p = fs::path(v).is_absolute() ? fs::path(v) : fs::path(path).parent_path() / v;
             return p.lexically_normal().string();
         };
+        if (has_key(t, "pp_kappa")) {
+            c.charging.pp_kappa = require_string(doc, t, "charging", "pp_kappa");
+            if (c.charging.pp_kappa != "paper" && c.charging.pp_kappa != "area_consistent")
+                throw InputError(path, "charging.pp_kappa", c.charging.pp_kappa, "expected paper or area_consistent");
+        }
         c.charging.enabled = true;
         c.charging.species_parameters = resolve("species_parameters");
         c.charging.pair_parameters = has_key(t, "pair_parameters") ? resolve("pair_parameters") : "";
@@ -418,9 +423,15 @@ std::string resolved_toml(const model::DemCase& dem_case) {
                          toml_string(charging.species_parameters), toml_string(charging.pair_parameters));
         for (std::size_t k = 0; k < charging.channels.size(); ++k) s += (k ? ", " : "") + toml_string(charging.channels[k]);
         s += fmt::format("]\nnear_field = {}\nnear_field_cutoff_mm = {}\nbaffle_images = {}\ntube_images = {}\n"
-                         "electrostatic_forces = {}\nforce_update_steps = {}\n\n",
+                         "electrostatic_forces = {}\nforce_update_steps = {}\npp_kappa = {}\n",
                          charging.near_field, charging.near_field_cutoff_m * 1e3, charging.baffle_images,
-                         charging.tube_images, charging.electrostatic_forces, charging.force_update_steps);
+                         charging.tube_images, charging.electrostatic_forces, charging.force_update_steps,
+                         toml_string(charging.pp_kappa));
+        // Derived before the run, not read back: the ratio each species' kappa_c,PP was scaled by.
+        for (const auto& [species_name, ratio] : charging.pp_self_area_ratio)
+            s += fmt::format("# pp_self_area_ratio {} = {:.6g} (dA_paper / dA_ours, Eq. 19 over the apparatus collision)\n",
+                             species_name, ratio);
+        s += "\n";
     }
     s += fmt::format("[contact]\nshear_dashpot = {}\nwall_curvature = {}\n\n", toml_string(contact.shear_dashpot),
                      toml_string(contact.wall_curvature));

@@ -55,30 +55,43 @@ void set_case_field(model::DemCase& c, const std::string& target, double* field,
     *field = value;
 }
 
-// The reading fields (a choice among names).
-std::string* case_choice(model::DemCase& c, const std::string& target) {
-    if (target == "contact.shear_dashpot") return &c.contact.shear_dashpot;
-    if (target == "contact.wall_curvature") return &c.contact.wall_curvature;
-    return nullptr;
-}
-
-// The names a reading's target accepts.
+// The names a reading's target accepts (none: not a reading).
 std::set<std::string> allowed_choices(const std::string& target) {
     if (target == "contact.shear_dashpot") return {"while_sticking", "while_slipping", "always", "never"};
     if (target == "contact.wall_curvature") return {"flat", "curved"};
+    if (target == "charging.pp_kappa") return {"paper", "area_consistent"};
+    if (target == "feed.mode") return {"plane", "region", "holdup"};  // holdup needs feed.target_holdup too
     return {};
+}
+bool is_reading(const std::string& target) { return !allowed_choices(target).empty(); }
+
+// A reading's value in the case, by name.
+std::string reading_of(const model::DemCase& c, const std::string& target) {
+    if (target == "contact.shear_dashpot") return c.contact.shear_dashpot;
+    if (target == "contact.wall_curvature") return c.contact.wall_curvature;
+    if (target == "charging.pp_kappa") return c.charging.pp_kappa;
+    return model::feed_mode_name(c.feed.mode);  // feed.mode
+}
+
+void set_reading(model::DemCase& c, const std::string& target, const std::string& name) {
+    if (target == "contact.shear_dashpot") c.contact.shear_dashpot = name;
+    if (target == "contact.wall_curvature") c.contact.wall_curvature = name;
+    if (target == "charging.pp_kappa") c.charging.pp_kappa = name;
+    if (target == "feed.mode")
+        c.feed.mode = name == "region" ? model::FeedMode::region : name == "holdup" ? model::FeedMode::holdup : model::FeedMode::plane;
 }
 
 // Whether `target` names something a case can hold; `why` says what is wrong otherwise.
 bool known_target(const std::string& target, std::string& why) {
     model::DemCase probe;
-    if (case_field(probe, target) || case_choice(probe, target)) return true;
+    if (case_field(probe, target) || is_reading(target)) return true;
     const auto parts = split(target, '.');
     if (parts.size() == 3 && parts[0] == "material" && parts[2] == "youngs_modulus_Pa") return true;
     if (parts.size() == 4 && parts[0] == "pair" && (parts[3] == "restitution" || parts[3] == "friction")) return true;
     why = "unknown target (known: material.<M>.youngs_modulus_Pa, pair.<A>.<B>.restitution|friction, feed.rate_per_s, "
           "feed.inlet_lateral_speed_m_s, charger.baffle_thickness_m, charger.collar_height_above_inlet_m, charger.tube_length_below_baffle_m, "
-          "charging.wall_area_ratio, charging.wall_area_factor.<M>, contact.shear_dashpot, contact.wall_curvature)";
+          "charging.wall_area_ratio, charging.wall_area_factor.<M>, charging.pp_kappa, feed.mode, contact.shear_dashpot, "
+          "contact.wall_curvature)";
     return false;
 }
 
@@ -130,8 +143,7 @@ model::DeclaredInputs load_declared_inputs(const std::string& path) {
         if (!targets.insert(d.target).second) throw InputError(path, where + ".target", d.target, "a second input acts on it");
         d.default_source = require_string(doc, t, where, "default_source");
         d.range_source = require_string(doc, t, where, "range_source");
-        model::DemCase probe;
-        if (case_choice(probe, d.target)) {
+        if (is_reading(d.target)) {
             if (!has_key(t, "choices") || !t.at("choices").is_array() || t.at("choices").as_array().size() < 2)
                 throw InputError(path, where + ".choices", has_key(t, "choices") ? toml_text(t.at("choices")) : "",
                                  "a reading needs at least two choices");
@@ -196,7 +208,7 @@ void apply_declared_inputs(model::DemCase& c, const model::DeclaredInputs& decl,
         if (d.target.rfind(kWallFactor, 0) == 0 && !lib.has_material(d.target.substr(kWallFactor.size())))
             continue;  // a material this library does not hold: nothing to act on
         double* field = case_field(c, d.target);
-        std::string* choice = case_choice(c, d.target);
+        const bool choice = is_reading(d.target);
         // The value where the target lives today (the case, or the materials file).
         double current = 0.0;
         std::string home = "case file";
@@ -204,9 +216,10 @@ void apply_declared_inputs(model::DemCase& c, const model::DeclaredInputs& decl,
             current = *field;
         } else if (choice) {
             std::size_t k = 0;
-            while (k < d.choices.size() && d.choices[k] != *choice) ++k;
+            const std::string now = reading_of(c, d.target);
+            while (k < d.choices.size() && d.choices[k] != now) ++k;
             if (k == d.choices.size())
-                throw InputError(decl.path, d.name + ".choices", *choice, "the case's reading is not among the declared choices");
+                throw InputError(decl.path, d.name + ".choices", now, "the case's reading is not among the declared choices");
             current = static_cast<double>(k);
         } else if (parts[0] == "material") {
             if (!lib.has_material(parts[1])) continue;  // a material this library does not hold: nothing to act on
@@ -239,7 +252,7 @@ void apply_declared_inputs(model::DemCase& c, const model::DeclaredInputs& decl,
                                  fmt::format("the {} value lies outside the declared range [{}, {}]", home, num(d.low), num(d.high)));
         }
         if (field) set_case_field(c, d.target, field, v.value);
-        if (choice) *choice = d.choices[static_cast<std::size_t>(v.value)];
+        if (choice) set_reading(c, d.target, d.choices[static_cast<std::size_t>(v.value)]);
         c.inputs.push_back(v);
     }
 }
@@ -260,14 +273,19 @@ void set_input(model::DemCase& c, const model::DeclaredInputs& decl, const std::
                const std::string& source) {
     const model::DeclaredInput* d = find_input(decl, name);
     if (!d) throw InputError(source, name, num(value), "not a declared input of " + decl.path);
-    if (d->categorical()) throw InputError(source, name, num(value), "a reading: set it by name in a case's [inputs]");
-    if (!(value >= d->low && value <= d->high))
+    // A reading's value is the index of its choice (input_value_text names it).
+    const bool in_range = d->categorical() ? value == std::floor(value) && value >= 0 && value <= d->high
+                                           : value >= d->low && value <= d->high;
+    if (!in_range && d->categorical())
+        throw InputError(source, name, num(value), fmt::format("a reading's choice index must be a whole number in [0, {}]", num(d->high)));
+    if (!in_range)
         throw InputError(source, name, num(value), fmt::format("outside the declared range [{}, {}]", num(d->low), num(d->high)));
     for (model::InputValue& v : c.inputs)
         if (v.name == name) {
             v.value = value;
             v.origin = source;
             if (double* f = case_field(c, d->target)) set_case_field(c, d->target, f, value);
+            if (d->categorical()) set_reading(c, d->target, d->choices[static_cast<std::size_t>(value)]);
             return;
         }
     throw InputError(source, name, num(value), "the case does not record this input (no [case] unpublished?)");
@@ -284,7 +302,18 @@ InputOverlay load_input_overlay(const std::string& path, const model::DeclaredIn
         for (const std::string& key : sorted_keys(t)) {
             const model::DeclaredInput* d = find_input(decl, key);
             if (!d) throw InputError(path, name + "." + key, toml_text(t.at(key)), "not a declared input of " + decl.path);
-            if (d->categorical()) throw InputError(path, name + "." + key, toml_text(t.at(key)), "a reading: set it in a case's [inputs]");
+            if (d->categorical()) {
+                // A reading, by the name of its choice, in [inputs] only (it has no CI).
+                const toml::value& tv = t.at(key);
+                if (name != "inputs" || !tv.is_string())
+                    throw InputError(path, name + "." + key, toml_text(tv),
+                                     name != "inputs" ? "a reading has no CI" : "a reading: give one of its choices as a string");
+                std::size_t idx = 0;
+                while (idx < d->choices.size() && d->choices[idx] != tv.as_string().str) ++idx;
+                if (idx == d->choices.size()) throw InputError(path, name + "." + key, tv.as_string().str, "is not one of the declared choices");
+                out[key] = static_cast<double>(idx);
+                continue;
+            }
             const double v = require_number(doc, t, name, key);
             if (!(v >= d->low && v <= d->high))
                 throw InputError(path, name + "." + key, num(v), fmt::format("outside the declared range [{}, {}]", num(d->low), num(d->high)));

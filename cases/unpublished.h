@@ -10,6 +10,8 @@
 //   charger.baffle_thickness_m | charger.collar_height_above_inlet_m | charger.tube_length_below_baffle_m
 //   charging.wall_area_ratio                     dA_paper / dA_ours of wall contacts (Eq. 16)
 //   charging.wall_area_factor.<M>                that ratio's factor for the species of material M
+//   charging.pp_kappa                            a reading: paper or area_consistent kappa_c of PP contacts
+//   feed.mode                                    a reading: plane (a stream), region (a fill released at once), holdup
 //   contact.shear_dashpot                        a reading (choices), Eq. 9
 //   contact.wall_curvature                       a reading: flat (r* = r) or curved walls (Eq. 3)
 // A case names the file with [case] unpublished = "..." and may set any declared input by name
@@ -47,7 +49,8 @@ std::string input_value_text(const model::DeclaredInput& d, double value);
 std::optional<double> case_value(const model::DemCase& c, const std::string& target);
 
 // Sets declared input `name` of an already resolved case to `value` (inside its range): the case
-// field for a case target, the recorded value (read by case_library) for a material or pair one.
+// field for a case target, the recorded value (read by case_library) for a material or pair one,
+// the named choice for a reading (value: the choice's index, as load_input_overlay holds it).
 // InputError naming `source` for an unknown name or a value outside the range.
 void set_input(model::DemCase& c, const model::DeclaredInputs& decl, const std::string& name, double value,
                const std::string& source);
@@ -55,7 +58,8 @@ void set_input(model::DemCase& c, const model::DeclaredInputs& decl, const std::
 // A file of declared input values for every sample (tribo fit's calibrated_inputs.toml): an
 // [inputs] table of values, and optional [ci95_low] / [ci95_high] tables with their 95% CIs
 // (the unpublished-input uncertainty of the honest interval). Names must be declared, values
-// inside their ranges and inside their CIs.
+// inside their ranges and inside their CIs. A reading is given in [inputs] by the name of its
+// choice (held as the choice's index) and has no CI.
 struct InputOverlay {
     std::string path;
     std::map<std::string, double> values, ci95_low, ci95_high;

@@ -42,6 +42,12 @@ struct ChargingSpec {
     // Eq. 11), so a model whose stiffness differs from ours by a different factor per material has
     // a different area ratio per material. A declared unpublished input per material.
     std::map<std::string, double> wall_area_factor;
+    // Which kappa_c of particle-particle contacts (Tables 3-6, Eqs. 17-18): "paper" (as published)
+    // or "area_consistent" (times dA_paper / dA_ours of the apparatus collision: study/area_consistent.h).
+    std::string pp_kappa = "paper";
+    // With area_consistent: each species' self ratio dA_paper / dA_ours (Eq. 19 over our collision),
+    // by species name. Derived from the case by the study before a run (study/pp_area_ratios.h), not read.
+    std::map<std::string, double> pp_self_area_ratio;
 };
 
 // Readings of the contact law where the paper admits two (docs/reading-decisions.md).

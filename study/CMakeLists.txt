@@ -29,6 +29,7 @@ add_library(tribo_study STATIC
   single_contact.cpp
   area_consistent.cpp
   area_consistent_tables.cpp
+  pp_area_ratios.cpp
   reduced_all.cpp
   feed_study.cpp
   dem_results.cpp
@@ -37,6 +38,7 @@ add_library(tribo_study STATIC
   paper_verification.cpp
   dem_comparison.cpp
   paper_unpublished.cpp
+  paper_alternatives.cpp
   paper_crosscheck.cpp
   paper_report.cpp
 )

@@ -1,5 +1,7 @@
 #include "study/area_consistent.h"
 
+#include "dem/charging/area_ratio.h"
+
 #include <cmath>
 #include <numbers>
 
@@ -21,7 +23,7 @@ SpeciesRow consistent_species(const SpeciesRow& paper, double self_ratio, double
     return r;
 }
 
-double pair_area_ratio(double self_ratio_a, double self_ratio_b) { return std::sqrt(self_ratio_a * self_ratio_b); }
+double pair_area_ratio(double self_ratio_a, double self_ratio_b) { return charging::pair_area_ratio(self_ratio_a, self_ratio_b); }
 
 PairRow consistent_pair(const PairRow& paper, double self_ratio_a, double self_ratio_b) {
     PairRow r = paper;

@@ -28,19 +28,25 @@ const AreaConsistentSpecies& find_species(const std::vector<AreaConsistentSpecie
 }
 }  // namespace
 
+AreaConsistentSpecies self_areas(const cases::MaterialLibrary& lib, const SpeciesRow& p, const verify::ApparatusSettings& s) {
+    AreaConsistentSpecies a;
+    a.paper = p;
+    a.paper_area_m2 = verify::sphere_surface(p.radius_m) / p.kappa_pp_self.avg;  // Eq. 19
+    const auto c = verify::particle_impact_collision(
+        lib, {p.material, p.material, p.radius_m, p.radius_m, s.pp_drop_height_m, s.pp_impact_angle_deg}, s);
+    a.our_area_m2 = verify::contact_areas(c, s, false).cvode_m2;
+    a.self_ratio = self_area_ratio(p, a.our_area_m2);
+    a.consistent = consistent_species(p, a.self_ratio, 1.0);
+    return a;
+}
+
 AreaConsistentTables area_consistent_tables(const cases::MaterialLibrary& lib, const std::string& species_path,
                                             const std::string& pair_path, double wall_area_ratio,
                                             const verify::ApparatusSettings& s,
                                             const std::map<std::string, double>& wall_area_factor) {
     AreaConsistentTables out;
     for (const SpeciesRow& p : species_rows(cases::load_species_parameters(species_path))) {
-        AreaConsistentSpecies a;
-        a.paper = p;
-        a.paper_area_m2 = verify::sphere_surface(p.radius_m) / p.kappa_pp_self.avg;  // Eq. 19
-        const auto c = verify::particle_impact_collision(
-            lib, {p.material, p.material, p.radius_m, p.radius_m, s.pp_drop_height_m, s.pp_impact_angle_deg}, s);
-        a.our_area_m2 = verify::contact_areas(c, s, false).cvode_m2;
-        a.self_ratio = self_area_ratio(p, a.our_area_m2);
+        AreaConsistentSpecies a = self_areas(lib, p, s);
         const auto f = wall_area_factor.find(p.material);
         a.consistent = consistent_species(p, a.self_ratio, wall_area_ratio * (f == wall_area_factor.end() ? 1.0 : f->second));
         out.species.push_back(a);

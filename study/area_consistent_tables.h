@@ -28,6 +28,10 @@ struct AreaConsistentTables {
     io::CsvRows species_csv, pair_csv;  // the consistent tables in the Table 3 and Tables 4-6 formats
 };
 
+// One species' similar-contact areas: Eq. 19's paper area and ours from the PP apparatus impact of
+// `s` (drop height and angle; CVODE), and their ratio; `consistent` with the wall ratio 1.
+AreaConsistentSpecies self_areas(const cases::MaterialLibrary& lib, const SpeciesRow& paper, const verify::ApparatusSettings& s);
+
 // wall_area_ratio: dA_paper / dA_ours of wall contacts (declared; the paper gives no wall area), > 0;
 // wall_area_factor: its factor per material (absent: 1; the declared wall_area_factor_<M>).
 // The same-species collisions are the PP apparatus impact of `s` (drop height and angle).

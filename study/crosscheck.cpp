@@ -1,4 +1,5 @@
 #include "study/crosscheck.h"
+#include "study/pp_area_ratios.h"
 
 #include "cases/dem_case.h"
 #include "cases/csv_table.h"
@@ -91,7 +92,7 @@ RunValues run_one(const model::DemCase& base, int case_index, int engine, int se
             std::filesystem::temp_directory_path() / fmt::format("tribo-crosscheck-{}-{}-{}", ::getpid(), case_index, seed);
         std::filesystem::create_directories(work);
         lo.work_dir = work.string();
-        lo.channels = charging::load_channels(c);
+        lo.channels = charging::load_channels(with_pp_area_ratios(c, lib));
         const liggghts::LiggghtsResult r = liggghts::run_liggghts(c, m, lib, lo);
         std::filesystem::remove_all(work);
         double bulk = 0.0;

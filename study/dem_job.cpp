@@ -1,4 +1,5 @@
 #include "study/dem_job.h"
+#include "study/pp_area_ratios.h"
 #include "study/dem_job_detail.h"
 #include "study/dem_restart.h"
 #include "model/dem_result_files.h"
@@ -201,8 +202,9 @@ model::DemCase case_of_restart(const std::string& out, double& dt_s) {
     return c;
 }
 
-DemJobResult run_dem_job(const model::DemCase& c, const DemJobOptions& o) {
-    const cases::MaterialLibrary lib = cases::case_library(c);  // the declared inputs in force
+DemJobResult run_dem_job(const model::DemCase& given, const DemJobOptions& o) {
+    const cases::MaterialLibrary lib = cases::case_library(given);  // the declared inputs in force
+    const model::DemCase c = with_pp_area_ratios(given, lib);       // the PP reading's ratios, if any
     const run::ChargerModel model = run::build_charger(c, lib);
     engine::EngineSettings settings;
     settings.contact.shear_dashpot = shear_dashpot_of(c.contact.shear_dashpot);

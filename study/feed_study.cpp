@@ -1,4 +1,6 @@
 #include "study/feed_study.h"
+#include "study/pp_area_ratios.h"
+#include "cases/unpublished.h"
 #include "cases/dem_case.h"
 
 #include "study/experiments.h"
@@ -29,7 +31,7 @@ FeedStudyResult feed_study(const std::string& case_file, const FeedStudyOptions&
     } catch (const std::invalid_argument& e) {
         throw InputError("command line", "--dem", o.dem_dirs.front(), e.what());
     }
-    const auto channels = charging::load_channels(c);
+    const auto channels = charging::load_channels(with_pp_area_ratios(c, cases::case_library(c)));
     {
         std::vector<std::string> names;
         for (const auto& ch : channels) names.push_back(ch.name);

@@ -92,6 +92,36 @@ private:
 
 }  // namespace
 
+bool FitRow::ends_within_25pct() const { return std::abs(end_error(false)) <= 0.25 && std::abs(end_error(true)) <= 0.25; }
+
+std::string targets_rows_text(const std::vector<FitRow>& rows) {
+    std::string s = fmt::format("{:<18} {:>11} {:>11} {:>8} {:>11} {:>11} {:>8} {:>16} {:>16} {:>7}\n", "case", "low [nC]", "paper",
+                                "error", "high [nC]", "paper", "error", "PP/PW", "paper +- CI", "inside");
+    int pp_inside = 0, ends_within = 0;
+    for (const FitRow& r : rows) {
+        pp_inside += r.pp_inside_ci() ? 1 : 0;
+        ends_within += r.ends_within_25pct() ? 1 : 0;
+        s += fmt::format("{:<18} {:>11.3f} {:>11.3f} {:>7.1f}% {:>11.3f} {:>11.3f} {:>7.1f}% {:>9.4f}+-{:.4f} {:>9.4f}+-{:.4f} {:>7}\n",
+                         r.target.case_id, r.low_C * 1e9, r.target.sim_range_low_C * 1e9, 100 * r.end_error(false),
+                         r.high_C * 1e9, r.target.sim_range_high_C * 1e9, 100 * r.end_error(true), r.pp_over_pw,
+                         1.96 * r.pp_over_pw_se, r.target.pp_over_pw, r.target.pp_over_pw_ci95, r.pp_inside_ci() ? "yes" : "no");
+    }
+    s += fmt::format("PP/PW inside its CI: {} of {} rows; both range ends within 25%: {} of {} rows\n", pp_inside, rows.size(),
+                     ends_within, rows.size());
+    return s;
+}
+
+std::string targets_check_csv(const std::vector<FitRow>& rows, const std::string& at) {
+    std::string chk = "# the DEM at " + at + " per target case: PP/PW inside the paper's 95% CI; both sorted range ends "
+                      "within 25% of the paper's\ncase,pp_over_pw,pp_over_pw_ci95,paper_pp_over_pw,paper_ci95,pp_inside_ci,"
+                      "low_error,high_error,ends_within_25pct\n";
+    for (const FitRow& r : rows)
+        chk += fmt::format("{},{:.6g},{:.4g},{:.6g},{:.4g},{},{:.4f},{:.4f},{}\n", r.target.case_id, r.pp_over_pw, 1.96 * r.pp_over_pw_se,
+                           r.target.pp_over_pw, r.target.pp_over_pw_ci95, r.pp_inside_ci() ? 1 : 0, r.end_error(false),
+                           r.end_error(true), r.ends_within_25pct() ? 1 : 0);
+    return chk;
+}
+
 bool FitRow::pp_inside_ci() const { return std::abs(pp_over_pw - target.pp_over_pw) <= target.pp_over_pw_ci95; }
 
 double FitRow::end_error(bool high) const {
@@ -164,6 +194,7 @@ FitOutcome run_fit(const Context& ctx, const FitSettings& s, const CaseModel& mo
     };
     numerics::FitProblem problem{o.ranges, {}, fit_targets(targets), full};
     numerics::FitOptions fo;
+    fo.scale_covariance = s.scale_covariance;
     if (s.method == "surface") {
         numerics::SurfaceOptions so;
         so.points = s.points;
@@ -218,6 +249,7 @@ FitOutcome run_fit(const Context& ctx, const FitSettings& s, const CaseModel& mo
     }
     o.runs = caches.runs();
     o.near_field = s.near_field;
+    o.scale_covariance = s.scale_covariance;
     o.wall_s = std::chrono::duration<double>(clock::now() - start).count();
     return o;
 }
@@ -234,6 +266,14 @@ std::string fit_text(const FitOutcome& o) {
                          o.ranges[i].log_scale ? "log" : "linear", f.at_bound[i] ? "  AT A BOUND" : "");
     s += fmt::format("\nchi^2 {:.3g} on {} degrees of freedom; {} iterations, {}converged ({})\n", f.chi2, f.dof, f.iterations,
                      f.converged ? "" : "not ", f.stop);
+    if (o.scale_covariance)
+        s += fmt::format("CIs scaled by the misfit (--scale-covariance): covariance x chi^2/dof = {:.3g}, Student's t quantile "
+                         "{:.4g} on {} dof\n",
+                         f.dof > 0 ? std::max(1.0, f.chi2 / f.dof) : 1.0, f.quantile, f.dof);
+    else if (f.dof > 0 && f.chi2 > f.dof)
+        s += fmt::format("CIs from the targets' uncertainties alone: chi^2/dof = {:.3g} > 1, so they understate the uncertainty "
+                         "of this fit (--scale-covariance widens them by sqrt(chi^2/dof))\n",
+                         f.chi2 / f.dof);
     if (!o.design.empty())
         s += fmt::format("response surface: {} design points; largest leave-one-out RMS / output scale {:.3f}\n", o.design.size(),
                          o.surface_loo_rms_max_rel);
@@ -245,19 +285,7 @@ std::string fit_text(const FitOutcome& o) {
     }
     if (!f.unidentified.empty()) s += fmt::format("  {} direction(s) not identified by the targets\n", f.unidentified.size());
     s += "\nThe DEM at the fitted values against each target (ends sorted; issue 15: PP/PW inside its CI, ends within 25%):\n";
-    s += fmt::format("{:<18} {:>11} {:>11} {:>8} {:>11} {:>11} {:>8} {:>16} {:>16} {:>7}\n", "case", "low [nC]", "paper", "error",
-                     "high [nC]", "paper", "error", "PP/PW", "paper +- CI", "inside");
-    int pp_inside = 0, ends_within = 0;
-    for (const FitRow& r : o.rows) {
-        pp_inside += r.pp_inside_ci() ? 1 : 0;
-        ends_within += (std::abs(r.end_error(false)) <= 0.25 && std::abs(r.end_error(true)) <= 0.25) ? 1 : 0;
-        s += fmt::format("{:<18} {:>11.3f} {:>11.3f} {:>7.1f}% {:>11.3f} {:>11.3f} {:>7.1f}% {:>9.4f}+-{:.4f} {:>9.4f}+-{:.4f} {:>7}\n",
-                         r.target.case_id, r.low_C * 1e9, r.target.sim_range_low_C * 1e9, 100 * r.end_error(false),
-                         r.high_C * 1e9, r.target.sim_range_high_C * 1e9, 100 * r.end_error(true), r.pp_over_pw,
-                         1.96 * r.pp_over_pw_se, r.target.pp_over_pw, r.target.pp_over_pw_ci95, r.pp_inside_ci() ? "yes" : "no");
-    }
-    s += fmt::format("PP/PW inside its CI: {} of {} rows; both range ends within 25%: {} of {} rows\n", pp_inside, o.rows.size(),
-                     ends_within, o.rows.size());
+    s += targets_rows_text(o.rows);
     s += "\nLeave one case out (refit without it; the shift of each input in units of its standard error, and the chi^2 the "
          "refit predicts for the case left out):\n";
     for (const auto& l : f.leave_one_out) {
@@ -301,15 +329,7 @@ void write_fit(const Context& ctx, const FitSettings& s, const std::atomic<bool>
     dir.write("residuals.csv", res);
 
     // The issue's figures per target row, as the DEM at the fitted values gives them (read by tribo paper).
-    std::string chk = "# the DEM at the fitted values per target case: PP/PW inside the paper's 95% CI; both sorted range ends "
-                      "within 25% of the paper's\ncase,pp_over_pw,pp_over_pw_ci95,paper_pp_over_pw,paper_ci95,pp_inside_ci,"
-                      "low_error,high_error,ends_within_25pct\n";
-    for (const FitRow& r : o.rows)
-        chk += fmt::format("{},{:.6g},{:.4g},{:.6g},{:.4g},{},{:.4f},{:.4f},{}\n", r.target.case_id, r.pp_over_pw, 1.96 * r.pp_over_pw_se,
-                           r.target.pp_over_pw, r.target.pp_over_pw_ci95, r.pp_inside_ci() ? 1 : 0, r.end_error(false),
-                           r.end_error(true),
-                           (std::abs(r.end_error(false)) <= 0.25 && std::abs(r.end_error(true)) <= 0.25) ? 1 : 0);
-    dir.write("targets_check.csv", chk);
+    dir.write("targets_check.csv", targets_check_csv(o.rows, "the fitted values"));
 
     std::string loo = "# leave one case out: refit without it\nleft_out,input,refit_value,shift,shift_in_sd,predicted_chi2\n";
     for (const auto& l : f.leave_one_out)
@@ -361,11 +381,90 @@ void write_fit(const Context& ctx, const FitSettings& s, const std::atomic<bool>
                               .add("inputs", s.inputs)
                               .add("method", s.method)
                               .add("near_field", s.near_field)
+                              .add("scale_covariance", s.scale_covariance)
                               .add("design_points", static_cast<int>(o.design.size()))
                               .add("dem_runs_made", o.runs)
                               .add("wall_s", o.wall_s, 4)
                               .comment("each run uses its sample's own seed (cases/samples/*.toml); runs cached in OUT.cache/")
                               .str());
+    dir.commit();
+}
+
+CheckOutcome run_check(const Context& ctx, const FitSettings& s, const std::map<std::string, double>& values,
+                       const CaseModel& model, const std::atomic<bool>* stop) {
+    using clock = std::chrono::steady_clock;
+    const auto start = clock::now();
+    std::vector<std::string> known;
+    for (const std::string& f : sample_case_files(ctx.cases_dir)) known.push_back(fs::path(f).stem().string());
+    const auto targets = cases::load_calibration_targets(s.targets_path, known);
+    std::vector<numerics::Evaluation> per(targets.size());
+    parallel_for(targets.size(), s.jobs, [&](std::size_t c) { per[c] = case_outputs(model(targets[c].case_id, values)); }, stop);
+    if (stop && stop->load()) throw io::Interrupted("interrupted: nothing written");
+    CheckOutcome o;
+    const std::vector<numerics::Target> weights = fit_targets(targets);
+    for (std::size_t c = 0; c < targets.size(); ++c) {
+        FitRow r;
+        r.target = targets[c];
+        r.low_C = per[c].values[0];
+        r.high_C = per[c].values[1];
+        r.pp_over_pw = per[c].values[2];
+        r.pp_over_pw_se = per[c].std_errors[2];
+        o.rows.push_back(r);
+        double case_chi2 = 0.0;
+        for (std::size_t q = 0; q < 3; ++q) {  // the fit's cost (numerics/least_squares.h)
+            const numerics::Target& t = weights[3 * c + q];
+            const double se = per[c].std_errors[q];
+            const double sd2 = t.sigma * t.sigma + se * se;
+            case_chi2 += (per[c].values[q] - t.value) * (per[c].values[q] - t.value) / sd2;
+            ++o.targets;
+        }
+        o.case_chi2.push_back(case_chi2);
+        o.chi2 += case_chi2;
+    }
+    o.wall_s = std::chrono::duration<double>(clock::now() - start).count();
+    return o;
+}
+
+void write_check(const Context& ctx, const FitSettings& s, const std::atomic<bool>* stop) {
+    write_check(ctx, s, dem_case_model(ctx.cases_dir, stop, s.near_field), stop);
+}
+
+void write_check(const Context& ctx, const FitSettings& s, const CaseModel& model, const std::atomic<bool>* stop) {
+    if (s.out.empty()) throw InputError("command line", "--out", "", "tribo fit --check writes a result folder: give --out DIR");
+    if (!s.inputs.empty())
+        throw InputError("command line", "--inputs", fmt::format("{} inputs", s.inputs.size()),
+                         "--check fits nothing: its FILE gives the values");
+    const model::DeclaredInputs decl = cases::load_declared_inputs(ctx.cases_dir + "/unpublished.toml");
+    const cases::InputOverlay overlay = cases::load_input_overlay(s.check_file, decl);
+    io::StagedDirectory dir(s.out, replace_policy(ctx));
+    const CheckOutcome o = run_check(ctx, s, overlay.values, model, stop);
+    std::string text = "The DEM at the declared input values of " + s.check_file +
+                       " against the paper's own simulation (simulation_calibration.csv; never against experiments)\n";
+    text += s.near_field ? "" : "The runs leave out the near field of Eq. 22 (--no-near-field; study/input_runs.h says why).\n";
+    text += "values:";
+    for (const auto& [name, v] : overlay.values) text += " " + name + " = " + cases::input_value_text(*cases::find_input(decl, name), v);
+    text += " (every other declared input at its default)\n\n" + targets_rows_text(o.rows);
+    text += fmt::format("chi^2 {:.4g} over {} targets (the fit's weights: Table 9's printed digits and the CIs of PP/PW, with "
+                        "the runs' own standard errors); by case:",
+                        o.chi2, o.targets);
+    for (std::size_t c = 0; c < o.rows.size(); ++c) text += fmt::format(" {} {:.4g}", o.rows[c].target.case_id, o.case_chi2[c]);
+    text += fmt::format("; {:.0f} s wall\n", o.wall_s);
+    if (!s.quiet) std::cout << text;
+    dir.write("check.txt", text);
+    dir.write("targets_check.csv", targets_check_csv(o.rows, "the values of inputs.toml"));
+    dir.write("inputs.toml", io::read_whole_file(s.check_file));
+    cases::TomlLines run;
+    run.add("program", "tribo")
+        .add("version", program_version())
+        .add("command_line", s.command_line)
+        .add("targets", s.targets_path)
+        .add("unpublished", ctx.cases_dir + "/unpublished.toml")
+        .add("check", s.check_file)
+        .add("near_field", s.near_field)
+        .add("chi2", o.chi2, 6);
+    for (std::size_t c = 0; c < o.rows.size(); ++c) run.add("chi2_" + o.rows[c].target.case_id, o.case_chi2[c], 6);
+    run.add("wall_s", o.wall_s, 4).comment("each run uses its sample's own seed (cases/samples/*.toml)");
+    dir.write("run.toml", run.str());
     dir.commit();
 }
 

@@ -39,6 +39,10 @@ struct FitSettings {
     std::string out;                  // result folder; its runs are cached in OUT.cache/
     bool quiet = false;
     bool near_field = true;           // false: the runs leave out Eq. 22's near field (input_runs.h)
+    // The covariance times chi^2/dof when that exceeds 1, with Student's t (numerics/least_squares.h):
+    // the CIs of a model that does not fit its targets within their uncertainties widen by the misfit.
+    bool scale_covariance = false;
+    std::string check_file;           // --check FILE: no fit, the targets at FILE's values (run_check)
     std::string command_line;
 };
 
@@ -47,7 +51,13 @@ struct FitRow {  // one target case at the fitted values (the check run)
     double low_C = 0.0, high_C = 0.0, pp_over_pw = 0.0, pp_over_pw_se = 0.0;
     bool pp_inside_ci() const;          // |PP/PW - target| <= the target's CI half-width
     double end_error(bool high) const;  // relative error of a sorted end: (model - paper) / |paper|
+    bool ends_within_25pct() const;     // both sorted ends within 25% (issue 15's figure)
 };
+
+// The rows as fit.txt tables them, with the two counts of issue 15; and as targets_check.csv
+// (read by tribo paper), whose comment says what the values were (`at`).
+std::string targets_rows_text(const std::vector<FitRow>& rows);
+std::string targets_check_csv(const std::vector<FitRow>& rows, const std::string& at);
 
 struct FitOutcome {
     numerics::FitResult fit;              // on the surface (or direct)
@@ -58,6 +68,7 @@ struct FitOutcome {
     double surface_loo_rms_max_rel = 0.0; // largest leave-one-out RMS / output scale (surface quality)
     int runs = 0;                         // DEM runs made (not from the cache)
     bool near_field = true;
+    bool scale_covariance = false;
     double wall_s = 0.0;
 };
 
@@ -76,5 +87,23 @@ void write_fit(const Context& ctx, const FitSettings& s, const std::atomic<bool>
 // fit.txt: the fitted values with CIs, residuals, leave-one-out, correlation and the figures of
 // issue 15 (PP/PW inside its CI, ends within 25%).
 std::string fit_text(const FitOutcome& o);
+
+// `tribo fit --check FILE`: no fit; every target case once at the declared input values of FILE
+// (an input overlay, cases/unpublished.h: numbers, and readings by name; the rest at their
+// declared defaults), against the targets with the fit's own weights, so that an alternative
+// (another reading, insertion mode or value) is judged on the fit's scale: its rows, the two
+// counts and chi^2 = sum ((model - target) / s)^2, s^2 = sigma_target^2 + sigma_run^2.
+struct CheckOutcome {
+    std::vector<FitRow> rows;
+    double chi2 = 0.0;
+    std::vector<double> case_chi2;  // each row's three terms (the rows' order)
+    std::size_t targets = 0;
+    double wall_s = 0.0;
+};
+CheckOutcome run_check(const Context& ctx, const FitSettings& s, const std::map<std::string, double>& values,
+                       const CaseModel& model, const std::atomic<bool>* stop);
+// Writes check.txt, targets_check.csv, the FILE as inputs.toml and run.toml (the DEM by default).
+void write_check(const Context& ctx, const FitSettings& s, const std::atomic<bool>* stop);
+void write_check(const Context& ctx, const FitSettings& s, const CaseModel& model, const std::atomic<bool>* stop);
 
 }  // namespace tribo::study

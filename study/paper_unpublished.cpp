@@ -5,6 +5,7 @@
 #include "cases/unpublished.h"
 #include "study/agreement.h"
 #include "study/area_consistent_tables.h"
+#include "study/paper_alternatives.h"
 #include "study/dem_comparison.h"
 
 #include <fmt/format.h>
@@ -96,7 +97,9 @@ std::string unpublished_section(const Context& ctx, const std::string& results, 
                      "contact areas (kappa_c proportional to 1/dA, Eqs. 16-19). Particle-particle: rescaled by the paper's area "
                      "(Eq. 19) over ours (the apparatus collision, CVODE); particle-wall: by the declared wall_area_ratio, here "
                      "{:.4g}{} ({}). The calibrated DEM runs use the paper's particle-particle kappa_c with the fitted "
-                     "wall values: the particle-particle rescaling is shown, not used.\n\n",
+                     "wall values. The declared reading pp_kappa = area_consistent applies the particle-particle rescaling in "
+                     "the DEM: particle-particle transfers conserve the bulk charge, so it moves the per-species charges and "
+                     "hardly the bulk (the alternatives of 6.4).\n\n",
                      ratio, factors, ratio == 1.0 ? "its default: no calibrated results" : "the calibrated values");
     for (const Table& t : act.tables) s += markdown(t);
 
@@ -140,6 +143,20 @@ std::string unpublished_section(const Context& ctx, const std::string& results, 
         }
     } else {
         s += "Not shipped: `tribo fit --inputs ... --out " + fit.string() + "` makes it.\n\n";
+    }
+    const fs::path scaled = fs::path(results) / "fit-scaled";
+    if (fs::exists(scaled / "fit.txt"))
+        s += "The same fit with its CIs scaled by the misfit (`--scale-covariance`, made after the comparison below had been "
+             "seen, so its interval is reported beside the committed one, not in its place):\n\n```\n" +
+             read_whole_file((scaled / "fit.txt").string()) + "```\n\n";
+    const std::vector<AlternativeCheck> alternatives = alternative_checks(results + "/alternatives");
+    if (!alternatives.empty()) {
+        const Table at = alternatives_table(alternatives);
+        s += "Alternatives tried against the same targets, each one change from the calibrated values (`tribo fit --check "
+             "cases/alternatives/NAME.toml`; every row in `alternatives/NAME/check.txt`):\n\n" + markdown(at);
+        CsvRows ac = at.csv;
+        ac.comment = at.title;
+        dir.write("alternatives.csv", ac.str());
     }
 
     // The experiments in three columns.

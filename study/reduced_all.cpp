@@ -1,4 +1,6 @@
 #include "study/reduced_all.h"
+#include "study/pp_area_ratios.h"
+#include "cases/unpublished.h"
 #include "model/dem_result_files.h"
 #include "study/samples.h"
 #include "cases/dem_case.h"
@@ -53,7 +55,7 @@ SampleSurrogate reduce_sample(const model::DemCase& c, const std::string& dir, c
     SampleSurrogate s;
     s.c = c;
     s.dem_dir = dir;
-    const auto channels = charging::load_channels(c);
+    const auto channels = charging::load_channels(with_pp_area_ratios(c, cases::case_library(c)));
     s.input = reduced::read_dem_statistics(dir, c);
     s.dem = reduced::read_dem_bulk(dir, c);
     s.experiment = find_experiment(experiments, c.name, condition_of(c));

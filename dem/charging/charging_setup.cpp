@@ -2,6 +2,7 @@
 
 #include "cases/csv_formats.h"
 #include "model/input_error.h"
+#include "dem/charging/area_ratio.h"
 #include "dem/charging/calibration.h"
 
 #include <fmt/format.h>
@@ -17,6 +18,18 @@ bool same_radius(double a_mm, double b_mm) { return std::abs(a_mm - b_mm) < 1e-9
 std::vector<model::ChargeChannel> load_channels(const model::DemCase& c) {
     const cases::CsvTable sp = cases::load_species_parameters(c.charging.species_parameters);
     const std::size_t n = c.species.size();
+    // charging.pp_kappa: the tables' kappa_c,PP as published (ratio 1: exact, bits unchanged) or
+    // times each species' dA_paper / dA_ours, which the study derives before a run.
+    const bool consistent = c.charging.pp_kappa == "area_consistent";
+    std::vector<double> self_ratio(n, 1.0);
+    for (std::size_t s = 0; consistent && s < n; ++s) {
+        const auto it = c.charging.pp_self_area_ratio.find(c.species[s].name);
+        if (it == c.charging.pp_self_area_ratio.end() || !(it->second > 0.0))
+            throw InputError(c.path, "charging.pp_kappa", c.charging.pp_kappa,
+                             "species " + c.species[s].name + " has no area ratio: a study derives them before a run "
+                             "(study/pp_area_ratios.h)");
+        self_ratio[s] = it->second;
+    }
     std::vector<model::ChargeChannel> channels;
     for (const std::string& name : c.charging.channels) {
         model::ChargeChannel ch;
@@ -40,7 +53,7 @@ std::vector<model::ChargeChannel> load_channels(const model::DemCase& c) {
             out.kappa_pw = sp.number(row, "kappa_pw_" + name) * c.charging.wall_area_ratio *
                            (factor == c.charging.wall_area_factor.end() ? 1.0 : factor->second);
             out.sigma_sat_pw = epsilon0 * sp.number(row, "gamma_pw_" + name);       // Eq. 13
-            out.kappa_pp_self = sp.number(row, "kappa_pp_self_" + name);             // Eq. 18
+            out.kappa_pp_self = sp.number(row, "kappa_pp_self_" + name) * self_ratio[s];  // Eq. 18 (x dA_paper/dA_ours)
             out.initial_charge = spec.has_initial_charge ? spec.initial_charge_C : sp.number(row, "q0_avg_C");
         }
         for (std::size_t a = 0; a < n; ++a)
@@ -61,7 +74,7 @@ std::vector<model::ChargeChannel> load_channels(const model::DemCase& c) {
                     if (!ab && !ba) continue;
                     found = true;
                     model::PairCharging& out = ch.pairs[a * n + b];
-                    out.kappa_pp = pp.number(k, "kappa_pp_" + name);                           // Eq. 17
+                    out.kappa_pp = pp.number(k, "kappa_pp_" + name) * pair_area_ratio(self_ratio[a], self_ratio[b]);  // Eq. 17
                     const double gamma = pp.number(k, "gamma_pp_" + name);                     // Eq. 14, Gamma_ab
                     out.eps0_gamma = epsilon0 * (ab ? gamma : -gamma);                          // Gamma_ba = -Gamma_ab
                 }

@@ -13,6 +13,9 @@
 #include "model/input_error.h"
 #include "study/area_consistent.h"
 #include "study/area_consistent_tables.h"
+#include "study/pp_area_ratios.h"
+#include "cases/dem_case.h"
+#include "cases/unpublished.h"
 #include "study/single_contact.h"
 #include "verify/apparatus.h"
 #include "verify/kappa_fit.h"
@@ -242,6 +245,62 @@ BOOST_AUTO_TEST_CASE(paper_tables_rescaled_and_loadable) {
     BOOST_TEST(study::pair_rows(cases::load_pair_parameters(pp)).size() == 7u);
     fs::remove(sp);
     fs::remove(pp);
+}
+
+BOOST_AUTO_TEST_CASE(the_dem_reading_moves_the_same_charge_as_the_consistent_tables) {
+    // charging.pp_kappa = "area_consistent" in a DEM case is tribo calibrate --area-consistent's
+    // tables in force: each species' kappa_pp_self times its own ratio, each dissimilar pair's
+    // kappa_pp times the geometric mean (one rule, dem/charging/area_ratio.h). The DEM takes the
+    // case's materials with its declared inputs in force, so a stiffer PTFE (literature E x 4)
+    // moves our area and the ratio with it: it is derived, not stored.
+    const std::string dir = std::string(TRIBO_TEST_CASES_DIR) + "/paper";
+    model::DemCase c = cases::load_dem_case(std::string(TRIBO_TEST_CASES_DIR) + "/samples/msms-lpa66-sptfe.toml");
+    const auto paper = charging::load_channels(c);
+    c.charging.pp_kappa = "area_consistent";
+    BOOST_CHECK_THROW(charging::load_channels(c), InputError);  // no ratios derived: refused, not read as 1
+    const cases::MaterialLibrary lib = cases::case_library(c);
+    const model::DemCase consistent = study::with_pp_area_ratios(c, lib);
+    const study::AreaConsistentTables t =
+        study::area_consistent_tables(lib, dir + "/species_params.csv", dir + "/pair_params.csv", 1.0, verify::ApparatusSettings{});
+    const auto channels = charging::load_channels(consistent);
+    BOOST_REQUIRE_EQUAL(consistent.charging.pp_self_area_ratio.size(), c.species.size());
+    const std::size_t n = c.species.size();
+    for (std::size_t s = 0; s < n; ++s) {
+        const auto& sp = c.species[s];
+        double table_ratio = 0.0;
+        for (const auto& a : t.species)
+            if (a.paper.material == sp.material && std::abs(a.paper.radius_m - sp.radius_m) < 1e-12) table_ratio = a.self_ratio;
+        // The same collision through the same function: bit for bit.
+        BOOST_TEST(consistent.charging.pp_self_area_ratio.at(sp.name) == table_ratio);
+        BOOST_TEST(table_ratio > 0.2);  // the apparatus ratios are 0.23-0.40 (docs/formats.md)
+        BOOST_TEST(table_ratio < 0.45);
+        for (std::size_t ch = 0; ch < channels.size(); ++ch) {
+            BOOST_TEST(channels[ch].species[s].kappa_pp_self == paper[ch].species[s].kappa_pp_self * table_ratio);  // one product
+            BOOST_TEST(channels[ch].species[s].kappa_pw == paper[ch].species[s].kappa_pw);  // walls untouched
+        }
+    }
+    const double ra = consistent.charging.pp_self_area_ratio.at(c.species[0].name);
+    const double rb = consistent.charging.pp_self_area_ratio.at(c.species[1].name);
+    for (std::size_t ch = 0; ch < channels.size(); ++ch) {
+        BOOST_TEST(channels[ch].pairs[0 * n + 1].kappa_pp == paper[ch].pairs[0 * n + 1].kappa_pp * std::sqrt(ra * rb));
+        BOOST_TEST(channels[ch].pairs[1 * n + 0].kappa_pp == channels[ch].pairs[0 * n + 1].kappa_pp);  // symmetric
+        BOOST_TEST(channels[ch].pairs[0 * n + 1].eps0_gamma == paper[ch].pairs[0 * n + 1].eps0_gamma);  // Gamma: no area
+    }
+    // A declared modulus in force moves our area: E_PTFE x 4 gives the PTFE pair a smaller area
+    // (Hertz impact at a fixed speed: delta_max and so dA = pi r* delta go as E*^(-2/5), 4^0.4 = 1.74),
+    // so a larger ratio.
+    model::DemCase stiff = c;
+    const auto decl = cases::load_declared_inputs(c.unpublished_path);
+    cases::set_input(stiff, decl, "youngs_modulus.PTFE", 4 * lib.material("PTFE").youngs_modulus_Pa, "test");
+    const model::DemCase stiff_consistent = study::with_pp_area_ratios(stiff, cases::case_library(stiff));
+    for (const auto& sp : c.species) {
+        const double before = consistent.charging.pp_self_area_ratio.at(sp.name), after = stiff_consistent.charging.pp_self_area_ratio.at(sp.name);
+        if (sp.material == "PTFE") BOOST_TEST(after > 1.5 * before);  // 1.74 by Hertz; CVODE's damped collision near it
+        else BOOST_TEST(after == before);  // PA66's own collision does not see PTFE's modulus
+    }
+    // The paper reading derives nothing and changes nothing.
+    const model::DemCase as_published = study::with_pp_area_ratios(cases::load_dem_case(c.path), lib);
+    BOOST_TEST(as_published.charging.pp_self_area_ratio.empty());
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -6,6 +6,7 @@
 
 #include "model/input_error.h"
 #include "study/fit_study.h"
+#include "study/paper_alternatives.h"
 
 #include <cmath>
 #include <filesystem>
@@ -116,6 +117,59 @@ BOOST_AUTO_TEST_CASE(known_inputs_from_synthetic_targets) {
         for (const auto& l : o.fit.leave_one_out)
             if (l.refitted) BOOST_TEST(l.predicted_chi2 < 1e-3);
     }
+}
+
+BOOST_AUTO_TEST_CASE(the_check_scores_the_truth_at_zero_and_a_shift_by_the_fits_weights) {
+    // tribo fit --check: the targets at given values with the fit's own weights. At the values
+    // that made the targets every residual is zero (round-trip of %.17g: exact); with the wall
+    // ratio 10% high, the charge ends are 10% off and PP/PW is untouched (the stand-in's ratio
+    // acts on the charge only), so chi^2 = sum over the ends of (0.1 end / sigma_end)^2 with
+    // sigma_end = half Table 9's last printed digit, 0.005 nC / sqrt(3) (a uniform error).
+    Scratch scratch;
+    const std::map<std::string, double> truth{{"feed_rate", 180.0}, {"wall_area_ratio", 0.45}, {"youngs_modulus.PTFE", 1.2e9}};
+    const std::string path = (scratch.dir / "targets.csv").string();
+    std::ofstream(path) << targets_at(truth);
+    FitSettings s = settings(path, "direct");
+    s.inputs.clear();
+    const CaseModel model = stand_in;
+    const auto at = tribo::study::run_check(context(), s, truth, model, nullptr);
+    BOOST_TEST(at.targets == 3 * cases.size());
+    BOOST_TEST(at.chi2 == 0.0);
+    for (const auto& r : at.rows) BOOST_TEST(r.ends_within_25pct());
+    auto shifted = truth;
+    shifted["wall_area_ratio"] = 1.1 * truth.at("wall_area_ratio");
+    const auto off = tribo::study::run_check(context(), s, shifted, model, nullptr);
+    const double sigma_end = 0.005e-9 / std::sqrt(3.0);
+    double expected = 0.0;
+    for (const auto& id : cases) {
+        const RunFigures r = stand_in(id, truth);
+        for (double end : {r.bulk_min_C, r.bulk_max_C}) expected += std::pow(0.1 * end / sigma_end, 2);
+    }
+    BOOST_TEST(off.chi2 == expected, tt::tolerance(1e-9));  // 1.1 x rounds in the last bits of each end
+    for (const auto& r : off.rows) {
+        BOOST_TEST(r.end_error(false) == -0.1, tt::tolerance(1e-9));  // negative ends 10% larger in magnitude
+        BOOST_TEST(r.pp_inside_ci());
+    }
+    // The folders of two checks, as tribo paper tables them: sorted by chi^2, counts as computed,
+    // chi^2 as written in run.toml (6 significant digits), the inputs' first comment as the label.
+    const auto check_file = [&](const std::string& name, double ratio) {
+        const std::string f = (scratch.dir / (name + ".toml")).string();
+        std::ofstream(f) << "# " << name << " label\n[inputs]\n\"feed_rate\" = 180\n\"wall_area_ratio\" = " << ratio
+                         << "\n\"youngs_modulus.PTFE\" = 1.2e9\n";
+        s.check_file = f;
+        s.out = (scratch.dir / "alternatives" / name).string();
+        tribo::study::write_check(context(), s, model, nullptr);
+    };
+    check_file("shifted", 1.1 * 0.45);
+    check_file("truth", 0.45);
+    const auto checks = tribo::study::alternative_checks((scratch.dir / "alternatives").string());
+    BOOST_REQUIRE_EQUAL(checks.size(), 2u);
+    BOOST_TEST(checks[0].name == "truth");
+    BOOST_TEST(checks[0].what == "truth label");
+    BOOST_TEST(checks[0].chi2 == 0.0);
+    BOOST_TEST(checks[0].ends_within == 4);
+    BOOST_TEST(checks[1].chi2 == off.chi2, tt::tolerance(1e-5));  // written to 6 digits
+    BOOST_TEST(checks[1].pp_inside == 4);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

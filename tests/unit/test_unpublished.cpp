@@ -14,6 +14,8 @@
 #include <functional>
 #include <unistd.h>
 #include <string>
+#include <tuple>
+#include <vector>
 
 namespace fs = std::filesystem;
 using tribo::InputError;
@@ -142,6 +144,75 @@ BOOST_AUTO_TEST_CASE(the_wall_area_ratio_and_a_material_factor_scale_exactly_tha
         }
     BOOST_TEST(pa66 > 0);
     BOOST_TEST(other > 0);
+}
+
+BOOST_AUTO_TEST_CASE(the_feed_mode_and_pp_kappa_readings_act_on_the_case) {
+    // Readings are given by name in [inputs]; the default is what the case holds (plane, paper).
+    Scratch s;
+    const std::string decl = cases_dir + "/unpublished.toml";
+    const auto plain = tribo::cases::load_dem_case(s.write("plain.toml", case_text(decl, "")));
+    BOOST_TEST(std::string(tribo::model::feed_mode_name(plain.feed.mode)) == "plane");
+    BOOST_TEST(plain.charging.pp_kappa == "paper");
+    BOOST_TEST(value_of(plain, "feed_mode").origin == "case file");
+    const auto c = tribo::cases::load_dem_case(
+        s.write("c.toml", case_text(decl, "[inputs]\n\"feed_mode\" = \"region\"\n\"pp_kappa\" = \"area_consistent\"\n")));
+    BOOST_TEST(std::string(tribo::model::feed_mode_name(c.feed.mode)) == "region");
+    BOOST_TEST(c.charging.pp_kappa == "area_consistent");
+    BOOST_TEST(value_of(c, "feed_mode").origin == "case [inputs]");
+    // The resolved case records both and reads back as the same case.
+    std::string resolved = tribo::cases::resolved_toml(c);
+    const auto at = resolved.find("source_file = ");
+    resolved.erase(at, resolved.find('\n', at) + 1 - at);
+    const auto back = tribo::cases::load_dem_case(s.write("b.toml", resolved));
+    BOOST_TEST(std::string(tribo::model::feed_mode_name(back.feed.mode)) == "region");
+    BOOST_TEST(back.charging.pp_kappa == "area_consistent");
+    // A hold-up feed needs its count: the case's validation names it.
+    const std::string holdup = s.write("h.toml", case_text(decl, "[inputs]\n\"feed_mode\" = \"holdup\"\n"));
+    try {
+        tribo::cases::load_dem_case(holdup);
+        BOOST_FAIL("a hold-up feed without target_holdup was accepted");
+    } catch (const InputError& e) {
+        BOOST_TEST(std::string(e.what()).find("feed.target_holdup") != std::string::npos, e.what());
+    }
+    const std::string bad = s.write("x.toml", case_text(decl, "[inputs]\n\"pp_kappa\" = \"fitted\"\n"));
+    try {
+        tribo::cases::load_dem_case(bad);
+        BOOST_FAIL("an unknown reading was accepted");
+    } catch (const InputError& e) {
+        const std::string m = e.what();
+        BOOST_TEST(m.find(bad) != std::string::npos, m);
+        BOOST_TEST(m.find("inputs.pp_kappa") != std::string::npos, m);
+        BOOST_TEST(m.find("fitted") != std::string::npos, m);
+    }
+}
+
+BOOST_AUTO_TEST_CASE(an_input_file_gives_readings_by_name_and_no_ci_for_them) {
+    // tribo fit --check and dem-results --inputs read readings by the name of their choice; the
+    // value held is the choice's index, which set_input turns back into the case's reading.
+    Scratch s;
+    const auto decl = tribo::cases::load_declared_inputs(cases_dir + "/unpublished.toml");
+    const std::string ok = s.write("ok.toml", "[inputs]\n\"pp_kappa\" = \"area_consistent\"\n\"wall_area_ratio\" = 0.5\n");
+    const auto o = tribo::cases::load_input_overlay(ok, decl);
+    BOOST_TEST(o.values.at("pp_kappa") == 1.0);  // the second choice of the declaration
+    auto c = tribo::cases::load_dem_case(cases_dir + "/samples/ssms-ptfe.toml");
+    tribo::cases::set_input(c, decl, "pp_kappa", o.values.at("pp_kappa"), ok);
+    BOOST_TEST(c.charging.pp_kappa == "area_consistent");
+    BOOST_TEST(value_of(c, "pp_kappa").origin == ok);
+    for (const auto& [name, text, key] : std::vector<std::tuple<std::string, std::string, std::string>>{
+             {"num.toml", "[inputs]\n\"pp_kappa\" = 1\n", "inputs.pp_kappa"},
+             {"ci.toml", "[inputs]\n\"pp_kappa\" = \"paper\"\n[ci95_low]\n\"pp_kappa\" = \"paper\"\n", "ci95_low.pp_kappa"},
+             {"choice.toml", "[inputs]\n\"feed_mode\" = \"drizzle\"\n", "inputs.feed_mode"}}) {
+        const std::string f = s.write(name, text);
+        try {
+            tribo::cases::load_input_overlay(f, decl);
+            BOOST_FAIL(name + " was accepted");
+        } catch (const InputError& e) {
+            BOOST_TEST(std::string(e.what()).find(f) != std::string::npos, e.what());
+            BOOST_TEST(std::string(e.what()).find(key) != std::string::npos, e.what());
+        }
+    }
+    BOOST_CHECK_THROW(tribo::cases::set_input(c, decl, "pp_kappa", 0.5, "test"), InputError);  // not a choice index
+    BOOST_CHECK_THROW(tribo::cases::set_input(c, decl, "pp_kappa", 2.0, "test"), InputError);  // two choices: 0 or 1
 }
 
 BOOST_AUTO_TEST_CASE(a_lower_collar_takes_the_default_feed_slab_with_it) {
