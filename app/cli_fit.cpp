@@ -23,6 +23,10 @@ void add_fit_command(CLI::App& app, const Context& ctx, std::function<void()>& a
                                   "table: numbers, readings by name) with the fit's counts and chi^2")
                       ->check(CLI::ExistingFile);
     inputs->excludes(check);
+    cmd->add_option("--fixed", s->fixed_file,
+                    "declared values held in every run of the fit, not fitted (an [inputs] table; readings by name)")
+        ->check(CLI::ExistingFile)
+        ->excludes(check);
     cmd->add_option("--method", s->method, "surface (quadratic response surface on a Sobol' design) or direct")
         ->capture_default_str();
     cmd->add_option("--points", s->points, "design points of the surface (0: 3 x the quadratic's terms)")->capture_default_str();

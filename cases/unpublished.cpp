@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 #include <sstream>
@@ -81,15 +82,19 @@ void set_reading(model::DemCase& c, const std::string& target, const std::string
         c.feed.mode = name == "region" ? model::FeedMode::region : name == "holdup" ? model::FeedMode::holdup : model::FeedMode::plane;
 }
 
+// feed.target_holdup: a count (the case holds a whole number), and only a holdup feed has one:
+// a case fed otherwise holds 0 and does not record the input unless a study sets it.
+const std::string kHoldup = "feed.target_holdup";
+
 // Whether `target` names something a case can hold; `why` says what is wrong otherwise.
 bool known_target(const std::string& target, std::string& why) {
     model::DemCase probe;
-    if (case_field(probe, target) || is_reading(target)) return true;
+    if (case_field(probe, target) || is_reading(target) || target == kHoldup) return true;
     const auto parts = split(target, '.');
     if (parts.size() == 3 && parts[0] == "material" && parts[2] == "youngs_modulus_Pa") return true;
     if (parts.size() == 4 && parts[0] == "pair" && (parts[3] == "restitution" || parts[3] == "friction")) return true;
     why = "unknown target (known: material.<M>.youngs_modulus_Pa, pair.<A>.<B>.restitution|friction, feed.rate_per_s, "
-          "feed.inlet_lateral_speed_m_s, charger.baffle_thickness_m, charger.collar_height_above_inlet_m, charger.tube_length_below_baffle_m, "
+          "feed.inlet_lateral_speed_m_s, feed.target_holdup, charger.baffle_thickness_m, charger.collar_height_above_inlet_m, charger.tube_length_below_baffle_m, "
           "charging.wall_area_ratio, charging.wall_area_factor.<M>, charging.pp_kappa, feed.mode, contact.shear_dashpot, "
           "contact.wall_curvature)";
     return false;
@@ -99,6 +104,7 @@ bool known_target(const std::string& target, std::string& why) {
 
 std::optional<double> case_value(const model::DemCase& c, const std::string& target) {
     if (const double* f = case_field(c, target)) return *f;
+    if (target == kHoldup) return static_cast<double>(c.feed.target_holdup);
     return std::nullopt;
 }
 
@@ -209,11 +215,18 @@ void apply_declared_inputs(model::DemCase& c, const model::DeclaredInputs& decl,
             continue;  // a material this library does not hold: nothing to act on
         double* field = case_field(c, d.target);
         const bool choice = is_reading(d.target);
+        const bool holdup = d.target == kHoldup;
+        if (holdup && c.feed.mode != model::FeedMode::holdup && !given.count(d.name)) continue;  // no hold-up to keep
         // The value where the target lives today (the case, or the materials file).
         double current = 0.0;
         std::string home = "case file";
         if (field) {
             current = *field;
+        } else if (holdup) {
+            current = static_cast<double>(c.feed.target_holdup);
+            if (current == 0.0 && !given.count(d.name))
+                throw InputError(given_source, "inputs." + d.name, "", "a holdup feed needs its count: give " + d.name +
+                                 " in [inputs] or feed.target_holdup");
         } else if (choice) {
             std::size_t k = 0;
             const std::string now = reading_of(c, d.target);
@@ -251,7 +264,9 @@ void apply_declared_inputs(model::DemCase& c, const model::DeclaredInputs& decl,
                 throw InputError(decl.path, d.name, num(v.value),
                                  fmt::format("the {} value lies outside the declared range [{}, {}]", home, num(d.low), num(d.high)));
         }
+        if (holdup) v.value = std::round(v.value);  // a count of particles
         if (field) set_case_field(c, d.target, field, v.value);
+        if (holdup) c.feed.target_holdup = static_cast<long long>(v.value);
         if (choice) set_reading(c, d.target, d.choices[static_cast<std::size_t>(v.value)]);
         c.inputs.push_back(v);
     }
@@ -280,15 +295,19 @@ void set_input(model::DemCase& c, const model::DeclaredInputs& decl, const std::
         throw InputError(source, name, num(value), fmt::format("a reading's choice index must be a whole number in [0, {}]", num(d->high)));
     if (!in_range)
         throw InputError(source, name, num(value), fmt::format("outside the declared range [{}, {}]", num(d->low), num(d->high)));
-    for (model::InputValue& v : c.inputs)
-        if (v.name == name) {
-            v.value = value;
-            v.origin = source;
-            if (double* f = case_field(c, d->target)) set_case_field(c, d->target, f, value);
-            if (d->categorical()) set_reading(c, d->target, d->choices[static_cast<std::size_t>(value)]);
-            return;
-        }
-    throw InputError(source, name, num(value), "the case does not record this input (no [case] unpublished?)");
+    if (c.unpublished_path.empty())
+        throw InputError(source, name, num(value), "the case does not record this input (no [case] unpublished?)");
+    auto it = std::find_if(c.inputs.begin(), c.inputs.end(), [&](const model::InputValue& v) { return v.name == name; });
+    if (it == c.inputs.end()) {  // declared but not recorded: a hold-up count of a case fed otherwise until now
+        c.inputs.push_back({d->name, d->target, value, source});
+        it = c.inputs.end() - 1;
+    }
+    model::InputValue& v = *it;
+    v.value = d->target == kHoldup ? std::round(value) : value;  // a count of particles
+    v.origin = source;
+    if (double* f = case_field(c, d->target)) set_case_field(c, d->target, f, v.value);
+    if (d->target == kHoldup) c.feed.target_holdup = static_cast<long long>(v.value);
+    if (d->categorical()) set_reading(c, d->target, d->choices[static_cast<std::size_t>(v.value)]);
 }
 
 InputOverlay load_input_overlay(const std::string& path, const model::DeclaredInputs& decl) {

@@ -166,15 +166,30 @@ FitOutcome run_fit(const Context& ctx, const FitSettings& s, const CaseModel& mo
         throw InputError(cli, "--points", std::to_string(s.points),
                          fmt::format("a quadratic in {} inputs needs at least {} points", k, numerics::quadratic_terms(k)));
 
+    // --fixed: declared values held in every run (an input file; readings by name), never fitted.
+    std::map<std::string, double> fixed;
+    if (!s.fixed_file.empty()) {
+        const cases::InputOverlay f = cases::load_input_overlay(s.fixed_file, decl);
+        if (!f.ci95_low.empty() || !f.ci95_high.empty())
+            throw InputError(s.fixed_file, f.ci95_low.empty() ? "ci95_high" : "ci95_low", "", "a --fixed file gives values, not CIs");
+        for (const auto& [name, v] : f.values) {
+            if (std::find(s.inputs.begin(), s.inputs.end(), name) != s.inputs.end())
+                throw InputError(s.fixed_file, "inputs." + name, cases::input_value_text(*cases::find_input(decl, name), v),
+                                 "is fitted (--inputs): it cannot also be fixed");
+            fixed[name] = v;
+            o.fixed[name] = cases::input_value_text(*cases::find_input(decl, name), v);
+        }
+    }
     std::vector<std::string> case_ids;
     std::vector<std::string> fingerprint_parts{io::read_whole_file(decl_path), io::read_whole_file(ctx.materials_path())};
+    if (!s.fixed_file.empty()) fingerprint_parts.push_back(io::read_whole_file(s.fixed_file));
     for (const auto& t : targets) {
         case_ids.push_back(t.case_id);
         fingerprint_parts.push_back(io::read_whole_file(ctx.cases_dir + "/samples/" + t.case_id + ".toml"));
     }
     CaseCaches caches(case_ids, s.inputs, s.out.empty() ? "" : s.out + ".cache", fmt::format("data {}; near field {}", hex_digest(fingerprint_parts), s.near_field ? "on" : "off"));
     auto values_of = [&](const std::vector<double>& x) {
-        std::map<std::string, double> v;
+        std::map<std::string, double> v = fixed;
         for (int i = 0; i < k; ++i) v[o.ranges[i].name] = x[i];
         return v;
     };
@@ -258,7 +273,13 @@ std::string fit_text(const FitOutcome& o) {
     const numerics::FitResult& f = o.fit;
     std::string s = "Fit of declared unpublished inputs against the paper's own simulation (simulation_calibration.csv; never "
                     "against experiments)\n";
-    s += o.near_field ? "\n" : "The runs leave out the near field of Eq. 22 (--no-near-field; study/input_runs.h says why).\n\n";
+    s += o.near_field ? "" : "The runs leave out the near field of Eq. 22 (--no-near-field; study/input_runs.h says why).\n";
+    if (!o.fixed.empty()) {
+        s += "Held in every run (--fixed, not fitted):";
+        for (const auto& [name, v] : o.fixed) s += " " + name + " = " + v;
+        s += "\n";
+    }
+    s += "\n";
     s += fmt::format("{:<22} {:>12} {:>12} {:>25}  {}\n", "input", "value", "std error", "95% CI", "range");
     for (std::size_t i = 0; i < f.names.size(); ++i)
         s += fmt::format("{:<22} {:>12.4g} {:>12.3g} {:>12.4g} .. {:<10.4g}  [{:.4g}, {:.4g}] {}{}\n", f.names[i], f.values[i],
@@ -366,6 +387,10 @@ void write_fit(const Context& ctx, const FitSettings& s, const std::atomic<bool>
     std::string inputs = "# Calibrated declared inputs: tribo fit against the paper's own simulation only.\n"
                          "# Use: tribo dem-results --inputs FILE (every sample with these values in force).\n[inputs]\n";
     for (std::size_t i = 0; i < f.names.size(); ++i) inputs += fmt::format("{} = {:.9g}\n", cases::toml_string(f.names[i]), f.values[i]);
+    const model::DeclaredInputs decl = cases::load_declared_inputs(ctx.cases_dir + "/unpublished.toml");
+    for (const auto& [name, v] : o.fixed)  // held, not fitted: no CI
+        inputs += fmt::format("{} = {}  # fixed (--fixed)\n", cases::toml_string(name),
+                              cases::find_input(decl, name)->categorical() ? cases::toml_string(v) : v);
     inputs += "\n# 95% confidence intervals of the fit (numerics/least_squares.h), for the honest interval\n[ci95_low]\n";
     for (std::size_t i = 0; i < f.names.size(); ++i) inputs += fmt::format("{} = {:.9g}\n", cases::toml_string(f.names[i]), f.ci95_low[i]);
     inputs += "\n[ci95_high]\n";
@@ -382,6 +407,7 @@ void write_fit(const Context& ctx, const FitSettings& s, const std::atomic<bool>
                               .add("method", s.method)
                               .add("near_field", s.near_field)
                               .add("scale_covariance", s.scale_covariance)
+                              .add("fixed", s.fixed_file)
                               .add("design_points", static_cast<int>(o.design.size()))
                               .add("dem_runs_made", o.runs)
                               .add("wall_s", o.wall_s, 4)

@@ -43,6 +43,7 @@ struct FitSettings {
     // the CIs of a model that does not fit its targets within their uncertainties widen by the misfit.
     bool scale_covariance = false;
     std::string check_file;           // --check FILE: no fit, the targets at FILE's values (run_check)
+    std::string fixed_file;           // --fixed FILE: these declared values (readings too) in every run, not fitted
     std::string command_line;
 };
 
@@ -61,6 +62,7 @@ std::string targets_check_csv(const std::vector<FitRow>& rows, const std::string
 
 struct FitOutcome {
     numerics::FitResult fit;              // on the surface (or direct)
+    std::map<std::string, std::string> fixed;  // --fixed: name -> value as written (a reading by its choice)
     std::vector<numerics::InputRange> ranges;
     std::vector<FitRow> rows;             // the DEM at the fitted values
     std::vector<std::vector<double>> design;  // unit coordinates (surface method)

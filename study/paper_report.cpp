@@ -268,6 +268,10 @@ PaperSummary run_paper(const PaperOptions& o, const Context& ctx, const std::ato
     if (un.honest)
         head += fmt::format("| DEM with calibrated inputs and their uncertainty: average inside the range | {} of {} |\n",
                             un.honest_inside, un.n);
+    if (un.honest_scaled)
+        head += fmt::format("| ... with the uncertainty scaled by the fit's misfit (post hoc, not blind): average inside the range | "
+                            "{} of {} |\n",
+                            un.honest_scaled_inside, un.n);
     if (un.fit) {
         head += fmt::format("| Calibration targets (paper's own simulation), fitted inputs: PP/PW inside its 95% CI | {} of {} |\n",
                             un.fit_pp_inside, un.fit_rows);

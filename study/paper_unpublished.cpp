@@ -144,11 +144,11 @@ std::string unpublished_section(const Context& ctx, const std::string& results, 
     } else {
         s += "Not shipped: `tribo fit --inputs ... --out " + fit.string() + "` makes it.\n\n";
     }
-    const fs::path scaled = fs::path(results) / "fit-scaled";
-    if (fs::exists(scaled / "fit.txt"))
+    const fs::path scaled_fit = fs::path(results) / "fit-scaled";
+    if (fs::exists(scaled_fit / "fit.txt"))
         s += "The same fit with its CIs scaled by the misfit (`--scale-covariance`, made after the comparison below had been "
              "seen, so its interval is reported beside the committed one, not in its place):\n\n```\n" +
-             read_whole_file((scaled / "fit.txt").string()) + "```\n\n";
+             read_whole_file((scaled_fit / "fit.txt").string()) + "```\n\n";
     const std::vector<AlternativeCheck> alternatives = alternative_checks(results + "/alternatives");
     if (!alternatives.empty()) {
         const Table at = alternatives_table(alternatives);
@@ -171,12 +171,22 @@ std::string unpublished_section(const Context& ctx, const std::string& results, 
         return s;
     }
     const DemComparison cal = dem_comparison(calibrated + "/samples");
-    std::map<std::string, std::array<double, 2>> honest;
-    if (has_honest) {
-        const cases::CsvTable h = cases::CsvTable::load(calibrated + "/samples/comparison_honest.csv");
+    // The honest ranges of a comparison_honest.csv, by sample (with baffle).
+    const auto honest_of = [](const std::string& file) {
+        std::map<std::string, std::array<double, 2>> out;
+        const cases::CsvTable h = cases::CsvTable::load(file);
         for (std::size_t k = 0; k < h.rows(); ++k)
-            if (h.text(k, "condition") == "baffle") honest[h.text(k, "sample")] = {h.number(k, "honest_low_C"), h.number(k, "honest_high_C")};
-    }
+            if (h.text(k, "condition") == "baffle") out[h.text(k, "sample")] = {h.number(k, "honest_low_C"), h.number(k, "honest_high_C")};
+        return out;
+    };
+    const std::map<std::string, std::array<double, 2>> honest =
+        has_honest ? honest_of(calibrated + "/samples/comparison_honest.csv") : std::map<std::string, std::array<double, 2>>{};
+    // The same interval with the CIs scaled by the fit's misfit: made after this comparison had been
+    // seen, so it is shown beside the committed column, never in its place.
+    const std::string scaled_file = results + "/fit-scaled/honest/comparison_honest.csv";
+    counts.honest_scaled = fs::exists(scaled_file);
+    const std::map<std::string, std::array<double, 2>> scaled =
+        counts.honest_scaled ? honest_of(scaled_file) : std::map<std::string, std::array<double, 2>>{};
     const cases::CsvTable exp = cases::CsvTable::load(ctx.paper_data("experiments.csv"));
     Table t;
     t.title = "Bulk charge [nC]: the experiments against the DEM with literature inputs, calibrated inputs, and calibrated "
@@ -185,6 +195,10 @@ std::string unpublished_section(const Context& ctx, const std::string& results, 
                      "inside"};
     t.csv.columns = {"sample", "experiment_C", "experiment_ci95_C", "literature_low_C", "literature_high_C", "literature_inside",
                      "calibrated_low_C", "calibrated_high_C", "calibrated_inside", "honest_low_C", "honest_high_C", "honest_inside"};
+    if (counts.honest_scaled) {
+        t.text.header.insert(t.text.header.end(), {"+ misfit-scaled uncertainty (post hoc)", "inside"});
+        t.csv.columns.insert(t.csv.columns.end(), {"scaled_low_C", "scaled_high_C", "scaled_inside"});
+    }
     for (std::size_t k = 0; k < exp.rows(); ++k) {
         if (exp.text(k, "condition") != "baffle") continue;
         const std::string id = exp.text(k, "case_id");
@@ -209,12 +223,29 @@ std::string unpublished_section(const Context& ctx, const std::string& results, 
         t.csv.rows.push_back({id, fmt::format("{:.6e}", e), fmt::format("{:.6e}", ci), ls[0], ls[1], li ? "1" : "0", cs[0], cs[1],
                               ci_in ? "1" : "0", h != honest.end() ? fmt::format("{:.6e}", h->second[0]) : "",
                               h != honest.end() ? fmt::format("{:.6e}", h->second[1]) : "", h != honest.end() ? (hi ? "1" : "0") : ""});
+        if (counts.honest_scaled) {
+            const auto sc = scaled.find(id);
+            const bool si = sc != scaled.end() && agreement(e, ci, sc->second[0], sc->second[1]).inside;
+            counts.honest_scaled_inside += si;
+            const bool has = sc != scaled.end();
+            t.text.rows.back().push_back(has ? fmt::format("{:.2f} : {:.2f}", sc->second[0] * 1e9, sc->second[1] * 1e9) : "-");
+            t.text.rows.back().push_back(has ? (si ? "yes" : "no") : "-");
+            for (const std::string& v : {has ? fmt::format("{:.6e}", sc->second[0]) : std::string(),
+                                         has ? fmt::format("{:.6e}", sc->second[1]) : std::string(),
+                                         has ? std::string(si ? "1" : "0") : std::string()})
+                t.csv.rows.back().push_back(v);
+        }
     }
     t.notes.push_back(fmt::format("Experimental average inside the range: literature {} of {}, calibrated {} of {}, calibrated with "
                                   "uncertainty {} of {} (the paper's own model: 8 of 11). The uncertainty is each calibrated "
                                   "input at the ends of its 95% CI, one at a time (study/honest_interval.h).",
                                   counts.literature_inside, counts.n, counts.calibrated_inside, counts.n, counts.honest_inside,
                                   counts.n));
+    if (counts.honest_scaled)
+        t.notes.push_back(fmt::format("The last column widens each input's CI by the fit's misfit (tribo fit --scale-covariance: "
+                                      "times sqrt(chi^2/dof), given in RESULTS/fit-scaled/fit.txt); it was made after the columns "
+                                      "before it had been compared, so it is not a blind result: {} of {} inside.",
+                                      counts.honest_scaled_inside, counts.n));
     s += markdown(t);
     CsvRows tc = t.csv;
     tc.comment = t.title + "; SI units";

@@ -119,6 +119,28 @@ BOOST_AUTO_TEST_CASE(known_inputs_from_synthetic_targets) {
     }
 }
 
+BOOST_AUTO_TEST_CASE(a_fixed_value_is_held_in_every_run_and_the_rest_recovered) {
+    // --fixed: the stand-in's third input held at its true value, the other two fitted: they come
+    // back (the same tolerance as the three-input fit); fixing a fitted input is refused by name.
+    Scratch scratch;
+    const std::map<std::string, double> truth{{"feed_rate", 180.0}, {"wall_area_ratio", 0.45}, {"youngs_modulus.PTFE", 1.2e9}};
+    const std::string path = (scratch.dir / "targets.csv").string();
+    std::ofstream(path) << targets_at(truth);
+    const std::string fixed = (scratch.dir / "fixed.toml").string();
+    std::ofstream(fixed) << "[inputs]\n\"youngs_modulus.PTFE\" = 1.2e9\n\"pp_kappa\" = \"paper\"\n";
+    FitSettings s = settings(path, "direct");
+    s.inputs = {"feed_rate", "wall_area_ratio"};
+    s.fixed_file = fixed;
+    const CaseModel model = stand_in;
+    const auto o = tribo::study::run_fit(context(), s, model, nullptr);
+    for (std::size_t i = 0; i < o.fit.names.size(); ++i) BOOST_TEST(o.fit.values[i] == truth.at(o.fit.names[i]), tt::tolerance(1e-4));
+    BOOST_TEST(o.fixed.at("pp_kappa") == "paper");
+    s.inputs = {"feed_rate", "youngs_modulus.PTFE"};
+    const std::string e = error_of([&] { tribo::study::run_fit(context(), s, model, nullptr); });
+    BOOST_TEST(e.find(fixed) != std::string::npos, e);
+    BOOST_TEST(e.find("inputs.youngs_modulus.PTFE") != std::string::npos, e);
+}
+
 BOOST_AUTO_TEST_CASE(the_check_scores_the_truth_at_zero_and_a_shift_by_the_fits_weights) {
     // tribo fit --check: the targets at given values with the fit's own weights. At the values
     // that made the targets every residual is zero (round-trip of %.17g: exact); with the wall

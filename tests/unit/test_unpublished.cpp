@@ -88,9 +88,11 @@ BOOST_AUTO_TEST_CASE(every_shipped_sample_records_every_declared_input) {
     BOOST_TEST(decl.inputs.size() >= 20u);  // moduli, 9 pairs x 2, feed, geometry, wall area, reading
     for (const auto& entry : fs::directory_iterator(cases_dir + "/samples")) {
         const auto c = tribo::cases::load_dem_case(entry.path().string());
-        BOOST_TEST(c.inputs.size() == decl.inputs.size());
+        // All but the hold-up count, which only a holdup feed has (the samples are fed by a stream).
+        BOOST_TEST(c.inputs.size() == decl.inputs.size() - 1);
         const std::string resolved = tribo::cases::resolved_toml(c);
-        for (const auto& d : decl.inputs) BOOST_TEST(has(resolved, "\"" + d.name + "\" = "), d.name);
+        for (const auto& d : decl.inputs)
+            BOOST_TEST(has(resolved, "\"" + d.name + "\" = ") == (d.target != "feed.target_holdup"), d.name);
     }
 }
 
@@ -166,14 +168,27 @@ BOOST_AUTO_TEST_CASE(the_feed_mode_and_pp_kappa_readings_act_on_the_case) {
     const auto back = tribo::cases::load_dem_case(s.write("b.toml", resolved));
     BOOST_TEST(std::string(tribo::model::feed_mode_name(back.feed.mode)) == "region");
     BOOST_TEST(back.charging.pp_kappa == "area_consistent");
-    // A hold-up feed needs its count: the case's validation names it.
+    // A hold-up feed needs its count, named; given, it is a whole number kept by the feed.
     const std::string holdup = s.write("h.toml", case_text(decl, "[inputs]\n\"feed_mode\" = \"holdup\"\n"));
     try {
         tribo::cases::load_dem_case(holdup);
         BOOST_FAIL("a hold-up feed without target_holdup was accepted");
     } catch (const InputError& e) {
-        BOOST_TEST(std::string(e.what()).find("feed.target_holdup") != std::string::npos, e.what());
+        BOOST_TEST(std::string(e.what()).find(holdup) != std::string::npos, e.what());
+        BOOST_TEST(std::string(e.what()).find("inputs.target_holdup") != std::string::npos, e.what());
     }
+    const auto kept = tribo::cases::load_dem_case(
+        s.write("k.toml", case_text(decl, "[inputs]\n\"feed_mode\" = \"holdup\"\n\"target_holdup\" = 7.6\n")));
+    BOOST_TEST(kept.feed.target_holdup == 8);  // rounded to a count
+    BOOST_TEST(value_of(kept, "target_holdup").value == 8.0);
+    // A plane case set to a hold-up feed by a study (tribo fit's fixed readings): the count is
+    // recorded when set, and the feed keeps it.
+    auto study = plain;
+    tribo::cases::set_input(study, tribo::cases::load_declared_inputs(decl), "feed_mode", 2.0, "study");  // holdup
+    tribo::cases::set_input(study, tribo::cases::load_declared_inputs(decl), "target_holdup", 5.0, "study");
+    BOOST_TEST(study.feed.target_holdup == 5);
+    BOOST_TEST(value_of(study, "target_holdup").origin == "study");
+    tribo::cases::validate(study, tribo::cases::case_library(study));
     const std::string bad = s.write("x.toml", case_text(decl, "[inputs]\n\"pp_kappa\" = \"fitted\"\n"));
     try {
         tribo::cases::load_dem_case(bad);
