@@ -277,6 +277,12 @@ PaperSummary run_paper(const PaperOptions& o, const Context& ctx, const std::ato
                             un.fit_pp_inside, un.fit_rows);
         head += fmt::format("| Calibration targets: both sorted range ends within 25% | {} of {} |\n", un.fit_ends_within, un.fit_rows);
     }
+    if (un.fit_holdup) {
+        head += fmt::format("| Calibration targets, second calibration (hold-up feed; chi^2 {:.4g} against the first's {:.4g}): "
+                            "PP/PW inside its CI; both ends within 25% | {} of {}; {} of {} |\n",
+                            un.fit_holdup_chi2, un.fit_chi2, un.fit_holdup_pp_inside, un.fit_rows, un.fit_holdup_ends_within,
+                            un.fit_rows);
+    }
     if (un.bare_tube_spread)
         head += fmt::format("| Bare tube (Table 8), calibrated inputs, inlet spread at its report value: average inside | {} of {} |\n",
                             un.bare_tube_spread_inside, un.bare_tube_spread_n);

@@ -64,6 +64,18 @@ WallAreaInputs fitted_wall_area(const std::string& calibrated, const model::Decl
     return w;
 }
 
+// chi^2 of the DEM at a fit's values (residuals.csv: dem_check against paper, by the fit's sigma).
+double dem_chi2(const fs::path& residuals) {
+    if (!fs::exists(residuals)) return 0.0;
+    const cases::CsvTable r = cases::CsvTable::load(residuals.string());
+    double chi2 = 0.0;
+    for (std::size_t k = 0; k < r.rows(); ++k) {
+        const double d = (r.number(k, "dem_check") - r.number(k, "paper")) / r.number(k, "sigma");
+        chi2 += d * d;
+    }
+    return chi2;
+}
+
 std::string range_text(const std::array<double, 3>& r) {
     return fmt::format("{:.2f} : {:.2f}", std::min(r[0], r[2]) * 1e9, std::max(r[0], r[2]) * 1e9);
 }
@@ -141,6 +153,7 @@ std::string unpublished_section(const Context& ctx, const std::string& results, 
                 counts.fit_ends_within += c.text(k, "ends_within_25pct") == "1";
             }
         }
+        counts.fit_chi2 = dem_chi2(fit / "residuals.csv");
     } else {
         s += "Not shipped: `tribo fit --inputs ... --out " + fit.string() + "` makes it.\n\n";
     }
@@ -149,6 +162,19 @@ std::string unpublished_section(const Context& ctx, const std::string& results, 
         s += "The same fit with its CIs scaled by the misfit (`--scale-covariance`, made after the comparison below had been "
              "seen, so its interval is reported beside the committed one, not in its place):\n\n```\n" +
              read_whole_file((scaled_fit / "fit.txt").string()) + "```\n\n";
+    const fs::path holdup_fit = fs::path(results) / "fit-holdup";
+    if (fs::exists(holdup_fit / "fit.txt") && fs::exists(holdup_fit / "targets_check.csv")) {
+        s += "A second calibration, the samples fed to keep a hold-up (`tribo fit --fixed cases/fits/holdup-fixed.toml`, its "
+             "count fitted in place of the feed rate; CIs scaled by the misfit from the start):\n\n```\n" +
+             read_whole_file((holdup_fit / "fit.txt").string()) + "```\n\n";
+        const cases::CsvTable c = cases::CsvTable::load((holdup_fit / "targets_check.csv").string());
+        counts.fit_holdup = true;
+        for (std::size_t k = 0; k < c.rows(); ++k) {
+            counts.fit_holdup_pp_inside += c.text(k, "pp_inside_ci") == "1";
+            counts.fit_holdup_ends_within += c.text(k, "ends_within_25pct") == "1";
+        }
+        counts.fit_holdup_chi2 = dem_chi2(holdup_fit / "residuals.csv");
+    }
     const std::vector<AlternativeCheck> alternatives = alternative_checks(results + "/alternatives");
     if (!alternatives.empty()) {
         const Table at = alternatives_table(alternatives);

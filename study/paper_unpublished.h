@@ -23,6 +23,9 @@ struct UnpublishedCounts {
     int bare_tube_n = 0, bare_tube_inside_calibrated = 0;
     bool fit = false;  // the fit's DEM check of the calibration targets (RESULTS/fit/targets_check.csv)
     int fit_rows = 0, fit_pp_inside = 0, fit_ends_within = 0;
+    bool fit_holdup = false;  // the second calibration, under a hold-up feed (RESULTS/fit-holdup)
+    int fit_holdup_pp_inside = 0, fit_holdup_ends_within = 0;
+    double fit_chi2 = 0.0, fit_holdup_chi2 = 0.0;  // the DEM at each fit's values, with the fit's weights
     bool bare_tube_spread = false;  // the bare tube with the inlet's lateral spread (report value)
     int bare_tube_spread_n = 0, bare_tube_spread_inside = 0;
 };

@@ -150,15 +150,34 @@ SensitivityPlan plan_sensitivity(const std::string& cases_dir, const Sensitivity
     }
     for (const model::DeclaredInput& d : decl.inputs)
         if (d.categorical()) plan.not_screened.push_back(d.name);
-    plan.ranges = numeric_ranges(decl, names, kCommandLine);
-    for (const std::string& n : names) plan.units.push_back(cases::find_input(decl, n)->unit);
-
-    for (SensitivitySample& smp : plan.samples) {
-        const model::DemCase c = case_at(smp.case_path, {}, kCommandLine);  // the sample is a valid case
+    // Whether each input acts on each sample: a material's or pair's property only on a case
+    // holding it; and only an input the case records (a stream-fed case has no hold-up count).
+    std::vector<std::vector<bool>> acts(plan.samples.size()), recorded(plan.samples.size());
+    for (std::size_t k = 0; k < plan.samples.size(); ++k) {
+        const model::DemCase c = case_at(plan.samples[k].case_path, {}, kCommandLine);  // the sample is a valid case
         std::set<std::string> materials{c.charger.wall_material};
         for (const auto& sp : c.species) materials.insert(sp.material);
-        for (const std::string& n : names) smp.acts.push_back(acts_on(cases::find_input(decl, n)->target, materials));
+        for (const std::string& n : names) {
+            const bool rec = std::any_of(c.inputs.begin(), c.inputs.end(), [&](const model::InputValue& v) { return v.name == n; });
+            recorded[k].push_back(rec);
+            acts[k].push_back(rec && acts_on(cases::find_input(decl, n)->target, materials));
+        }
     }
+    // "all": the numeric inputs that some sample records (a hold-up count only with a holdup feed).
+    std::vector<std::string> screened;
+    for (std::size_t i = 0; i < names.size(); ++i) {
+        bool any = !all;
+        for (const auto& r : recorded) any = any || r[i];
+        if (!any) {
+            plan.not_screened.push_back(names[i]);
+            continue;
+        }
+        screened.push_back(names[i]);
+        for (std::size_t k = 0; k < acts.size(); ++k) plan.samples[k].acts.push_back(acts[k][i]);
+    }
+    names = screened;
+    plan.ranges = numeric_ranges(decl, names, kCommandLine);
+    for (const std::string& n : names) plan.units.push_back(cases::find_input(decl, n)->unit);
     make_designs(plan, s.trajectories, s.levels, s.seed, s.check, s.check_seed);
     return plan;
 }
@@ -431,7 +450,7 @@ std::string sensitivity_provenance(const SensitivityPlan& plan, const Sensitivit
         .add("declared_inputs_file", plan.declared_path)
         .add("inputs", inputs)
         .add("not_screened", plan.not_screened)
-        .add("not_screened_note", "readings (choices) have no range to screen; they keep the cases' values")
+        .add("not_screened_note", "readings (choices) have no range to screen, and with all an input none of the samples records (a hold-up count of stream-fed samples) is left out: they keep the cases' values")
         .add("cache", cache_dir)
         .add("runs_needed", o.runs_needed)
         .add("runs_from_cache", o.runs_from_cache)

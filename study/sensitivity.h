@@ -48,7 +48,7 @@ struct SensitivityPlan {
     std::string declared_path;                 // cases/unpublished.toml as used
     std::vector<numerics::InputRange> ranges;  // the screened inputs, in design order
     std::vector<std::string> units;            // their units, as declared
-    std::vector<std::string> not_screened;     // the readings (choices): not screened
+    std::vector<std::string> not_screened;     // the readings (choices); with "all", inputs no sample records
     std::vector<SensitivitySample> samples;
     int r = 0, p = 0;
     std::vector<numerics::MorrisDesign> designs;  // [0]: seed; [1]: the check seed (if asked)

@@ -16,6 +16,8 @@
 #include <atomic>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <mutex>
 
 using namespace tribo;
@@ -274,6 +276,11 @@ BOOST_AUTO_TEST_CASE(bad_options_name_the_option_and_value) {
     expect_option_error(s, "--levels", "0");
 }
 
+std::string read_file(const std::string& path) {
+    std::ifstream in(path);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
 // The default plan: every numeric declared input, the readings listed as not screened, and the
 // inputs of materials a sample does not hold marked as not acting on it.
 BOOST_AUTO_TEST_CASE(default_plan_screens_every_numeric_input) {
@@ -293,6 +300,13 @@ BOOST_AUTO_TEST_CASE(default_plan_screens_every_numeric_input) {
         if (plan.ranges[i].name == "feed_rate") BOOST_TEST(plan.samples[0].acts[i]);
     }
     BOOST_TEST(plan.designs.at(0).points.size() == static_cast<std::size_t>(4 * (plan.ranges.size() + 1)));
+    // The stream-fed samples record no hold-up count: it is left out of "all" (so the shipped
+    // screening's 28 inputs, and with them its design, are still what the default plans).
+    BOOST_TEST((std::find(plan.not_screened.begin(), plan.not_screened.end(), "target_holdup") != plan.not_screened.end()));
+    const std::string shipped = read_file(std::string(TRIBO_TEST_CASES_DIR) + "/dem-results/sensitivity/run.toml");
+    std::string names;
+    for (const auto& r : plan.ranges) names += (names.empty() ? "" : ", ") + ("\"" + r.name + "\"");
+    BOOST_TEST(shipped.find("inputs = [" + names + "]") != std::string::npos, names);
 }
 
 // The program refuses them with exit code 2, names them, and writes nothing.
