@@ -277,6 +277,10 @@ PaperSummary run_paper(const PaperOptions& o, const Context& ctx, const std::ato
                             un.fit_pp_inside, un.fit_rows);
         head += fmt::format("| Calibration targets: both sorted range ends within 25% | {} of {} |\n", un.fit_ends_within, un.fit_rows);
     }
+    if (un.holdup)
+        head += fmt::format("| DEM with the second calibration (hold-up feed): average inside the min-max range; with its "
+                            "uncertainty | {} of {}; {} of {} |\n",
+                            un.holdup_inside, un.n, un.holdup_honest_inside, un.n);
     if (un.fit_holdup) {
         head += fmt::format("| Calibration targets, second calibration (hold-up feed; chi^2 {:.4g} against the first's {:.4g}): "
                             "PP/PW inside its CI; both ends within 25% | {} of {}; {} of {} |\n",

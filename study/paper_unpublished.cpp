@@ -211,8 +211,24 @@ std::string unpublished_section(const Context& ctx, const std::string& results, 
     // seen, so it is shown beside the committed column, never in its place.
     const std::string scaled_file = results + "/fit-scaled/honest/comparison_honest.csv";
     counts.honest_scaled = fs::exists(scaled_file);
-    const std::map<std::string, std::array<double, 2>> scaled =
-        counts.honest_scaled ? honest_of(scaled_file) : std::map<std::string, std::array<double, 2>>{};
+    // Columns beside the three: each a range per sample and a count of averages inside it.
+    struct ExtraColumn {
+        std::string header, csv_prefix;
+        std::map<std::string, std::array<double, 2>> range;
+        int* inside;
+    };
+    std::vector<ExtraColumn> extra;
+    if (counts.honest_scaled)
+        extra.push_back({"+ misfit-scaled uncertainty (post hoc)", "scaled", honest_of(scaled_file), &counts.honest_scaled_inside});
+    // The second calibration (hold-up feed), its narrow range and its honest one.
+    const std::string holdup = results + "/calibrated-holdup/samples";
+    counts.holdup = fs::exists(holdup + "/comparison.csv") && fs::exists(holdup + "/comparison_honest.csv");
+    if (counts.holdup) {
+        std::map<std::string, std::array<double, 2>> narrow;
+        for (const auto& [id, r] : dem_comparison(holdup).baffle_range) narrow[id] = {std::min(r[0], r[2]), std::max(r[0], r[2])};
+        extra.push_back({"calibrated, hold-up feed", "holdup", narrow, &counts.holdup_inside});
+        extra.push_back({"+ uncertainty", "holdup_honest", honest_of(holdup + "/comparison_honest.csv"), &counts.holdup_honest_inside});
+    }
     const cases::CsvTable exp = cases::CsvTable::load(ctx.paper_data("experiments.csv"));
     Table t;
     t.title = "Bulk charge [nC]: the experiments against the DEM with literature inputs, calibrated inputs, and calibrated "
@@ -221,9 +237,9 @@ std::string unpublished_section(const Context& ctx, const std::string& results, 
                      "inside"};
     t.csv.columns = {"sample", "experiment_C", "experiment_ci95_C", "literature_low_C", "literature_high_C", "literature_inside",
                      "calibrated_low_C", "calibrated_high_C", "calibrated_inside", "honest_low_C", "honest_high_C", "honest_inside"};
-    if (counts.honest_scaled) {
-        t.text.header.insert(t.text.header.end(), {"+ misfit-scaled uncertainty (post hoc)", "inside"});
-        t.csv.columns.insert(t.csv.columns.end(), {"scaled_low_C", "scaled_high_C", "scaled_inside"});
+    for (const ExtraColumn& x : extra) {
+        t.text.header.insert(t.text.header.end(), {x.header, "inside"});
+        t.csv.columns.insert(t.csv.columns.end(), {x.csv_prefix + "_low_C", x.csv_prefix + "_high_C", x.csv_prefix + "_inside"});
     }
     for (std::size_t k = 0; k < exp.rows(); ++k) {
         if (exp.text(k, "condition") != "baffle") continue;
@@ -249,11 +265,11 @@ std::string unpublished_section(const Context& ctx, const std::string& results, 
         t.csv.rows.push_back({id, fmt::format("{:.6e}", e), fmt::format("{:.6e}", ci), ls[0], ls[1], li ? "1" : "0", cs[0], cs[1],
                               ci_in ? "1" : "0", h != honest.end() ? fmt::format("{:.6e}", h->second[0]) : "",
                               h != honest.end() ? fmt::format("{:.6e}", h->second[1]) : "", h != honest.end() ? (hi ? "1" : "0") : ""});
-        if (counts.honest_scaled) {
-            const auto sc = scaled.find(id);
-            const bool si = sc != scaled.end() && agreement(e, ci, sc->second[0], sc->second[1]).inside;
-            counts.honest_scaled_inside += si;
-            const bool has = sc != scaled.end();
+        for (const ExtraColumn& x : extra) {
+            const auto sc = x.range.find(id);
+            const bool si = sc != x.range.end() && agreement(e, ci, sc->second[0], sc->second[1]).inside;
+            *x.inside += si;
+            const bool has = sc != x.range.end();
             t.text.rows.back().push_back(has ? fmt::format("{:.2f} : {:.2f}", sc->second[0] * 1e9, sc->second[1] * 1e9) : "-");
             t.text.rows.back().push_back(has ? (si ? "yes" : "no") : "-");
             for (const std::string& v : {has ? fmt::format("{:.6e}", sc->second[0]) : std::string(),
@@ -272,6 +288,11 @@ std::string unpublished_section(const Context& ctx, const std::string& results, 
                                       "times sqrt(chi^2/dof), given in RESULTS/fit-scaled/fit.txt); it was made after the columns "
                                       "before it had been compared, so it is not a blind result: {} of {} inside.",
                                       counts.honest_scaled_inside, counts.n));
+    if (counts.holdup)
+        t.notes.push_back(fmt::format("The hold-up columns are the second calibration (RESULTS/fit-holdup: each sample fed to keep "
+                                      "a hold-up, fitted with its CIs scaled by the misfit), committed before these two columns "
+                                      "were computed: {} of {} inside, {} of {} with its uncertainty.",
+                                      counts.holdup_inside, counts.n, counts.holdup_honest_inside, counts.n));
     s += markdown(t);
     CsvRows tc = t.csv;
     tc.comment = t.title + "; SI units";

@@ -20,6 +20,8 @@ struct UnpublishedCounts {
     int literature_inside = 0, calibrated_inside = 0, honest_inside = 0;
     bool honest_scaled = false;  // the interval with the fit's CIs scaled by its misfit (RESULTS/fit-scaled/honest), post hoc
     int honest_scaled_inside = 0;
+    bool holdup = false;  // the second calibration's comparison (RESULTS/calibrated-holdup)
+    int holdup_inside = 0, holdup_honest_inside = 0;
     int bare_tube_n = 0, bare_tube_inside_calibrated = 0;
     bool fit = false;  // the fit's DEM check of the calibration targets (RESULTS/fit/targets_check.csv)
     int fit_rows = 0, fit_pp_inside = 0, fit_ends_within = 0;
