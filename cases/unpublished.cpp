@@ -26,6 +26,10 @@ std::vector<std::string> split(const std::string& s, char sep) {
 // charging.wall_area_factor.<M>: the wall-area ratio's factor for the species of material M.
 const std::string kWallFactor = "charging.wall_area_factor.";
 
+// feed.target_holdup: a count (the case holds a whole number), and only a holdup feed has one:
+// a case fed otherwise holds 0 and does not record the input unless a study sets it.
+const std::string kHoldup = "feed.target_holdup";
+
 // The numeric fields of a case a declared input may act on (SI).
 double* case_field(model::DemCase& c, const std::string& target) {
     if (target == "feed.rate_per_s") return &c.feed.rate_per_s;
@@ -39,21 +43,30 @@ double* case_field(model::DemCase& c, const std::string& target) {
     return nullptr;
 }
 
-const double* case_field(const model::DemCase& c, const std::string& target) {
+// The value a case holds at a numeric target, or none (a material, pair or reading target).
+std::optional<double> numeric_of(const model::DemCase& c, const std::string& target) {
+    if (target == kHoldup) return static_cast<double>(c.feed.target_holdup);
     if (target.rfind(kWallFactor, 0) == 0 && target.size() > kWallFactor.size()) {
-        static const double unset = 1.0;  // a material without a factor: the ratio alone (model/dem_case.h)
         const auto it = c.charging.wall_area_factor.find(target.substr(kWallFactor.size()));
-        return it == c.charging.wall_area_factor.end() ? &unset : &it->second;
+        return it == c.charging.wall_area_factor.end() ? 1.0 : it->second;  // no factor: the ratio alone (model/dem_case.h)
     }
-    return case_field(const_cast<model::DemCase&>(c), target);  // read only: no other target inserts
+    if (const double* f = case_field(const_cast<model::DemCase&>(c), target)) return *f;  // read only: no other target inserts
+    return std::nullopt;
 }
 
-// Writes a numeric case field. The feed's fallback slab defaults to the whole collar (the
-// loader's default, dem/run/insertion.h): a slab that filled the collar follows a new collar
-// height, or a lower collar would leave it taller than the collar and the case invalid.
-void set_case_field(model::DemCase& c, const std::string& target, double* field, double value) {
+// Writes a numeric target and returns the value now held: a count is rounded to a whole number.
+// The feed's fallback slab defaults to the whole collar (the loader's default, dem/run/insertion.h):
+// a slab that filled the collar follows a new collar height, or a lower collar would leave it
+// taller than the collar and the case invalid.
+double set_numeric(model::DemCase& c, const std::string& target, double value) {
+    if (target == kHoldup) {
+        c.feed.target_holdup = std::llround(value);
+        return static_cast<double>(c.feed.target_holdup);
+    }
+    double* field = case_field(c, target);
     if (target == "charger.collar_height_above_inlet_m" && c.feed.stream_height_m == *field) c.feed.stream_height_m = value;
     *field = value;
+    return value;
 }
 
 // The names a reading's target accepts (none: not a reading).
@@ -82,14 +95,10 @@ void set_reading(model::DemCase& c, const std::string& target, const std::string
         c.feed.mode = name == "region" ? model::FeedMode::region : name == "holdup" ? model::FeedMode::holdup : model::FeedMode::plane;
 }
 
-// feed.target_holdup: a count (the case holds a whole number), and only a holdup feed has one:
-// a case fed otherwise holds 0 and does not record the input unless a study sets it.
-const std::string kHoldup = "feed.target_holdup";
-
 // Whether `target` names something a case can hold; `why` says what is wrong otherwise.
 bool known_target(const std::string& target, std::string& why) {
     model::DemCase probe;
-    if (case_field(probe, target) || is_reading(target) || target == kHoldup) return true;
+    if (numeric_of(probe, target) || is_reading(target)) return true;
     const auto parts = split(target, '.');
     if (parts.size() == 3 && parts[0] == "material" && parts[2] == "youngs_modulus_Pa") return true;
     if (parts.size() == 4 && parts[0] == "pair" && (parts[3] == "restitution" || parts[3] == "friction")) return true;
@@ -103,9 +112,7 @@ bool known_target(const std::string& target, std::string& why) {
 }  // namespace
 
 std::optional<double> case_value(const model::DemCase& c, const std::string& target) {
-    if (const double* f = case_field(c, target)) return *f;
-    if (target == kHoldup) return static_cast<double>(c.feed.target_holdup);
-    return std::nullopt;
+    return numeric_of(c, target);
 }
 
 const model::DeclaredInput* find_input(const model::DeclaredInputs& decl, const std::string& name) {
@@ -213,18 +220,16 @@ void apply_declared_inputs(model::DemCase& c, const model::DeclaredInputs& decl,
         const auto parts = split(d.target, '.');
         if (d.target.rfind(kWallFactor, 0) == 0 && !lib.has_material(d.target.substr(kWallFactor.size())))
             continue;  // a material this library does not hold: nothing to act on
-        double* field = case_field(c, d.target);
+        const std::optional<double> held = numeric_of(c, d.target);
         const bool choice = is_reading(d.target);
         const bool holdup = d.target == kHoldup;
         if (holdup && c.feed.mode != model::FeedMode::holdup && !given.count(d.name)) continue;  // no hold-up to keep
         // The value where the target lives today (the case, or the materials file).
         double current = 0.0;
         std::string home = "case file";
-        if (field) {
-            current = *field;
-        } else if (holdup) {
-            current = static_cast<double>(c.feed.target_holdup);
-            if (current == 0.0 && !given.count(d.name))
+        if (held) {
+            current = *held;
+            if (holdup && current == 0.0 && !given.count(d.name))
                 throw InputError(given_source, "inputs." + d.name, "", "a holdup feed needs its count: give " + d.name +
                                  " in [inputs] or feed.target_holdup");
         } else if (choice) {
@@ -264,9 +269,7 @@ void apply_declared_inputs(model::DemCase& c, const model::DeclaredInputs& decl,
                 throw InputError(decl.path, d.name, num(v.value),
                                  fmt::format("the {} value lies outside the declared range [{}, {}]", home, num(d.low), num(d.high)));
         }
-        if (holdup) v.value = std::round(v.value);  // a count of particles
-        if (field) set_case_field(c, d.target, field, v.value);
-        if (holdup) c.feed.target_holdup = static_cast<long long>(v.value);
+        if (held) v.value = set_numeric(c, d.target, v.value);
         if (choice) set_reading(c, d.target, d.choices[static_cast<std::size_t>(v.value)]);
         c.inputs.push_back(v);
     }
@@ -303,10 +306,8 @@ void set_input(model::DemCase& c, const model::DeclaredInputs& decl, const std::
         it = c.inputs.end() - 1;
     }
     model::InputValue& v = *it;
-    v.value = d->target == kHoldup ? std::round(value) : value;  // a count of particles
+    v.value = numeric_of(c, d->target) ? set_numeric(c, d->target, value) : value;
     v.origin = source;
-    if (double* f = case_field(c, d->target)) set_case_field(c, d->target, f, v.value);
-    if (d->target == kHoldup) c.feed.target_holdup = static_cast<long long>(v.value);
     if (d->categorical()) set_reading(c, d->target, d->choices[static_cast<std::size_t>(v.value)]);
 }
 

@@ -90,6 +90,39 @@ private:
     int runs_ = 0;
 };
 
+// The calibration targets of s.targets_path, each naming a sample of the cases folder.
+std::vector<model::CalibrationTarget> load_targets(const Context& ctx, const FitSettings& s) {
+    std::vector<std::string> known;
+    for (const std::string& f : sample_case_files(ctx.cases_dir)) known.push_back(fs::path(f).stem().string());
+    return cases::load_calibration_targets(s.targets_path, known);
+}
+
+// A target row from a case's three outputs (case_outputs' order) starting at `at`.
+FitRow row_of(const model::CalibrationTarget& target, const numerics::Evaluation& e, std::size_t at) {
+    FitRow r;
+    r.target = target;
+    r.low_C = e.values[at];
+    r.high_C = e.values[at + 1];
+    r.pp_over_pw = e.values[at + 2];
+    r.pp_over_pw_se = e.std_errors[at + 2];
+    return r;
+}
+
+std::string near_field_line(bool near_field) {
+    return near_field ? "" : "The runs leave out the near field of Eq. 22 (--no-near-field; study/input_runs.h says why).\n";
+}
+
+// The provenance both result folders of tribo fit open their run.toml with.
+cases::TomlLines provenance(const Context& ctx, const FitSettings& s) {
+    cases::TomlLines t;
+    t.add("program", "tribo")
+        .add("version", program_version())
+        .add("command_line", s.command_line)
+        .add("targets", s.targets_path)
+        .add("unpublished", ctx.cases_dir + "/unpublished.toml");
+    return t;
+}
+
 }  // namespace
 
 bool FitRow::ends_within_25pct() const { return std::abs(end_error(false)) <= 0.25 && std::abs(end_error(true)) <= 0.25; }
@@ -153,9 +186,7 @@ FitOutcome run_fit(const Context& ctx, const FitSettings& s, const CaseModel& mo
         throw InputError(cli, "--inputs", fmt::format("{} inputs", s.inputs.size()), "fit one to four declared inputs (issue 15)");
     if (s.method != "surface" && s.method != "direct")
         throw InputError(cli, "--method", s.method, "expected surface or direct");
-    std::vector<std::string> known;
-    for (const std::string& f : sample_case_files(ctx.cases_dir)) known.push_back(fs::path(f).stem().string());
-    const auto targets = cases::load_calibration_targets(s.targets_path, known);
+    const auto targets = load_targets(ctx, s);
     const std::string decl_path = ctx.cases_dir + "/unpublished.toml";
     const model::DeclaredInputs decl = cases::load_declared_inputs(decl_path);
     FitOutcome o;
@@ -173,11 +204,11 @@ FitOutcome run_fit(const Context& ctx, const FitSettings& s, const CaseModel& mo
         if (!f.ci95_low.empty() || !f.ci95_high.empty())
             throw InputError(s.fixed_file, f.ci95_low.empty() ? "ci95_high" : "ci95_low", "", "a --fixed file gives values, not CIs");
         for (const auto& [name, v] : f.values) {
+            const std::string text = cases::input_value_text(*cases::find_input(decl, name), v);
             if (std::find(s.inputs.begin(), s.inputs.end(), name) != s.inputs.end())
-                throw InputError(s.fixed_file, "inputs." + name, cases::input_value_text(*cases::find_input(decl, name), v),
-                                 "is fitted (--inputs): it cannot also be fixed");
+                throw InputError(s.fixed_file, "inputs." + name, text, "is fitted (--inputs): it cannot also be fixed");
             fixed[name] = v;
-            o.fixed[name] = cases::input_value_text(*cases::find_input(decl, name), v);
+            o.fixed[name] = text;
         }
     }
     std::vector<std::string> case_ids;
@@ -253,15 +284,7 @@ FitOutcome run_fit(const Context& ctx, const FitSettings& s, const CaseModel& mo
     }
     // The DEM at the fitted values: the check of every target.
     const numerics::Evaluation at = full(o.fit.values);
-    for (std::size_t c = 0; c < targets.size(); ++c) {
-        FitRow r;
-        r.target = targets[c];
-        r.low_C = at.values[3 * c];
-        r.high_C = at.values[3 * c + 1];
-        r.pp_over_pw = at.values[3 * c + 2];
-        r.pp_over_pw_se = at.std_errors[3 * c + 2];
-        o.rows.push_back(r);
-    }
+    for (std::size_t c = 0; c < targets.size(); ++c) o.rows.push_back(row_of(targets[c], at, 3 * c));
     o.runs = caches.runs();
     o.near_field = s.near_field;
     o.scale_covariance = s.scale_covariance;
@@ -273,7 +296,7 @@ std::string fit_text(const FitOutcome& o) {
     const numerics::FitResult& f = o.fit;
     std::string s = "Fit of declared unpublished inputs against the paper's own simulation (simulation_calibration.csv; never "
                     "against experiments)\n";
-    s += o.near_field ? "" : "The runs leave out the near field of Eq. 22 (--no-near-field; study/input_runs.h says why).\n";
+    s += near_field_line(o.near_field);
     if (!o.fixed.empty()) {
         s += "Held in every run (--fixed, not fitted):";
         for (const auto& [name, v] : o.fixed) s += " " + name + " = " + v;
@@ -397,12 +420,7 @@ void write_fit(const Context& ctx, const FitSettings& s, const std::atomic<bool>
     for (std::size_t i = 0; i < f.names.size(); ++i) inputs += fmt::format("{} = {:.9g}\n", cases::toml_string(f.names[i]), f.ci95_high[i]);
     dir.write("calibrated_inputs.toml", inputs);
 
-    dir.write("run.toml", cases::TomlLines()
-                              .add("program", "tribo")
-                              .add("version", program_version())
-                              .add("command_line", s.command_line)
-                              .add("targets", s.targets_path)
-                              .add("unpublished", ctx.cases_dir + "/unpublished.toml")
+    dir.write("run.toml", provenance(ctx, s)
                               .add("inputs", s.inputs)
                               .add("method", s.method)
                               .add("near_field", s.near_field)
@@ -420,22 +438,14 @@ CheckOutcome run_check(const Context& ctx, const FitSettings& s, const std::map<
                        const CaseModel& model, const std::atomic<bool>* stop) {
     using clock = std::chrono::steady_clock;
     const auto start = clock::now();
-    std::vector<std::string> known;
-    for (const std::string& f : sample_case_files(ctx.cases_dir)) known.push_back(fs::path(f).stem().string());
-    const auto targets = cases::load_calibration_targets(s.targets_path, known);
+    const auto targets = load_targets(ctx, s);
     std::vector<numerics::Evaluation> per(targets.size());
     parallel_for(targets.size(), s.jobs, [&](std::size_t c) { per[c] = case_outputs(model(targets[c].case_id, values)); }, stop);
     if (stop && stop->load()) throw io::Interrupted("interrupted: nothing written");
     CheckOutcome o;
     const std::vector<numerics::Target> weights = fit_targets(targets);
     for (std::size_t c = 0; c < targets.size(); ++c) {
-        FitRow r;
-        r.target = targets[c];
-        r.low_C = per[c].values[0];
-        r.high_C = per[c].values[1];
-        r.pp_over_pw = per[c].values[2];
-        r.pp_over_pw_se = per[c].std_errors[2];
-        o.rows.push_back(r);
+        o.rows.push_back(row_of(targets[c], per[c], 0));
         double case_chi2 = 0.0;
         for (std::size_t q = 0; q < 3; ++q) {  // the fit's cost (numerics/least_squares.h)
             const numerics::Target& t = weights[3 * c + q];
@@ -466,7 +476,7 @@ void write_check(const Context& ctx, const FitSettings& s, const CaseModel& mode
     const CheckOutcome o = run_check(ctx, s, overlay.values, model, stop);
     std::string text = "The DEM at the declared input values of " + s.check_file +
                        " against the paper's own simulation (simulation_calibration.csv; never against experiments)\n";
-    text += s.near_field ? "" : "The runs leave out the near field of Eq. 22 (--no-near-field; study/input_runs.h says why).\n";
+    text += near_field_line(s.near_field);
     text += "values:";
     for (const auto& [name, v] : overlay.values) text += " " + name + " = " + cases::input_value_text(*cases::find_input(decl, name), v);
     text += " (every other declared input at its default)\n\n" + targets_rows_text(o.rows);
@@ -479,13 +489,8 @@ void write_check(const Context& ctx, const FitSettings& s, const CaseModel& mode
     dir.write("check.txt", text);
     dir.write("targets_check.csv", targets_check_csv(o.rows, "the values of inputs.toml"));
     dir.write("inputs.toml", io::read_whole_file(s.check_file));
-    cases::TomlLines run;
-    run.add("program", "tribo")
-        .add("version", program_version())
-        .add("command_line", s.command_line)
-        .add("targets", s.targets_path)
-        .add("unpublished", ctx.cases_dir + "/unpublished.toml")
-        .add("check", s.check_file)
+    cases::TomlLines run = provenance(ctx, s);
+    run.add("check", s.check_file)
         .add("near_field", s.near_field)
         .add("chi2", o.chi2, 6);
     for (std::size_t c = 0; c < o.rows.size(); ++c) run.add("chi2_" + o.rows[c].target.case_id, o.case_chi2[c], 6);
