@@ -3,6 +3,7 @@
 // result folders are staged beside their final name and renamed when complete.
 
 #include <filesystem>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -21,6 +22,8 @@ public:
 std::string read_whole_file(const std::string& path);
 void write_file_atomically(const std::filesystem::path& path, const std::string& content);
 
+class DestinationLock;  // io/destination_lock.h
+
 // How a result folder may treat what is already at its final name.
 enum class Replace { refuse_complete, overwrite };
 
@@ -30,8 +33,12 @@ enum class Replace { refuse_complete, overwrite };
 // Every folder tribo writes holds a marker file (`.tribo-result`, with a run id and a state). tribo
 // replaces only folders that hold it, and a complete result only with Replace::overwrite
 // (`--overwrite`): a folder of the user's that merely holds a file named run.toml is never touched.
-// If no commit is made (an error), the staging folder is removed; staging folders left by a
-// process that was killed outright are removed by the next run writing to the same name.
+// The writer holds an exclusive lock on the final name from construction to commit
+// (`FINAL.tribo-lock`): a second writer to the same name is refused at once (InputError), and commit()
+// refuses again if a folder appeared at the name meanwhile, keeping this run's result at
+// `FINAL.new-PID`. If no commit is made (an error), the staging folder is removed; what a process
+// killed outright left is removed by the next writer to the same name, which knows from the lock's
+// journal and the staging markers exactly which folders were the dead writer's staging.
 class StagedDirectory {
 public:
     explicit StagedDirectory(std::filesystem::path final_path, Replace replace = Replace::refuse_complete);
@@ -49,9 +56,13 @@ public:
 
 private:
     void move_into_place(const std::filesystem::path& target, const std::string& state);
+    // Throws InputError if `final_path` holds something this writer may not replace.
+    void refuse_occupied(const std::filesystem::path& final_path) const;
     std::filesystem::path final_, staging_;
     std::string run_id_;
-    bool committed_ = false;
+    Replace replace_;
+    std::unique_ptr<DestinationLock> lock_;
+    bool staged_ = false, committed_ = false;
 };
 
 // The marker's file name, and whether `folder` holds a marker tribo wrote.

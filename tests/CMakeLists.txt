@@ -93,6 +93,12 @@ tribo_test_executable(test_reliability
   SUITES case_limits provenance_toml result_folders interruption)
 add_dependencies(test_reliability tribo)
 
+tribo_test_executable(test_result_folders
+  SOURCES unit/test_result_folders.cpp
+  LIBS tribo_test_support tribo_io
+  SUITES cleanup_is_by_state_and_writer one_writer_per_destination staging_names kills_at_random_moments)
+add_dependencies(test_result_folders tribo)
+
 tribo_test_executable(test_regression
   SOURCES regression/test_regression.cpp
   LIBS tribo_study

@@ -22,8 +22,7 @@ TriboRun run_tribo(const std::string& args) {
     return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
 }
 
-TriboRun run_tribo(const std::vector<std::string>& args, const std::string& scratch_dir, double signal_after_s, int sig) {
-    const std::string log = scratch_dir + "/child-output.txt";
+Started start_tribo(const std::vector<std::string>& args, const std::string& log) {
     const pid_t pid = ::fork();
     if (pid == 0) {
         const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
@@ -38,16 +37,26 @@ TriboRun run_tribo(const std::vector<std::string>& args, const std::string& scra
         ::execv(exe.c_str(), argv.data());
         ::_exit(127);
     }
-    if (signal_after_s >= 0.0) {
-        std::this_thread::sleep_for(std::chrono::duration<double>(signal_after_s));
-        ::kill(pid, sig);
-    }
+    return {static_cast<int>(pid), log};
+}
+
+TriboRun finish_tribo(const Started& s, int sig) {
+    if (sig != 0) ::kill(s.pid, sig);
     int status = 0;
-    ::waitpid(pid, &status, 0);
-    std::ifstream in(log, std::ios::binary);
+    ::waitpid(s.pid, &status, 0);
+    std::ifstream in(s.log, std::ios::binary);
     std::ostringstream text;
     text << in.rdbuf();
     return {WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), text.str()};
+}
+
+TriboRun run_tribo(const std::vector<std::string>& args, const std::string& scratch_dir, double signal_after_s, int sig) {
+    const Started s = start_tribo(args, scratch_dir + "/child-output.txt");
+    if (signal_after_s >= 0.0) {
+        std::this_thread::sleep_for(std::chrono::duration<double>(signal_after_s));
+        ::kill(s.pid, sig);
+    }
+    return finish_tribo(s);
 }
 
 }  // namespace tribo::test

@@ -20,6 +20,15 @@ TriboRun run_tribo(const std::string& args);
 TriboRun run_tribo(const std::vector<std::string>& args, const std::string& scratch_dir, double signal_after_s = -1.0,
                    int sig = SIGTERM);
 
+// A tribo started in the background (output to `log`), for tests of overlapping runs and kills.
+struct Started {
+    int pid = -1;
+    std::string log;
+};
+Started start_tribo(const std::vector<std::string>& args, const std::string& log);
+// Waits for it (sending `sig` first if non-zero) and returns its exit code and output.
+TriboRun finish_tribo(const Started& s, int sig = 0);
+
 inline bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
 
 }  // namespace tribo::test
