@@ -23,35 +23,32 @@ using namespace oblique;
 
 double degrees(double rad) { return rad * 180.0 / std::numbers::pi; }
 
-// What a step that ended on roots changes in the Coulomb state (Eqs. 5, 6).
-struct ModeChange {
-    int mode;
-    bool armed;
-};
-
-// The root that fired only says where to look; the new mode is chosen from the state by the
-// rate condition, so that a root that vanishes only to round-off cannot flip it:
-//  - stick, not armed: R_s has risen through zero, so the margin D is at its minimum (< 0), or
-//    the spring has crossed zero (D = -mu F_n^h): arm.
-//  - stick, armed: D has reached zero. Slip in the spring's direction s if a sticking spring
-//    would outgrow the limit (R_s > 0); otherwise D only touched zero (round-off): stick on and
-//    wait for R_s to rise again.
+// The Coulomb mode after a step that ended on roots (Eqs. 5, 6). The root that fired only says
+// where to look; the new mode is chosen from the state by the rate condition R_s, so that a
+// root reached only to round-off cannot flip it:
+//  - stick, |F_s| has reached the limit (plus the margin): slip in the spring's direction s if
+//    a sticking spring would outgrow the limit (R_s > 0). Otherwise the margin was reached only
+//    by a tangency met to round-off (D' = R_s there): stick on; the event fires again when
+//    |F_s| next rises through the limit, whenever that is.
 //  - slip, R_s has fallen through zero: the spring no longer outgrows the limit, so it sticks,
-//    starting on the limit with D = 0 (not armed).
-ModeChange next_mode(const Model& model, const std::vector<double>& y, const std::vector<int>& found) {
+//    starting on the limit.
+int next_mode(const Model& model, const std::vector<double>& y, const std::vector<int>& found) {
     if (model.mode == 0 && found[STICK_TO_SLIP]) {
-        if (!model.armed) return {0, true};  // D < 0 here, so arming adds no root at the restart
         const int s = y[SPRING] > 0.0 ? +1 : -1;
-        return model.excess_rate(y.data(), s) > 0.0 ? ModeChange{s, true} : ModeChange{0, false};
+        return model.excess_rate(y.data(), s) > 0.0 ? s : 0;
     }
-    if (model.mode != 0 && found[SLIP_TO_STICK]) return {0, false};
-    return {model.mode, model.armed};
+    if (model.mode != 0 && found[SLIP_TO_STICK]) return 0;
+    return model.mode;
 }
 
-// Mode at first touch, where F_s and mu F_n^h both vanish: sticking, the spring grows as
-// (16/3) G* sqrt(r*) |v_s| / v_n delta^(3/2) (Eq. 6 integrated with d delta = v_n dt), the limit
-// as mu (4/3) Y* sqrt(r*) delta^(3/2) (Eqs. 2, 5); the contact slides from the start when
-// 4 G* |v_s| / (mu Y* v_n) > 1, against the slip velocity.
+// Mode at first touch, where F_s and mu F_n^h both vanish, so the Coulomb condition is decided
+// by the limit of their ratio as delta -> 0, i.e. by the ratio of the incremental stiffnesses:
+// sticking, the spring grows as dF_s = S_t |v_s| dt = 8 G* sqrt(r* delta) (|v_s| / v_n) d delta
+// (Eq. 6 with d delta = v_n dt), the limit as mu dF_n^h = mu 2 Y* sqrt(r* delta) d delta (Eqs. 2,
+// 5), so |F_s| / (mu F_n^h) -> 4 G* |v_s| / (mu Y* v_n) (constant velocities to leading order in
+// delta). Above one, a sticking spring would exceed the limit at once: the contact slides from
+// the start, against the slip velocity. Below one it sticks, with the margin
+// D = |F_s| - mu F_n^h < 0 from the first instant; the stick -> slip event then watches it.
 int first_touch_mode(const Model& model, const Frame& f0, double normal_speed) {
     const PairParameters& p = model.in.pair;
     const int against_slip = f0.v_s > 0.0 ? -1 : +1;
@@ -88,9 +85,10 @@ ObliqueImpactResult cvode_oblique_impact(const ObliqueImpactInput& in) {
     const Frame f0 = model.frame(y.data());
 
     model.mode = first_touch_mode(model, f0, in.normal_speed);
-    // Sticking from first touch, D < 0 from the first instant on (the onset ratio is below
-    // one), so the event is armed at once.
-    model.armed = true;
+    // 100 times the relative tolerance of the largest limit, mu F_n^h(delta_max): far above the
+    // spring's integration error (atol 1e-3 rtol f_scale, rtol |F_s|), so round-off cannot end a
+    // stick; a slip starts when the spring exceeds the limit by this little.
+    model.slip_margin = 1e2 * in.rtol * p.friction * f_scale;
 
     ObliqueImpactResult r;
     r.starts_sliding = model.mode != 0 && (f0.v_s != 0.0 || !model.frictionless());
@@ -123,17 +121,13 @@ ObliqueImpactResult cvode_oblique_impact(const ObliqueImpactInput& in) {
             r.rebound_angle_contact_deg = degrees(std::atan2(f.v_s, f.v_n));
             break;
         }
-        const ModeChange change = next_mode(model, y, s.roots_found);
-        if (change.mode != model.mode || change.armed != model.armed) {
-            if (change.mode == 0 && model.mode != 0) {
-                y[SPRING] = model.spring(y.data(), f);  // the spring starts from the limit
-                model.stick_sign = model.mode;
-            }
-            if (change.mode != model.mode && ++r.stick_slip_transitions > max_transitions)
+        const int mode = next_mode(model, y, s.roots_found);
+        if (mode != model.mode) {
+            if (mode == 0) y[SPRING] = model.spring(y.data(), f);  // the spring starts from the limit
+            if (++r.stick_slip_transitions > max_transitions)
                 throw std::runtime_error("oblique impact: the stick/slip mode chatters (more than 10000 transitions)");
-            model.mode = change.mode;
-            model.armed = change.armed;
-            solver.start(s.t, y);  // the right-hand side or an event function changed
+            model.mode = mode;
+            solver.start(s.t, y);  // the right-hand side and the event functions changed
         }
     }
     r.delta_area_m2 = contact_area(p.r_eff, r.max_overlap_m);

@@ -10,13 +10,15 @@
 //     stick:  dF_s/dt = -S_t(delta) v_s,  S_t = 8 G* sqrt(r* delta)   (Eq. 6 in the limit dt -> 0)
 //     slip:   F_s = s mu F_n^h, s = +-1                                (Eq. 5)
 //     F_t = F_s + shear dashpot (Eq. 9) according to the chosen reading.
-// Events: stick -> slip when |F_s| reaches mu F_n^h and a sticking spring would outgrow it;
-// slip -> stick when the spring's rate -s S_t v_s falls below the limit's rate mu dF_n^h/dt;
-// separation when delta returns to zero (or the normal force to zero under "no tension"). The
-// new mode is chosen from the state by that rate condition, not from which root fired (a root
-// that vanishes only to round-off, as |F_s| - mu F_n^h does right after slip -> stick, must not
-// flip it). With mu = 0 the contact slides throughout with F_s = 0 and has no such events. The spring rotates with the contact plane,
-// as the DEM's incremental update does (its component along t is kept).
+// Events: stick -> slip whenever |F_s| reaches mu F_n^h (to within a margin of 100 rtol of the
+// largest limit) and a sticking spring would outgrow it; slip -> stick when the spring's rate
+// -s S_t v_s falls below the limit's rate mu dF_n^h/dt; separation when delta returns to zero (or
+// the normal force to zero under "no tension"). At first touch, where both forces vanish, the
+// mode follows from the limit of their ratio (oblique_impact.cpp). The new mode is chosen from
+// the state by the rate condition, not from which root fired (a root reached only to round-off
+// must not flip it). With mu = 0 the contact slides throughout with F_s = 0 and has no such
+// events. The spring rotates with the contact plane, as the DEM's incremental update does (its
+// component along t is kept).
 // Reference: in gross sliding, e_t = 1 - mu (1 + e)/tan(theta) and w' = (5/2) mu (1 + e) v_n / R
 // for a sphere on a wall.
 #include "dem/contact/options.h"

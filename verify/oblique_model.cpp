@@ -100,11 +100,7 @@ void Model::roots(const double* y, double* g) const {
     const double limit = p.friction * hertz_normal_force(p.Y_eff, p.r_eff, d);  // Eq. 5
     // Constant, nonzero values switch an event off (CVODE then never sees it vanish).
     const bool sticks = mode == 0 && !frictionless();
-    // Armed: D = |F_s| - mu F_n^h. Not armed: max(R_s, -s F_s) rises through zero once the
-    // margin has passed its minimum, or once the spring has crossed zero (D = -mu F_n^h there).
-    g[STICK_TO_SLIP] = !sticks ? -1.0
-                       : armed ? std::abs(y[SPRING]) - limit
-                               : std::max(excess_rate(y, stick_sign), -stick_sign * y[SPRING]);
+    g[STICK_TO_SLIP] = sticks ? std::abs(y[SPRING]) - limit - slip_margin : -1.0;  // Eq. 5 reached
     g[SLIP_TO_STICK] = mode != 0 && !frictionless() ? excess_rate(y, mode) : 1.0;
 }
 

@@ -23,15 +23,15 @@ struct Model {
     const ObliqueImpactInput& in;
     double inertia_i, inertia_j;  // inertia_j = inf for a wall
     int mode = 0;                 // 0 stick, +1 / -1 slip with F_s = mode * mu F_n^h
-    // While sticking, the stick -> slip event watches the margin D = |F_s| - mu F_n^h rising
-    // through zero, once "armed". Entering stick from slip, the spring starts on the limit with
-    // D = 0 and D' = R_s = 0: a double root that CVODE cannot locate (it is zero at the restart
-    // and after CVODE's small probe step, so CVODE warns or stops with "root found at and very
-    // near t"). So after slip -> stick the event first watches for D to have passed its minimum
-    // (R_s rising through zero) or the spring to cross zero, both with D < 0, and only then arms
-    // on D. See next_mode() in oblique_impact.cpp.
-    bool armed = true;
-    int stick_sign = 1;           // the spring's sign s when the stick started from slip
+    // While sticking, the stick -> slip event watches g = |F_s| - mu F_n^h - slip_margin rising
+    // through zero. D = |F_s| - mu F_n^h alone starts at zero with D' = 0, both at first touch
+    // (F_s = F_n^h = 0) and on entering stick from slip (the spring starts on the limit, where
+    // R_s = 0): an event on D would fire on the spring's round-off (at first touch the spring lies
+    // far below its absolute tolerance) or sit on a double root. slip_margin lies far above the
+    // error with which CVODE resolves the spring and far below any force that matters. Whether
+    // the contact then slips is decided by the rate condition R_s > 0 (next_mode() in
+    // oblique_impact.cpp), every time the event fires.
+    double slip_margin = 0.0;     // [N]
 
     // Without friction there is no Coulomb limit to reach or leave: the contact slides
     // throughout with F_s = 0 and the two stick/slip events are switched off.
