@@ -28,9 +28,9 @@ tribo_test_executable(test_contact
   SUITES effective_properties hertz_kernels damping_kernels tangential_kernels contact_law lane_kernels)
 
 tribo_test_executable(test_verify
-  SOURCES physics/test_verify.cpp physics/test_verify_sweeps.cpp regression/test_verify_golden.cpp
+  SOURCES physics/test_verify.cpp physics/test_verify_sweeps.cpp physics/test_verify_coulomb.cpp regression/test_verify_golden.cpp
   LIBS tribo_verify GSL::gsl
-  SUITES undamped_hertz damped_restitution energy verlet_order oblique_sliding apparatus event_sweeps golden_answers)
+  SUITES undamped_hertz damped_restitution energy verlet_order oblique_sliding apparatus event_sweeps coulomb_sweeps golden_answers)
 
 tribo_test_executable(test_verify_cli
   SOURCES unit/test_verify_cli.cpp
