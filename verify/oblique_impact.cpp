@@ -57,8 +57,15 @@ int first_touch_mode(const Model& model, const Frame& f0, double normal_speed) {
     return onset_ratio > 1.0 ? against_slip : 0;
 }
 
-// A sequence of transitions this long means the mode chatters instead of settling.
-constexpr int max_transitions = 10000;
+// Where a shear dashpot acts in one mode only (Eq. 9 while sticking or while slipping), the
+// contact can reach a state on the limit where neither mode is consistent: R_s rises under
+// stick and falls under slip. It then chatters along the limit, each cycle a stick until the
+// spring exceeds the limit by the margin and a slip until R_s falls back through zero: the
+// Filippov sliding motion to within the margin, which the stepper's step-by-step chatter also
+// approaches (a PTFE-PA66 pair at V_t = 1 m/s: 18395 transitions in about a second, e_t equal
+// to the stepper's to first order in dt). A sequence of transitions longer than this bound
+// means the mode chatters without end instead.
+constexpr int max_transitions = 1000000;
 
 }  // namespace
 
@@ -125,7 +132,7 @@ ObliqueImpactResult cvode_oblique_impact(const ObliqueImpactInput& in) {
         if (mode != model.mode) {
             if (mode == 0) y[SPRING] = model.spring(y.data(), f);  // the spring starts from the limit
             if (++r.stick_slip_transitions > max_transitions)
-                throw std::runtime_error("oblique impact: the stick/slip mode chatters (more than 10000 transitions)");
+                throw std::runtime_error("oblique impact: the stick/slip mode chatters (more than 1000000 transitions)");
             model.mode = mode;
             solver.start(s.t, y);  // the right-hand side and the event functions changed
         }

@@ -53,7 +53,7 @@ struct ObliqueImpactResult {
     double incidence_angle_deg = 0.0;     // of the centre velocity, from the normal
     double rebound_angle_contact_deg = 0.0;  // atan(v_s' / v_n') of the contact point after rebound
     double delta_area_m2 = 0.0;           // pi r* delta_max
-    int stick_slip_transitions = 0;       // mode changes (Coulomb rules in oblique_model.h)
+    int stick_slip_transitions = 0;       // mode changes (Coulomb rules in oblique_model.h; a chatter along the limit counts each cycle)
     bool starts_sliding = false;          // slides from first touch (always without friction, if v_s != 0)
     std::vector<std::string> solver_warnings;  // CVODE's warnings (none expected)
 };

@@ -114,4 +114,39 @@ BOOST_DATA_TEST_CASE(stick_slip_sweep_against_the_stepper, bdata::make({0, 1}), 
     }
 }
 
+BOOST_DATA_TEST_CASE(chatter_along_the_limit_with_a_dashpot_in_one_mode, bdata::make({0.95, 1.0, 1.05}), vt) {
+    // A PTFE sphere (1.59 mm) on a PA66 sphere (3.18 mm), e = 0.5, mu = 0.3, V_n = 0.8 m/s,
+    // spins 100 and -50 rad/s, the shear dashpot (Eq. 9) acting only while sticking. After the
+    // first slip the contact reaches a state on the limit where R_s rises under stick and falls
+    // under slip, so that neither mode holds; it chatters along the limit (oblique_impact.cpp).
+    const model::Material ptfe{"PTFE", 0.5e9, 0.46, 2200.0}, pa66{"PA66", 2.8e9, 0.40, 1140.0};
+    StepperCollisionInput c;
+    c.pair = particle_pair(ptfe, 1.59e-3, pa66, 3.18e-3, 0.3, 0.5);
+    c.radius_i = 1.59e-3, c.mass_i = sphere_mass(1.59e-3, ptfe.density_kg_m3);
+    c.wall = false, c.radius_j = 3.18e-3, c.mass_j = sphere_mass(3.18e-3, pa66.density_kg_m3);
+    c.normal_speed = 0.8, c.tangential_speed = vt, c.spin_i = 100.0, c.spin_j = -50.0;
+    const ObliqueImpactResult r = cvode_oblique_impact(oblique_input(c));
+    BOOST_TEST(r.solver_warnings.empty());
+    // The stepper at t_c / 4000, 8000, 16000: its outputs (e_t, spin_i, spin_j) per level.
+    double level[3][3];
+    for (int l = 0; l < 3; ++l) {
+        c.dt = r.contact_time_s / (4000.0 * (1 << l));
+        const StepperCollisionResult st = verlet_collision(c);
+        level[l][0] = st.tangential_restitution, level[l][1] = st.rebound_spin_i, level[l][2] = st.rebound_spin_j;
+    }
+    // CVODE equals the stepper at t_c / 16000 within the stepper's error. That error is of first
+    // order but irregular along the limit (it falls by 1.4 to 2.2 per halving, measured down to
+    // t_c / 32000), so the error of the finest level is taken as the larger of the two successive
+    // differences (Richardson with order 1 on each pair). Measured: CVODE within 0.9 to 1.25 of
+    // that estimate, so the bound of 3 leaves a margin of 2; ignoring the chatter (CVODE stuck on
+    // one mode) was off by up to 1.3% in e_t and 2% in the spins, over 300 times the estimate.
+    const double cv[3] = {r.tangential_restitution, r.rebound_spin_i, r.rebound_spin_j};
+    const char* name[3] = {"e_t", "spin_i", "spin_j"};
+    for (int o = 0; o < 3; ++o)
+        BOOST_TEST_CONTEXT(name[o]) {
+            const double estimate = std::max(std::abs(level[1][o] - level[0][o]), std::abs(level[2][o] - level[1][o]));
+            BOOST_TEST(std::abs(cv[o] - level[2][o]) <= 3.0 * estimate);
+        }
+}
+
 BOOST_AUTO_TEST_SUITE_END()
