@@ -40,6 +40,7 @@ add_library(tribo_study STATIC
   paper_unpublished.cpp
   paper_alternatives.cpp
   paper_crosscheck.cpp
+  paper_agreement.cpp
   paper_report.cpp
 )
 target_include_directories(tribo_study PUBLIC ${PROJECT_SOURCE_DIR})

@@ -1,8 +1,17 @@
 #pragma once
-// The paper's agreement criteria between a simulated range and an experiment (Section 4), defined
-// once for the DEM, the population balance and the predictor:
-//   inside:     the experimental average lies inside the simulated range (the paper's criterion);
-//   intersects: the experiment's 95% CI overlaps the range (a wider one, reported beside it).
+// The agreement criteria between a simulated range and an experiment (Sec. 5.1), defined once for
+// the DEM, the population balance and the predictor:
+//   inside:     the experimental average lies inside the simulated range (the stricter; the paper
+//               never counts on it);
+//   intersects: the experiment's 95% CI overlaps the range. This is the criterion of the paper's
+//               count, "good agreement ... in 12 of the 15 cases" (Sec. 6). Among the 11 samples
+//               with a published experiment, its own Table 9 ranges miss ssms-pa66 and
+//               msms-lpa66-sptfe on it, and its text says the 0.794 mm PTFE sample is
+//               over-predicted (Sec. 5.1.4): that leaves 8 of 11, and 12 of 15 when the four
+//               samples whose experiments appear only in figures all agree. On the inside
+//               criterion PVC/PA66 misses as well ("does not align", Sec. 5.1.3): at most 11 of 15.
+//               Its predictor's count (Sec. 6, "intersect the experimental data in all cases") is
+//               this criterion too. study/paper_agreement.h works these counts out from the rows.
 // The range's two ends may come in either order (the paper does not say which set gives which end).
 #include <algorithm>
 

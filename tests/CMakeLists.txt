@@ -87,6 +87,11 @@ tribo_test_executable(test_paper
   LIBS tribo_study tribo_plots GSL::gsl
   SUITES paper_report paper_errors shipped_results)
 
+tribo_test_executable(test_paper_agreement
+  SOURCES unit/test_paper_agreement.cpp
+  LIBS tribo_study
+  SUITES paper_counts)
+
 tribo_test_executable(test_reliability
   SOURCES unit/test_reliability.cpp
   LIBS tribo_test_support tribo_cases
