@@ -33,8 +33,9 @@ DemComparison dem_comparison(const std::string& samples_dir) {
         t.csv.rows.push_back({id, cond, fmt::format("{:.6e}", r[0]), fmt::format("{:.6e}", r[1]), fmt::format("{:.6e}", r[2]),
                               c.text(k, "experiment_C"), c.text(k, "experiment_ci95_C")});
     }
-    t.notes.push_back(fmt::format("Experimental average inside the DEM's min-max range (the paper's criterion): {} of {} (the "
-                                  "paper's own model: 8 of 11). Experimental 95% CI intersecting the range: {} of {}. "
+    t.notes.push_back(fmt::format("Experimental average inside the DEM's min-max range: {} of {}. Experimental 95% CI "
+                                  "intersecting the range, the criterion of the paper's \"12 of 15\": {} of {} (the paper's "
+                                  "own counts on each criterion: the agreement counts at the top). "
                                   "No-baffle runs (neutralised PTFE, bare tube): inside {} of {}, intersecting {} of {}.",
                                   d.baffle.inside, d.baffle.n, d.baffle.intersects, d.baffle.n, d.no_baffle.inside,
                                   d.no_baffle.n, d.no_baffle.intersects, d.no_baffle.n));

@@ -1,5 +1,6 @@
 #include "study/paper_report.h"
 #include "study/paper_crosscheck.h"
+#include "study/paper_agreement.h"
 #include "model/dem_result_files.h"
 #include "study/samples.h"
 #include "study/agreement.h"
@@ -260,11 +261,15 @@ PaperSummary run_paper(const PaperOptions& o, const Context& ctx, const std::ato
                         "materials `{}` (copied beside this report). Wall time {:.1f} s.\n\n",
                         program_version(), ctx.command_line, results, o.seed, o.replicates, ctx.materials_path(), sum.wall_s);
     head += "## Agreement counts\n\n| comparison | count |\n|---|---|\n";
-    head += fmt::format("| DEM: experimental average inside the min-max range (paper's model: 8 of 11) | {} of {} |\n", dem.baffle.inside, dem.baffle.n);
-    head += fmt::format("| DEM: experimental 95% CI intersecting the range | {} of {} |\n", dem.baffle.intersects, dem.baffle.n);
+    // Every count set beside the paper's is on the same criterion, the paper's worked out from its rows.
+    const PaperAgreement paper = paper_agreement(ctx.cases_dir + "/paper");
+    const DemComparison cal_dem = un.calibrated ? dem_comparison(results + "/calibrated/samples") : DemComparison{};
+    const SampleRanges* cal_ranges = un.calibrated ? &cal_dem.baffle_range : nullptr;
+    head += count_rows_literature(paper, dem.baffle_range);
     if (un.calibrated)
         head += fmt::format("| DEM with calibrated inputs (Section 6): average inside the min-max range | {} of {} |\n",
                             un.calibrated_inside, un.n);
+    head += count_rows_calibrated(paper, dem.baffle_range, cal_ranges);
     if (un.honest)
         head += fmt::format("| DEM with calibrated inputs and their uncertainty: average inside the range | {} of {} |\n",
                             un.honest_inside, un.n);
@@ -305,6 +310,7 @@ PaperSummary run_paper(const PaperOptions& o, const Context& ctx, const std::ato
     head += fmt::format("| Population balance against the DEM (in-sample): rows beyond 3 sigma (3 SE alone) | {} of {} ({} of {}) |\n",
                         red.rows_beyond_3sigma, red.rows, red.rows_beyond_3se, red.rows);
     head += fmt::format("| Calibration checks within tolerance | {} of {} |\n\n", sum.calibration_pass, sum.calibration_checks);
+    head += stated_count_note(paper);
     dir.write("report.md", head + body);
     dir.write("materials.toml", read_whole_file(ctx.materials_path()));
     dir.write("run.toml", cases::TomlLines()

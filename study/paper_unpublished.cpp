@@ -5,6 +5,7 @@
 #include "cases/unpublished.h"
 #include "study/agreement.h"
 #include "study/area_consistent_tables.h"
+#include "study/paper_agreement.h"
 #include "study/paper_alternatives.h"
 #include "study/dem_comparison.h"
 
@@ -278,11 +279,16 @@ std::string unpublished_section(const Context& ctx, const std::string& results, 
                 t.csv.rows.back().push_back(v);
         }
     }
+    const PaperAgreement paper = paper_agreement(ctx.cases_dir + "/paper");
+    const AgreementCount lit_all = ours_on_all(paper, lit.baffle_range), cal_all = ours_on_all(paper, cal.baffle_range);
     t.notes.push_back(fmt::format("Experimental average inside the range: literature {} of {}, calibrated {} of {}, calibrated with "
-                                  "uncertainty {} of {} (the paper's own model: 8 of 11). The uncertainty is each calibrated "
-                                  "input at the ends of its 95% CI, one at a time (study/honest_interval.h).",
+                                  "uncertainty {} of {} (the paper's own model: {}). Experimental 95% CI intersecting the range, "
+                                  "the criterion of the paper's \"12 of 15\": literature {} of {}, calibrated {} of {} (the "
+                                  "paper's own model: {}). The uncertainty is each calibrated input at the ends of its 95% CI, "
+                                  "one at a time (study/honest_interval.h).",
                                   counts.literature_inside, counts.n, counts.calibrated_inside, counts.n, counts.honest_inside,
-                                  counts.n));
+                                  counts.n, paper_count_text(paper, false), lit_all.intersects, lit_all.n, cal_all.intersects,
+                                  cal_all.n, paper_count_text(paper, true)));
     if (counts.honest_scaled)
         t.notes.push_back(fmt::format("The last column widens each input's CI by the fit's misfit (tribo fit --scale-covariance: "
                                       "times sqrt(chi^2/dof), given in RESULTS/fit-scaled/fit.txt); it was made after the columns "
