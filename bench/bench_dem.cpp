@@ -5,6 +5,7 @@
 #include "numerics/byte_digest.h"
 #include "bench/bench_reduced.h"
 
+#include "io/child_process.h"
 #include "io/output.h"
 #include "model/input_error.h"
 #include "dem/engine/engine.h"
@@ -15,17 +16,20 @@
 #include <gsl/gsl_sort.h>
 #include <gsl/gsl_statistics_double.h>
 
-#include <array>
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
 #include <chrono>
 #include <cstdint>
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
 #include <numbers>
 #include <regex>
+#include <stdexcept>
+#include <sstream>
 
 namespace tribo::bench {
 
@@ -229,27 +233,21 @@ std::string liggghts_data(const Workload& w) {
 }
 
 std::string find_liggghts() {
-    for (const char* name : {"liggghts", "lmp_auto", "liggghts-3.8"}) {
-        const std::string cmd = fmt::format("command -v {} 2>/dev/null", name);
-        FILE* p = ::popen(cmd.c_str(), "r");
-        std::array<char, 512> buf{};
-        std::string out;
-        while (p && std::fgets(buf.data(), buf.size(), p)) out += buf.data();
-        if (p) ::pclose(p);
-        while (!out.empty() && (out.back() == '\n' || out.back() == ' ')) out.pop_back();
-        if (!out.empty()) return out;
-    }
+    for (const char* name : {"liggghts", "lmp_auto", "liggghts-3.8"})
+        if (std::string path = io::find_in_path(name); !path.empty()) return path;
     return "";
 }
 
 // Runs a deck in `dir`; returns the loop time LIGGGHTS reports for the timed run, or < 0.
 double run_liggghts(const std::string& exe, const fs::path& dir, const std::string& deck, std::string& log_tail) {
-    const std::string cmd = fmt::format("cd '{}' && '{}' -in {} -log none 2>&1", dir.string(), exe, deck);
-    FILE* p = ::popen(cmd.c_str(), "r");
-    std::array<char, 4096> buf{};
-    std::string out;
-    while (p && std::fgets(buf.data(), buf.size(), p)) out += buf.data();
-    if (p) ::pclose(p);
+    // No shell: the program and its arguments go to execve as they are, in `dir`.
+    const fs::path output = dir / "liggghts-output.txt";
+    const int status = io::run_child({exe, "-in", deck, "-log", "none"}, {dir.string(), "", output.string()});
+    std::ifstream in(output, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    std::string out = text.str();
+    if (status != 0) out += fmt::format("\n(exit status {})\n", status);
     log_tail = out.size() > 1500 ? out.substr(out.size() - 1500) : out;
     // "Loop time of 12.34 on 1 procs for 40000 steps with 300 atoms": the last one is the timed run.
     const std::regex re("Loop time of ([0-9.eE+-]+) on");
@@ -258,6 +256,29 @@ double run_liggghts(const std::string& exe, const fs::path& dir, const std::stri
         last = std::stod((*it)[1]);
     return last;
 }
+
+// A fresh folder under the temporary directory (mkdtemp: never an existing one), removed with
+// everything in it when the benchmark ends or throws.
+class ScratchFolder {
+public:
+    ScratchFolder() = default;
+    ScratchFolder(const ScratchFolder&) = delete;
+    ScratchFolder& operator=(const ScratchFolder&) = delete;
+    ~ScratchFolder() {
+        std::error_code ec;
+        if (!path_.empty()) fs::remove_all(path_, ec);
+    }
+    fs::path make() {
+        std::string name = (fs::temp_directory_path() / "tribo-bench-XXXXXX").string();
+        if (!::mkdtemp(name.data()))
+            throw std::runtime_error(fmt::format("cannot make a temporary folder {}: {}", name, std::strerror(errno)));
+        path_ = name;
+        return path_;
+    }
+
+private:
+    fs::path path_;
+};
 
 }  // namespace
 
@@ -283,13 +304,13 @@ void run_bench_dem(const study::Context& ctx, const BenchDemOptions& o) {
     TextTable t;
     t.header = {"workload", "particles", "steps", "tribo [s]", "tribo particle-steps/s", "tribo contacts/s",
                 "LIGGGHTS [s]", "LIGGGHTS particle-steps/s", "tribo / LIGGGHTS"};
+    ScratchFolder scratch;  // LIGGGHTS' inputs and output, removed on every way out
     fs::path work;
     std::size_t stl_triangles = 0;
     std::vector<std::uint64_t> digests;
     std::vector<std::string> spreads;
     if (!exe.empty()) {
-        work = fs::temp_directory_path() / fmt::format("tribo-bench-{}", static_cast<long>(::getpid()));
-        fs::create_directories(work);
+        work = scratch.make();
         geometry::HelicoidBaffleParams b;
         b.twist = 270.0 * std::numbers::pi / 180.0;
         // The workload's mesh: 3 deg slices, face normal turning 16 deg per segment and
@@ -359,7 +380,7 @@ void run_bench_dem(const study::Context& ctx, const BenchDemOptions& o) {
         std::cout << "LIGGGHTS not found (Debian package `liggghts`): only tribo was timed. The decks are in "
                   << decks.string() << ".\n";
     else
-        std::cout << "LIGGGHTS: " << exe << ", decks from " << decks.string() << ", run in " << work.string()
+        std::cout << "LIGGGHTS: " << exe << ", decks from " << decks.string() << ", run in a temporary folder, removed"
                   << fmt::format(" (same positions and velocities; STL baffle of {} triangles).\n", stl_triangles);
 }
 

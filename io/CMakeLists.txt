@@ -5,6 +5,7 @@ add_library(tribo_io
   output.cpp
   interrupt.cpp
   progress.cpp
+  child_process.cpp
 )
 target_include_directories(tribo_io PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tribo_io PUBLIC tribo_cases fmt::fmt)

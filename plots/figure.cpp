@@ -42,7 +42,7 @@ WrittenFigure write_checked(const Figure& f, const fs::path& dir, const std::str
     detail::write_text_file(csv, detail::csv_text(f));
     detail::write_text_file(script, detail::script_text(f));
     detail::run_gnuplot({gnuplot_program, script, png, svg, files.scratch(out.script, "err"),
-                         files.scratch(out.script, "status")});
+                         files.scratch(out.script, "commands")});
     files.commit();
     return out;
 }

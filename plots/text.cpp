@@ -36,10 +36,4 @@ std::string csv_field(const std::string& s) {
     return out + "\"";
 }
 
-std::string shell_word(const std::string& s) {
-    std::string out = "'";
-    for (const char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return out + "'";
-}
-
 }  // namespace tribo::plots::detail

@@ -20,7 +20,4 @@ std::string csv_field(const std::string& s);
 // One line of a '#' comment: newlines and other control characters become spaces.
 std::string one_line(const std::string& s);
 
-// A single-quoted word for /bin/sh.
-std::string shell_word(const std::string& s);
-
 }  // namespace tribo::plots::detail
