@@ -124,6 +124,7 @@ void add_dem_commands(CLI::App& app, const Context& ctx, std::function<void()>& 
             std::cout << "wrote " << r.folder << "\n";
             if (!r.summary.failed_checks.empty())
                 throw io::ChecksFailed("the run failed a physical check: " + r.summary.failed_checks.front());
+            if (!r.summary.incomplete.empty()) throw io::RunIncomplete("the run is incomplete, " + r.summary.incomplete);
         };
     });
 

@@ -106,6 +106,10 @@ void add_sensitivity_command(CLI::App& app, const study::Context& ctx, std::func
                                      r.runs_needed, r.runs_from_cache, r.runs_evaluated, r.runs_failed,
                                      r.runs_needed > r.runs_failed ? r.all_runs_wall_s / (r.runs_needed - r.runs_failed) : 0.0, r.wall_s);
             for (const std::string& f : r.failures) std::cout << "  failed: " << f << "\n";
+            if (r.runs_incomplete > 0)
+                std::cout << fmt::format("{} incomplete runs (clogged or time-limited), left out of every effect:\n",
+                                         r.runs_incomplete);
+            for (const std::string& f : r.incomplete) std::cout << "  incomplete: " << f << "\n";
             std::cout << "wrote " << dir.final_path().string() << "\n";
         };
     });

@@ -78,6 +78,9 @@ int run(int argc, char** argv) {
     } catch (const ChecksFailed& e) {
         std::cerr << "tribo: " << e.what() << "\n";
         return exit_checks_failed;
+    } catch (const RunIncomplete& e) {
+        std::cerr << "tribo: " << e.what() << "\n";
+        return exit_run_incomplete;
     } catch (const OutputError& e) {
         std::cerr << "tribo: error: cannot write the result: " << e.what() << "\n";
         return 1;

@@ -160,6 +160,10 @@ void write_all_samples(const Context& ctx, const std::string& out, int jobs, boo
     if (failing > 0)
         throw ChecksFailed(fmt::format("{} of {} runs failed a physical check (see their summary.txt)", failing,
                                        results.size()));
+    std::string incomplete;
+    for (const auto& r : results)
+        if (!r.r.summary.incomplete.empty()) incomplete += fmt::format("\n  {}-{}: {}", r.id, r.condition, r.r.summary.incomplete);
+    if (!incomplete.empty()) throw RunIncomplete("incomplete runs (their summary.txt says so):" + incomplete);
 }
 
 void write_geometry_stl(const std::string& stl, double pitch_deg, double thickness_mm, double step_deg) {

@@ -3,6 +3,7 @@
 #include "cases/calibration_targets.h"
 #include "cases/toml_lines.h"
 #include "cases/unpublished.h"
+#include "io/exit_status.h"
 #include "io/interrupt.h"
 #include "io/output.h"
 #include "io/progress.h"
@@ -20,6 +21,8 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <sstream>
@@ -48,6 +51,9 @@ numerics::Evaluation case_outputs(const RunFigures& f) {
                     f.pp_over_pw_se};
     for (double& s : e.std_errors)
         if (!std::isfinite(s)) s = 0.0;
+    // An incomplete run (clogged, time limit) has no outputs: its figures cover only the particles
+    // that left before it stopped. NaN keeps it out of a response surface (and out of the cache's use).
+    if (!f.incomplete.empty()) e.values.assign(e.values.size(), std::numeric_limits<double>::quiet_NaN());
     return e;
 }
 
@@ -224,15 +230,43 @@ FitOutcome run_fit(const Context& ctx, const FitSettings& s, const CaseModel& mo
         for (int i = 0; i < k; ++i) v[o.ranges[i].name] = x[i];
         return v;
     };
-    auto case_eval = [&](const std::string& c, const std::vector<double>& x) {
-        return caches.get(c, x, [&] { return case_outputs(model(c, values_of(x))); });
+    std::mutex incomplete_mutex;
+    std::map<std::string, std::string> incomplete;  // "case at values" -> why, for the runs made by this call
+    auto point_text = [&](const std::string& c, const std::vector<double>& x) {
+        std::string t = c + " at";
+        for (int i = 0; i < k; ++i) t += fmt::format(" {} = {:.6g}", o.ranges[i].name, x[i]);
+        return t;
     };
+    auto case_eval = [&](const std::string& c, const std::vector<double>& x) {
+        numerics::Evaluation e = caches.get(c, x, [&] {
+            const RunFigures f = model(c, values_of(x));
+            if (!f.incomplete.empty()) {
+                std::lock_guard<std::mutex> g(incomplete_mutex);
+                incomplete[point_text(c, x)] = f.incomplete;
+            }
+            return case_outputs(f);
+        });
+        if (!e.values.empty() && !std::isfinite(e.values.front())) {  // incomplete, made now or cached
+            std::lock_guard<std::mutex> g(incomplete_mutex);
+            incomplete.emplace(point_text(c, x), "incomplete (a cached run)");
+        }
+        return e;
+    };
+    // Only the surface's design may hold an incomplete point (it is left out of the surface); the
+    // direct method and the check at the fitted values need every case's outputs there.
+    bool design_stage = false;
     // The model of the numerics: every case at x, in the targets' order (the cases in parallel).
     const numerics::Model full = [&](const std::vector<double>& x) {
         std::vector<numerics::Evaluation> per(case_ids.size());
         parallel_for(case_ids.size(), s.jobs, [&](std::size_t c) { per[c] = case_eval(case_ids[c], x); }, stop);
         numerics::Evaluation e;
-        for (const auto& p : per) {
+        for (std::size_t c = 0; c < per.size(); ++c) {
+            const auto& p = per[c];
+            if (!design_stage && !p.values.empty() && !std::isfinite(p.values.front())) {
+                std::lock_guard<std::mutex> g(incomplete_mutex);
+                throw io::RunIncomplete(fmt::format("fit: the run of {} is {}; a fit is never made from an incomplete run",
+                                                    point_text(case_ids[c], x), incomplete.at(point_text(case_ids[c], x))));
+            }
             e.values.insert(e.values.end(), p.values.begin(), p.values.end());
             e.std_errors.insert(e.std_errors.end(), p.std_errors.begin(), p.std_errors.end());
         }
@@ -266,7 +300,9 @@ FitOutcome run_fit(const Context& ctx, const FitSettings& s, const CaseModel& mo
             });
         if (!s.quiet) std::cerr << "\n";
         if (stop && stop->load()) throw io::Interrupted("interrupted: the runs done are cached in " + s.out + ".cache; rerun to resume");
+        design_stage = true;
         const numerics::SurfaceFit sf = numerics::fit_via_surface(problem, so, fo);
+        design_stage = false;
         o.fit = sf.fit;
         o.design = sf.design;
         for (const auto& u : sf.design) o.design_outputs.push_back(full(numerics::from_unit(o.ranges, u)).values);
@@ -286,6 +322,7 @@ FitOutcome run_fit(const Context& ctx, const FitSettings& s, const CaseModel& mo
     const numerics::Evaluation at = full(o.fit.values);
     for (std::size_t c = 0; c < targets.size(); ++c) o.rows.push_back(row_of(targets[c], at, 3 * c));
     o.runs = caches.runs();
+    for (const auto& [point, why] : incomplete) o.incomplete_runs.push_back(point + ": " + why);
     o.near_field = s.near_field;
     o.scale_covariance = s.scale_covariance;
     o.wall_s = std::chrono::duration<double>(clock::now() - start).count();
@@ -342,6 +379,10 @@ std::string fit_text(const FitOutcome& o) {
         s += fmt::format("; predicted chi^2 {:.3g}\n", l.predicted_chi2);
     }
     s += fmt::format("\n{} DEM runs made by this call (any others came from the cache), {:.0f} s wall\n", o.runs, o.wall_s);
+    if (!o.incomplete_runs.empty()) {
+        s += fmt::format("{} incomplete runs (clogged or time-limited), left out of the response surface:\n", o.incomplete_runs.size());
+        for (const std::string& r : o.incomplete_runs) s += fmt::format("  {}\n", r);
+    }
     return s;
 }
 

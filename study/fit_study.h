@@ -69,6 +69,7 @@ struct FitOutcome {
     std::vector<std::vector<double>> design_outputs;
     double surface_loo_rms_max_rel = 0.0; // largest leave-one-out RMS / output scale (surface quality)
     int runs = 0;                         // DEM runs made (not from the cache)
+    std::vector<std::string> incomplete_runs;  // "case at values: why" of every incomplete run met (left out)
     bool near_field = true;
     bool scale_covariance = false;
     double wall_s = 0.0;

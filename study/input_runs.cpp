@@ -84,6 +84,7 @@ RunFigures run_figures(const model::DemCase& c, const std::atomic<bool>* stop, b
     }
     f.wall_s = r.run.wall_seconds;
     f.checks_passed = s.failed_checks.empty();
+    f.incomplete = s.incomplete;
     return f;
 }
 

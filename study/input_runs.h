@@ -33,6 +33,7 @@ struct RunFigures {
     double bulk_min_se_C = 0.0, bulk_avg_se_C = 0.0, bulk_max_se_C = 0.0;
     double wall_s = 0.0;
     bool checks_passed = true;
+    std::string incomplete;  // run::incomplete_reason: "" for a complete run; else the studies leave it out
 };
 // The names of RunFigures' quantities in order, with their units (for CSV columns).
 const std::vector<std::string>& figure_names();

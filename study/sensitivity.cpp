@@ -59,19 +59,24 @@ std::string unit_suffix(const std::string& unit) {
 
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
-// What a cache entry holds: the 8 figures, then the run's wall time and its checks (1/0).
+// What a cache entry holds: the 8 figures, then the run's wall time, its checks (1/0) and
+// whether it is complete (1/0). An incomplete run's figures are stored as NaN: they cover only
+// the particles that left before it stopped, so no effect is ever taken from them.
 std::vector<double> stored_values(const RunFigures& f) {
     std::vector<double> v = figure_values(f);
+    if (!f.incomplete.empty()) v.assign(v.size(), nan);
     v.push_back(f.wall_s);
     v.push_back(f.checks_passed ? 1.0 : 0.0);
+    v.push_back(f.incomplete.empty() ? 1.0 : 0.0);
     return v;
 }
+constexpr std::size_t stored_extra = 3;  // wall_s, checks_passed, complete
 
 std::string cache_signature(const SensitivityPlan& plan, const SensitivitySample& s) {
     std::vector<std::string> names;
     for (std::size_t i = 0; i < plan.ranges.size(); ++i)
         if (s.acts[i]) names.push_back(plan.ranges[i].name);
-    return fmt::format("tribo sensitivity; sample {} ({}); inputs {}; outputs {},wall_s,checks_passed", s.name,
+    return fmt::format("tribo sensitivity; sample {} ({}); inputs {}; outputs {},wall_s,checks_passed,complete", s.name,
                        s.case_path, join(names), join(figure_names()));
 }
 
@@ -230,6 +235,7 @@ SensitivityOutcome run_sensitivity(const SensitivityPlan& plan, const Evaluator&
 
     std::mutex lock;  // guards the caches and the counters
     std::map<std::pair<std::size_t, std::vector<double>>, std::vector<double>> failed;
+    std::map<std::pair<std::size_t, std::vector<double>>, std::string> fresh_incomplete;  // why, for runs made now
     parallel_for(
         jobs_todo.size(), jobs,
         [&](std::size_t j) {
@@ -252,9 +258,10 @@ SensitivityOutcome run_sensitivity(const SensitivityPlan& plan, const Evaluator&
             if (!failure.empty()) {
                 ++out.runs_failed;
                 out.failures.push_back(fmt::format("{} at {}: {}", smp.name, fmt::join(job.key, ","), failure));
-                failed[{job.sample, job.key}] = std::vector<double>(figure_names().size() + 2, nan);
+                failed[{job.sample, job.key}] = std::vector<double>(figure_names().size() + stored_extra, nan);
                 return;
             }
+            if (!f.incomplete.empty()) fresh_incomplete[{job.sample, job.key}] = f.incomplete;
             caches[job.sample]->insert(job.key, {stored_values(f), {}});
             ++out.runs_evaluated;
             out.evaluated_wall_s += f.wall_s;
@@ -288,7 +295,14 @@ SensitivityOutcome run_sensitivity(const SensitivityPlan& plan, const Evaluator&
     }
     for (std::size_t s = 0; s < ns; ++s)
         for (const auto& key : distinct[s])
-            if (const numerics::Evaluation* e = caches[s]->find(key)) out.all_runs_wall_s += e->values.at(figure_names().size());
+            if (const numerics::Evaluation* e = caches[s]->find(key)) {
+                out.all_runs_wall_s += e->values.at(figure_names().size());
+                if (e->values.at(figure_names().size() + 2) != 0.0) continue;
+                ++out.runs_incomplete;
+                const auto why = fresh_incomplete.find({s, key});
+                out.incomplete.push_back(fmt::format("{} at {}: {}", plan.samples[s].name, fmt::join(key, ","),
+                                                     why != fresh_incomplete.end() ? why->second : "incomplete (a cached run)"));
+            }
     out.complete = true;
     return out;
 }
@@ -318,12 +332,14 @@ std::string design_csv(const SensitivityPlan& plan) {
 
 std::string runs_csv(const SensitivityPlan& plan, const SensitivityOutcome& o) {
     io::CsvRows t;
-    t.comment = "tribo sensitivity: the figures of each design point's run per sample (NaN: no value, or a failed run);\n"
+    t.comment = "tribo sensitivity: the figures of each design point's run per sample (NaN: no value, a failed run or an\n"
+                "incomplete one: complete = false, a clogged or time-limited run, never part of an effect);\n"
                 "points that differ only in inputs that cannot act on the sample share one run";
     t.columns = {"seed", "point", "sample"};
     for (const std::string& n : figure_names()) t.columns.push_back(n);
     t.columns.push_back("run_wall_s");
     t.columns.push_back("checks_passed");
+    t.columns.push_back("complete");
     for (std::size_t d = 0; d < o.outputs.size(); ++d)
         for (std::size_t s = 0; s < o.outputs[d].size(); ++s)
             for (std::size_t j = 0; j < o.outputs[d][s].size(); ++j) {
@@ -333,6 +349,8 @@ std::string runs_csv(const SensitivityPlan& plan, const SensitivityOutcome& o) {
                 row.push_back(fmt::format("{:.3f}", v[figure_names().size()]));
                 const double ok = v[figure_names().size() + 1];
                 row.push_back(std::isnan(ok) ? "" : ok != 0.0 ? "true" : "false");
+                const double complete = v[figure_names().size() + 2];
+                row.push_back(std::isnan(complete) ? "" : complete != 0.0 ? "true" : "false");
                 t.rows.push_back(std::move(row));
             }
     return t.str();
@@ -456,6 +474,9 @@ std::string sensitivity_provenance(const SensitivityPlan& plan, const Sensitivit
         .add("runs_from_cache", o.runs_from_cache)
         .add("runs_evaluated", o.runs_evaluated)
         .add("runs_failed", o.runs_failed)
+        .add("runs_incomplete", o.runs_incomplete)
+        .add("runs_incomplete_note", "clogged, time-limited or otherwise incomplete runs: listed in runs.csv (complete = "
+                                     "false), their figures NaN, never part of an effect")
         .add("wall_s", o.wall_s, 4)
         .add("mean_run_wall_s", o.runs_needed > o.runs_failed ? o.all_runs_wall_s / (o.runs_needed - o.runs_failed) : 0.0, 4)
         .add("mean_run_wall_s_note", "each distinct run's own wall time as measured when it ran (cached runs included), "

@@ -72,7 +72,7 @@ using Evaluator = std::function<RunFigures(const SensitivitySample& sample, cons
 Evaluator dem_evaluator(bool near_field = true);
 
 struct SensitivityOutcome {
-    // outputs[d][s][j]: design d, sample s, point j: figure_values, then wall_s, checks (1/0).
+    // outputs[d][s][j]: design d, sample s, point j: figure_values, then wall_s, checks (1/0), complete (1/0).
     std::vector<std::vector<std::vector<std::vector<double>>>> outputs;
     // effects[d][s]: the Morris analysis of the 8 figures (figure_names()).
     std::vector<std::vector<numerics::MorrisResult>> effects;
@@ -81,6 +81,8 @@ struct SensitivityOutcome {
     int runs_evaluated = 0;   // evaluated now (and cached)
     int runs_failed = 0;      // evaluations that threw (figures NaN, not cached: retried next time)
     std::vector<std::string> failures;
+    int runs_incomplete = 0;  // distinct runs that are incomplete (clogged, time limit): figures NaN
+    std::vector<std::string> incomplete;  // each: sample, acting values and why
     double evaluated_wall_s = 0.0;  // sum of the evaluated runs' own wall times
     double all_runs_wall_s = 0.0;   // sum of the own wall times of every distinct run (cached ones as stored)
     double wall_s = 0.0;            // the study's wall time

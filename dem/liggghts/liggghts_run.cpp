@@ -325,6 +325,7 @@ LiggghtsResult run_liggghts(const model::DemCase& c, const run::ChargerModel& m,
     // Every rank's records to rank 0.
     const std::vector<std::string> parts = gather_bytes(pack_records(s), o.comm);
     if (rank == 0) {
+        r.total = total;
         r.inserted = s.inserted, r.exited = s.exited, r.escaped = s.escaped, r.delayed_insertions = s.delayed_insertions;
         r.particles.assign(s.inserted, engine::ParticleStats{});
         res.exit_charge.assign(s.layout.channels, std::vector<double>(s.inserted, std::numeric_limits<double>::quiet_NaN()));

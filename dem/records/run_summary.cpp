@@ -22,6 +22,7 @@ RunSummary summarize(const run::RunResult& r) {
     }
     s.particles = static_cast<int>(res.size());
     s.clogged = r.clogged;
+    s.incomplete = run::incomplete_reason(r);
     s.pw_area_rate_m2_s = numerics::mean_ci95(pw);
     s.pp_area_rate_m2_s = numerics::mean_ci95(pp);
     s.pw_over_pp = s.pp_area_rate_m2_s.mean > 0 ? s.pw_area_rate_m2_s.mean / s.pp_area_rate_m2_s.mean : INFINITY;
@@ -151,6 +152,9 @@ std::string summary_text(const RunSummary& s, const run::RunResult& r) {
     } else {
         for (const std::string& f : s.failed_checks) o += "PHYSICAL CHECK FAILED: " + f + "\n";
     }
+    if (!s.incomplete.empty())
+        o += "RUN INCOMPLETE: " + s.incomplete + "; the figures above cover only the particles that left, and no "
+             "sweep, fit, sensitivity or design statistic uses this run\n";
     return o;
 }
 

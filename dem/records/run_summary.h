@@ -23,6 +23,7 @@ struct RunSummary {
     int max_holdup = 0;
     double energy_residual = 0.0; // (E_end + dissipated + outflow - inflow - E_start) / inflow
     bool clogged = false;
+    std::string incomplete;  // run::incomplete_reason: "" for a complete run; else never averaged
     std::vector<std::string> failed_checks;  // physical checks of the run (see physical_checks); empty: passed
 };
 

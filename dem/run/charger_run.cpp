@@ -25,6 +25,17 @@ struct RngDeleter {
 using Rng = std::unique_ptr<gsl_rng, RngDeleter>;
 }  // namespace
 
+std::string incomplete_reason(const RunResult& r) {
+    const int inside = r.inserted - r.exited - r.escaped, never = r.total - r.inserted;
+    if (r.exited + r.escaped == r.total && inside == 0) return "";
+    const char* what = r.clogged ? "clogged (particles inside, none left for the stall time)"
+                       : r.time_limit_reached ? "time limit reached"
+                       : r.interrupted        ? "interrupted"
+                                              : "incomplete";
+    return fmt::format("{}: {} of {} particles left through the bottom, {} still inside, {} never inserted", what,
+                       r.exited, r.total, inside, never);
+}
+
 RunResult run_charger(const model::DemCase& c, const ChargerModel& m, const engine::EngineSettings& settings,
                       engine::EngineObserver* observer, const RunOptions& options) {
     using clock = std::chrono::steady_clock;
@@ -48,6 +59,7 @@ RunResult run_charger(const model::DemCase& c, const ChargerModel& m, const engi
     RunResult r;
     r.dt_s = eng.dt();
     const int total = static_cast<int>(order.size());
+    r.total = total;
     r.particles.resize(total);
     std::vector<int> slot_of_id(total, -1);
     const InletGeometry inlet{m.tube_radius, m.z_inlet, m.z_top, c.feed.stream_height_m};

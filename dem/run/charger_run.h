@@ -49,6 +49,7 @@ struct RunResult {
     engine::EnergyAccount energy_start, energy_end;
     long steps = 0;
     double dt_s = 0.0, sim_time_s = 0.0, wall_seconds = 0.0;
+    int total = 0;                              // particles the case feeds
     int inserted = 0, exited = 0, escaped = 0;  // escaped: left other than through the bottom
     std::vector<int> escaped_ids;               // ids of the escaped particles (their t_exit stays < 0)
     long delayed_insertions = 0;                // steps at which a due particle found no room (plane and slab)
@@ -61,6 +62,14 @@ struct RunResult {
     // another engine (LIGGGHTS), whose records then leave them empty rather than show zeros.
     bool engine_diagnostics = true;
 };
+
+// Why a run gives no complete record, or "" when every particle the case feeds was inserted and
+// left (through the bottom, or escaped: that is a failed physical check, not an incomplete run).
+// "clogged", "time limit", "interrupted" or "incomplete", each with its counts: such a run is
+// written and reported, but its figures cover only the particles that left early, so no study
+// averages it (study/sweep.h, fit_study.h, sensitivity.h) and tribo exits with
+// io::exit_run_incomplete.
+std::string incomplete_reason(const RunResult& r);
 
 RunResult run_charger(const model::DemCase& c, const ChargerModel& m, const engine::EngineSettings& settings,
                       engine::EngineObserver* observer, const RunOptions& options);
