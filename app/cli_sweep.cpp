@@ -18,7 +18,8 @@ using namespace tribo::study;  // the studies each subcommand runs
 
 void add_sweep_command(CLI::App& app, const Context& ctx, std::function<void()>& action) {
     struct Options {
-        std::string case_file;
+        std::string case_file, inputs_file;
+        bool near_field = true;
         SweepSettings s;
     };
     auto o = std::make_shared<Options>();
@@ -29,10 +30,22 @@ void add_sweep_command(CLI::App& app, const Context& ctx, std::function<void()>&
     cmd->add_option("--jobs", o->s.jobs, "worker threads (default: all cores)");
     cmd->add_option("--out", o->s.out, "result folder (sweep.csv, welch.csv, sweep.txt, runs/...)");
     cmd->add_flag("--quiet", o->s.quiet, "no progress on stderr");
+    cmd->add_option("--inputs", o->inputs_file,
+                    "declared input values for every run (tribo fit's calibrated_inputs.toml); a calibrated feed is "
+                    "replaced by the sweep's own, CASES/sweep/calibrated-feed.toml, as tribo dem-results does");
+    cmd->add_flag("!--no-near-field", o->near_field, "every run without Eq. 22's near field (stated in case.toml)");
     cmd->callback([o, &ctx, &action] {
         action = [o, &ctx] {
             const std::string path = o->case_file.empty() ? ctx.cases_dir + "/sweep/ptfe-3.18.toml" : o->case_file;
-            const model::DemCase base = cases::load_dem_case(path);
+            model::DemCase base = cases::load_dem_case(path);
+            if (!o->inputs_file.empty()) {
+                if (base.unpublished_path.empty())
+                    throw InputError(path, "case.unpublished", "", "--inputs needs a case that declares its unpublished inputs");
+                const cases::InputOverlay overlay =
+                    cases::load_input_overlay(o->inputs_file, cases::load_declared_inputs(base.unpublished_path));
+                base = sweep_base_case(path, overlay.values, o->inputs_file, ctx.cases_dir + "/sweep/calibrated-feed.toml");
+            }
+            if (!o->near_field) base.charging.near_field = false;
             for (double p : o->s.pitches_deg) {
                 model::DemCase at = base;  // each design must be a valid case (finite, nonzero, at most 3600 deg)
                 at.charger.pitch_angle_deg = p;

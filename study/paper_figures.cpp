@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 
 namespace tribo::study::figures {
 
@@ -89,14 +90,39 @@ Figure sweep_metric(const cases::CsvTable& sweep, const std::string& name, const
     f.title = title;
     f.x_label = "pitch angle of the baffle (°)";
     f.y_label = y_label;
-    Series s = series("DEM, mean over seeds ± 95% CI", Style::y_error_bars);
+    // The means are over each design's complete runs; a label above each point says how many of
+    // its runs that is and how many clogged (sweep.h). A design without a complete run has no
+    // point, one complete run no error bar.
+    const bool counted = sweep.has_column("runs_averaged");
+    Series s = series(counted ? "DEM, mean over complete runs ± 95% CI" : "DEM, mean over seeds ± 95% CI", Style::y_error_bars);
     Series l = series("", Style::lines);
     l.label = "mean";
+    std::vector<plots::TextLabel> counts;
     for (std::size_t k = 0; k < sweep.rows(); ++k) {
-        const double x = sweep.number(k, "pitch_deg"), y = sweep.number(k, mean) * scale, h = sweep.number(k, ci) * scale;
+        const double x = sweep.number(k, "pitch_deg");
+        if (sweep.empty(k, mean)) {
+            counts.push_back({x, 0.0, "no complete run"});
+            continue;
+        }
+        const double y = sweep.number(k, mean) * scale, h = sweep.empty(k, ci) ? 0.0 : sweep.number(k, ci) * scale;
         s.x.push_back(x), s.y.push_back(y), s.y_low.push_back(y - h), s.y_high.push_back(y + h);
         l.x.push_back(x), l.y.push_back(y);
+        if (counted)
+            counts.push_back({x, y + h, fmt::format("{} of {} runs, {} clogged", sweep.text(k, "runs_averaged"),
+                                                    sweep.text(k, "runs"), sweep.text(k, "clogged_runs"))});
     }
+    // Labels sit just above the error bar; one without a point goes at the lowest bar's foot.
+    double span = 0.0, low = 0.0;
+    if (!s.y.empty()) {
+        low = *std::min_element(s.y_low.begin(), s.y_low.end());
+        span = *std::max_element(s.y_high.begin(), s.y_high.end()) - low;
+    }
+    for (plots::TextLabel& c : counts) {
+        if (c.text == "no complete run") c.y = low;
+        else c.y += 0.04 * span;
+        f.labels.push_back(c);
+    }
+    if (s.x.empty()) throw std::runtime_error(name + ": the sweep has no complete run in any design, nothing to plot");
     f.series = {l, s};
     return f;
 }

@@ -24,7 +24,8 @@ plots::Figure contact_force(const verify::NormalImpactResult& cvode, const verif
 // Relative error of the summed dA against dt, log-log, one series per study, its fitted order marked.
 plots::Figure area_convergence(const std::vector<std::pair<std::string, verify::ConvergenceStudy>>& studies);
 
-// Plot 2 (Fig. 6): one metric of sweep.csv (columns <metric>_mean_*, <metric>_ci95_*) against the pitch.
+// Plot 2 (Fig. 6): one metric of sweep.csv (columns <metric>_mean_*, <metric>_ci95_*) against the pitch,
+// each point labelled with its design's complete and clogged runs when the CSV counts them.
 plots::Figure sweep_metric(const cases::CsvTable& sweep, const std::string& name, const std::string& metric_mean,
                            const std::string& metric_ci, double scale, const std::string& y_label, const std::string& title);
 
