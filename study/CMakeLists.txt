@@ -31,6 +31,7 @@ add_library(tribo_study STATIC
   area_consistent_tables.cpp
   pp_area_ratios.cpp
   reduced_all.cpp
+  dem_case_match.cpp
   feed_study.cpp
   dem_results.cpp
   paper_figures.cpp

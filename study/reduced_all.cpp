@@ -1,4 +1,5 @@
 #include "study/reduced_all.h"
+#include "study/dem_case_match.h"
 #include "study/pp_area_ratios.h"
 #include "cases/unpublished.h"
 #include "model/dem_result_files.h"
@@ -49,9 +50,12 @@ std::vector<std::string> set_names(const SampleSurrogate& s) {
 std::string range_text(double lo, double hi) { return "[" + sci(std::min(lo, hi), 3) + ", " + sci(std::max(lo, hi), 3) + "]"; }
 }  // namespace
 
-SampleSurrogate reduce_sample(const model::DemCase& c, const std::string& dir, const cases::CsvTable& experiments,
+SampleSurrogate reduce_sample(const model::DemCase& given, const std::string& dir, const cases::CsvTable& experiments,
                               const ReducedAllOptions& o) {
-    if (!c.charging.enabled) throw InputError(c.path, "charging", "", "the case has no [charging] section");
+    if (!given.charging.enabled) throw InputError(given.path, "charging", "", "the case has no [charging] section");
+    // The case as the DEM run ran it (its declared inputs from a calibration in force), or an
+    // InputError when the folder holds a run of another case.
+    const model::DemCase c = case_of_dem_run(given, dir);
     SampleSurrogate s;
     s.c = c;
     s.dem_dir = dir;

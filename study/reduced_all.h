@@ -68,7 +68,9 @@ struct ReducedAllResult {
 
 ReducedAllResult reduced_all(const ReducedAllOptions& o);
 
-// One sample, as `tribo reduced CASE --dem DIR` runs it (the interval only when draws > 0).
+// One sample, as `tribo reduced CASE --dem DIR` runs it (the interval only when draws > 0): DIR
+// must hold a run of CASE, and the declared inputs that run took from a study or an inputs file
+// are in force (study/dem_case_match.h); s.c is the case so resolved.
 SampleSurrogate reduce_sample(const model::DemCase& c, const std::string& dem_dir, const cases::CsvTable& experiments,
                               const ReducedAllOptions& o);
 

@@ -129,6 +129,7 @@ Scenario::Scenario(Command command) : command_(command) {
         for (InputFile f : {InputFile::contact_stats, InputFile::particles, InputFile::dA_distribution})
             base_[f] = read_file(cases / kShippedRun / fs::path(relative_path(f)).filename());
         base_summary_ = read_file(cases / kShippedRun / "summary.csv");
+        base_dem_case_ = read_file(cases / kShippedRun / "case.toml");
     }
     // The default of case.materials, "../materials.toml", seen from a run folder: a case without
     // that key must still find a materials file.
@@ -145,7 +146,10 @@ RunOutcome Scenario::run(const Mutant* m, double timeout_s) {
     o.dir = root_ / ("run-" + std::to_string(runs_++));
     fs::create_directories(o.dir / "dem");
     for (const auto& [f, bytes] : base_) write_file(o.dir / relative_path(f), bytes);
-    if (command_ == Command::reduced) write_file(o.dir / "dem/summary.csv", base_summary_);
+    if (command_ == Command::reduced) {
+        write_file(o.dir / "dem/summary.csv", base_summary_);
+        write_file(o.dir / "dem/case.toml", base_dem_case_);  // the run's resolved case, checked against case.toml
+    }
     if (m) {
         const fs::path target = o.dir / relative_path(m->file);
         fs::remove(target);

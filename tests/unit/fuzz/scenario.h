@@ -43,6 +43,7 @@ private:
     std::filesystem::path root_;
     std::map<InputFile, std::string> base_;
     std::string base_summary_;  // dem/summary.csv (wall time of the DEM run), not mutated
+    std::string base_dem_case_;  // dem/case.toml (the resolved case of the shipped run), not mutated
     int runs_ = 0;
 };
 
