@@ -107,19 +107,24 @@ Figure sweep_metric(const cases::CsvTable& sweep, const std::string& name, const
         const double y = sweep.number(k, mean) * scale, h = sweep.empty(k, ci) ? 0.0 : sweep.number(k, ci) * scale;
         s.x.push_back(x), s.y.push_back(y), s.y_low.push_back(y - h), s.y_high.push_back(y + h);
         l.x.push_back(x), l.y.push_back(y);
-        if (counted)
-            counts.push_back({x, y + h, fmt::format("{} of {} runs, {} clogged", sweep.text(k, "runs_averaged"),
-                                                    sweep.text(k, "runs"), sweep.text(k, "clogged_runs"))});
+        if (counted) {
+            const std::string clogged = sweep.text(k, "clogged_runs");
+            counts.push_back({x, y + h, fmt::format("{}/{} runs{}", sweep.text(k, "runs_averaged"), sweep.text(k, "runs"),
+                                                    clogged == "0" ? "" : ", " + clogged + " clogged")});
+        }
     }
-    // Labels sit just above the error bar; one without a point goes at the lowest bar's foot.
-    double span = 0.0, low = 0.0;
+    // Labels sit just above the error bar, starting a little left of it (the last point's must
+    // fit in the frame); one without a point goes at the lowest bar's foot.
+    double span = 0.0, low = 0.0, x_span = 0.0;
     if (!s.y.empty()) {
         low = *std::min_element(s.y_low.begin(), s.y_low.end());
         span = *std::max_element(s.y_high.begin(), s.y_high.end()) - low;
+        x_span = *std::max_element(s.x.begin(), s.x.end()) - *std::min_element(s.x.begin(), s.x.end());
     }
     for (plots::TextLabel& c : counts) {
         if (c.text == "no complete run") c.y = low;
         else c.y += 0.04 * span;
+        c.x -= 0.08 * x_span;
         f.labels.push_back(c);
     }
     if (s.x.empty()) throw std::runtime_error(name + ": the sweep has no complete run in any design, nothing to plot");
