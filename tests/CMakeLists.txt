@@ -135,6 +135,12 @@ tribo_test_executable(test_liggghts_deck
   SUITES liggghts_deck liggghts_command_line)
 add_dependencies(test_liggghts_deck tribo)
 
+tribo_test_executable(test_run_outcome
+  SOURCES unit/test_run_outcome.cpp
+  LIBS tribo_study tribo_test_support
+  SUITES incomplete_runs dem_case_match shell_free)
+add_dependencies(test_run_outcome tribo)
+
 # The LIGGGHTS engine under MPI on 1 and 2 ranks (outside the sanitizer tree: the Debian MPI and
 # LIGGGHTS libraries are not instrumented). CI runs as root, which Open MPI refuses unless told
 # otherwise by its documented variables: set for these tests only.
