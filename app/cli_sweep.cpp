@@ -32,7 +32,7 @@ void add_sweep_command(CLI::App& app, const Context& ctx, std::function<void()>&
     cmd->add_flag("--quiet", o->s.quiet, "no progress on stderr");
     cmd->add_option("--inputs", o->inputs_file,
                     "declared input values for every run (tribo fit's calibrated_inputs.toml); a calibrated feed is "
-                    "replaced by the sweep's own, CASES/sweep/calibrated-feed.toml, as tribo dem-results does");
+                    "replaced by the sweep's own, CASES/fits/sweep-feed.toml, as tribo dem-results does");
     cmd->add_flag("!--no-near-field", o->near_field, "every run without Eq. 22's near field (stated in case.toml)");
     cmd->callback([o, &ctx, &action] {
         action = [o, &ctx] {
@@ -43,7 +43,7 @@ void add_sweep_command(CLI::App& app, const Context& ctx, std::function<void()>&
                     throw InputError(path, "case.unpublished", "", "--inputs needs a case that declares its unpublished inputs");
                 const cases::InputOverlay overlay =
                     cases::load_input_overlay(o->inputs_file, cases::load_declared_inputs(base.unpublished_path));
-                base = sweep_base_case(path, overlay.values, o->inputs_file, ctx.cases_dir + "/sweep/calibrated-feed.toml");
+                base = sweep_base_case(path, overlay.values, o->inputs_file, ctx.cases_dir + "/fits/sweep-feed.toml");
             }
             if (!o->near_field) base.charging.near_field = false;
             for (double p : o->s.pitches_deg) {

@@ -115,7 +115,7 @@ void produce_dem_results(const Context& ctx, const DemResultsOptions& o, const s
 
     if (!o.quiet) std::cerr << "dem-results: the pitch sweep (tribo sweep)\n";
     model::DemCase base = sweep_base_case(ctx.cases_dir + "/sweep/ptfe-3.18.toml", values, "tribo dem-results",
-                                          ctx.cases_dir + "/sweep/calibrated-feed.toml");
+                                          ctx.cases_dir + "/fits/sweep-feed.toml");
     if (!o.near_field) base.charging.near_field = false;
     SweepSettings s;
     s.jobs = o.jobs;

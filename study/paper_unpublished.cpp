@@ -333,7 +333,7 @@ std::string unpublished_section(const Context& ctx, const std::string& results, 
     }
     if (fs::exists(calibrated + "/sweep/sweep.txt"))
         s += "The sweep's 3.18 mm spheres do not take the calibrated feed (fitted to the samples' 1.59 mm streams, it clogs "
-             "these larger spheres): they are fed at the sweep's own declared feed, `cases/sweep/calibrated-feed.toml` (the "
+             "these larger spheres): they are fed at the sweep's own declared feed, `cases/fits/sweep-feed.toml` (the "
              "calibrated stream's solids volume flow; its `case.toml` records it). Clogged or incomplete runs are counted, "
              "listed and never averaged.\n\n```\n" +
              read_whole_file(calibrated + "/sweep/sweep.txt") + "```\n\n";

@@ -39,7 +39,7 @@ struct DesignResult {
 // inputs file's, e.g. tribo fit's calibrated_inputs.toml). A calibrated feed (feed_rate,
 // feed_mode or target_holdup among `values`) is fitted to the samples' streams of 0.794-1.59 mm
 // spheres; it clogs the sweep's 3.18 mm spheres, so it is replaced by the sweep's own declared
-// feed, the [inputs] of `sweep_feed_file` (cases/sweep/calibrated-feed.toml, with its reason).
+// feed, the [inputs] of `sweep_feed_file` (cases/fits/sweep-feed.toml, with its reason).
 model::DemCase sweep_base_case(const std::string& path, std::map<std::string, double> values, const std::string& source,
                                const std::string& sweep_feed_file);
 
