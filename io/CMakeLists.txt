@@ -7,6 +7,7 @@ add_library(tribo_io
   destination_lock.cpp
   interrupt.cpp
   progress.cpp
+  child_process.cpp
 )
 target_include_directories(tribo_io PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tribo_io PUBLIC tribo_cases fmt::fmt)
