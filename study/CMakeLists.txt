@@ -10,6 +10,7 @@ add_library(tribo_study STATIC
   verify_tables.cpp
   verify_runs.cpp
   dem_job.cpp
+  run_limits.cpp
   dem_job_liggghts.cpp
   dem_restart.cpp
   crosscheck.cpp

@@ -2,6 +2,7 @@
 #include "study/pp_area_ratios.h"
 #include "study/dem_job_detail.h"
 #include "study/dem_restart.h"
+#include "study/run_limits.h"
 #include "model/dem_result_files.h"
 #include "cases/dem_case.h"
 #include "cases/unpublished.h"
@@ -109,6 +110,8 @@ void choose_time_step(const model::DemCase& c, const DemJobOptions& o, const run
         result.dt_rule = fmt::format("default: min(0.2 Rayleigh = {:.4e} s, contact-area rule = {:.4e} s), set by {}",
                                      t.rayleigh_limit_s, t.contact_limit_s, t.binding);
     }
+    check_step_budget({c.run.max_time_s, settings.dt_s, c.path, dt_case > 0.0 ? (o.dt_s >= 0.0 ? "--dt-s" : "run.dt_s") : t.binding,
+                       dt_case > 0.0, o.force_dt});
 }
 
 // The bulk and per-species exit charges of each channel, from the charge of each particle id.
