@@ -34,9 +34,9 @@ struct DemOptions {
     bool no_near_field = false;
 };
 // The case of `tribo dem CASE`, with the command line's overrides, checked.
-model::DemCase single_case(const DemOptions& o) {
+model::DemCase single_case(const DemOptions& o, const Context& ctx) {
     if (o.case_file.empty()) throw InputError("command line", "case", "", "give a case file (or --all)");
-    model::DemCase c = cases::load_dem_case(o.case_file);
+    model::DemCase c = cases::load_dem_case(o.case_file, ctx.materials_default());
     if (o.seed) {
         if (*o.seed < 0) throw InputError("command line", "--seed", fmt::format("{}", *o.seed), "must lie in [0, 2^63 - 1]");
         c.seed = static_cast<std::uint64_t>(*o.seed);
@@ -74,7 +74,7 @@ void add_dem_commands(CLI::App& app, const Context& ctx, std::function<void()>& 
     dem->add_option("--feed-rate", o->feed_rate, "override the case's feed rate [particles/s]");
     dem->add_option("--vtk-every", o->job.vtk_every, "write a VTK snapshot every N steps (0: none)");
     dem->add_option("--dt-s", o->job.dt_s, "override the time step [s] (at most twice the default rule)");
-    dem->add_flag("--force-dt", o->job.force_dt, "run a --dt-s or run.dt_s above twice the default rule anyway");
+    dem->add_flag("--force-dt", o->job.force_dt, "run a --dt-s or run.dt_s above twice the default rule, or a run of more than 1e9 steps (max_time_s / dt), anyway");
     dem->add_option("--checkpoint-every-s", o->job.checkpoint_every_s,
                     "write a restart file OUT.checkpoint every this many seconds of wall time, and when stopped by a signal");
     dem->add_option("--engine", o->engine, "tribo (ours, one core) or liggghts (LIGGGHTS in-process; under mpirun -np N "
@@ -113,7 +113,7 @@ void add_dem_commands(CLI::App& app, const Context& ctx, std::function<void()>& 
                 job.resume = true;
             } else {
                 if (o->job.out.empty()) throw InputError("command line", "--out", "", "give the result folder");
-                c = single_case(*o);
+                c = single_case(*o, ctx);
             }
             const DemJobResult r = run_dem_job(c, job);
             if (!r.writer) return;  // another MPI rank: rank 0 reports

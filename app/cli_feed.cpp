@@ -33,6 +33,7 @@ void add_feed_command(CLI::App& app, const Context& ctx, std::function<void()>& 
     cmd->callback([o, &ctx, &action] {
         action = [o, &ctx] {
             o->f.cases_dir = ctx.cases_dir;
+            o->f.materials = ctx.materials_default();
             const FeedStudyResult r = feed_study(o->case_file, o->f);
             std::cout << io::print(r.runs_table) << "\n" << io::print(r.fit_table) << "\n" << io::print(r.prediction_table);
             if (o->out.empty()) return;

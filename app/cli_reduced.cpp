@@ -114,7 +114,7 @@ void add_reduced_command(CLI::App& app, const Context& ctx, std::function<void()
                 if (o->case_file.empty()) throw InputError("command line", "case", "", "give a case file (or --all)");
                 const auto t0 = std::chrono::steady_clock::now();
                 const cases::CsvTable exp = cases::load_experiments(ctx.cases_dir + "/paper/experiments.csv");
-                const model::DemCase c = cases::load_dem_case(o->case_file);
+                const model::DemCase c = cases::load_dem_case(o->case_file, ctx.materials_default());
                 if (shipped) o->r.dem_dir += "/" + sample_folder_name(c);
                 const SampleSurrogate s = reduce_sample(c, o->r.dem_dir, exp, o->r);
                 io::Table t = sample_table(s, o->r.replicates);

@@ -43,7 +43,8 @@ int run(int argc, char** argv) {
     app.require_subcommand(1);
     app.fallthrough();
     app.set_version_flag("--version", TRIBO_VERSION);
-    app.add_option("--cases", ctx.cases_dir, "folder holding materials.toml and paper/ (default: env TRIBO_CASES or the source tree)");
+    CLI::Option* cases = app.add_option("--cases", ctx.cases_dir,
+                                        "folder holding materials.toml and paper/ (default: env TRIBO_CASES or the source tree)");
     app.add_option("--materials", ctx.materials_file, "materials file (default: CASES/materials.toml)");
     app.add_flag("--overwrite", ctx.overwrite, "replace a complete earlier result at --out (without it tribo refuses)");
 
@@ -63,6 +64,7 @@ int run(int argc, char** argv) {
     install_interrupt_handler();
     try {
         app.parse(argc, argv);
+        ctx.cases_dir_given = env || cases->count() > 0;
         if (action) action();
         throw_if_interrupted("interrupted");
     } catch (const Interrupted& e) {

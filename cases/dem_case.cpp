@@ -20,6 +20,9 @@ namespace fs = std::filesystem;
 
 namespace {
 std::string num(double v) { return fmt::format("{}", v); }
+// A value converted back to the unit of the file (m to mm): 15 digits drop the conversion's
+// last-bit noise (1e-9 mm, not 1.0000000000000003e-09).
+std::string converted(double v) { return fmt::format("{:.15g}", v); }
 
 // Validity limits: what the model can mean at all (not the plausible ranges of unpublished
 // inputs). Lengths in metres, times in seconds.
@@ -27,6 +30,14 @@ constexpr double max_length_m = 10.0;           // a laboratory or industrial ch
 constexpr double max_time_s = 1e6;              // about 12 days of simulated time
 constexpr double max_speed_m_s = 100.0;         // far above any feed or impact speed of a charger
 constexpr long long max_total_particles = 10'000'000;  // the cluster-scale bound (LIGGGHTS issue); int-safe
+// The smallest particle the model describes: below about 10 um van der Waals adhesion outweighs
+// gravity (granular Bond number above 1; Castellanos 2005, Adv. Phys. 54, 263) and air drag sets
+// the motion, neither of which the model has; the default time step (a Rayleigh time, linear in
+// the radius) also falls towards nanoseconds. A radius below it is most often a unit slip (um for mm).
+constexpr double min_radius_m = 10e-6;
+// A baffle thinner than this is not a part that can be made (sheet metal starts at about 0.1 mm)
+// and its walls' contact normals flip within one overlap.
+constexpr double min_baffle_thickness_m = 10e-6;
 // Air breaks down at about 3 MV/m (Paschen, near atmospheric pressure): a sphere cannot hold more
 // than q = 4 pi eps0 r^2 E_b (Gauss's law at its surface); a larger initial charge means nothing.
 constexpr double air_breakdown_V_m = 3e6;
@@ -38,7 +49,7 @@ void require_range(const std::string& f, const std::string& key, double v_si, do
     const double v = v_si * scale;
     const bool ok = std::isfinite(v_si) && (lo_open ? v_si > lo : v_si >= lo) && v_si <= hi;
     if (!ok)
-        throw InputError(f, key, num(v),
+        throw InputError(f, key, scale == 1.0 ? num(v) : converted(v),
                          fmt::format("must be finite and in {}{}, {}] {}", lo_open ? "(" : "[", num(lo * scale),
                                      num(hi * scale), unit));
 }
@@ -114,6 +125,8 @@ void validate(const model::DemCase& c, const MaterialLibrary& lib) {
     // The mesh's triangles grow as the step^-2 (dem/geometry/baffle_mesh.h): 13.8 thousand at 3 deg,
     // about half a million at 0.5 deg, the finest allowed.
     require_range(f, "charger.baffle_mesh_step_deg", ch.baffle_mesh_step_deg, 0.5, 90.0, 1.0, "[deg]");
+    require_range(f, "charger.baffle_thickness_mm", ch.baffle_thickness_m, min_baffle_thickness_m, max_length_m, 1e3,
+                  "[mm] (a thinner baffle is not a part that can be made)");
     if (ch.baffle_thickness_m >= ch.tube_inner_diameter_m / 2)
         throw InputError(f, "charger.baffle_thickness_mm", num(ch.baffle_thickness_m * 1e3), "must be below the tube radius");
     if (!lib.has_material(ch.wall_material))
@@ -151,7 +164,9 @@ void validate(const model::DemCase& c, const MaterialLibrary& lib) {
         check_species_name(f, where + ".name", s.name);
         for (std::size_t j = 0; j < k; ++j)
             if (c.species[j].name == s.name) throw InputError(f, where + ".name", s.name, "names a species twice");
-        require_range(f, where + ".radius_mm", s.radius_m, 0.0, max_length_m, 1e3, "[mm]", true);
+        require_range(f, where + ".radius_mm", s.radius_m, min_radius_m, max_length_m, 1e3,
+                      "[mm] (below 0.01 mm adhesion and air drag, which the model leaves out, outweigh gravity: "
+                      "a radius in the wrong unit?)");
         if (2 * s.radius_m >= channel)
             throw InputError(f, where + ".radius_mm", num(s.radius_m * 1e3),
                              fmt::format("the particle does not fit the {} mm wide channel between baffle and tube",
@@ -167,11 +182,27 @@ void validate(const model::DemCase& c, const MaterialLibrary& lib) {
                                              q_max));
         }
     }
+    // The baffle's section of the tube holds particles: at least one diameter of the largest.
+    double largest_radius = 0.0;
+    for (const model::SpeciesSpec& s : c.species) largest_radius = std::max(largest_radius, s.radius_m);
+    if (!(ch.baffle_height_m >= 2.0 * largest_radius))
+        throw InputError(f, "charger.baffle_height_mm", converted(ch.baffle_height_m * 1e3),
+                         fmt::format("must be at least one particle diameter, {} mm (the largest species): a shorter "
+                                     "baffle section is not a charger",
+                                     converted(2.0 * largest_radius * 1e3)));
     // Every material known before any pair is looked up, so that an unknown one is named in the case.
-    for (std::size_t k = 0; k < c.species.size(); ++k)
+    for (std::size_t k = 0; k < c.species.size(); ++k) {
         if (!lib.has_material(c.species[k].material))
             throw InputError(f, fmt::format("species[{}].material", k), c.species[k].material,
                              "unknown material (not in " + lib.path() + ")");
+        // A rigid particle has no Hertz contact (Eq. 2 needs a finite Y*): only a wall may be rigid.
+        const model::Material& m = lib.material(c.species[k].material);
+        if (!std::isfinite(m.youngs_modulus_Pa) || !(m.youngs_modulus_Pa > 0.0))
+            throw InputError(lib.path(), "material." + m.name + ".youngs_modulus_Pa", num(m.youngs_modulus_Pa),
+                             fmt::format("species[{}] of {} is made of it: a particle needs a finite, positive Young's "
+                                         "modulus (Hertz contact, Eq. 2); only a wall may be rigid",
+                                         k, f));
+    }
     for (const model::SpeciesSpec& s : c.species) {
         lib.pair(s.material, ch.wall_material);  // throws if the pair has no entry
         for (const model::SpeciesSpec& o : c.species) lib.pair(s.material, o.material);
@@ -198,7 +229,41 @@ void validate(const model::DemCase& c, const MaterialLibrary& lib) {
                                      num(insertion_s), num(c.run.max_time_s)));
 }
 
-model::DemCase load_dem_case(const std::string& path) {
+namespace {
+bool is_file(const fs::path& p) {
+    std::error_code ec;
+    return fs::is_regular_file(p, ec);
+}
+// The materials file of a case (MaterialsDefault in dem_case.h says in which order).
+std::string materials_of(const TomlDocument& doc, const toml::value& k, const MaterialsDefault& d) {
+    const fs::path folder = fs::path(doc.path).parent_path();
+    if (has_key(k, "materials")) {
+        const std::string v = require_string(doc, k, "case", "materials");
+        const fs::path p = (fs::path(v).is_absolute() ? fs::path(v) : folder / v).lexically_normal();
+        std::error_code ec;
+        if (!fs::exists(p, ec))
+            throw InputError(p.string(), "(file)", p.string(),
+                             fmt::format("does not exist (named by case.materials = '{}' in {}, read from that file's "
+                                         "folder; remove the line to use --materials, --cases or TRIBO_CASES)",
+                                         v, doc.path));
+        if (!d.option.empty() && !fs::equivalent(p, d.path, ec))
+            throw InputError(doc.path, "case.materials", v,
+                             fmt::format("names {}, but {} names {}: remove the line to use {}, or leave out {}",
+                                         p.string(), d.option, d.path, d.option, d.option));
+        return p.string();
+    }
+    const fs::path beside = (folder / "../materials.toml").lexically_normal();
+    if (d.chosen && !d.path.empty()) return d.path;
+    if (is_file(beside)) return beside.string();
+    if (!d.path.empty() && is_file(d.path)) return d.path;
+    throw InputError(doc.path, "case.materials", "",
+                     fmt::format("missing, and no materials file was found ({}{}): add materials = \"FILE\" (relative to "
+                                 "the case file), or run with --materials FILE, --cases DIR or TRIBO_CASES=DIR",
+                                 beside.string(), d.path.empty() ? "" : " or " + d.path));
+}
+}  // namespace
+
+model::DemCase load_dem_case(const std::string& path, const MaterialsDefault& materials) {
     const TomlDocument doc = parse_toml_file(path);
     model::DemCase c;
     c.path = path;
@@ -207,9 +272,7 @@ model::DemCase load_dem_case(const std::string& path) {
     reject_unknown_keys(doc, k, "case", {"name", "seed", "materials", "description", "unpublished"});
     c.name = require_string(doc, k, "case", "name");
     c.seed = static_cast<std::uint64_t>(require_integer(doc, k, "case", "seed", 0, model::max_seed));
-    const std::string materials = has_key(k, "materials") ? require_string(doc, k, "case", "materials") : "../materials.toml";
-    const fs::path mp = fs::path(materials).is_absolute() ? fs::path(materials) : fs::path(path).parent_path() / materials;
-    c.materials_path = mp.lexically_normal().string();
+    c.materials_path = materials_of(doc, k, materials);
 
     if (!has_key(doc.root, "species") || !doc.root.at("species").is_array())
         throw InputError(path, "species", "", "missing: give each species as a [[species]] table");

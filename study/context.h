@@ -1,5 +1,6 @@
 #pragma once
 // What every subcommand needs: where the data files are, and the command line for provenance.
+#include "cases/dem_case.h"
 #include "io/output.h"
 
 #include <string>
@@ -9,10 +10,15 @@ namespace tribo::study {
 struct Context {
     std::string cases_dir;       // folder with materials.toml and paper/ (--cases, TRIBO_CASES, or the source tree)
     std::string materials_file;  // --materials, default cases_dir/materials.toml
+    bool cases_dir_given = false;  // --cases or TRIBO_CASES (else the source tree's)
     std::string command_line;    // as typed, for provenance files
     bool overwrite = false;      // --overwrite: a complete earlier result at --out may be replaced
     std::string materials_path() const { return materials_file.empty() ? cases_dir + "/materials.toml" : materials_file; }
     std::string paper_data(const std::string& file) const { return cases_dir + "/paper/" + file; }
+    // The materials file of a case without a `materials =` line (cases/dem_case.h).
+    cases::MaterialsDefault materials_default() const {
+        return {materials_path(), !materials_file.empty() || cases_dir_given, materials_file.empty() ? "" : "--materials"};
+    }
 };
 
 std::string program_version();

@@ -20,7 +20,7 @@ namespace tribo::study {
 using namespace tribo::io;  // result folders, interruption, progress
 
 FeedStudyResult feed_study(const std::string& case_file, const FeedStudyOptions& o) {
-    const model::DemCase c = cases::load_dem_case(case_file);
+    const model::DemCase c = cases::load_dem_case(case_file, o.materials);
     if (o.dem_dirs.size() < 2) throw InputError("command line", "--dem", std::to_string(o.dem_dirs.size()) + " folder(s)",
                                                 "give DEM runs at two feed rates or more");
     FeedStudyResult r;

@@ -3,6 +3,7 @@
 // at several feed rates (reduced/feed_rate.h): the runs, the fitted rates versus hold-up, and the
 // population balance's prediction over a range of feed rates, with the two the paper discusses
 // (46 and 107 particles/s for 0.794 mm PTFE) beside the experiment.
+#include "cases/dem_case.h"
 #include "io/output.h"
 #include "reduced/feed_rate.h"
 #include "reduced/sample_prediction.h"
@@ -14,6 +15,7 @@ namespace tribo::study {
 
 struct FeedStudyOptions {
     std::string cases_dir;
+    cases::MaterialsDefault materials;        // of a case without a materials = line (cases/dem_case.h)
     std::vector<std::string> dem_dirs;
     std::vector<double> feeds_per_s;          // prediction points (the runs' feeds and 46, 107 are added)
     int replicates = 8;
