@@ -3,6 +3,7 @@
 #include "study/verify_runs.h"
 
 #include <array>
+#include <map>
 #include <memory>
 
 namespace tribo::app {
@@ -92,15 +93,22 @@ void add_csv_option(CLI::App* cmd, VerifyOptions& o) {
 
 bool given(const CLI::Option* option) { return option && option->count() > 0; }
 
-CollisionChoice resolved(const VerifyOptions& o) {
-    CollisionChoice c = o.collision;
-    if (o.command)
-        for (const CLI::Option* option : o.command->get_options())
+// The user's text of every option given to `command`, by option name, for messages.
+std::map<std::string, std::string> given_text(const CLI::App* command) {
+    std::map<std::string, std::string> out;
+    if (command)
+        for (const CLI::Option* option : command->get_options())
             if (option->count() > 0) {
                 std::string text;
                 for (const std::string& r : option->results()) text += (text.empty() ? "" : " ") + r;
-                c.text[option->get_name()] = text;
+                out[option->get_name()] = text;
             }
+    return out;
+}
+
+CollisionChoice resolved(const VerifyOptions& o) {
+    CollisionChoice c = o.collision;
+    c.text = given_text(o.command);
     if (given(o.restitution_option)) c.restitution = o.restitution;
     if (given(o.friction_option)) c.friction = o.friction;
     if (given(o.normal_speed_option)) c.normal_speed_m_s = o.normal_speed_m_s;
@@ -149,8 +157,8 @@ void add_verify_commands(CLI::App& app, const Context& ctx, std::function<void()
     ts->add_option("--tolerance", o->timestep.tolerance, "relative tolerance on the summed dA")->capture_default_str();
     ts->add_option("--materials-list", o->timestep.materials, "materials to tabulate")->capture_default_str();
     add_csv_option(ts, *o);
-    ts->callback([o, &ctx, &action] {
-        action = [o, &ctx] { run_verify_timestep(ctx, o->timestep, o->timestep_radius_mm, o->csv); };
+    ts->callback([o, ts, &ctx, &action] {
+        action = [o, &ctx, text = given_text(ts)] { run_verify_timestep(ctx, o->timestep, o->timestep_radius_mm, o->csv, text); };
     });
 
     auto golden_dir = std::make_shared<std::string>();
@@ -170,8 +178,8 @@ void add_verify_commands(CLI::App& app, const Context& ctx, std::function<void()
         ->capture_default_str();
     app_cmd->add_option("--dt-s", o->apparatus.dt_s, "stepper dt [s] (default: the largest safe dt of each collision)");
     add_csv_option(app_cmd, *o);
-    app_cmd->callback([o, &ctx, &action] {
-        action = [o, &ctx] { run_verify_apparatus(ctx, o->apparatus, o->csv); };
+    app_cmd->callback([o, app_cmd, &ctx, &action] {
+        action = [o, &ctx, text = given_text(app_cmd)] { run_verify_apparatus(ctx, o->apparatus, o->csv, text); };
     });
 }
 

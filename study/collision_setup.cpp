@@ -37,6 +37,19 @@ void require_positive(double value, const std::string& option) {
     if (!(value > 0.0) || std::isinf(value)) throw InputError(cli, option, num(value), "must be positive and finite");
 }
 
+std::string as_given(const std::map<std::string, std::string>& text, const std::string& option, double value) {
+    const auto it = text.find(option);
+    return it != text.end() ? it->second : num(value);
+}
+
+void check_radius_mm(double value, const std::string& option, const std::string& text) {
+    if (!(value >= min_radius_mm && value <= max_radius_mm))
+        throw InputError(cli, option, text,
+                         fmt::format("must lie in [{}, {}] mm: below it adhesion and air drag, which the model leaves "
+                                     "out, outweigh the contact; above it the body is no particle (a unit slip?)",
+                                     min_radius_mm, max_radius_mm));
+}
+
 namespace {
 // The user's text of an option if it was given, else the value as a number.
 std::string shown(const CollisionChoice& c, const std::string& option, const std::string& value) {
@@ -67,14 +80,22 @@ std::pair<std::string, std::string> speed_option(const CollisionChoice& c) {
 std::pair<std::string, std::string> culprit_option(const CollisionChoice& c, verify::Culprit culprit) {
     using verify::Culprit;
     switch (culprit) {
-        case Culprit::materials: return {"--particle", c.particle};
+        case Culprit::materials: return {c.particle_option, c.particle};
         case Culprit::radius: return {"--radius-mm", shown(c, "--radius-mm", c.radius_mm)};
         case Culprit::normal_speed: return speed_option(c);
         case Culprit::tangential_speed:
             return c.particle_velocity_m_s ? speed_option(c)
                                            : std::pair<std::string, std::string>{"--tangential-speed-m-s",
                                                                                  shown(c, "--tangential-speed-m-s", c.tangential_speed_m_s)};
-        case Culprit::spin: return {"--spin-rad-s", shown(c, "--spin-rad-s", c.spin_rad_s)};
+        case Culprit::spin: {
+            // The sphere whose spin is out of range: the larger surface speed (or the non-finite spin).
+            const double rj = c.partner_radius_mm > 0.0 ? c.partner_radius_mm : c.radius_mm;
+            const bool partner = !c.partner.empty() && (!std::isfinite(c.partner_spin_rad_s) ||
+                                                        (std::isfinite(c.spin_rad_s) && std::abs(c.partner_spin_rad_s) * rj >
+                                                                                            std::abs(c.spin_rad_s) * c.radius_mm));
+            if (partner) return {"--partner-spin-rad-s", shown(c, "--partner-spin-rad-s", c.partner_spin_rad_s)};
+            return {"--spin-rad-s", shown(c, "--spin-rad-s", c.spin_rad_s)};
+        }
         case Culprit::restitution: return {"--restitution", c.restitution ? shown(c, "--restitution", *c.restitution) : ""};
         case Culprit::friction: return {"--friction", c.friction ? shown(c, "--friction", *c.friction) : ""};
         case Culprit::time_step: return {"--dt-s", ""};
@@ -83,8 +104,9 @@ std::pair<std::string, std::string> culprit_option(const CollisionChoice& c, ver
 }
 }  // namespace
 
-void check_time_step(const verify::StepperCollisionInput& c, double dt, const std::string& option) {
-    if (const auto p = verify::time_step_problem(c, dt)) throw InputError(cli, option, num(dt), p->problem);
+void check_time_step(const verify::StepperCollisionInput& c, double dt, const std::string& option, const std::string& text) {
+    if (const auto p = verify::time_step_problem(c, dt))
+        throw InputError(cli, option, text.empty() ? num(dt) : text, p->problem);
 }
 
 void rethrow_cvode_failure(const CollisionChoice& c) {
@@ -146,7 +168,7 @@ contact::DashpotVelocity dashpot_velocity(const std::string& value, const std::s
 }
 
 verify::StepperCollisionInput make_collision(const cases::MaterialLibrary& lib, const CollisionChoice& c) {
-    require_positive(c, c.radius_mm, "--radius-mm");
+    check_radius_mm(c.radius_mm, "--radius-mm", shown(c, "--radius-mm", c.radius_mm));
     const bool pp = !c.partner.empty();
     // The relative velocity at first touch: per-body velocities, normal + tangential, or speed + angle.
     double normal = 0.0, tangential = 0.0;
@@ -181,11 +203,18 @@ verify::StepperCollisionInput make_collision(const cases::MaterialLibrary& lib, 
     require_finite(c, c.partner_spin_rad_s, "--partner-spin-rad-s");
     if (c.partner_spin_rad_s != 0.0 && !pp)
         throw InputError(cli, "--partner-spin-rad-s", num(c.partner_spin_rad_s), "a wall does not spin");
-    if (!(c.partner_radius_mm >= 0.0) || std::isinf(c.partner_radius_mm))
+    // Given, the partner's radius is the partner's; only its absence means "the particle's radius".
+    if (c.text.count("--partner-radius-mm")) {
+        if (!pp)
+            throw InputError(cli, "--partner-radius-mm", shown(c, "--partner-radius-mm", c.partner_radius_mm),
+                             "applies to a partner sphere only (give --partner)");
+        check_radius_mm(c.partner_radius_mm, "--partner-radius-mm", shown(c, "--partner-radius-mm", c.partner_radius_mm));
+    } else if (!(c.partner_radius_mm >= 0.0) || std::isinf(c.partner_radius_mm)) {
         throw InputError(cli, "--partner-radius-mm", num(c.partner_radius_mm), "must be positive and finite");
-    const Material mi = resolve_material(lib, c.particle, "--particle");
+    }
+    const Material mi = resolve_material(lib, c.particle, c.particle_option);
     if (std::isnan(mi.density_kg_m3) || mi.rigid())
-        throw InputError(cli, "--particle", c.particle, "a particle needs a finite Y and a density rho");
+        throw InputError(cli, c.particle_option, c.particle, "a particle needs a finite Y and a density rho");
     const Material mj = resolve_material(lib, pp ? c.partner : c.wall, pp ? "--partner" : "--wall");
     if (pp && (std::isnan(mj.density_kg_m3) || mj.rigid()))
         throw InputError(cli, "--partner", c.partner, "a partner sphere needs a finite Y and a density rho");
@@ -193,14 +222,19 @@ verify::StepperCollisionInput make_collision(const cases::MaterialLibrary& lib, 
     double e = 0.0, mu = 0.0;
     const bool named = lib.has_material(mi.name) && lib.has_material(mj.name);
     if (c.restitution) {
-        if (!(*c.restitution > 0.0 && *c.restitution <= 1.0))
-            throw InputError(cli, "--restitution", shown(c, "--restitution", *c.restitution), "restitution must lie in (0, 1]");
+        // The materials file's range (cases/material_library.cpp): Eq. 7's damping ratio goes
+        // through ln(e), and below 0.01 the contact is overdamped beyond any granular material.
+        if (!(*c.restitution >= 0.01 && *c.restitution <= 1.0))
+            throw InputError(cli, "--restitution", shown(c, "--restitution", *c.restitution),
+                             "restitution must lie in [0.01, 1] (below 0.01 the contact is overdamped beyond any "
+                             "granular material)");
         e = *c.restitution;
     }
     if (c.friction) {
-        if (!(*c.friction >= 0.0) || std::isinf(*c.friction))
+        // The materials file's range: dry solids stay below about 2 (cases/material_library.cpp).
+        if (!(*c.friction >= 0.0 && *c.friction <= 10.0))
             throw InputError(cli, "--friction", shown(c, "--friction", *c.friction),
-                             "friction coefficient must be >= 0 and finite");
+                             "friction coefficient must lie in [0, 10]");
         mu = *c.friction;
     }
     if (!c.restitution || !c.friction) {

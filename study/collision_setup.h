@@ -13,6 +13,7 @@ namespace tribo::study {
 
 struct CollisionChoice {
     std::string particle = "PTFE";  // material name, or inline "Y=5e8,nu=0.46,rho=2200"
+    std::string particle_option = "--particle";  // the option that named `particle`, for messages
     double radius_mm = 1.59;
     std::string wall = "Aluminium"; // material name, "rigid", or inline; used when partner is empty
     std::string partner;            // a second sphere's material (particle-particle)
@@ -47,8 +48,20 @@ std::string describe(const CollisionChoice& c);
 
 void require_positive(double value, const std::string& option);
 
-// A stepper time step for collision c, against verify/validity.h's bounds (InputError on `option`).
-void check_time_step(const verify::StepperCollisionInput& c, double dt, const std::string& option);
+// The user's text of `option` in `text` (the options given), else `value` as a number: messages
+// show a value as it was typed, never as it was converted.
+std::string as_given(const std::map<std::string, std::string>& text, const std::string& option, double value);
+
+// A sphere of a single collision: from 0.01 mm (below it adhesion and air drag, which the model
+// leaves out, outweigh gravity and the contact forces; the DEM's cases refuse such particles
+// too) to 1000 mm (a boulder, not a particle). Radii in mm.
+constexpr double min_radius_mm = 0.01, max_radius_mm = 1000.0;
+void check_radius_mm(double value, const std::string& option, const std::string& text);
+
+// A stepper time step for collision c, against verify/validity.h's bounds (InputError on
+// `option`, showing `text`, or dt if text is empty).
+void check_time_step(const verify::StepperCollisionInput& c, double dt, const std::string& option,
+                     const std::string& text = "");
 
 // Runs f; a CVODE failure inside becomes an InputError that names the collision's inputs.
 template <class F> auto naming_inputs(const CollisionChoice& c, F&& f) -> decltype(f());

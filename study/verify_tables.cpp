@@ -155,6 +155,8 @@ Table timestep_table(const cases::MaterialLibrary& lib, const TimestepSettings& 
         for (const bool wall : {true, false}) {
             CollisionChoice ch;
             ch.particle = mat;
+            ch.particle_option = "--materials-list";
+            ch.text = s.text;
             ch.radius_mm = s.radius_m * 1e3;
             ch.speed_m_s = s.speed_m_s;
             if (!wall) ch.partner = mat;

@@ -5,6 +5,7 @@
 #include "io/output.h"
 #include "verify/apparatus.h"
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,7 @@ struct TimestepSettings {
     double speed_m_s = 2.0;      // bound on impact speeds in the charger (see docs)
     double tolerance = 0.01;
     std::vector<std::string> materials{"PTFE", "PA66", "PVC"};
+    std::map<std::string, std::string> text;  // the user's text of the options given, for messages
 };
 io::Table timestep_table(const cases::MaterialLibrary& lib, const TimestepSettings& s);
 

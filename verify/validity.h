@@ -27,6 +27,11 @@ struct ValidityLimits {
     double min_steps_per_contact = 10.0;
     // ... and stops after 1e8 steps (verlet_collision.cpp); 1e7 per contact stays well inside.
     double max_steps_per_contact = 1e7;
+    // Hertz-Mindlin is quasi-static: sliding and surface speeds far below the solids' elastic
+    // wave speeds (Johnson, Contact Mechanics, 1985, ch. 11), which stay under about 12 km/s for
+    // any solid (diamond) and under 2 km/s for polymers; 1000 m/s bounds the tangential speed and
+    // each sphere's surface speed |omega| R.
+    double max_surface_speed_m_s = 1000.0;
 };
 
 // The input a problem is blamed on, for the caller to name its option.
