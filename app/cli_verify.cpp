@@ -46,14 +46,14 @@ void add_collision_options(CLI::App* cmd, VerifyOptions& o, bool oblique) {
     o.command = cmd;
     cmd->add_option("--particle", c.particle, "particle material: a name from the materials file, or Y=..,nu=..,rho=.. (SI)")
         ->capture_default_str();
-    cmd->add_option("--radius-mm", c.radius_mm, "particle radius [mm]")->capture_default_str();
+    cmd->add_option("--radius-mm", c.radius_mm, "particle radius [mm], in [0.01, 1000]")->capture_default_str();
     cmd->add_option("--wall", c.wall, "wall material (name, 'rigid', or Y=..,nu=..) for a particle-wall impact")
         ->capture_default_str();
     cmd->add_option("--partner", c.partner, "second sphere's material: makes the impact particle-particle");
-    cmd->add_option("--partner-radius-mm", c.partner_radius_mm, "second sphere's radius [mm] (default: --radius-mm)");
+    cmd->add_option("--partner-radius-mm", c.partner_radius_mm, "second sphere's radius [mm], in [0.01, 1000] (default: --radius-mm; needs --partner)");
     o.restitution_option = cmd->add_option("--restitution", o.restitution,
-                                           "normal restitution e in (0, 1] (default: the pair's value in the materials file)");
-    o.friction_option = cmd->add_option("--friction", o.friction, "friction coefficient mu >= 0 (default: the pair's value)");
+                                           "normal restitution e in [0.01, 1] (default: the pair's value in the materials file)");
+    o.friction_option = cmd->add_option("--friction", o.friction, "friction coefficient mu in [0, 10] (default: the pair's value)");
     // The relative velocity at first touch. Frame: the normal +z points from the partner (or wall)
     // to the particle, the tangent is +x, spins are about +y.
     CLI::Option* speed = cmd->add_option("--speed-m-s", c.speed_m_s, "impact speed [m/s] (with --angle-deg)")->capture_default_str();
@@ -88,7 +88,7 @@ void add_collision_options(CLI::App* cmd, VerifyOptions& o, bool oblique) {
 }
 
 void add_csv_option(CLI::App* cmd, VerifyOptions& o) {
-    cmd->add_option("--csv", o.csv, "also write the numbers to this CSV file");
+    cmd->add_option("--csv", o.csv, "also write the numbers to this CSV file (in an existing folder)");
 }
 
 bool given(const CLI::Option* option) { return option && option->count() > 0; }
@@ -154,7 +154,7 @@ void add_verify_commands(CLI::App& app, const Context& ctx, std::function<void()
     CLI::App* ts = verify->add_subcommand("timestep", "largest dt keeping dA within 1% for every phase, per material");
     ts->add_option("--radius-mm", o->timestep_radius_mm, "particle radius [mm]")->capture_default_str();
     ts->add_option("--speed-m-s", o->timestep.speed_m_s, "impact speed [m/s]")->capture_default_str();
-    ts->add_option("--tolerance", o->timestep.tolerance, "relative tolerance on the summed dA")->capture_default_str();
+    ts->add_option("--tolerance", o->timestep.tolerance, "relative tolerance on the summed dA, in [1e-6, 0.5]")->capture_default_str();
     ts->add_option("--materials-list", o->timestep.materials, "materials to tabulate")->capture_default_str();
     add_csv_option(ts, *o);
     ts->callback([o, ts, &ctx, &action] {

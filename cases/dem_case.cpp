@@ -190,6 +190,13 @@ void validate(const model::DemCase& c, const MaterialLibrary& lib) {
                          fmt::format("must be at least one particle diameter, {} mm (the largest species): a shorter "
                                      "baffle section is not a charger",
                                      converted(2.0 * largest_radius * 1e3)));
+    // Particles enter centred on the inlet plane (dem/run/insertion.h): one radius above the
+    // baffle's top edge at least, or they are inserted overlapping it.
+    if (!(ch.inlet_height_above_baffle_m >= largest_radius))
+        throw InputError(f, "charger.inlet_height_above_baffle_mm", converted(ch.inlet_height_above_baffle_m * 1e3),
+                         fmt::format("must be at least the largest particle radius, {} mm: particles enter centred on "
+                                     "the inlet plane and would overlap the baffle's top edge",
+                                     converted(largest_radius * 1e3)));
     // Every material known before any pair is looked up, so that an unknown one is named in the case.
     for (std::size_t k = 0; k < c.species.size(); ++k) {
         if (!lib.has_material(c.species[k].material))

@@ -84,9 +84,12 @@ std::pair<std::string, std::string> culprit_option(const CollisionChoice& c, ver
         case Culprit::radius: return {"--radius-mm", shown(c, "--radius-mm", c.radius_mm)};
         case Culprit::normal_speed: return speed_option(c);
         case Culprit::tangential_speed:
-            return c.particle_velocity_m_s ? speed_option(c)
-                                           : std::pair<std::string, std::string>{"--tangential-speed-m-s",
-                                                                                 shown(c, "--tangential-speed-m-s", c.tangential_speed_m_s)};
+            // Only --normal-speed-m-s pairs with --tangential-speed-m-s; otherwise the speed (and
+            // angle) or the per-body velocities set the tangential speed.
+            return c.normal_speed_m_s && !c.particle_velocity_m_s && !c.partner_velocity_m_s
+                       ? std::pair<std::string, std::string>{"--tangential-speed-m-s",
+                                                             shown(c, "--tangential-speed-m-s", c.tangential_speed_m_s)}
+                       : speed_option(c);
         case Culprit::spin: {
             // The sphere whose spin is out of range: the larger surface speed (or the non-finite spin).
             const double rj = c.partner_radius_mm > 0.0 ? c.partner_radius_mm : c.radius_mm;

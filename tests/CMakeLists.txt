@@ -44,6 +44,12 @@ tribo_test_executable(test_inputs
   SUITES material_file command_line)
 add_dependencies(test_inputs tribo)
 
+tribo_test_executable(test_limits
+  SOURCES unit/test_limits.cpp
+  LIBS tribo_test_support tribo_study
+  SUITES step_budget case_ranges unit_slips case_materials verify_options shipped_cases)
+add_dependencies(test_limits tribo)
+
 tribo_test_executable(test_unpublished
   SOURCES unit/test_unpublished.cpp
   LIBS tribo_cases tribo_charging

@@ -42,16 +42,6 @@ std::optional<ValidityProblem> collision_problem(const StepperCollisionInput& c,
     if (!std::isfinite(c.tangential_speed))
         return problem(Culprit::tangential_speed, "the tangential speed must be finite");
     if (!std::isfinite(c.spin_i) || !std::isfinite(c.spin_j)) return problem(Culprit::spin, "the spins must be finite");
-    if (std::abs(c.tangential_speed) > limits.max_surface_speed_m_s)
-        return problem(Culprit::tangential_speed,
-                       fmt::format("gives a tangential speed of {} m/s, above the {} m/s a quasi-static contact model "
-                                   "(Hertz-Mindlin) can mean",
-                                   c.tangential_speed, limits.max_surface_speed_m_s));
-    const double surface_i = std::abs(c.spin_i) * c.radius_i, surface_j = c.wall ? 0.0 : std::abs(c.spin_j) * c.radius_j;
-    if (std::max(surface_i, surface_j) > limits.max_surface_speed_m_s)
-        return problem(Culprit::spin, fmt::format("gives a surface speed |omega| R of {} m/s, above the {} m/s a "
-                                                  "quasi-static contact model (Hertz-Mindlin) can mean",
-                                                  std::max(surface_i, surface_j), limits.max_surface_speed_m_s));
 
     const CollisionScale s = collision_scale(c);
     const double ratio = s.max_overlap_m / s.smallest_radius_m;
@@ -71,6 +61,16 @@ std::optional<ValidityProblem> collision_problem(const StepperCollisionInput& c,
                        fmt::format("gives a largest overlap of {:.3g} R, below the {} R that positions of size R "
                                    "resolve to the reference's accuracy: raise the speed",
                                    ratio, limits.min_overlap_over_radius));
+    if (std::abs(c.tangential_speed) > limits.max_surface_speed_m_s)
+        return problem(Culprit::tangential_speed,
+                       fmt::format("gives a tangential speed of {} m/s, above the {} m/s a quasi-static contact model "
+                                   "(Hertz-Mindlin) can mean",
+                                   c.tangential_speed, limits.max_surface_speed_m_s));
+    const double surface_i = std::abs(c.spin_i) * c.radius_i, surface_j = c.wall ? 0.0 : std::abs(c.spin_j) * c.radius_j;
+    if (std::max(surface_i, surface_j) > limits.max_surface_speed_m_s)
+        return problem(Culprit::spin, fmt::format("gives a surface speed |omega| R of {} m/s, above the {} m/s a "
+                                                  "quasi-static contact model (Hertz-Mindlin) can mean",
+                                                  std::max(surface_i, surface_j), limits.max_surface_speed_m_s));
     return std::nullopt;
 }
 
