@@ -177,7 +177,7 @@ std::vector<CrosscheckRow> write_crosscheck(const Context& ctx, const Crosscheck
         throw InputError("command line", "--target", fmt::format("{}", s.target_fraction), "must lie in (0, 1)");
     std::vector<model::DemCase> cases;
     for (const std::string& f : files) {
-        model::DemCase c = cases::load_dem_case(f);
+        model::DemCase c = cases::load_dem_case(f, ctx.materials_default());  // user case files, as tribo dem reads them
         c.charging.near_field = false;  // the LIGGGHTS engine has none: both run without it
         c.charger.baffle_mesh_step_deg = s.mesh_step_deg;  // the mesh LIGGGHTS gets
         liggghts::check_liggghts_case(c, cases::case_library(c));
