@@ -32,7 +32,7 @@ void add_sweep_command(CLI::App& app, const Context& ctx, std::function<void()>&
     cmd->callback([o, &ctx, &action] {
         action = [o, &ctx] {
             const std::string path = o->case_file.empty() ? ctx.cases_dir + "/sweep/ptfe-3.18.toml" : o->case_file;
-            const model::DemCase base = cases::load_dem_case(path, ctx.materials_default());
+            const model::DemCase base = cases::load_dem_case(path);
             for (double p : o->s.pitches_deg) {
                 model::DemCase at = base;  // each design must be a valid case (finite, nonzero, at most 3600 deg)
                 at.charger.pitch_angle_deg = p;
