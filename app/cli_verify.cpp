@@ -3,6 +3,7 @@
 #include "study/verify_runs.h"
 
 #include <array>
+#include <map>
 #include <memory>
 
 namespace tribo::app {
@@ -45,14 +46,14 @@ void add_collision_options(CLI::App* cmd, VerifyOptions& o, bool oblique) {
     o.command = cmd;
     cmd->add_option("--particle", c.particle, "particle material: a name from the materials file, or Y=..,nu=..,rho=.. (SI)")
         ->capture_default_str();
-    cmd->add_option("--radius-mm", c.radius_mm, "particle radius [mm]")->capture_default_str();
+    cmd->add_option("--radius-mm", c.radius_mm, "particle radius [mm], in [0.01, 1000]")->capture_default_str();
     cmd->add_option("--wall", c.wall, "wall material (name, 'rigid', or Y=..,nu=..) for a particle-wall impact")
         ->capture_default_str();
     cmd->add_option("--partner", c.partner, "second sphere's material: makes the impact particle-particle");
-    cmd->add_option("--partner-radius-mm", c.partner_radius_mm, "second sphere's radius [mm] (default: --radius-mm)");
+    cmd->add_option("--partner-radius-mm", c.partner_radius_mm, "second sphere's radius [mm], in [0.01, 1000] (default: --radius-mm; needs --partner)");
     o.restitution_option = cmd->add_option("--restitution", o.restitution,
-                                           "normal restitution e in (0, 1] (default: the pair's value in the materials file)");
-    o.friction_option = cmd->add_option("--friction", o.friction, "friction coefficient mu >= 0 (default: the pair's value)");
+                                           "normal restitution e in [0.01, 1] (default: the pair's value in the materials file)");
+    o.friction_option = cmd->add_option("--friction", o.friction, "friction coefficient mu in [0, 10] (default: the pair's value)");
     // The relative velocity at first touch. Frame: the normal +z points from the partner (or wall)
     // to the particle, the tangent is +x, spins are about +y.
     CLI::Option* speed = cmd->add_option("--speed-m-s", c.speed_m_s, "impact speed [m/s] (with --angle-deg)")->capture_default_str();
@@ -87,20 +88,27 @@ void add_collision_options(CLI::App* cmd, VerifyOptions& o, bool oblique) {
 }
 
 void add_csv_option(CLI::App* cmd, VerifyOptions& o) {
-    cmd->add_option("--csv", o.csv, "also write the numbers to this CSV file");
+    cmd->add_option("--csv", o.csv, "also write the numbers to this CSV file (in an existing folder)");
 }
 
 bool given(const CLI::Option* option) { return option && option->count() > 0; }
 
-CollisionChoice resolved(const VerifyOptions& o) {
-    CollisionChoice c = o.collision;
-    if (o.command)
-        for (const CLI::Option* option : o.command->get_options())
+// The user's text of every option given to `command`, by option name, for messages.
+std::map<std::string, std::string> given_text(const CLI::App* command) {
+    std::map<std::string, std::string> out;
+    if (command)
+        for (const CLI::Option* option : command->get_options())
             if (option->count() > 0) {
                 std::string text;
                 for (const std::string& r : option->results()) text += (text.empty() ? "" : " ") + r;
-                c.text[option->get_name()] = text;
+                out[option->get_name()] = text;
             }
+    return out;
+}
+
+CollisionChoice resolved(const VerifyOptions& o) {
+    CollisionChoice c = o.collision;
+    c.text = given_text(o.command);
     if (given(o.restitution_option)) c.restitution = o.restitution;
     if (given(o.friction_option)) c.friction = o.friction;
     if (given(o.normal_speed_option)) c.normal_speed_m_s = o.normal_speed_m_s;
@@ -146,11 +154,11 @@ void add_verify_commands(CLI::App& app, const Context& ctx, std::function<void()
     CLI::App* ts = verify->add_subcommand("timestep", "largest dt keeping dA within 1% for every phase, per material");
     ts->add_option("--radius-mm", o->timestep_radius_mm, "particle radius [mm]")->capture_default_str();
     ts->add_option("--speed-m-s", o->timestep.speed_m_s, "impact speed [m/s]")->capture_default_str();
-    ts->add_option("--tolerance", o->timestep.tolerance, "relative tolerance on the summed dA")->capture_default_str();
+    ts->add_option("--tolerance", o->timestep.tolerance, "relative tolerance on the summed dA, in [1e-6, 0.5]")->capture_default_str();
     ts->add_option("--materials-list", o->timestep.materials, "materials to tabulate")->capture_default_str();
     add_csv_option(ts, *o);
-    ts->callback([o, &ctx, &action] {
-        action = [o, &ctx] { run_verify_timestep(ctx, o->timestep, o->timestep_radius_mm, o->csv); };
+    ts->callback([o, ts, &ctx, &action] {
+        action = [o, &ctx, text = given_text(ts)] { run_verify_timestep(ctx, o->timestep, o->timestep_radius_mm, o->csv, text); };
     });
 
     auto golden_dir = std::make_shared<std::string>();
@@ -170,8 +178,8 @@ void add_verify_commands(CLI::App& app, const Context& ctx, std::function<void()
         ->capture_default_str();
     app_cmd->add_option("--dt-s", o->apparatus.dt_s, "stepper dt [s] (default: the largest safe dt of each collision)");
     add_csv_option(app_cmd, *o);
-    app_cmd->callback([o, &ctx, &action] {
-        action = [o, &ctx] { run_verify_apparatus(ctx, o->apparatus, o->csv); };
+    app_cmd->callback([o, app_cmd, &ctx, &action] {
+        action = [o, &ctx, text = given_text(app_cmd)] { run_verify_apparatus(ctx, o->apparatus, o->csv, text); };
     });
 }
 
