@@ -34,6 +34,17 @@ void ChargeTracker::on_insert(int slot) {
     }
 }
 
+void ChargeTracker::on_state_loaded(const engine::Engine& e) {
+    const auto& p = e.particles();
+    for (std::size_t c = 0; c < channels_.size(); ++c) {
+        if (q_[c].size() != static_cast<std::size_t>(p.size()))
+            throw engine::StateError("restart state: the charges do not cover the particles' slots");
+        for (const engine::ParticleStats& st : p.stats)
+            if (st.id < 0 || st.id >= static_cast<int>(exit_[c].size()))
+                throw engine::StateError("restart state: the exit charges do not cover the particles' ids");
+    }
+}
+
 void ChargeTracker::on_exit(int slot) {
     const int id = engine_->particles().stats[slot].id;
     for (std::size_t c = 0; c < channels_.size(); ++c) exit_[c][id] = q_[c][slot];

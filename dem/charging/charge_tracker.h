@@ -31,6 +31,8 @@ public:
     void on_insert(int slot) override;
     void on_area_increase(int i, int j, int wall, double dA, const Eigen::Vector3d& normal) override;
     void on_exit(int slot) override;
+    // The charges loaded by load_state must cover every slot and every particle id of the engine's state.
+    void on_state_loaded(const engine::Engine& e) override;
 
     int channels() const { return static_cast<int>(channels_.size()); }
     const model::ChargeChannel& channel(int c) const { return channels_[c]; }
@@ -54,7 +56,7 @@ public:
     void load_state(engine::StateReader& r) {
         std::uint64_t n = 0;
         r.pod(n);
-        if (n != q_.size()) throw std::runtime_error("restart state: the charge channels differ");
+        if (n != q_.size()) throw engine::StateError("restart state: the charge channels differ");
         for (std::size_t c = 0; c < q_.size(); ++c) r.vec(q_[c]), r.vec(exit_[c]);
         r.pod(transfers_), r.pod(max_force_to_weight_), r.pod(force_calls_), r.vec(cached_force_);
     }

@@ -47,6 +47,9 @@ public:
     virtual void on_area_increase(int /*i_slot*/, int /*j_slot*/, int /*wall_index*/, double /*dA*/,
                                   const Eigen::Vector3d& /*normal*/) {}
     virtual void on_insert(int /*slot*/) {}
+    // Called after the engine's state was loaded from a restart file (and checked): an observer
+    // whose own state was restored checks it against the particles (std::runtime_error if not).
+    virtual void on_state_loaded(const Engine&) {}
     virtual void on_exit(int /*slot*/) {}
 };
 
@@ -65,6 +68,9 @@ public:
     }
     void on_insert(int s) override {
         for (auto* o : list_) o->on_insert(s);
+    }
+    void on_state_loaded(const Engine& e) override {
+        for (auto* o : list_) o->on_state_loaded(e);
     }
     void on_exit(int s) override {
         for (auto* o : list_) o->on_exit(s);

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace tribo::engine {
 
@@ -426,6 +427,60 @@ void Engine::state_fields(Archive& a, Self& e) {
 }
 
 void Engine::save_state(StateWriter& w) const { state_fields(w, *this); }
-void Engine::load_state(StateReader& r) { state_fields(r, *this); }
+void Engine::load_state(StateReader& r) {
+    const double max_radius = max_radius_;  // the species' largest, set by the constructor
+    state_fields(r, *this);
+    check_loaded_state(max_radius);
+    nlist_.reserve_states();
+    if (observer_) observer_->on_state_loaded(*this);
+}
+
+// A loaded state is used only if it is one this engine could have saved: every per-slot array
+// as long as the slots, every slot index and species index in range, the active and free slots
+// a partition of the slots, the neighbour list's pairs and contact states consistent, and the
+// active spheres' motion finite and within a kilometre (the cell grid's arithmetic stays finite).
+void Engine::check_loaded_state(double max_radius) const {
+    const auto fail = [](const std::string& what) { throw StateError("restart state: " + what); };
+    const std::size_t n = p_.motion.size(), nw = static_cast<std::size_t>(n_walls_);
+    const int ns = static_cast<int>(species_.size());
+    for (const std::size_t size : {p_.force.size(), p_.torque.size(), p_.species.size(), p_.radius.size(), p_.inv_mass.size(),
+                                   p_.inv_inertia.size(), p_.weight.size(), p_.position_at_build.size(), p_.stats.size(),
+                                   p_.contacts_now.size(), p_.active.size()})
+        if (size != n) fail("per-slot arrays of different lengths");
+    if (p_.wall_contact.size() != n * nw || p_.wall_check.size() != n * nw || wall_part_at_touch_.size() != n * nw)
+        fail("per-slot wall arrays of the wrong length");
+    if (max_radius_ != max_radius || !std::isfinite(time_) || time_ < 0.0 || steps_ < 0 || !valid_bool(rebuild_))
+        fail("the engine's time, step count or species do not belong to this case");
+    for (std::size_t s = 0; s < n; ++s) {
+        const int sp = p_.species[s];
+        if (sp < 0 || sp >= ns || p_.stats[s].species != sp || p_.stats[s].id < 0) fail("slot " + std::to_string(s) + ": a species or id out of range");
+        // The per-species constants exactly as insert() sets them.
+        if (p_.radius[s] != species_[sp].radius_m || p_.inv_mass[s] != 1.0 / species_[sp].mass_kg ||
+            p_.inv_inertia[s] != 1.0 / species_[sp].inertia_kg_m2)
+            fail("slot " + std::to_string(s) + ": radius or mass not those of its species");
+        if (p_.active[s] != 0 && p_.active[s] != 1) fail("slot " + std::to_string(s) + ": neither active nor free");
+        for (std::size_t w = 0; w < nw; ++w) {
+            const ContactState& st = p_.wall_contact[s * nw + w];
+            if (!valid_bool(st.touching) || !valid_bool(st.isolated)) fail("slot " + std::to_string(s) + ": a malformed wall contact");
+        }
+    }
+    std::vector<char> seen(n, 0);
+    int previous = -1;
+    for (const int s : p_.active_slots) {
+        if (s <= previous || s >= static_cast<int>(n) || !p_.active[s]) fail("the active slots are not ascending active slots");
+        previous = s;
+        seen[s] = 1;
+        const SphereMotion& m = p_.motion[s];
+        for (const Vec3* v : {&m.position, &m.velocity, &m.angular_velocity, &m.acceleration, &m.angular_acceleration})
+            if (!v->allFinite()) fail("slot " + std::to_string(s) + ": non-finite motion");
+        if (m.position.cwiseAbs().maxCoeff() > 1e3) fail("slot " + std::to_string(s) + ": a sphere a kilometre away");
+    }
+    for (const int s : p_.free_slots) {
+        if (s < 0 || s >= static_cast<int>(n) || seen[s] || p_.active[s]) fail("a free slot is out of range, active or listed twice");
+        seen[s] = 1;
+    }
+    if (p_.active_slots.size() + p_.free_slots.size() != n) fail("slots neither active nor free");
+    nlist_.check_state(static_cast<int>(n));
+}
 
 }  // namespace tribo::engine

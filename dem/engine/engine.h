@@ -96,6 +96,8 @@ public:
     // restart file. load_state on an engine built with the same species, tables, walls and
     // settings continues bit for bit as the engine that saved it would have.
     void save_state(StateWriter& w) const;
+    // Throws std::runtime_error if the state read is not one this engine could have saved
+    // (lengths, slot and species indices out of range): never used otherwise.
     void load_state(StateReader& r);
     template <class Archive, class Self>
     static void state_fields(Archive& a, Self& e);
@@ -125,6 +127,7 @@ private:
     void begin_or_continue(ContactState& st, const ContactBooking& c, int i, int j, WorkTally& work);
     void end_event(ContactState& st, int i, int j, int wall, int part);
     double kinetic_and_potential(int slot) const;
+    void check_loaded_state(double max_radius) const;
 
     std::vector<model::Species> species_;
     std::vector<contact::PairParameters> pair_table_, wall_table_;

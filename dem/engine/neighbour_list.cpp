@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace tribo::engine {
 
@@ -89,6 +90,29 @@ void NeighbourList::build(ParticleStore& p, double max_radius) {
             states_.push_back(previous_states_[prev[o].state]);
         }
     }
+}
+
+void NeighbourList::check_state(int slots) const {
+    const auto fail = [] { throw StateError("restart state: the neighbour list does not fit the particles"); };
+    const auto pairs_ok = [&](const std::vector<PairIndex>& pairs, const std::vector<ContactState>& states, bool each_once) {
+        std::vector<char> held(states.size(), 0);
+        for (const PairIndex& e : pairs) {
+            if (e.i < 0 || e.i >= e.j || e.j >= slots || e.state < -1 || e.state >= static_cast<int>(states.size())) fail();
+            if (e.state >= 0 && each_once && held[e.state]++) fail();
+        }
+        for (const ContactState& st : states)
+            if (!valid_bool(st.touching) || !valid_bool(st.isolated)) fail();
+        return held;
+    };
+    std::vector<char> held = pairs_ok(pairs_, states_, true);
+    pairs_ok(previous_pairs_, previous_states_, false);
+    // At most one state per pair (build() reserves that many; open_state() never reallocates).
+    if (states_.size() > pairs_.size()) fail();
+    for (const int s : free_states_) {
+        if (s < 0 || s >= static_cast<int>(states_.size()) || held[s]) fail();
+        held[s] = 1;
+    }
+    if (skin_ <= 0.0 || builds_ < 0) fail();
 }
 
 }  // namespace tribo::engine

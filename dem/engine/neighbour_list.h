@@ -52,6 +52,11 @@ public:
     double skin() const { return skin_; }
     // The list as it stands (pairs in their order, contact states, free entries), for restarts:
     // Archive is a StateWriter (Self const) or a StateReader.
+    // Throws std::runtime_error unless the list read is consistent over `slots` slots: pairs
+    // i < j of slots, state indices in the pools, each state held by one pair or free.
+    void check_state(int slots) const;
+    // After loading: room for a state per pair, so that open_state() never reallocates (build() does the same).
+    void reserve_states() { states_.reserve(pairs_.size()); }
     template <class Archive, class Self>
     static void state_fields(Archive& a, Self& n) {
         a.vec(n.pairs_), a.vec(n.previous_pairs_), a.vec(n.states_), a.vec(n.previous_states_), a.vec(n.free_states_);

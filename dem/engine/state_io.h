@@ -3,7 +3,7 @@
 // (doubles, ints, fixed-size Eigen vectors, the engine's POD records) copied as they are in
 // memory, with their sizes. A restart file is read back by the same program on the same machine
 // kind (its version is checked by the caller), so no byte-order conversion is needed; every
-// read is bounds-checked and throws on a truncated or foreign stream.
+// read is bounds-checked and throws StateError on a truncated or foreign stream.
 #include <cstdint>
 #include <cstring>
 #include <stdexcept>
@@ -12,6 +12,12 @@
 #include <vector>
 
 namespace tribo::engine {
+
+// A restart state that is truncated, foreign, or does not fit the run it is loaded into (an
+// index or count out of range): the caller names the restart file it came from.
+struct StateError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
 
 class StateWriter {
 public:
@@ -38,6 +44,14 @@ public:
 private:
     std::string bytes_;
 };
+
+// Whether the byte of a bool read from a restart file is 0 or 1 (any other is not a bool value:
+// using it is undefined behaviour).
+inline bool valid_bool(const bool& b) {
+    unsigned char c = 0;
+    std::memcpy(&c, &b, 1);
+    return c <= 1;
+}
 
 class StateReader {
 public:
@@ -69,11 +83,11 @@ private:
     std::size_t count(std::size_t element) {
         std::uint64_t n = 0;
         pod(n);
-        if (element != 0 && n > (bytes_.size() - at_) / element) throw std::runtime_error("restart state: truncated or corrupt");
+        if (element != 0 && n > (bytes_.size() - at_) / element) throw StateError("restart state: truncated or corrupt");
         return static_cast<std::size_t>(n);
     }
     void take(void* to, std::size_t n) {
-        if (n > bytes_.size() - at_) throw std::runtime_error("restart state: truncated or corrupt");
+        if (n > bytes_.size() - at_) throw StateError("restart state: truncated or corrupt");
         std::memcpy(to, bytes_.data() + at_, n);
         at_ += n;
     }

@@ -19,6 +19,35 @@
 namespace tribo::run {
 
 namespace {
+// Whether the loop's state read from a restart file fits the engine's particles and the case's
+// feeding order (every count and index in range, ids and slots naming each other): a state
+// that does not is never used (the engine's own state is checked by Engine::load_state).
+bool resumed_state_fits(const engine::ParticleStore& p, const std::vector<int>& order, const RunResult& r,
+                        const std::vector<int>& slot_of_id, int next) {
+    const int total = static_cast<int>(order.size());
+    if (slot_of_id.size() != order.size() || r.particles.size() != order.size() || next < 0 || next > total ||
+        r.inserted != next || r.exited < 0 || r.escaped < 0 || r.exited + r.escaped > r.inserted ||
+        r.escaped_ids.size() != static_cast<std::size_t>(r.escaped))
+        return false;
+    for (const int id : r.escaped_ids)
+        if (id < 0 || id >= next) return false;
+    for (int id = 0; id < total; ++id) {
+        const engine::ParticleStats& st = r.particles[id];
+        const bool not_left = st.id == -1 && st.species == -1 && st.t_exit < 0.0;
+        if (!not_left && !(st.id == id && id < next && st.species == order[id])) return false;
+        const int slot = slot_of_id[id];
+        if (slot < -1 || slot >= p.size() || (slot >= 0 && (!p.active[slot] || p.stats[slot].id != id))) return false;
+    }
+    for (const int s : p.active_slots) {
+        const int id = p.stats[s].id;
+        if (id >= next || slot_of_id[id] != s || p.stats[s].species != order[id]) return false;
+    }
+    return true;
+}
+}  // namespace
+
+
+namespace {
 struct RngDeleter {
     void operator()(gsl_rng* r) const { gsl_rng_free(r); }
 };
@@ -75,15 +104,15 @@ RunResult run_charger(const model::DemCase& c, const ChargerModel& m, const engi
         engine::StateReader in(*options.resume);
         std::string rng_state;
         in.str(rng_state);
-        if (rng_state.size() != gsl_rng_size(rng.get())) throw std::runtime_error("restart state: another random generator");
+        if (rng_state.size() != gsl_rng_size(rng.get())) throw engine::StateError("restart state: another random generator");
         std::memcpy(gsl_rng_state(rng.get()), rng_state.data(), rng_state.size());
         eng.load_state(in);
         OverlapCheck::state_fields(in, overlap);
         in.vec(r.particles), in.vec(r.holdup), in.pod(r.energy_start), in.pod(r.inserted), in.pod(r.exited);
         in.pod(r.escaped), in.vec(r.escaped_ids), in.pod(r.delayed_insertions), in.vec(slot_of_id), in.pod(next);
         in.pod(last_exit), in.pod(next_holdup), in.pod(wall_before);
-        if (!in.done() || slot_of_id.size() != static_cast<std::size_t>(total))
-            throw std::runtime_error("restart state: it does not belong to this case");
+        if (!in.done() || !resumed_state_fits(eng.particles(), order, r, slot_of_id, next))
+            throw engine::StateError("restart state: it does not belong to this case");
     }
     if (c.feed.mode == model::FeedMode::region && !options.resume) {
         // The whole sample at t = 0, released from rest (insertion.h); a resumed run has it already.
