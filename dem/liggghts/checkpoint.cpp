@@ -1,5 +1,6 @@
 #include "dem/liggghts/checkpoint.h"
 
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 
@@ -21,15 +22,42 @@ DriverState DriverState::from_bytes(const std::string& bytes) {
     engine::StateReader r(bytes);
     std::string magic;
     r.str(magic);
-    if (magic != driver_magic) throw std::runtime_error("not the state of a LIGGGHTS run");
+    if (magic != driver_magic) throw engine::StateError("not the state of a LIGGGHTS run");
     DriverState s;
     std::size_t n = 0;
     r.pod(s.step), r.pod(s.inserted), r.pod(s.exited), r.pod(s.escaped);
     r.pod(s.delayed_insertions), r.pod(s.last_exit_s), r.vec(s.holdup), r.str(s.feed), r.pod(n);
+    // Each rank's records take at least their 8-byte length: a larger count is not a state we wrote.
+    if (n > bytes.size() / sizeof(std::uint64_t)) throw engine::StateError("the state of a LIGGGHTS run names too many ranks");
     s.records.resize(n);
     for (std::string& part : s.records) r.str(part);
-    if (!r.done()) throw std::runtime_error("trailing bytes after the state of a LIGGGHTS run");
+    if (!r.done()) throw engine::StateError("trailing bytes after the state of a LIGGGHTS run");
     return s;
+}
+
+void DriverState::check_fits(int total, int species, int channels, int walls) const {
+    const auto fail = [](const std::string& what) { throw engine::StateError("the state of a LIGGGHTS run: " + what); };
+    if (step < 0 || inserted < 0 || inserted > total || exited < 0 || escaped < 0 || exited + escaped > inserted ||
+        delayed_insertions < 0 || !std::isfinite(last_exit_s))
+        fail("its counts do not fit the case");
+    RunState all;
+    all.layout.channels = channels;
+    for (const std::string& part : records) unpack_records(part, all);
+    std::vector<char> seen(static_cast<std::size_t>(inserted), 0);
+    for (const FinishedParticle& f : all.finished) {
+        const int id = f.stats.id;
+        if (id < 0 || id >= inserted || seen[id]++ || f.stats.species < 0 || f.stats.species >= species)
+            fail("a finished particle's id or species is out of range or repeated");
+    }
+    for (const engine::ContactEventRecord& e : all.events) {
+        const bool ok = engine::valid_bool(e.wall) && engine::valid_bool(e.isolated) && e.particle_i >= 0 &&
+                        e.particle_i < inserted && e.species_i >= 0 && e.species_i < species &&
+                        (e.wall ? e.particle_j == -1 && e.species_j == -1 && e.wall_index >= 0 && e.wall_index < walls
+                                : e.particle_j >= 0 && e.particle_j < inserted && e.species_j >= 0 &&
+                                      e.species_j < species && e.wall_index == -1);
+        if (!ok) fail("a contact event names a particle, species or wall the case does not have");
+    }
+    if (all.transfers < 0 || all.migrations < 0) fail("negative tallies");
 }
 
 std::string liggghts_restart_file(const std::string& restart_base, long long step) {
@@ -63,7 +91,7 @@ void unpack_records(const std::string& bytes, RunState& s) {
     in.vec(ps), in.vec(esc), in.vec(qs), in.vec(ev), in.pod(seconds), in.pod(transfers), in.pod(migrations);
     const std::size_t C = static_cast<std::size_t>(s.layout.channels);
     if (esc.size() != ps.size() || qs.size() != ps.size() * C || !in.done())
-        throw std::runtime_error("malformed records of a LIGGGHTS run");
+        throw engine::StateError("malformed records of a LIGGGHTS run");
     for (std::size_t k = 0; k < ps.size(); ++k) {
         FinishedParticle f;
         f.stats = ps[k];

@@ -22,6 +22,10 @@ struct DriverState {
     std::vector<std::string> records; // pack_records of every rank
     std::string bytes() const;
     static DriverState from_bytes(const std::string& bytes);  // throws std::runtime_error if malformed
+    // Throws std::runtime_error unless every count and index fits a case of `total` particles,
+    // `species` species, `channels` charge channels and `walls` walls (the records' ids,
+    // species and walls, the counts of inserted, exited and escaped particles).
+    void check_fits(int total, int species, int channels, int walls) const;
 };
 
 // LIGGGHTS' restart file of a checkpoint at `step`, beside our restart file RESTART_BASE

@@ -50,7 +50,9 @@ void FeedFix::load_state(const std::string& bytes) {
     engine::StateReader r(bytes);
     std::string g;
     r.pod(next_), r.pod(exits_pending_), r.pod(gone_seen_), r.str(g);
-    if (!r.done() || g.size() != gsl_rng_size(rng_)) throw std::runtime_error("malformed feed state of a LIGGGHTS run");
+    if (!r.done() || g.size() != gsl_rng_size(rng_) || next_ < 0 || next_ > total() || !engine::valid_bool(exits_pending_) ||
+        gone_seen_ < 0 || gone_seen_ > next_)
+        throw engine::StateError("malformed feed state of a LIGGGHTS run");
     std::copy(g.begin(), g.end(), static_cast<char*>(gsl_rng_state(rng_)));
     if (exits_pending_) next_reneighbor = update->ntimestep + 1;
 }
