@@ -90,7 +90,21 @@ void add_dem_commands(CLI::App& app, const Context& ctx, std::function<void()>& 
                 if (o->engine != "tribo") throw InputError("command line", "--engine", o->engine, "--all runs on our engine only");
                 if (!o->case_file.empty())
                     throw InputError("command line", "case", o->case_file, "give a case file or --all, not both");
-                return write_all_samples(ctx, o->job.out, o->jobs, o->job.quiet);
+                // Every sample runs its own case as shipped: an override of one case's run has no
+                // meaning across all of them (the near field alone is one reading for all).
+                const auto refuse_all = [](const std::string& key, bool given) {
+                    if (given)
+                        throw InputError("command line", key, "", "--all runs every sample as its case file says: give it "
+                                                                  "to a single case's run instead");
+                };
+                refuse_all("--seed", o->seed.has_value());
+                refuse_all("--feed-rate", o->feed_rate != -1.0);
+                refuse_all("--dt-s", o->job.dt_s != -1.0);
+                refuse_all("--force-dt", o->job.force_dt);
+                refuse_all("--checkpoint-every-s", o->job.checkpoint_every_s != 0.0);
+                refuse_all("--vtk-every", o->job.vtk_every != -1);
+                refuse_all("--resume", !o->resume.empty());
+                return write_all_samples(ctx, o->job.out, o->jobs, o->job.quiet, !o->no_near_field);
             }
             if (!(o->job.checkpoint_every_s >= 0.0 && std::isfinite(o->job.checkpoint_every_s)))
                 throw InputError("command line", "--checkpoint-every-s", fmt::format("{}", o->job.checkpoint_every_s),
@@ -105,10 +119,16 @@ void add_dem_commands(CLI::App& app, const Context& ctx, std::function<void()>& 
                 if (!o->case_file.empty() || o->seed || o->feed_rate != -1.0 || o->job.dt_s != -1.0)
                     throw InputError("command line", "--resume", o->resume,
                                      "takes the case, seed, feed and time step from the restart file: give none of them");
+                if (o->job.vtk_every > 0)
+                    throw InputError("command line", "--vtk-every", fmt::format("{}", o->job.vtk_every),
+                                     "VTK snapshots are not kept across a restart: a resumed run writes none");
                 if (!o->job.out.empty() && o->job.out != o->resume)
                     throw InputError("command line", "--out", o->job.out, "a resumed run writes to its own folder, " + o->resume);
                 job.out = o->resume;
-                c = case_of_restart(o->resume, job.dt_s);
+                c = case_of_restart(o->resume, job.dt_s);  // the resolved run, overrides included
+                if (o->no_near_field && c.charging.near_field)
+                    throw InputError("command line", "--no-near-field", "",
+                                     "the run of " + o->resume + " included the near field: resume it without the flag");
                 job.force_dt = true;  // the time step was accepted when the run began
                 job.resume = true;
             } else {

@@ -137,7 +137,7 @@ void collect_charges(const model::DemCase& c, const std::vector<std::string>& ch
 // The records of a finished (or interrupted) run into its staged folder, then the folder put in place.
 void write_records(StagedDirectory& dir, const model::DemCase& c, const DemJobOptions& o,
                    const std::vector<std::string>& names, const std::vector<engine::ContactEventRecord>& events,
-                   double dt_s, const std::string& engine_name, DemJobResult& result) {
+                   double dt_s, const std::string& engine_name, const Restart* resumed, DemJobResult& result) {
     std::vector<std::string> extra_names;
     std::vector<std::vector<double>> extra;
     for (const ChargeResult& cr : result.charges) {
@@ -151,17 +151,22 @@ void write_records(StagedDirectory& dir, const model::DemCase& c, const DemJobOp
     dir.write(std::string(model::dA_distribution_file), records::dA_distribution_csv(result.run, events, names));
     dir.write(std::string(model::summary_file), records::summary_csv(result.summary, result.run));
     dir.write("summary.txt", records::summary_text(result.summary, result.run) + feed_text(c, result));
-    dir.write("case.toml", cases::resolved_toml(c));
+    // A resumed run's case as the run that began wrote it (its paths as given then).
+    dir.write("case.toml", resumed ? resumed->case_toml : cases::resolved_toml(c));
     dir.write("materials.toml", read_bytes(c.materials_path));
     cases::TomlLines run_toml;
     run_toml.comment("provenance")
         .add("program", "tribo")
         .add("version", program_version())
-        .add("command_line", o.command_line)
+        .add("command_line", resumed ? resumed->command_line : o.command_line)
         .add("seed", c.seed)
         .add("dt_s", dt_s, 9)
         .add("dt_rule", result.dt_rule)
         .add("interrupted", result.run.interrupted);
+    if (resumed)
+        run_toml.add("resumed", true)
+            .add("resumed_from", fs::absolute(restart_path(o.out)).lexically_normal().string())
+            .add("resume_command_line", o.command_line);
     run_toml.add("engine", engine_name).add("ranks", result.ranks);
     if (engine_name == "liggghts") run_toml.add("bookkeeping_seconds", result.bookkeeping_seconds, 4);  // in our fixes, over ranks
     dir.write("run.toml", run_toml.str());
@@ -194,10 +199,14 @@ std::string restart_path(const std::string& out) {
 }
 
 model::DemCase case_of_restart(const std::string& out, double& dt_s) {
-    const Restart s = read_restart(out, "");  // either engine
+    const Restart s = read_restart(out, "");  // either engine; its input files checked unchanged
+    // The resolved run: the case file (canonical, so from any working directory) with the
+    // command line's overrides it ran with; run_dem_job compares the resolved case.
     model::DemCase c = cases::load_dem_case(s.case_path);
     c.seed = s.seed;
     c.feed.rate_per_s = s.feed_rate;
+    if (!s.near_field) c.charging.near_field = false;
+    cases::validate(c, cases::case_library(c));  // as the command line's overrides are (app/cli_dem.cpp)
     dt_s = s.dt_s;
     return c;
 }
@@ -214,6 +223,10 @@ DemJobResult run_dem_job(const model::DemCase& given, const DemJobOptions& o) {
     if (!o.quiet)
         std::cerr << fmt::format("{}{}: dt = {:.4e} s ({}), {} particles, seed {}\n", o.progress_label, c.name,
                                  settings.dt_s, result.dt_rule, c.total_particles(), c.seed);
+    const long vtk_every = o.vtk_every >= 0 ? o.vtk_every : c.run.vtk_every_steps;
+    if (o.resume && vtk_every > 0)
+        throw InputError("command line", "--vtk-every", fmt::format("{}", vtk_every),
+                         "VTK snapshots are not kept across a restart: a resumed run writes none");
     std::unique_ptr<StagedDirectory> dir;
     std::unique_ptr<records::EventLog> events;
     std::vector<std::string> names;
@@ -229,7 +242,9 @@ DemJobResult run_dem_job(const model::DemCase& given, const DemJobOptions& o) {
     if (o.resume) {
         saved = read_restart(o.out, "tribo");
         check_restart_matches(saved, c, settings.dt_s, o.out);
+        check_restart_events(saved, c, model.walls.count(), o.out);
         ro.resume = &saved.run_state;
+        result.dt_rule = saved.dt_rule;  // the rule that chose the time step when the run began
     }
     if (!o.quiet) {
         const std::string label = o.progress_label;
@@ -245,7 +260,6 @@ DemJobResult run_dem_job(const model::DemCase& given, const DemJobOptions& o) {
         tracker = std::make_unique<charging::ChargeTracker>(charging::load_channels(c), true, near_field_of(c));
         if (c.charging.electrostatic_forces) tracker->enable_forces(c.charging.force_update_steps);
     }
-    const long vtk_every = o.vtk_every >= 0 ? o.vtk_every : c.run.vtk_every_steps;
     if (dir && vtk_every > 0) {
         ro.snapshot_every = vtk_every;
         const charging::ChargeTracker* charges = tracker.get();
@@ -266,7 +280,12 @@ DemJobResult run_dem_job(const model::DemCase& given, const DemJobOptions& o) {
         }
         if (tracker) {
             engine::StateReader r(saved.charges);
-            tracker->load_state(r);
+            try {
+                tracker->load_state(r);
+                if (!r.done()) throw engine::StateError("restart state: trailing bytes after the charges");
+            } catch (const engine::StateError& e) {
+                throw InputError(restart_path(o.out), "(restart file)", o.out, e.what());
+            }
         }
     }
     if (o.checkpoint_every_s > 0.0) {
@@ -277,7 +296,7 @@ DemJobResult run_dem_job(const model::DemCase& given, const DemJobOptions& o) {
         ro.checkpoint_every_s = o.checkpoint_every_s;
         const std::string file = restart_path(o.out);
         // What does not change during the run, gathered once.
-        const Restart fixed = restart_header(c, settings.dt_s, "tribo");
+        const Restart fixed = o.resume ? Restart(saved) : restart_header(c, settings.dt_s, "tribo", o.command_line, result.dt_rule);
         ro.checkpoint = [&, file, fixed](const std::string& run_state) {
             Restart s = fixed;
             s.run_state = run_state;
@@ -291,7 +310,11 @@ DemJobResult run_dem_job(const model::DemCase& given, const DemJobOptions& o) {
         };
     }
     ro.body_forces = tracker.get();  // electrostatic forces, when the case enables them
-    result.run = run::run_charger(c, model, settings, &observers, ro);
+    try {
+        result.run = run::run_charger(c, model, settings, &observers, ro);
+    } catch (const engine::StateError& e) {  // the restart state does not fit this case
+        throw InputError(restart_path(o.out), "(restart file)", o.out, e.what());
+    }
     if (tracker) {
         std::vector<std::string> channel_names;
         for (int ch = 0; ch < tracker->channels(); ++ch) channel_names.push_back(tracker->channel(ch).name);
@@ -304,7 +327,7 @@ DemJobResult run_dem_job(const model::DemCase& given, const DemJobOptions& o) {
     result.summary = records::summarize(result.run);
     if (dir) {
         events->flush();
-        write_records(*dir, c, o, names, collected.events, settings.dt_s, "tribo", result);
+        write_records(*dir, c, o, names, collected.events, settings.dt_s, "tribo", o.resume ? &saved : nullptr, result);
     }
     return result;
 }

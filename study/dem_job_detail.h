@@ -7,6 +7,7 @@
 #include "dem/run/charger_setup.h"
 #include "io/output.h"
 #include "study/dem_job.h"
+#include "study/dem_restart.h"
 
 #include <functional>
 #include <string>
@@ -22,10 +23,11 @@ void choose_time_step(const model::DemCase& c, const DemJobOptions& o, const run
 void collect_charges(const model::DemCase& c, const std::vector<std::string>& channel_names,
                      const std::function<double(int channel, int id)>& exit_charge, DemJobResult& result);
 // The records of a run into its staged folder, then the folder put in place (result.folder).
-// run.toml names the engine and the MPI ranks it ran on.
+// run.toml names the engine and the MPI ranks it ran on; for a run resumed from restart file
+// `resumed` (else null), the command line that began it, resumed = true and the restart file.
 void write_records(io::StagedDirectory& dir, const model::DemCase& c, const DemJobOptions& o,
                    const std::vector<std::string>& names, const std::vector<engine::ContactEventRecord>& events,
-                   double dt_s, const std::string& engine_name, DemJobResult& result);
+                   double dt_s, const std::string& engine_name, const Restart* resumed, DemJobResult& result);
 charging::NearFieldSettings near_field_of(const model::DemCase& c);
 
 // The VTU series of a result folder: vtk/particles_STEP.vtu and particles.pvd, rewritten whole

@@ -8,6 +8,7 @@
 #include "model/input_error.h"
 
 #ifdef TRIBO_HAVE_LIGGGHTS
+#include "dem/liggghts/checkpoint.h"
 #include "dem/liggghts/deck.h"
 #include "dem/liggghts/liggghts_run.h"
 #include "dem/records/event_log.h"
@@ -51,6 +52,10 @@ int exit_code_for_all_ranks(int code) {
 
 namespace detail {
 
+namespace {
+constexpr const char* liggghts_restart_role = "LIGGGHTS restart file";
+}
+
 DemJobResult run_liggghts_job(const model::DemCase& c, const DemJobOptions& o, const cases::MaterialLibrary& lib,
                               const run::ChargerModel& model, double dt_s, DemJobResult result) {
     const auto refuse = [](const std::string& key, const std::string& value, const std::string& why) {
@@ -60,6 +65,9 @@ DemJobResult run_liggghts_job(const model::DemCase& c, const DemJobOptions& o, c
     if (o.checkpoint_every_s > 0.0 && vtk_every > 0)
         throw InputError("command line", "--checkpoint-every-s", fmt::format("{}", o.checkpoint_every_s),
                          "VTK snapshots are not kept across a restart: give --vtk-every 0");
+    if (o.resume && vtk_every > 0)
+        throw InputError("command line", "--vtk-every", fmt::format("{}", vtk_every),
+                         "VTK snapshots are not kept across a restart: a resumed run writes none");
     if (o.out.empty()) refuse("--out", "", "give the result folder (the LIGGGHTS log and mesh go there)");
     liggghts::check_liggghts_case(c, lib);  // before anything is written or started
     ensure_mpi();
@@ -98,13 +106,26 @@ DemJobResult run_liggghts_job(const model::DemCase& c, const DemJobOptions& o, c
     if (o.resume) {
         saved = read_restart(o.out, "liggghts");
         check_restart_matches(saved, c, dt_s, o.out);
+        try {
+            liggghts::DriverState::from_bytes(saved.run_state)
+                .check_fits(static_cast<int>(c.total_particles()), static_cast<int>(c.species.size()),
+                            static_cast<int>(lo.channels.size()), model.walls.count());
+        } catch (const engine::StateError& e) {
+            throw InputError(restart_path(o.out), "(restart file)", o.out, e.what());
+        }
         lo.resume = &saved.run_state;
+        result.dt_rule = saved.dt_rule;  // the rule that chose the time step when the run began
     }
     if (o.checkpoint_every_s > 0.0) {
         lo.checkpoint_every_s = o.checkpoint_every_s;
-        lo.checkpoint = [file = restart_path(o.out), fixed = restart_header(c, dt_s, "liggghts")](const std::string& state) {
+        Restart header = o.resume ? saved : restart_header(c, dt_s, "liggghts", o.command_line, result.dt_rule);
+        std::erase_if(header.inputs, [](const InputFileDigest& f) { return f.role == liggghts_restart_role; });
+        lo.checkpoint = [file = restart_path(o.out), fixed = std::move(header)](const std::string& state) {
             Restart s = fixed;
             s.run_state = state;
+            // LIGGGHTS' restart file of this checkpoint, complete by now, bound to it like an input file.
+            s.inputs.push_back(
+                file_digest(liggghts_restart_role, liggghts::liggghts_restart_file(file, liggghts::DriverState::from_bytes(state).step)));
             io::write_file_atomically(file, restart_bytes(s));
         };
     }
@@ -117,7 +138,12 @@ DemJobResult run_liggghts_job(const model::DemCase& c, const DemJobOptions& o, c
                       << std::flush;
         };
     }
-    liggghts::LiggghtsResult lr = liggghts::run_liggghts(c, model, lib, lo);
+    liggghts::LiggghtsResult lr;
+    try {
+        lr = liggghts::run_liggghts(c, model, lib, lo);
+    } catch (const engine::StateError& e) {  // the restart state does not fit this case
+        throw InputError(restart_path(o.out), "(restart file)", o.out, e.what());
+    }
     if (talk) std::cerr << "\n";
     if (rank != 0) return result;  // rank 0 holds the gathered records
     result.run = std::move(lr.run);
@@ -134,7 +160,7 @@ DemJobResult run_liggghts_job(const model::DemCase& c, const DemJobOptions& o, c
         for (const engine::ContactEventRecord& e : lr.events) log.on_contact_end(e);
         log.flush();
     }
-    write_records(*dir, c, o, names, lr.events, dt_s, "liggghts", result);
+    write_records(*dir, c, o, names, lr.events, dt_s, "liggghts", o.resume ? &saved : nullptr, result);
     return result;
 }
 
