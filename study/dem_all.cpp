@@ -19,6 +19,7 @@
 #include <numbers>
 #include <filesystem>
 #include <iostream>
+#include <map>
 
 namespace tribo::study {
 
@@ -38,6 +39,15 @@ std::vector<SampleResult> run_all_samples(const std::string& cases_dir, const Al
             }
     };
     std::vector<SampleResult> all;
+    std::map<std::string, std::string> file_of_folder;  // each run's result folder, and the case file it came from
+    const auto claim = [&](const SampleResult& s, const std::string& file) {
+        const std::string folder = sample_folder_name(s.id, s.condition);
+        const auto [it, fresh] = file_of_folder.emplace(folder, file);
+        if (!fresh)
+            throw InputError(file, "case.name", s.id,
+                             "the sample " + it->second + " has this name too: their runs would share the result folder " +
+                                 folder + "; give each sample its own name");
+    };
     for (const std::string& f : files) {
         SampleResult s;
         s.c = o.overlay ? case_at(f, o.overlay->values, o.overlay->path) : cases::load_dem_case(f);
@@ -45,6 +55,7 @@ std::vector<SampleResult> run_all_samples(const std::string& cases_dir, const Al
         s.id = s.c.name;
         s.condition = condition_of(s.c);
         experiment(s);
+        claim(s, f);
         all.push_back(s);
         // Table 8's no-baffle column: the neutralised SSSS PTFE samples through the bare tube.
         if (s.id.rfind("ssss-ptfe", 0) == 0) {
@@ -54,6 +65,7 @@ std::vector<SampleResult> run_all_samples(const std::string& cases_dir, const Al
             nb.condition = condition_of(nb.c);
             nb.has_experiment = false;
             experiment(nb);
+            claim(nb, f);
             all.push_back(nb);
         }
     }
@@ -119,10 +131,11 @@ Table comparison_table(const std::vector<SampleResult>& results) {
     return t;
 }
 
-void write_all_samples(const Context& ctx, const std::string& out, int jobs, bool quiet) {
+void write_all_samples(const Context& ctx, const std::string& out, int jobs, bool quiet, bool near_field) {
     if (out.empty()) throw InputError("command line", "--out", "", "give the result folder");
     StagedDirectory dir(out, replace_policy(ctx));
     AllOptions ao;
+    ao.near_field = near_field;
     ao.out = dir.file("").string();
     if (!ao.out.empty() && ao.out.back() == '/') ao.out.pop_back();
     ao.jobs = jobs;
@@ -147,6 +160,7 @@ void write_all_samples(const Context& ctx, const std::string& out, int jobs, boo
                               .add("program", "tribo")
                               .add("version", program_version())
                               .add("command_line", ctx.command_line)
+                              .add("near_field", near_field)
                               .str());
     if (install_interrupt_handler().load()) {
         const auto kept = dir.commit_interrupted();

@@ -35,12 +35,14 @@ struct AllOptions {
 // The bulk charge at the exit of the min, avg and max parameter sets [C] (0 for a channel the run lacks).
 std::array<double, 3> bulk_by_set(const DemJobResult& r);
 
+// Refused (InputError naming both case files) before any run if two samples would share a result folder.
 std::vector<SampleResult> run_all_samples(const std::string& cases_dir, const AllOptions& o, const std::atomic<bool>* stop);
 io::Table comparison_table(const std::vector<SampleResult>& results);
 
 // `tribo dem --all --out OUT`: every sample run into one staged folder with the comparison table
 // (comparison.txt, comparison.csv) and run.toml; ChecksFailed when a run failed a physical check.
-void write_all_samples(const Context& ctx, const std::string& out, int jobs, bool quiet);
+// near_field = false: every run without Eq. 22's near field (run.toml says which).
+void write_all_samples(const Context& ctx, const std::string& out, int jobs, bool quiet, bool near_field = true);
 
 // `tribo geometry --stl FILE`: the baffle (pitch [deg], thickness [mm], slices of step [deg]) and
 // the tube (FILE with -tube before .stl) as ASCII STL in metres.
