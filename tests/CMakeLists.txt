@@ -93,6 +93,12 @@ tribo_test_executable(test_reliability
   SUITES case_limits provenance_toml result_folders interruption)
 add_dependencies(test_reliability tribo)
 
+tribo_test_executable(test_resume
+  SOURCES unit/test_resume.cpp
+  LIBS tribo_test_support tribo_run tribo_cases
+  SUITES resume dem_all)
+add_dependencies(test_resume tribo)
+
 tribo_test_executable(test_regression
   SOURCES regression/test_regression.cpp
   LIBS tribo_study
