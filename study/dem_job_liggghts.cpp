@@ -146,6 +146,14 @@ DemJobResult run_liggghts_job(const model::DemCase& c, const DemJobOptions& o, c
     }
     if (talk) std::cerr << "\n";
     if (rank != 0) return result;  // rank 0 holds the gathered records
+    if (o.resume)  // every particle inserted has its record (a restart state could claim more)
+        for (std::size_t id = 0; id < lr.run.particles.size(); ++id)
+            if (lr.run.particles[id].id != static_cast<int>(id) || lr.run.particles[id].species < 0 ||
+                lr.run.particles[id].species >= static_cast<int>(c.species.size()))
+                throw InputError(restart_path(o.out), "(restart file)", o.out,
+                                 fmt::format("particle {} has no record after the resumed run: the restart state does "
+                                             "not fit the case",
+                                             id));
     result.run = std::move(lr.run);
     result.bookkeeping_seconds = lr.bookkeeping_seconds;
     std::vector<std::string> channel_names;

@@ -96,7 +96,7 @@ add_dependencies(test_reliability tribo)
 tribo_test_executable(test_resume
   SOURCES unit/test_resume.cpp
   LIBS tribo_test_support tribo_run tribo_cases
-  SUITES resume dem_all)
+  SUITES resume resume_liggghts dem_all)
 add_dependencies(test_resume tribo)
 
 tribo_test_executable(test_regression

@@ -1,6 +1,7 @@
 #include "dem/liggghts/checkpoint.h"
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
 
@@ -40,6 +41,10 @@ void DriverState::check_fits(int total, int species, int channels, int walls) co
     if (step < 0 || inserted < 0 || inserted > total || exited < 0 || escaped < 0 || exited + escaped > inserted ||
         delayed_insertions < 0 || !std::isfinite(last_exit_s))
         fail("its counts do not fit the case");
+    // The feed's state (FeedFix::save_state) begins with the number of particles it created.
+    int fed = -1;
+    if (feed.size() >= sizeof(int)) std::memcpy(&fed, feed.data(), sizeof(int));
+    if (fed != inserted) fail("the feed and the counts disagree on the particles inserted");
     RunState all;
     all.layout.channels = channels;
     for (const std::string& part : records) unpack_records(part, all);

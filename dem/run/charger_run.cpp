@@ -32,11 +32,14 @@ bool resumed_state_fits(const engine::ParticleStore& p, const std::vector<int>& 
     for (const int id : r.escaped_ids)
         if (id < 0 || id >= next) return false;
     for (int id = 0; id < total; ++id) {
+        // A particle not yet inserted has neither a record nor a slot; one inserted has a record
+        // once it left, a slot while inside: exactly one of the two.
         const engine::ParticleStats& st = r.particles[id];
-        const bool not_left = st.id == -1 && st.species == -1 && st.t_exit < 0.0;
-        if (!not_left && !(st.id == id && id < next && st.species == order[id])) return false;
+        const bool no_record = st.id == -1 && st.species == -1 && st.t_exit < 0.0;
+        const bool record = st.id == id && st.species == order[id];
         const int slot = slot_of_id[id];
         if (slot < -1 || slot >= p.size() || (slot >= 0 && (!p.active[slot] || p.stats[slot].id != id))) return false;
+        if (id < next ? !(record ? slot == -1 : no_record && slot >= 0) : !(no_record && slot == -1)) return false;
     }
     for (const int s : p.active_slots) {
         const int id = p.stats[s].id;

@@ -199,6 +199,30 @@ Layout tribo_layout(const std::string& bytes) {
     return l;
 }
 
+// A LIGGGHTS run's restart file (dem/liggghts/checkpoint.cpp): the same header, the driver's state.
+Layout liggghts_layout(const std::string& bytes) {
+    Layout l(bytes);
+    l.str("version"), l.str("engine"), l.str("case_path"), l.pod("seed", 8), l.pod("feed_rate", 8), l.pod("dt_s", 8);
+    l.pod("near_field", 1), l.str("resolved_case"), l.str("case_toml");
+    std::uint64_t inputs = 0;
+    std::memcpy(&inputs, bytes.data() + l.at, 8);
+    l.pod("inputs", 8);
+    for (std::uint64_t k = 0; k < inputs; ++k) l.str("role"), l.str("path"), l.pod("digest", 8), l.pod("size", 8);
+    l.str("command_line"), l.str("dt_rule");
+    l.str("run_state");
+    const std::size_t after_state = l.at;
+    l.at = l.fields["run_state"].at;
+    l.str("magic"), l.pod("step", 8), l.pod("inserted", sizeof(int)), l.pod("exited", sizeof(int)), l.pod("escaped", sizeof(int));
+    l.pod("delayed", sizeof(long)), l.pod("last_exit", 8), l.vec("holdup", sizeof(run::HoldupSample)), l.str("feed");
+    l.pod("ranks", 8), l.str("records0");
+    l.at = l.fields["records0"].at;
+    l.vec("finished0", sizeof(engine::ParticleStats));
+    l.at = after_state;
+    l.str("charges"), l.vec("events", sizeof(engine::ContactEventRecord));
+    BOOST_TEST_REQUIRE(l.at == bytes.size());
+    return l;
+}
+
 // `bytes` with the payload's checksum recomputed (a restart file that passes its checksum).
 std::string with_valid_digest(std::string bytes) {
     numerics::ByteDigest d;
@@ -292,6 +316,19 @@ std::vector<Hostile> hostile_changes() {
          }},
         {"an exited particle's species out of range", exited_particle(static_cast<int>(stats_species), big)},
         {"an exited particle's id another", exited_particle(static_cast<int>(stats_id), 1)},
+        {"an exited particle's record erased (no record, no slot)",
+         [f](std::string& b, const Layout& l) {
+             const Field x = f(l, "particles");
+             for (std::uint64_t k = 0; k < x.n; ++k)
+                 if (get<int>(b, x.at + k * x.elem) == static_cast<int>(k)) {
+                     const std::size_t at = x.at + k * x.elem;
+                     put<int>(b, at + offsetof(engine::ParticleStats, id), -1);
+                     put<int>(b, at + offsetof(engine::ParticleStats, species), -1);
+                     put<double>(b, at + offsetof(engine::ParticleStats, t_exit), -1.0);
+                     return true;
+                 }
+             return false;
+         }},
         {"slot_of_id out of range", set_int("slot_of_id", 0, 0, big)},
         {"slot_of_id below -1", set_int("slot_of_id", 0, 0, -9)},
         {"next beyond the case", set_int("next", 0, 0, big)},
@@ -382,11 +419,73 @@ BOOST_AUTO_TEST_CASE(hostile_restart_files_with_valid_checksums_are_refused_clea
         BOOST_TEST(has(run.output, r.restart.string()), h.name << ": " << run.output);
         BOOST_TEST(!fs::exists(r.part), h.name);
     }
-    BOOST_TEST(applied >= 26);  // the few that need a free slot or a pair may not apply to this state
+    BOOST_TEST(applied >= 27);  // the few that need a free slot or a pair may not apply to this state
     write_file(r.restart, good);
     const Run resumed = run_tribo({"dem", "--resume", r.part.string(), "--quiet"});
     BOOST_TEST_REQUIRE(resumed.exit_code == 0, resumed.output);
     require_same_records(r.part, r.full);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(resume_liggghts)
+
+// The LIGGGHTS engine refuses the near field, so its every run has --no-near-field: such a run
+// resumes (without the flag, from another directory), and a hostile driver state or an edited
+// LIGGGHTS restart file is refused cleanly. 6 spheres: about 0.2 s simulated, some seconds of wall time.
+BOOST_AUTO_TEST_CASE(a_liggghts_run_without_the_near_field_resumes_and_hostile_states_are_refused) {
+    const fs::path work = scratch() / "liggghts";
+    write_file(work / "case.toml", charged_case(cases_dir + "/paper/species_params.csv", 6, "500"));
+    const Run stopped = run_in(work, {"dem", "case.toml", "--out", "part", "--quiet", "--engine", "liggghts", "--no-near-field",
+                                      "--checkpoint-every-s", "0.5"},
+                               3.0);
+    if (has(stopped.output, "built without the LIGGGHTS engine")) {
+        BOOST_TEST_MESSAGE("tribo was built without the LIGGGHTS engine: nothing to resume");
+        return;
+    }
+    BOOST_TEST_REQUIRE(stopped.exit_code == 128 + SIGTERM, stopped.output);
+    const fs::path part = work / "part", restart = work / "part.checkpoint";
+    BOOST_TEST_REQUIRE(fs::exists(restart));
+    const std::string good = read_file(restart);
+    const Layout l = liggghts_layout(good);
+    const auto at = [&](const std::string& n) { return l.fields.at(n).at; };
+    std::vector<std::pair<std::string, std::function<void(std::string&)>>> changes = {
+        {"inserted beyond the case", [&](std::string& b) { put<int>(b, at("inserted"), 1 << 24); }},
+        {"exited negative", [&](std::string& b) { put<int>(b, at("exited"), -1); }},
+        {"the feed's next particle beyond the case", [&](std::string& b) { put<int>(b, at("feed"), 1 << 24); }},
+        {"ranks 2^40", [&](std::string& b) { put<std::uint64_t>(b, at("ranks"), 1ull << 40); }},
+    };
+    if (l.fields.at("finished0").n > 0)
+        changes.push_back({"a finished particle's id beyond the case", [&](std::string& b) { put<int>(b, at("finished0"), 1 << 24); }});
+    for (const auto& [name, change] : changes) {
+        std::string bad = good;
+        change(bad);
+        write_file(restart, with_valid_digest(bad));
+        const Run run = run_tribo({"dem", "--resume", part.string(), "--quiet", "--engine", "liggghts"});
+        BOOST_TEST(run.exit_code == 2, name << ": " << run.output);
+        BOOST_TEST(has(run.output, restart.string()), name << ": " << run.output);
+        BOOST_TEST(!fs::exists(part), name);
+    }
+    write_file(restart, good);
+    // LIGGGHTS' own restart file beside it is bound to the checkpoint like an input file.
+    fs::path liggghts_file;
+    for (const auto& e : fs::directory_iterator(work))
+        if (has(e.path().filename().string(), "part.checkpoint.liggghts-")) liggghts_file = e.path();
+    BOOST_TEST_REQUIRE(!liggghts_file.empty());
+    const std::string liggghts_bytes = read_file(liggghts_file);
+    write_file(liggghts_file, liggghts_bytes + "x");
+    const Run edited = run_tribo({"dem", "--resume", part.string(), "--quiet", "--engine", "liggghts"});
+    BOOST_TEST(edited.exit_code == 2, edited.output);
+    BOOST_TEST(has(edited.output, liggghts_file.string()), edited.output);
+    write_file(liggghts_file, liggghts_bytes);
+    const fs::path elsewhere = scratch() / "liggghts-elsewhere";
+    fs::create_directories(elsewhere);
+    const Run resumed = run_in(elsewhere, {"dem", "--resume", fs::relative(part, elsewhere).string(), "--quiet", "--engine", "liggghts"});
+    BOOST_TEST_REQUIRE(resumed.exit_code == 0, resumed.output);
+    BOOST_TEST(has(read_file(part / "summary.csv"), "particles_exited,6\n"));  // every sphere left
+    BOOST_TEST(has(read_file(part / "case.toml"), "near_field = false"));
+    BOOST_TEST(toml::find<bool>(parse_toml(part / "run.toml"), "resumed"));
+    BOOST_TEST(!fs::exists(restart));
 }
 
 BOOST_AUTO_TEST_SUITE_END()
