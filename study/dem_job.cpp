@@ -200,7 +200,7 @@ std::string restart_path(const std::string& out) {
 
 model::DemCase case_of_restart(const std::string& out, double& dt_s) {
     const Restart s = read_restart(out, "");  // either engine; its input files checked unchanged
-    // The resolved run: the case file (canonical, so from any working directory) with the
+    // The resolved run: the case file (absolute, so from any working directory) with the
     // command line's overrides it ran with; run_dem_job compares the resolved case.
     model::DemCase c = cases::load_dem_case(s.case_path);
     c.seed = s.seed;

@@ -136,7 +136,7 @@ Restart read_restart(const std::string& out, const std::string& engine) {
     if (!(s.dt_s > 0.0 && std::isfinite(s.dt_s)) || !(s.feed_rate > 0.0 && std::isfinite(s.feed_rate)) ||
         s.seed > model::max_seed)
         throw bad(fmt::format("holds a time step, feed rate or seed no run has ({} s, {} /s, {})", s.dt_s, s.feed_rate, s.seed));
-    if (s.inputs.empty() || s.inputs.front().path != s.case_path) throw bad("does not name its case file first");
+    if (s.inputs.empty() || s.inputs.front().role != "case file") throw bad("does not name its case file first");
     // Every input file as the run read it: a changed one is refused by name before anything is loaded.
     for (const InputFileDigest& f : s.inputs) {
         const std::string now = read_bytes(f.path);
@@ -154,7 +154,8 @@ Restart restart_header(const model::DemCase& c, double dt_s, const std::string& 
     Restart r;
     r.version = program_version();
     r.engine = engine;
-    r.case_path = canonical(c.path);
+    // Absolute, not canonical: the case's relative paths resolve as they did, through any symlink.
+    r.case_path = fs::absolute(c.path).lexically_normal().string();
     r.seed = c.seed;
     r.feed_rate = c.feed.rate_per_s;
     r.dt_s = dt_s;

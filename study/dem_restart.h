@@ -1,7 +1,7 @@
 #pragma once
 // The restart file of a DEM job, OUT.checkpoint (restart_path): a magic line, then the FNV-1a
 // digest and size of the payload, then the payload: program version, engine, the resolved run
-// (the case file's canonical path, the command line's overrides of seed, feed rate, time step
+// (the case file's absolute path, the command line's overrides of seed, feed rate, time step
 // and near field, the resolved case with canonical paths), the FNV-1a digest and size of every
 // input file the run read, the original command line and time-step rule, then the run's state
 // (our engine: dem/run; LIGGGHTS: dem/liggghts/checkpoint.h, whose own restart file lies beside
@@ -25,7 +25,7 @@ struct InputFileDigest {
 struct Restart {
     std::string version, engine;
     // The resolved run: the case file as loaded again on resuming, with these overrides applied.
-    std::string case_path;  // canonical
+    std::string case_path;  // absolute
     std::uint64_t seed = 0;
     double feed_rate = 0.0, dt_s = 0.0;
     bool near_field = true;
