@@ -62,6 +62,12 @@ tribo_test_executable(test_insertion
   LIBS tribo_run tribo_cases GSL::gsl
   SUITES region_fill holdup_target stream_feed restart_of_every_mode feed_input)
 
+tribo_test_executable(test_resume
+  SOURCES unit/test_resume.cpp
+  LIBS tribo_test_support tribo_run tribo_cases
+  SUITES resume resume_liggghts dem_all)
+add_dependencies(test_resume tribo)
+
 tribo_test_executable(test_calibration
   SOURCES physics/test_calibration.cpp
   LIBS tribo_study tribo_charging
@@ -92,12 +98,6 @@ tribo_test_executable(test_reliability
   LIBS tribo_test_support tribo_cases
   SUITES case_limits provenance_toml result_folders interruption)
 add_dependencies(test_reliability tribo)
-
-tribo_test_executable(test_resume
-  SOURCES unit/test_resume.cpp
-  LIBS tribo_test_support tribo_run tribo_cases
-  SUITES resume resume_liggghts dem_all)
-add_dependencies(test_resume tribo)
 
 tribo_test_executable(test_regression
   SOURCES regression/test_regression.cpp
