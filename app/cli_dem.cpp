@@ -125,7 +125,7 @@ void add_dem_commands(CLI::App& app, const Context& ctx, std::function<void()>& 
                 if (!o->job.out.empty() && o->job.out != o->resume)
                     throw InputError("command line", "--out", o->job.out, "a resumed run writes to its own folder, " + o->resume);
                 job.out = o->resume;
-                c = case_of_restart(o->resume, job.dt_s);  // the resolved run, overrides included
+                c = case_of_restart(o->resume, job.dt_s, ctx.materials_default());  // the resolved run, overrides included
                 if (o->no_near_field && c.charging.near_field)
                     throw InputError("command line", "--no-near-field", "",
                                      "the run of " + o->resume + " included the near field: resume it without the flag");

@@ -37,7 +37,7 @@ void add_sweep_command(CLI::App& app, const Context& ctx, std::function<void()>&
     cmd->callback([o, &ctx, &action] {
         action = [o, &ctx] {
             const std::string path = o->case_file.empty() ? ctx.cases_dir + "/sweep/ptfe-3.18.toml" : o->case_file;
-            model::DemCase base = cases::load_dem_case(path);
+            model::DemCase base = cases::load_dem_case(path, ctx.materials_default());
             if (!o->inputs_file.empty()) {
                 if (base.unpublished_path.empty())
                     throw InputError(path, "case.unpublished", "", "--inputs needs a case that declares its unpublished inputs");

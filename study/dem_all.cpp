@@ -122,8 +122,8 @@ Table comparison_table(const std::vector<SampleResult>& results) {
                               s.has_experiment ? (cross ? "1" : "0") : "", bad_run ? "1" : "0"});
     }
     t.notes.push_back(fmt::format("Samples with a published number: {}. Experimental average inside the DEM's min-max "
-                                  "range (the paper's criterion): {} of {} (the paper's own model: 8 of 11). "
-                                  "Experimental 95% CI intersecting the range: {} of {}.",
+                                  "range (stricter than the paper's criterion): {} of {}. Experimental 95% CI intersecting the range "
+                                  "(the criterion of the paper's \"12 of 15\"; tribo paper sets the paper's count beside it): {} of {}.",
                                   baffle.n, baffle.inside, baffle.n, baffle.intersects, baffle.n));
     t.notes.push_back(fmt::format("No-baffle check (Table 8, neutralised PTFE through the bare tube): average inside {} of "
                                   "{}, CI intersecting {} of {}.",

@@ -201,11 +201,11 @@ std::string restart_path(const std::string& out) {
     return p.string() + ".checkpoint";
 }
 
-model::DemCase case_of_restart(const std::string& out, double& dt_s) {
+model::DemCase case_of_restart(const std::string& out, double& dt_s, const cases::MaterialsDefault& materials) {
     const Restart s = read_restart(out, "");  // either engine; its input files checked unchanged
     // The resolved run: the case file (absolute, so from any working directory) with the
     // command line's overrides it ran with; run_dem_job compares the resolved case.
-    model::DemCase c = cases::load_dem_case(s.case_path);
+    model::DemCase c = cases::load_dem_case(s.case_path, materials);
     c.seed = s.seed;
     c.feed.rate_per_s = s.feed_rate;
     if (!s.near_field) c.charging.near_field = false;

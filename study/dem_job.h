@@ -1,6 +1,7 @@
 #pragma once
 // One DEM run of a case into a result folder, as `tribo dem` does it; shared by `tribo sweep`.
 #include "io/output.h"
+#include "cases/dem_case.h"
 #include "model/dem_case.h"
 #include "dem/records/run_summary.h"
 
@@ -32,7 +33,8 @@ std::string restart_path(const std::string& out);
 // The case a restart file was written for, loaded again from its file with the seed and feed it
 // ran with; `dt_s` is set to the time step it used. Refused (InputError) if the file is not a
 // restart file of this program, is corrupt, or its case or materials changed since.
-model::DemCase case_of_restart(const std::string& out, double& dt_s);
+// `materials`: the command's materials file for a case without a `materials =` line, as at the start.
+model::DemCase case_of_restart(const std::string& out, double& dt_s, const cases::MaterialsDefault& materials = {});
 
 struct ChargeResult {
     std::string channel;                    // min, avg, max

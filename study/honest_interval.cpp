@@ -91,7 +91,7 @@ Table honest_table(const std::vector<HonestRange>& r) {
                               w.inside ? "1" : "0", w.intersects ? "1" : "0"});
     }
     t.notes.push_back(fmt::format("With baffle: experimental average inside the narrow range {} of {}, inside the honest range "
-                                  "{} of {} (the paper's own model: 8 of 11, narrow).",
+                                  "{} of {} (average inside: stricter than the paper's criterion, CI intersecting).",
                                   narrow.inside, narrow.n, honest.inside, honest.n));
     return t;
 }

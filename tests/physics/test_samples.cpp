@@ -62,7 +62,7 @@ BOOST_AUTO_TEST_CASE(criteria_are_counted_as_defined) {
         {sample(-2e-9, 0.1e-9, true), sample(-0.5e-9, 0.6e-9, true), sample(1e-9, 0.5e-9, true), sample(0, 0, false)});
     BOOST_TEST(t.notes[0].find("published number: 3.") != std::string::npos);
     BOOST_TEST(t.notes[0].find("criterion): 1 of 3") != std::string::npos);
-    BOOST_TEST(t.notes[0].find("range: 2 of 3") != std::string::npos);
+    BOOST_TEST(t.notes[0].find("beside it): 2 of 3") != std::string::npos);
 }
 
 BOOST_AUTO_TEST_SUITE_END()
