@@ -2,6 +2,8 @@
 // Output that is never half-written: files go to a temporary name and are renamed into place;
 // result folders are staged beside their final name and renamed when complete.
 
+#include "io/input_file.h"  // read_whole_file, for the callers that copy inputs into results
+
 #include <filesystem>
 #include <stdexcept>
 #include <string>
@@ -17,8 +19,6 @@ public:
 
 // Writes `content` to `path` atomically (temporary file in the same folder, then rename).
 // Throws OutputError naming the path (and the system's reason) if it cannot be written.
-// The whole file as bytes; InputError naming it if it cannot be read.
-std::string read_whole_file(const std::string& path);
 void write_file_atomically(const std::filesystem::path& path, const std::string& content);
 
 // How a result folder may treat what is already at its final name.

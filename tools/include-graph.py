@@ -8,8 +8,8 @@ if there is one. Run from the repository root: python3 tools/include-graph.py
 import os, re, sys, collections
 
 # Low to high; a folder may include only folders listed before it (or itself).
-LAYERS = ["numerics", "model", "cases", "dem/geometry", "dem/contact", "dem/engine", "dem/charging", "dem/run", "dem/records",
-          "dem/liggghts", "verify", "reduced", "plots", "io", "study", "bench", "app"]
+LAYERS = ["numerics", "model", "io", "cases", "dem/geometry", "dem/contact", "dem/engine", "dem/charging", "dem/run", "dem/records",
+          "dem/liggghts", "verify", "reduced", "plots", "study", "bench", "app"]
 
 def folder_of(path):
     parts = path.split("/")
