@@ -1,6 +1,7 @@
 # tribo_cases: loading and validating the data files of cases/ (materials, later species and samples).
 add_library(tribo_cases
   toml_access.cpp
+  toml_shape.cpp
   material_library.cpp
   dem_case.cpp
   unpublished.cpp
@@ -10,5 +11,5 @@ add_library(tribo_cases
   calibration_targets.cpp
 )
 target_include_directories(tribo_cases PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(tribo_cases PUBLIC toml11::toml11 fmt::fmt Eigen3::Eigen)
+target_link_libraries(tribo_cases PUBLIC tribo_io toml11::toml11 fmt::fmt Eigen3::Eigen)
 target_compile_definitions(tribo_cases PUBLIC TRIBO_DEFAULT_CASES_DIR="${PROJECT_SOURCE_DIR}/cases")

@@ -17,8 +17,9 @@ constexpr const char* source_column = "source";
 }  // namespace
 
 std::vector<model::CalibrationTarget> load_calibration_targets(const std::string& path,
-                                                               const std::vector<std::string>& known_cases) {
-    const CsvTable t = CsvTable::load(path);
+                                                               const std::vector<std::string>& known_cases,
+                                                               const std::string& origin) {
+    const CsvTable t = CsvTable::load(path, origin);
     t.check({text_column(case_column), number_column(end_a_column, range::finite), number_column(end_b_column, range::finite),
              number_column(ratio_column, range::positive), number_column(ci_column, range::positive), text_column(source_column)});
     t.require_rows("calibration targets");

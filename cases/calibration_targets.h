@@ -18,6 +18,7 @@
 namespace tribo::cases {
 
 std::vector<model::CalibrationTarget> load_calibration_targets(const std::string& path,
-                                                               const std::vector<std::string>& known_cases);
+                                                               const std::vector<std::string>& known_cases,
+                                                               const std::string& origin = "");
 
 }  // namespace tribo::cases

@@ -7,8 +7,9 @@
 namespace tribo::cases {
 
 namespace {
-CsvTable load_checked(const std::string& path, const std::vector<ColumnRule>& rules, const std::string& rows) {
-    CsvTable t = CsvTable::load(path);
+CsvTable load_checked(const std::string& path, const std::vector<ColumnRule>& rules, const std::string& rows,
+                      const std::string& origin) {
+    CsvTable t = CsvTable::load(path, origin);
     t.require_rows(rows);
     t.check(rules);
     return t;
@@ -34,19 +35,19 @@ void refuse_duplicate_rows(const CsvTable& t, const std::vector<std::string>& ke
 }
 }  // namespace
 
-CsvTable load_species_parameters(const std::string& path) {
+CsvTable load_species_parameters(const std::string& path, const std::string& origin) {
     CsvTable t = load_checked(path,
                               {text_column("material"),
                                number_column("radius_mm", range::positive),
                                number_column("kappa_*", efficiency),
                                number_column("gamma_*", field),
                                number_column("q0_avg_C", range::particle_charge, false, false)},
-                              "one row per species: material and radius");
+                              "one row per species: material and radius", origin);
     refuse_duplicate_rows(t, {"material", "radius_mm"}, false);
     return t;
 }
 
-CsvTable load_pair_parameters(const std::string& path) {
+CsvTable load_pair_parameters(const std::string& path, const std::string& origin) {
     CsvTable t = load_checked(path,
                               {text_column("material_a"),
                                text_column("material_b"),
@@ -54,41 +55,41 @@ CsvTable load_pair_parameters(const std::string& path) {
                                number_column("radius_b_mm", range::positive),
                                number_column("kappa_*", efficiency),
                                number_column("gamma_*", field)},
-                              "one row per pair of species");
+                              "one row per pair of species", origin);
     refuse_duplicate_rows(t, {"material_a", "radius_a_mm", "material_b", "radius_b_mm"}, true);
     return t;
 }
 
-CsvTable load_saturation_charges(const std::string& path) {
+CsvTable load_saturation_charges(const std::string& path, const std::string& origin) {
     return load_checked(path,
                         {text_column("cup"),
                          text_column("particle"),
                          number_column("radius_mm", range::positive),
                          number_column("qsat_avg_C", range::finite),
                          number_column("ci95_C", range::non_negative, false, false)},
-                        "one row per cup, particle and radius");
+                        "one row per cup, particle and radius", origin);
 }
 
-CsvTable load_sigma_sat_theory(const std::string& path) {
+CsvTable load_sigma_sat_theory(const std::string& path, const std::string& origin) {
     CsvTable t = load_checked(path,
                               {text_column("group"),
                                text_column("row"),
                                number_column("radius_mm", range::positive),
                                number_column("sigma_sat_C_per_m2", range::finite),
                                text_column("same_or_wall")},
-                              "one row per group, row and radius");
+                              "one row per group, row and radius", origin);
     for (std::size_t k = 0; k < t.rows(); ++k)
         if (t.text(k, "same_or_wall") != "yes" && t.text(k, "same_or_wall") != "no") t.fail(k, "same_or_wall", "must be yes or no");
     return t;
 }
 
-CsvTable load_experiments(const std::string& path) {
+CsvTable load_experiments(const std::string& path, const std::string& origin) {
     return load_checked(path,
                         {text_column("case_id"),
                          text_column("condition"),
                          number_column("bulk_charge_C", range::finite),
                          number_column("ci95_C", range::non_negative)},
-                        "one row per sample and condition");
+                        "one row per sample and condition", origin);
 }
 
 }  // namespace tribo::cases

@@ -2,10 +2,10 @@
 
 #include "model/input_error.h"
 #include "cases/number_parse.h"
+#include "io/input_file.h"
+#include "io/interrupt.h"
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 namespace tribo::cases {
 
@@ -35,13 +35,8 @@ bool matches(const ColumnRule& r, const std::string& column) {
 }
 }  // namespace
 
-CsvTable CsvTable::load(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(path, "(file)", path, "cannot be opened for reading");
-    std::stringstream text;
-    text << in.rdbuf();
-    if (in.bad()) throw InputError(path, "(file)", path, "cannot be read");
-    return parse(text.str(), path);
+CsvTable CsvTable::load(const std::string& path, const std::string& origin, std::uintmax_t max_bytes) {
+    return parse(io::read_input_file(path, max_bytes ? max_bytes : io::max_csv_bytes, "CSV", origin), path);
 }
 
 CsvTable CsvTable::parse(const std::string& text, const std::string& source) {
@@ -54,7 +49,8 @@ CsvTable CsvTable::parse(const std::string& text, const std::string& source) {
         const std::size_t nl = rest.find('\n');
         std::string_view line = rest.substr(0, nl);
         rest = nl == std::string_view::npos ? std::string_view() : rest.substr(nl + 1);
-        ++line_no;
+        // A 64 MiB table takes a second or two to split: a signal stops it within 2^16 lines.
+        if ((++line_no & 0xffff) == 0) io::throw_if_interrupted("interrupted while reading " + source);
         if (!line.empty() && line.back() == '\r') line.remove_suffix(1);  // CRLF
         const std::string_view content = trim(line);
         if (content.empty() || content[0] == '#') continue;
@@ -68,8 +64,8 @@ CsvTable CsvTable::parse(const std::string& text, const std::string& source) {
         if (t.header_.empty()) {
             for (std::size_t i = 0; i < cells.size(); ++i) {
                 if (cells[i].empty()) throw InputError(source, where + " (header)", std::string(content), "has an empty column name");
-                for (std::size_t j = 0; j < i; ++j)
-                    if (cells[j] == cells[i]) throw InputError(source, where + " (header), " + cells[i], cells[i], "names this column twice");
+                if (!t.column_of_.emplace(cells[i], i).second)
+                    throw InputError(source, where + " (header), " + cells[i], cells[i], "names this column twice");
             }
             t.header_ = std::move(cells);
             continue;
@@ -84,16 +80,12 @@ CsvTable CsvTable::parse(const std::string& text, const std::string& source) {
     return t;
 }
 
-bool CsvTable::has_column(const std::string& column) const {
-    for (const auto& h : header_)
-        if (h == column) return true;
-    return false;
-}
+bool CsvTable::has_column(const std::string& column) const { return column_of_.count(column) != 0; }
 
 std::size_t CsvTable::column_index(const std::string& column) const {
-    for (std::size_t i = 0; i < header_.size(); ++i)
-        if (header_[i] == column) return i;
-    throw InputError(path_, "column " + column, "", "missing from the header");
+    const auto it = column_of_.find(column);
+    if (it == column_of_.end()) throw InputError(path_, "column " + column, "", "missing from the header");
+    return it->second;
 }
 
 std::string CsvTable::key(std::size_t row, const std::string& column) const {
@@ -130,6 +122,7 @@ void CsvTable::check(const std::vector<ColumnRule>& rules) const {
         for (const ColumnRule& rule : rules) {
             if (!matches(rule, column)) continue;
             for (std::size_t k = 0; k < rows(); ++k) {
+                if ((k & 0xffff) == 0xffff) io::throw_if_interrupted("interrupted while checking " + path_);
                 if (rule.is_text) {
                     if (!rule.may_be_empty && empty(k, column)) fail(k, column, "is empty");
                 } else if (rule.may_be_empty) {

@@ -14,6 +14,7 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 namespace tribo::cases {
@@ -57,9 +58,10 @@ inline ColumnRule number_column(std::string name, Range r, bool may_be_empty = f
 
 class CsvTable {
 public:
-    // Reads and splits the file; the header must exist, name every column once, and every row
-    // must have as many cells as the header.
-    static CsvTable load(const std::string& path);
+    // Reads (io::read_input_file: a regular file of at most `max_bytes`, default io::max_csv_bytes)
+    // and splits the file; the header must exist, name every column once, and every row must have
+    // as many cells as the header. `origin` says where the path came from (an option or a case key).
+    static CsvTable load(const std::string& path, const std::string& origin = "", std::uintmax_t max_bytes = 0);
     // The same from text in memory; `source` names it in errors.
     static CsvTable parse(const std::string& text, const std::string& source);
 
@@ -92,6 +94,7 @@ private:
     std::size_t column_index(const std::string& column) const;
     std::string path_;
     std::vector<std::string> header_;
+    std::unordered_map<std::string, std::size_t> column_of_;  // header_ by name: lookups in O(1), not O(columns)
     std::vector<std::vector<std::string>> rows_;
     std::vector<int> line_numbers_;
 };

@@ -1,13 +1,14 @@
 #include "cases/toml_access.h"
 
+#include "cases/toml_shape.h"
+#include "io/input_file.h"
+#include "io/interrupt.h"
+
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <charconv>
 #include <cstdint>
-#include <filesystem>
-#include <iterator>
-#include <fstream>
 #include <sstream>
 
 namespace tribo::cases {
@@ -18,59 +19,42 @@ std::string join_key(const std::string& where, const std::string& key) {
 
 namespace {
 
-// Limits checked before parsing, so that no input can exhaust memory or the parser's stack:
-// a case or materials file is a few kB; 16 MiB is far above any real one.
-constexpr std::uintmax_t max_toml_bytes = 16u << 20;
-// toml11 parses nested arrays and inline tables recursively; 64 levels is far above any real file
-// (ours use 2) and far below the depth that overflows the stack.
-constexpr int max_toml_nesting = 64;
+// Bounds on a TOML input's structure (toml_shape.h), checked before toml11 sees it. The shipped
+// inputs and results (cases/, 255 files) reach depth 4, arrays of 28 elements, 266 values and 33
+// tables; each bound is 15 to 40 times that. toml11 3.7's time grows faster than linearly in each
+// (measured on a loaded 2-core machine: arrays of 10^4 elements 1.3 s, 4 * 10^4 15 s; 10^4 keys
+// 0.8 s, 10^5 11 s; 10^4 tables 1.7 s), and at these bounds it stays under 0.2 s:
+// toml11 recurses per level of nesting (a dotted part, an array, an inline table); 64 is far below
+// the depth that overflows its stack (5000 dotted parts took 359 s of CPU).
+constexpr std::size_t max_toml_nesting = 64;
+constexpr std::size_t max_toml_array = 1024;
+constexpr std::size_t max_toml_values = 4096;  // keys plus array elements
+constexpr std::size_t max_toml_tables = 1024;
 
-// Deepest nesting of [ ] and { } outside strings and comments (table headers count 1 or 2).
-int toml_nesting(const std::string& text) {
-    int depth = 0, deepest = 0;
-    for (std::size_t i = 0; i < text.size(); ++i) {
-        const char c = text[i];
-        if (c == '#') {
-            while (i < text.size() && text[i] != '\n') ++i;
-        } else if (c == '"' || c == '\'') {
-            const bool triple = text.compare(i, 3, std::string(3, c)) == 0;
-            const std::string close = triple ? std::string(3, c) : std::string(1, c);
-            i += close.size();
-            while (i < text.size() && text.compare(i, close.size(), close) != 0) {
-                if (c == '"' && text[i] == '\\') ++i;  // an escape in a basic string
-                if (!triple && text[i] == '\n') break;  // an unterminated one-line string: the parser says so
-                ++i;
-            }
-            i += close.size() - 1;
-        } else if (c == '[' || c == '{') {
-            deepest = std::max(deepest, ++depth);
-        } else if ((c == ']' || c == '}') && depth > 0) {
-            --depth;
-        }
-    }
-    return deepest;
+void check_shape(const std::string& path, const std::string& text) {
+    const TomlShape s = toml_shape(text);
+    if (s.deepest > max_toml_nesting)
+        throw InputError(path, fmt::format("line {}", s.deepest_line), fmt::format("{} levels", s.deepest),
+                         fmt::format("nests tables, dotted keys, arrays or inline tables deeper than {} levels: not a tribo input",
+                                     max_toml_nesting));
+    if (s.longest_array > max_toml_array)
+        throw InputError(path, fmt::format("line {}", s.longest_array_line), fmt::format("an array of {} elements", s.longest_array),
+                         fmt::format("arrays of a tribo input hold at most {} elements", max_toml_array));
+    if (s.tables > max_toml_tables)
+        throw InputError(path, "(tables)", fmt::format("{} tables", s.tables),
+                         fmt::format("a tribo input holds at most {} [table] or [[array]] headers", max_toml_tables));
+    if (s.values > max_toml_values)
+        throw InputError(path, "(values)", fmt::format("{} keys and array elements", s.values),
+                         fmt::format("a tribo input holds at most {}", max_toml_values));
 }
 
 }  // namespace
 
-TomlDocument parse_toml_file(const std::string& path) {
-    namespace fs = std::filesystem;
-    std::error_code ec;
-    const fs::file_status st = fs::status(path, ec);
-    if (ec || !fs::exists(st)) throw InputError(path, "(file)", path, "does not exist");
-    if (fs::is_directory(st)) throw InputError(path, "(file)", path, "is a folder, not a TOML file");
-    if (!fs::is_regular_file(st)) throw InputError(path, "(file)", path, "is not a regular file (a device or a pipe?)");
-    const std::uintmax_t bytes = fs::file_size(path, ec);
-    if (ec || bytes > max_toml_bytes)
-        throw InputError(path, "(file)", path, fmt::format("is {} bytes; a TOML input may hold at most {}", bytes, max_toml_bytes));
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(path, "(file)", path, "cannot be opened for reading");
-    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+TomlDocument parse_toml_file(const std::string& path, const std::string& origin) {
+    std::string text = io::read_input_file(path, io::max_toml_bytes, "TOML", origin);
     if (text.compare(0, 3, "\xEF\xBB\xBF") == 0) text.erase(0, 3);  // a UTF-8 byte-order mark is not content
-    const int nesting = toml_nesting(text);
-    if (nesting > max_toml_nesting)
-        throw InputError(path, "(syntax)", fmt::format("{} levels of [ ] or {{ }}", nesting),
-                         fmt::format("nests deeper than {} levels: not a tribo input", max_toml_nesting));
+    check_shape(path, text);
+    io::throw_if_interrupted("interrupted while reading " + path);
     try {
         std::istringstream stream(text);
         return TomlDocument{path, toml::parse(stream, path)};

@@ -17,9 +17,11 @@ struct TomlDocument {
     toml::value root;
 };
 
-// Refuses folders, devices, files over 16 MiB and absurd nesting before parsing; a UTF-8 byte-order
-// mark is skipped; CRLF line ends are TOML.
-TomlDocument parse_toml_file(const std::string& path);
+// Reads through io::read_input_file (a regular file of at most io::max_toml_bytes) and refuses a
+// shape no tribo input has (toml_shape.h: nesting, array length, value and table counts) before
+// toml11 parses it; a UTF-8 byte-order mark is skipped; CRLF line ends are TOML. `origin` says where
+// the path came from (an option or a case key).
+TomlDocument parse_toml_file(const std::string& path, const std::string& origin = "");
 
 // `s` as a TOML string, written by toml11's serializer (quotes, backslashes, newlines and control
 // characters escaped), so that a name written back into case.toml or run.toml reads back as itself.
