@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <optional>
 
 namespace tribo::charging {
 
@@ -16,7 +17,7 @@ bool same_radius(double a_mm, double b_mm) { return std::abs(a_mm - b_mm) < 1e-9
 }  // namespace
 
 std::vector<model::ChargeChannel> load_channels(const model::DemCase& c) {
-    const cases::CsvTable sp = cases::load_species_parameters(c.charging.species_parameters);
+    const cases::CsvTable sp = cases::load_species_parameters(c.charging.species_parameters, "charging.species_parameters in " + c.path);
     const std::size_t n = c.species.size();
     // charging.pp_kappa: the tables' kappa_c,PP as published (ratio 1: exact, bits unchanged) or
     // times each species' dA_paper / dA_ours, which the study derives before a run.
@@ -31,6 +32,7 @@ std::vector<model::ChargeChannel> load_channels(const model::DemCase& c) {
         self_ratio[s] = it->second;
     }
     std::vector<model::ChargeChannel> channels;
+    std::optional<cases::CsvTable> pair_table;  // read once, when the first pair needs it
     for (const std::string& name : c.charging.channels) {
         model::ChargeChannel ch;
         ch.name = name;
@@ -64,7 +66,9 @@ std::vector<model::ChargeChannel> load_channels(const model::DemCase& c) {
                 if (c.charging.pair_parameters.empty())
                     throw InputError(c.path, "charging.pair_parameters", "",
                                      fmt::format("the pair {} / {} needs particle-particle parameters", sa.name, sb.name));
-                const cases::CsvTable pp = cases::load_pair_parameters(c.charging.pair_parameters);
+                if (!pair_table)
+                    pair_table = cases::load_pair_parameters(c.charging.pair_parameters, "charging.pair_parameters in " + c.path);
+                const cases::CsvTable& pp = *pair_table;
                 bool found = false;
                 for (std::size_t k = 0; k < pp.rows() && !found; ++k) {
                     const bool ab = pp.text(k, "material_a") == sa.material && same_radius(pp.number(k, "radius_a_mm"), sa.radius_m * 1e3) &&
