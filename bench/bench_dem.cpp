@@ -153,6 +153,9 @@ void save_bed(const fs::path& file, const Workload& w) {
 }
 
 bool load_bed(const fs::path& file, Workload& w) {
+    // A FIFO or a device would block or never end: only a regular file is a cache.
+    if (fs::exists(file) && !fs::is_regular_file(file))
+        throw InputError(file.string(), "--bed-cache", file.string(), "is not a regular file");
     std::ifstream in(file, std::ios::binary);
     double n = 0.0;
     if (!in.read(reinterpret_cast<char*>(&n), sizeof n) || n != 3000.0) return false;

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <map>
 
+#include "io/input_file.h"
 #include "model/input_error.h"
 
 #include <set>
@@ -37,7 +38,7 @@ int partner_of(const cases::CsvTable& t, std::size_t row, const std::string& col
 bool all_times_row(const cases::CsvTable& stats, std::size_t row) { return stats.text(row, "t_since_entry_hi_s") == "inf"; }
 
 cases::CsvTable load_particles(const std::string& path, const model::DemCase& c) {
-    cases::CsvTable t = cases::CsvTable::load(path);
+    cases::CsvTable t = cases::CsvTable::load(path, "", io::max_dem_table_bytes);
     t.require_rows("one row per particle fed in");
     std::vector<cases::ColumnRule> rules{text_column("species"),
                                          number_column("id", range::count, false, false),
@@ -68,7 +69,7 @@ cases::CsvTable load_particles(const std::string& path, const model::DemCase& c)
 }
 
 model::ContactStatistics load_contact_stats(const std::string& path, const model::DemCase& c) {
-    cases::CsvTable t = cases::CsvTable::load(path);
+    cases::CsvTable t = cases::CsvTable::load(path, "", io::max_dem_table_bytes);
     t.require_rows("rates per species, partner and bin of time since entry");
     t.check({text_column("species"),
              text_column("partner"),
@@ -125,7 +126,7 @@ model::ContactStatistics load_contact_stats(const std::string& path, const model
 }
 
 cases::CsvTable load_dA_distribution(const std::string& path, const model::DemCase& c) {
-    cases::CsvTable t = cases::CsvTable::load(path);
+    cases::CsvTable t = cases::CsvTable::load(path, "", io::max_dem_table_bytes);
     t.check({text_column("species"),
              text_column("partner"),
              number_column("events", range::count),

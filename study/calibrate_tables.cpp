@@ -113,7 +113,7 @@ Calibration calibrate_paper(const std::string& dir) {
 }
 
 Table calibrate_user(const std::string& csv, const std::vector<double>& radii, const std::string& wall_cup) {
-    const auto fits = charging::fit_saturation_table(cases::load_saturation_charges(csv));
+    const auto fits = charging::fit_saturation_table(cases::load_saturation_charges(csv, "--saturation"));
     Table t;
     t.title = "Eq. 15 fitted to " + csv + (wall_cup.empty() ? "" : "; Gamma_PW by Eq. 13 for the " + wall_cup + " cup");
     t.text.header = {"cup", "particle", "r [mm]", "sigma_sat [C/m2]", "q_sat [C]", "Gamma_PW [V/m]"};

@@ -94,7 +94,7 @@ private:
 std::vector<model::CalibrationTarget> load_targets(const Context& ctx, const FitSettings& s) {
     std::vector<std::string> known;
     for (const std::string& f : sample_case_files(ctx.cases_dir)) known.push_back(fs::path(f).stem().string());
-    return cases::load_calibration_targets(s.targets_path, known);
+    return cases::load_calibration_targets(s.targets_path, known, "--targets");
 }
 
 // A target row from a case's three outputs (case_outputs' order) starting at `at`.

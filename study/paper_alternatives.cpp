@@ -2,13 +2,14 @@
 
 #include "cases/csv_table.h"
 #include "cases/toml_access.h"
+#include "io/input_file.h"
 #include "io/output.h"
 
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
+#include <sstream>
 
 namespace tribo::study {
 
@@ -16,7 +17,7 @@ namespace fs = std::filesystem;
 
 namespace {
 std::string first_comment(const fs::path& file) {
-    std::ifstream in(file);
+    std::istringstream in(io::read_input_file(file.string(), io::max_toml_bytes, "TOML"));
     for (std::string line; std::getline(in, line);)
         if (line.rfind("# ", 0) == 0) return line.substr(2);
     return "";

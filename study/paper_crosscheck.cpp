@@ -1,6 +1,8 @@
 #include "study/paper_crosscheck.h"
 
 #include "cases/csv_table.h"
+#include "cases/toml_access.h"
+#include "io/input_file.h"
 
 #include <fmt/format.h>
 #include <toml.hpp>
@@ -8,8 +10,6 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 namespace tribo::study {
 
@@ -22,13 +22,10 @@ std::string crosscheck_section(const std::string& dem_results, const io::StagedD
     counts.baffle = count(rows, 0.05, true);
     counts.bare_tube = count(rows, 0.05, false);
     counts.shipped = true;
-    const toml::value step_value = toml::find(toml::parse(folder + "/run.toml"), "baffle_mesh_step_deg");
+    const toml::value step_value = toml::find(cases::parse_toml_file(folder + "/run.toml").root, "baffle_mesh_step_deg");
     const double step = step_value.is_integer() ? static_cast<double>(step_value.as_integer()) : step_value.as_floating();
     const io::TextTable md = crosscheck_table(rows);
-    std::ifstream in(folder + "/crosscheck.csv");
-    std::stringstream copy;
-    copy << in.rdbuf();
-    dir.write("crosscheck.csv", copy.str());
+    dir.write("crosscheck.csv", io::read_whole_file(folder + "/crosscheck.csv"));
     s += fmt::format(
         "The same cases in three series over seeds, no near field in any: our engine on the exact helicoid (`tribo`), "
         "LIGGGHTS 3.8 (`tribo dem --engine liggghts`: LIGGGHTS' Hertz contacts, its primitive tube and a {0}-degree "
