@@ -27,9 +27,6 @@ constexpr double max_length_m = 10.0;           // a laboratory or industrial ch
 constexpr double max_time_s = 1e6;              // about 12 days of simulated time
 constexpr double max_speed_m_s = 100.0;         // far above any feed or impact speed of a charger
 constexpr long long max_total_particles = 10'000'000;  // the cluster-scale bound (LIGGGHTS issue); int-safe
-// Species are the material and size classes of a feed (the paper's samples have one or two); the
-// pair parameters and the checks of every pair grow as their square.
-constexpr std::size_t max_species = 64;
 // Air breaks down at about 3 MV/m (Paschen, near atmospheric pressure): a sphere cannot hold more
 // than q = 4 pi eps0 r^2 E_b (Gauss's law at its surface); a larger initial charge means nothing.
 constexpr double air_breakdown_V_m = 3e6;
@@ -217,6 +214,10 @@ model::DemCase load_dem_case(const std::string& path) {
     if (!has_key(doc.root, "species") || !doc.root.at("species").is_array())
         throw InputError(path, "species", "", "missing: give each species as a [[species]] table");
     const auto& arr = doc.root.at("species").as_array();
+    // Species are the material and size classes of a feed (the paper's samples have one or two, a
+    // size distribution a few dozen classes); the pair parameters and the checks of every pair grow
+    // as their square: 256 species are 65 536 pairs.
+    constexpr std::size_t max_species = 256;
     if (arr.size() > max_species)
         throw InputError(path, "species", fmt::format("{} [[species]] tables", arr.size()), fmt::format("a case holds at most {} species", max_species));
     for (std::size_t i = 0; i < arr.size(); ++i) {
