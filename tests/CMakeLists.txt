@@ -107,6 +107,11 @@ add_dependencies(test_csv_input tribo)
 
 add_subdirectory(unit/fuzz)
 
+tribo_test_executable(test_input_file
+  SOURCES unit/test_input_file.cpp
+  LIBS tribo_cases
+  SUITES regular_files_only toml_structure interrupted_load)
+
 tribo_test_executable(test_single_contact
   SOURCES physics/test_single_contact.cpp
   LIBS tribo_study tribo_charging tribo_test_support

@@ -189,7 +189,8 @@ BOOST_AUTO_TEST_CASE(loaders_refuse_folders_deep_nesting_and_tolerate_bom_and_cr
     BOOST_TEST(has(folder.what, "is a folder"), folder.what);
     // 300 000 nested brackets overflowed toml11's stack; refused before parsing.
     const Refusal deep = case_refusal(small_case("[run]\nx = " + std::string(300000, '[') + std::string(300000, ']') + "\n"));
-    BOOST_TEST(deep.key == "(syntax)", deep.what);
+    // 600 kB: over the TOML size limit ("(file)"); a shorter one names the line where its nesting passes the bound.
+    BOOST_TEST((deep.key == "(file)" || deep.key.rfind("line ", 0) == 0), deep.what);
     // Byte-order mark and CRLF line ends: the same case as the plain file.
     std::string crlf;
     for (const char c : small_case()) crlf += c == '\n' ? std::string("\r\n") : std::string(1, c);

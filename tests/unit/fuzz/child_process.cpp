@@ -34,7 +34,7 @@ struct SpawnSetup {
 }  // namespace
 
 ChildResult run_child(const std::vector<std::string>& argv, const std::string& stdout_path,
-                      const std::string& stderr_path, double timeout_s) {
+                      const std::string& stderr_path, double timeout_s, double term_after_s) {
     std::vector<char*> args;
     for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
     args.push_back(nullptr);
@@ -58,6 +58,10 @@ ChildResult run_child(const std::vector<std::string>& argv, const std::string& s
         if (w == pid) break;
         if (w < 0 && errno != EINTR) throw std::runtime_error(std::string("waitpid: ") + std::strerror(errno));
         const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        if (term_after_s >= 0 && r.term_sent_s < 0 && elapsed > term_after_s) {
+            r.term_sent_s = elapsed;
+            ::kill(pid, SIGTERM);
+        }
         if (!r.timed_out && elapsed > timeout_s) {
             r.timed_out = true;
             ::kill(-pid, SIGKILL);

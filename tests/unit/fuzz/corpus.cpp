@@ -27,6 +27,8 @@ std::vector<Mutant> corpus(const Family& family, const Scenario& scenario) {
         std::vector<Mutant> k = toml ? toml_mutants(f, base, rng, per_kind) : csv_mutants(f, base, rng, per_kind);
         all.insert(all.end(), m.begin(), m.end());
         all.insert(all.end(), k.begin(), k.end());
+        const std::vector<Mutant> s = size_mutants(f, base);
+        all.insert(all.end(), s.begin(), s.end());
     }
     return all;
 }

@@ -123,6 +123,9 @@ std::vector<std::string> judge(const Mutant* m, const RunOutcome& run) {
             break;
         }
     if (!problems.empty()) return problems;
+    if (m && m->max_seconds > 0 && c.seconds > m->max_seconds)
+        problems.push_back("slow: " + std::to_string(c.seconds) + " s, a refusal before parsing may take at most " +
+                           std::to_string(m->max_seconds) + " s");
     const std::string where = " (stderr: " + first_line(run.err) + ")";
     if (c.exit_code != 0 && c.exit_code != 2) {
         problems.push_back("exit " + std::to_string(c.exit_code) + ", expected 0 or 2" + where);

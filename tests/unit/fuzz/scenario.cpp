@@ -1,6 +1,7 @@
 #include "scenario.h"
 
 #include <fstream>
+#include <sys/stat.h>
 #include <random>
 #include <sstream>
 #include <stdexcept>
@@ -140,7 +141,7 @@ Scenario::~Scenario() {
     fs::remove_all(root_, ec);
 }
 
-RunOutcome Scenario::run(const Mutant* m, double timeout_s) {
+RunOutcome Scenario::run(const Mutant* m, double timeout_s, double term_after_s) {
     RunOutcome o;
     o.dir = root_ / ("run-" + std::to_string(runs_++));
     fs::create_directories(o.dir / "dem");
@@ -151,6 +152,14 @@ RunOutcome Scenario::run(const Mutant* m, double timeout_s) {
         fs::remove(target);
         if (m->form == Form::bytes) write_file(target, m->bytes);
         if (m->form == Form::directory) fs::create_directory(target);
+        if (m->form == Form::device) fs::create_symlink("/dev/zero", target);
+        // Only created, never opened here: the test itself never waits for a writer.
+        if (m->form == Form::fifo && ::mkfifo(target.c_str(), 0644) != 0)
+            throw std::runtime_error("cannot create the FIFO " + target.string());
+        if (m->form == Form::sparse) {
+            write_file(target, "");
+            fs::resize_file(target, m->sparse_bytes);
+        }
     }
     std::vector<std::string> argv = {TRIBO_EXECUTABLE};
     const std::string case_path = (o.dir / "case.toml").string(), out = (o.dir / "out").string();
@@ -161,7 +170,7 @@ RunOutcome Scenario::run(const Mutant* m, double timeout_s) {
         argv.insert(argv.end(), {"reduced", case_path, "--dem", (o.dir / "dem").string(), "--out", out, "--replicates", "2",
                                  "--interval-draws", "0"});
     }
-    o.child = run_child(argv, (o.dir / "stdout.txt").string(), (o.dir / "stderr.txt").string(), timeout_s);
+    o.child = run_child(argv, (o.dir / "stdout.txt").string(), (o.dir / "stderr.txt").string(), timeout_s, term_after_s);
     o.out = read_file(o.dir / "stdout.txt");
     o.err = read_file(o.dir / "stderr.txt");
     return o;

@@ -35,8 +35,9 @@ public:
 
     const std::string& base(InputFile f) const { return base_.at(f); }
     static std::string relative_path(InputFile f);
-    // Runs the program on the base set with `m` applied (nullptr: the base set unchanged).
-    RunOutcome run(const Mutant* m, double timeout_s);
+    // Runs the program on the base set with `m` applied (nullptr: the base set unchanged); with
+    // term_after_s >= 0, SIGTERM is sent that many seconds after the start (run_child).
+    RunOutcome run(const Mutant* m, double timeout_s, double term_after_s = -1.0);
 
 private:
     Command command_;

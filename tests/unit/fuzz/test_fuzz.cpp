@@ -9,6 +9,8 @@
 #include "oracle.h"
 #include "scenario.h"
 
+#include <algorithm>
+#include <filesystem>
 #include <map>
 #include <string>
 
@@ -80,7 +82,8 @@ BOOST_AUTO_TEST_CASE(at_least_150_inputs_over_every_category) {
     // Every mutation kind the test claims is in the corpus.
     for (const char* k : {"type_change", "nan", "inf", "huge", "negative", "zero", "missing_key", "unknown_key", "duplicate_key",
                           "deep_nesting", "truncation", "random_bytes", "utf8_bom", "crlf", "empty_file", "header_only",
-                          "garbage_cell", "hex_number", "directory", "missing_file"})
+                          "garbage_cell", "hex_number", "directory", "missing_file", "device", "fifo", "oversize", "dotted_depth",
+                          "huge_array", "many_values", "many_channels", "many_species", "wide_header"})
         BOOST_TEST(all[k] > 0, "no mutant of kind " << k);
 }
 BOOST_AUTO_TEST_SUITE_END()
@@ -99,4 +102,38 @@ BOOST_AUTO_TEST_SUITE_END()
 
 BOOST_AUTO_TEST_SUITE(dem_statistics)
 BOOST_AUTO_TEST_CASE(mutated_statistics_files) { fuzz_family("dem_statistics"); }
+BOOST_AUTO_TEST_SUITE_END()
+
+// SIGTERM (a batch scheduler's stop) while a large table is read: the load stops within a moment
+// and tribo exits 128 + 15, writing no result. The table is the paper's species rows repeated to
+// 48 MB (under the 64 MiB CSV limit, so it is read, split and checked: 3.2 s on a shared 2-core
+// machine, 3.8 s before the column lookups were made O(1)); its repeated
+// rows would be refused at the end of the load (exit 2), so an exit 143 shows that the signal,
+// not the content, ended the run.
+BOOST_AUTO_TEST_SUITE(signal_during_load)
+BOOST_AUTO_TEST_CASE(sigterm_while_a_large_table_loads_exits_143) {
+    Scenario scenario(Command::dem);
+    const std::string& base = scenario.base(InputFile::species_params);
+    std::string header, rows;
+    for (std::size_t pos = 0; pos < base.size();) {
+        const std::size_t e = std::min(base.find('\n', pos), base.size());
+        const std::string line = base.substr(pos, e - pos) + "\n";
+        if (line[0] != '#') (header.empty() ? header : rows) += line;
+        pos = e + 1;
+    }
+    std::string big = header;
+    while (big.size() < (48u << 20)) big += rows;
+    Mutant m = make(InputFile::species_params, "slow_load", "the species table's rows repeated to 48 MB", Expect::reject, big);
+    // The signal comes 0.8 s after the start: after the handler is installed (the program starts
+    // in about 0.25 s on a loaded machine) and while the table is being split (seconds).
+    const double term_after_s = 0.8;
+    const RunOutcome r = scenario.run(&m, kTimeoutS, term_after_s);
+    BOOST_TEST_MESSAGE("SIGTERM at " << r.child.term_sent_s << " s, exit " << r.child.exit_code << " at " << r.child.seconds << " s");
+    BOOST_TEST(r.child.exited);
+    BOOST_TEST(r.child.exit_code == 128 + 15);
+    // The reader checks the flag every 1 MiB read and every 2^16 lines split (milliseconds);
+    // 1 s leaves room for a loaded machine and is far under the seconds the whole load takes.
+    BOOST_TEST(r.child.seconds - r.child.term_sent_s < 1.0);
+    BOOST_TEST(!std::filesystem::exists(r.dir / "out"));
+}
 BOOST_AUTO_TEST_SUITE_END()
