@@ -26,6 +26,7 @@ public:
                 header();
             } else if (expect_key_ && c == '}' && !stack_.empty() && stack_.back().open == '{') {
                 close();  // {} or a trailing comma: toml11 says which is wrong
+                ++i_;
             } else if (expect_key_) {
                 key();
             } else {

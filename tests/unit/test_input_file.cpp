@@ -133,6 +133,8 @@ BOOST_AUTO_TEST_CASE(nesting_counts_dotted_keys_headers_and_brackets) {
 BOOST_AUTO_TEST_CASE(arrays_values_and_tables_are_counted) {
     const cases::TomlShape s = cases::toml_shape("[a]\nx = [1, 2, [3, 4, 5], \"6,7\"]\n[[b]]\n[[b]]\ny = {p = 1, q = [8]}\n");
     BOOST_TEST(s.longest_array == 4u);  // the outer array; "6,7" is one string
+    // An empty inline table closes itself only, not the array holding it.
+    BOOST_TEST(cases::toml_shape("x = [{}, 1, 2, 3]\n").longest_array == 4u);
     BOOST_TEST(s.longest_array_line == 2u);
     BOOST_TEST(s.tables == 3u);
     // x, y, p, q (keys) + 4 + 3 + 1 (array elements)
