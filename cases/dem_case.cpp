@@ -284,6 +284,12 @@ model::DemCase load_dem_case(const std::string& path, const MaterialsDefault& ma
     if (!has_key(doc.root, "species") || !doc.root.at("species").is_array())
         throw InputError(path, "species", "", "missing: give each species as a [[species]] table");
     const auto& arr = doc.root.at("species").as_array();
+    // Species are the material and size classes of a feed (the paper's samples have one or two, a
+    // size distribution a few dozen classes); the pair parameters and the checks of every pair grow
+    // as their square: 256 species are 65 536 pairs.
+    constexpr std::size_t max_species = 256;
+    if (arr.size() > max_species)
+        throw InputError(path, "species", fmt::format("{} [[species]] tables", arr.size()), fmt::format("a case holds at most {} species", max_species));
     for (std::size_t i = 0; i < arr.size(); ++i) {
         const std::string where = fmt::format("species[{}]", i);
         const toml::value& t = arr[i];
@@ -396,6 +402,8 @@ model::DemCase load_dem_case(const std::string& path, const MaterialsDefault& ma
             const toml::value& ch = t.at("channels");
             if (!ch.is_array() || ch.as_array().empty())
                 throw InputError(path, "charging.channels", toml_text(ch), "must list channels, e.g. [\"min\", \"avg\", \"max\"]");
+            if (ch.as_array().size() > 3)
+                throw InputError(path, "charging.channels", fmt::format("{} channels", ch.as_array().size()), "names each of min, avg and max at most once");
             c.charging.channels.clear();
             for (const toml::value& v : ch.as_array()) {
                 const std::string name = v.is_string() ? v.as_string().str : toml_text(v);

@@ -1,6 +1,8 @@
 # tribo_io: what touches the process and the file system for every subcommand: result folders
-# written atomically with their marker under a lock on their name (output.h, destination_lock.h), signals turned into a clean stop (interrupt.h),
-# progress lines with an ETA, the exit codes.
+# written atomically with their marker under a lock on their name (output.h, destination_lock.h),
+# signals turned into a clean stop (interrupt.h), programs started without a shell
+# (child_process.h), progress lines with an ETA, the exit codes, and the one bounded reader of
+# input files (input_file.h). Below cases/ in the layers: it reads bytes, cases/ gives them meaning.
 add_library(tribo_io
   output.cpp
   staged_directory.cpp
@@ -8,6 +10,7 @@ add_library(tribo_io
   interrupt.cpp
   progress.cpp
   child_process.cpp
+  input_file.cpp
 )
 target_include_directories(tribo_io PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(tribo_io PUBLIC tribo_cases fmt::fmt)
+target_link_libraries(tribo_io PUBLIC fmt::fmt)
