@@ -90,7 +90,8 @@ void add_sensitivity_command(CLI::App& app, const study::Context& ctx, std::func
                                        &stop, s.quiet);
             if (!r.complete || stop.load())
                 throw io::Interrupted(fmt::format("interrupted: {} of {} runs are cached in {}; the same command resumes",
-                                                  r.runs_from_cache + r.runs_evaluated, r.runs_needed, cache_dir));
+                                                  r.runs_from_cache + r.runs_evaluated, r.runs_needed,
+                                                  cache_dir + (s.near_field ? "" : "-no-near-field")));
             dir.write("design.csv", study::design_csv(plan));
             dir.write("runs.csv", study::runs_csv(plan, r));
             dir.write("effects.csv", study::effects_csv(plan, r));

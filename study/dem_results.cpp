@@ -46,6 +46,23 @@ void keep_compact(const fs::path& from, const fs::path& to) {
         fs::copy_file(from / f, to / f, fs::copy_options::overwrite_existing);
     }
 }
+
+// A run folder of a stage that finished: a run cut short by a signal was put under
+// NAME.interrupted (its records are partial) and is not kept.
+bool finished_run(const fs::directory_entry& d) {
+    const std::string name = d.path().filename().string();
+    return d.is_directory() && name.find(".interrupted") == std::string::npos && name.find(".partial-") == std::string::npos;
+}
+
+// The compact copy of every finished run folder under `from` into `to`; how many.
+int keep_finished(const fs::path& from, const fs::path& to) {
+    int kept = 0;
+    std::error_code ec;
+    if (!fs::is_directory(from, ec)) return 0;
+    for (const auto& d : fs::directory_iterator(from))
+        if (finished_run(d)) keep_compact(d.path(), to / d.path().filename()), ++kept;
+    return kept;
+}
 }  // namespace
 
 std::vector<std::string> feed_run_dirs(const std::string& results_dir) {
@@ -81,6 +98,34 @@ void produce_dem_results(const Context& ctx, const DemResultsOptions& o, const s
             cases::load_input_overlay(o.inputs_file, cases::load_declared_inputs(ctx.cases_dir + "/unpublished.toml")));
     const std::map<std::string, double> values = overlay ? overlay->values : std::map<std::string, double>{};
     if (overlay) dir.write("calibrated_inputs.toml", read_whole_file(o.inputs_file));
+    const auto provenance = [&](bool interrupted) {
+        return cases::TomlLines()
+                   .comment("provenance: each run folder holds its resolved case (with the seed) and run.toml")
+                   .add("program", "tribo")
+                   .add("version", program_version())
+                   .add("command_line", ctx.command_line)
+                   .add("near_field", o.near_field)
+                   .str() +
+               fmt::format("feeds_per_s = [{}]\n", fmt::join(o.feeds_per_s, ", ")) +
+               (interrupted ? "interrupted = true\n" : "");
+    };
+    // After a signal: the finished stages and the finished runs of the stage under way are kept
+    // under OUT.interrupted (compact, as in a complete folder; the runs cut short are dropped),
+    // and nothing more is written into the staging folder once it has been moved there.
+    const auto stop_if_asked = [&](const std::string& stage) {
+        if (!(stop && stop->load())) return;
+        std::error_code ec;
+        fs::remove_all(raw, ec);
+        dir.write("README.md", "# Interrupted DEM results (not read by `tribo paper`)\n\nStopped by a signal during " + stage +
+                                   ". The stages before it are complete; of " + stage +
+                                   " only the runs that finished are here. `" + ctx.command_line +
+                                   "` starts again from the beginning.\n");
+        dir.write("run.toml", provenance(true));
+        const fs::path kept = dir.commit_interrupted();
+        throw Interrupted(fmt::format("interrupted during {}: the finished runs are in {} ({} was not touched); a rerun "
+                                      "starts from the beginning",
+                                      stage, kept.string(), dir.final_path().string()));
+    };
 
     if (!o.quiet) std::cerr << "dem-results: every sample (tribo dem --all)\n";
     AllOptions ao;
@@ -92,14 +137,16 @@ void produce_dem_results(const Context& ctx, const DemResultsOptions& o, const s
     ao.command_line = ctx.command_line;
     fs::create_directories(ao.out);
     const auto samples = run_all_samples(ctx.cases_dir, ao, stop);
-    for (const auto& d : fs::directory_iterator(raw / "samples"))
-        if (d.is_directory()) keep_compact(d.path(), root / "samples" / d.path().filename());
+    keep_finished(raw / "samples", root / "samples");
+    stop_if_asked("the samples (tribo dem --all)");
     const Table t = comparison_table(samples);
     dir.write("samples/comparison.csv", t.csv.str());
     dir.write("samples/comparison.txt", print(t));
     if (overlay && !overlay->ci95_low.empty()) {
         if (!o.quiet) std::cerr << "dem-results: the honest interval (calibrated inputs at their 95% CI ends)\n";
-        const Table h = honest_table(honest_ranges(samples, *overlay, o.jobs, o.quiet, stop));
+        const auto ranges = honest_ranges(samples, *overlay, o.jobs, o.quiet, stop);
+        stop_if_asked("the honest interval");
+        const Table h = honest_table(ranges);
         dir.write("samples/comparison_honest.csv", h.csv.str());
         dir.write("samples/comparison_honest.txt", print(h));
     }
@@ -107,8 +154,8 @@ void produce_dem_results(const Context& ctx, const DemResultsOptions& o, const s
     if (!o.quiet) std::cerr << "dem-results: the bare tube with the inlet's lateral spread (its declared range)\n";
     fs::create_directories(raw / "bare-tube");
     const auto bare = run_bare_tube(samples, (raw / "bare-tube").string(), o.jobs, o.quiet, stop);
-    for (const auto& d : fs::directory_iterator(raw / "bare-tube"))
-        if (d.is_directory()) keep_compact(d.path(), root / "bare-tube" / d.path().filename());
+    keep_finished(raw / "bare-tube", root / "bare-tube");
+    stop_if_asked("the bare tube");
     const Table bt = bare_tube_table(bare);
     dir.write("bare-tube/bare_tube.csv", bt.csv.str());
     dir.write("bare-tube/bare_tube.txt", print(bt));
@@ -120,8 +167,13 @@ void produce_dem_results(const Context& ctx, const DemResultsOptions& o, const s
     s.jobs = o.jobs;
     s.quiet = o.quiet;
     s.command_line = ctx.command_line;
+    s.out = (raw / "sweep").string();  // the run folders, so that an interrupted sweep keeps its finished runs
     const auto sweep = run_sweep(base, s, stop);
     fs::create_directories(root / "sweep");
+    if (stop && stop->load()) {
+        keep_finished(raw / "sweep" / "runs", root / "sweep" / "runs");
+        stop_if_asked("the pitch sweep");
+    }
     dir.write("sweep/sweep.txt", sweep_report(sweep));
     dir.write("sweep/sweep.csv", sweep_csv(sweep));
     dir.write("sweep/welch.csv", welch_csv(sweep));
@@ -141,9 +193,9 @@ void produce_dem_results(const Context& ctx, const DemResultsOptions& o, const s
         jo.command_line = ctx.command_line + fmt::format(" (feed run {})", o.feeds_per_s[k]);
         jo.stop = stop;
         fs::create_directories(raw / "feed");
-        run_dem_job(c, jo);
-        keep_compact(jo.out, root / "feed" / name);
+        if (!run_dem_job(c, jo).run.interrupted) keep_compact(jo.out, root / "feed" / name);
     }, stop);
+    stop_if_asked("the feed-rate runs");
     fs::remove_all(raw);
     dir.write("README.md",
               "# DEM results read by `tribo paper`\n\n"
@@ -151,15 +203,8 @@ void produce_dem_results(const Context& ctx, const DemResultsOptions& o, const s
               "cases/samples/ssss-ptfe-0.794.toml --feed-rate F` for F in the feed/ folder names). Each run folder holds its "
               "resolved case (`case.toml`, with the seed) and `run.toml`. Formats: docs/formats.md. The raw event logs are "
               "left out; rerun a case with `tribo dem CASE --out DIR` to get them.\n");
-    dir.write("run.toml", cases::TomlLines()
-                              .comment("provenance: each run folder holds its resolved case (with the seed) and run.toml")
-                              .add("program", "tribo")
-                              .add("version", program_version())
-                              .add("command_line", ctx.command_line)
-                              .add("near_field", o.near_field)
-                              .str() +
-                              fmt::format("feeds_per_s = [{}]\n", fmt::join(o.feeds_per_s, ", ")));
-    throw_if_interrupted("interrupted: nothing was replaced");
+    dir.write("run.toml", provenance(false));
+    stop_if_asked("the last writes");
     dir.commit();
 }
 

@@ -348,7 +348,13 @@ std::string fit_text(const FitOutcome& o) {
 void write_fit(const Context& ctx, const FitSettings& s, const std::atomic<bool>* stop) {
     if (s.out.empty()) throw InputError("command line", "--out", "", "tribo fit writes a result folder: give --out DIR");
     io::StagedDirectory dir(s.out, replace_policy(ctx));
-    const FitOutcome o = run_fit(ctx, s, dem_case_model(ctx.cases_dir, stop, s.near_field), stop);
+    const FitOutcome o = [&] {
+        try {
+            return run_fit(ctx, s, dem_case_model(ctx.cases_dir, stop, s.near_field), stop);
+        } catch (const io::Interrupted&) {  // a run cut short: the finished ones are in the cache
+            throw io::Interrupted("interrupted: the runs done are cached in " + s.out + ".cache; rerun to resume");
+        }
+    }();
     const numerics::FitResult& f = o.fit;
     const std::string text = fit_text(o);
     if (!s.quiet) std::cout << text;

@@ -5,6 +5,7 @@
 #include "model/input_error.h"
 #include "numerics/statistics.h"
 #include "study/dem_job.h"
+#include "io/interrupt.h"
 
 #include <fmt/format.h>
 
@@ -59,6 +60,9 @@ RunFigures run_figures(const model::DemCase& c, const std::atomic<bool>* stop, b
     model::DemCase run = c;
     if (!near_field) run.charging.near_field = false;
     const DemJobResult r = run_dem_job(run, o);
+    // A run cut short by a signal has figures of part of the sample: never returned (and so
+    // never cached) as a run's.
+    if (r.run.interrupted) throw io::Interrupted("interrupted: a run was cut short");
     RunFigures f;
     const auto& s = r.summary;
     f.pw_area_rate = s.pw_area_rate_m2_s.mean;

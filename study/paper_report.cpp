@@ -53,9 +53,9 @@ void write_csv(const StagedDirectory& dir, const std::string& name, const Table&
 
 std::string class_of(const std::string& id) { return id.substr(0, 4); }
 std::array<double, 3> to_array(const double (&v)[3]) { return {v[0], v[1], v[2]}; }
-}  // namespace
 
-PaperSummary run_paper(const PaperOptions& o, const Context& ctx, const std::atomic<bool>* stop) {
+// The report into `dir`, committed when complete.
+PaperSummary write_paper(StagedDirectory& dir, const PaperOptions& o, const Context& ctx, const std::atomic<bool>* stop) {
     const auto start = std::chrono::steady_clock::now();
     PaperSummary sum;
     int step = 0;
@@ -71,7 +71,6 @@ PaperSummary run_paper(const PaperOptions& o, const Context& ctx, const std::ato
                                  step > 1 ? fmt::format(", about {:.0f} s left", eta) : "");
     };
     const auto lib = cases::MaterialLibrary::load(ctx.materials_path());
-    StagedDirectory dir(o.out, replace_policy(ctx));
 
     std::string results = o.dem_results.empty() ? ctx.cases_dir + "/dem-results" : o.dem_results;
     if (o.fresh) {
@@ -322,6 +321,30 @@ PaperSummary run_paper(const PaperOptions& o, const Context& ctx, const std::ato
     throw_if_interrupted("interrupted: nothing was written");
     dir.commit();
     return sum;
+}
+}  // namespace
+
+PaperSummary run_paper(const PaperOptions& o, const Context& ctx, const std::atomic<bool>* stop) {
+    StagedDirectory dir(o.out, replace_policy(ctx));
+    try {
+        return write_paper(dir, o, ctx, stop);
+    } catch (const Interrupted&) {
+        // With --fresh the DEM runs are the costly part: what they made (the complete
+        // dem-results, or the finished runs of an interrupted one, moved to
+        // dem-results.interrupted by produce_dem_results) is kept under OUT.interrupted.
+        std::error_code ec;
+        const bool complete = fs::exists(dir.file("dem-results"), ec);
+        if (!o.fresh || (!complete && !fs::exists(dir.file("dem-results.interrupted"), ec))) throw;
+        const fs::path kept = dir.commit_interrupted();
+        if (complete)
+            throw Interrupted(fmt::format("interrupted after the DEM runs: they are complete in {0}/dem-results ({1} was not "
+                                          "touched); `tribo paper --dem-results {0}/dem-results --out {1}` writes the report "
+                                          "from them",
+                                          kept.string(), o.out));
+        throw Interrupted(fmt::format("interrupted during the DEM runs: the finished runs are in {}/dem-results.interrupted ({} "
+                                      "was not touched); a rerun starts them again",
+                                      kept.string(), o.out));
+    }
 }
 
 }  // namespace tribo::study
