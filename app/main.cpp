@@ -61,28 +61,36 @@ int run(int argc, char** argv) {
     add_bench_commands(app, ctx, action);
     add_paper_command(app, ctx, action);
     install_interrupt_handler();
+    // Under MPI every rank runs this: the messages every rank would print alike (a signal, bad
+    // input, which every rank reads the same) come from rank 0 alone; what failed on one rank
+    // only (a write, a run) is printed by that rank, naming it.
+    const auto said_by_all = [] { return tribo::study::mpi_rank() == 0; };
+    const auto rank_label = [] {
+        const int rank = tribo::study::mpi_rank();
+        return rank == 0 ? std::string("tribo: ") : "tribo (MPI rank " + std::to_string(rank) + "): ";
+    };
     try {
         app.parse(argc, argv);
         if (action) action();
         throw_if_interrupted("interrupted");
     } catch (const Interrupted& e) {
         const int sig = interrupting_signal();
-        std::cerr << "tribo: " << e.what() << " (signal " << sig << ")\n";
+        if (said_by_all()) std::cerr << "tribo: " << e.what() << " (signal " << sig << ")\n";
         return 128 + sig;
     } catch (const CLI::ParseError& e) {
         // CLI11 prints the message (or the help, exit 0); a bad option is bad input: 2, as below.
         return app.exit(e) == 0 ? 0 : 2;
     } catch (const tribo::InputError& e) {
-        std::cerr << "tribo: error: " << e.what() << "\n";
+        if (said_by_all()) std::cerr << "tribo: error: " << e.what() << "\n";
         return 2;
     } catch (const ChecksFailed& e) {
         std::cerr << "tribo: " << e.what() << "\n";
         return exit_checks_failed;
     } catch (const OutputError& e) {
-        std::cerr << "tribo: error: cannot write the result: " << e.what() << "\n";
+        std::cerr << rank_label() << "error: cannot write the result: " << e.what() << "\n";
         return 1;
     } catch (const std::exception& e) {
-        std::cerr << "tribo: error: " << e.what() << "\n";
+        std::cerr << rank_label() << "error: " << e.what() << "\n";
         return 1;
     }
     return 0;

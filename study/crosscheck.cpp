@@ -8,6 +8,7 @@
 #include "dem/charging/charging_setup.h"
 #include "dem/records/run_summary.h"
 #include "dem/run/charger_setup.h"
+#include "io/interrupt.h"
 #include "io/output.h"
 #include "io/progress.h"
 #include "model/input_error.h"
@@ -264,8 +265,10 @@ std::vector<CrosscheckRow> write_crosscheck(const Context& ctx, const Crosscheck
                                            fmt::format("{} runs, {}/{} engine-cases converged", all.size(), done, total))
                       << std::flush;
         }
-        int halt = stop && stop->load() ? 1 : 0;
-        MPI_Bcast(&halt, 1, MPI_INT, 0, MPI_COMM_WORLD);
+        // A signal to any rank stops every rank after this same round (the round's runs are cached).
+        const int mine_halt = stop && stop->load() ? 1 : 0;
+        int halt = 0;
+        MPI_Allreduce(&mine_halt, &halt, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
         if (halt) {
             interrupted = true;
             break;
@@ -312,11 +315,13 @@ std::vector<CrosscheckRow> write_crosscheck(const Context& ctx, const Crosscheck
         .add("interrupted", interrupted);
     dir->write("run.toml", toml.str());
     if (interrupted) {
-        dir->commit_interrupted();
-    } else {
-        dir->commit();
-        std::filesystem::remove_all(s.out + ".cache");  // complete: nothing to resume
+        const std::filesystem::path kept = dir->commit_interrupted();
+        if (!s.quiet) std::cout << text.str() << summary;
+        throw io::Interrupted("interrupted: the tables of the runs so far are in " + kept.string() + " (" + s.out +
+                              " was not touched); the runs are cached in " + s.out + ".cache, and the same command resumes");
     }
+    dir->commit();
+    std::filesystem::remove_all(s.out + ".cache");  // complete: nothing to resume
     if (!s.quiet) std::cout << text.str() << summary;
     return rows;
 }

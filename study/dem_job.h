@@ -62,6 +62,8 @@ bool liggghts_available();
 // The exit code, after making sure that a failing rank does not leave the others waiting: under
 // MPI with several ranks a non-zero code aborts them all (MPI_Abort); otherwise it is returned.
 int exit_code_for_all_ranks(int code);
+// This process's rank in MPI_COMM_WORLD (before MPI starts: the one mpirun gave it; 0 without mpirun).
+int mpi_rank();
 // Starts MPI on the paths that need it (the LIGGGHTS engine, the cross-check, the scale bench)
 // and ends it at exit; our engine never needs it. Does nothing without the LIGGGHTS engine.
 void ensure_mpi();

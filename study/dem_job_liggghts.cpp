@@ -4,6 +4,7 @@
 #include "study/dem_restart.h"
 
 #include "dem/charging/charging_setup.h"
+#include "io/interrupt.h"
 #include "io/progress.h"
 #include "model/input_error.h"
 
@@ -17,11 +18,22 @@
 #include <fmt/format.h>
 
 #include <cstdlib>
+#include <exception>
 #include <filesystem>
 #include <iostream>
 #include <memory>
 
 namespace tribo::study {
+
+namespace {
+// The rank mpirun gave this process (Open MPI, PMIx, MPICH name it in the environment), for the
+// errors met before MPI is started (a case that does not load): 0 when not started by mpirun.
+int rank_from_launcher() {
+    for (const char* name : {"OMPI_COMM_WORLD_RANK", "PMIX_RANK", "PMI_RANK"})
+        if (const char* v = std::getenv(name)) return std::atoi(v);
+    return 0;
+}
+}  // namespace
 
 #ifdef TRIBO_HAVE_LIGGGHTS
 
@@ -44,10 +56,34 @@ int exit_code_for_all_ranks(int code) {
     MPI_Initialized(&started);
     MPI_Finalized(&ended);
     if (code == 0 || !started || ended) return code;
+    // Stopped by a signal: the ranks agreed on where to stop (every rank's flag is reduced at the
+    // same step, dem/liggghts/liggghts_run.cpp), so no rank waits for another and each ends MPI
+    // normally, with the signal's code and without MPI_Abort's report.
+    if (io::interrupting_signal() != 0 && code == 128 + io::interrupting_signal()) return code;
     MPI_Comm_size(MPI_COMM_WORLD, &size);
     if (size > 1) MPI_Abort(MPI_COMM_WORLD, code);
     return code;
 }
+
+int mpi_rank() {
+    int started = 0, ended = 0, rank = 0;
+    MPI_Initialized(&started);
+    MPI_Finalized(&ended);
+    if (!started || ended) return rank_from_launcher();
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+    return rank;
+}
+
+namespace {
+// Every rank waits here until rank 0 has written the records: mpirun ends the whole job as soon
+// as one rank exits with a non-zero code (143 after SIGTERM), which would kill rank 0 half-way
+// through writing. Skipped while an exception is on its way out (rank 0's error then ends the job).
+struct RanksEndTogether {
+    ~RanksEndTogether() {
+        if (std::uncaught_exceptions() == 0) MPI_Barrier(MPI_COMM_WORLD);
+    }
+};
+}  // namespace
 
 namespace detail {
 
@@ -119,6 +155,7 @@ DemJobResult run_liggghts_job(const model::DemCase& c, const DemJobOptions& o, c
     }
     liggghts::LiggghtsResult lr = liggghts::run_liggghts(c, model, lib, lo);
     if (talk) std::cerr << "\n";
+    const RanksEndTogether together;  // the result is in place before any rank ends
     if (rank != 0) return result;  // rank 0 holds the gathered records
     result.run = std::move(lr.run);
     result.bookkeeping_seconds = lr.bookkeeping_seconds;
@@ -144,6 +181,7 @@ DemJobResult run_liggghts_job(const model::DemCase& c, const DemJobOptions& o, c
 
 bool liggghts_available() { return false; }
 int exit_code_for_all_ranks(int code) { return code; }
+int mpi_rank() { return rank_from_launcher(); }
 void ensure_mpi() {}
 
 namespace detail {

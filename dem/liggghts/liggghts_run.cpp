@@ -275,11 +275,14 @@ LiggghtsResult run_liggghts(const model::DemCase& c, const run::ChargerModel& m,
             o.progress({t, s.inserted, s.exited + s.escaped, total, std::chrono::duration<double>(last_report - start).count()});
         }
         if (inside == 0) s.last_exit_s = t;
-        // Rank 0's signal stops every rank at the same step; rank 0's clock times the checkpoints.
-        int flags[2] = {o.stop && o.stop->load(std::memory_order_relaxed) ? 1 : 0,
-                        checkpoints && std::chrono::duration<double>(clock::now() - last_checkpoint).count() >=
-                                           o.checkpoint_every_s};
-        MPI_Bcast(flags, 2, MPI_INT, 0, o.comm);
+        // A signal to any rank (mpirun forwards SIGTERM to each, at slightly different times)
+        // stops every rank at this same step: the largest of the ranks' flags. Rank 0's clock
+        // alone times the checkpoints.
+        int mine[2] = {o.stop && o.stop->load(std::memory_order_relaxed) ? 1 : 0,
+                       rank == 0 && checkpoints &&
+                           std::chrono::duration<double>(clock::now() - last_checkpoint).count() >= o.checkpoint_every_s};
+        int flags[2] = {0, 0};
+        MPI_Allreduce(mine, flags, 2, MPI_INT, MPI_MAX, o.comm);
         const bool stop = flags[0] != 0;
         if (feed->next() == total && inside == 0) break;
         if (t - s.last_exit_s > c.run.stall_time_s) {

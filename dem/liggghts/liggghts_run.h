@@ -25,7 +25,7 @@ struct LiggghtsOptions {
     MPI_Comm comm = MPI_COMM_WORLD;
     double dt_s = 0.0;
     std::string work_dir;   // where the baffle mesh and LIGGGHTS' log go (rank 0 writes the mesh)
-    const std::atomic<bool>* stop = nullptr;  // rank 0's flag; every rank stops with it
+    const std::atomic<bool>* stop = nullptr;  // this rank's flag; a signal to any rank stops every rank at one step
     std::function<void(const run::RunProgress&)> progress;  // rank 0 only
     std::vector<model::ChargeChannel> channels;              // empty: no charging
     long max_steps = 0;         // > 0: stop after this many steps (benchmarks), as at the time limit
