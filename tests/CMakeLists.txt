@@ -93,6 +93,21 @@ tribo_test_executable(test_reliability
   SUITES case_limits provenance_toml result_folders interruption)
 add_dependencies(test_reliability tribo)
 
+# Signals to the studies that write several parts (dem-results, paper --fresh, sweep, fit) and
+# to the LIGGGHTS engine under mpirun (2 ranks, as root in CI: Open MPI's root variables).
+tribo_test_executable(test_interrupt_studies
+  SOURCES unit/test_interrupt_studies.cpp
+  LIBS tribo_test_support
+  SUITES multi_part_studies)
+add_dependencies(test_interrupt_studies tribo)
+if(TRIBO_HAVE_LIGGGHTS AND NOT TRIBO_SANITIZE)
+  target_compile_definitions(test_interrupt_studies PRIVATE TRIBO_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+  add_test(NAME test_interrupt_studies.liggghts_signal
+    COMMAND test_interrupt_studies --run_test=liggghts_signal --log_level=message)
+  set_tests_properties(test_interrupt_studies.liggghts_signal PROPERTIES PROCESSORS 2
+    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+endif()
+
 tribo_test_executable(test_regression
   SOURCES regression/test_regression.cpp
   LIBS tribo_study
