@@ -1,0 +1,201 @@
+// A kill campaign: tribo dem (with checkpoints), tribo sweep and tribo paper --fresh are killed
+// (SIGKILL or SIGTERM, at times drawn from a fixed seed) over and over while writing to a folder
+// that already holds a complete result. After every kill the folder is the previous complete
+// result or a new complete one, equal to the uninterrupted run's (never a partial one); staging
+// left by a killed writer is gone once the next run has started; and a run resumed from its
+// checkpoint completes with the records of the uninterrupted run, bit for bit (our engine).
+#define BOOST_TEST_MODULE kill_campaign
+#include <boost/test/unit_test.hpp>
+
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const fs::path source_cases = TRIBO_TEST_CASES_DIR;
+
+fs::path scratch() {
+    static const fs::path p = [] {
+        const fs::path d = fs::temp_directory_path() / ("tribo-kill-campaign-" + std::to_string(::getpid()));
+        fs::create_directories(d);
+        return d;
+    }();
+    return p;
+}
+
+std::string read_file(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+bool has(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+
+struct Ended {
+    pid_t pid = 0;
+    int exit_code = -1;  // 128 + signal if killed by one
+    std::string output;
+};
+
+// tribo with `args`; if delay_s >= 0, `sig` is sent that long after the start.
+Ended run(const std::vector<std::string>& args, double delay_s = -1.0, int sig = SIGKILL) {
+    const std::string log = (scratch() / "child-output.txt").string();
+    const pid_t pid = ::fork();
+    if (pid == 0) {
+        const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        ::dup2(fd, 1);
+        ::dup2(fd, 2);
+        std::vector<std::string> copy{TRIBO_EXECUTABLE};
+        copy.insert(copy.end(), args.begin(), args.end());
+        std::vector<char*> argv;
+        for (std::string& a : copy) argv.push_back(a.data());
+        argv.push_back(nullptr);
+        ::execv(argv[0], argv.data());
+        ::_exit(127);
+    }
+    Ended e;
+    e.pid = pid;
+    int status = 0;
+    if (delay_s >= 0.0) {
+        const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(delay_s);
+        while (std::chrono::steady_clock::now() < until && ::waitpid(pid, &status, WNOHANG) == 0)
+            std::this_thread::sleep_for(std::chrono::milliseconds(5));
+        if (::kill(pid, 0) == 0) ::kill(pid, sig);
+    }
+    ::waitpid(pid, &status, 0);
+    e.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    e.output = read_file(log);
+    return e;
+}
+
+// Staging (FOLDER.partial-PID, FOLDER.old-PID) beside `folder` not made by process `pid`.
+std::vector<std::string> debris_not_of(const fs::path& folder, pid_t pid) {
+    std::vector<std::string> found;
+    const std::string leaf = folder.filename().string();
+    for (const auto& e : fs::directory_iterator(folder.parent_path())) {
+        const std::string n = e.path().filename().string();
+        for (const std::string suffix : {".partial-", ".old-"})
+            if (n.rfind(leaf + suffix, 0) == 0 && n.substr(leaf.size() + suffix.size()) != std::to_string(pid)) found.push_back(n);
+    }
+    return found;
+}
+
+bool complete(const fs::path& folder) { return has(read_file(folder / ".tribo-result"), "state = \"complete\""); }
+
+const std::vector<std::string> records = {"events.csv", "particles.csv", "contact_stats.csv", "dA_distribution.csv",
+                                          "holdup.csv", "charge.txt"};
+
+// The records of `a` and `b` are the same bytes.
+void same_records(const fs::path& a, const fs::path& b, const std::string& what) {
+    for (const std::string& f : records) BOOST_TEST(read_file(a / f) == read_file(b / f), what << ": " << f);
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_SUITE(kill_campaign)
+
+BOOST_AUTO_TEST_CASE(dem_sweep_and_paper_survive_200_kills) {
+    std::mt19937 rng(20261222);  // the kill times and signals: the same campaign on every run
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    const auto signal_of = [&] { return unit(rng) < 0.5 ? SIGKILL : SIGTERM; };
+    int kills = 0;
+
+    // 1. tribo dem: 20 charged PTFE spheres (under a second of wall time), checkpoints every 0.1 s.
+    const fs::path c = scratch() / "case.toml";
+    std::ofstream(c) << "[case]\nname = \"campaign\"\nseed = 5\nmaterials = \"" << (source_cases / "materials.toml").string()
+                     << "\"\n[[species]]\nmaterial = \"PTFE\"\nradius_mm = 1.59\ncount = 20\ninitial_charge_C = -1e-12\n"
+                        "[feed]\nrate_per_s = 400\n[charging]\nspecies_parameters = \""
+                     << (source_cases / "paper" / "species_params.csv").string() << "\"\n";
+    const fs::path ref = scratch() / "dem-ref", out = scratch() / "dem";
+    const auto t0 = std::chrono::steady_clock::now();
+    BOOST_TEST_REQUIRE(run({"dem", c.string(), "--out", ref.string(), "--quiet"}).exit_code == 0);
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    BOOST_TEST_REQUIRE(run({"dem", c.string(), "--out", out.string(), "--quiet"}).exit_code == 0);
+    const fs::path checkpoint = out.string() + ".checkpoint";
+    for (int k = 0; k < 150; ++k, ++kills) {
+        const int sig = signal_of();
+        const Ended e = run({"--overwrite", "dem", c.string(), "--out", out.string(), "--quiet", "--checkpoint-every-s", "0.1"},
+                            unit(rng) * 1.2 * wall, sig);
+        // The earlier complete result, or the new one: the same records either way.
+        BOOST_TEST_REQUIRE(complete(out), "kill " << k << ": " << e.output);
+        same_records(out, ref, "kill " + std::to_string(k));
+        BOOST_TEST(debris_not_of(out, e.pid).empty(), "kill " << k);
+        if (k % 25 == 24) BOOST_TEST_MESSAGE("dem: " << k + 1 << " kills");
+        if (fs::exists(checkpoint)) {
+            // Resumed, the run ends as the uninterrupted one.
+            const Ended r = run({"--overwrite", "dem", "--resume", out.string(), "--quiet"});
+            BOOST_TEST_REQUIRE(r.exit_code == 0, "resume after kill " << k << ": " << r.output);
+            same_records(out, ref, "resume after kill " + std::to_string(k));
+            BOOST_TEST(!fs::exists(checkpoint));
+            BOOST_TEST(debris_not_of(out, 0).empty(), "resume after kill " << k);
+        }
+    }
+
+    // 2. tribo sweep: two pitches, two seeds, 6 particles per run.
+    const fs::path cases = scratch() / "cases";
+    fs::create_directories(cases / "sweep");
+    std::string sweep_case = read_file(source_cases / "sweep" / "ptfe-3.18.toml");
+    sweep_case.replace(sweep_case.find("count = 150"), 11, "count = 6");
+    sweep_case.replace(sweep_case.find("../materials.toml"), 17, (source_cases / "materials.toml").string());
+    sweep_case.replace(sweep_case.find("../unpublished.toml"), 19, (source_cases / "unpublished.toml").string());
+    std::ofstream(cases / "sweep" / "ptfe-3.18.toml") << sweep_case;
+    const fs::path sweep = scratch() / "sweep";
+    const std::vector<std::string> sweep_args{"sweep", "--case", (cases / "sweep" / "ptfe-3.18.toml").string(), "--pitches", "180",
+                                              "270", "--replicates", "2", "--jobs", "1", "--quiet", "--out", sweep.string()};
+    const auto s0 = std::chrono::steady_clock::now();
+    BOOST_TEST_REQUIRE(run(sweep_args).exit_code == 0);
+    const double sweep_wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - s0).count();
+    const std::string sweep_ref = read_file(sweep / "sweep.txt");
+    std::vector<std::string> overwrite{"--overwrite"};
+    overwrite.insert(overwrite.end(), sweep_args.begin(), sweep_args.end());
+    for (int k = 0; k < 35; ++k, ++kills) {
+        const Ended e = run(overwrite, unit(rng) * 1.2 * sweep_wall, signal_of());
+        BOOST_TEST_REQUIRE(complete(sweep), "sweep kill " << k << ": " << e.output);
+        BOOST_TEST(read_file(sweep / "sweep.txt") == sweep_ref, "sweep kill " << k);
+        BOOST_TEST(debris_not_of(sweep, e.pid).empty(), "sweep kill " << k);
+    }
+
+    // 3. tribo paper --fresh on a cut-down cases folder, killed during its DEM runs: never a
+    // paper folder (none was complete before), and no staging of an earlier kill left.
+    fs::create_directories(cases / "samples");
+    fs::copy_file(source_cases / "materials.toml", cases / "materials.toml");
+    fs::copy_file(source_cases / "unpublished.toml", cases / "unpublished.toml");
+    fs::copy(source_cases / "paper", cases / "paper", fs::copy_options::recursive);
+    std::string sample = read_file(source_cases / "samples" / "ssss-ptfe-0.794.toml");
+    sample.replace(sample.find("count = 300"), 11, "count = 6");
+    std::ofstream(cases / "samples" / "ssss-ptfe-0.794.toml") << sample;
+    const fs::path paper = scratch() / "paper";
+    for (int k = 0; k < 15; ++k, ++kills) {
+        const Ended e = run({"--cases", cases.string(), "paper", "--fresh", "--jobs", "1", "--quiet", "--out", paper.string()},
+                            unit(rng) * 4.0, signal_of());
+        BOOST_TEST(e.exit_code != 0, "paper kill " << k << ": " << e.output);
+        BOOST_TEST(!fs::exists(paper), "paper kill " << k);
+        BOOST_TEST(debris_not_of(paper, e.pid).empty(), "paper kill " << k);
+        if (fs::exists(paper.string() + ".interrupted"))
+            BOOST_TEST(has(read_file(paper.string() + ".interrupted/.tribo-result"), "state = \"interrupted\""));
+    }
+    BOOST_TEST(kills == 200);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+struct CleanUp {
+    ~CleanUp() {
+        std::error_code ec;
+        fs::remove_all(scratch(), ec);
+    }
+};
+BOOST_TEST_GLOBAL_FIXTURE(CleanUp);
