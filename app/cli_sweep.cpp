@@ -64,7 +64,14 @@ void add_sweep_command(CLI::App& app, const Context& ctx, std::function<void()>&
                 s.out = dir->file("").string();
                 if (!s.out.empty() && s.out.back() == '/') s.out.pop_back();
             }
-            const auto results = run_sweep(base, s, &io::install_interrupt_handler());
+            std::vector<DesignResult> results;
+            try {
+                results = run_sweep(base, s, &io::install_interrupt_handler());
+            } catch (const io::Interrupted&) {  // a signal inside a run's loading: the same clean stop
+                if (!dir) throw;
+                const auto kept = dir->commit_interrupted();
+                throw io::Interrupted("interrupted: the runs done so far are in " + kept.string());
+            }
             if (dir && io::install_interrupt_handler().load()) {
                 const auto kept = dir->commit_interrupted();
                 throw io::Interrupted("interrupted: the runs done so far are in " + kept.string());

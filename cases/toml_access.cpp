@@ -54,7 +54,6 @@ TomlDocument parse_toml_file(const std::string& path, const std::string& origin)
     std::string text = io::read_input_file(path, io::max_toml_bytes, "TOML", origin);
     if (text.compare(0, 3, "\xEF\xBB\xBF") == 0) text.erase(0, 3);  // a UTF-8 byte-order mark is not content
     check_shape(path, text);
-    io::throw_if_interrupted("interrupted while reading " + path);
     try {
         std::istringstream stream(text);
         return TomlDocument{path, toml::parse(stream, path)};

@@ -102,7 +102,8 @@ DestinationLock::DestinationLock(const fs::path& final_path) : path_(lock_path(f
     // the parent was renamed meanwhile (a result folder staged inside another one).
     const fs::path parent = final_path.has_parent_path() ? final_path.parent_path() : fs::path(".");
     parent_fd_ = ::open(parent.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-    if (parent_fd_ < 0) throw OutputError(parent.string(), "cannot open the folder of the result (" + os_error() + ")");
+    if (parent_fd_ < 0)
+        throw OutputError(final_path.string(), "cannot open the folder it goes in, " + parent.string() + " (" + os_error() + ")");
     // Open, lock, then check that the name still refers to the file locked: a writer that finished
     // in between unlinked it, and a lock on an unlinked file guards nothing.
     for (int attempt = 0; attempt < 100; ++attempt) {

@@ -43,7 +43,6 @@ std::string read_input_file(const std::string& path, std::uintmax_t max_bytes, c
                             const std::string& origin) {
     const std::string from = origin.empty() ? "" : " (given as " + origin + ")";
     const auto refuse = [&](const std::string& problem) { throw InputError(path, "(file)", path, problem + from); };
-    throw_if_interrupted("interrupted before reading " + path);
     // stat() first: a device or a FIFO is refused without being opened (opening one may block or
     // act on the device); fstat() of the opened file below closes the gap of a swap in between.
     struct stat st {};
@@ -66,8 +65,10 @@ std::string read_input_file(const std::string& path, std::uintmax_t max_bytes, c
     std::string bytes;
     bytes.reserve(static_cast<std::size_t>(st.st_size));
     std::string chunk(chunk_bytes, '\0');
+    // A signal stops a load under way after its first chunk: a file of one chunk is read whole,
+    // so that a run stopped by a signal can still read what it needs to keep its result.
     for (;;) {
-        throw_if_interrupted("interrupted while reading " + path);
+        if (bytes.size() >= chunk_bytes) throw_if_interrupted("interrupted while reading " + path);
         const ssize_t n = ::read(f.fd, chunk.data(), chunk.size());
         if (n < 0 && errno == EINTR) continue;
         if (n < 0) refuse(std::string("cannot be read: ") + std::strerror(errno));

@@ -174,7 +174,7 @@ StagedDirectory::StagedDirectory(fs::path final_path, Replace replace)
     const fs::path parent = parent_of(final_);
     std::error_code ec;
     fs::create_directories(parent, ec);
-    if (ec) throw OutputError(parent.string(), "cannot create the folder of the result (" + ec.message() + ")");
+    if (ec) throw OutputError(final_.string(), "cannot create the folder it goes in, " + parent.string() + " (" + ec.message() + ")");
     // Held until the result is in place: a second writer to this name is refused at once.
     lock_ = std::make_unique<DestinationLock>(final_);
     clean_up_after_dead_writers(final_, parent, lock_->previous());

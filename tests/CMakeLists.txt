@@ -123,16 +123,16 @@ tribo_test_executable(test_interrupt_studies
   LIBS tribo_test_support
   SUITES multi_part_studies)
 add_dependencies(test_interrupt_studies tribo)
-# 200 kills (SIGKILL, SIGTERM) of dem, sweep and paper --fresh at seeded random times. Disabled
-# while it fails: a resume after one of its first 50 kills stops with "HelicoidBaffle::
-# closest_point: p must be finite" (the restart of a killed run); and its dem part took about
-# 4 minutes for 25 kills on a loaded 2-core machine, so its counts need tuning to a few minutes.
+# 200 kills (SIGKILL, SIGTERM) of dem with checkpoints and resumes, sweep and paper --fresh at
+# seeded random times; a quarter of them in the sanitizer tree, several times slower.
 tribo_test_executable(test_kill_campaign
   SOURCES unit/test_kill_campaign.cpp
   LIBS tribo_test_support
   SUITES kill_campaign)
 add_dependencies(test_kill_campaign tribo)
-set_tests_properties(test_kill_campaign.kill_campaign PROPERTIES DISABLED TRUE)
+if(TRIBO_SANITIZE)
+  target_compile_definitions(test_kill_campaign PRIVATE TRIBO_KILLS_SCALE=4)
+endif()
 if(TRIBO_HAVE_LIGGGHTS AND NOT TRIBO_SANITIZE)
   target_compile_definitions(test_interrupt_studies PRIVATE TRIBO_MPIEXEC="${MPIEXEC_EXECUTABLE}")
   add_test(NAME test_interrupt_studies.liggghts_signal

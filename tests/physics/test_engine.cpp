@@ -16,6 +16,9 @@
 #include <random>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
 
 using namespace tribo;
 using namespace tribo::engine;
@@ -405,16 +408,25 @@ BOOST_AUTO_TEST_CASE(thread_count_does_not_change_the_sweep) {
     const auto two = study::run_sweep(base, s, nullptr);
     BOOST_TEST(study::sweep_csv(one).find("nan") == std::string::npos);
     // Exact equality of every printed number (the wall times aside).
-    auto strip_wall = [](std::string csv) {
+    // The column named wall_time_mean_s is blanked, wherever the header puts it.
+    auto strip_wall = [](const std::string& csv) {
         std::string out;
-        std::size_t pos = 0;
-        while (pos < csv.size()) {
-            std::size_t nl = csv.find('\n', pos);
-            std::string line = csv.substr(pos, nl - pos);
-            const std::size_t last = line.rfind(','), before = line.rfind(',', last - 1);
-            if (line[0] != '#' && before != std::string::npos) line.erase(before, last - before);
+        std::istringstream in(csv);
+        std::string line;
+        long wall = -1;
+        while (std::getline(in, line)) {
+            if (!line.empty() && line[0] != '#') {
+                std::vector<std::string> cells;
+                std::istringstream cs(line);
+                for (std::string c; std::getline(cs, c, ',');) cells.push_back(c);
+                if (wall < 0)
+                    for (std::size_t i = 0; i < cells.size(); ++i)
+                        if (cells[i] == "wall_time_mean_s") wall = static_cast<long>(i);
+                if (wall >= 0 && static_cast<std::size_t>(wall) < cells.size()) cells[wall] = "-";
+                line.clear();
+                for (std::size_t i = 0; i < cells.size(); ++i) line += (i ? "," : "") + cells[i];
+            }
             out += line + "\n";
-            pos = nl == std::string::npos ? csv.size() : nl + 1;
         }
         return out;
     };

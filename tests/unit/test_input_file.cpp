@@ -185,7 +185,7 @@ BOOST_AUTO_TEST_SUITE_END()
 
 BOOST_AUTO_TEST_SUITE(interrupted_load)
 
-// A stop signal (SIGTERM, as a batch scheduler sends) during a load ends it with io::Interrupted,
+// A stop signal (SIGTERM, as a batch scheduler sends) during a long load ends it with io::Interrupted,
 // which main() turns into exit 143. The first signal only sets the flag (a second would end the
 // process): raised here once, so this suite runs alone in its ctest entry.
 BOOST_AUTO_TEST_CASE(sigterm_stops_reading) {
@@ -196,8 +196,14 @@ BOOST_AUTO_TEST_CASE(sigterm_stops_reading) {
     io::install_interrupt_handler();
     std::raise(SIGTERM);
     BOOST_REQUIRE(io::interrupting_signal() == SIGTERM);
-    BOOST_CHECK_THROW(cases::CsvTable::load((d.p / "t.csv").string()), io::Interrupted);
-    BOOST_CHECK_THROW(cases::parse_toml_file((d.p / "t.toml").string()), io::Interrupted);
+    // A file of one read chunk (1 MiB) is still read whole: a run stopped by the signal reads
+    // such files to keep what it computed. A larger one stops after its first chunk.
+    BOOST_CHECK_NO_THROW(cases::CsvTable::load((d.p / "t.csv").string()));
+    BOOST_CHECK_NO_THROW(cases::parse_toml_file((d.p / "t.toml").string()));
+    std::string big = "a,b\n";
+    while (big.size() < (3u << 20)) big += "1,2\n";
+    write(d.p / "big.csv", big);
+    BOOST_CHECK_THROW(cases::CsvTable::load((d.p / "big.csv").string()), io::Interrupted);
     // A long table is split with the flag checked every 2^16 lines.
     std::string rows = "a\n";
     for (int k = 0; k < 200000; ++k) rows += "1\n";

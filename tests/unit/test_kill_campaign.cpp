@@ -93,6 +93,20 @@ std::vector<std::string> debris_not_of(const fs::path& folder, pid_t pid) {
     return found;
 }
 
+// Whether the writer `e` got as far as cleaning up after the writers before it: it finished, or
+// the lock's journal beside `folder` names it (the journal is begun after the cleanup). A run
+// killed before that point cannot have removed anything.
+bool cleaned_up(const fs::path& folder, const Ended& e) {
+    return e.exit_code == 0 || has(read_file(folder.string() + ".tribo-lock"), "\npid = " + std::to_string(e.pid) + "\n");
+}
+
+// The kills of each part; the sanitizer tree (several times slower) runs a quarter of them.
+#ifdef TRIBO_KILLS_SCALE
+constexpr int kills_scale = TRIBO_KILLS_SCALE;
+#else
+constexpr int kills_scale = 1;
+#endif
+
 bool complete(const fs::path& folder) { return has(read_file(folder / ".tribo-result"), "state = \"complete\""); }
 
 const std::vector<std::string> records = {"events.csv", "particles.csv", "contact_stats.csv", "dA_distribution.csv",
@@ -125,14 +139,18 @@ BOOST_AUTO_TEST_CASE(dem_sweep_and_paper_survive_200_kills) {
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     BOOST_TEST_REQUIRE(run({"dem", c.string(), "--out", out.string(), "--quiet"}).exit_code == 0);
     const fs::path checkpoint = out.string() + ".checkpoint";
-    for (int k = 0; k < 150; ++k, ++kills) {
+    int checked = 0;  // kills after which the debris check applied
+    for (int k = 0; k < 150 / kills_scale; ++k, ++kills) {
         const int sig = signal_of();
         const Ended e = run({"--overwrite", "dem", c.string(), "--out", out.string(), "--quiet", "--checkpoint-every-s", "0.1"},
                             unit(rng) * 1.2 * wall, sig);
         // The earlier complete result, or the new one: the same records either way.
         BOOST_TEST_REQUIRE(complete(out), "kill " << k << ": " << e.output);
         same_records(out, ref, "kill " + std::to_string(k));
-        BOOST_TEST(debris_not_of(out, e.pid).empty(), "kill " << k);
+        if (cleaned_up(out, e)) {
+            BOOST_TEST(debris_not_of(out, e.pid).empty(), "kill " << k);
+            ++checked;
+        }
         if (k % 25 == 24) BOOST_TEST_MESSAGE("dem: " << k + 1 << " kills");
         if (fs::exists(checkpoint)) {
             // Resumed, the run ends as the uninterrupted one.
@@ -161,11 +179,14 @@ BOOST_AUTO_TEST_CASE(dem_sweep_and_paper_survive_200_kills) {
     const std::string sweep_ref = read_file(sweep / "sweep.txt");
     std::vector<std::string> overwrite{"--overwrite"};
     overwrite.insert(overwrite.end(), sweep_args.begin(), sweep_args.end());
-    for (int k = 0; k < 35; ++k, ++kills) {
+    for (int k = 0; k < 35 / kills_scale; ++k, ++kills) {
         const Ended e = run(overwrite, unit(rng) * 1.2 * sweep_wall, signal_of());
         BOOST_TEST_REQUIRE(complete(sweep), "sweep kill " << k << ": " << e.output);
         BOOST_TEST(read_file(sweep / "sweep.txt") == sweep_ref, "sweep kill " << k);
-        BOOST_TEST(debris_not_of(sweep, e.pid).empty(), "sweep kill " << k);
+        if (cleaned_up(sweep, e)) {
+            BOOST_TEST(debris_not_of(sweep, e.pid).empty(), "sweep kill " << k);
+            ++checked;
+        }
     }
 
     // 3. tribo paper --fresh on a cut-down cases folder, killed during its DEM runs: never a
@@ -178,16 +199,32 @@ BOOST_AUTO_TEST_CASE(dem_sweep_and_paper_survive_200_kills) {
     sample.replace(sample.find("count = 300"), 11, "count = 6");
     std::ofstream(cases / "samples" / "ssss-ptfe-0.794.toml") << sample;
     const fs::path paper = scratch() / "paper";
-    for (int k = 0; k < 15; ++k, ++kills) {
+    for (int k = 0; k < 15 / kills_scale; ++k, ++kills) {
         const Ended e = run({"--cases", cases.string(), "paper", "--fresh", "--jobs", "1", "--quiet", "--out", paper.string()},
                             unit(rng) * 4.0, signal_of());
         BOOST_TEST(e.exit_code != 0, "paper kill " << k << ": " << e.output);
         BOOST_TEST(!fs::exists(paper), "paper kill " << k);
-        BOOST_TEST(debris_not_of(paper, e.pid).empty(), "paper kill " << k);
+        if (cleaned_up(paper, e)) {
+            BOOST_TEST(debris_not_of(paper, e.pid).empty(), "paper kill " << k);
+            ++checked;
+        }
         if (fs::exists(paper.string() + ".interrupted"))
             BOOST_TEST(has(read_file(paper.string() + ".interrupted/.tribo-result"), "state = \"interrupted\""));
     }
-    BOOST_TEST(kills == 200);
+    BOOST_TEST(kills == 150 / kills_scale + 35 / kills_scale + 15 / kills_scale);
+    // Start-up (about 0.25 s before a writer takes its lock) is a large share of these short
+    // runs, so many kills land before the cleanup; at 2026-12-22 81 of 200 landed after it.
+    BOOST_TEST(checked >= kills / 4, checked << " of " << kills << " kills checked for debris");
+    // After the last kill, one more run to each name leaves nothing but its result (for the
+    // paper, a run that is refused after its start, its inputs missing, and so writes nothing).
+    BOOST_TEST(run({"--overwrite", "dem", c.string(), "--out", out.string(), "--quiet"}).exit_code == 0);
+    BOOST_TEST(debris_not_of(out, 0).empty());
+    BOOST_TEST(run(overwrite).exit_code == 0);
+    BOOST_TEST(debris_not_of(sweep, 0).empty());
+    const Ended refused = run({"--cases", cases.string(), "paper", "--quiet", "--dem-results", (scratch() / "none").string(),
+                               "--out", paper.string()});
+    BOOST_TEST(refused.exit_code == 2, refused.output);
+    BOOST_TEST(debris_not_of(paper, 0).empty());
 }
 
 BOOST_AUTO_TEST_SUITE_END()
