@@ -3,7 +3,7 @@
 # libraries against analytic solutions, conservation laws and published numbers; regression/:
 # golden answers (verify/golden/*.out) and the digests of every shipped DEM case; support/: what
 # the tests share (running the program).
-add_library(tribo_test_support STATIC support/run_tribo.cpp)
+add_library(tribo_test_support STATIC support/run_tribo.cpp support/scratch.cpp)
 target_include_directories(tribo_test_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(tribo_test_support PRIVATE TRIBO_EXECUTABLE="$<TARGET_FILE:tribo>")
 function(tribo_test_executable name)

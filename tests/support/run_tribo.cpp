@@ -22,32 +22,53 @@ TriboRun run_tribo(const std::string& args) {
     return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
 }
 
-Started start_tribo(const std::vector<std::string>& args, const std::string& log) {
+Started start_program(const std::vector<std::string>& argv, const std::string& log) {
     const pid_t pid = ::fork();
     if (pid == 0) {
         const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
         ::dup2(fd, 1);
         ::dup2(fd, 2);
-        std::vector<char*> argv;
-        std::string exe = TRIBO_EXECUTABLE;
-        argv.push_back(exe.data());
-        std::vector<std::string> copy = args;
-        for (std::string& a : copy) argv.push_back(a.data());
-        argv.push_back(nullptr);
-        ::execv(exe.c_str(), argv.data());
+        std::vector<std::string> copy = argv;
+        std::vector<char*> args;
+        for (std::string& a : copy) args.push_back(a.data());
+        args.push_back(nullptr);
+        ::execvp(args[0], args.data());
         ::_exit(127);
     }
     return {static_cast<int>(pid), log};
+}
+
+Started start_tribo(const std::vector<std::string>& args, const std::string& log) {
+    std::vector<std::string> argv{TRIBO_EXECUTABLE};
+    argv.insert(argv.end(), args.begin(), args.end());
+    return start_program(argv, log);
+}
+
+namespace {
+TriboRun ended(const Started& s, int status) {
+    std::ifstream in(s.log, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), text.str()};
+}
+}  // namespace
+
+TriboRun finish_tribo_after(const Started& s, double delay_s, int sig) {
+    const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(delay_s);
+    int status = 0;
+    while (std::chrono::steady_clock::now() < until)
+        if (::waitpid(s.pid, &status, WNOHANG) == s.pid) return ended(s, status);
+        else std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    ::kill(s.pid, sig);
+    ::waitpid(s.pid, &status, 0);
+    return ended(s, status);
 }
 
 TriboRun finish_tribo(const Started& s, int sig) {
     if (sig != 0) ::kill(s.pid, sig);
     int status = 0;
     ::waitpid(s.pid, &status, 0);
-    std::ifstream in(s.log, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), text.str()};
+    return ended(s, status);
 }
 
 TriboRun run_tribo(const std::vector<std::string>& args, const std::string& scratch_dir, double signal_after_s, int sig) {

@@ -26,8 +26,12 @@ struct Started {
     std::string log;
 };
 Started start_tribo(const std::vector<std::string>& args, const std::string& log);
+// The same for any program: argv[0] is the program (mpirun, for one).
+Started start_program(const std::vector<std::string>& argv, const std::string& log);
 // Waits for it (sending `sig` first if non-zero) and returns its exit code and output.
 TriboRun finish_tribo(const Started& s, int sig = 0);
+// Waits up to `delay_s` for it to end by itself, then sends `sig` if it still runs, and waits.
+TriboRun finish_tribo_after(const Started& s, double delay_s, int sig);
 
 inline bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
 

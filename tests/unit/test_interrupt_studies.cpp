@@ -6,6 +6,8 @@
 // few particles per run), so that each takes seconds.
 #define BOOST_TEST_MODULE interrupt_studies
 #include <boost/test/unit_test.hpp>
+#include "tests/support/run_tribo.h"
+#include "tests/support/scratch.h"
 
 #include <chrono>
 #include <cstdlib>
@@ -22,26 +24,18 @@
 #include <unistd.h>
 
 namespace fs = std::filesystem;
+namespace test = tribo::test;
 
 namespace {
 
 const fs::path source_cases = TRIBO_TEST_CASES_DIR;
 
 fs::path scratch() {
-    static const fs::path p = [] {
-        const fs::path d = fs::temp_directory_path() / ("tribo-interrupt-" + std::to_string(::getpid()));
-        fs::create_directories(d);
-        return d;
-    }();
+    static const fs::path p = test::scratch_dir("tribo-interrupt");
     return p;
 }
 
-std::string read_file(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
+using test::read_file;
 
 bool has(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
 
@@ -126,18 +120,7 @@ std::vector<pid_t> children_of(pid_t parent) {
 Stopped run_until(const std::vector<std::string>& argv, const std::function<bool()>& ready, int sig, double limit_s = 240.0,
                   bool to_children = false) {
     const std::string log = (scratch() / "child-output.txt").string();
-    const pid_t pid = ::fork();
-    if (pid == 0) {
-        const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-        ::dup2(fd, 1);
-        ::dup2(fd, 2);
-        std::vector<std::string> copy = argv;
-        std::vector<char*> args;
-        for (std::string& a : copy) args.push_back(a.data());
-        args.push_back(nullptr);
-        ::execv(args[0], args.data());
-        ::_exit(127);
-    }
+    const pid_t pid = test::start_program(argv, log).pid;
     Stopped r;
     int status = 0;
     const auto t0 = std::chrono::steady_clock::now();
@@ -162,7 +145,7 @@ Stopped run_until(const std::vector<std::string>& argv, const std::function<bool
     return r;
 }
 
-std::vector<std::string> tribo(const std::vector<std::string>& args) {
+std::vector<std::string> tribo_argv(const std::vector<std::string>& args) {
     std::vector<std::string> argv{TRIBO_EXECUTABLE};
     argv.insert(argv.end(), args.begin(), args.end());
     return argv;
@@ -201,7 +184,7 @@ BOOST_AUTO_TEST_CASE(dem_results_keeps_the_finished_stages_and_runs) {
     const fs::path out = scratch() / "dem-results";
     // Once the samples' comparison is on disk the samples are done and the bare tube (or the
     // sweep after it) is running: the signal lands between parts or inside a later stage.
-    const Stopped r = run_until(tribo({"--cases", cases.string(), "dem-results", "--out", out.string(), "--jobs", "1", "--quiet",
+    const Stopped r = run_until(tribo_argv({"--cases", cases.string(), "dem-results", "--out", out.string(), "--jobs", "1", "--quiet",
                                        "--no-near-field"}),
                                 [&] {
                                     const fs::path staging = first_named(out.parent_path(), "dem-results.partial-");
@@ -236,7 +219,7 @@ BOOST_AUTO_TEST_CASE(paper_fresh_keeps_its_dem_runs_inside_its_interrupted_folde
     const fs::path out = scratch() / "paper";
     // The DEM results are staged inside the paper's staging folder: once their samples are done,
     // SIGTERM (the bare tube is running then).
-    const Stopped r = run_until(tribo({"--cases", cases.string(), "paper", "--fresh", "--out", out.string(), "--jobs", "1",
+    const Stopped r = run_until(tribo_argv({"--cases", cases.string(), "paper", "--fresh", "--out", out.string(), "--jobs", "1",
                                        "--quiet"}),
                                 [&] {
                                     const fs::path staging = first_named(out.parent_path(), "paper.partial-");
@@ -264,7 +247,7 @@ BOOST_AUTO_TEST_CASE(paper_fresh_keeps_its_dem_runs_inside_its_interrupted_folde
 BOOST_AUTO_TEST_CASE(sweep_keeps_its_finished_runs) {
     const fs::path cases = small_cases("cases-sweep", 6);
     const fs::path out = scratch() / "sweep";
-    const Stopped r = run_until(tribo({"--cases", cases.string(), "sweep", "--pitches", "180", "270", "--replicates", "3", "--jobs",
+    const Stopped r = run_until(tribo_argv({"--cases", cases.string(), "sweep", "--pitches", "180", "270", "--replicates", "3", "--jobs",
                                        "1", "--quiet", "--out", out.string()}),
                                 [&] {
                                     const fs::path staging = first_named(out.parent_path(), "sweep.partial-");
@@ -288,7 +271,7 @@ BOOST_AUTO_TEST_CASE(fit_resumes_from_its_cache_and_ends_as_an_uninterrupted_fit
     std::ofstream(targets) << "case_id,sim_range_end_a_C,sim_range_end_b_C,pp_over_pw,pp_over_pw_ci95,source\n"
                               "ssss-ptfe-0.794,-1.0e-11,-3.0e-11,0.10,0.02,test\n";
     const auto fit = [&](const fs::path& out) {
-        return tribo({"--cases", cases.string(), "fit", "--targets", targets.string(), "--inputs", "friction.PTFE-Aluminium",
+        return tribo_argv({"--cases", cases.string(), "fit", "--targets", targets.string(), "--inputs", "friction.PTFE-Aluminium",
                       "--method", "surface", "--jobs", "1", "--quiet", "--no-near-field", "--out", out.string()});
     };
     const fs::path whole = scratch() / "fit-whole", part = scratch() / "fit-part";

@@ -6,6 +6,8 @@
 // checkpoint completes with the records of the uninterrupted run, bit for bit (our engine).
 #define BOOST_TEST_MODULE kill_campaign
 #include <boost/test/unit_test.hpp>
+#include "tests/support/run_tribo.h"
+#include "tests/support/scratch.h"
 
 #include <chrono>
 #include <csignal>
@@ -21,26 +23,18 @@
 #include <unistd.h>
 
 namespace fs = std::filesystem;
+namespace test = tribo::test;
 
 namespace {
 
 const fs::path source_cases = TRIBO_TEST_CASES_DIR;
 
 fs::path scratch() {
-    static const fs::path p = [] {
-        const fs::path d = fs::temp_directory_path() / ("tribo-kill-campaign-" + std::to_string(::getpid()));
-        fs::create_directories(d);
-        return d;
-    }();
+    static const fs::path p = test::scratch_dir("tribo-kill-campaign");
     return p;
 }
 
-std::string read_file(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
+using test::read_file;
 
 bool has(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
 
@@ -50,35 +44,11 @@ struct Ended {
     std::string output;
 };
 
-// tribo with `args`; if delay_s >= 0, `sig` is sent that long after the start.
+// tribo with `args`; if delay_s >= 0, `sig` is sent that long after the start (if it still runs).
 Ended run(const std::vector<std::string>& args, double delay_s = -1.0, int sig = SIGKILL) {
-    const std::string log = (scratch() / "child-output.txt").string();
-    const pid_t pid = ::fork();
-    if (pid == 0) {
-        const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-        ::dup2(fd, 1);
-        ::dup2(fd, 2);
-        std::vector<std::string> copy{TRIBO_EXECUTABLE};
-        copy.insert(copy.end(), args.begin(), args.end());
-        std::vector<char*> argv;
-        for (std::string& a : copy) argv.push_back(a.data());
-        argv.push_back(nullptr);
-        ::execv(argv[0], argv.data());
-        ::_exit(127);
-    }
-    Ended e;
-    e.pid = pid;
-    int status = 0;
-    if (delay_s >= 0.0) {
-        const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(delay_s);
-        while (std::chrono::steady_clock::now() < until && ::waitpid(pid, &status, WNOHANG) == 0)
-            std::this_thread::sleep_for(std::chrono::milliseconds(5));
-        if (::kill(pid, 0) == 0) ::kill(pid, sig);
-    }
-    ::waitpid(pid, &status, 0);
-    e.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    e.output = read_file(log);
-    return e;
+    const test::Started s = test::start_tribo(args, (scratch() / "child-output.txt").string());
+    const test::TriboRun r = delay_s >= 0.0 ? test::finish_tribo_after(s, delay_s, sig) : test::finish_tribo(s);
+    return {static_cast<pid_t>(s.pid), r.exit_code, r.output};
 }
 
 // Staging (FOLDER.partial-PID, FOLDER.old-PID) beside `folder` not made by process `pid`.

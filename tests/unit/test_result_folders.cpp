@@ -4,6 +4,7 @@
 // previous complete result or the new one, and no debris once the next run is done.
 #define BOOST_TEST_MODULE result_folders
 #include <boost/test/unit_test.hpp>
+#include "tests/support/scratch.h"
 #include "tests/support/run_tribo.h"
 
 #include "io/destination_lock.h"
@@ -29,11 +30,7 @@ namespace {
 const std::string cases_dir = TRIBO_TEST_CASES_DIR;
 
 fs::path scratch() {
-    static const fs::path p = [] {
-        const fs::path d = fs::temp_directory_path() / ("tribo-result-folders-" + std::to_string(::getpid()));
-        fs::create_directories(d);
-        return d;
-    }();
+    static const fs::path p = test::scratch_dir("tribo-result-folders");
     return p;
 }
 
@@ -42,12 +39,7 @@ std::string write_file(const fs::path& p, const std::string& text) {
     return p.string();
 }
 
-std::string read_file(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
+using test::read_file;
 
 bool has(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
 

@@ -6,6 +6,7 @@
 // or refuses each option of a single run. The program is run as a user would run it.
 #define BOOST_TEST_MODULE resume
 #include <boost/test/unit_test.hpp>
+#include "tests/support/scratch.h"
 #include "tests/support/run_tribo.h"
 
 #include "dem/engine/engine.h"
@@ -35,25 +36,13 @@ namespace {
 const std::string cases_dir = TRIBO_TEST_CASES_DIR;
 
 fs::path scratch() {
-    static const fs::path p = [] {
-        const fs::path d = fs::temp_directory_path() / ("tribo-resume-" + std::to_string(::getpid()));
-        fs::create_directories(d);
-        return d;
-    }();
+    static const fs::path p = test::scratch_dir("tribo-resume");
     return p;
 }
 
-std::string read_file(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
+using test::read_file;
 
-void write_file(const fs::path& p, const std::string& text) {
-    fs::create_directories(p.parent_path());
-    std::ofstream(p, std::ios::binary) << text;
-}
+using test::write_file;
 
 bool has(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
 
