@@ -266,3 +266,12 @@ BOOST_AUTO_TEST_CASE(the_destination_is_always_absent_the_previous_or_the_new_re
 }
 
 BOOST_AUTO_TEST_SUITE_END()
+
+// The scratch folder goes with the test process.
+struct RemoveScratch {
+    ~RemoveScratch() {
+        std::error_code ec;
+        fs::remove_all(scratch(), ec);
+    }
+};
+BOOST_TEST_GLOBAL_FIXTURE(RemoveScratch);
