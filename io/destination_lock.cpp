@@ -52,13 +52,6 @@ Journal parse_journal(const std::string& text, const std::string& leaf) {
     return j;
 }
 
-std::string journal_text(const Journal& j) {
-    std::string s = fmt::format("{}\nrun_id = {}\npid = {}\nstarted = {}\n", journal_header, j.run_id, j.pid, j.started);
-    for (const auto& n : j.staging) s += "staging = " + n + "\n";
-    for (const auto& n : j.displaced) s += "displaced = " + n + "\n";
-    return s;
-}
-
 std::string read_fd(int fd) {
     std::string s;
     char buf[4096];
@@ -152,11 +145,10 @@ DestinationLock::DestinationLock(const fs::path& final_path) : path_(lock_path(f
 DestinationLock::~DestinationLock() { release(); }
 
 void DestinationLock::start_journal(const std::string& run_id) {
-    Journal j;
-    j.run_id = run_id;
-    j.pid = static_cast<long>(::getpid());
-    j.started = process_start_time(j.pid);
-    const std::string text = journal_text(j);
+    // The header and the writer; record() appends the folders after it.
+    const long pid = static_cast<long>(::getpid());
+    const std::string text =
+        fmt::format("{}\nrun_id = {}\npid = {}\nstarted = {}\n", journal_header, run_id, pid, process_start_time(pid));
     if (::ftruncate(fd_, 0) != 0 || ::pwrite(fd_, text.data(), text.size(), 0) != static_cast<ssize_t>(text.size()) ||
         ::fsync(fd_) != 0)
         throw OutputError(path_.string(), "cannot record the run's folders (" + os_error() + ")");
