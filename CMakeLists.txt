@@ -70,7 +70,7 @@ endif()
 set(TRIBO_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 
 add_subdirectory(numerics)
-add_subdirectory(cases)
+add_subdirectory(input)
 add_subdirectory(dem)
 add_subdirectory(verify)
 add_subdirectory(reduced)

@@ -1,6 +1,6 @@
 #pragma once
 // `tribo bench dem|kernels|reduced`: the benchmarks' options (bench/ runs them).
-#include "study/context.h"
+#include "study/core/context.h"
 
 #include <CLI/CLI.hpp>
 

@@ -1,11 +1,11 @@
 #include "app/cli_calibrate.h"
 
-#include "cases/material_library.h"
-#include "cases/toml_lines.h"
-#include "study/area_consistent_tables.h"
-#include "study/calibrate_tables.h"
-#include "study/single_contact.h"
+#include "input/material_library.h"
+#include "input/toml_lines.h"
 #include "model/input_error.h"
+#include "study/calibration/area_consistent_kappa_tables.h"
+#include "study/calibration/calibrate_tables.h"
+#include "study/calibration/single_contact.h"
 
 #include <fmt/format.h>
 
@@ -43,7 +43,7 @@ void write_out(const Context& ctx, const KappaOptions& o, const std::vector<std:
                const std::string& input) {
     io::StagedDirectory dir(o.out, replace_policy(ctx));
     for (const auto& [file, text] : files) dir.write(file, text);
-    cases::TomlLines run;
+    input::TomlLines run;
     run.comment("resolved configuration")
         .add("program", "tribo")
         .add("version", program_version())
@@ -61,7 +61,7 @@ void write_out(const Context& ctx, const KappaOptions& o, const std::vector<std:
 
 void run_single_contact(const Context& ctx, const KappaOptions& o, const std::string& saturation) {
     check_apparatus(o.apparatus);
-    const auto lib = cases::MaterialLibrary::load(ctx.materials_path());
+    const auto lib = input::MaterialLibrary::load(ctx.materials_path());
     SingleContactOptions so;
     so.saturation_csv = saturation.empty() ? ctx.paper_data("saturation_charge.csv") : saturation;
     so.apparatus = o.apparatus;
@@ -81,7 +81,7 @@ void run_area_consistent(const Context& ctx, const KappaOptions& o) {
     // either way is far beyond the 2.5-4.3 seen for particle-particle contacts.
     if (!(o.wall_area_ratio >= 0.01 && o.wall_area_ratio <= 100.0))
         throw InputError("command line", "--wall-area-ratio", fmt::format("{}", o.wall_area_ratio), "must lie in [0.01, 100]");
-    const auto lib = cases::MaterialLibrary::load(ctx.materials_path());
+    const auto lib = input::MaterialLibrary::load(ctx.materials_path());
     const AreaConsistentTables t = area_consistent_tables(lib, ctx.paper_data("species_params.csv"),
                                                           ctx.paper_data("pair_params.csv"), o.wall_area_ratio, o.apparatus);
     for (const io::Table& x : t.tables) std::cout << io::print(x) << "\n";

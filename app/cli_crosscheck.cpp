@@ -1,7 +1,7 @@
 #include "app/cli_crosscheck.h"
 
 #include "io/interrupt.h"
-#include "study/crosscheck.h"
+#include "study/campaigns/crosscheck.h"
 
 #include <memory>
 

@@ -1,13 +1,13 @@
 #include "app/cli_dem.h"
 
-#include "cases/dem_case.h"
-#include "cases/unpublished.h"
+#include "input/dem_case.h"
+#include "input/unpublished.h"
 
-#include "study/dem_all.h"
-#include "study/dem_job.h"
 #include "io/exit_status.h"
 #include "io/interrupt.h"
 #include "model/input_error.h"
+#include "study/campaigns/dem_all.h"
+#include "study/job/dem_job.h"
 
 #include <fmt/format.h>
 
@@ -36,7 +36,7 @@ struct DemOptions {
 // The case of `tribo dem CASE`, with the command line's overrides, checked.
 model::DemCase single_case(const DemOptions& o, const Context& ctx) {
     if (o.case_file.empty()) throw InputError("command line", "case", "", "give a case file (or --all)");
-    model::DemCase c = cases::load_dem_case(o.case_file, ctx.materials_default());
+    model::DemCase c = input::load_dem_case(o.case_file, ctx.materials_default());
     if (o.seed) {
         if (*o.seed < 0) throw InputError("command line", "--seed", fmt::format("{}", *o.seed), "must lie in [0, 2^63 - 1]");
         c.seed = static_cast<std::uint64_t>(*o.seed);
@@ -45,7 +45,7 @@ model::DemCase single_case(const DemOptions& o, const Context& ctx) {
         if (!(o.feed_rate > 0.0) || !std::isfinite(o.feed_rate))
             throw InputError("command line", "--feed-rate", fmt::format("{}", o.feed_rate), "must be positive and finite");
         c.feed.rate_per_s = o.feed_rate;
-        cases::validate(c, cases::case_library(c));  // the whole feed must fit the time limit
+        input::validate(c, input::case_library(c));  // the whole feed must fit the time limit
     }
     if (o.job.dt_s != -1.0 && !(o.job.dt_s > 0.0 && std::isfinite(o.job.dt_s)))
         throw InputError("command line", "--dt-s", fmt::format("{}", o.job.dt_s), "must be positive and finite");

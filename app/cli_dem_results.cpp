@@ -1,7 +1,7 @@
 #include "app/cli_dem_results.h"
 
 #include "io/interrupt.h"
-#include "study/dem_results.h"
+#include "study/campaigns/dem_results.h"
 
 #include <iostream>
 #include <memory>

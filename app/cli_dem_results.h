@@ -1,6 +1,6 @@
 #pragma once
-// `tribo dem-results --out DIR`: every DEM result `tribo paper` reads, rerun (study/dem_results.h).
-#include "study/context.h"
+// `tribo dem-results --out DIR`: every DEM result `tribo paper` reads, rerun (study/campaigns/dem_results.h).
+#include "study/core/context.h"
 
 #include <CLI/CLI.hpp>
 

@@ -1,9 +1,10 @@
 #include "app/cli_feed.h"
 
-#include "cases/toml_lines.h"
+#include "input/toml_lines.h"
 
-#include "study/feed_study.h"
-#include "io/output.h"
+#include "io/result_folder.h"
+#include "io/table.h"
+#include "study/campaigns/feed_study.h"
 
 #include <fmt/format.h>
 
@@ -40,7 +41,7 @@ void add_feed_command(CLI::App& app, const Context& ctx, std::function<void()>& 
             io::StagedDirectory dir(o->out, replace_policy(ctx));
             dir.write("feed_runs.csv", r.runs_table.csv.str());
             dir.write("feed_prediction.csv", r.prediction_table.csv.str());
-            dir.write("run.toml", cases::TomlLines()
+            dir.write("run.toml", input::TomlLines()
                                       .comment("resolved configuration")
                                       .add("program", "tribo")
                                       .add("command_line", ctx.command_line)

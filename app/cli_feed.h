@@ -1,6 +1,6 @@
 #pragma once
 // `tribo feed CASE --dem DIR...`: bulk charge versus feed rate (app/feed_study.h).
-#include "study/context.h"
+#include "study/core/context.h"
 
 #include <CLI/CLI.hpp>
 

@@ -2,7 +2,7 @@
 
 #include "io/interrupt.h"
 #include "model/input_error.h"
-#include "study/fit_study.h"
+#include "study/inputs/fit_study.h"
 
 #include <memory>
 

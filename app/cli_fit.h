@@ -1,5 +1,5 @@
 #pragma once
-#include "study/context.h"
+#include "study/core/context.h"
 
 #include <CLI/CLI.hpp>
 

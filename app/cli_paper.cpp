@@ -1,7 +1,7 @@
 #include "app/cli_paper.h"
 
 #include "io/interrupt.h"
-#include "study/paper_report.h"
+#include "study/report/paper_report.h"
 
 #include <fmt/format.h>
 

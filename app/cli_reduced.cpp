@@ -1,13 +1,14 @@
 #include "app/cli_reduced.h"
-#include "study/samples.h"
-#include "cases/dem_case.h"
+#include "input/dem_case.h"
+#include "study/core/samples.h"
 
-#include "cases/toml_lines.h"
+#include "input/toml_lines.h"
 
-#include "io/output.h"
-#include "study/reduced_all.h"
-#include "cases/csv_formats.h"
+#include "input/csv_formats.h"
+#include "io/result_folder.h"
+#include "io/table.h"
 #include "model/input_error.h"
+#include "study/campaigns/reduced_all.h"
 
 #include <fmt/format.h>
 
@@ -28,7 +29,7 @@ struct Options {
 };
 
 std::string resolved(const Options& o, const Context& ctx) {
-    return cases::TomlLines()
+    return input::TomlLines()
         .comment("resolved configuration of this result")
         .add("program", "tribo")
         .add("version", TRIBO_VERSION)
@@ -113,8 +114,8 @@ void add_reduced_command(CLI::App& app, const Context& ctx, std::function<void()
             } else {
                 if (o->case_file.empty()) throw InputError("command line", "case", "", "give a case file (or --all)");
                 const auto t0 = std::chrono::steady_clock::now();
-                const cases::CsvTable exp = cases::load_experiments(ctx.cases_dir + "/paper/experiments.csv");
-                const model::DemCase c = cases::load_dem_case(o->case_file, ctx.materials_default());
+                const input::CsvTable exp = input::load_experiments(ctx.cases_dir + "/paper/experiments.csv");
+                const model::DemCase c = input::load_dem_case(o->case_file, ctx.materials_default());
                 if (shipped) o->r.dem_dir += "/" + sample_folder_name(c);
                 const SampleSurrogate s = reduce_sample(c, o->r.dem_dir, exp, o->r);
                 io::Table t = sample_table(s, o->r.replicates);

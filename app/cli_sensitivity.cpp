@@ -1,9 +1,10 @@
 #include "app/cli_sensitivity.h"
 
 #include "io/interrupt.h"
-#include "io/output.h"
+#include "io/result_folder.h"
+#include "io/table.h"
 #include "model/input_error.h"
-#include "study/sensitivity.h"
+#include "study/inputs/sensitivity.h"
 
 #include <fmt/format.h>
 

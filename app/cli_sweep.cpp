@@ -1,11 +1,11 @@
 #include "app/cli_sweep.h"
-#include "cases/dem_case.h"
-#include "cases/unpublished.h"
+#include "input/dem_case.h"
+#include "input/unpublished.h"
 
 #include "io/interrupt.h"
-#include "io/output.h"
-#include "study/sweep.h"
+#include "io/result_folder.h"
 #include "model/input_error.h"
+#include "study/campaigns/sweep.h"
 
 #include <fmt/format.h>
 
@@ -37,12 +37,12 @@ void add_sweep_command(CLI::App& app, const Context& ctx, std::function<void()>&
     cmd->callback([o, &ctx, &action] {
         action = [o, &ctx] {
             const std::string path = o->case_file.empty() ? ctx.cases_dir + "/sweep/ptfe-3.18.toml" : o->case_file;
-            model::DemCase base = cases::load_dem_case(path, ctx.materials_default());
+            model::DemCase base = input::load_dem_case(path, ctx.materials_default());
             if (!o->inputs_file.empty()) {
                 if (base.unpublished_path.empty())
                     throw InputError(path, "case.unpublished", "", "--inputs needs a case that declares its unpublished inputs");
-                const cases::InputOverlay overlay =
-                    cases::load_input_overlay(o->inputs_file, cases::load_declared_inputs(base.unpublished_path));
+                const input::InputOverlay overlay =
+                    input::load_input_overlay(o->inputs_file, input::load_declared_inputs(base.unpublished_path));
                 base = sweep_base_case(path, overlay.values, o->inputs_file, ctx.cases_dir + "/fits/sweep-feed.toml");
             }
             if (!o->near_field) base.charging.near_field = false;
@@ -50,7 +50,7 @@ void add_sweep_command(CLI::App& app, const Context& ctx, std::function<void()>&
                 model::DemCase at = base;  // each design must be a valid case (finite, nonzero, at most 3600 deg)
                 at.charger.pitch_angle_deg = p;
                 try {
-                    cases::validate(at, cases::case_library(at));
+                    input::validate(at, input::case_library(at));
                 } catch (const InputError& e) {
                     throw InputError("command line", "--pitches", fmt::format("{}", p), e.what());
                 }
@@ -83,7 +83,7 @@ void add_sweep_command(CLI::App& app, const Context& ctx, std::function<void()>&
                 dir->write("sweep.txt", report);
                 dir->write("sweep.csv", sweep_csv(results));
                 dir->write("welch.csv", welch_csv(results));
-                dir->write("case.toml", cases::resolved_toml(base));
+                dir->write("case.toml", input::resolved_toml(base));
                 dir->write("run.toml", sweep_provenance(ctx, base.seed, s.replicates));
                 dir->commit();
                 std::cout << "wrote " << dir->final_path().string() << "\n";

@@ -1,6 +1,6 @@
 #include "app/cli_verify.h"
 
-#include "study/verify_runs.h"
+#include "study/verification/verify_runs.h"
 
 #include <array>
 #include <map>

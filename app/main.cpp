@@ -3,24 +3,25 @@
 // 2 bad input, 1 a result that cannot be written (or another failure), 128 + signal when stopped
 // by SIGINT, SIGTERM or SIGHUP, 3 when a run finished but its physical checks failed.
 #include "app/cli_bench.h"
-#include "app/cli_dem_results.h"
 #include "app/cli_calibrate.h"
 #include "app/cli_dem.h"
+#include "app/cli_dem_results.h"
 #include "app/cli_feed.h"
 
+#include "app/cli_crosscheck.h"
+#include "app/cli_fit.h"
 #include "app/cli_paper.h"
 #include "app/cli_reduced.h"
 #include "app/cli_sensitivity.h"
 #include "app/cli_sweep.h"
-#include "app/cli_fit.h"
-#include "app/cli_crosscheck.h"
 #include "app/cli_verify.h"
-#include "study/context.h"
-#include "study/dem_job.h"
 #include "io/exit_status.h"
 #include "io/interrupt.h"
-#include "io/output.h"
+#include "io/result_folder.h"
+#include "io/table.h"
 #include "model/input_error.h"
+#include "study/core/context.h"
+#include "study/job/dem_job.h"
 
 #include <CLI/CLI.hpp>
 

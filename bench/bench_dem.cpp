@@ -2,14 +2,14 @@
 
 #include "bench/bench_kernels.h"
 #include "bench/bench_materials.h"
-#include "numerics/byte_digest.h"
 #include "bench/bench_reduced.h"
+#include "numerics/byte_digest.h"
 
-#include "io/child_process.h"
-#include "io/output.h"
-#include "model/input_error.h"
 #include "dem/engine/engine.h"
 #include "dem/geometry/stl_writer.h"
+#include "io/child_process.h"
+#include "io/table.h"
+#include "model/input_error.h"
 
 #include <fmt/format.h>
 #include <gsl/gsl_rng.h>

@@ -7,7 +7,7 @@
 //       the tube onto a plane at z = -30 mm; dt = 3.76e-6 s; 40 000 steps.
 //   (b) dense bed: 3000 such spheres settled in a cylinder of radius 9.5 mm on a plane
 //       (settling not timed); 10 000 steps at the same dt.
-#include "study/context.h"
+#include "study/core/context.h"
 
 #include <string>
 

@@ -1,13 +1,13 @@
 #include "bench/bench_kernels.h"
 
 #include "bench/bench_materials.h"
-#include "numerics/byte_digest.h"
-#include "io/output.h"
-#include "dem/contact/effective.h"
 #include "bench/contact_samples.h"
+#include "dem/contact/effective.h"
 #include "dem/engine/lane_path.h"
 #include "dem/engine/pair_batch.h"
 #include "dem/engine/wall_batch.h"
+#include "io/table.h"
+#include "numerics/byte_digest.h"
 
 #include <fmt/format.h>
 

@@ -3,7 +3,7 @@
 // processor has, with their data in L1 cache (one block of contacts evaluated over and over),
 // printing nanoseconds per contact. A quick way to see which path (`--lanes`) suits a machine,
 // and what the kernels cost apart from the rest of a DEM step (`tribo bench dem`).
-#include "study/context.h"
+#include "study/core/context.h"
 
 #include <string>
 

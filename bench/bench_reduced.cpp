@@ -1,14 +1,14 @@
 #include "bench/bench_reduced.h"
 
-#include "model/dem_result_files.h"
-#include "study/samples.h"
-#include "io/output.h"
-#include "cases/csv_table.h"
-#include "cases/dem_case.h"
-#include "model/input_error.h"
 #include "dem/charging/charging_setup.h"
+#include "input/csv_table.h"
+#include "input/dem_case.h"
+#include "io/table.h"
+#include "model/dem_result_files.h"
+#include "model/input_error.h"
 #include "reduced/dem_statistics.h"
 #include "reduced/sample_prediction.h"
+#include "study/core/samples.h"
 
 #include <fmt/format.h>
 
@@ -43,13 +43,13 @@ void run_bench_reduced(const study::Context& ctx, const BenchReducedOptions& o) 
     const auto t_read = Clock::now();
     std::vector<Sample> samples;
     for (const auto& f : files) {
-        const model::DemCase c = cases::load_dem_case(f);
+        const model::DemCase c = input::load_dem_case(f);
         const std::string dir = dem + "/" + sample_folder_name(c);
         Sample s;
         s.name = c.name;
         s.input = reduced::read_dem_statistics(dir, c);
         s.channels = charging::load_channels(c);
-        const cases::CsvTable summary = cases::CsvTable::load(dir + "/" + std::string(model::summary_file));
+        const input::CsvTable summary = input::CsvTable::load(dir + "/" + std::string(model::summary_file));
         for (std::size_t k = 0; k < summary.rows(); ++k)
             if (summary.text(k, "key") == "wall_time_s") s.dem_wall_s = summary.number(k, "value");
         samples.push_back(std::move(s));

@@ -3,7 +3,7 @@
 // three parameter sets (one replicate each, one thread), reading the shipped or given DEM
 // statistics, and the ratio to the DEM's recorded wall times for the same samples (summary.csv of
 // each result folder). Figures only, no asserts.
-#include "study/context.h"
+#include "study/core/context.h"
 
 #include <string>
 

@@ -1,14 +1,14 @@
 #include "bench/bench_scale.h"
 
 #include "bench/bench_materials.h"
-#include "cases/dem_case.h"
-#include "cases/unpublished.h"
 #include "dem/charging/charging_setup.h"
 #include "dem/engine/engine.h"
 #include "dem/run/charger_setup.h"
-#include "io/output.h"
-#include "study/dem_job.h"
-#include "study/dem_job_detail.h"
+#include "input/dem_case.h"
+#include "input/unpublished.h"
+#include "io/table.h"
+#include "study/job/dem_job.h"
+#include "study/job/dem_job_steps.h"
 
 #ifdef TRIBO_HAVE_LIGGGHTS
 #include "dem/liggghts/liggghts_run.h"
@@ -110,14 +110,14 @@ void run_bench_scale(const study::Context& ctx, const BenchScaleOptions& o) {
 #ifdef TRIBO_HAVE_LIGGGHTS
     if (o.no_liggghts) return;
     const std::string file = o.large_case.empty() ? ctx.cases_dir + "/scale/large-column.toml" : o.large_case;
-    model::DemCase c = cases::load_dem_case(file);
+    model::DemCase c = input::load_dem_case(file);
     c.charging.near_field = false;
-    const cases::MaterialLibrary lib = cases::case_library(c);
+    const input::MaterialLibrary lib = input::case_library(c);
     const run::ChargerModel m = run::build_charger(c, lib);
     study::DemJobOptions jo;
     study::DemJobResult dt;
     engine::EngineSettings settings;
-    study::detail::choose_time_step(c, jo, m, settings, dt);
+    study::job_steps::choose_time_step(c, jo, m, settings, dt);
     struct Timing {
         double seconds = 0.0, bookkeeping = 0.0, bytes = 0.0, total = 0.0;  // timed steps; bookkeeping and total: whole run
         long steps = 0;

@@ -8,7 +8,7 @@
 //       generated above the baffle in a long collar) for `steps` steps from its release, on 1 rank
 //       and, under mpiexec -n 2, on 2 ranks; particle-steps/s, the parallel efficiency
 //       T_1 / (N T_N) with our per-step bookkeeping included, and resident memory per particle.
-#include "study/context.h"
+#include "study/core/context.h"
 
 #include <string>
 

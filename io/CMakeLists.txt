@@ -1,10 +1,11 @@
 # tribo_io: what touches the process and the file system for every subcommand: result folders
-# written atomically with their marker under a lock on their name (output.h, destination_lock.h),
+# written atomically with their marker under a lock on their name (result_folder.h, destination_lock.h), tables as CSV, text and Markdown (table.h),
 # signals turned into a clean stop (interrupt.h), programs started without a shell
 # (child_process.h), progress lines with an ETA, the exit codes, and the one bounded reader of
-# input files (input_file.h). Below cases/ in the layers: it reads bytes, cases/ gives them meaning.
+# input files (input_file.h). Below input/ in the layers: it reads bytes, input/ gives them meaning.
 add_library(tribo_io
-  output.cpp
+  atomic_file.cpp
+  table.cpp
   staged_directory.cpp
   destination_lock.cpp
   interrupt.cpp

@@ -1,6 +1,6 @@
 #include "io/destination_lock.h"
 
-#include "io/output.h"
+#include "io/result_folder.h"
 #include "model/input_error.h"
 
 #include <fmt/format.h>

@@ -17,7 +17,7 @@ namespace tribo::io {
 // shipped one (unpublished.toml, 14 kB). toml11 3.7 costs about a microsecond a byte and more
 // the further into the file a value lies (measured: a 1 MiB file of 4096 keys 1.4 s, 256 KiB of
 // one string 0.4 s, on a loaded 2-core machine), so this bound keeps any accepted file's parse
-// under half a second; cases/toml_access.cpp bounds its structure as well.
+// under half a second; input/toml_access.cpp bounds its structure as well.
 inline constexpr std::uintmax_t max_toml_bytes = 256u << 10;
 // A parameter or paper table, a calibration target list, a sensitivity design: the largest shipped
 // CSV is 140 kB, 64 MiB is 470 times that. A table is held as one std::string per cell (32 bytes

@@ -1,7 +1,7 @@
-// StagedDirectory (io/output.h): a result folder written beside its final name and moved into place
+// StagedDirectory (io/result_folder.h): a result folder written beside its final name and moved into place
 // whole, under an exclusive lock on that name for the whole run (io/destination_lock.h).
 #include "io/destination_lock.h"
-#include "io/output.h"
+#include "io/result_folder.h"
 
 #include "model/input_error.h"
 

@@ -1,6 +1,6 @@
 #pragma once
 // What the paper's own DEM gives for one case, the targets of `tribo fit` (the
-// simulation_calibration.csv format, read by cases/calibration_targets.h): the two ends of the
+// simulation_calibration.csv format, read by input/calibration_targets.h): the two ends of the
 // simulated range of the bulk charge over the min/max parameter sets, and the ratio of
 // particle-particle to particle-wall contact area with its 95% CI. The paper does not say which
 // end belongs to which parameter set, so the ends are kept sorted and compared sorted. SI units.

@@ -1,6 +1,6 @@
 #pragma once
 // A DEM case file (TOML): species and counts, the charger, the feed and the run settings.
-// Lengths are millimetres in the file (named *_mm) and metres here. Plain data: cases/dem_case.h loads
+// Lengths are millimetres in the file (named *_mm) and metres here. Plain data: input/dem_case.h loads
 // and validates it (every error names the file, the key and the value); the DEM, the reduced
 // models and the studies read it.
 #include "model/unpublished.h"
@@ -43,10 +43,10 @@ struct ChargingSpec {
     // a different area ratio per material. A declared unpublished input per material.
     std::map<std::string, double> wall_area_factor;
     // Which kappa_c of particle-particle contacts (Tables 3-6, Eqs. 17-18): "paper" (as published)
-    // or "area_consistent" (times dA_paper / dA_ours of the apparatus collision: study/area_consistent.h).
+    // or "area_consistent" (times dA_paper / dA_ours of the apparatus collision: study/calibration/area_consistent_kappa.h).
     std::string pp_kappa = "paper";
     // With area_consistent: each species' self ratio dA_paper / dA_ours (Eq. 19 over our collision),
-    // by species name. Derived from the case by the study before a run (study/pp_area_ratios.h), not read.
+    // by species name. Derived from the case by the study before a run (study/calibration/area_consistent_kappa_case.h), not read.
     std::map<std::string, double> pp_self_area_ratio;
 };
 
@@ -71,7 +71,7 @@ struct ChargerSpec {
     // The baffle's contact surface: "helicoid", the exact solid (our engine), or "mesh", its
     // triangle mesh at baffle_mesh_step_deg, the surface the LIGGGHTS engine always gives LIGGGHTS
     // (dem/geometry/baffle_mesh.h). Ours on the mesh separates the mesh from the engine in the
-    // cross-check (study/crosscheck.h).
+    // cross-check (study/campaigns/crosscheck.h).
     std::string baffle_surface = "helicoid";
     double baffle_mesh_step_deg = 3.0;      // twist per z slice and face-normal turn per segment [deg]
 };

@@ -2,7 +2,7 @@
 // The inputs the paper does not publish (issue 15, item 1): each declared once, in one file
 // (cases/unpublished.toml), with its default, a plausible range and the source of both. A case
 // names that file; every value a run used is recorded in its run.toml with where it came from.
-// Plain data: cases/unpublished.h loads, validates and applies it.
+// Plain data: input/unpublished.h loads, validates and applies it.
 #include <optional>
 #include <string>
 #include <vector>
@@ -11,7 +11,7 @@ namespace tribo::model {
 
 struct DeclaredInput {
     std::string name;    // e.g. "youngs_modulus.PTFE"; what studies, [inputs] tables and reports call it
-    std::string target;  // where the value acts, e.g. "material.PTFE.youngs_modulus_Pa" (cases/unpublished.h)
+    std::string target;  // where the value acts, e.g. "material.PTFE.youngs_modulus_Pa" (input/unpublished.h)
     std::string unit;    // SI unit of value, low and high ("-" for none)
     bool log_scale = false;  // screened and fitted on a logarithmic scale
     double low = 0.0, high = 0.0;

@@ -16,4 +16,4 @@ add_library(tribo_reduced
 target_include_directories(tribo_reduced PUBLIC ${PROJECT_SOURCE_DIR})
 # numerics: CVODE for the moment equations; charging: the DEM's own transfer kernel (Eqs. 12-18),
 # one implementation for both; cases: the strict CSV reader of the DEM result files.
-target_link_libraries(tribo_reduced PUBLIC tribo_numerics tribo_charging tribo_cases GSL::gsl)
+target_link_libraries(tribo_reduced PUBLIC tribo_numerics tribo_charging tribo_input GSL::gsl)

@@ -13,34 +13,34 @@
 
 namespace tribo::reduced {
 
-using cases::number_column;
-using cases::text_column;
-namespace range = cases::range;
+using input::number_column;
+using input::text_column;
+namespace range = input::range;
 
 namespace {
 // A contact lasts at least about 10 us here (Hertz times of mm spheres), so one particle cannot
 // start more than 1e6 contacts per second; a larger rate is nonsense, and would make the
 // population balance draw that many events.
-constexpr cases::Range contact_rate{0.0, 1e6, false, false, false, "must lie in [0, 1e6] per second"};
+constexpr input::Range contact_rate{0.0, 1e6, false, false, false, "must lie in [0, 1e6] per second"};
 }  // namespace
 
-int species_of(const cases::CsvTable& t, std::size_t row, const std::string& column, const model::DemCase& c) {
+int species_of(const input::CsvTable& t, std::size_t row, const std::string& column, const model::DemCase& c) {
     const std::string& name = t.text(row, column);
     for (std::size_t s = 0; s < c.species.size(); ++s)
         if (c.species[s].name == name) return static_cast<int>(s);
     t.fail(row, column, "not a species of the case " + c.path);
 }
 
-int partner_of(const cases::CsvTable& t, std::size_t row, const std::string& column, const model::DemCase& c) {
+int partner_of(const input::CsvTable& t, std::size_t row, const std::string& column, const model::DemCase& c) {
     return t.text(row, column) == "wall" ? -1 : species_of(t, row, column, c);
 }
 
-bool all_times_row(const cases::CsvTable& stats, std::size_t row) { return stats.text(row, "t_since_entry_hi_s") == "inf"; }
+bool all_times_row(const input::CsvTable& stats, std::size_t row) { return stats.text(row, "t_since_entry_hi_s") == "inf"; }
 
-cases::CsvTable load_particles(const std::string& path, const model::DemCase& c) {
-    cases::CsvTable t = cases::CsvTable::load(path, "", io::max_dem_table_bytes);
+input::CsvTable load_particles(const std::string& path, const model::DemCase& c) {
+    input::CsvTable t = input::CsvTable::load(path, "", io::max_dem_table_bytes);
     t.require_rows("one row per particle fed in");
-    std::vector<cases::ColumnRule> rules{text_column("species"),
+    std::vector<input::ColumnRule> rules{text_column("species"),
                                          number_column("id", range::count, false, false),
                                          number_column("t_insert_s", range::non_negative),
                                          number_column("t_exit_s", range::non_negative, true),
@@ -69,7 +69,7 @@ cases::CsvTable load_particles(const std::string& path, const model::DemCase& c)
 }
 
 model::ContactStatistics load_contact_stats(const std::string& path, const model::DemCase& c) {
-    cases::CsvTable t = cases::CsvTable::load(path, "", io::max_dem_table_bytes);
+    input::CsvTable t = input::CsvTable::load(path, "", io::max_dem_table_bytes);
     t.require_rows("rates per species, partner and bin of time since entry");
     t.check({text_column("species"),
              text_column("partner"),
@@ -125,8 +125,8 @@ model::ContactStatistics load_contact_stats(const std::string& path, const model
     return stats;
 }
 
-cases::CsvTable load_dA_distribution(const std::string& path, const model::DemCase& c) {
-    cases::CsvTable t = cases::CsvTable::load(path, "", io::max_dem_table_bytes);
+input::CsvTable load_dA_distribution(const std::string& path, const model::DemCase& c) {
+    input::CsvTable t = input::CsvTable::load(path, "", io::max_dem_table_bytes);
     t.check({text_column("species"),
              text_column("partner"),
              number_column("events", range::count),

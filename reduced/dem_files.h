@@ -2,8 +2,8 @@
 // The files of a DEM result folder that the reduced model reads, each loaded and checked once:
 // every number finite and in its physical range, the cells that go together consistent, and at
 // least the rows a run always writes. Refusals are InputErrors naming the file, "row R (line L),
-// COLUMN" and the cell (cases/csv_table.h).
-#include "cases/csv_table.h"
+// COLUMN" and the cell (input/csv_table.h).
+#include "input/csv_table.h"
 #include "model/contact_statistics.h"
 #include "model/dem_case.h"
 
@@ -15,7 +15,7 @@ namespace tribo::reduced {
 // t_insert_s >= 0; t_exit_s and residence_s both empty (still inside) or both set, with
 // t_exit_s >= t_insert_s and residence_s > 0; counts whole and >= 0; dA_*_m2 and
 // max_impact_speed_m_s >= 0; q_exit_*_C finite or empty.
-cases::CsvTable load_particles(const std::string& path, const model::DemCase& c);
+input::CsvTable load_particles(const std::string& path, const model::DemCase& c);
 
 // contact_stats.csv (dem/records/contact_stats.cpp): species of the case, partner "wall" or a
 // species; t_since_entry_lo_s >= 0; t_since_entry_hi_s > t_since_entry_lo_s, or "inf" on the
@@ -28,14 +28,14 @@ model::ContactStatistics load_contact_stats(const std::string& path, const model
 // dA_distribution.csv (dem/records/contact_stats.cpp): species of the case, partner "wall" or a
 // species; events whole and >= 0; level in [0, 1]; dA_m2 >= 0. May hold no rows (a run without
 // events); read_dem_statistics then refuses any rate without a distribution.
-cases::CsvTable load_dA_distribution(const std::string& path, const model::DemCase& c);
+input::CsvTable load_dA_distribution(const std::string& path, const model::DemCase& c);
 
 // True on contact_stats.csv's all-times rows (t_since_entry_hi_s = inf).
-bool all_times_row(const cases::CsvTable& stats, std::size_t row);
+bool all_times_row(const input::CsvTable& stats, std::size_t row);
 
 // Position of `name` among the case's species; an InputError for that cell otherwise.
-int species_of(const cases::CsvTable& t, std::size_t row, const std::string& column, const model::DemCase& c);
+int species_of(const input::CsvTable& t, std::size_t row, const std::string& column, const model::DemCase& c);
 // -1 for "wall", else as species_of.
-int partner_of(const cases::CsvTable& t, std::size_t row, const std::string& column, const model::DemCase& c);
+int partner_of(const input::CsvTable& t, std::size_t row, const std::string& column, const model::DemCase& c);
 
 }  // namespace tribo::reduced

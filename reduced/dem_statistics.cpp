@@ -17,9 +17,9 @@ PopulationInput read_dem_statistics(const std::string& dir, const model::DemCase
     const std::string pfile = dir + "/" + std::string(model::particles_file),
                       sfile = dir + "/" + std::string(model::contact_stats_file),
                       dfile = dir + "/" + std::string(model::dA_distribution_file);
-    const cases::CsvTable parts = load_particles(pfile, c);
+    const input::CsvTable parts = load_particles(pfile, c);
     const model::ContactStatistics stats = load_contact_stats(sfile, c);
-    const cases::CsvTable dist = load_dA_distribution(dfile, c);
+    const input::CsvTable dist = load_dA_distribution(dfile, c);
     const std::size_t ns = c.species.size();
     PopulationInput in;
     in.species.resize(ns);
@@ -33,7 +33,7 @@ PopulationInput read_dem_statistics(const std::string& dir, const model::DemCase
     for (std::size_t k = 0; k < parts.rows(); ++k) {
         const int s = species_of(parts, k, "species", c);
         feed.push_back({parts.number(k, "t_insert_s"), s});
-        if (const auto r = parts.optional_number(k, "residence_s", cases::range::positive)) in.species[s].residence_s.push_back(*r);
+        if (const auto r = parts.optional_number(k, "residence_s", input::range::positive)) in.species[s].residence_s.push_back(*r);
     }
     std::stable_sort(feed.begin(), feed.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
     for (const auto& [t, s] : feed) in.feed_time_s.push_back(t), in.feed_species.push_back(s);
@@ -52,7 +52,7 @@ PopulationInput read_dem_statistics(const std::string& dir, const model::DemCase
     for (std::size_t k = 0; k < dist.rows(); ++k) {
         const int s = species_of(dist, k, "species", c);
         const int p = partner_of(dist, k, "partner", c);
-        quantiles[{s, p}].push_back(dist.number(k, "dA_m2", cases::range::non_negative));
+        quantiles[{s, p}].push_back(dist.number(k, "dA_m2", input::range::non_negative));
         levels[{s, p}].push_back(dist.number(k, "level"));
     }
     auto group_name = [&](const std::pair<int, int>& key) {
@@ -99,7 +99,7 @@ double DemBulk::of(const std::string& channel) const {
 }
 
 DemBulk read_dem_bulk(const std::string& dir, const model::DemCase& c) {
-    const cases::CsvTable parts = load_particles(dir + "/" + std::string(model::particles_file), c);
+    const input::CsvTable parts = load_particles(dir + "/" + std::string(model::particles_file), c);
     DemBulk b;
     for (const char* ch : {"min", "avg", "max"}) {
         const std::string col = std::string("q_exit_") + ch + "_C";

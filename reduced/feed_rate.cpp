@@ -1,8 +1,8 @@
 #include "reduced/feed_rate.h"
 
+#include "input/toml_access.h"
 #include "model/dem_result_files.h"
 #include "model/input_error.h"
-#include "cases/toml_access.h"
 #include "reduced/dem_files.h"
 #include "reduced/dem_statistics.h"
 
@@ -40,12 +40,12 @@ FeedRun read_feed_run(const std::string& dir, const model::DemCase& c) {
     FeedRun r;
     r.dir = dir;
     r.input = read_dem_statistics(dir, c);
-    const cases::TomlDocument doc = cases::parse_toml_file(dir + "/case.toml");
-    r.feed_rate_per_s = cases::require_number(doc, cases::require_table(doc, doc.root, "", "feed"), "feed", "rate_per_s");
+    const input::TomlDocument doc = input::parse_toml_file(dir + "/case.toml");
+    r.feed_rate_per_s = input::require_number(doc, input::require_table(doc, doc.root, "", "feed"), "feed", "rate_per_s");
     const std::size_t ns = c.species.size();
     const std::string pfile = dir + "/" + std::string(model::particles_file),
                       sfile = dir + "/" + std::string(model::contact_stats_file);
-    const cases::CsvTable parts = load_particles(pfile, c);
+    const input::CsvTable parts = load_particles(pfile, c);
     std::vector<double> entry, exit;
     for (std::size_t k = 0; k < parts.rows(); ++k)
         if (const auto t_exit = parts.optional_number(k, "t_exit_s")) entry.push_back(parts.number(k, "t_insert_s")), exit.push_back(*t_exit);

@@ -34,13 +34,13 @@ tribo_test_executable(test_verify
 
 tribo_test_executable(test_verify_cli
   SOURCES unit/test_verify_cli.cpp
-  LIBS tribo_test_support tribo_cases
+  LIBS tribo_test_support tribo_input
   SUITES verify_input_validity)
 add_dependencies(test_verify_cli tribo)
 
 tribo_test_executable(test_inputs
   SOURCES unit/test_inputs.cpp
-  LIBS tribo_test_support tribo_cases
+  LIBS tribo_test_support tribo_input
   SUITES material_file command_line)
 add_dependencies(test_inputs tribo)
 
@@ -52,7 +52,7 @@ add_dependencies(test_limits tribo)
 
 tribo_test_executable(test_unpublished
   SOURCES unit/test_unpublished.cpp
-  LIBS tribo_cases tribo_charging
+  LIBS tribo_input tribo_charging
   SUITES declared_inputs)
 
 add_subdirectory(physics/geometry)
@@ -65,12 +65,12 @@ tribo_test_executable(test_engine
 
 tribo_test_executable(test_insertion
   SOURCES physics/test_insertion.cpp
-  LIBS tribo_run tribo_cases GSL::gsl
+  LIBS tribo_run tribo_input GSL::gsl
   SUITES region_fill holdup_target stream_feed restart_of_every_mode feed_input)
 
 tribo_test_executable(test_resume
   SOURCES unit/test_resume.cpp
-  LIBS tribo_test_support tribo_run tribo_cases
+  LIBS tribo_test_support tribo_run tribo_input
   SUITES resume resume_liggghts dem_all)
 add_dependencies(test_resume tribo)
 
@@ -91,7 +91,7 @@ tribo_test_executable(test_samples
 
 tribo_test_executable(test_reduced
   SOURCES physics/test_reduced.cpp
-  LIBS tribo_reduced tribo_cases GSL::gsl
+  LIBS tribo_reduced tribo_input GSL::gsl
   SUITES moment_equations monte_carlo predictor population dem_statistics feed_and_uncertainty exchange_moment_equations)
 
 tribo_test_executable(test_paper
@@ -106,7 +106,7 @@ tribo_test_executable(test_paper_agreement
 
 tribo_test_executable(test_reliability
   SOURCES unit/test_reliability.cpp
-  LIBS tribo_test_support tribo_cases
+  LIBS tribo_test_support tribo_input
   SUITES case_limits provenance_toml result_folders interruption)
 add_dependencies(test_reliability tribo)
 
@@ -149,7 +149,7 @@ target_compile_definitions(test_regression PRIVATE TRIBO_TEST_REGRESSION_DIR="${
 
 tribo_test_executable(test_csv_input
   SOURCES unit/test_csv_input.cpp
-  LIBS tribo_reduced tribo_cases
+  LIBS tribo_reduced tribo_input
   SUITES number_parsing csv_reading paper_tables dem_files executable)
 add_dependencies(test_csv_input tribo)
 
@@ -157,7 +157,7 @@ add_subdirectory(unit/fuzz)
 
 tribo_test_executable(test_input_file
   SOURCES unit/test_input_file.cpp
-  LIBS tribo_cases
+  LIBS tribo_input
   SUITES regular_files_only toml_structure interrupted_load)
 
 tribo_test_executable(test_single_contact
@@ -168,7 +168,7 @@ add_dependencies(test_single_contact tribo)
 
 tribo_test_executable(test_fit_numerics
   SOURCES unit/test_fit_numerics.cpp unit/test_calibration_targets.cpp
-  LIBS tribo_numerics tribo_cases GSL::gsl
+  LIBS tribo_numerics tribo_input GSL::gsl
   SUITES morris_screening evaluation_cache least_squares_fit response_surface calibration_targets)
 
 tribo_test_executable(test_sensitivity
@@ -184,7 +184,7 @@ tribo_test_executable(test_fit_study
 
 tribo_test_executable(test_liggghts_deck
   SOURCES unit/test_liggghts_deck.cpp
-  LIBS tribo_liggghts_deck tribo_cases tribo_run tribo_study tribo_test_support
+  LIBS tribo_liggghts_deck tribo_input tribo_run tribo_study tribo_test_support
   SUITES liggghts_deck liggghts_command_line)
 add_dependencies(test_liggghts_deck tribo)
 

@@ -8,12 +8,14 @@ if there is one. Run from the repository root: python3 tools/include-graph.py
 import os, re, sys, collections
 
 # Low to high; a folder may include only folders listed before it (or itself).
-LAYERS = ["numerics", "model", "io", "cases", "dem/geometry", "dem/contact", "dem/engine", "dem/charging", "dem/run", "dem/records",
-          "dem/liggghts", "verify", "reduced", "plots", "study", "bench", "app"]
+LAYERS = ["numerics", "model", "io", "input", "dem/geometry", "dem/contact", "dem/engine", "dem/charging", "dem/run", "dem/records",
+          "dem/liggghts", "verify", "reduced", "plots", "study/core", "study/calibration", "study/verification", "study/job",
+          "study/campaigns", "study/inputs", "study/report", "bench", "app"]
+TWO_LEVEL = ("dem", "study")  # folders whose subfolders are layers of their own
 
 def folder_of(path):
     parts = path.split("/")
-    return "/".join(parts[:2]) if parts[0] == "dem" else parts[0]
+    return "/".join(parts[:2]) if parts[0] in TWO_LEVEL else parts[0]
 
 edges = collections.defaultdict(collections.Counter)
 for top in {l.split("/")[0] for l in LAYERS}:

@@ -12,4 +12,4 @@ add_library(tribo_verify
   time_step.cpp
 )
 target_include_directories(tribo_verify PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(tribo_verify PUBLIC tribo_numerics tribo_dem tribo_run tribo_cases GSL::gsl)
+target_link_libraries(tribo_verify PUBLIC tribo_numerics tribo_dem tribo_run tribo_input GSL::gsl)

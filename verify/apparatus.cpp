@@ -1,8 +1,8 @@
 #include "verify/apparatus.h"
 
-#include "cases/csv_table.h"
+#include "input/csv_table.h"
+#include "input/material_library.h"
 #include "model/input_error.h"
-#include "cases/material_library.h"
 #include "verify/convergence.h"
 #include "verify/oblique_impact.h"
 
@@ -47,12 +47,12 @@ ApparatusRow run_row(const std::string& kind, const std::string& material, doubl
 }
 
 // The settings' fixed-dt apparatus drops as generalised collisions.
-StepperCollisionInput wall_drop(const cases::MaterialLibrary& lib, const std::string& mat, double r,
+StepperCollisionInput wall_drop(const input::MaterialLibrary& lib, const std::string& mat, double r,
                                 const ApparatusSettings& s) {
     return wall_drop_collision(lib, {mat, "Aluminium", r, s.pw_drop_height_m, s.pw_plate_angle_deg}, s);
 }
 
-StepperCollisionInput particle_drop(const cases::MaterialLibrary& lib, const std::string& mat, double r_i, double r_j,
+StepperCollisionInput particle_drop(const input::MaterialLibrary& lib, const std::string& mat, double r_i, double r_j,
                                     const ApparatusSettings& s) {
     return particle_impact_collision(lib, {mat, mat, r_i, r_j, s.pp_drop_height_m, s.pp_impact_angle_deg}, s);
 }
@@ -67,7 +67,7 @@ void set_impact(StepperCollisionInput& c, double g, double h, double angle_deg) 
 
 }  // namespace
 
-StepperCollisionInput wall_drop_collision(const cases::MaterialLibrary& lib, const WallDrop& d, const ApparatusSettings& s) {
+StepperCollisionInput wall_drop_collision(const input::MaterialLibrary& lib, const WallDrop& d, const ApparatusSettings& s) {
     const model::Material& m = lib.material(d.material);
     const auto pp = lib.pair(d.material, d.wall_material);
     StepperCollisionInput c;
@@ -80,7 +80,7 @@ StepperCollisionInput wall_drop_collision(const cases::MaterialLibrary& lib, con
     return c;
 }
 
-StepperCollisionInput particle_impact_collision(const cases::MaterialLibrary& lib, const ParticleImpact& d,
+StepperCollisionInput particle_impact_collision(const input::MaterialLibrary& lib, const ParticleImpact& d,
                                                 const ApparatusSettings& s) {
     const model::Material& mi = lib.material(d.impactor_material);
     const model::Material& mj = lib.material(d.target_material);
@@ -108,7 +108,7 @@ ContactAreas contact_areas(const StepperCollisionInput& collision, const Apparat
     return a;
 }
 
-std::vector<ApparatusRow> apparatus_table(const cases::MaterialLibrary& lib, const std::vector<std::string>& materials,
+std::vector<ApparatusRow> apparatus_table(const input::MaterialLibrary& lib, const std::vector<std::string>& materials,
                                           const ApparatusSettings& s) {
     std::vector<ApparatusRow> rows;
     for (const std::string& mat : materials) {
@@ -119,9 +119,9 @@ std::vector<ApparatusRow> apparatus_table(const cases::MaterialLibrary& lib, con
     return rows;
 }
 
-std::vector<Table3Row> table3_comparison(const cases::MaterialLibrary& lib, const std::string& csv_path,
+std::vector<Table3Row> table3_comparison(const input::MaterialLibrary& lib, const std::string& csv_path,
                                          const ApparatusSettings& s) {
-    const cases::CsvTable t = cases::CsvTable::load(csv_path);
+    const input::CsvTable t = input::CsvTable::load(csv_path);
     std::vector<Table3Row> rows;
     for (std::size_t k = 0; k < t.rows(); ++k) {
         Table3Row r;

@@ -2,14 +2,14 @@
 // The paper's single-contact apparatus (Sections 4.1.2, 4.1.3) as collisions, and the kappa_c
 // cross-check: kappa_c from Eqs. 16-18 is inversely proportional to dA, and Eq. 19 gives
 // kappa_c = 4 pi r^2 / dA for neutral similar particles.
-#include "model/material.h"
 #include "dem/contact/options.h"
+#include "model/material.h"
 #include "verify/verlet_collision.h"
 
 #include <string>
 #include <vector>
 
-namespace tribo::cases { class MaterialLibrary; }
+namespace tribo::input { class MaterialLibrary; }
 
 namespace tribo::verify {
 
@@ -54,8 +54,8 @@ struct ParticleImpact {
 };
 // The collisions (gravity, options and dashpot velocity from the settings; materials from the library,
 // which throws InputError for an unknown one).
-StepperCollisionInput wall_drop_collision(const cases::MaterialLibrary& lib, const WallDrop& d, const ApparatusSettings& s);
-StepperCollisionInput particle_impact_collision(const cases::MaterialLibrary& lib, const ParticleImpact& d,
+StepperCollisionInput wall_drop_collision(const input::MaterialLibrary& lib, const WallDrop& d, const ApparatusSettings& s);
+StepperCollisionInput particle_impact_collision(const input::MaterialLibrary& lib, const ParticleImpact& d,
                                                 const ApparatusSettings& s);
 
 // The contact area swept by one collision: pi r* delta_max by CVODE, and the DEM stepper's sum of
@@ -68,7 +68,7 @@ struct ContactAreas {
 ContactAreas contact_areas(const StepperCollisionInput& c, const ApparatusSettings& s, bool with_stepper = true);
 
 // One row per material and size: PW drops onto the 45 degree plate; PP impactor onto target.
-std::vector<ApparatusRow> apparatus_table(const cases::MaterialLibrary& lib, const std::vector<std::string>& materials,
+std::vector<ApparatusRow> apparatus_table(const input::MaterialLibrary& lib, const std::vector<std::string>& materials,
                                           const ApparatusSettings& s);
 
 // Table 3 of the paper gives kappa_c,PP per species; through Eq. 19 it implies dA = 4 pi r^2 / kappa.
@@ -81,7 +81,7 @@ struct Table3Row {
     double computed_delta_area_m2;         // same-species collision at the apparatus impact (CVODE)
     double ratio_computed_over_implied;
 };
-std::vector<Table3Row> table3_comparison(const cases::MaterialLibrary& lib, const std::string& species_params_csv,
+std::vector<Table3Row> table3_comparison(const input::MaterialLibrary& lib, const std::string& species_params_csv,
                                          const ApparatusSettings& s);
 
 }  // namespace tribo::verify

@@ -6,4 +6,4 @@ add_library(tribo_charging
   near_field.cpp
 )
 target_include_directories(tribo_charging PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(tribo_charging PUBLIC tribo_cases tribo_dem tribo_geometry fmt::fmt)
+target_link_libraries(tribo_charging PUBLIC tribo_input tribo_dem tribo_geometry fmt::fmt)

@@ -17,13 +17,13 @@ SaturationFit fit_saturation(std::string cup, std::string particle, double r1, d
     return f;
 }
 
-std::vector<SaturationFit> fit_saturation_table(const cases::CsvTable& t) {
+std::vector<SaturationFit> fit_saturation_table(const input::CsvTable& t) {
     std::map<std::pair<std::string, std::string>, std::vector<std::pair<double, double>>> points;
     std::vector<std::pair<std::string, std::string>> order;
     for (std::size_t k = 0; k < t.rows(); ++k) {
         const auto key = std::make_pair(t.text(k, "cup"), t.text(k, "particle"));
         if (!points.count(key)) order.push_back(key);
-        const double r = t.number(k, "radius_mm", cases::range::positive) * 1e-3;
+        const double r = t.number(k, "radius_mm", input::range::positive) * 1e-3;
         points[key].emplace_back(r, t.number(k, "qsat_avg_C"));
     }
     std::vector<SaturationFit> fits;

@@ -5,7 +5,7 @@
 //   Eq. 13 (particle-wall)   Gamma_PW = sigma_sat,i / eps0
 //   Eq. 14 (particle-pair)   Gamma_ij = (sigma_sat,i - sigma_sat,j) / eps0
 // Pure functions, SI units.
-#include "cases/csv_table.h"
+#include "input/csv_table.h"
 
 #include <numbers>
 
@@ -31,7 +31,7 @@ SaturationFit fit_saturation(std::string cup, std::string particle, double r1, d
 
 // One fit per cup/particle pair of a Table 1-style CSV (columns cup, particle, radius_mm,
 // qsat_avg_C); each pair needs exactly two radii. Errors name the file and the pair.
-std::vector<SaturationFit> fit_saturation_table(const cases::CsvTable& t);
+std::vector<SaturationFit> fit_saturation_table(const input::CsvTable& t);
 const SaturationFit& find_fit(const std::vector<SaturationFit>& fits, const std::string& cup, const std::string& particle);
 
 inline double gamma_wall(const SaturationFit& wall_fit, double radius_m) { return wall_fit.sigma_at(radius_m) / epsilon0; }  // Eq. 13

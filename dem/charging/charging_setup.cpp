@@ -1,9 +1,9 @@
 #include "dem/charging/charging_setup.h"
 
-#include "cases/csv_formats.h"
-#include "model/input_error.h"
 #include "dem/charging/area_ratio.h"
 #include "dem/charging/calibration.h"
+#include "input/csv_formats.h"
+#include "model/input_error.h"
 
 #include <fmt/format.h>
 
@@ -17,7 +17,7 @@ bool same_radius(double a_mm, double b_mm) { return std::abs(a_mm - b_mm) < 1e-9
 }  // namespace
 
 std::vector<model::ChargeChannel> load_channels(const model::DemCase& c) {
-    const cases::CsvTable sp = cases::load_species_parameters(c.charging.species_parameters, "charging.species_parameters in " + c.path);
+    const input::CsvTable sp = input::load_species_parameters(c.charging.species_parameters, "charging.species_parameters in " + c.path);
     const std::size_t n = c.species.size();
     // charging.pp_kappa: the tables' kappa_c,PP as published (ratio 1: exact, bits unchanged) or
     // times each species' dA_paper / dA_ours, which the study derives before a run.
@@ -28,11 +28,11 @@ std::vector<model::ChargeChannel> load_channels(const model::DemCase& c) {
         if (it == c.charging.pp_self_area_ratio.end() || !(it->second > 0.0))
             throw InputError(c.path, "charging.pp_kappa", c.charging.pp_kappa,
                              "species " + c.species[s].name + " has no area ratio: a study derives them before a run "
-                             "(study/pp_area_ratios.h)");
+                             "(study/calibration/area_consistent_kappa_case.h)");
         self_ratio[s] = it->second;
     }
     std::vector<model::ChargeChannel> channels;
-    std::optional<cases::CsvTable> pair_table;  // read once, when the first pair needs it
+    std::optional<input::CsvTable> pair_table;  // read once, when the first pair needs it
     for (const std::string& name : c.charging.channels) {
         model::ChargeChannel ch;
         ch.name = name;
@@ -67,8 +67,8 @@ std::vector<model::ChargeChannel> load_channels(const model::DemCase& c) {
                     throw InputError(c.path, "charging.pair_parameters", "",
                                      fmt::format("the pair {} / {} needs particle-particle parameters", sa.name, sb.name));
                 if (!pair_table)
-                    pair_table = cases::load_pair_parameters(c.charging.pair_parameters, "charging.pair_parameters in " + c.path);
-                const cases::CsvTable& pp = *pair_table;
+                    pair_table = input::load_pair_parameters(c.charging.pair_parameters, "charging.pair_parameters in " + c.path);
+                const input::CsvTable& pp = *pair_table;
                 bool found = false;
                 for (std::size_t k = 0; k < pp.rows() && !found; ++k) {
                     const bool ab = pp.text(k, "material_a") == sa.material && same_radius(pp.number(k, "radius_a_mm"), sa.radius_m * 1e3) &&

@@ -1,9 +1,9 @@
 #pragma once
 // Contact area of a Hertz contact, paper Eq. 11: A = pi r* delta, and its increase over one
 // step, dA = max(0, A(t+dt) - A(t)): the area newly touched, which carries charge (Section 2.2,
-// Eq. 12). The first step of the contact law (law.h). Pure functions over T (numerics/lanes.h:
+// Eq. 12). The first step of the contact law (law.h). Pure functions over T (numerics/simd_lanes.h:
 // double, or one contact per lane), SI units.
-#include "dem/contact/lanes.h"
+#include "dem/contact/lane_math.h"
 
 #include <numbers>
 

@@ -3,7 +3,7 @@
 // The coefficient c = 2 sqrt(5/6) beta sqrt(m* S) scales as delta^(1/4) (S ~ sqrt(delta)): the
 // DEM derives it once per pair at delta = 1 (pair_parameters.cpp) and the law (law.h) scales it
 // by delta^(1/4) over T; verify/'s CVODE right-hand sides take it at the current stiffness.
-#include "dem/contact/lanes.h"
+#include "dem/contact/lane_math.h"
 
 #include <cmath>
 #include <numbers>

@@ -4,10 +4,10 @@
 //
 // Two forms, on purpose:
 // - the DEM's (the contact law, law.h, and nothing else): the coefficient k_n = (4/3) Y* sqrt(r*)
-//   derived once per pair of species, and the force k_n delta^(3/2) over T (numerics/lanes.h);
+//   derived once per pair of species, and the force k_n delta^(3/2) over T (numerics/simd_lanes.h);
 // - the closed forms in Y*, r* and delta below them, which verify/'s CVODE right-hand sides
 //   (an independent oracle for the DEM's law), the energy diagnostics and the tests use.
-#include "dem/contact/lanes.h"
+#include "dem/contact/lane_math.h"
 
 #include <cmath>
 

@@ -1,9 +1,9 @@
 #pragma once
 // Contact geometry of two spheres, or of a sphere and a wall: the first step of the contact law
-// (law.h), computed once per contact. Over T (numerics/lanes.h: double, or one contact per lane).
+// (law.h), computed once per contact. Over T (numerics/simd_lanes.h: double, or one contact per lane).
 // The contact point is taken in the middle of the overlap, at a distance r - delta/2 from each
 // centre along the normal (the lever arm of the contact force's torque).
-#include "dem/contact/lanes.h"
+#include "dem/contact/lane_math.h"
 #include "dem/contact/options.h"
 
 #include <Eigen/Core>

@@ -1,5 +1,5 @@
 #pragma once
-// The Hertz-Mindlin contact law of Section 2.1, one fixed pipeline over T (numerics/lanes.h:
+// The Hertz-Mindlin contact law of Section 2.1, one fixed pipeline over T (numerics/simd_lanes.h:
 // T = double is one contact, Lanes2/4/8 are two, four or eight side by side), in the order of
 // a granular model's force calculation (as in LAMMPS GRANULAR): the geometry once
 // (kinematics.h), then

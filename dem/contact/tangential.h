@@ -1,9 +1,9 @@
 #pragma once
 // Incremental Mindlin shear spring with the Coulomb limit, paper Eqs. 5 and 6 (reading notes:
 // the increment is -S_t times the tangential displacement increment, after rotating the stored
-// force into the current contact plane). Pure functions over T (numerics/lanes.h: double, or one
+// force into the current contact plane). Pure functions over T (numerics/simd_lanes.h: double, or one
 // contact per lane), SI units.
-#include "dem/contact/lanes.h"
+#include "dem/contact/lane_math.h"
 
 namespace tribo::contact {
 

@@ -1,7 +1,7 @@
 #pragma once
 // Which SIMD code evaluates the engine's blocks of contacts and tube queries (pair_batch.h,
 // wall_batch.h, tube_batch.h): how many contacts share a vector, and in which instruction set.
-// Every path gives bit-identical results (lanes.h: the same IEEE operations per lane, no fused
+// Every path gives bit-identical results (numerics/simd_lanes.h: the same IEEE operations per lane, no fused
 // multiply-adds); they differ only in speed.
 #include <string_view>
 

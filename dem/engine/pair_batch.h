@@ -1,5 +1,5 @@
 #pragma once
-// Sphere-sphere contacts evaluated several at a time (lanes.h: one contact per SIMD lane; the
+// Sphere-sphere contacts evaluated several at a time (numerics/simd_lanes.h: one contact per SIMD lane; the
 // instruction sets and lane counts are in lane_path.h) with
 // the same kernels as one contact (contact_step.h), so every contact's result is bit-identical
 // to sphere_sphere_contact(). The

@@ -1,6 +1,6 @@
 #include "dem/engine/pair_scan.h"
 
-#include "dem/contact/lanes.h"
+#include "dem/contact/lane_math.h"
 
 #if defined(__x86_64__) || defined(__i386__)
 #include <immintrin.h>

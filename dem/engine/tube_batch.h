@@ -1,6 +1,6 @@
 #pragma once
 // The tube's contact surface nearest to many sphere centres, several at a time in SIMD lanes
-// (lanes.h), as WallSet::query gives it for the tube: inside the tube (its wall part) the
+// (numerics/simd_lanes.h), as WallSet::query gives it for the tube: inside the tube (its wall part) the
 // cylinder, beyond its ends the rim circle. Every result is bit-identical to
 // geometry::Tube::closest_point: the lanes run the same template (tube.h) with std::hypot's
 // operations (numerics::hypot_common), and a lane outside hypot's common range (the axis,

@@ -1,6 +1,6 @@
 #pragma once
 // Sphere-wall contacts evaluated several at a time, as pair_batch.h does for sphere-sphere ones
-// (lanes.h: one contact per SIMD lane, on the path of lane_path.h), with the same
+// (numerics/simd_lanes.h: one contact per SIMD lane, on the path of lane_path.h), with the same
 // kernels as one contact, so every result is bit-identical to sphere_wall_contact(). The engine
 // queries the walls (the tube a batch at a time, tube_batch.h), fills a block with the
 // overlapping ones, evaluates it here, then books them in its usual order.

@@ -12,6 +12,6 @@ add_library(tribo_geometry
 )
 target_include_directories(tribo_geometry PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tribo_geometry PUBLIC Eigen3::Eigen)
-# The tube's closest point is written over lanes (numerics/lanes.h): no fused multiply-adds, so
+# The tube's closest point is written over lanes (numerics/simd_lanes.h): no fused multiply-adds, so
 # that one point rounds as the engine's lanes do.
 set_source_files_properties(tube.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

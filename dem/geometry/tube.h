@@ -1,9 +1,9 @@
 #pragma once
 // Inner wall of the charger tube: the cylinder x^2 + y^2 = R^2 between z_bottom and z_top,
 // open at both ends (the rims are circles). Pure geometry, SI units. The closest point is
-// written once, over T (numerics/lanes.h: one point, or one point per SIMD lane for the
+// written once, over T (numerics/simd_lanes.h: one point, or one point per SIMD lane for the
 // engine's batched queries, engine/tube_batch.h), so that both give the same bits.
-#include "numerics/lanes.h"
+#include "numerics/simd_lanes.h"
 
 #include <Eigen/Core>
 

@@ -1,7 +1,7 @@
 # tribo_liggghts_deck: a case as LIGGGHTS commands (pure; built and tested with or without LIGGGHTS).
 add_library(tribo_liggghts_deck deck.cpp)
 target_include_directories(tribo_liggghts_deck PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(tribo_liggghts_deck PUBLIC tribo_run tribo_cases tribo_geometry fmt::fmt)
+target_link_libraries(tribo_liggghts_deck PUBLIC tribo_run tribo_input tribo_geometry fmt::fmt)
 
 # tribo_liggghts: the LIGGGHTS engine (in-process, MPI), only where libliggghts-dev and MPI are found.
 if(TRIBO_HAVE_LIGGGHTS)

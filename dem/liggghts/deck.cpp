@@ -9,7 +9,7 @@
 
 namespace tribo::liggghts {
 
-void check_liggghts_case(const model::DemCase& c, const cases::MaterialLibrary& lib) {
+void check_liggghts_case(const model::DemCase& c, const input::MaterialLibrary& lib) {
     const auto refuse = [&](const std::string& key, const std::string& value, const std::string& why) {
         throw InputError(c.path, key, value, "the LIGGGHTS engine cannot run this: " + why);
     };
@@ -39,7 +39,7 @@ std::string numbers(const std::vector<double>& v) {
 }
 }  // namespace
 
-Deck build_deck(const model::DemCase& c, const run::ChargerModel& m, const cases::MaterialLibrary& lib,
+Deck build_deck(const model::DemCase& c, const run::ChargerModel& m, const input::MaterialLibrary& lib,
                 const DeckInput& in) {
     Deck d;
     const int n = static_cast<int>(m.species.size());
@@ -81,7 +81,7 @@ Deck build_deck(const model::DemCase& c, const run::ChargerModel& m, const cases
                 e.push_back(0.5), mu.push_back(0.5);
                 continue;
             }
-            const cases::PairProperties p = lib.pair(mat_name[a], mat_name[b]);
+            const input::PairProperties p = lib.pair(mat_name[a], mat_name[b]);
             e.push_back(p.restitution), mu.push_back(p.friction);
         }
     k.push_back("fix tribo_m1 all property/global youngsModulus peratomtype" + numbers(E));

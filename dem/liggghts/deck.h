@@ -11,8 +11,8 @@
 // Y* and G* from per-type Y and nu as Eqs. 4 and 10, and Coulomb's limit (Eq. 5), over which the
 // shear dashpot is cut (our while_sticking reading). What it cannot express is refused
 // (check_liggghts_case), never replaced.
-#include "cases/material_library.h"
 #include "dem/run/charger_setup.h"
+#include "input/material_library.h"
 #include "model/dem_case.h"
 
 #include <string>
@@ -24,7 +24,7 @@ namespace tribo::liggghts {
 // the near field and electrostatic forces (not carried across ranks), the shear-dashpot
 // readings other than while_sticking, curved walls (LIGGGHTS' walls take r* = r), rigid
 // materials (LIGGGHTS needs a finite modulus).
-void check_liggghts_case(const model::DemCase& c, const cases::MaterialLibrary& lib);
+void check_liggghts_case(const model::DemCase& c, const input::MaterialLibrary& lib);
 
 struct DeckInput {
     double dt_s = 0.0;
@@ -40,7 +40,7 @@ struct Deck {
     double z_low = 0.0;  // the box's bottom [m]: a particle below is lost (it has long left)
 };
 
-Deck build_deck(const model::DemCase& c, const run::ChargerModel& m, const cases::MaterialLibrary& lib,
+Deck build_deck(const model::DemCase& c, const run::ChargerModel& m, const input::MaterialLibrary& lib,
                 const DeckInput& in);
 
 // A particle more than this above the collar's top has escaped (our engine: 0.1 m; here the box

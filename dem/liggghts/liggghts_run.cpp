@@ -120,7 +120,7 @@ records::ParticleSnapshot gather_snapshot(LAMMPS_NS::LAMMPS* lmp, const RunState
 
 }  // namespace
 
-LiggghtsResult run_liggghts(const model::DemCase& c, const run::ChargerModel& m, const cases::MaterialLibrary& lib,
+LiggghtsResult run_liggghts(const model::DemCase& c, const run::ChargerModel& m, const input::MaterialLibrary& lib,
                             const LiggghtsOptions& o) {
     using clock = std::chrono::steady_clock;
     const auto start = clock::now();

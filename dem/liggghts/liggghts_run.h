@@ -4,11 +4,11 @@
 // driver that runs LIGGGHTS in chunks of one hold-up interval, samples the hold-up, reports
 // progress, and stops as our engine's run does (all left, clogged, time limit, a signal). The
 // records made on each rank are gathered on rank 0, which alone gets a complete result.
-#include "cases/material_library.h"
 #include "dem/engine/contact_event.h"
-#include "dem/run/charger_run.h"
-#include "model/charge_channel.h"
 #include "dem/liggghts/deck.h"
+#include "dem/run/charger_run.h"
+#include "input/material_library.h"
+#include "model/charge_channel.h"
 
 #include <mpi.h>
 
@@ -57,7 +57,7 @@ struct LiggghtsResult {
     double timed_seconds = 0.0;
 };
 
-LiggghtsResult run_liggghts(const model::DemCase& c, const run::ChargerModel& m, const cases::MaterialLibrary& lib,
+LiggghtsResult run_liggghts(const model::DemCase& c, const run::ChargerModel& m, const input::MaterialLibrary& lib,
                             const LiggghtsOptions& o);
 
 }  // namespace tribo::liggghts

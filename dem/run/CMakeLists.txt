@@ -6,4 +6,4 @@ add_library(tribo_run
   overlap_check.cpp
 )
 target_include_directories(tribo_run PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(tribo_run PUBLIC tribo_dem tribo_cases GSL::gsl fmt::fmt)
+target_link_libraries(tribo_run PUBLIC tribo_dem tribo_input GSL::gsl fmt::fmt)

@@ -67,7 +67,7 @@ struct RunResult {
 // left (through the bottom, or escaped: that is a failed physical check, not an incomplete run).
 // "clogged", "time limit", "interrupted" or "incomplete", each with its counts: such a run is
 // written and reported, but its figures cover only the particles that left early, so no study
-// averages it (study/sweep.h, fit_study.h, sensitivity.h) and tribo exits with
+// averages it (study/campaigns/sweep.h, fit_study.h, sensitivity.h) and tribo exits with
 // io::exit_run_incomplete.
 std::string incomplete_reason(const RunResult& r);
 

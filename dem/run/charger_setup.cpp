@@ -8,7 +8,7 @@
 
 namespace tribo::run {
 
-ChargerModel build_charger(const model::DemCase& c, const cases::MaterialLibrary& lib) {
+ChargerModel build_charger(const model::DemCase& c, const input::MaterialLibrary& lib) {
     ChargerModel m;
     const model::Material& wall = lib.material(c.charger.wall_material);
     for (const model::SpeciesSpec& s : c.species) {

@@ -2,10 +2,10 @@
 // From a case to the things an Engine needs: species, pair tables (Eqs. 3, 4, 8, 10 per pair of
 // species and per species on the wall) and the charger's walls. The time step is chosen by the
 // caller (verify/time_step.h) and handed to the run: the DEM never calls its oracle.
-#include "cases/material_library.h"
-#include "model/dem_case.h"
 #include "dem/engine/engine.h"
 #include "dem/geometry/baffle_mesh.h"
+#include "input/material_library.h"
+#include "model/dem_case.h"
 
 #include <string>
 
@@ -24,7 +24,7 @@ struct ChargerModel {
 };
 
 // With charger.baffle_surface = "mesh", walls.baffle_mesh is the baffle's mesh (baffle_mesh_of).
-ChargerModel build_charger(const model::DemCase& c, const cases::MaterialLibrary& lib);
+ChargerModel build_charger(const model::DemCase& c, const input::MaterialLibrary& lib);
 
 // The baffle's triangle mesh at charger.baffle_mesh_step_deg (slices and face segments) and 30-degree
 // steps round its rounded edges: the one the LIGGGHTS engine gives LIGGGHTS, and the contact surface

@@ -2,8 +2,8 @@
 #define BOOST_TEST_MODULE calibration
 #include <boost/test/unit_test.hpp>
 
-#include "study/calibrate_tables.h"
 #include "dem/charging/calibration.h"
+#include "study/calibration/calibrate_tables.h"
 
 #include <cmath>
 

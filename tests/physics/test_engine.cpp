@@ -3,12 +3,12 @@
 #define BOOST_TEST_MODULE engine
 #include <boost/test/unit_test.hpp>
 
-#include "cases/dem_case.h"
-#include "model/input_error.h"
 #include "dem/engine/engine.h"
 #include "dem/records/run_summary.h"
 #include "dem/run/charger_run.h"
 #include "dem/run/charger_setup.h"
+#include "input/dem_case.h"
+#include "model/input_error.h"
 #include "verify/verlet_collision.h"
 
 #include <cmath>
@@ -182,7 +182,7 @@ struct CountingObserver : EngineObserver {
     void on_exit(int) override { ++exits; }
 };
 model::DemCase small_case(double pitch_deg, int count, std::uint64_t seed) {
-    model::DemCase c = cases::load_dem_case(cases_dir + "/dem/ptfe-1.59-mechanics.toml");
+    model::DemCase c = input::load_dem_case(cases_dir + "/dem/ptfe-1.59-mechanics.toml");
     c.species[0].count = count;
     c.charger.pitch_angle_deg = pitch_deg;
     c.seed = seed;
@@ -192,7 +192,7 @@ model::DemCase small_case(double pitch_deg, int count, std::uint64_t seed) {
 
 BOOST_AUTO_TEST_CASE(mass_balance_walls_hold_and_overlaps_are_bounded) {
     const model::DemCase c = small_case(270.0, 60, 3);
-    const auto lib = cases::MaterialLibrary::load(c.materials_path);
+    const auto lib = input::MaterialLibrary::load(c.materials_path);
     const run::ChargerModel m = run::build_charger(c, lib);
     EngineSettings s;
     s.dt_s = 2.3e-6;
@@ -224,7 +224,7 @@ BOOST_AUTO_TEST_CASE(mass_balance_walls_hold_and_overlaps_are_bounded) {
 
 BOOST_AUTO_TEST_CASE(same_seed_same_result_bit_for_bit) {
     const model::DemCase c = small_case(360.0, 30, 11);
-    const auto lib = cases::MaterialLibrary::load(c.materials_path);
+    const auto lib = input::MaterialLibrary::load(c.materials_path);
     const run::ChargerModel m = run::build_charger(c, lib);
     EngineSettings s;
     s.dt_s = 2.3e-6;
@@ -249,7 +249,7 @@ BOOST_AUTO_TEST_CASE(same_seed_same_result_bit_for_bit) {
 BOOST_AUTO_TEST_CASE(the_mesh_baffle_answers_within_its_facets_and_holds_the_spheres) {
     model::DemCase c = small_case(270.0, 30, 7);
     c.charger.baffle_surface = "mesh";
-    const auto lib = cases::MaterialLibrary::load(c.materials_path);
+    const auto lib = input::MaterialLibrary::load(c.materials_path);
     const run::ChargerModel m = run::build_charger(c, lib);
     BOOST_REQUIRE(m.walls.baffle_mesh);
     WallSet exact = m.walls;
@@ -310,7 +310,7 @@ BOOST_AUTO_TEST_CASE(the_mesh_baffle_answers_within_its_facets_and_holds_the_sph
 // share a SIMD step and in which registers: a whole charger run is the same bit for bit.
 BOOST_AUTO_TEST_CASE(lane_width_does_not_change_a_run) {
     const model::DemCase c = small_case(270.0, 30, 5);
-    const auto lib = cases::MaterialLibrary::load(c.materials_path);
+    const auto lib = input::MaterialLibrary::load(c.materials_path);
     const run::ChargerModel m = run::build_charger(c, lib);
     run::RunOptions o;
     o.seed = c.seed;
@@ -341,7 +341,7 @@ std::string case_error(const std::string& body) {
     const std::string path = write_temp("case.toml", "[case]\nname = \"t\"\nseed = 1\nmaterials = \"" + cases_dir +
                                                          "/materials.toml\"\n" + body);
     try {
-        cases::load_dem_case(path);
+        input::load_dem_case(path);
     } catch (const InputError& e) {
         std::filesystem::remove(path);
         return e.what();
@@ -390,13 +390,13 @@ BOOST_AUTO_TEST_CASE(unknown_key_and_unknown_material) {
 
 BOOST_AUTO_TEST_SUITE_END()
 
-#include "study/sweep.h"
+#include "study/campaigns/sweep.h"
 
 BOOST_AUTO_TEST_SUITE(parallel_runs)
 
 BOOST_AUTO_TEST_CASE(thread_count_does_not_change_the_sweep) {
     // Runs are independent and each is deterministic: one worker or two give identical figures.
-    model::DemCase base = cases::load_dem_case(cases_dir + "/sweep/ptfe-3.18.toml");
+    model::DemCase base = input::load_dem_case(cases_dir + "/sweep/ptfe-3.18.toml");
     base.species[0].count = 12;
     study::SweepSettings s;
     s.pitches_deg = {180, 360};
@@ -446,7 +446,7 @@ BOOST_AUTO_TEST_CASE(counts_and_exposure_add_up) {
     // Every event of a particle that left is counted once in its time bin and once in the
     // all-times row, and the exposure of the all-times row is the summed residence time.
     const model::DemCase c = charger_run::small_case(270.0, 40, 5);
-    const auto lib = cases::MaterialLibrary::load(c.materials_path);
+    const auto lib = input::MaterialLibrary::load(c.materials_path);
     const run::ChargerModel m = run::build_charger(c, lib);
     EngineSettings s;
     s.dt_s = 2.3e-6;

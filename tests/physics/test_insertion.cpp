@@ -4,10 +4,10 @@
 #define BOOST_TEST_MODULE insertion
 #include <boost/test/unit_test.hpp>
 
-#include "cases/dem_case.h"
 #include "dem/run/charger_run.h"
 #include "dem/run/charger_setup.h"
 #include "dem/run/insertion.h"
+#include "input/dem_case.h"
 #include "model/input_error.h"
 
 #include <gsl/gsl_rng.h>
@@ -38,15 +38,15 @@ std::unique_ptr<gsl_rng, RngDeleter> rng_of(unsigned long seed) {
 }
 
 // The SSMS PTFE sample (150 spheres of 1.98 mm and 150 of 0.794 mm), mechanics only.
-model::DemCase ssms() { return cases::load_dem_case(cases_dir + "/samples/ssms-ptfe.toml"); }
+model::DemCase ssms() { return input::load_dem_case(cases_dir + "/samples/ssms-ptfe.toml"); }
 model::DemCase mono(int count) {
-    model::DemCase c = cases::load_dem_case(cases_dir + "/dem/ptfe-1.59-mechanics.toml");
+    model::DemCase c = input::load_dem_case(cases_dir + "/dem/ptfe-1.59-mechanics.toml");
     c.species[0].count = count;
     return c;
 }
 
 run::RunResult run_case(const model::DemCase& c, double dt_s = 2.0e-6) {
-    const auto lib = cases::MaterialLibrary::load(c.materials_path);
+    const auto lib = input::MaterialLibrary::load(c.materials_path);
     const run::ChargerModel m = run::build_charger(c, lib);
     engine::EngineSettings s;
     s.dt_s = dt_s;  // below the default rule of these species (about 2.3e-6 s for 1.59 mm, less for 0.794 mm)
@@ -189,7 +189,7 @@ BOOST_AUTO_TEST_CASE(a_zero_lateral_spread_draws_nothing_and_a_spread_moves_the_
     BOOST_TEST(std::sqrt(sum2 / (2 * n)) == 0.02, boost::test_tools::tolerance(0.02));
 }
 
-// Table 8's bare tube (study/bare_tube.h): with the paper's inlet straight down a sphere falls
+// Table 8's bare tube (study/campaigns/bare_tube.h): with the paper's inlet straight down a sphere falls
 // along a vertical line and meets the wall only if another sphere deflects it; the declared
 // lateral spread sends it to the wall. The fixed seed's 40 spheres at 46/s barely meet each other
 // (hold-up about 6), so the spread must raise the wall contact area many times over: 10x is far
@@ -216,7 +216,7 @@ BOOST_AUTO_TEST_SUITE(restart_of_every_mode)
 namespace {
 // A run stopped at step `stop_at` with its state saved, then resumed: the same as uninterrupted.
 void resumed_equals_uninterrupted(const model::DemCase& c, long stop_at) {
-    const auto lib = cases::MaterialLibrary::load(c.materials_path);
+    const auto lib = input::MaterialLibrary::load(c.materials_path);
     const run::ChargerModel m = run::build_charger(c, lib);
     engine::EngineSettings s;
     s.dt_s = 2.0e-6;
@@ -266,7 +266,7 @@ InputError feed_error(const std::string& feed) {
                      << "/materials.toml\"\n[[species]]\nmaterial = \"PTFE\"\nradius_mm = 1.59\ncount = 10\n[feed]\n"
                      << feed;
     try {
-        cases::load_dem_case(p.string());
+        input::load_dem_case(p.string());
     } catch (const InputError& e) {
         fs::remove(p);
         BOOST_TEST(e.source() == p.string());  // the file is named
@@ -307,7 +307,7 @@ BOOST_AUTO_TEST_CASE(the_resolved_case_carries_every_feed_key) {
     c.feed.inlet_lateral_speed_m_s = 0.01;
     c.feed.stream_height_m = 12.5e-3;
     c.feed.region_solid_fraction = 0.2;
-    std::istringstream in(cases::resolved_toml(c));
+    std::istringstream in(input::resolved_toml(c));
     const toml::value v = toml::parse(in, "case.toml");
     BOOST_TEST(toml::find<std::string>(v, "feed", "mode") == "holdup");
     BOOST_TEST(toml::find<std::int64_t>(v, "feed", "target_holdup") == 4);

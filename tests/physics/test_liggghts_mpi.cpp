@@ -7,15 +7,15 @@
 #define BOOST_TEST_MODULE liggghts_mpi
 #include <boost/test/unit_test.hpp>
 
-#include "cases/dem_case.h"
-#include "cases/unpublished.h"
 #include "dem/charging/charging_setup.h"
 #include "dem/liggghts/liggghts_run.h"
 #include "dem/records/run_summary.h"
 #include "dem/run/charger_setup.h"
+#include "input/dem_case.h"
+#include "input/unpublished.h"
 #include "model/dem_result_files.h"
 #include "reduced/dem_statistics.h"
-#include "study/dem_job.h"
+#include "study/job/dem_job.h"
 #include "verify/time_step.h"
 
 #include <mpi.h>
@@ -69,7 +69,7 @@ std::string shared_folder(MPI_Comm comm, const std::string& what) {
 // region feed), without the near field: a run of a few seconds that has particle-particle,
 // tube and baffle contacts and a contact charge difference (Gamma) between the two species.
 model::DemCase small_case() {
-    model::DemCase c = cases::load_dem_case(std::string(TRIBO_TEST_CASES_DIR) + "/samples/msss-ptfe-pvc.toml");
+    model::DemCase c = input::load_dem_case(std::string(TRIBO_TEST_CASES_DIR) + "/samples/msss-ptfe-pvc.toml");
     for (auto& s : c.species) s.count = 30;
     c.feed.mode = model::FeedMode::region;
     c.charging.near_field = false;
@@ -88,7 +88,7 @@ Run run_small(MPI_Comm comm, bool walls_charge, const std::string& what, long sn
     Run out;
     out.c = small_case();
     out.c.charger.baffle_mesh_step_deg = 6.0;  // a coarser baffle keeps the test short; the checks hold on any mesh
-    const cases::MaterialLibrary lib = cases::case_library(out.c);
+    const input::MaterialLibrary lib = input::case_library(out.c);
     const run::ChargerModel m = run::build_charger(out.c, lib);
     liggghts::LiggghtsOptions o;
     o.comm = comm;

@@ -4,13 +4,13 @@
 #define BOOST_TEST_MODULE paper
 #include <boost/test/unit_test.hpp>
 
-#include "study/dem_job.h"
-#include "study/paper_report.h"
-#include "study/crosscheck.h"
-#include "cases/csv_table.h"
-#include "cases/dem_case.h"
+#include "input/csv_table.h"
+#include "input/dem_case.h"
 #include "model/input_error.h"
 #include "plots/validate.h"
+#include "study/campaigns/crosscheck.h"
+#include "study/job/dem_job.h"
+#include "study/report/paper_report.h"
 
 #include <gsl/gsl_cdf.h>
 #include <gsl/gsl_statistics_double.h>
@@ -143,13 +143,13 @@ BOOST_AUTO_TEST_CASE(a_fresh_dem_run_agrees_with_the_shipped_one) {
     // combined standard errors. The SEs treat the particles as independent, which they nearly
     // are (particle-particle contact area is 4% of the wall's in this sample); the shorter feed
     // changes the share of start-up and wind-down, a bias well below one SE at this hold-up (6).
-    model::DemCase c = cases::load_dem_case(std::string(TRIBO_TEST_CASES_DIR) + "/samples/ssss-ptfe-1.59.toml");
+    model::DemCase c = input::load_dem_case(std::string(TRIBO_TEST_CASES_DIR) + "/samples/ssss-ptfe-1.59.toml");
     c.seed = 977;
     c.species[0].count = 120;
     study::DemJobOptions jo;
     jo.quiet = true;
     const study::DemJobResult fresh = study::run_dem_job(c, jo);
-    const cases::CsvTable shipped = cases::CsvTable::load(std::string(TRIBO_TEST_CASES_DIR) +
+    const input::CsvTable shipped = input::CsvTable::load(std::string(TRIBO_TEST_CASES_DIR) +
                                                           "/dem-results/samples/ssss-ptfe-1.59-baffle/particles.csv");
     auto column = [&](const std::string& name) {
         std::vector<double> v;
@@ -183,7 +183,7 @@ BOOST_AUTO_TEST_CASE(a_fresh_dem_run_agrees_with_the_shipped_one) {
 // its 10 printed digits, and every agreement follows from those numbers.
 BOOST_AUTO_TEST_CASE(the_shipped_crosscheck_follows_from_its_runs) {
     const std::string dir = std::string(TRIBO_TEST_CASES_DIR) + "/dem-results/crosscheck";
-    const cases::CsvTable runs = cases::CsvTable::load(dir + "/runs.csv");
+    const input::CsvTable runs = input::CsvTable::load(dir + "/runs.csv");
     const std::vector<study::CrosscheckRow> rows = study::read_crosscheck_csv(dir + "/crosscheck.csv");
     const std::map<std::string, std::string> column{{"PW area rate", "pw_area_rate_m2_s"},
                                                     {"PP area rate", "pp_area_rate_m2_s"},
@@ -197,7 +197,7 @@ BOOST_AUTO_TEST_CASE(the_shipped_crosscheck_follows_from_its_runs) {
         for (const auto& [engine, m] : series) {
             std::vector<double> x;
             for (std::size_t k = 0; k < runs.rows(); ++k) {
-                // A case without a baffle has no mesh series: ours stands for it (study/crosscheck.cpp).
+                // A case without a baffle has no mesh series: ours stands for it (study/campaigns/crosscheck.cpp).
                 const bool ours_for_mesh = std::string(engine) == "tribo-mesh" && !r.baffle;
                 if (runs.text(k, "case") == r.case_name && runs.text(k, "engine") == (ours_for_mesh ? "tribo" : engine))
                     x.push_back(runs.number(k, column.at(r.quantity)));

@@ -302,8 +302,8 @@ BOOST_AUTO_TEST_CASE(recorded_charges_end_at_the_exit_charge) {
 
 BOOST_AUTO_TEST_SUITE_END()
 
+#include "input/dem_case.h"
 #include "model/input_error.h"
-#include "cases/dem_case.h"
 #include "reduced/dem_statistics.h"
 
 #include <filesystem>
@@ -312,7 +312,7 @@ BOOST_AUTO_TEST_SUITE_END()
 BOOST_AUTO_TEST_SUITE(dem_statistics)
 
 BOOST_AUTO_TEST_CASE(missing_or_malformed_statistics_are_clear_errors) {
-    const model::DemCase c = cases::load_dem_case(std::string(TRIBO_TEST_CASES_DIR) + "/samples/ssss-ptfe-1.59.toml");
+    const model::DemCase c = input::load_dem_case(std::string(TRIBO_TEST_CASES_DIR) + "/samples/ssss-ptfe-1.59.toml");
     const auto dir = std::filesystem::temp_directory_path() / ("tribo-stats-" + std::to_string(::getpid()));
     std::filesystem::create_directories(dir);
     struct Cleanup {

@@ -3,10 +3,10 @@
 #define BOOST_TEST_MODULE samples
 #include <boost/test/unit_test.hpp>
 
-#include "study/dem_all.h"
-#include "cases/dem_case.h"
-#include "model/input_error.h"
 #include "dem/charging/charging_setup.h"
+#include "input/dem_case.h"
+#include "model/input_error.h"
+#include "study/campaigns/dem_all.h"
 
 #include <filesystem>
 
@@ -18,7 +18,7 @@ BOOST_AUTO_TEST_SUITE(sample_cases)
 BOOST_AUTO_TEST_CASE(all_fifteen_samples_load_with_their_parameters) {
     int n = 0;
     for (const auto& f : fs::directory_iterator(fs::path(TRIBO_TEST_CASES_DIR) / "samples")) {
-        const model::DemCase c = cases::load_dem_case(f.path().string());
+        const model::DemCase c = input::load_dem_case(f.path().string());
         const auto channels = charging::load_channels(c);
         BOOST_TEST(channels.size() == 3u);
         for (const auto& ch : channels)
@@ -32,7 +32,7 @@ BOOST_AUTO_TEST_CASE(all_fifteen_samples_load_with_their_parameters) {
 }
 
 BOOST_AUTO_TEST_CASE(five_part_mixture_is_predictor_only) {
-    const model::DemCase c = cases::load_dem_case(std::string(TRIBO_TEST_CASES_DIR) + "/predictor/five-part.toml");
+    const model::DemCase c = input::load_dem_case(std::string(TRIBO_TEST_CASES_DIR) + "/predictor/five-part.toml");
     try {
         charging::load_channels(c);
         BOOST_FAIL("the five-part mixture has pairs without parameters");

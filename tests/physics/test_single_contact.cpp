@@ -5,21 +5,21 @@
 #define BOOST_TEST_MODULE single_contact
 #include <boost/test/unit_test.hpp>
 
-#include "cases/csv_formats.h"
-#include "cases/material_library.h"
 #include "dem/charging/calibration.h"
 #include "dem/charging/charging_setup.h"
+#include "input/csv_formats.h"
+#include "input/dem_case.h"
+#include "input/material_library.h"
+#include "input/unpublished.h"
 #include "model/dem_case.h"
 #include "model/input_error.h"
-#include "study/area_consistent.h"
-#include "study/area_consistent_tables.h"
-#include "study/pp_area_ratios.h"
-#include "cases/dem_case.h"
-#include "cases/unpublished.h"
-#include "study/single_contact.h"
+#include "study/calibration/area_consistent_kappa.h"
+#include "study/calibration/area_consistent_kappa_case.h"
+#include "study/calibration/area_consistent_kappa_tables.h"
+#include "study/calibration/single_contact.h"
+#include "tests/support/run_tribo.h"
 #include "verify/apparatus.h"
 #include "verify/kappa_fit.h"
-#include "tests/support/run_tribo.h"
 
 #include <fmt/format.h>
 
@@ -40,7 +40,7 @@ const std::string header =
     "contact,material,radius_mm,partner_material,partner_radius_mm,drop_height_mm,angle_deg,q_initial_C,"
     "partner_q_initial_C,q_sat_C,q_sat_ci95_C,partner_q_sat_C,dq_mean_C,dq_ci95_C\n";
 
-cases::MaterialLibrary library() { return cases::MaterialLibrary::load(std::string(TRIBO_TEST_CASES_DIR) + "/materials.toml"); }
+input::MaterialLibrary library() { return input::MaterialLibrary::load(std::string(TRIBO_TEST_CASES_DIR) + "/materials.toml"); }
 
 fs::path scratch(const std::string& name) {
     return fs::temp_directory_path() / ("tribo-single-contact-" + std::to_string(::getpid()) + "-" + name);
@@ -203,7 +203,7 @@ BOOST_AUTO_TEST_SUITE_END()
 BOOST_AUTO_TEST_SUITE(area_consistent)
 
 BOOST_AUTO_TEST_CASE(identity_when_the_areas_are_equal) {
-    const cases::CsvTable t = cases::load_species_parameters(std::string(TRIBO_TEST_CASES_DIR) + "/paper/species_params.csv");
+    const input::CsvTable t = input::load_species_parameters(std::string(TRIBO_TEST_CASES_DIR) + "/paper/species_params.csv");
     for (const study::SpeciesRow& p : study::species_rows(t)) {
         const double same_area = 4.0 * M_PI * p.radius_m * p.radius_m / p.kappa_pp_self.avg;  // the paper's (Eq. 19)
         const double ratio = study::self_area_ratio(p, same_area);
@@ -240,9 +240,9 @@ BOOST_AUTO_TEST_CASE(paper_tables_rescaled_and_loadable) {
     }
     BOOST_TEST(t.pairs.size() == 7u);
     const std::string sp = write("consistent-species.csv", t.species_csv.str()), pp = write("consistent-pairs.csv", t.pair_csv.str());
-    const auto back = study::species_rows(cases::load_species_parameters(sp));
+    const auto back = study::species_rows(input::load_species_parameters(sp));
     BOOST_TEST(back.at(3).kappa_pp_self.avg == t.species.at(3).consistent.kappa_pp_self.avg);  // exact round trip
-    BOOST_TEST(study::pair_rows(cases::load_pair_parameters(pp)).size() == 7u);
+    BOOST_TEST(study::pair_rows(input::load_pair_parameters(pp)).size() == 7u);
     fs::remove(sp);
     fs::remove(pp);
 }
@@ -254,11 +254,11 @@ BOOST_AUTO_TEST_CASE(the_dem_reading_moves_the_same_charge_as_the_consistent_tab
     // case's materials with its declared inputs in force, so a stiffer PTFE (literature E x 4)
     // moves our area and the ratio with it: it is derived, not stored.
     const std::string dir = std::string(TRIBO_TEST_CASES_DIR) + "/paper";
-    model::DemCase c = cases::load_dem_case(std::string(TRIBO_TEST_CASES_DIR) + "/samples/msms-lpa66-sptfe.toml");
+    model::DemCase c = input::load_dem_case(std::string(TRIBO_TEST_CASES_DIR) + "/samples/msms-lpa66-sptfe.toml");
     const auto paper = charging::load_channels(c);
     c.charging.pp_kappa = "area_consistent";
     BOOST_CHECK_THROW(charging::load_channels(c), InputError);  // no ratios derived: refused, not read as 1
-    const cases::MaterialLibrary lib = cases::case_library(c);
+    const input::MaterialLibrary lib = input::case_library(c);
     const model::DemCase consistent = study::with_pp_area_ratios(c, lib);
     const study::AreaConsistentTables t =
         study::area_consistent_tables(lib, dir + "/species_params.csv", dir + "/pair_params.csv", 1.0, verify::ApparatusSettings{});
@@ -290,16 +290,16 @@ BOOST_AUTO_TEST_CASE(the_dem_reading_moves_the_same_charge_as_the_consistent_tab
     // (Hertz impact at a fixed speed: delta_max and so dA = pi r* delta go as E*^(-2/5), 4^0.4 = 1.74),
     // so a larger ratio.
     model::DemCase stiff = c;
-    const auto decl = cases::load_declared_inputs(c.unpublished_path);
-    cases::set_input(stiff, decl, "youngs_modulus.PTFE", 4 * lib.material("PTFE").youngs_modulus_Pa, "test");
-    const model::DemCase stiff_consistent = study::with_pp_area_ratios(stiff, cases::case_library(stiff));
+    const auto decl = input::load_declared_inputs(c.unpublished_path);
+    input::set_input(stiff, decl, "youngs_modulus.PTFE", 4 * lib.material("PTFE").youngs_modulus_Pa, "test");
+    const model::DemCase stiff_consistent = study::with_pp_area_ratios(stiff, input::case_library(stiff));
     for (const auto& sp : c.species) {
         const double before = consistent.charging.pp_self_area_ratio.at(sp.name), after = stiff_consistent.charging.pp_self_area_ratio.at(sp.name);
         if (sp.material == "PTFE") BOOST_TEST(after > 1.5 * before);  // 1.74 by Hertz; CVODE's damped collision near it
         else BOOST_TEST(after == before);  // PA66's own collision does not see PTFE's modulus
     }
     // The paper reading derives nothing and changes nothing.
-    const model::DemCase as_published = study::with_pp_area_ratios(cases::load_dem_case(c.path), lib);
+    const model::DemCase as_published = study::with_pp_area_ratios(input::load_dem_case(c.path), lib);
     BOOST_TEST(as_published.charging.pp_self_area_ratio.empty());
 }
 
@@ -338,13 +338,13 @@ BOOST_AUTO_TEST_CASE(example_file_gives_its_stated_kappa_and_a_complete_folder) 
     const std::string example = std::string(TRIBO_TEST_CASES_DIR) + "/calibration/single_contact_example.csv";
     const test::TriboRun r = test::run_tribo("calibrate --single-contact " + example + " --out " + out.string());
     BOOST_REQUIRE_MESSAGE(r.exit_code == 0, r.output);
-    const auto species = study::species_rows(cases::load_species_parameters((out / "species_params.csv").string()));
+    const auto species = study::species_rows(input::load_species_parameters((out / "species_params.csv").string()));
     BOOST_REQUIRE_EQUAL(species.size(), 3u);
     // The example's dq were generated from these stated kappa_c and rounded to 5 digits (kappa ~ dq): 1e-4.
     BOOST_TEST(species[0].kappa_pw.avg == 14.265, tt::tolerance(1e-4));
     BOOST_TEST(species[2].kappa_pw.avg == 16.847, tt::tolerance(1e-4));
     BOOST_TEST(species[2].kappa_pp_self.avg == 1639.0, tt::tolerance(1e-4));
-    const auto pairs = study::pair_rows(cases::load_pair_parameters((out / "pair_params.csv").string()));
+    const auto pairs = study::pair_rows(input::load_pair_parameters((out / "pair_params.csv").string()));
     BOOST_REQUIRE_EQUAL(pairs.size(), 1u);
     BOOST_TEST(pairs[0].kappa_pp.avg == 2.611, tt::tolerance(1e-4));
     BOOST_TEST(fs::exists(out / "run.toml"));

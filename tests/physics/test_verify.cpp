@@ -3,8 +3,8 @@
 #include <boost/test/data/test_case.hpp>
 #include <boost/test/unit_test.hpp>
 
-#include "cases/material_library.h"
 #include "dem/contact/hertz_normal.h"
+#include "input/material_library.h"
 #include "verify/apparatus.h"
 #include "verify/convergence.h"
 #include "verify/normal_impact.h"
@@ -239,7 +239,7 @@ BOOST_AUTO_TEST_SUITE_END()
 BOOST_AUTO_TEST_SUITE(apparatus)
 
 BOOST_AUTO_TEST_CASE(wall_drop_area_scales_with_radius_squared) {
-    const auto lib = cases::MaterialLibrary::load(std::string(TRIBO_TEST_CASES_DIR) + "/materials.toml");
+    const auto lib = input::MaterialLibrary::load(std::string(TRIBO_TEST_CASES_DIR) + "/materials.toml");
     ApparatusSettings s;
     const auto rows = apparatus_table(lib, {"PTFE"}, s);
     BOOST_REQUIRE_EQUAL(rows.size(), 3u);

@@ -10,9 +10,9 @@
 #define BOOST_TEST_MODULE regression
 #include <boost/test/unit_test.hpp>
 
+#include "input/dem_case.h"
 #include "numerics/byte_digest.h"
-#include "study/dem_job.h"
-#include "cases/dem_case.h"
+#include "study/job/dem_job.h"
 
 #include <fmt/format.h>
 
@@ -74,7 +74,7 @@ std::map<std::string, std::string> run_all() {
     std::map<std::string, std::string> digests;
     const fs::path scratch = fs::temp_directory_path() / ("tribo-regression-" + std::to_string(::getpid()));
     for (const fs::path& file : shipped_cases()) {
-        model::DemCase c = cases::load_dem_case(file.string());
+        model::DemCase c = input::load_dem_case(file.string());
         c.run.max_time_s = simulated_s;
         study::DemJobOptions o;
         o.out = (scratch / (file.parent_path().filename().string() + "-" + file.stem().string())).string();

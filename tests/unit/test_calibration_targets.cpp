@@ -3,7 +3,7 @@
 // sorted; each refusal is asserted on the InputError's file, key (row and column) and value.
 #include <boost/test/unit_test.hpp>
 
-#include "cases/calibration_targets.h"
+#include "input/calibration_targets.h"
 #include "model/input_error.h"
 
 #include <unistd.h>
@@ -52,7 +52,7 @@ InputError error_of(const std::function<void()>& f) {
 // The error the loader gives for `text`, checked to name the file, a key with every part given, and the value.
 void check_refused(const std::string& text, const std::vector<std::string>& key_parts, const std::string& value) {
     const TempFile f(text);
-    const InputError e = error_of([&] { cases::load_calibration_targets(f.path(), known); });
+    const InputError e = error_of([&] { input::load_calibration_targets(f.path(), known); });
     BOOST_TEST(e.source() == f.path());
     for (const auto& k : key_parts) BOOST_TEST(e.key().find(k) != std::string::npos, "key '" << e.key() << "' lacks '" << k << "'");
     BOOST_TEST(e.value() == value);
@@ -64,7 +64,7 @@ BOOST_AUTO_TEST_SUITE(calibration_targets)
 
 BOOST_AUTO_TEST_CASE(the_papers_table_reads_with_sorted_range_ends) {
     const TempFile f(table);
-    const auto t = cases::load_calibration_targets(f.path(), known);
+    const auto t = input::load_calibration_targets(f.path(), known);
     BOOST_REQUIRE(t.size() == 4u);
     BOOST_TEST(t[0].case_id == "ssms-ptfe");
     BOOST_TEST(t[0].sim_range_low_C == -6.32e-9);  // the file's second end: sorted

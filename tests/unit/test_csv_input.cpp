@@ -5,12 +5,12 @@
 #define BOOST_TEST_MODULE csv_input
 #include <boost/test/unit_test.hpp>
 
-#include "cases/csv_formats.h"
-#include "cases/dem_case.h"
-#include "cases/csv_table.h"
-#include "model/input_error.h"
-#include "cases/number_parse.h"
 #include "dem/charging/charging_setup.h"
+#include "input/csv_formats.h"
+#include "input/csv_table.h"
+#include "input/dem_case.h"
+#include "input/number_parse.h"
+#include "model/input_error.h"
 #include "reduced/dem_files.h"
 #include "reduced/dem_statistics.h"
 
@@ -71,7 +71,7 @@ void check_error(const InputError& e, const std::string& file, const std::vector
     BOOST_TEST(e.value() == value);
 }
 
-model::DemCase ptfe_case() { return cases::load_dem_case(cases_dir + "/samples/ssss-ptfe-1.59.toml"); }
+model::DemCase ptfe_case() { return input::load_dem_case(cases_dir + "/samples/ssss-ptfe-1.59.toml"); }
 
 // A copy of the shipped run with one file replaced.
 void copy_run(const TempDir& d) {
@@ -85,26 +85,26 @@ const std::string stats_header = "species,partner,t_since_entry_lo_s,t_since_ent
 BOOST_AUTO_TEST_SUITE(number_parsing)
 
 BOOST_AUTO_TEST_CASE(decimal_numbers_whole_cell) {
-    BOOST_TEST(*cases::parse_number("1.5e-3") == 1.5e-3);
-    BOOST_TEST(*cases::parse_number("  -2.25\t") == -2.25);
-    BOOST_TEST(*cases::parse_number("+3") == 3.0);
-    BOOST_TEST(*cases::parse_number(".5") == 0.5);
-    BOOST_TEST(*cases::parse_number("7.") == 7.0);
+    BOOST_TEST(*input::parse_number("1.5e-3") == 1.5e-3);
+    BOOST_TEST(*input::parse_number("  -2.25\t") == -2.25);
+    BOOST_TEST(*input::parse_number("+3") == 3.0);
+    BOOST_TEST(*input::parse_number(".5") == 0.5);
+    BOOST_TEST(*input::parse_number("7.") == 7.0);
     for (const char* bad : {"", " ", "0x10", "0X1p3", "1.5m", "1e", "--1", "+-1", "++1", "+", "1 2", "abc", "1e400"})
-        BOOST_TEST(!cases::parse_number(bad).has_value(), "'" << bad << "' must not parse");
+        BOOST_TEST(!input::parse_number(bad).has_value(), "'" << bad << "' must not parse");
 }
 
 BOOST_AUTO_TEST_CASE(nan_and_inf_parse_but_are_not_finite_numbers) {
-    BOOST_TEST(std::isnan(*cases::parse_number("nan")));
-    BOOST_TEST(std::isinf(*cases::parse_number("-inf")));
-    BOOST_TEST(cases::spells_nan("NaN"));
-    BOOST_TEST(!cases::spells_nan("inf"));
+    BOOST_TEST(std::isnan(*input::parse_number("nan")));
+    BOOST_TEST(std::isinf(*input::parse_number("-inf")));
+    BOOST_TEST(input::spells_nan("NaN"));
+    BOOST_TEST(!input::spells_nan("inf"));
     for (const char* bad : {"nan", "-nan", "inf", "-inf", "Infinity"}) {
-        const InputError e = error_of([&] { cases::finite_number(bad, "f.csv", "k"); });
+        const InputError e = error_of([&] { input::finite_number(bad, "f.csv", "k"); });
         check_error(e, "f.csv", {"k"}, bad);
         BOOST_TEST(contains(e.what(), "not finite"));
     }
-    const InputError e = error_of([] { cases::finite_number("0x10", "f.csv", "k"); });
+    const InputError e = error_of([] { input::finite_number("0x10", "f.csv", "k"); });
     check_error(e, "f.csv", {"k"}, "0x10");
 }
 
@@ -117,7 +117,7 @@ BOOST_AUTO_TEST_CASE(bom_and_crlf_read_as_the_clean_file) {
     std::string crlf;
     for (char ch : clean) crlf += ch == '\n' ? std::string("\r\n") : std::string(1, ch);
     for (const std::string& variant : {"\xEF\xBB\xBF" + clean, crlf, "\xEF\xBB\xBF" + crlf}) {
-        const cases::CsvTable a = cases::CsvTable::parse(clean, "clean.csv"), b = cases::CsvTable::parse(variant, "v.csv");
+        const input::CsvTable a = input::CsvTable::parse(clean, "clean.csv"), b = input::CsvTable::parse(variant, "v.csv");
         BOOST_TEST(b.columns() == a.columns());  // the header is a header, not a comment or "\xEF\xBB\xBFname"
         BOOST_REQUIRE(b.rows() == a.rows());
         for (std::size_t k = 0; k < a.rows(); ++k) {
@@ -129,29 +129,29 @@ BOOST_AUTO_TEST_CASE(bom_and_crlf_read_as_the_clean_file) {
 }
 
 BOOST_AUTO_TEST_CASE(a_bom_before_a_comment_leaves_it_a_comment) {
-    const cases::CsvTable t = cases::CsvTable::parse("\xEF\xBB\xBF# note\nx\n1\n", "t.csv");
+    const input::CsvTable t = input::CsvTable::parse("\xEF\xBB\xBF# note\nx\n1\n", "t.csv");
     BOOST_TEST(t.columns() == std::vector<std::string>{"x"});
     BOOST_TEST(t.rows() == 1u);
 }
 
 BOOST_AUTO_TEST_CASE(bad_cells_name_file_row_column_and_cell) {
-    const cases::CsvTable t = cases::CsvTable::parse("# c\nx_m,n\n1,2\nnan,2.5\n0x10,-1\n", "t.csv");
+    const input::CsvTable t = input::CsvTable::parse("# c\nx_m,n\n1,2\nnan,2.5\n0x10,-1\n", "t.csv");
     check_error(error_of([&] { t.number(1, "x_m"); }), "t.csv", {"row 2", "line 4", "x_m"}, "nan");
     check_error(error_of([&] { t.number(2, "x_m"); }), "t.csv", {"row 3", "line 5", "x_m"}, "0x10");
     check_error(error_of([&] { t.count(1, "n"); }), "t.csv", {"row 2", "n"}, "2.5");
     check_error(error_of([&] { t.count(2, "n"); }), "t.csv", {"row 3", "n"}, "-1");
-    check_error(error_of([&] { t.number(2, "n", cases::range::non_negative); }), "t.csv", {"row 3", "n"}, "-1");
-    check_error(error_of([&] { t.check({cases::number_column("x_m", cases::range::finite)}); }), "t.csv", {"row 2", "x_m"}, "nan");
+    check_error(error_of([&] { t.number(2, "n", input::range::non_negative); }), "t.csv", {"row 3", "n"}, "-1");
+    check_error(error_of([&] { t.check({input::number_column("x_m", input::range::finite)}); }), "t.csv", {"row 2", "x_m"}, "nan");
     BOOST_TEST(error_of([&] { t.text(0, "y"); }).key() == "column y");
 }
 
 BOOST_AUTO_TEST_CASE(malformed_files_are_refused) {
-    check_error(error_of([] { cases::CsvTable::parse("# only comments\n\n", "e.csv"); }), "e.csv", {"(header)"}, "");
-    check_error(error_of([] { cases::CsvTable::parse("a,b,a\n1,2,3\n", "d.csv"); }), "d.csv", {"line 1", "header"}, "a");
-    check_error(error_of([] { cases::CsvTable::parse("a,,b\n", "d.csv"); }), "d.csv", {"line 1", "header"}, "a,,b");
-    check_error(error_of([] { cases::CsvTable::parse("a,b\n1,2,3\n", "w.csv"); }), "w.csv", {"line 2"}, "1,2,3");
-    check_error(error_of([] { cases::CsvTable::parse("a,b\n\"1,5\",2\n", "q.csv"); }), "q.csv", {"line 2"}, "\"1");
-    const cases::CsvTable header_only = cases::CsvTable::parse("a,b\n", "h.csv");
+    check_error(error_of([] { input::CsvTable::parse("# only comments\n\n", "e.csv"); }), "e.csv", {"(header)"}, "");
+    check_error(error_of([] { input::CsvTable::parse("a,b,a\n1,2,3\n", "d.csv"); }), "d.csv", {"line 1", "header"}, "a");
+    check_error(error_of([] { input::CsvTable::parse("a,,b\n", "d.csv"); }), "d.csv", {"line 1", "header"}, "a,,b");
+    check_error(error_of([] { input::CsvTable::parse("a,b\n1,2,3\n", "w.csv"); }), "w.csv", {"line 2"}, "1,2,3");
+    check_error(error_of([] { input::CsvTable::parse("a,b\n\"1,5\",2\n", "q.csv"); }), "q.csv", {"line 2"}, "\"1");
+    const input::CsvTable header_only = input::CsvTable::parse("a,b\n", "h.csv");
     check_error(error_of([&] { header_only.require_rows("something"); }), "h.csv", {"(rows)"}, "");
 }
 
@@ -160,26 +160,26 @@ BOOST_AUTO_TEST_SUITE_END()
 BOOST_AUTO_TEST_SUITE(paper_tables)
 
 BOOST_AUTO_TEST_CASE(shipped_tables_load) {
-    BOOST_TEST(cases::load_species_parameters(cases_dir + "/paper/species_params.csv").rows() > 0u);
-    BOOST_TEST(cases::load_pair_parameters(cases_dir + "/paper/pair_params.csv").rows() > 0u);
-    BOOST_TEST(cases::load_saturation_charges(cases_dir + "/paper/saturation_charge.csv").rows() > 0u);
-    BOOST_TEST(cases::load_sigma_sat_theory(cases_dir + "/paper/sigma_sat_theory.csv").rows() > 0u);
-    BOOST_TEST(cases::load_experiments(cases_dir + "/paper/experiments.csv").rows() > 0u);
+    BOOST_TEST(input::load_species_parameters(cases_dir + "/paper/species_params.csv").rows() > 0u);
+    BOOST_TEST(input::load_pair_parameters(cases_dir + "/paper/pair_params.csv").rows() > 0u);
+    BOOST_TEST(input::load_saturation_charges(cases_dir + "/paper/saturation_charge.csv").rows() > 0u);
+    BOOST_TEST(input::load_sigma_sat_theory(cases_dir + "/paper/sigma_sat_theory.csv").rows() > 0u);
+    BOOST_TEST(input::load_experiments(cases_dir + "/paper/experiments.csv").rows() > 0u);
 }
 
 BOOST_AUTO_TEST_CASE(bad_species_parameters) {
     TempDir d("species");
     const std::string head = "material,radius_mm,kappa_pp_self_avg,kappa_pw_avg,gamma_pw_avg,q0_avg_C\n";
     std::string f = d.file("nan.csv", head + "PTFE,1.59,2736.93,14.265,nan,-1.98e-12\n");
-    check_error(error_of([&] { cases::load_species_parameters(f); }), f, {"row 1", "gamma_pw_avg"}, "nan");
+    check_error(error_of([&] { input::load_species_parameters(f); }), f, {"row 1", "gamma_pw_avg"}, "nan");
     f = d.file("radius.csv", head + "PTFE,1.59,2736.93,14.265,-1.88e6,-1.98e-12\nPA66,0,1,1,1,0\n");
-    check_error(error_of([&] { cases::load_species_parameters(f); }), f, {"row 2", "radius_mm"}, "0");
+    check_error(error_of([&] { input::load_species_parameters(f); }), f, {"row 2", "radius_mm"}, "0");
     f = d.file("kappa.csv", head + "PTFE,1.59,2736.93,-14.265,-1.88e6,-1.98e-12\n");
-    check_error(error_of([&] { cases::load_species_parameters(f); }), f, {"row 1", "kappa_pw_avg"}, "-14.265");
+    check_error(error_of([&] { input::load_species_parameters(f); }), f, {"row 1", "kappa_pw_avg"}, "-14.265");
     f = d.file("hex.csv", head + "PTFE,1.59,0x10,14.265,-1.88e6,-1.98e-12\n");
-    check_error(error_of([&] { cases::load_species_parameters(f); }), f, {"row 1", "kappa_pp_self_avg"}, "0x10");
+    check_error(error_of([&] { input::load_species_parameters(f); }), f, {"row 1", "kappa_pp_self_avg"}, "0x10");
     f = d.file("empty.csv", head);
-    check_error(error_of([&] { cases::load_species_parameters(f); }), f, {"(rows)"}, "");
+    check_error(error_of([&] { input::load_species_parameters(f); }), f, {"(rows)"}, "");
     // Through load_channels, as a case's [charging] reads it.
     model::DemCase c = ptfe_case();
     c.charging.species_parameters = d.file("inf.csv", head + "PTFE,1.59,inf,14.265,-1.88e6,-1.98e-12\n");
@@ -190,13 +190,13 @@ BOOST_AUTO_TEST_CASE(bad_pair_parameters_and_experiments) {
     TempDir d("pairs");
     std::string f = d.file("p.csv", "material_a,radius_a_mm,material_b,radius_b_mm,kappa_pp_avg,gamma_pp_avg,source\n"
                                     "PTFE,1.98,PA66,-0.794,5.3,-1.5e6,Table 5\n");
-    check_error(error_of([&] { cases::load_pair_parameters(f); }), f, {"row 1", "radius_b_mm"}, "-0.794");
+    check_error(error_of([&] { input::load_pair_parameters(f); }), f, {"row 1", "radius_b_mm"}, "-0.794");
     f = d.file("x.csv", "case_id,condition,bulk_charge_C,ci95_C,source\nssms-ptfe,baffle,-1.93e-9,-2.61e-9,Table 9\n");
-    check_error(error_of([&] { cases::load_experiments(f); }), f, {"row 1", "ci95_C"}, "-2.61e-9");
+    check_error(error_of([&] { input::load_experiments(f); }), f, {"row 1", "ci95_C"}, "-2.61e-9");
     f = d.file("s.csv", "group,row,radius_mm,sigma_sat_C_per_m2,same_or_wall\nPTFE,PTFE,0.794,3.08e-5,maybe\n");
-    check_error(error_of([&] { cases::load_sigma_sat_theory(f); }), f, {"row 1", "same_or_wall"}, "maybe");
+    check_error(error_of([&] { input::load_sigma_sat_theory(f); }), f, {"row 1", "same_or_wall"}, "maybe");
     f = d.file("q.csv", "cup,particle,radius_mm,qsat_avg_C,ci95_C\nPTFE,PTFE,3.18,1.68e-9 C,1e-10\n");
-    check_error(error_of([&] { cases::load_saturation_charges(f); }), f, {"row 1", "qsat_avg_C"}, "1.68e-9 C");
+    check_error(error_of([&] { input::load_saturation_charges(f); }), f, {"row 1", "qsat_avg_C"}, "1.68e-9 C");
 }
 
 BOOST_AUTO_TEST_SUITE_END()

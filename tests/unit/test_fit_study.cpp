@@ -1,12 +1,12 @@
-// tribo fit's study (study/fit_study.h) on an analytic stand-in for the DEM: it recovers known
+// tribo fit's study (study/inputs/fit_study.h) on an analytic stand-in for the DEM: it recovers known
 // inputs from targets generated with them, reports each case's residual and the leave-one-out
 // refits, and refuses bad input naming the option or file, the key and the value.
 #define BOOST_TEST_MODULE fit_study
 #include <boost/test/unit_test.hpp>
 
 #include "model/input_error.h"
-#include "study/fit_study.h"
-#include "study/paper_alternatives.h"
+#include "study/inputs/fit_study.h"
+#include "study/report/paper_alternatives.h"
 
 #include <cmath>
 #include <filesystem>

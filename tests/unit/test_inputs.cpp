@@ -4,8 +4,8 @@
 #include <boost/test/unit_test.hpp>
 #include "tests/support/run_tribo.h"
 
+#include "input/material_library.h"
 #include "model/input_error.h"
-#include "cases/material_library.h"
 
 #include <array>
 #include <cstdio>
@@ -16,7 +16,7 @@
 
 namespace fs = std::filesystem;
 using tribo::InputError;
-using tribo::cases::MaterialLibrary;
+using tribo::input::MaterialLibrary;
 
 namespace {
 

@@ -5,11 +5,11 @@
 #define BOOST_TEST_MODULE liggghts_deck
 #include <boost/test/unit_test.hpp>
 
-#include "cases/dem_case.h"
-#include "cases/unpublished.h"
 #include "dem/contact/effective.h"
 #include "dem/liggghts/deck.h"
 #include "dem/run/charger_setup.h"
+#include "input/dem_case.h"
+#include "input/unpublished.h"
 #include "model/input_error.h"
 
 #include <sstream>
@@ -37,7 +37,7 @@ std::vector<double> numbers_after(const liggghts::Deck& d, const std::string& pr
 }
 
 liggghts::Deck deck_of(const model::DemCase& c) {
-    const cases::MaterialLibrary lib = cases::case_library(c);
+    const input::MaterialLibrary lib = input::case_library(c);
     const run::ChargerModel m = run::build_charger(c, lib);
     liggghts::DeckInput in;
     in.dt_s = 2e-6, in.skin_m = 8e-4, in.baffle_stl = "baffle.stl", in.channels = 3, in.wall_properties = 30;
@@ -48,8 +48,8 @@ liggghts::Deck deck_of(const model::DemCase& c) {
 BOOST_AUTO_TEST_SUITE(liggghts_deck)
 
 BOOST_AUTO_TEST_CASE(the_deck_gives_liggghts_our_pair_tables) {
-    model::DemCase c = cases::load_dem_case(sample);
-    const cases::MaterialLibrary lib = cases::case_library(c);
+    model::DemCase c = input::load_dem_case(sample);
+    const input::MaterialLibrary lib = input::case_library(c);
     const run::ChargerModel m = run::build_charger(c, lib);
     const liggghts::Deck d = deck_of(c);
     const std::vector<double> E = numbers_after(d, "fix tribo_m1 all property/global youngsModulus peratomtype");
@@ -84,8 +84,8 @@ BOOST_AUTO_TEST_CASE(the_deck_gives_liggghts_our_pair_tables) {
 }
 
 BOOST_AUTO_TEST_CASE(the_box_reaches_below_the_exit_and_the_tube_is_our_tube) {
-    model::DemCase c = cases::load_dem_case(sample);
-    const cases::MaterialLibrary lib = cases::case_library(c);
+    model::DemCase c = input::load_dem_case(sample);
+    const input::MaterialLibrary lib = input::case_library(c);
     const run::ChargerModel m = run::build_charger(c, lib);
     const liggghts::Deck d = deck_of(c);
     BOOST_TEST(d.z_low < m.z_exit - 2.0 * c.species[0].radius_m);  // a particle that left is deleted before it reaches it
@@ -99,13 +99,13 @@ BOOST_AUTO_TEST_CASE(the_box_reaches_below_the_exit_and_the_tube_is_our_tube) {
 BOOST_AUTO_TEST_CASE(what_liggghts_cannot_express_is_refused_by_name) {
     const auto refused_key = [](const model::DemCase& c) -> std::string {
         try {
-            liggghts::check_liggghts_case(c, cases::case_library(c));
+            liggghts::check_liggghts_case(c, input::case_library(c));
         } catch (const InputError& e) {
             return e.key();
         }
         return "";
     };
-    model::DemCase c = cases::load_dem_case(sample);
+    model::DemCase c = input::load_dem_case(sample);
     BOOST_TEST(refused_key(c) == "charging.near_field");  // the sample's default: on
     c.charging.near_field = false;
     BOOST_TEST(refused_key(c) == "");
@@ -124,7 +124,7 @@ BOOST_AUTO_TEST_SUITE_END()
 
 // The program refuses such a case before it writes or starts anything (exit 2, the file, the
 // key and the value named); a build without LIGGGHTS refuses the engine itself.
-#include "study/dem_job.h"
+#include "study/job/dem_job.h"
 #include "tests/support/run_tribo.h"
 
 #include <csignal>

@@ -1,20 +1,20 @@
 // What a run or a check may be asked, refused before any work with the file or option, the key,
-// the value as given and the reason (exit 2): the step budget of a DEM run (study/run_limits.h),
-// the physical ranges of a case's geometry and particle materials (cases/dem_case.cpp), the
+// the value as given and the reason (exit 2): the step budget of a DEM run (study/core/run_limits.h),
+// the physical ranges of a case's geometry and particle materials (input/dem_case.cpp), the
 // options of `tribo verify`, and the materials file of a case without a `materials =` line.
 // Every shipped case and sample stays inside all of them, with its budget checked as a run's is.
 #define BOOST_TEST_MODULE limits
 #include <boost/test/unit_test.hpp>
 #include "tests/support/run_tribo.h"
 
-#include "cases/dem_case.h"
-#include "cases/unpublished.h"
 #include "dem/run/charger_setup.h"
+#include "input/dem_case.h"
+#include "input/unpublished.h"
 #include "model/input_error.h"
-#include "study/dem_job_detail.h"
-#include "study/input_runs.h"
-#include "study/run_limits.h"
-#include "study/samples.h"
+#include "study/core/run_limits.h"
+#include "study/core/samples.h"
+#include "study/job/dem_job_steps.h"
+#include "study/job/input_runs.h"
 
 #include <array>
 #include <cstdio>
@@ -131,20 +131,20 @@ BOOST_AUTO_TEST_SUITE(case_ranges)
 BOOST_AUTO_TEST_CASE(geometry_below_its_physical_range_is_refused) {
     // 3.18 um (a radius typed in mm meaning um): below the 10 um the model can describe.
     const std::string slip = write_file(scratch() / "geo/slip.toml", small_case(shipped_line(), "", "radius_mm = 0.00318\n"));
-    const InputError r = refusal([&] { cases::load_dem_case(slip); });
+    const InputError r = refusal([&] { input::load_dem_case(slip); });
     BOOST_TEST(r.source() == slip);
     BOOST_TEST(r.key() == "species[0].radius_mm");
     BOOST_TEST(std::stod(r.value()) == 0.00318, boost::test_tools::tolerance(1e-12));  // mm -> m -> mm round trip
     // A baffle section shorter than one particle diameter (3.18 mm here).
     for (const char* h : {"1e-9", "3.1"}) {
         const std::string f = write_file(scratch() / "geo/baffle.toml", small_case(shipped_line(), std::string("[charger]\nbaffle_height_mm = ") + h + "\n"));
-        const InputError b = refusal([&] { cases::load_dem_case(f); });
+        const InputError b = refusal([&] { input::load_dem_case(f); });
         BOOST_TEST(b.key() == "charger.baffle_height_mm", h);
     }
     const std::string ok = write_file(scratch() / "geo/ok.toml", small_case(shipped_line(), "[charger]\nbaffle_height_mm = 3.2\n"));
-    BOOST_CHECK_NO_THROW(cases::load_dem_case(ok));
+    BOOST_CHECK_NO_THROW(input::load_dem_case(ok));
     const std::string thin = write_file(scratch() / "geo/thin.toml", small_case(shipped_line(), "[charger]\nbaffle_thickness_mm = 1e-9\n"));
-    BOOST_TEST(refusal([&] { cases::load_dem_case(thin); }).key() == "charger.baffle_thickness_mm");
+    BOOST_TEST(refusal([&] { input::load_dem_case(thin); }).key() == "charger.baffle_thickness_mm");
 }
 
 BOOST_AUTO_TEST_CASE(a_rigid_particle_is_refused_at_load_by_its_materials_file_and_key) {
@@ -156,7 +156,7 @@ BOOST_AUTO_TEST_CASE(a_rigid_particle_is_refused_at_load_by_its_materials_file_a
     text.replace(at, text.find('\n', at) - at, "youngs_modulus_Pa = inf");
     const std::string mats = write_file(scratch() / "rigid/materials.toml", text);
     const std::string file = write_file(scratch() / "rigid/case.toml", small_case("materials = \"materials.toml\""));
-    const InputError e = refusal([&] { cases::load_dem_case(file); });
+    const InputError e = refusal([&] { input::load_dem_case(file); });
     BOOST_TEST(e.source() == mats);
     BOOST_TEST(e.key() == "material.PTFE.youngs_modulus_Pa");
     BOOST_TEST(e.value() == "inf");
@@ -169,11 +169,11 @@ BOOST_AUTO_TEST_SUITE(case_materials)
 BOOST_AUTO_TEST_CASE(a_case_without_materials_names_itself_and_the_key) {
     // A sample copied into a folder with no materials.toml beside it (or above it).
     const std::string file = write_file(scratch() / "copy/samples/mine.toml", small_case(""));
-    const InputError e = refusal([&] { cases::load_dem_case(file); });
+    const InputError e = refusal([&] { input::load_dem_case(file); });
     BOOST_TEST(e.source() == file);
     BOOST_TEST(e.key() == "case.materials");
     // The command's materials file, chosen by the user, is the one it reads.
-    const model::DemCase c = cases::load_dem_case(file, {shipped_materials, true, "--materials"});
+    const model::DemCase c = input::load_dem_case(file, {shipped_materials, true, "--materials"});
     BOOST_TEST(c.materials_path == shipped_materials);
 }
 
@@ -255,26 +255,26 @@ BOOST_AUTO_TEST_CASE(every_shipped_case_loads_and_fits_the_step_budget) {
         std::ifstream in(p);
         const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
         if (text.find("[case]") == std::string::npos) continue;  // materials, declarations, overlays
-        BOOST_TEST_CONTEXT(p.string()) { BOOST_CHECK_NO_THROW(all.push_back(cases::load_dem_case(p.string()))); }
+        BOOST_TEST_CONTEXT(p.string()) { BOOST_CHECK_NO_THROW(all.push_back(input::load_dem_case(p.string()))); }
     }
     BOOST_TEST(all.size() >= 20u);  // 16 samples, the sweep, the mechanics cases, the predictor, the scale case
-    const model::DeclaredInputs decl = cases::load_declared_inputs(cases_dir + "/unpublished.toml");
+    const model::DeclaredInputs decl = input::load_declared_inputs(cases_dir + "/unpublished.toml");
     // (cases/fits holds partial overlays that a fit completes with its fitted values.)
     for (const char* dir : {"/alternatives"})
         for (const auto& entry : fs::directory_iterator(cases_dir + dir)) {
-            const cases::InputOverlay o = cases::load_input_overlay(entry.path().string(), decl);
+            const input::InputOverlay o = input::load_input_overlay(entry.path().string(), decl);
             for (const std::string& f : study::sample_case_files(cases_dir))
                 BOOST_TEST_CONTEXT(f << " with " << o.path) { BOOST_CHECK_NO_THROW(all.push_back(study::case_at(f, o.values, o.path))); }
         }
     double most = 0.0;
     std::string most_case;
     for (const model::DemCase& c : all) {
-        const cases::MaterialLibrary lib = cases::case_library(c);
+        const input::MaterialLibrary lib = input::case_library(c);
         const run::ChargerModel m = run::build_charger(c, lib);
         engine::EngineSettings settings;
         study::DemJobResult result;
         BOOST_TEST_CONTEXT(c.path) {
-            BOOST_CHECK_NO_THROW(study::detail::choose_time_step(c, study::DemJobOptions{}, m, settings, result));
+            BOOST_CHECK_NO_THROW(study::job_steps::choose_time_step(c, study::DemJobOptions{}, m, settings, result));
             const double steps = study::estimated_steps(c.run.max_time_s, settings.dt_s);
             BOOST_TEST(steps <= study::max_run_steps);
             if (steps > most) most = steps, most_case = c.path + " (" + c.name + ")";
@@ -312,7 +312,7 @@ BOOST_AUTO_TEST_CASE(a_length_in_the_wrong_unit_is_refused_by_its_key) {
         const std::string text = *s.table ? small_case(shipped_line(), "[" + std::string(s.table) + "]\n" + line)
                                           : small_case(shipped_line(), "", line);
         const std::string f = write_file(scratch() / "slips/case.toml", text);
-        const InputError e = refusal([&] { cases::load_dem_case(f); });
+        const InputError e = refusal([&] { input::load_dem_case(f); });
         BOOST_TEST(e.source() == f, s.key << " = " << s.value);
         BOOST_TEST(e.key() == s.refused_key, s.key << " = " << s.value << ": " << e.what());
     }

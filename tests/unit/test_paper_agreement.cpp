@@ -1,11 +1,11 @@
-// The paper's own agreement counts (study/paper_agreement.h): worked out from its released Table 9
+// The paper's own agreement counts (study/core/paper_agreement.h): worked out from its released Table 9
 // rows by the same criteria and code as ours, they follow those rows (a row moved across its
 // experiment's CI changes them), and they say which criterion the paper's "12 of 15" is.
 // Counts are whole numbers: every comparison here is exact.
 #define BOOST_TEST_MODULE paper_agreement
 #include <boost/test/unit_test.hpp>
 
-#include "study/paper_agreement.h"
+#include "study/core/paper_agreement.h"
 
 #include <unistd.h>
 

@@ -6,9 +6,9 @@
 #include <boost/test/unit_test.hpp>
 #include "tests/support/run_tribo.h"
 
-#include "cases/dem_case.h"
+#include "input/dem_case.h"
+#include "input/toml_lines.h"
 #include "model/input_error.h"
-#include "cases/toml_lines.h"
 
 #include <toml.hpp>
 
@@ -69,7 +69,7 @@ struct Refusal {
 Refusal case_refusal(const std::string& text) {
     const std::string path = write_file("case.toml", text);
     try {
-        cases::load_dem_case(path);
+        input::load_dem_case(path);
     } catch (const InputError& e) {
         return {e.key(), e.value(), e.what()};
     }
@@ -114,9 +114,9 @@ BOOST_AUTO_TEST_CASE(seeds_are_integers_in_range_never_read_through_a_double) {
     // The largest seed is kept exactly and written back within TOML's range.
     text.replace(text.find("9223372036854775808"), 19, "9223372036854775807");
     const std::string path = write_file("max-seed.toml", text);
-    const model::DemCase c = cases::load_dem_case(path);
+    const model::DemCase c = input::load_dem_case(path);
     BOOST_TEST(c.seed == 9223372036854775807ULL);
-    std::istringstream back(cases::resolved_toml(c));
+    std::istringstream back(input::resolved_toml(c));
     BOOST_TEST(toml::find<std::int64_t>(toml::parse(back, "resolved"), "case", "seed") == 9223372036854775807LL);
 }
 
@@ -196,7 +196,7 @@ BOOST_AUTO_TEST_CASE(loaders_refuse_folders_deep_nesting_and_tolerate_bom_and_cr
     for (const char c : small_case()) crlf += c == '\n' ? std::string("\r\n") : std::string(1, c);
     const std::string plain = write_file("plain.toml", small_case());
     const std::string marked = write_file("bom-crlf.toml", "\xEF\xBB\xBF" + crlf);
-    const model::DemCase a = cases::load_dem_case(plain), b = cases::load_dem_case(marked);
+    const model::DemCase a = input::load_dem_case(plain), b = input::load_dem_case(marked);
     BOOST_TEST(a.seed == b.seed);
     BOOST_TEST(a.total_particles() == b.total_particles());
     BOOST_TEST(a.feed.rate_per_s == b.feed.rate_per_s);
@@ -208,7 +208,7 @@ BOOST_AUTO_TEST_SUITE(provenance_toml)
 
 BOOST_AUTO_TEST_CASE(strings_with_quotes_and_newlines_read_back_as_written) {
     const std::string nasty = "tribo dem \"x\"\n[injected]\nkey = 1\n\\ `touch /tmp/x`";
-    std::istringstream in(cases::TomlLines().comment("a comment\nover two lines").add("command_line", nasty).add("n", 5).str());
+    std::istringstream in(input::TomlLines().comment("a comment\nover two lines").add("command_line", nasty).add("n", 5).str());
     const toml::value v = toml::parse(in, "run.toml");
     BOOST_TEST(toml::find<std::string>(v, "command_line") == nasty);
     BOOST_TEST(!v.contains("injected"));  // no table was added
@@ -216,10 +216,10 @@ BOOST_AUTO_TEST_CASE(strings_with_quotes_and_newlines_read_back_as_written) {
 }
 
 BOOST_AUTO_TEST_CASE(a_resolved_case_is_valid_toml_whatever_its_paths_and_names_hold) {
-    model::DemCase c = cases::load_dem_case(write_file("named.toml", small_case()));
+    model::DemCase c = input::load_dem_case(write_file("named.toml", small_case()));
     c.name = "a \"quoted\" name = [x]";
     c.path = "folder \"q\"\n[injected]\n.toml";
-    std::istringstream in(cases::resolved_toml(c));
+    std::istringstream in(input::resolved_toml(c));
     const toml::value v = toml::parse(in, "case.toml");
     BOOST_TEST(toml::find<std::string>(v, "case", "name") == c.name);
     BOOST_TEST(toml::find<std::string>(v, "case", "source_file") == c.path);

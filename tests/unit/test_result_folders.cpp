@@ -4,11 +4,12 @@
 // previous complete result or the new one, and no debris once the next run is done.
 #define BOOST_TEST_MODULE result_folders
 #include <boost/test/unit_test.hpp>
-#include "tests/support/scratch.h"
 #include "tests/support/run_tribo.h"
+#include "tests/support/scratch.h"
 
 #include "io/destination_lock.h"
-#include "io/output.h"
+#include "io/result_folder.h"
+#include "io/table.h"
 #include "model/input_error.h"
 
 #include <chrono>

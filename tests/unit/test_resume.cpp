@@ -1,4 +1,4 @@
-// Resuming a DEM run from its restart file (study/dem_restart.h): the resolved run (command-line
+// Resuming a DEM run from its restart file (study/job/dem_restart.h): the resolved run (command-line
 // overrides included) and every input file it read are bound to the checkpoint; a resumed run
 // gives the records of an uninterrupted one bit for bit, from any working directory, and says in
 // run.toml that it was resumed; a restart file with a valid checksum whose counts or indices do
@@ -6,8 +6,8 @@
 // or refuses each option of a single run. The program is run as a user would run it.
 #define BOOST_TEST_MODULE resume
 #include <boost/test/unit_test.hpp>
-#include "tests/support/scratch.h"
 #include "tests/support/run_tribo.h"
+#include "tests/support/scratch.h"
 
 #include "dem/engine/engine.h"
 #include "dem/run/charger_run.h"
@@ -112,7 +112,7 @@ void require_same_records(const fs::path& a, const fs::path& b) {
     BOOST_TEST(without_wall_time(read_file(a / "summary.csv")) == without_wall_time(read_file(b / "summary.csv")));
 }
 
-// --- The layout of a restart file (study/dem_restart.cpp, dem/run/charger_run.cpp,
+// --- The layout of a restart file (study/job/dem_restart.cpp, dem/run/charger_run.cpp,
 // dem/engine/engine.cpp): where each field lies, to change one and recompute the checksum.
 constexpr std::size_t magic_size = std::string_view("tribo restart file, version 4\n").size();
 

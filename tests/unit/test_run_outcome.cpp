@@ -1,16 +1,16 @@
 // Runs that look fine but are not, and strings that must never reach a shell:
 //   - a clogged run exits with its own code (io/exit_status.h: 4) and says so in summary.txt, with
 //     the counts of summary.csv; the pitch sweep, the sensitivity study and their tables never
-//     average an incomplete run (study/sweep.h, study/sensitivity.h);
+//     average an incomplete run (study/campaigns/sweep.h, study/inputs/sensitivity.h);
 //   - `tribo reduced CASE --dem DIR` refuses a DIR holding a run of another case, and applies the
-//     declared inputs that run took from an inputs file (study/dem_case_match.h);
+//     declared inputs that run took from an inputs file (study/core/dem_case_match.h);
 //   - `tribo bench dem` runs LIGGGHTS without a shell, whatever TMPDIR holds, and removes its
 //     temporary folder (io/child_process.h).
 #define BOOST_TEST_MODULE run_outcome
 #include <boost/test/unit_test.hpp>
 
-#include "study/sensitivity.h"
-#include "study/sweep.h"
+#include "study/campaigns/sweep.h"
+#include "study/inputs/sensitivity.h"
 #include "tests/support/run_tribo.h"
 
 #include <sys/stat.h>

@@ -1,4 +1,4 @@
-// `tribo sensitivity` (study/sensitivity.h) on analytic stand-ins for the DEM: the whole study
+// `tribo sensitivity` (study/inputs/sensitivity.h) on analytic stand-ins for the DEM: the whole study
 // machinery (designs, distinct runs per sample, caches, parallel evaluation, Morris analysis,
 // tornado order, result tables) with an evaluator whose effects are known in closed form; the
 // resume of an interrupted study; and the options refused with their names. No DEM run: every
@@ -7,8 +7,8 @@
 #include <boost/test/unit_test.hpp>
 
 #include "model/input_error.h"
-#include "study/sensitivity.h"
-#include "study/tornado_figure.h"
+#include "study/inputs/sensitivity.h"
+#include "study/inputs/tornado_figure.h"
 #include "tests/support/run_tribo.h"
 
 #include <unistd.h>

@@ -35,7 +35,7 @@ BOOST_AUTO_TEST_CASE(out_of_range_inputs_are_refused) {
     refused("verify oblique --restitution nan", "--restitution", "nan");
     refused("verify oblique --friction nan", "--friction", "nan");
     refused("verify oblique --spin-rad-s inf", "--spin-rad-s", "inf");
-    // Materials outside the validity ranges of cases/material_library.cpp are refused before any
+    // Materials outside the validity ranges of input/material_library.cpp are refused before any
     // collision is set up (a featherweight used to hang, a Y of 1e-300 to fail inside CVODE).
     refused("verify oblique" + std::string(" --particle Y=5e8,nu=0.3,rho=1e-20 --restitution 0.5 --friction 0.3"),
             "--particle rho", "1e-20");

@@ -70,7 +70,7 @@ std::vector<Mutant> size_mutants(InputFile f, const std::string& base) {
                 out.push_back(refusal(f, "many_channels", std::to_string(n) + " charge channels", b, {key}));
             }
         // Species, each a valid one of one particle: 20 000 (1.4 MB: over the size limit), 1100
-        // (over the table bound) and 257 (over the species bound of a case, cases/dem_case.cpp).
+        // (over the table bound) and 257 (over the species bound of a case, input/dem_case.cpp).
         const std::size_t charger = base.find("[charger]");
         if (charger != std::string::npos)
             for (const auto& [n, key] : {std::pair<std::size_t, const char*>{20000, "(file)"}, {1100, "(tables)"}, {257, "species"}}) {

@@ -1,0 +1,280 @@
+#include "study/campaigns/reduced_all.h"
+#include "input/dem_case.h"
+#include "input/unpublished.h"
+#include "model/dem_result_files.h"
+#include "study/calibration/area_consistent_kappa_case.h"
+#include "study/core/dem_case_match.h"
+#include "study/core/samples.h"
+
+#include "dem/charging/charging_setup.h"
+#include "input/csv_formats.h"
+#include "input/csv_table.h"
+#include "model/input_error.h"
+#include "reduced/dem_files.h"
+
+#include <fmt/format.h>
+#include <gsl/gsl_statistics_double.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <map>
+
+namespace tribo::study {
+
+using namespace tribo::io;  // result folders, interruption, progress
+
+namespace fs = std::filesystem;
+
+namespace {
+double summary_value(const std::string& dir, const std::string& key) {
+    // Only the row asked for is read: other values may be nan (a mean over no particles).
+    const std::string file = dir + "/" + std::string(model::summary_file);
+    const input::CsvTable t = input::CsvTable::load(file);
+    for (std::size_t k = 0; k < t.rows(); ++k)
+        if (t.text(k, "key") == key) return t.number(k, "value", input::range::non_negative);
+    throw InputError(file, key, "", "missing");
+}
+
+void mean_cv(const std::vector<double>& v, double& mean, double& cv) {
+    mean = v.empty() ? 0.0 : gsl_stats_mean(v.data(), 1, v.size());
+    cv = v.size() > 1 && mean != 0.0 ? gsl_stats_sd(v.data(), 1, v.size()) / mean : 0.0;
+}
+
+std::vector<std::string> set_names(const SampleSurrogate& s) {
+    std::vector<std::string> names;
+    for (const auto& set : s.prediction.sets) names.push_back(set.channel);
+    return names;
+}
+
+std::string range_text(double lo, double hi) { return "[" + sci(std::min(lo, hi), 3) + ", " + sci(std::max(lo, hi), 3) + "]"; }
+}  // namespace
+
+SampleSurrogate reduce_sample(const model::DemCase& given, const std::string& dir, const input::CsvTable& experiments,
+                              const ReducedAllOptions& o) {
+    if (!given.charging.enabled) throw InputError(given.path, "charging", "", "the case has no [charging] section");
+    // The case as the DEM run ran it (its declared inputs from a calibration in force), or an
+    // InputError when the folder holds a run of another case.
+    const model::DemCase c = case_of_dem_run(given, dir);
+    SampleSurrogate s;
+    s.c = c;
+    s.dem_dir = dir;
+    const auto channels = charging::load_channels(with_pp_area_ratios(c, input::case_library(c)));
+    s.input = reduced::read_dem_statistics(dir, c);
+    s.dem = reduced::read_dem_bulk(dir, c);
+    s.experiment = find_experiment(experiments, c.name, condition_of(c));
+    s.dem_wall_s = summary_value(dir, "wall_time_s");
+    reduced::PredictionOptions po;
+    po.replicates = o.replicates;
+    po.seed = static_cast<std::uint64_t>(o.seed);
+    po.record_tau_s = reduced::residence_grid(s.input, o.grid_points);
+    s.prediction = reduced::predict_sample(s.input, channels, po);
+    for (const auto& ch : channels) s.moments_bulk_C.push_back(reduced::exchange_moments(s.input, ch).bulk_C);
+    std::vector<std::string> names;
+    for (const auto& ch : channels) names.push_back(ch.name);
+    if (o.interval_draws > 0 && reduced::are_corners(names))
+        s.interval = reduced::prediction_interval(s.input, channels, o.interval_draws, static_cast<std::uint64_t>(o.seed) + 7919);
+
+    // The DEM's particles (exit charges per channel, wall dA) and the surrogate's wall dA per particle.
+    const input::CsvTable parts = reduced::load_particles(dir + "/" + std::string(model::particles_file), c);
+    std::vector<double> dem_pw;
+    for (std::size_t k = 0; k < parts.rows(); ++k) {
+        if (parts.empty(k, "residence_s")) continue;
+        DemParticle p;
+        p.species = reduced::species_of(parts, k, "species", c);
+        p.residence_s = parts.number(k, "residence_s");
+        for (const auto& ch : s.dem.channels) p.exit_C.push_back(parts.number(k, "q_exit_" + ch + "_C"));  // set for every exit
+        s.dem_particles.push_back(p);
+        dem_pw.push_back(parts.number(k, "dA_pw_m2"));
+    }
+    const reduced::PopulationEvents ev = reduced::generate_population_events(s.input, po.seed);
+    std::vector<double> pop_pw(s.input.feed_species.size(), 0.0);
+    for (std::size_t k = 0; k < pop_pw.size(); ++k)
+        for (std::size_t e = ev.wall_begin[k]; e < ev.wall_begin[k + 1]; ++e) pop_pw[k] += ev.wall_dA_m2[e];
+    mean_cv(dem_pw, s.dem_pw_dA_mean, s.dem_pw_dA_cv);
+    mean_cv(pop_pw, s.pop_pw_dA_mean, s.pop_pw_dA_cv);
+    return s;
+}
+
+CsvRows bands_csv(const SampleSurrogate& s) {
+    CsvRows t;
+    t.comment = fmt::format("population balance of {}: charge versus time since entry per species and parameter set, "
+                            "over the particles still inside ({} replicates pooled); SI units",
+                            s.c.name, s.prediction.sets.empty() ? 0 : s.prediction.sets[0].bulk_C.size());
+    t.columns = {"species", "set", "tau_s", "particles", "mean_C", "q05_C", "q25_C", "q50_C", "q75_C", "q95_C"};
+    for (const auto& set : s.prediction.sets)
+        for (std::size_t sp = 0; sp < set.bands.size(); ++sp) {
+            const auto& b = set.bands[sp];
+            for (std::size_t g = 0; g < b.tau_s.size(); ++g) {
+                if (b.count[g] == 0) continue;
+                std::vector<std::string> row = {s.c.species[sp].name, set.channel, fmt::format("{:.6e}", b.tau_s[g]),
+                                                std::to_string(b.count[g]), fmt::format("{:.6e}", b.mean_C[g])};
+                for (double q : b.quantile_C[g]) row.push_back(fmt::format("{:.6e}", q));
+                t.rows.push_back(row);
+            }
+        }
+    return t;
+}
+
+CsvRows exit_distribution_csv(const std::vector<SampleSurrogate>& samples) {
+    CsvRows t;
+    t.comment = "population balance: exit charge per particle, by sample, species and parameter set (replicates pooled); SI units";
+    t.columns = {"sample", "species", "set", "mean_C", "q05_C", "q25_C", "q50_C", "q75_C", "q95_C"};
+    for (const auto& s : samples)
+        for (const auto& set : s.prediction.sets)
+            for (std::size_t sp = 0; sp < s.c.species.size(); ++sp) {
+                std::vector<std::string> row = {s.c.name, s.c.species[sp].name, set.channel, fmt::format("{:.6e}", set.exit_mean_C[sp])};
+                for (double q : set.exit_quantile_C[sp]) row.push_back(fmt::format("{:.6e}", q));
+                t.rows.push_back(row);
+            }
+    return t;
+}
+
+ReducedAllResult reduced_all(const ReducedAllOptions& o) {
+    const input::CsvTable exp = input::load_experiments(o.cases_dir + "/paper/experiments.csv");
+    const std::vector<std::string> files = sample_case_files(o.cases_dir);
+    ReducedAllResult out;
+    Table& t = out.surrogate;
+    t.title = fmt::format("Population balance (mean +- SE over {} seeds) against the DEM, bulk charge at the exit [C]", o.replicates);
+    t.text.header = {"sample", "set", "population [C]", "moments [C]", "DEM [C]", "(pop - DEM)/sigma", "experiment [C]"};
+    t.csv.columns = {"sample", "set", "population_mean_C", "population_se_C", "moments_C", "dem_C", "experiment_C", "experiment_ci95_C"};
+    Table& iv = out.interval;
+    iv.title = "Prediction interval of the population balance with the parameters drawn within their 95% confidence intervals";
+    iv.text.header = {"sample", "min-max corners [C]", "95% prediction interval [C]", "median [C]", "experiment [C]", "avg inside"};
+    iv.csv.columns = {"sample", "interval_low_C", "interval_median_C", "interval_high_C", "draws"};
+    Table& as = out.assumptions;
+    as.title = "Assumption check: particle-wall dA summed over a particle's residence, DEM against the surrogate";
+    as.text.header = {"sample", "DEM mean [m^2]", "surrogate mean [m^2]", "ratio", "DEM CV", "surrogate CV", "CV ratio"};
+    as.csv.columns = {"sample", "dem_mean_m2", "population_mean_m2", "dem_cv", "population_cv"};
+    // Per-particle charge change of each single-species, single-size sample (for the predictor).
+    std::map<std::pair<std::string, double>, std::array<double, 3>> change;
+    std::string worst;
+    double worst_z = 0.0, worst_moment = 0.0;
+    for (const std::string& f : files) {
+        const model::DemCase c = input::load_dem_case(f);
+        const std::string dir = o.dem_dir + "/" + sample_folder_name(c);
+        SampleSurrogate s = reduce_sample(c, dir, exp, o);
+        const Experiment& e = s.experiment;
+        const std::string e_text = e.has ? sci(e.value_C, 3) + " +- " + sci(e.ci95_C, 1) : "not published";
+        for (std::size_t ch = 0; ch < s.prediction.sets.size(); ++ch) {
+            const auto& set = s.prediction.sets[ch];
+            const double d = s.dem.of(set.channel);
+            // The DEM value is one run: compare with the surrogate's error and one run's spread.
+            const double sigma = std::hypot(set.bulk_se_C, set.bulk_sd_C);
+            const double z = sigma > 0 ? (set.bulk_mean_C - d) / sigma : 0.0;
+            out.rows_beyond_3sigma += std::abs(z) > 3.0;
+            out.rows_beyond_3se += set.bulk_se_C > 0 && std::abs(set.bulk_mean_C - d) > 3.0 * set.bulk_se_C;
+            out.rows_smaller += std::abs(set.bulk_mean_C) < std::abs(d);
+            ++out.rows;
+            if (std::abs(z) > std::abs(worst_z)) worst_z = z, worst = c.name + " " + set.channel;
+            const double mom = s.moments_bulk_C.at(ch);
+            if (set.bulk_mean_C != 0.0) worst_moment = std::max(worst_moment, std::abs(mom - set.bulk_mean_C) / std::abs(set.bulk_mean_C));
+            t.text.rows.push_back({c.name, set.channel, sci(set.bulk_mean_C, 3) + " +- " + sci(set.bulk_se_C, 1), sci(mom, 3),
+                                   sci(d, 3), fixed(z, 1), e_text});
+            t.csv.rows.push_back({c.name, set.channel, fmt::format("{:.6e}", set.bulk_mean_C), fmt::format("{:.6e}", set.bulk_se_C),
+                                  fmt::format("{:.6e}", mom), fmt::format("{:.6e}", d), e.has ? fmt::format("{:.6e}", e.value_C) : "",
+                                  e.has ? fmt::format("{:.6e}", e.ci95_C) : ""});
+            if (c.species.size() == 1 && ch < 3 && reduced::are_corners(set_names(s))) {
+                const auto& sp = c.species[0];
+                change[{sp.material, sp.radius_m}][ch] = d / sp.count - sp.initial_charge_C;
+            }
+        }
+        if (s.interval.draws > 0) {
+            const auto& sets = s.prediction.sets;
+            const bool in = e.inside(s.interval.low_C, s.interval.high_C);
+            if (e.has) ++out.interval_with_experiment, out.interval_inside += in;
+            iv.text.rows.push_back({c.name, range_text(sets.front().bulk_mean_C, sets.back().bulk_mean_C),
+                                    range_text(s.interval.low_C, s.interval.high_C), sci(s.interval.median_C, 3), e_text,
+                                    e.has ? (in ? "yes" : "no") : "-"});
+            iv.csv.rows.push_back({c.name, fmt::format("{:.6e}", s.interval.low_C), fmt::format("{:.6e}", s.interval.median_C),
+                                   fmt::format("{:.6e}", s.interval.high_C), std::to_string(s.interval.draws)});
+        }
+        as.text.rows.push_back({c.name, sci(s.dem_pw_dA_mean, 3), sci(s.pop_pw_dA_mean, 3), fixed(s.pop_pw_dA_mean / s.dem_pw_dA_mean, 3),
+                                fixed(s.dem_pw_dA_cv, 2), fixed(s.pop_pw_dA_cv, 2), fixed(s.pop_pw_dA_cv / s.dem_pw_dA_cv, 2)});
+        as.csv.rows.push_back({c.name, fmt::format("{:.6e}", s.dem_pw_dA_mean), fmt::format("{:.6e}", s.pop_pw_dA_mean),
+                               fmt::format("{:.4f}", s.dem_pw_dA_cv), fmt::format("{:.4f}", s.pop_pw_dA_cv)});
+        out.samples.push_back(std::move(s));
+    }
+    t.notes.push_back(fmt::format(
+        "{} of {} sample/set rows differ from the DEM by more than 3 sigma (largest: {}, {:+.1f} sigma), sigma = sqrt(SE^2 + "
+        "SD^2): the surrogate's Monte Carlo standard error and the spread of one replicate, since the DEM value is one run. "
+        "Against the SE alone: {} of {}. The comparison is in-sample: the surrogate is driven by that same run's statistics.",
+        out.rows_beyond_3sigma, out.rows, worst, worst_z, out.rows_beyond_3se, out.rows));
+    t.notes.push_back(fmt::format("Moment equations (mean field with exchanges, CVODE; steady feeding): within {:.1f}% of the "
+                                  "Monte Carlo mean in every row.",
+                                  100.0 * worst_moment));
+    t.notes.push_back("The surrogate takes the DEM's rates per bin of time since entry, draws dA from the DEM's pooled "
+                      "distribution per kind of event, and picks partners at random among the co-resident particles, whatever "
+                      "their age. It leaves out the near field, which the DEM includes, and the DEM's correlations between "
+                      "events: see the assumption check.");
+    iv.notes.push_back(fmt::format("{} draws per sample, each parameter from a split normal fitted to its 95% CI (independent "
+                                   "parameters: the paper gives no covariances), new event seeds per draw. Experimental average "
+                                   "inside the interval: {} of {}.",
+                                   o.interval_draws, out.interval_inside, out.interval_with_experiment));
+    std::vector<double> cv_ratio;
+    for (const auto& smp : out.samples) cv_ratio.push_back(smp.pop_pw_dA_cv / smp.dem_pw_dA_cv);
+    std::sort(cv_ratio.begin(), cv_ratio.end());
+    as.notes.push_back(fmt::format(
+        "The surrogate reproduces the mean wall dA per particle by construction (rates x dA x residence), so the mean ratio "
+        "checks the bookkeeping. The spread does not follow: the CV ratio (surrogate / DEM) runs from {:.2f} to {:.2f}. "
+        "A ratio above 1 means the DEM's particles are more alike than independent Poisson events with independently drawn "
+        "residence times make them: in the DEM every particle meets the baffle edge, the faces and the tube in a similar "
+        "sequence, and a long stay comes with many contacts. {} Alone, that would make the surrogate charge less than the "
+        "DEM (a wall contact relaxes charge as 1 - e^(-kappa dA/S), concave in dA, so more spread means less mean charge); it "
+        "charges less in {} of {} rows, {}",
+        cv_ratio.front(), cv_ratio.back(),
+        cv_ratio.front() > 1.1 ? "On every sample the DEM's particles are more alike: independence is the assumption that breaks."
+                               : "Not on every sample.",
+        out.rows_smaller, out.rows,
+        2 * out.rows_smaller > out.rows ? "consistent with it."
+                                        : "so other simplifications (partners of any age, pooled dA) move the bulk charge as much; "
+                                          "the net differences stay within the uncertainties above."));
+
+    // Linear-combination predictor (Section 5.2): count x (q0 + per-particle change of the SSSS run).
+    Table& p = out.predictor;
+    p.title = "Linear-combination predictor (Section 5.2) from the DEM's SSSS results, against Table 9";
+    p.text.header = {"mixture", "predicted min [C]", "predicted max [C]", "experiment [C]", "avg inside", "CI intersects"};
+    p.csv.columns = {"mixture", "predicted_min_C", "predicted_avg_C", "predicted_max_C", "experiment_C", "experiment_ci95_C"};
+    std::vector<std::string> mixtures = files;
+    mixtures.push_back((fs::path(o.cases_dir) / "predictor" / "five-part.toml").string());
+    for (const std::string& f : mixtures) {
+        const model::DemCase c = input::load_dem_case(f);
+        if (c.species.size() < 2 && c.name.rfind("ssms", 0) != 0) continue;  // SSSS: the inputs themselves
+        std::vector<reduced::PredictorTerm> terms;
+        bool ok = true;
+        for (const auto& s : c.species) {
+            auto it = change.find({s.material, s.radius_m});
+            if (it == change.end()) {
+                ok = false;
+                break;
+            }
+            reduced::PredictorTerm term;
+            term.species = s.name;
+            term.count = s.count;
+            term.initial_charge_C = s.initial_charge_C;
+            for (int k = 0; k < 3; ++k) term.charge_change_C[k] = it->second[k];
+            terms.push_back(term);
+        }
+        if (!ok) continue;
+        MixturePrediction m{c.name, reduced::predict_bulk_charge(terms), find_experiment(exp, c.name)};
+        const Experiment& e = m.experiment;
+        const bool in = e.inside(m.prediction.low_C(), m.prediction.high_C());
+        const bool x = e.intersects(m.prediction.low_C(), m.prediction.high_C());
+        if (e.has) ++out.mixtures_with_experiment, out.mixtures_inside += in, out.mixtures_intersect += x;
+        p.text.rows.push_back({c.name, sci(m.prediction.low_C(), 3), sci(m.prediction.high_C(), 3),
+                               e.has ? sci(e.value_C, 3) + " +- " + sci(e.ci95_C, 1) : "no published number",
+                               e.has ? (in ? "yes" : "no") : "-", e.has ? (x ? "yes" : "no") : "-"});
+        p.csv.rows.push_back({c.name, fmt::format("{:.6e}", m.prediction.bulk_C[0]), fmt::format("{:.6e}", m.prediction.bulk_C[1]),
+                              fmt::format("{:.6e}", m.prediction.bulk_C[2]), e.has ? fmt::format("{:.6e}", e.value_C) : "",
+                              e.has ? fmt::format("{:.6e}", e.ci95_C) : ""});
+        out.mixtures.push_back(std::move(m));
+    }
+    p.notes.push_back(fmt::format("Mixtures with a published number: {}. Experimental average inside the predicted range: "
+                                  "{} of {}; experimental CI intersecting it: {} of {} (the paper: its predicted ranges "
+                                  "intersect the experiments for all eight).",
+                                  out.mixtures_with_experiment, out.mixtures_inside, out.mixtures_with_experiment,
+                                  out.mixtures_intersect, out.mixtures_with_experiment));
+    return out;
+}
+
+}  // namespace tribo::study
