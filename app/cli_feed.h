@@ -1,5 +1,5 @@
 #pragma once
-// `tribo feed CASE --dem DIR...`: bulk charge versus feed rate (app/feed_study.h).
+// `tribo feed CASE --dem DIR...`: bulk charge versus feed rate (study/campaigns/feed_study.h).
 #include "study/core/context.h"
 
 #include <CLI/CLI.hpp>

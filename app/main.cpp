@@ -7,6 +7,7 @@
 #include "app/cli_dem.h"
 #include "app/cli_dem_results.h"
 #include "app/cli_feed.h"
+#include "app/cli_separate.h"
 
 #include "app/cli_crosscheck.h"
 #include "app/cli_fit.h"
@@ -59,6 +60,7 @@ int run(int argc, char** argv) {
     add_calibrate_command(app, ctx, action);
     add_reduced_command(app, ctx, action);
     add_feed_command(app, ctx, action);
+    add_separate_command(app, ctx, action);
     add_dem_results_command(app, ctx, action);
     add_bench_commands(app, ctx, action);
     add_paper_command(app, ctx, action);

@@ -1,4 +1,5 @@
-# tribo_input: loading and validating the data files of cases/ (materials, later species and samples).
+# tribo_input: loading and validating the input files (materials, DEM cases, declared inputs, the
+# paper's tables as CSV, separator files); the data itself is in cases/
 add_library(tribo_input
   toml_access.cpp
   toml_shape.cpp
@@ -9,6 +10,7 @@ add_library(tribo_input
   csv_formats.cpp
   number_parse.cpp
   calibration_targets.cpp
+  separator_file.cpp
 )
 target_include_directories(tribo_input PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tribo_input PUBLIC tribo_io toml11::toml11 fmt::fmt Eigen3::Eigen)

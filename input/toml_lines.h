@@ -36,6 +36,11 @@ public:
         for (std::size_t k = 0; k < v.size(); ++k) s += (k ? ", " : "") + toml_string(v[k]);
         return raw_line(key, s + "]");
     }
+    TomlLines& add(const std::string& key, const std::vector<double>& v) {
+        std::string s = "[";
+        for (std::size_t k = 0; k < v.size(); ++k) s += (k ? ", " : "") + fmt::format("{}", v[k]);
+        return raw_line(key, s + "]");
+    }
     const std::string& str() const { return text_; }
 
 private:

@@ -9,6 +9,7 @@
 #   campaigns     many runs: dem --all, the sweep, the bare tube, dem-results, the cross-check, the
 #                 reduced models beside the DEM, the feed study, the range widened by the fit's CIs
 #   inputs        the unpublished inputs: Morris screening (tornado), the fit
+#   design        a charger's product through a free-fall separator (grade, recovery)
 #   report        `tribo paper`: its sections and figures
 # The program (app/) parses options and calls these; tests assert on their numbers.
 find_package(Threads REQUIRED)
@@ -24,8 +25,9 @@ add_subdirectory(verification)
 add_subdirectory(job)
 add_subdirectory(campaigns)
 add_subdirectory(inputs)
+add_subdirectory(design)
 add_subdirectory(report)
 # Everything above, for the program, the benchmarks and the tests.
 add_library(tribo_study INTERFACE)
-target_link_libraries(tribo_study INTERFACE tribo_study_report tribo_study_inputs tribo_study_campaigns
+target_link_libraries(tribo_study INTERFACE tribo_study_report tribo_study_design tribo_study_inputs tribo_study_campaigns
   tribo_study_job tribo_study_verification tribo_study_calibration tribo_study_core)

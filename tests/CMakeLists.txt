@@ -55,6 +55,17 @@ tribo_test_executable(test_unpublished
   LIBS tribo_input tribo_charging
   SUITES declared_inputs)
 
+tribo_test_executable(test_separator
+  SOURCES physics/test_separator.cpp
+  LIBS tribo_separator
+  SUITES free_fall grade_recovery)
+
+tribo_test_executable(test_separate
+  SOURCES unit/test_separate.cpp
+  LIBS tribo_test_support tribo_input
+  SUITES separator_files separation)
+add_dependencies(test_separate tribo)
+
 add_subdirectory(physics/geometry)
 add_subdirectory(unit/plots)
 

@@ -9,8 +9,8 @@ import os, re, sys, collections
 
 # Low to high; a folder may include only folders listed before it (or itself).
 LAYERS = ["numerics", "model", "io", "input", "dem/geometry", "dem/contact", "dem/engine", "dem/charging", "dem/run", "dem/records",
-          "dem/liggghts", "verify", "reduced", "plots", "study/core", "study/calibration", "study/verification", "study/job",
-          "study/campaigns", "study/inputs", "study/report", "bench", "app"]
+          "dem/liggghts", "verify", "reduced", "separator", "plots", "study/core", "study/calibration", "study/verification", "study/job",
+          "study/campaigns", "study/inputs", "study/design", "study/report", "bench", "app"]
 TWO_LEVEL = ("dem", "study")  # folders whose subfolders are layers of their own
 
 def folder_of(path):
