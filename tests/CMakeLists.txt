@@ -214,3 +214,6 @@ tribo_test_executable(test_vtu
   SOURCES unit/test_vtu.cpp
   LIBS tribo_records
   SUITES vtu_output)
+
+# Every repository path README.md and docs/*.md name exists (tools/doc-paths.py).
+add_test(NAME layout.doc_paths COMMAND python3 ${PROJECT_SOURCE_DIR}/tools/doc-paths.py WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
