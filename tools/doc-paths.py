@@ -13,8 +13,8 @@ exits 1 if there is one. Run from the repository root: python3 tools/doc-paths.p
 """
 import fnmatch, glob, re, subprocess, sys
 
-# Result folders a command writes (`tribo dem ... --out runs/x`, `results/report.md`, `DIR/...`):
-# they are outputs, never tracked, so a path under them is not checked.
+# Folders a command writes, never tracked, so a path under them is not checked: result folders
+# (`tribo dem ... --out runs/x`, `results/report.md`, `DIR/...`) and the build trees of the README.
 ALLOWED_RESULT_ROOTS = {"runs", "results", "DIR", "OUT", "build", "build-asan"}
 CODE_ENDINGS = (".h", ".cpp", ".py", ".sh", ".toml", ".md")
 
