@@ -5,7 +5,7 @@
 // study's run) that wrote its records but is incomplete: clogged, stopped by its time limit, or
 // with particles never fed or still inside (run::incomplete_reason), so its figures cover only
 // the particles that left; 128 + signal when stopped by SIGINT, SIGTERM or SIGHUP
-// (app/interrupt.h). When both 3 and 4 apply, 3.
+// (io/interrupt.h). When both 3 and 4 apply, 3.
 #include <stdexcept>
 #include <string>
 

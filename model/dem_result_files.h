@@ -1,6 +1,6 @@
 #pragma once
 // The files of a DEM result folder that the reduced model and the report read (formats:
-// docs/formats.md), named once for the writer (study/dem_job), the readers (reduced/) and the
+// docs/formats.md), named once for the writer (study/job/dem_job), the readers (reduced/) and the
 // compact copies of `tribo dem-results`.
 #include <array>
 #include <string_view>

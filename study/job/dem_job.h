@@ -29,7 +29,7 @@ struct DemJobOptions {
     bool resume = false;              // continue from OUT.checkpoint (case_of_restart gives its case)
 };
 
-// The restart file of a result folder (app/dem_job.cpp says what it holds).
+// The restart file of a result folder (study/job/dem_restart.h says what it holds).
 std::string restart_path(const std::string& out);
 // The case a restart file was written for, loaded again from its file with the seed and feed it
 // ran with; `dt_s` is set to the time step it used. Refused (InputError) if the file is not a

@@ -5,7 +5,7 @@
 // deliberate, stated, and the golden file regenerated in the same commit with
 //   TRIBO_REGENERATE_GOLDEN=1 ./build/tests/test_regression
 // (the file is tests/regression/dem_digests.txt). The records are bit-identical across SIMD paths
-// (tests/test_contact_kernels.cpp) and optimisation levels (IEEE arithmetic, no fused multiply-
+// (tests/physics/test_contact_kernels.cpp) and optimisation levels (IEEE arithmetic, no fused multiply-
 // adds), so the digest is exact: no tolerance.
 #define BOOST_TEST_MODULE regression
 #include <boost/test/unit_test.hpp>
@@ -96,7 +96,7 @@ BOOST_AUTO_TEST_CASE(every_case_gives_its_golden_records) {
     if (std::getenv("TRIBO_REGENERATE_GOLDEN")) {
         std::ofstream out(golden_file);
         out << "# case file, FNV-1a digest of its records over the first " << simulated_s
-            << " s (tests/test_regression.cpp says how to regenerate)\n";
+            << " s (tests/regression/test_regression.cpp says how to regenerate)\n";
         for (const auto& [name, digest] : now) out << name << " " << digest << "\n";
         BOOST_TEST_MESSAGE("wrote " << golden_file);
         return;
