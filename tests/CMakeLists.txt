@@ -214,3 +214,8 @@ tribo_test_executable(test_vtu
   SOURCES unit/test_vtu.cpp
   LIBS tribo_records
   SUITES vtu_output)
+
+# Structural facts of the source tree: one-way includes between the layers, and the size limits of
+# functions in study/ and of folders (tools/layout-check.py). Either fails on a violation.
+add_test(NAME layout.include_graph COMMAND python3 ${PROJECT_SOURCE_DIR}/tools/include-graph.py WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+add_test(NAME layout.sizes COMMAND python3 ${PROJECT_SOURCE_DIR}/tools/layout-check.py WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

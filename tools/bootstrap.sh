@@ -28,6 +28,7 @@ packages=(
   libfmt-dev                         # number formatting
   liggghts libliggghts-dev           # LIGGGHTS: the MPI engine (tribo dem --engine liggghts) and the bench's reference
   openmpi-bin libopenmpi-dev         # MPI for it (mpiexec, the C++ compiler wrapper's libraries)
+  python3                            # the layout checks run by ctest (tools/include-graph.py, tools/layout-check.py)
 )
 missing=()
 for p in "${packages[@]}"; do
