@@ -167,16 +167,16 @@ model::DemCase bare_tube_of(const model::DemCase& base) {
     return c;
 }
 
-}  // namespace
-
-std::vector<CrosscheckRow> write_crosscheck(const Context& ctx, const CrosscheckSettings& s, const std::atomic<bool>* stop) {
-    std::vector<std::string> files = s.cases;
-    if (files.empty()) files = {ctx.cases_dir + "/samples/ssss-ptfe-1.59.toml", ctx.cases_dir + "/samples/msss-ptfe-pvc.toml"};
+void check_settings(const CrosscheckSettings& s) {
     if (s.min_seeds < 2) throw InputError("command line", "--min-seeds", std::to_string(s.min_seeds), "must be at least 2 (a CI)");
     if (s.max_seeds < s.min_seeds)
         throw InputError("command line", "--max-seeds", std::to_string(s.max_seeds), "must be at least --min-seeds");
     if (!(s.target_fraction > 0.0 && s.target_fraction < 1.0))
         throw InputError("command line", "--target", fmt::format("{}", s.target_fraction), "must lie in (0, 1)");
+}
+
+// The cases as both engines run them, then (--bare-tube) each without its baffle.
+std::vector<model::DemCase> crosscheck_cases(const Context& ctx, const CrosscheckSettings& s, const std::vector<std::string>& files) {
     std::vector<model::DemCase> cases;
     for (const std::string& f : files) {
         model::DemCase c = input::load_dem_case(f, ctx.materials_default());  // user case files, as tribo dem reads them
@@ -187,109 +187,138 @@ std::vector<CrosscheckRow> write_crosscheck(const Context& ctx, const Crosscheck
     }
     if (s.bare_tube)
         for (std::size_t k = 0, n = cases.size(); k < n; ++k) cases.push_back(bare_tube_of(cases[k]));
-    ensure_mpi();
-    int rank = 0, ranks = 1;
-    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-    MPI_Comm_size(MPI_COMM_WORLD, &ranks);
-    std::unique_ptr<io::StagedDirectory> dir;
-    if (rank == 0) dir = std::make_unique<io::StagedDirectory>(s.out, replace_policy(ctx));
+    return cases;
+}
 
-    // Rounds: every (case, series) gets `ranks` more seeds a round (one per rank; at first as many
-    // as min_seeds asks), until each of its quantities has a CI half-width under the target, or max_seeds.
-    const int n_cases = static_cast<int>(cases.size());
-    // Runs already done by an interrupted cross-check into the same OUT are taken from its cache
-    // (every rank reads it, so all start alike); each round adds to it.
-    const std::string cache = s.out + ".cache/runs.csv";
-    std::vector<RunValues> all = read_cache(cache, cases);
-    std::vector<int> seeds(n_cases * engines, 0);
-    for (const RunValues& r : all)
-        seeds[r.case_index * engines + r.engine] = std::max(seeds[r.case_index * engines + r.engine], r.seed + 1);
+// Every run so far and, per (case, series) at case * engines + series, the next seed offset.
+struct SeriesRuns {
+    std::vector<RunValues> all;
+    std::vector<int> seeds;
+};
+
+SeriesRuns cached_runs(const std::string& cache, const std::vector<model::DemCase>& cases) {
+    SeriesRuns runs{read_cache(cache, cases), std::vector<int>(cases.size() * engines, 0)};
+    for (const RunValues& r : runs.all)
+        runs.seeds[r.case_index * engines + r.engine] = std::max(runs.seeds[r.case_index * engines + r.engine], r.seed + 1);
+    return runs;
+}
+
+// Mean and 95% CI half-width of quantity q over the seeds of one (case, series).
+numerics::MeanCI series_stats(const SeriesRuns& runs, int ci, int engine, int q) {
+    std::vector<double> x;
+    for (const RunValues& r : runs.all)
+        if (r.case_index == ci && r.engine == engine) x.push_back(r.v[q]);
+    return numerics::mean_ci95(x);
+}
+
+// Done: min_seeds reached and every quantity's CI half-width under the target, or max_seeds reached.
+bool converged(const SeriesRuns& runs, const CrosscheckSettings& s, int ci, int engine) {
+    if (runs.seeds[ci * engines + engine] < s.min_seeds) return false;
+    if (runs.seeds[ci * engines + engine] >= s.max_seeds) return true;
+    for (int q = 0; q < quantities; ++q) {
+        const numerics::MeanCI m = series_stats(runs, ci, engine, q);
+        if (!(m.half_width <= s.target_fraction * std::abs(m.mean))) return false;
+    }
+    return true;
+}
+
+// The next round's jobs (case, engine, seed) of every series not yet converged.
+std::vector<std::array<int, 3>> round_jobs(const std::vector<model::DemCase>& cases, const SeriesRuns& runs,
+                                           const CrosscheckSettings& s, int ranks) {
+    std::vector<std::array<int, 3>> jobs;  // case, engine, seed
+    for (int ci = 0; ci < static_cast<int>(cases.size()); ++ci)
+        for (int e = 0; e < engines; ++e)
+            if (!converged(runs, s, ci, e) && !(e == ours_on_mesh && !cases[ci].charger.baffle))
+                // A series below min_seeds gets there in one round; after that, one seed per rank.
+                for (int k = 0, more = std::max(ranks, s.min_seeds - runs.seeds[ci * engines + e]);
+                     k < more && runs.seeds[ci * engines + e] + k < s.max_seeds; ++k)
+                    jobs.push_back({ci, e, runs.seeds[ci * engines + e] + k});
+    return jobs;
+}
+
+// Runs this rank's share of the round's jobs and adds every rank's values to `runs`.
+void run_round(const std::vector<std::array<int, 3>>& jobs, const std::vector<model::DemCase>& cases, int rank, int ranks,
+               SeriesRuns& runs) {
+    // Each rank takes every ranks-th job; the values go to every rank (all decide alike).
+    std::vector<double> mine;
+    for (std::size_t j = rank; j < jobs.size(); j += ranks) {
+        const RunValues r = run_one(cases[jobs[j][0]], jobs[j][0], jobs[j][1], jobs[j][2]);
+        mine.insert(mine.end(), {double(r.case_index), double(r.engine), double(r.seed)});
+        mine.insert(mine.end(), r.v.begin(), r.v.end());
+        mine.push_back(r.wall_s);
+    }
+    int n = static_cast<int>(mine.size());
+    std::vector<int> counts(ranks), displs(ranks, 0);
+    MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, MPI_COMM_WORLD);
+    for (int r = 1; r < ranks; ++r) displs[r] = displs[r - 1] + counts[r - 1];
+    std::vector<double> got(displs.back() + counts.back());
+    MPI_Allgatherv(mine.data(), n, MPI_DOUBLE, got.data(), counts.data(), displs.data(), MPI_DOUBLE, MPI_COMM_WORLD);
+    constexpr int width = 3 + quantities + 1;
+    for (std::size_t k = 0; k + width <= got.size(); k += width) {
+        RunValues r{int(got[k]), int(got[k + 1]), int(got[k + 2]), {}, got[k + width - 1]};
+        for (int q = 0; q < quantities; ++q) r.v[q] = got[k + 3 + q];
+        runs.all.push_back(r);
+    }
+    for (const auto& j : jobs) runs.seeds[j[0] * engines + j[1]] = std::max(runs.seeds[j[0] * engines + j[1]], j[2] + 1);
+}
+
+void print_progress(const std::vector<model::DemCase>& cases, const SeriesRuns& runs, const CrosscheckSettings& s,
+                    std::chrono::steady_clock::time_point start) {
+    int done = 0, total = 0;
+    for (int ci = 0; ci < static_cast<int>(cases.size()); ++ci)
+        for (int e = 0; e < engines; ++e)
+            if (e != ours_on_mesh || cases[ci].charger.baffle) done += converged(runs, s, ci, e), ++total;
+    std::cerr << io::progress_line(double(done) / total,
+                                   std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
+                                   fmt::format("{} runs, {}/{} engine-cases converged", runs.all.size(), done, total))
+              << std::flush;
+}
+
+// Rounds: every (case, series) gets `ranks` more seeds a round (one per rank; at first as many
+// as min_seeds asks), until each of its quantities has a CI half-width under the target, or
+// max_seeds. Rank 0 caches the runs after every round. Returns whether a signal stopped it.
+bool run_rounds(const std::vector<model::DemCase>& cases, const CrosscheckSettings& s, const std::string& cache, int rank,
+                int ranks, SeriesRuns& runs, const std::atomic<bool>* stop) {
     const auto start = std::chrono::steady_clock::now();
-    const auto stats = [&](int ci, int engine, int q) {
-        std::vector<double> x;
-        for (const RunValues& r : all)
-            if (r.case_index == ci && r.engine == engine) x.push_back(r.v[q]);
-        return numerics::mean_ci95(x);
-    };
-    const auto converged = [&](int ci, int engine) {
-        if (seeds[ci * engines + engine] < s.min_seeds) return false;
-        if (seeds[ci * engines + engine] >= s.max_seeds) return true;
-        for (int q = 0; q < quantities; ++q) {
-            const numerics::MeanCI m = stats(ci, engine, q);
-            if (!(m.half_width <= s.target_fraction * std::abs(m.mean))) return false;
-        }
-        return true;
-    };
-    bool interrupted = false;
     for (;;) {
-        std::vector<std::array<int, 3>> jobs;  // case, engine, seed
-        for (int ci = 0; ci < n_cases; ++ci)
-            for (int e = 0; e < engines; ++e)
-                if (!converged(ci, e) && !(e == ours_on_mesh && !cases[ci].charger.baffle))
-                    // A series below min_seeds gets there in one round; after that, one seed per rank.
-                    for (int k = 0, more = std::max(ranks, s.min_seeds - seeds[ci * engines + e]);
-                         k < more && seeds[ci * engines + e] + k < s.max_seeds; ++k)
-                        jobs.push_back({ci, e, seeds[ci * engines + e] + k});
-        if (jobs.empty()) break;
-        // Each rank takes every ranks-th job; the values go to every rank (all decide alike).
-        std::vector<double> mine;
-        for (std::size_t j = rank; j < jobs.size(); j += ranks) {
-            const RunValues r = run_one(cases[jobs[j][0]], jobs[j][0], jobs[j][1], jobs[j][2]);
-            mine.insert(mine.end(), {double(r.case_index), double(r.engine), double(r.seed)});
-            mine.insert(mine.end(), r.v.begin(), r.v.end());
-            mine.push_back(r.wall_s);
-        }
-        int n = static_cast<int>(mine.size());
-        std::vector<int> counts(ranks), displs(ranks, 0);
-        MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, MPI_COMM_WORLD);
-        for (int r = 1; r < ranks; ++r) displs[r] = displs[r - 1] + counts[r - 1];
-        std::vector<double> got(displs.back() + counts.back());
-        MPI_Allgatherv(mine.data(), n, MPI_DOUBLE, got.data(), counts.data(), displs.data(), MPI_DOUBLE, MPI_COMM_WORLD);
-        constexpr int width = 3 + quantities + 1;
-        for (std::size_t k = 0; k + width <= got.size(); k += width) {
-            RunValues r{int(got[k]), int(got[k + 1]), int(got[k + 2]), {}, got[k + width - 1]};
-            for (int q = 0; q < quantities; ++q) r.v[q] = got[k + 3 + q];
-            all.push_back(r);
-        }
-        for (const auto& j : jobs) seeds[j[0] * engines + j[1]] = std::max(seeds[j[0] * engines + j[1]], j[2] + 1);
+        const std::vector<std::array<int, 3>> jobs = round_jobs(cases, runs, s, ranks);
+        if (jobs.empty()) return false;
+        run_round(jobs, cases, rank, ranks, runs);
         if (rank == 0) {
             std::filesystem::create_directories(s.out + ".cache");
-            io::write_file_atomically(cache, runs_csv(all, cases));
+            io::write_file_atomically(cache, runs_csv(runs.all, cases));
         }
-        if (rank == 0 && !s.quiet) {
-            int done = 0, total = 0;
-            for (int ci = 0; ci < n_cases; ++ci)
-                for (int e = 0; e < engines; ++e)
-                    if (e != ours_on_mesh || cases[ci].charger.baffle) done += converged(ci, e), ++total;
-            std::cerr << io::progress_line(double(done) / total,
-                                           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
-                                           fmt::format("{} runs, {}/{} engine-cases converged", all.size(), done, total))
-                      << std::flush;
-        }
+        if (rank == 0 && !s.quiet) print_progress(cases, runs, s, start);
         // A signal to any rank stops every rank after this same round (the round's runs are cached).
         const int mine_halt = stop && stop->load() ? 1 : 0;
         int halt = 0;
         MPI_Allreduce(&mine_halt, &halt, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
-        if (halt) {
-            interrupted = true;
-            break;
-        }
+        if (halt) return true;
     }
-    if (rank == 0 && !s.quiet) std::cerr << "\n";
-    if (rank != 0) return {};
+}
 
+// Per case and quantity, the three series' means over seeds.
+std::vector<CrosscheckRow> crosscheck_rows(const std::vector<model::DemCase>& cases, const SeriesRuns& runs) {
     std::vector<CrosscheckRow> rows;
-    for (int ci = 0; ci < n_cases; ++ci)
+    for (int ci = 0; ci < static_cast<int>(cases.size()); ++ci)
         for (int q = 0; q < quantities; ++q) {
             CrosscheckRow r{cases[ci].name, quantity_name[q], quantity_unit[q], cases[ci].charger.baffle, {}, {}, {}};
             SeriesMean* series[engines] = {&r.tribo, &r.liggghts, &r.tribo_mesh};
             for (int e = 0; e < engines; ++e) {
                 // Without a baffle there is no mesh: ours on "the mesh" is ours.
-                const numerics::MeanCI m = stats(ci, e == ours_on_mesh && !cases[ci].charger.baffle ? ours : e, q);
+                const numerics::MeanCI m = series_stats(runs, ci, e == ours_on_mesh && !cases[ci].charger.baffle ? ours : e, q);
                 *series[e] = {m.mean, m.half_width, m.n};
             }
             rows.push_back(r);
         }
+    return rows;
+}
+
+// OUT/crosscheck.{csv,txt}, runs.csv and run.toml; committed when complete, else kept as
+// OUT.interrupted and reported by io::Interrupted.
+void write_results(io::StagedDirectory& dir, const std::vector<CrosscheckRow>& rows, const SeriesRuns& runs,
+                   const std::vector<model::DemCase>& cases, const std::vector<std::string>& files, const CrosscheckSettings& s,
+                   int ranks, bool interrupted) {
     std::string summary;
     for (const bool baffle : {true, false}) {
         const CrosscheckCounts n = count(rows, s.target_fraction, baffle);
@@ -297,9 +326,9 @@ std::vector<CrosscheckRow> write_crosscheck(const Context& ctx, const Crosscheck
     }
     if (interrupted) summary += "INTERRUPTED: the runs so far are in " + s.out + ".cache\n";
     const io::TextTable text = crosscheck_table(rows);
-    dir->write("crosscheck.csv", crosscheck_csv(rows));
-    dir->write("crosscheck.txt", text.str() + summary);
-    dir->write("runs.csv", runs_csv(all, cases));
+    dir.write("crosscheck.csv", crosscheck_csv(rows));
+    dir.write("crosscheck.txt", text.str() + summary);
+    dir.write("runs.csv", runs_csv(runs.all, cases));
     input::TomlLines toml;
     toml.comment("provenance")
         .add("program", "tribo")
@@ -314,16 +343,42 @@ std::vector<CrosscheckRow> write_crosscheck(const Context& ctx, const Crosscheck
         .add("cases", files)
         .add("bare_tube", s.bare_tube)
         .add("interrupted", interrupted);
-    dir->write("run.toml", toml.str());
+    dir.write("run.toml", toml.str());
     if (interrupted) {
-        const std::filesystem::path kept = dir->commit_interrupted();
+        const std::filesystem::path kept = dir.commit_interrupted();
         if (!s.quiet) std::cout << text.str() << summary;
         throw io::Interrupted("interrupted: the tables of the runs so far are in " + kept.string() + " (" + s.out +
                               " was not touched); the runs are cached in " + s.out + ".cache, and the same command resumes");
     }
-    dir->commit();
+    dir.commit();
     std::filesystem::remove_all(s.out + ".cache");  // complete: nothing to resume
     if (!s.quiet) std::cout << text.str() << summary;
+}
+
+}  // namespace
+
+std::vector<CrosscheckRow> write_crosscheck(const Context& ctx, const CrosscheckSettings& s, const std::atomic<bool>* stop) {
+    std::vector<std::string> files = s.cases;
+    if (files.empty()) files = {ctx.cases_dir + "/samples/ssss-ptfe-1.59.toml", ctx.cases_dir + "/samples/msss-ptfe-pvc.toml"};
+    check_settings(s);
+    const std::vector<model::DemCase> cases = crosscheck_cases(ctx, s, files);
+    ensure_mpi();
+    int rank = 0, ranks = 1;
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+    MPI_Comm_size(MPI_COMM_WORLD, &ranks);
+    std::unique_ptr<io::StagedDirectory> dir;
+    if (rank == 0) dir = std::make_unique<io::StagedDirectory>(s.out, replace_policy(ctx));
+
+    // Runs already done by an interrupted cross-check into the same OUT are taken from its cache
+    // (every rank reads it, so all start alike); each round adds to it.
+    const std::string cache = s.out + ".cache/runs.csv";
+    SeriesRuns runs = cached_runs(cache, cases);
+    const bool interrupted = run_rounds(cases, s, cache, rank, ranks, runs, stop);
+    if (rank == 0 && !s.quiet) std::cerr << "\n";
+    if (rank != 0) return {};
+
+    const std::vector<CrosscheckRow> rows = crosscheck_rows(cases, runs);
+    write_results(*dir, rows, runs, cases, files, s, ranks, interrupted);
     return rows;
 }
 

@@ -64,6 +64,195 @@ int keep_finished(const fs::path& from, const fs::path& to) {
         if (finished_run(d)) keep_compact(d.path(), to / d.path().filename()), ++kept;
     return kept;
 }
+
+
+// One `tribo dem-results`: its stages in order into the staged folder, and what a signal keeps.
+// After a signal: the finished stages and the finished runs of the stage under way are kept
+// under OUT.interrupted (compact, as in a complete folder; the runs cut short are dropped),
+// and nothing more is written into the staging folder once it has been moved there.
+class DemResultsStages {
+public:
+    DemResultsStages(StagedDirectory& dir, const Context& ctx, const DemResultsOptions& o, const std::atomic<bool>* stop)
+        : dir_(dir), ctx_(ctx), o_(o), stop_(stop), root_(dir.file("")), raw_(root_ / "raw") {
+        fs::create_directories(raw_);
+        if (!o.inputs_file.empty())
+            overlay_ = std::make_unique<input::InputOverlay>(
+                input::load_input_overlay(o.inputs_file, input::load_declared_inputs(ctx.cases_dir + "/unpublished.toml")));
+        values_ = overlay_ ? overlay_->values : std::map<std::string, double>{};
+        if (overlay_) dir.write("calibrated_inputs.toml", read_whole_file(o.inputs_file));
+    }
+
+    // Every stage, then the README and run.toml; the folder is committed by the caller.
+    void run() {
+        // A signal that ends a stage from inside (a run's loading of its input files throws
+        // Interrupted) stops as one seen between stages: the finished runs of the stage are kept.
+        try {
+            const std::vector<SampleResult> samples = samples_stage();
+            if (overlay_ && !overlay_->ci95_low.empty()) honest_interval_stage(samples);
+            bare_tube_stage(samples);
+            sweep_stage();
+            feed_stage();
+            finish();
+        } catch (const Interrupted&) {
+            if (moved_) throw;
+            if (!stage_runs_.empty() && fs::is_directory(stage_runs_)) keep_finished(stage_runs_, stage_kept_);
+            stop_now(stage_);
+        }
+    }
+
+private:
+    std::string provenance(bool interrupted) const {
+        return input::TomlLines()
+                   .comment("provenance: each run folder holds its resolved case (with the seed) and run.toml")
+                   .add("program", "tribo")
+                   .add("version", program_version())
+                   .add("command_line", ctx_.command_line)
+                   .add("near_field", o_.near_field)
+                   .str() +
+               fmt::format("feeds_per_s = [{}]\n", fmt::join(o_.feeds_per_s, ", ")) +
+               (interrupted ? "interrupted = true\n" : "");
+    }
+
+    [[noreturn]] void stop_now(const std::string& stage) {
+        std::error_code ec;
+        fs::remove_all(raw_, ec);
+        dir_.write("README.md", "# Interrupted DEM results (not read by `tribo paper`)\n\nStopped by a signal during " + stage +
+                                    ". The stages before it are complete; of " + stage +
+                                    " only the runs that finished are here. `" + ctx_.command_line +
+                                    "` starts again from the beginning.\n");
+        dir_.write("run.toml", provenance(true));
+        moved_ = true;  // the staging folder is under OUT.interrupted: nothing more goes into it
+        const fs::path kept = dir_.commit_interrupted();
+        throw Interrupted(fmt::format("interrupted during {}: the finished runs are in {} ({} was not touched); a rerun "
+                                      "starts from the beginning",
+                                      stage, kept.string(), dir_.final_path().string()));
+    }
+
+    void stop_if_asked(const std::string& stage) {
+        if (stop_ && stop_->load()) stop_now(stage);
+    }
+
+    // Every sample (tribo dem --all) and samples/comparison.{csv,txt}.
+    std::vector<SampleResult> samples_stage() {
+        if (!o_.quiet) std::cerr << "dem-results: every sample (tribo dem --all)\n";
+        AllOptions ao;
+        ao.overlay = overlay_.get();
+        ao.near_field = o_.near_field;
+        ao.out = (raw_ / "samples").string();
+        ao.jobs = o_.jobs;
+        ao.quiet = o_.quiet;
+        ao.command_line = ctx_.command_line;
+        fs::create_directories(ao.out);
+        std::vector<SampleResult> samples = run_all_samples(ctx_.cases_dir, ao, stop_);
+        keep_finished(raw_ / "samples", root_ / "samples");
+        stop_if_asked("the samples (tribo dem --all)");
+        const Table t = comparison_table(samples);
+        dir_.write("samples/comparison.csv", t.csv.str());
+        dir_.write("samples/comparison.txt", print(t));
+        return samples;
+    }
+
+    // The calibrated inputs at their 95% CI ends (samples/comparison_honest.{csv,txt}).
+    void honest_interval_stage(const std::vector<SampleResult>& samples) {
+        if (!o_.quiet) std::cerr << "dem-results: the honest interval (calibrated inputs at their 95% CI ends)\n";
+        stage_ = "the honest interval";
+        stage_runs_.clear();
+        const auto ranges = ci_widened_ranges(samples, *overlay_, o_.jobs, o_.quiet, stop_);
+        stop_if_asked("the honest interval");
+        const Table h = ci_widened_table(ranges);
+        dir_.write("samples/comparison_honest.csv", h.csv.str());
+        dir_.write("samples/comparison_honest.txt", print(h));
+    }
+
+    void bare_tube_stage(const std::vector<SampleResult>& samples) {
+        if (!o_.quiet) std::cerr << "dem-results: the bare tube with the inlet's lateral spread (its declared range)\n";
+        fs::create_directories(raw_ / "bare-tube");
+        stage_ = "the bare tube";
+        stage_runs_ = raw_ / "bare-tube";
+        stage_kept_ = root_ / "bare-tube";
+        const auto bare = run_bare_tube(samples, (raw_ / "bare-tube").string(), o_.jobs, o_.quiet, stop_);
+        keep_finished(raw_ / "bare-tube", root_ / "bare-tube");
+        stop_if_asked("the bare tube");
+        const Table bt = bare_tube_table(bare);
+        dir_.write("bare-tube/bare_tube.csv", bt.csv.str());
+        dir_.write("bare-tube/bare_tube.txt", print(bt));
+    }
+
+    void sweep_stage() {
+        if (!o_.quiet) std::cerr << "dem-results: the pitch sweep (tribo sweep)\n";
+        model::DemCase base = sweep_base_case(ctx_.cases_dir + "/sweep/ptfe-3.18.toml", values_, "tribo dem-results",
+                                              ctx_.cases_dir + "/fits/sweep-feed.toml");
+        if (!o_.near_field) base.charging.near_field = false;
+        SweepSettings s;
+        s.jobs = o_.jobs;
+        s.quiet = o_.quiet;
+        s.command_line = ctx_.command_line;
+        s.out = (raw_ / "sweep").string();  // the run folders, so that an interrupted sweep keeps its finished runs
+        stage_ = "the pitch sweep";
+        stage_runs_ = raw_ / "sweep" / "runs";
+        stage_kept_ = root_ / "sweep" / "runs";
+        const auto sweep = run_sweep(base, s, stop_);
+        fs::create_directories(root_ / "sweep");
+        if (stop_ && stop_->load()) {
+            keep_finished(raw_ / "sweep" / "runs", root_ / "sweep" / "runs");
+            stop_if_asked("the pitch sweep");
+        }
+        dir_.write("sweep/sweep.txt", sweep_report(sweep));
+        dir_.write("sweep/sweep.csv", sweep_csv(sweep));
+        dir_.write("sweep/welch.csv", welch_csv(sweep));
+        dir_.write("sweep/case.toml", input::resolved_toml(base));
+        dir_.write("sweep/run.toml", sweep_provenance(ctx_, base.seed, s.replicates));
+    }
+
+    // 0.794 mm PTFE at each feed rate (tribo dem --feed-rate), the runs in parallel.
+    void feed_stage() {
+        if (!o_.quiet) std::cerr << "dem-results: 0.794 mm PTFE at several feed rates (tribo dem --feed-rate)\n";
+        stage_ = "the feed-rate runs";
+        stage_runs_.clear();
+        parallel_for(o_.feeds_per_s.size(), o_.jobs, [&](std::size_t k) {
+            std::map<std::string, double> at = values_;
+            at["feed_rate"] = o_.feeds_per_s[k];  // the feed study's own feed, recorded as the run's input
+            model::DemCase c = case_at(ctx_.cases_dir + "/samples/ssss-ptfe-0.794.toml", at, "tribo dem-results feed run");
+            if (!o_.near_field) c.charging.near_field = false;
+            const std::string name = fmt::format("ptfe-0.794-feed-{}", o_.feeds_per_s[k]);
+            DemJobOptions jo;
+            jo.out = (raw_ / "feed" / name).string();
+            jo.quiet = true;
+            jo.command_line = ctx_.command_line + fmt::format(" (feed run {})", o_.feeds_per_s[k]);
+            jo.stop = stop_;
+            fs::create_directories(raw_ / "feed");
+            if (!run_dem_job(c, jo).run.interrupted) keep_compact(jo.out, root_ / "feed" / name);
+        }, stop_);
+        stop_if_asked("the feed-rate runs");
+    }
+
+    // The raw folders go; the README and run.toml of a complete folder.
+    void finish() {
+        fs::remove_all(raw_);
+        dir_.write("README.md",
+                   "# DEM results read by `tribo paper`\n\n"
+                   "Made by our own DEM with `" + ctx_.command_line + "` (equivalently: `tribo dem --all`, `tribo sweep`, and `tribo dem "
+                   "cases/samples/ssss-ptfe-0.794.toml --feed-rate F` for F in the feed/ folder names). Each run folder holds its "
+                   "resolved case (`case.toml`, with the seed) and `run.toml`. Formats: docs/formats.md. The raw event logs are "
+                   "left out; rerun a case with `tribo dem CASE --out DIR` to get them.\n");
+        dir_.write("run.toml", provenance(false));
+        stage_ = "the last writes";
+        stop_if_asked(stage_);
+    }
+
+    StagedDirectory& dir_;
+    const Context& ctx_;
+    const DemResultsOptions& o_;
+    const std::atomic<bool>* stop_;
+    const fs::path root_;
+    const fs::path raw_;  // full result folders, removed before the commit
+    std::unique_ptr<input::InputOverlay> overlay_;
+    std::map<std::string, double> values_;
+    bool moved_ = false;
+    std::string stage_ = "the samples (tribo dem --all)";  // the stage under way, and where its runs go
+    fs::path stage_runs_ = raw_ / "samples", stage_kept_ = root_ / "samples";
+};
+
 }  // namespace
 
 std::vector<std::string> feed_run_dirs(const std::string& results_dir) {
@@ -89,149 +278,7 @@ std::vector<std::string> feed_run_dirs(const std::string& results_dir) {
 
 void produce_dem_results(const Context& ctx, const DemResultsOptions& o, const std::atomic<bool>* stop) {
     StagedDirectory dir(o.out, replace_policy(ctx));
-    const fs::path root = dir.file("");
-    const fs::path raw = root / "raw";  // full result folders, removed before the commit
-    fs::create_directories(raw);
-
-    std::unique_ptr<input::InputOverlay> overlay;
-    if (!o.inputs_file.empty())
-        overlay = std::make_unique<input::InputOverlay>(
-            input::load_input_overlay(o.inputs_file, input::load_declared_inputs(ctx.cases_dir + "/unpublished.toml")));
-    const std::map<std::string, double> values = overlay ? overlay->values : std::map<std::string, double>{};
-    if (overlay) dir.write("calibrated_inputs.toml", read_whole_file(o.inputs_file));
-    const auto provenance = [&](bool interrupted) {
-        return input::TomlLines()
-                   .comment("provenance: each run folder holds its resolved case (with the seed) and run.toml")
-                   .add("program", "tribo")
-                   .add("version", program_version())
-                   .add("command_line", ctx.command_line)
-                   .add("near_field", o.near_field)
-                   .str() +
-               fmt::format("feeds_per_s = [{}]\n", fmt::join(o.feeds_per_s, ", ")) +
-               (interrupted ? "interrupted = true\n" : "");
-    };
-    // After a signal: the finished stages and the finished runs of the stage under way are kept
-    // under OUT.interrupted (compact, as in a complete folder; the runs cut short are dropped),
-    // and nothing more is written into the staging folder once it has been moved there.
-    bool moved = false;  // the staging folder is under OUT.interrupted: nothing more goes into it
-    const auto stop_now = [&](const std::string& stage) {
-        std::error_code ec;
-        fs::remove_all(raw, ec);
-        dir.write("README.md", "# Interrupted DEM results (not read by `tribo paper`)\n\nStopped by a signal during " + stage +
-                                   ". The stages before it are complete; of " + stage +
-                                   " only the runs that finished are here. `" + ctx.command_line +
-                                   "` starts again from the beginning.\n");
-        dir.write("run.toml", provenance(true));
-        moved = true;
-        const fs::path kept = dir.commit_interrupted();
-        throw Interrupted(fmt::format("interrupted during {}: the finished runs are in {} ({} was not touched); a rerun "
-                                      "starts from the beginning",
-                                      stage, kept.string(), dir.final_path().string()));
-    };
-    const auto stop_if_asked = [&](const std::string& stage) {
-        if (stop && stop->load()) stop_now(stage);
-    };
-    // A signal that ends a stage from inside (a run's loading of its input files throws
-    // Interrupted) stops as one seen between stages: the finished runs of the stage are kept.
-    std::string stage = "the samples (tribo dem --all)";
-    fs::path stage_runs = raw / "samples", stage_kept = root / "samples";
-    try {
-
-        if (!o.quiet) std::cerr << "dem-results: every sample (tribo dem --all)\n";
-        AllOptions ao;
-        ao.overlay = overlay.get();
-        ao.near_field = o.near_field;
-        ao.out = (raw / "samples").string();
-        ao.jobs = o.jobs;
-        ao.quiet = o.quiet;
-        ao.command_line = ctx.command_line;
-        fs::create_directories(ao.out);
-        const auto samples = run_all_samples(ctx.cases_dir, ao, stop);
-        keep_finished(raw / "samples", root / "samples");
-        stop_if_asked("the samples (tribo dem --all)");
-        const Table t = comparison_table(samples);
-        dir.write("samples/comparison.csv", t.csv.str());
-        dir.write("samples/comparison.txt", print(t));
-        if (overlay && !overlay->ci95_low.empty()) {
-            if (!o.quiet) std::cerr << "dem-results: the honest interval (calibrated inputs at their 95% CI ends)\n";
-            stage = "the honest interval";
-            stage_runs.clear();
-            const auto ranges = ci_widened_ranges(samples, *overlay, o.jobs, o.quiet, stop);
-            stop_if_asked("the honest interval");
-            const Table h = ci_widened_table(ranges);
-            dir.write("samples/comparison_honest.csv", h.csv.str());
-            dir.write("samples/comparison_honest.txt", print(h));
-        }
-
-        if (!o.quiet) std::cerr << "dem-results: the bare tube with the inlet's lateral spread (its declared range)\n";
-        fs::create_directories(raw / "bare-tube");
-        stage = "the bare tube";
-        stage_runs = raw / "bare-tube";
-        stage_kept = root / "bare-tube";
-        const auto bare = run_bare_tube(samples, (raw / "bare-tube").string(), o.jobs, o.quiet, stop);
-        keep_finished(raw / "bare-tube", root / "bare-tube");
-        stop_if_asked("the bare tube");
-        const Table bt = bare_tube_table(bare);
-        dir.write("bare-tube/bare_tube.csv", bt.csv.str());
-        dir.write("bare-tube/bare_tube.txt", print(bt));
-
-        if (!o.quiet) std::cerr << "dem-results: the pitch sweep (tribo sweep)\n";
-        model::DemCase base = sweep_base_case(ctx.cases_dir + "/sweep/ptfe-3.18.toml", values, "tribo dem-results",
-                                              ctx.cases_dir + "/fits/sweep-feed.toml");
-        if (!o.near_field) base.charging.near_field = false;
-        SweepSettings s;
-        s.jobs = o.jobs;
-        s.quiet = o.quiet;
-        s.command_line = ctx.command_line;
-        s.out = (raw / "sweep").string();  // the run folders, so that an interrupted sweep keeps its finished runs
-        stage = "the pitch sweep";
-        stage_runs = raw / "sweep" / "runs";
-        stage_kept = root / "sweep" / "runs";
-        const auto sweep = run_sweep(base, s, stop);
-        fs::create_directories(root / "sweep");
-        if (stop && stop->load()) {
-            keep_finished(raw / "sweep" / "runs", root / "sweep" / "runs");
-            stop_if_asked("the pitch sweep");
-        }
-        dir.write("sweep/sweep.txt", sweep_report(sweep));
-        dir.write("sweep/sweep.csv", sweep_csv(sweep));
-        dir.write("sweep/welch.csv", welch_csv(sweep));
-        dir.write("sweep/case.toml", input::resolved_toml(base));
-        dir.write("sweep/run.toml", sweep_provenance(ctx, base.seed, s.replicates));
-
-        if (!o.quiet) std::cerr << "dem-results: 0.794 mm PTFE at several feed rates (tribo dem --feed-rate)\n";
-        stage = "the feed-rate runs";
-        stage_runs.clear();
-        parallel_for(o.feeds_per_s.size(), o.jobs, [&](std::size_t k) {
-            std::map<std::string, double> at = values;
-            at["feed_rate"] = o.feeds_per_s[k];  // the feed study's own feed, recorded as the run's input
-            model::DemCase c = case_at(ctx.cases_dir + "/samples/ssss-ptfe-0.794.toml", at, "tribo dem-results feed run");
-            if (!o.near_field) c.charging.near_field = false;
-            const std::string name = fmt::format("ptfe-0.794-feed-{}", o.feeds_per_s[k]);
-            DemJobOptions jo;
-            jo.out = (raw / "feed" / name).string();
-            jo.quiet = true;
-            jo.command_line = ctx.command_line + fmt::format(" (feed run {})", o.feeds_per_s[k]);
-            jo.stop = stop;
-            fs::create_directories(raw / "feed");
-            if (!run_dem_job(c, jo).run.interrupted) keep_compact(jo.out, root / "feed" / name);
-        }, stop);
-        stop_if_asked("the feed-rate runs");
-        fs::remove_all(raw);
-        dir.write("README.md",
-                  "# DEM results read by `tribo paper`\n\n"
-                  "Made by our own DEM with `" + ctx.command_line + "` (equivalently: `tribo dem --all`, `tribo sweep`, and `tribo dem "
-                  "cases/samples/ssss-ptfe-0.794.toml --feed-rate F` for F in the feed/ folder names). Each run folder holds its "
-                  "resolved case (`case.toml`, with the seed) and `run.toml`. Formats: docs/formats.md. The raw event logs are "
-                  "left out; rerun a case with `tribo dem CASE --out DIR` to get them.\n");
-        dir.write("run.toml", provenance(false));
-        stage = "the last writes";
-        stop_if_asked(stage);
-    } catch (const Interrupted&) {
-        if (moved) throw;
-        if (!stage_runs.empty() && fs::is_directory(stage_runs)) keep_finished(stage_runs, stage_kept);
-        stop_now(stage);
-    }
+    DemResultsStages(dir, ctx, o, stop).run();
     dir.commit();
 }
 

@@ -130,10 +130,22 @@ CsvRows exit_distribution_csv(const std::vector<SampleSurrogate>& samples) {
     return t;
 }
 
-ReducedAllResult reduced_all(const ReducedAllOptions& o) {
-    const input::CsvTable exp = input::load_experiments(o.cases_dir + "/paper/experiments.csv");
-    const std::vector<std::string> files = sample_case_files(o.cases_dir);
-    ReducedAllResult out;
+namespace {
+
+// Per-particle charge change of each single-species, single-size sample, by material and radius
+// (min, avg, max sets), for the predictor.
+using SsssChange = std::map<std::pair<std::string, double>, std::array<double, 3>>;
+
+// The surrogate's largest misfits against the DEM, for the notes.
+struct Misfit {
+    std::string row;       // the sample/set row of the largest |z|
+    double z = 0.0;        // (population - DEM) / sigma there
+    double moment = 0.0;   // the largest relative difference of the moment equations from the Monte Carlo mean
+};
+
+// Every sample reduced, with its rows of the surrogate, interval and assumption tables.
+void reduce_samples(const ReducedAllOptions& o, const std::vector<std::string>& files, const input::CsvTable& exp,
+                    ReducedAllResult& out, SsssChange& change, Misfit& misfit) {
     Table& t = out.surrogate;
     t.title = fmt::format("Population balance (mean +- SE over {} seeds) against the DEM, bulk charge at the exit [C]", o.replicates);
     t.text.header = {"sample", "set", "population [C]", "moments [C]", "DEM [C]", "(pop - DEM)/sigma", "experiment [C]"};
@@ -146,10 +158,6 @@ ReducedAllResult reduced_all(const ReducedAllOptions& o) {
     as.title = "Assumption check: particle-wall dA summed over a particle's residence, DEM against the surrogate";
     as.text.header = {"sample", "DEM mean [m^2]", "surrogate mean [m^2]", "ratio", "DEM CV", "surrogate CV", "CV ratio"};
     as.csv.columns = {"sample", "dem_mean_m2", "population_mean_m2", "dem_cv", "population_cv"};
-    // Per-particle charge change of each single-species, single-size sample (for the predictor).
-    std::map<std::pair<std::string, double>, std::array<double, 3>> change;
-    std::string worst;
-    double worst_z = 0.0, worst_moment = 0.0;
     for (const std::string& f : files) {
         const model::DemCase c = input::load_dem_case(f);
         const std::string dir = o.dem_dir + "/" + sample_folder_name(c);
@@ -166,9 +174,9 @@ ReducedAllResult reduced_all(const ReducedAllOptions& o) {
             out.rows_beyond_3se += set.bulk_se_C > 0 && std::abs(set.bulk_mean_C - d) > 3.0 * set.bulk_se_C;
             out.rows_smaller += std::abs(set.bulk_mean_C) < std::abs(d);
             ++out.rows;
-            if (std::abs(z) > std::abs(worst_z)) worst_z = z, worst = c.name + " " + set.channel;
+            if (std::abs(z) > std::abs(misfit.z)) misfit.z = z, misfit.row = c.name + " " + set.channel;
             const double mom = s.moments_bulk_C.at(ch);
-            if (set.bulk_mean_C != 0.0) worst_moment = std::max(worst_moment, std::abs(mom - set.bulk_mean_C) / std::abs(set.bulk_mean_C));
+            if (set.bulk_mean_C != 0.0) misfit.moment = std::max(misfit.moment, std::abs(mom - set.bulk_mean_C) / std::abs(set.bulk_mean_C));
             t.text.rows.push_back({c.name, set.channel, sci(set.bulk_mean_C, 3) + " +- " + sci(set.bulk_se_C, 1), sci(mom, 3),
                                    sci(d, 3), fixed(z, 1), e_text});
             t.csv.rows.push_back({c.name, set.channel, fmt::format("{:.6e}", set.bulk_mean_C), fmt::format("{:.6e}", set.bulk_se_C),
@@ -195,14 +203,21 @@ ReducedAllResult reduced_all(const ReducedAllOptions& o) {
                                fmt::format("{:.4f}", s.dem_pw_dA_cv), fmt::format("{:.4f}", s.pop_pw_dA_cv)});
         out.samples.push_back(std::move(s));
     }
+}
+
+// The notes under the surrogate, interval and assumption tables.
+void add_sample_notes(const ReducedAllOptions& o, const Misfit& misfit, ReducedAllResult& out) {
+    Table& t = out.surrogate;
+    Table& iv = out.interval;
+    Table& as = out.assumptions;
     t.notes.push_back(fmt::format(
         "{} of {} sample/set rows differ from the DEM by more than 3 sigma (largest: {}, {:+.1f} sigma), sigma = sqrt(SE^2 + "
         "SD^2): the surrogate's Monte Carlo standard error and the spread of one replicate, since the DEM value is one run. "
         "Against the SE alone: {} of {}. The comparison is in-sample: the surrogate is driven by that same run's statistics.",
-        out.rows_beyond_3sigma, out.rows, worst, worst_z, out.rows_beyond_3se, out.rows));
+        out.rows_beyond_3sigma, out.rows, misfit.row, misfit.z, out.rows_beyond_3se, out.rows));
     t.notes.push_back(fmt::format("Moment equations (mean field with exchanges, CVODE; steady feeding): within {:.1f}% of the "
                                   "Monte Carlo mean in every row.",
-                                  100.0 * worst_moment));
+                                  100.0 * misfit.moment));
     t.notes.push_back("The surrogate takes the DEM's rates per bin of time since entry, draws dA from the DEM's pooled "
                       "distribution per kind of event, and picks partners at random among the co-resident particles, whatever "
                       "their age. It leaves out the near field, which the DEM includes, and the DEM's correlations between "
@@ -229,8 +244,12 @@ ReducedAllResult reduced_all(const ReducedAllOptions& o) {
         2 * out.rows_smaller > out.rows ? "consistent with it."
                                         : "so other simplifications (partners of any age, pooled dA) move the bulk charge as much; "
                                           "the net differences stay within the uncertainties above."));
+}
 
-    // Linear-combination predictor (Section 5.2): count x (q0 + per-particle change of the SSSS run).
+// Linear-combination predictor (Section 5.2): count x (q0 + per-particle change of the SSSS run),
+// for every mixture of cases/samples and the five-part mixture.
+void add_predictor(const ReducedAllOptions& o, const std::vector<std::string>& files, const input::CsvTable& exp,
+                   const SsssChange& change, ReducedAllResult& out) {
     Table& p = out.predictor;
     p.title = "Linear-combination predictor (Section 5.2) from the DEM's SSSS results, against Table 9";
     p.text.header = {"mixture", "predicted min [C]", "predicted max [C]", "experiment [C]", "avg inside", "CI intersects"};
@@ -274,6 +293,19 @@ ReducedAllResult reduced_all(const ReducedAllOptions& o) {
                                   "intersect the experiments for all eight).",
                                   out.mixtures_with_experiment, out.mixtures_inside, out.mixtures_with_experiment,
                                   out.mixtures_intersect, out.mixtures_with_experiment));
+}
+
+}  // namespace
+
+ReducedAllResult reduced_all(const ReducedAllOptions& o) {
+    const input::CsvTable exp = input::load_experiments(o.cases_dir + "/paper/experiments.csv");
+    const std::vector<std::string> files = sample_case_files(o.cases_dir);
+    ReducedAllResult out;
+    SsssChange change;
+    Misfit misfit;
+    reduce_samples(o, files, exp, out, change, misfit);
+    add_sample_notes(o, misfit, out);
+    add_predictor(o, files, exp, change, out);
     return out;
 }
 

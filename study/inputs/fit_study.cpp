@@ -1,9 +1,9 @@
 #include "study/inputs/fit_study.h"
+#include "study/inputs/fit_model.h"
 
 #include "input/calibration_targets.h"
 #include "input/toml_lines.h"
 #include "input/unpublished.h"
-#include "io/exit_status.h"
 #include "io/interrupt.h"
 #include "io/progress.h"
 #include "io/result_folder.h"
@@ -22,10 +22,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <limits>
 #include <map>
-#include <memory>
-#include <mutex>
 #include <sstream>
 
 namespace tribo::study {
@@ -42,60 +39,6 @@ std::string hex_digest(const std::vector<std::string>& parts) {
     for (const std::string& p : parts) d.add(p.data(), p.size());
     return fmt::format("{:016x}", d.h);
 }
-
-// The three outputs of a case at one point: sorted range ends and PP/PW, with standard errors.
-numerics::Evaluation case_outputs(const RunFigures& f) {
-    numerics::Evaluation e;
-    const bool min_is_low = f.bulk_min_C <= f.bulk_max_C;
-    e.values = {std::min(f.bulk_min_C, f.bulk_max_C), std::max(f.bulk_min_C, f.bulk_max_C), f.pp_over_pw};
-    e.std_errors = {min_is_low ? f.bulk_min_se_C : f.bulk_max_se_C, min_is_low ? f.bulk_max_se_C : f.bulk_min_se_C,
-                    f.pp_over_pw_se};
-    for (double& s : e.std_errors)
-        if (!std::isfinite(s)) s = 0.0;
-    // An incomplete run (clogged, time limit) has no outputs: its figures cover only the particles
-    // that left before it stopped. NaN keeps it out of a response surface (and out of the cache's use).
-    if (!f.incomplete.empty()) e.values.assign(e.values.size(), std::numeric_limits<double>::quiet_NaN());
-    return e;
-}
-
-// Per-case caches of runs, safe to use from the worker threads.
-class CaseCaches {
-public:
-    CaseCaches(const std::vector<std::string>& cases, const std::vector<std::string>& inputs, const std::string& dir,
-               const std::string& fingerprint) {
-        std::string names;
-        for (const auto& n : inputs) names += n + ",";
-        for (const std::string& c : cases) {
-            if (dir.empty()) {
-                caches_[c] = std::make_unique<numerics::EvaluationCache>();
-            } else {
-                fs::create_directories(dir);
-                caches_[c] = std::make_unique<numerics::EvaluationCache>(
-                    dir + "/" + c + ".cache", fmt::format("tribo fit v1; case {}; inputs {}; {}", c, names, fingerprint));
-            }
-        }
-    }
-    // The cached outputs of case c at x, or the model's (run outside the lock).
-    numerics::Evaluation get(const std::string& c, const std::vector<double>& x, const std::function<numerics::Evaluation()>& run) {
-        {
-            std::lock_guard<std::mutex> lock(mutex_);
-            if (const numerics::Evaluation* e = caches_.at(c)->find(x)) return *e;
-        }
-        numerics::Evaluation e = run();
-        std::lock_guard<std::mutex> lock(mutex_);
-        if (!caches_.at(c)->find(x)) {
-            caches_.at(c)->insert(x, e);
-            ++runs_;
-        }
-        return e;
-    }
-    int runs() const { return runs_; }
-
-private:
-    std::map<std::string, std::unique_ptr<numerics::EvaluationCache>> caches_;
-    std::mutex mutex_;
-    int runs_ = 0;
-};
 
 // The calibration targets of s.targets_path, each naming a sample of the cases folder.
 std::vector<model::CalibrationTarget> load_targets(const Context& ctx, const FitSettings& s) {
@@ -185,26 +128,19 @@ CaseModel dem_case_model(const std::string& cases_dir, const std::atomic<bool>* 
     };
 }
 
-FitOutcome run_fit(const Context& ctx, const FitSettings& s, const CaseModel& model, const std::atomic<bool>* stop) {
-    using clock = std::chrono::steady_clock;
-    const auto start = clock::now();
-    const std::string cli = "command line";
+namespace {
+
+// The command line's choices checked before any file is read: how many inputs, which method.
+void check_fit_method(const FitSettings& s, const std::string& cli) {
     if (s.inputs.empty() || s.inputs.size() > 4)
         throw InputError(cli, "--inputs", fmt::format("{} inputs", s.inputs.size()), "fit one to four declared inputs (issue 15)");
     if (s.method != "surface" && s.method != "direct")
         throw InputError(cli, "--method", s.method, "expected surface or direct");
-    const auto targets = load_targets(ctx, s);
-    const std::string decl_path = ctx.cases_dir + "/unpublished.toml";
-    const model::DeclaredInputs decl = input::load_declared_inputs(decl_path);
-    FitOutcome o;
-    o.ranges = numeric_ranges(decl, s.inputs, cli + " --inputs");
-    if (s.points < 0) throw InputError(cli, "--points", std::to_string(s.points), "must be 0 (automatic) or positive");
-    const int k = static_cast<int>(o.ranges.size());
-    if (s.method == "surface" && s.points > 0 && s.points < numerics::quadratic_terms(k))
-        throw InputError(cli, "--points", std::to_string(s.points),
-                         fmt::format("a quadratic in {} inputs needs at least {} points", k, numerics::quadratic_terms(k)));
+}
 
-    // --fixed: declared values held in every run (an input file; readings by name), never fitted.
+// --fixed: declared values held in every run (an input file; readings by name), never fitted;
+// their text goes into o.fixed.
+std::map<std::string, double> fixed_values(const FitSettings& s, const model::DeclaredInputs& decl, FitOutcome& o) {
     std::map<std::string, double> fixed;
     if (!s.fixed_file.empty()) {
         const input::InputOverlay f = input::load_input_overlay(s.fixed_file, decl);
@@ -218,100 +154,90 @@ FitOutcome run_fit(const Context& ctx, const FitSettings& s, const CaseModel& mo
             o.fixed[name] = text;
         }
     }
-    std::vector<std::string> case_ids;
+    return fixed;
+}
+
+// What the cached runs depend on: the declared inputs, the materials, the --fixed file and every
+// target case file, as one digest, with the near-field setting.
+std::string cache_fingerprint(const Context& ctx, const FitSettings& s, const std::string& decl_path,
+                              const std::vector<model::CalibrationTarget>& targets) {
     std::vector<std::string> fingerprint_parts{io::read_whole_file(decl_path), io::read_whole_file(ctx.materials_path())};
     if (!s.fixed_file.empty()) fingerprint_parts.push_back(io::read_whole_file(s.fixed_file));
-    for (const auto& t : targets) {
-        case_ids.push_back(t.case_id);
-        fingerprint_parts.push_back(io::read_whole_file(ctx.cases_dir + "/samples/" + t.case_id + ".toml"));
-    }
-    CaseCaches caches(case_ids, s.inputs, s.out.empty() ? "" : s.out + ".cache", fmt::format("data {}; near field {}", hex_digest(fingerprint_parts), s.near_field ? "on" : "off"));
-    auto values_of = [&](const std::vector<double>& x) {
-        std::map<std::string, double> v = fixed;
-        for (int i = 0; i < k; ++i) v[o.ranges[i].name] = x[i];
-        return v;
-    };
-    std::mutex incomplete_mutex;
-    std::map<std::string, std::string> incomplete;  // "case at values" -> why, for the runs made by this call
-    auto point_text = [&](const std::string& c, const std::vector<double>& x) {
-        std::string t = c + " at";
-        for (int i = 0; i < k; ++i) t += fmt::format(" {} = {:.6g}", o.ranges[i].name, x[i]);
-        return t;
-    };
-    auto case_eval = [&](const std::string& c, const std::vector<double>& x) {
-        numerics::Evaluation e = caches.get(c, x, [&] {
-            const RunFigures f = model(c, values_of(x));
-            if (!f.incomplete.empty()) {
-                std::lock_guard<std::mutex> g(incomplete_mutex);
-                incomplete[point_text(c, x)] = f.incomplete;
-            }
-            return case_outputs(f);
+    for (const auto& t : targets) fingerprint_parts.push_back(io::read_whole_file(ctx.cases_dir + "/samples/" + t.case_id + ".toml"));
+    return fmt::format("data {}; near field {}", hex_digest(fingerprint_parts), s.near_field ? "on" : "off");
+}
+
+// The surface method: its design run first with every (point, case) as one job of the pool, so
+// that both cores work; then the fit on the quadratic surface and its leave-one-out error.
+void fit_on_surface(FitModel& m, const numerics::FitProblem& problem, const numerics::FitOptions& fo, const FitSettings& s,
+                    std::chrono::steady_clock::time_point start, const std::atomic<bool>* stop, FitOutcome& o) {
+    const int k = static_cast<int>(o.ranges.size());
+    const std::vector<std::string>& case_ids = m.case_ids();
+    numerics::SurfaceOptions so;
+    so.points = s.points;
+    // The design the surface method evaluates (numerics/least_squares.cpp).
+    const int n = s.points > 0 ? s.points : 3 * numerics::quadratic_terms(k);
+    std::vector<std::vector<double>> design = numerics::sobol_design(k, n, 0);
+    const std::vector<double> centre(k, 0.5);
+    if (std::find(design.begin(), design.end(), centre) == design.end()) design.insert(design.begin(), centre);
+    const std::size_t jobs = design.size() * case_ids.size();
+    parallel_for(
+        jobs, s.jobs,
+        [&](std::size_t j) {
+            m.case_eval(case_ids[j % case_ids.size()], numerics::from_unit(o.ranges, design[j / case_ids.size()]));
+        },
+        stop,
+        [&](std::size_t done, std::size_t all) {
+            if (!s.quiet)
+                std::cerr << "\r" << io::progress_line(double(done) / double(all),
+                                                       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
+                                                       fmt::format("fit design: {}/{} runs", done, all))
+                          << std::flush;
         });
-        if (!e.values.empty() && !std::isfinite(e.values.front())) {  // incomplete, made now or cached
-            std::lock_guard<std::mutex> g(incomplete_mutex);
-            incomplete.emplace(point_text(c, x), "incomplete (a cached run)");
-        }
-        return e;
-    };
-    // Only the surface's design may hold an incomplete point (it is left out of the surface); the
-    // direct method and the check at the fitted values need every case's outputs there.
-    bool design_stage = false;
-    // The model of the numerics: every case at x, in the targets' order (the cases in parallel).
-    const numerics::Model full = [&](const std::vector<double>& x) {
-        std::vector<numerics::Evaluation> per(case_ids.size());
-        parallel_for(case_ids.size(), s.jobs, [&](std::size_t c) { per[c] = case_eval(case_ids[c], x); }, stop);
-        numerics::Evaluation e;
-        for (std::size_t c = 0; c < per.size(); ++c) {
-            const auto& p = per[c];
-            if (!design_stage && !p.values.empty() && !std::isfinite(p.values.front())) {
-                std::lock_guard<std::mutex> g(incomplete_mutex);
-                throw io::RunIncomplete(fmt::format("fit: the run of {} is {}; a fit is never made from an incomplete run",
-                                                    point_text(case_ids[c], x), incomplete.at(point_text(case_ids[c], x))));
-            }
-            e.values.insert(e.values.end(), p.values.begin(), p.values.end());
-            e.std_errors.insert(e.std_errors.end(), p.std_errors.begin(), p.std_errors.end());
-        }
-        return e;
-    };
+    if (!s.quiet) std::cerr << "\n";
+    if (stop && stop->load()) throw io::Interrupted("interrupted: the runs done are cached in " + s.out + ".cache; rerun to resume");
+    m.design_stage = true;
+    const numerics::SurfaceFit sf = numerics::fit_via_surface(problem, so, fo);
+    m.design_stage = false;
+    o.fit = sf.fit;
+    o.design = sf.design;
+    for (const auto& u : sf.design) o.design_outputs.push_back(m.full(numerics::from_unit(o.ranges, u)).values);
+    for (std::size_t q = 0; q < sf.surface.loo_rms.size(); ++q) {
+        double scale = 0.0;
+        for (const auto& row : o.design_outputs) scale += std::abs(row[q]) / double(o.design_outputs.size());
+        if (scale > 0.0) o.surface_loo_rms_max_rel = std::max(o.surface_loo_rms_max_rel, sf.surface.loo_rms[q] / scale);
+    }
+}
+
+}  // namespace
+
+FitOutcome run_fit(const Context& ctx, const FitSettings& s, const CaseModel& model, const std::atomic<bool>* stop) {
+    using clock = std::chrono::steady_clock;
+    const auto start = clock::now();
+    const std::string cli = "command line";
+    check_fit_method(s, cli);
+    const auto targets = load_targets(ctx, s);
+    const std::string decl_path = ctx.cases_dir + "/unpublished.toml";
+    const model::DeclaredInputs decl = input::load_declared_inputs(decl_path);
+    FitOutcome o;
+    o.ranges = numeric_ranges(decl, s.inputs, cli + " --inputs");
+    if (s.points < 0) throw InputError(cli, "--points", std::to_string(s.points), "must be 0 (automatic) or positive");
+    const int k = static_cast<int>(o.ranges.size());
+    if (s.method == "surface" && s.points > 0 && s.points < numerics::quadratic_terms(k))
+        throw InputError(cli, "--points", std::to_string(s.points),
+                         fmt::format("a quadratic in {} inputs needs at least {} points", k, numerics::quadratic_terms(k)));
+
+    std::map<std::string, double> fixed = fixed_values(s, decl, o);
+    std::vector<std::string> case_ids;
+    for (const auto& t : targets) case_ids.push_back(t.case_id);
+    CaseCaches caches(case_ids, s.inputs, s.out.empty() ? "" : s.out + ".cache", cache_fingerprint(ctx, s, decl_path, targets));
+    FitModel m(model, caches, o.ranges, std::move(fixed), case_ids, s.jobs, stop);
+    const numerics::Model full = [&m](const std::vector<double>& x) { return m.full(x); };
     numerics::FitProblem problem{o.ranges, {}, fit_targets(targets), full};
     numerics::FitOptions fo;
     fo.scale_covariance = s.scale_covariance;
     if (s.method == "surface") {
-        numerics::SurfaceOptions so;
-        so.points = s.points;
-        // The design the surface method evaluates (numerics/least_squares.cpp), run here first
-        // with every (point, case) as one job of the pool, so that both cores work.
-        const int n = s.points > 0 ? s.points : 3 * numerics::quadratic_terms(k);
-        std::vector<std::vector<double>> design = numerics::sobol_design(k, n, 0);
-        const std::vector<double> centre(k, 0.5);
-        if (std::find(design.begin(), design.end(), centre) == design.end()) design.insert(design.begin(), centre);
-        const std::size_t jobs = design.size() * case_ids.size();
-        parallel_for(
-            jobs, s.jobs,
-            [&](std::size_t j) {
-                case_eval(case_ids[j % case_ids.size()], numerics::from_unit(o.ranges, design[j / case_ids.size()]));
-            },
-            stop,
-            [&](std::size_t done, std::size_t all) {
-                if (!s.quiet)
-                    std::cerr << "\r" << io::progress_line(double(done) / double(all),
-                                                           std::chrono::duration<double>(clock::now() - start).count(),
-                                                           fmt::format("fit design: {}/{} runs", done, all))
-                              << std::flush;
-            });
-        if (!s.quiet) std::cerr << "\n";
-        if (stop && stop->load()) throw io::Interrupted("interrupted: the runs done are cached in " + s.out + ".cache; rerun to resume");
-        design_stage = true;
-        const numerics::SurfaceFit sf = numerics::fit_via_surface(problem, so, fo);
-        design_stage = false;
-        o.fit = sf.fit;
-        o.design = sf.design;
-        for (const auto& u : sf.design) o.design_outputs.push_back(full(numerics::from_unit(o.ranges, u)).values);
-        for (std::size_t q = 0; q < sf.surface.loo_rms.size(); ++q) {
-            double scale = 0.0;
-            for (const auto& row : o.design_outputs) scale += std::abs(row[q]) / double(o.design_outputs.size());
-            if (scale > 0.0) o.surface_loo_rms_max_rel = std::max(o.surface_loo_rms_max_rel, sf.surface.loo_rms[q] / scale);
-        }
+        fit_on_surface(m, problem, fo, s, start, stop, o);
     } else {
         fo.fd_step = 0.05;  // the DEM is repeatable for a seed but not smooth below a few % of a range
         // Steps far below the finite-difference step only chase that roughness (a 2-input fit on
@@ -323,7 +249,7 @@ FitOutcome run_fit(const Context& ctx, const FitSettings& s, const CaseModel& mo
     const numerics::Evaluation at = full(o.fit.values);
     for (std::size_t c = 0; c < targets.size(); ++c) o.rows.push_back(row_of(targets[c], at, 3 * c));
     o.runs = caches.runs();
-    for (const auto& [point, why] : incomplete) o.incomplete_runs.push_back(point + ": " + why);
+    for (const auto& [point, why] : m.incomplete()) o.incomplete_runs.push_back(point + ": " + why);
     o.near_field = s.near_field;
     o.scale_covariance = s.scale_covariance;
     o.wall_s = std::chrono::duration<double>(clock::now() - start).count();

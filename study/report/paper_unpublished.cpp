@@ -81,12 +81,8 @@ std::string range_text(const std::array<double, 3>& r) {
     return fmt::format("{:.2f} : {:.2f}", std::min(r[0], r[2]) * 1e9, std::max(r[0], r[2]) * 1e9);
 }
 
-}  // namespace
-
-std::string unpublished_section(const Context& ctx, const std::string& results, const StagedDirectory& dir,
-                                UnpublishedCounts& counts) {
-    const model::DeclaredInputs decl = input::load_declared_inputs(ctx.cases_dir + "/unpublished.toml");
-    const std::string calibrated = results + "/calibrated";
+// The section's opening and 6.1: the declared inputs, also written as unpublished_inputs.csv.
+std::string declared_inputs_part(const model::DeclaredInputs& decl, const StagedDirectory& dir) {
     std::string s = "## 6. What the paper does not publish\n\n"
                     "Every input the paper leaves out is declared once, with a default, a plausible range and the source of "
                     "both. The literature column below runs with the defaults. The calibrated column runs with the values "
@@ -97,8 +93,11 @@ std::string unpublished_section(const Context& ctx, const std::string& results, 
     CsvRows dc = declared.csv;
     dc.comment = declared.title;
     dir.write("unpublished_inputs.csv", dc.str());
+    return s;
+}
 
-    // kappa_c consistent with our own contact areas (Eqs. 16-19 with this code's dA).
+// 6.2 kappa_c consistent with our own contact areas (Eqs. 16-19 with this code's dA).
+std::string area_consistent_part(const Context& ctx, const model::DeclaredInputs& decl, const std::string& calibrated) {
     const WallAreaInputs wall = fitted_wall_area(calibrated, decl);
     const double ratio = wall.ratio;
     const auto lib = input::MaterialLibrary::load(ctx.materials_path());
@@ -106,7 +105,7 @@ std::string unpublished_section(const Context& ctx, const std::string& results, 
                                                             ratio, verify::ApparatusSettings{}, wall.factor);
     std::string factors;
     for (const auto& [m, f] : wall.factor) factors += fmt::format(", times {:.4g} for {}", f, m);
-    s += fmt::format("### 6.2 kappa_c consistent with our contact areas\n\nTable 3's kappa_c was fitted through the paper's own "
+    std::string s = fmt::format("### 6.2 kappa_c consistent with our contact areas\n\nTable 3's kappa_c was fitted through the paper's own "
                      "contact areas (kappa_c proportional to 1/dA, Eqs. 16-19). Particle-particle: rescaled by the paper's area "
                      "(Eq. 19) over ours (the apparatus collision, CVODE); particle-wall: by the declared wall_area_ratio, here "
                      "{:.4g}{} ({}). The calibrated DEM runs use the paper's particle-particle kappa_c with the fitted "
@@ -115,10 +114,13 @@ std::string unpublished_section(const Context& ctx, const std::string& results, 
                      "hardly the bulk (the alternatives of 6.4).\n\n",
                      ratio, factors, ratio == 1.0 ? "its default: no calibrated results" : "the calibrated values");
     for (const Table& t : act.tables) s += markdown(t);
+    return s;
+}
 
-    // Screening.
+// 6.3 Screening: the shipped RESULTS/sensitivity texts, its figures copied into figures/.
+std::string screening_part(const std::string& results, const StagedDirectory& dir) {
     const fs::path sens = fs::path(results) / "sensitivity";
-    s += "### 6.3 Screening of every declared input (tribo sensitivity)\n\n";
+    std::string s = "### 6.3 Screening of every declared input (tribo sensitivity)\n\n";
     if (fs::is_directory(sens)) {
         for (const char* txt : {"sensitivity.txt", "ranking.txt", "summary.txt"})
             if (fs::exists(sens / txt)) s += "```\n" + read_whole_file((sens / txt).string()) + "```\n\n";
@@ -137,10 +139,14 @@ std::string unpublished_section(const Context& ctx, const std::string& results, 
     } else {
         s += "Not shipped: `tribo sensitivity --out " + sens.string() + "` makes it.\n\n";
     }
+    return s;
+}
 
-    // The fit.
+// 6.4 The fit (RESULTS/fit), its misfit-scaled twin (RESULTS/fit-scaled) and the second
+// calibration under a hold-up feed (RESULTS/fit-holdup), with the counts of their target checks.
+std::string fit_part(const std::string& results, const StagedDirectory& dir, UnpublishedCounts& counts) {
     const fs::path fit = fs::path(results) / "fit";
-    s += "### 6.4 Calibration against the paper's own simulation (tribo fit)\n\n";
+    std::string s = "### 6.4 Calibration against the paper's own simulation (tribo fit)\n\n";
     if (fs::exists(fit / "fit.txt")) {
         s += "```\n" + read_whole_file((fit / "fit.txt").string()) + "```\n\n";
         dir.write("fit.csv", read_whole_file((fit / "fit.csv").string()));
@@ -176,6 +182,12 @@ std::string unpublished_section(const Context& ctx, const std::string& results, 
         }
         counts.fit_holdup_chi2 = dem_chi2(holdup_fit / "residuals.csv");
     }
+    return s;
+}
+
+// The end of 6.4: the alternatives tried against the same targets (RESULTS/alternatives), if shipped.
+std::string alternatives_part(const std::string& results, const StagedDirectory& dir) {
+    std::string s;
     const std::vector<AlternativeCheck> alternatives = alternative_checks(results + "/alternatives");
     if (!alternatives.empty()) {
         const Table at = alternatives_table(alternatives);
@@ -185,42 +197,36 @@ std::string unpublished_section(const Context& ctx, const std::string& results, 
         ac.comment = at.title;
         dir.write("alternatives.csv", ac.str());
     }
+    return s;
+}
 
-    // The experiments in three columns.
-    s += "### 6.5 The experiments in three columns\n\n";
-    const DemComparison lit = dem_comparison(results + "/samples");
-    const bool has_cal = fs::exists(calibrated + "/samples/comparison.csv");
-    const bool has_honest = fs::exists(calibrated + "/samples/comparison_honest.csv");
-    counts.calibrated = has_cal, counts.honest = has_honest;
-    if (!has_cal) {
-        s += "Calibrated results not shipped: `tribo dem-results --inputs FIT/calibrated_inputs.toml --out " + calibrated +
-             "` makes them.\n\n";
-        return s;
-    }
-    const DemComparison cal = dem_comparison(calibrated + "/samples");
-    // The honest ranges of a comparison_honest.csv, by sample (with baffle).
-    const auto honest_of = [](const std::string& file) {
-        std::map<std::string, std::array<double, 2>> out;
-        const input::CsvTable h = input::CsvTable::load(file);
-        for (std::size_t k = 0; k < h.rows(); ++k)
-            if (h.text(k, "condition") == "baffle") out[h.text(k, "sample")] = {h.number(k, "honest_low_C"), h.number(k, "honest_high_C")};
-        return out;
-    };
-    const std::map<std::string, std::array<double, 2>> honest =
-        has_honest ? honest_of(calibrated + "/samples/comparison_honest.csv") : std::map<std::string, std::array<double, 2>>{};
+using HonestRanges = std::map<std::string, std::array<double, 2>>;
+
+// The honest ranges of a comparison_honest.csv, by sample (with baffle).
+HonestRanges honest_ranges(const std::string& file) {
+    HonestRanges out;
+    const input::CsvTable h = input::CsvTable::load(file);
+    for (std::size_t k = 0; k < h.rows(); ++k)
+        if (h.text(k, "condition") == "baffle") out[h.text(k, "sample")] = {h.number(k, "honest_low_C"), h.number(k, "honest_high_C")};
+    return out;
+}
+
+// A column beside the three: a range per sample and a count of averages inside it.
+struct ExtraColumn {
+    std::string header, csv_prefix;
+    HonestRanges range;
+    int* inside;
+};
+
+// The columns beside the three that the shipped results allow, in table order.
+std::vector<ExtraColumn> extra_columns(const std::string& results, UnpublishedCounts& counts) {
     // The same interval with the CIs scaled by the fit's misfit: made after this comparison had been
     // seen, so it is shown beside the committed column, never in its place.
     const std::string scaled_file = results + "/fit-scaled/honest/comparison_honest.csv";
     counts.honest_scaled = fs::exists(scaled_file);
-    // Columns beside the three: each a range per sample and a count of averages inside it.
-    struct ExtraColumn {
-        std::string header, csv_prefix;
-        std::map<std::string, std::array<double, 2>> range;
-        int* inside;
-    };
     std::vector<ExtraColumn> extra;
     if (counts.honest_scaled)
-        extra.push_back({"+ misfit-scaled uncertainty (post hoc)", "scaled", honest_of(scaled_file), &counts.honest_scaled_inside});
+        extra.push_back({"+ misfit-scaled uncertainty (post hoc)", "scaled", honest_ranges(scaled_file), &counts.honest_scaled_inside});
     // The second calibration (hold-up feed), its narrow range and its honest one.
     const std::string holdup = results + "/calibrated-holdup/samples";
     counts.holdup = fs::exists(holdup + "/comparison.csv") && fs::exists(holdup + "/comparison_honest.csv");
@@ -228,9 +234,15 @@ std::string unpublished_section(const Context& ctx, const std::string& results, 
         std::map<std::string, std::array<double, 2>> narrow;
         for (const auto& [id, r] : dem_comparison(holdup).baffle_range) narrow[id] = {std::min(r[0], r[2]), std::max(r[0], r[2])};
         extra.push_back({"calibrated, hold-up feed", "holdup", narrow, &counts.holdup_inside});
-        extra.push_back({"+ uncertainty", "holdup_honest", honest_of(holdup + "/comparison_honest.csv"), &counts.holdup_honest_inside});
+        extra.push_back({"+ uncertainty", "holdup_honest", honest_ranges(holdup + "/comparison_honest.csv"), &counts.holdup_honest_inside});
     }
-    const input::CsvTable exp = input::CsvTable::load(ctx.paper_data("experiments.csv"));
+    return extra;
+}
+
+// 6.5 The experiments (with baffle) against the DEM with literature inputs, calibrated inputs and
+// calibrated inputs with their uncertainty, then the extra columns; counts what lies inside.
+Table three_columns_table(const input::CsvTable& exp, const DemComparison& lit, const DemComparison& cal,
+                          const HonestRanges& honest, const std::vector<ExtraColumn>& extra, UnpublishedCounts& counts) {
     Table t;
     t.title = "Bulk charge [nC]: the experiments against the DEM with literature inputs, calibrated inputs, and calibrated "
               "inputs with their uncertainty (ranges sorted low : high)";
@@ -279,6 +291,12 @@ std::string unpublished_section(const Context& ctx, const std::string& results, 
                 t.csv.rows.back().push_back(v);
         }
     }
+    return t;
+}
+
+// The notes under the three columns: the counts, set beside the paper's own on both criteria.
+void add_three_columns_notes(Table& t, const Context& ctx, const DemComparison& lit, const DemComparison& cal,
+                             const UnpublishedCounts& counts) {
     const PaperAgreement paper = paper_agreement(ctx.cases_dir + "/paper");
     const AgreementCount lit_all = ours_on_all(paper, lit.baffle_range), cal_all = ours_on_all(paper, cal.baffle_range);
     t.notes.push_back(fmt::format("Experimental average inside the range: literature {} of {}, calibrated {} of {}, calibrated with "
@@ -299,12 +317,11 @@ std::string unpublished_section(const Context& ctx, const std::string& results, 
                                       "a hold-up, fitted with its CIs scaled by the misfit), committed before these two columns "
                                       "were computed: {} of {} inside, {} of {} with its uncertainty.",
                                       counts.holdup_inside, counts.n, counts.holdup_honest_inside, counts.n));
-    s += markdown(t);
-    CsvRows tc = t.csv;
-    tc.comment = t.title + "; SI units";
-    dir.write("experiments_three_columns.csv", tc.str());
+}
 
-    // The bare tube and the sweep with calibrated inputs.
+// 6.6 The bare tube (Table 8) and the pitch sweep with calibrated inputs.
+std::string calibrated_bare_tube_part(const input::CsvTable& exp, const DemComparison& lit, const DemComparison& cal,
+                                      const std::string& calibrated, UnpublishedCounts& counts) {
     Table nb;
     nb.title = "The bare tube (Table 8, neutralised PTFE) with calibrated inputs [nC]";
     nb.text.header = {"sample", "experiment +- 95% CI", "literature", "calibrated", "inside (calibrated)"};
@@ -320,7 +337,7 @@ std::string unpublished_section(const Context& ctx, const std::string& results, 
         nb.text.rows.push_back({id, fmt::format("{:.2f} +- {:.2f}", e * 1e9, ci * 1e9),
                                 l != lit.no_baffle_range.end() ? range_text(l->second) : "-", range_text(c->second), in ? "yes" : "no"});
     }
-    s += "### 6.6 The bare tube and the pitch sweep with calibrated inputs\n\n" + markdown(nb);
+    std::string s = "### 6.6 The bare tube and the pitch sweep with calibrated inputs\n\n" + markdown(nb);
     // The bare tube with the inlet's lateral spread over its declared range (study/campaigns/bare_tube.h).
     const std::string spread = calibrated + "/bare-tube/bare_tube.csv";
     if (fs::exists(spread)) {
@@ -343,6 +360,44 @@ std::string unpublished_section(const Context& ctx, const std::string& results, 
              "calibrated stream's solids volume flow; its `case.toml` records it). Clogged or incomplete runs are counted, "
              "listed and never averaged.\n\n```\n" +
              read_whole_file(calibrated + "/sweep/sweep.txt") + "```\n\n";
+    return s;
+}
+
+}  // namespace
+
+std::string unpublished_section(const Context& ctx, const std::string& results, const StagedDirectory& dir,
+                                UnpublishedCounts& counts) {
+    const model::DeclaredInputs decl = input::load_declared_inputs(ctx.cases_dir + "/unpublished.toml");
+    const std::string calibrated = results + "/calibrated";
+    std::string s = declared_inputs_part(decl, dir);
+    s += area_consistent_part(ctx, decl, calibrated);
+    s += screening_part(results, dir);
+    s += fit_part(results, dir, counts);
+    s += alternatives_part(results, dir);
+
+    // 6.5 The experiments in three columns.
+    s += "### 6.5 The experiments in three columns\n\n";
+    const DemComparison lit = dem_comparison(results + "/samples");
+    const bool has_cal = fs::exists(calibrated + "/samples/comparison.csv");
+    const bool has_honest = fs::exists(calibrated + "/samples/comparison_honest.csv");
+    counts.calibrated = has_cal, counts.honest = has_honest;
+    if (!has_cal) {
+        s += "Calibrated results not shipped: `tribo dem-results --inputs FIT/calibrated_inputs.toml --out " + calibrated +
+             "` makes them.\n\n";
+        return s;
+    }
+    const DemComparison cal = dem_comparison(calibrated + "/samples");
+    const HonestRanges honest = has_honest ? honest_ranges(calibrated + "/samples/comparison_honest.csv") : HonestRanges{};
+    const std::vector<ExtraColumn> extra = extra_columns(results, counts);
+    const input::CsvTable exp = input::CsvTable::load(ctx.paper_data("experiments.csv"));
+    Table t = three_columns_table(exp, lit, cal, honest, extra, counts);
+    add_three_columns_notes(t, ctx, lit, cal, counts);
+    s += markdown(t);
+    CsvRows tc = t.csv;
+    tc.comment = t.title + "; SI units";
+    dir.write("experiments_three_columns.csv", tc.str());
+
+    s += calibrated_bare_tube_part(exp, lit, cal, calibrated, counts);
     return s;
 }
 
