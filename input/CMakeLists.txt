@@ -11,6 +11,7 @@ add_library(tribo_input
   number_parse.cpp
   calibration_targets.cpp
   separator_file.cpp
+  design_file.cpp
 )
 target_include_directories(tribo_input PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tribo_input PUBLIC tribo_io toml11::toml11 fmt::fmt Eigen3::Eigen)
