@@ -91,9 +91,8 @@ model::DesignVariable load_variable(const TomlDocument& doc, const toml::value& 
                 throw InputError(doc.path, join_key(where, "values"), toml_text(x), "must be a number");
             v.values.push_back(check_value(x.is_integer() ? static_cast<double>(x.as_integer()) : x.as_floating(), "values", toml_text(x)));
         }
-        std::vector<double> sorted = v.values;
-        std::sort(sorted.begin(), sorted.end());
-        if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
+        std::sort(v.values.begin(), v.values.end());  // a choice's unit coordinate is its rank
+        if (std::adjacent_find(v.values.begin(), v.values.end()) != v.values.end())
             throw InputError(doc.path, join_key(where, "values"), toml_text(arr), "a value is given twice");
     } else {
         throw InputError(doc.path, join_key(where, "kind"), kind, "must be continuous, integer or choice");
@@ -137,28 +136,31 @@ void load_constraints(const TomlDocument& doc, model::DesignSpec& s, const std::
 }
 
 void load_objectives(const TomlDocument& doc, model::DesignSpec& s, const std::vector<std::string>& outcomes) {
-    const toml::value& o = require_table(doc, doc.root, "", "objectives");
-    reject_unknown_keys(doc, o, "objectives", {"maximise", "minimise"});
-    for (const char* sense : {"maximise", "minimise"}) {
-        if (!has_key(o, sense)) continue;
-        const toml::value& arr = toml::find(o, sense);
-        if (!arr.is_array()) throw InputError(doc.path, std::string("objectives.") + sense, toml_text(arr), "must be an array of outcome names");
-        for (const toml::value& x : arr.as_array()) {
-            const std::string name = x.is_string() ? x.as_string().str : toml_text(x);
-            if (!x.is_string() || std::find(outcomes.begin(), outcomes.end(), name) == outcomes.end())
-                throw InputError(doc.path, std::string("objectives.") + sense, name, "not an outcome (known: " + names_of(outcomes) + ")");
-            s.objectives.push_back({name, std::string(sense) == "maximise"});
-        }
+    if (!has_key(doc.root, "objective") || !toml::find(doc.root, "objective").is_array())
+        throw InputError(doc.path, "objective", "", "give one or two [[objective]] tables (outcome, sense)");
+    const auto& arr = toml::find(doc.root, "objective").as_array();
+    if (arr.empty() || arr.size() > 2)
+        throw InputError(doc.path, "objective", fmt::format("{} objectives", arr.size()), "give one or two objectives");
+    for (std::size_t k = 0; k < arr.size(); ++k) {
+        const std::string where = fmt::format("objective[{}]", k);
+        if (!arr[k].is_table()) throw InputError(doc.path, where, toml_text(arr[k]), "must be a table (outcome, sense)");
+        reject_unknown_keys(doc, arr[k], where, {"outcome", "sense"});
+        const std::string name = require_string(doc, arr[k], where, "outcome");
+        if (std::find(outcomes.begin(), outcomes.end(), name) == outcomes.end())
+            throw InputError(doc.path, where + ".outcome", name, "not an outcome of this sample (known: " + names_of(outcomes) + ")");
+        const std::string sense = require_string(doc, arr[k], where, "sense");
+        if (sense != "maximise" && sense != "minimise") throw InputError(doc.path, where + ".sense", sense, "must be maximise or minimise");
+        s.objectives.push_back({name, sense == "maximise"});
     }
-    if (s.objectives.empty() || s.objectives.size() > 2)
-        throw InputError(doc.path, "objectives", fmt::format("{} objectives", s.objectives.size()), "give one or two objectives");
+    if (s.objectives.size() == 2 && s.objectives[0].outcome == s.objectives[1].outcome)
+        throw InputError(doc.path, "objective[1].outcome", s.objectives[1].outcome, "the same outcome twice");
 }
 
 }  // namespace
 
-model::DesignSpec load_design(const std::string& path, const std::vector<std::string>& outcomes) {
+model::DesignSpec load_design(const std::string& path, const OutcomeNames& outcomes_of) {
     const TomlDocument doc = parse_toml_file(path, "the design file");
-    reject_unknown_keys(doc, doc.root, "", {"design", "variables", "constraints", "objectives"});
+    reject_unknown_keys(doc, doc.root, "", {"design", "variables", "constraints", "objective"});
     model::DesignSpec s;
     s.source_file = path;
     const toml::value& d = require_table(doc, doc.root, "", "design");
@@ -178,6 +180,7 @@ model::DesignSpec load_design(const std::string& path, const std::vector<std::st
     s.points = static_cast<int>(whole_in(doc, d, "design", "points", 4.0, 2000.0));
     s.replicates = static_cast<int>(whole_in(doc, d, "design", "replicates", 1.0, 20.0));
     s.confirmation_replicates = static_cast<int>(whole_in(doc, d, "design", "confirmation_replicates", 2.0, 50.0));
+    const std::vector<std::string> outcomes = outcomes_of(s.sample_case, s.inputs_file);
     const toml::value& vars = require_table(doc, doc.root, "", "variables");
     for (const std::string& name : sorted_keys(vars)) s.variables.push_back(load_variable(doc, require_table(doc, vars, "variables", name), name));
     if (s.variables.empty()) throw InputError(doc.path, "variables", "", "give at least one design variable");

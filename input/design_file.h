@@ -5,6 +5,7 @@
 // file, the key and the value.
 #include "model/design_spec.h"
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -19,7 +20,10 @@ struct VariableInfo {
 };
 const std::vector<VariableInfo>& design_variables();
 
-// `outcomes`: the names a constraint or an objective may use (the run outcomes of study/design).
-model::DesignSpec load_design(const std::string& path, const std::vector<std::string>& outcomes);
+// `outcomes_of(sample, inputs)`: the names a constraint or an objective may use for that sample
+// case and declared-inputs file (the run outcomes of study/design), called once the [design]
+// table is read.
+using OutcomeNames = std::function<std::vector<std::string>(const std::string& sample, const std::string& inputs)>;
+model::DesignSpec load_design(const std::string& path, const OutcomeNames& outcomes_of);
 
 }  // namespace tribo::input

@@ -15,7 +15,7 @@ struct DesignVariable {
     std::string name;  // one of design_variable_names() (input/design_file.h)
     VariableKind kind = VariableKind::continuous;
     double min = 0.0, max = 0.0;  // continuous and integer
-    std::vector<double> values;   // choice: the allowed values
+    std::vector<double> values;   // choice: the allowed values, increasing
 };
 
 // outcome >= bound (at_least) or outcome <= bound (at_most); the outcome by its name

@@ -1,7 +1,10 @@
 #include "study/design/design_runs.h"
 
 #include "io/progress.h"
+#include "io/result_folder.h"
 #include "model/input_error.h"
+#include "input/dem_case.h"
+#include "numerics/byte_digest.h"
 #include "numerics/evaluation_cache.h"
 #include "study/core/parallel.h"
 
@@ -27,12 +30,18 @@ std::vector<double> key_of(const model::DesignSpec& s, const DesignJob& j) {
     return k;
 }
 
-std::string signature(const model::DesignSpec& s, const std::vector<std::string>& outcomes) {
+// What the cached runs depend on: the sample as resolved (its materials path, declared inputs in
+// force, every case field) with a digest of its materials file, the variables, the outcomes.
+std::string signature(const model::DesignSpec& s, const model::DemCase& base, const std::vector<std::string>& outcomes) {
+    numerics::ByteDigest d;
+    const std::string resolved = input::resolved_toml(base), materials = io::read_whole_file(base.materials_path);
+    d.add(resolved.data(), resolved.size());
+    d.add(materials.data(), materials.size());
     std::string vars, outs;
     for (const auto& v : s.variables) vars += (vars.empty() ? "" : ",") + v.name;
     for (const auto& o : outcomes) outs += (outs.empty() ? "" : ",") + o;
-    return fmt::format("tribo design; sample {}; inputs {}; near_field {}; keys {},seed; outputs {},wall_s,complete", s.sample_case,
-                       s.inputs_file.empty() ? "-" : s.inputs_file, s.near_field ? "on" : "off", vars, outs);
+    return fmt::format("tribo design; sample {} (resolved digest {:016x}); near_field {}; keys {},seed; outputs {},wall_s,complete",
+                       s.sample_case, d.h, s.near_field ? "on" : "off", vars, outs);
 }
 
 // A cache entry: the outcomes (NaN for an incomplete run: they cover only the particles that
@@ -68,7 +77,7 @@ DesignRunsResult run_design_jobs(const std::vector<DesignJob>& jobs, const model
     const auto t0 = std::chrono::steady_clock::now();
     const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
     numerics::EvaluationCache cache = settings.cache_file.empty() ? numerics::EvaluationCache()
-                                                                  : numerics::EvaluationCache(settings.cache_file, signature(spec, outcome_names));
+                                                                  : numerics::EvaluationCache(settings.cache_file, signature(spec, base, outcome_names));
     DesignRunsResult out;
     std::vector<std::size_t> todo;
     std::map<std::vector<double>, std::size_t> first_of_key;  // a (point, seed) asked twice runs once

@@ -1,0 +1,44 @@
+#pragma once
+// The tables of a design study (study/design/design_study.h), CSV with units in the column names
+// and aligned text for people (charges in nC, charge to mass in uC/kg there).
+#include "io/table.h"
+#include "model/design_spec.h"
+#include "study/design/design_analysis.h"
+#include "study/design/design_optimum.h"
+#include "study/design/design_runs.h"
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace tribo::study {
+
+// Every run: role, point, replicate, seed, the variables, complete, incomplete, wall_s, outcomes.
+io::CsvRows runs_csv(const model::DesignSpec& s, const std::vector<std::string>& outcomes, const std::vector<DesignRun>& runs);
+
+// Per design point: the variables, runs, complete, clogged, and the mean of each outcome.
+io::CsvRows points_csv(const model::DesignSpec& s, const std::vector<std::string>& outcomes, const std::vector<PointSummary>& p);
+
+// Per surface: points, replicates, the replicate scatter (SD of one run, SE of a point's mean),
+// the leave-one-out RMSE and its ratio to that SE.
+io::Table surface_table(const std::vector<OutcomeSurface>& surfaces);
+
+io::Table candidates_table(const model::DesignSpec& s, const std::vector<Candidate>& c);
+io::CsvRows front_csv(const model::DesignSpec& s, const std::vector<FrontPoint>& front);
+
+// A confirmed design beside the paper's: runs, clogged, the objective's mean and 95% CI, the
+// surface's prediction, Welch's test on the difference.
+struct Confirmation {
+    std::string design;  // "chosen-1", ..., "paper"
+    DesignPoint values;
+    int runs = 0, complete = 0, clogged = 0;
+    bool rejected = false;
+    std::vector<double> objective_values;  // the first objective over its complete runs
+    double predicted = 0.0, predicted_sd = 0.0;
+};
+io::Table confirmation_table(const model::DesignSpec& s, const std::vector<Confirmation>& c);
+
+// "unit" of an outcome column for people: nC for _C, uC/kg for _C_kg, as is otherwise; and the factor.
+std::pair<std::string, double> display_unit(const std::string& outcome);
+
+}  // namespace tribo::study
