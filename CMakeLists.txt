@@ -18,6 +18,10 @@ find_package(Boost 1.74 REQUIRED CONFIG COMPONENTS unit_test_framework iostreams
 find_package(CLI11 REQUIRED CONFIG)   # libcli11-dev: argument parsing
 find_package(toml11 REQUIRED CONFIG)  # libtoml11-dev: case and material files
 find_package(fmt REQUIRED CONFIG)     # libfmt-dev: number formatting in tables
+find_package(OpenTURNS 1.20 REQUIRED CONFIG)  # libopenturns-dev: Kriging with its variance (target OT)
+# libnlopt-cxx-dev: constrained derivative-free optimisation. Its config is in cmake/nlopt_cxx/,
+# beside the C library's cmake/nlopt/ (same package name): ask for the C++ one by name.
+find_package(NLopt 2.7 REQUIRED CONFIG NAMES nlopt_cxx CONFIGS NLoptConfig.cmake)
 
 add_compile_options(-Wall -Wextra)
 

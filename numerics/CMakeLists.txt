@@ -13,3 +13,5 @@ add_library(tribo_numerics
 target_include_directories(tribo_numerics PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tribo_numerics PUBLIC
   SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense GSL::gsl)
+
+add_subdirectory(surface)

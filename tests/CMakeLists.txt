@@ -55,6 +55,11 @@ tribo_test_executable(test_unpublished
   LIBS tribo_input tribo_charging
   SUITES declared_inputs)
 
+tribo_test_executable(test_surface
+  SOURCES physics/test_surface.cpp
+  LIBS tribo_surface tribo_numerics
+  SUITES kriging leave_one_out determinism constrained_optimum pareto expected_improvement_closed_form)
+
 tribo_test_executable(test_separator
   SOURCES physics/test_separator.cpp
   LIBS tribo_separator
