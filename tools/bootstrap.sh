@@ -26,6 +26,8 @@ packages=(
   libcli11-dev                       # command-line parsing
   libtoml11-dev                      # case and material files
   libfmt-dev                         # number formatting
+  libopenturns-dev                   # OpenTURNS: Kriging with its variance (design-study response surfaces), designs of experiments
+  libnlopt-cxx-dev                   # NLopt: constrained derivative-free optimisation (COBYLA) on the response surfaces
   liggghts libliggghts-dev           # LIGGGHTS: the MPI engine (tribo dem --engine liggghts) and the bench's reference
   openmpi-bin libopenmpi-dev         # MPI for it (mpiexec, the C++ compiler wrapper's libraries)
 )

@@ -8,14 +8,14 @@ if there is one. Run from the repository root: python3 tools/include-graph.py
 import os, re, sys, collections
 
 # Low to high; a folder may include only folders listed before it (or itself).
-LAYERS = ["numerics", "model", "io", "input", "dem/geometry", "dem/contact", "dem/engine", "dem/charging", "dem/run", "dem/records",
+LAYERS = ["numerics", "numerics/surface", "model", "io", "input", "dem/geometry", "dem/contact", "dem/engine", "dem/charging", "dem/run", "dem/records",
           "dem/liggghts", "verify", "reduced", "separator", "plots", "study/core", "study/calibration", "study/verification", "study/job",
           "study/campaigns", "study/inputs", "study/design", "study/report", "bench", "app"]
-TWO_LEVEL = ("dem", "study")  # folders whose subfolders are layers of their own
+TWO_LEVEL = ("numerics", "dem", "study")  # folders whose subfolders are layers of their own
 
 def folder_of(path):
-    parts = path.split("/")
-    return "/".join(parts[:2]) if parts[0] in TWO_LEVEL else parts[0]
+    parts = path.split("/")  # a file directly in a two-level folder belongs to the folder itself
+    return "/".join(parts[:2]) if parts[0] in TWO_LEVEL and len(parts) > 2 else parts[0]
 
 edges = collections.defaultdict(collections.Counter)
 for top in {l.split("/")[0] for l in LAYERS}:
