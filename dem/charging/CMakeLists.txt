@@ -4,6 +4,7 @@ add_library(tribo_charging
   charge_tracker.cpp
   charging_setup.cpp
   near_field.cpp
+  near_field_sources.cpp
 )
 target_include_directories(tribo_charging PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tribo_charging PUBLIC tribo_cases tribo_dem tribo_geometry fmt::fmt)

@@ -16,6 +16,7 @@ ChargeTracker::ChargeTracker(std::vector<model::ChargeChannel> channels, bool wa
 
 void ChargeTracker::attach(const engine::Engine& e) {
     engine_ = &e;
+    sources_stale_ = true;
     const std::size_t n = e.species().size();
     for (const model::ChargeChannel& c : channels_)
         if (c.species.size() != n || c.pairs.size() != n * n)
@@ -23,6 +24,7 @@ void ChargeTracker::attach(const engine::Engine& e) {
 }
 
 void ChargeTracker::on_insert(int slot) {
+    sources_stale_ = true;
     const auto& p = engine_->particles();
     const int sp = p.species[slot];
     const int id = p.stats[slot].id;
@@ -35,6 +37,7 @@ void ChargeTracker::on_insert(int slot) {
 }
 
 void ChargeTracker::on_state_loaded(const engine::Engine& e) {
+    sources_stale_ = true;
     const auto& p = e.particles();
     for (std::size_t c = 0; c < channels_.size(); ++c) {
         if (q_[c].size() != static_cast<std::size_t>(p.size()))
@@ -46,22 +49,29 @@ void ChargeTracker::on_state_loaded(const engine::Engine& e) {
 }
 
 void ChargeTracker::on_exit(int slot) {
+    sources_stale_ = true;
     const int id = engine_->particles().stats[slot].id;
     for (std::size_t c = 0; c < channels_.size(); ++c) exit_[c][id] = q_[c][slot];
 }
 
+void ChargeTracker::refresh_sources() {
+    // The centres move only in the engine's drift pass, once per step: within a step (body forces,
+    // then every contact) the sources are those of the first call.
+    if (!sources_stale_ && sources_step_ == engine_->steps()) return;
+    const auto& p = engine_->particles();
+    positions_.resize(p.motion.size());
+    for (int s : p.active_slots) positions_[s] = p.motion[s].position;
+    const geometry::HelicoidBaffle* baffle = engine_->walls().baffle ? &*engine_->walls().baffle : nullptr;
+    const geometry::Tube* tube = engine_->walls().tube ? &*engine_->walls().tube : nullptr;
+    sources_.reset(positions_, p.active_slots, baffle, tube, near_);
+    sources_step_ = engine_->steps();
+    sources_stale_ = false;
+}
+
 Vec3 ChargeTracker::field_at(int channel, int slot, int partner_slot) {
     const auto& p = engine_->particles();
-    const geometry::HelicoidBaffle* baffle = engine_->walls().baffle ? &*engine_->walls().baffle : nullptr;
-    int self = -1, partner = -1;
-    charges_.clear();
-    for (std::size_t k = 0; k < slots_.size(); ++k) {
-        charges_.push_back(q_[channel][slots_[k]]);
-        if (slots_[k] == slot) self = static_cast<int>(k);
-        if (slots_[k] == partner_slot) partner = static_cast<int>(k);
-    }
-    const geometry::Tube* tube = engine_->walls().tube ? &*engine_->walls().tube : nullptr;
-    const Vec3 e = near_field(p.motion[slot].position, positions_, charges_, self, partner, baffle, near_, tube);
+    refresh_sources();
+    const Vec3 e = near_field_sum(sources_.terms_at(slot), q_[channel], partner_slot);  // Eq. 22
     if (channel == 0) {
         const double weight = engine_->settings().gravity.norm() * engine_->species()[p.species[slot]].mass_kg;
         max_force_to_weight_ = std::max(max_force_to_weight_, std::abs(q_[0][slot]) * e.norm() / weight);
@@ -74,7 +84,6 @@ void ChargeTracker::on_area_increase(int i, int j, int wall, double dA, const Ei
     const int si = p.species[i];
     const double Si = sphere_surface(p.radius[i]);
     ++transfers_;
-    if (near_.enabled) gather_positions();
     if (j < 0) {
         (void)wall;
         if (!walls_charge_) return;
@@ -113,13 +122,6 @@ void ChargeTracker::on_area_increase(int i, int j, int wall, double dA, const Ei
     }
 }
 
-void ChargeTracker::gather_positions() {
-    const auto& p = engine_->particles();
-    slots_ = p.active_slots;
-    positions_.clear();
-    for (int s : slots_) positions_.push_back(p.motion[s].position);
-}
-
 void ChargeTracker::enable_forces(long interval_steps) {
     if (channels_.size() != 1)
         throw std::invalid_argument("charge tracker: electrostatic forces act on the motion, so they need exactly one channel");
@@ -132,9 +134,8 @@ void ChargeTracker::add_forces(std::vector<Eigen::Vector3d>& force) {
     if (force_interval_ == 0) return;
     const auto& p = engine_->particles();
     if (force_calls_++ % force_interval_ == 0) {
-        gather_positions();
         cached_force_.assign(p.size(), Vec3::Zero());
-        for (int s : slots_) cached_force_[s] = q_[0][s] * field_at(0, s, -1);  // F = q E_near (Eq. 22)
+        for (int s : p.active_slots) cached_force_[s] = q_[0][s] * field_at(0, s, -1);  // F = q E_near (Eq. 22)
     }
     for (int s : p.active_slots)
         if (s < static_cast<int>(cached_force_.size())) force[s] += cached_force_[s];

@@ -7,7 +7,7 @@
 // E_contact = E_ij (Eq. 21, inside transfer.h) + E_near (Eq. 22, near_field.h) when enabled:
 // at a particle-wall contact the near field at the centre, at a particle-particle contact the
 // near fields at the two centres interpolated linearly to the contact point (Section 2.3, step 4).
-#include "dem/charging/near_field.h"
+#include "dem/charging/near_field_sources.h"
 #include "model/charge_channel.h"
 #include "dem/engine/state_io.h"
 #include "dem/engine/engine.h"
@@ -70,11 +70,14 @@ private:
     long transfers_ = 0;
     NearFieldSettings near_;
     double max_force_to_weight_ = 0.0;
-    std::vector<Vec3> positions_;  // scratch: active particles' centres
-    std::vector<int> slots_;
-    std::vector<double> charges_;
+    // The sources of Eq. 22 at this step's centres (by slot), rebuilt at the first field of a step
+    // and after any insertion, exit or loaded state; shared by the channels and the contacts.
+    NearFieldSources sources_;
+    long sources_step_ = -1;
+    bool sources_stale_ = true;
+    std::vector<Vec3> positions_;  // scratch: the centres by slot
     Vec3 field_at(int channel, int slot, int partner_slot);
-    void gather_positions();
+    void refresh_sources();
     long force_interval_ = 0, force_calls_ = 0;
     std::vector<Vec3> cached_force_;  // [slot]
 };
