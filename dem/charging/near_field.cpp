@@ -26,11 +26,6 @@ Vec3 point_charge_field(const Vec3& x, const Vec3& s, double q) { return point_c
 
 namespace {
 
-double side(const geometry::HelicoidBaffle& b, const Vec3& p) {
-    const double phi = b.angle(p.z());
-    return p.x() * std::sin(phi) - p.y() * std::cos(phi);
-}
-
 // The part pa-pb of a segment within 0 <= z <= H and its number of sample intervals n.
 struct SampledSegment {
     bool empty = true;
@@ -68,9 +63,18 @@ SampledSegment sampled_segment(const geometry::HelicoidBaffle& b, const Vec3& a,
     return s;
 }
 
-// g at sample k of n.
-double side_at(const geometry::HelicoidBaffle& b, const SampledSegment& s, int k) {
-    return side(b, s.pa + (static_cast<double>(k) / s.n) * (s.pb - s.pa));
+// g at sample k of n (as side() computes it) and dg/dt there, t running from pa to pb.
+struct SideSample {
+    double g, slope;
+};
+SideSample side_at(const geometry::HelicoidBaffle& b, const SampledSegment& s, int k) {
+    const Vec3 D = s.pb - s.pa;
+    const Vec3 p = s.pa + (static_cast<double>(k) / s.n) * D;
+    const double phi = b.angle(p.z());
+    const double sn = std::sin(phi), cs = std::cos(phi);
+    const double g = p.x() * sn - p.y() * cs;
+    const double slope = D.x() * sn - D.y() * cs + b.twist_rate() * D.z() * (p.x() * cs + p.y() * sn);  // D . n + w p . u
+    return {g, slope};
 }
 
 }  // namespace
@@ -78,9 +82,9 @@ double side_at(const geometry::HelicoidBaffle& b, const SampledSegment& s, int k
 bool segment_crosses_baffle_sampled(const geometry::HelicoidBaffle& b, const Vec3& a, const Vec3& c) {
     const SampledSegment s = sampled_segment(b, a, c);
     if (s.empty) return false;
-    double prev = side_at(b, s, 0);
+    double prev = side_at(b, s, 0).g;
     for (int k = 1; k <= s.n; ++k) {
-        const double g = side_at(b, s, k);
+        const double g = side_at(b, s, k).g;
         if ((g > 0.0) != (prev > 0.0)) return true;
         prev = g;
     }
@@ -91,37 +95,46 @@ bool segment_crosses_baffle(const geometry::HelicoidBaffle& b, const Vec3& a, co
     const SampledSegment s = sampled_segment(b, a, c);
     if (s.empty) return false;
     // The samples change sign between two neighbours iff one of them differs in sign from the
-    // first. Along p(t) = pa + t D, phi(t) = phi(pa_z) + k D_z t:
-    //   dg/dt = D_x sin phi - D_y cos phi + k D_z (p_x cos phi + p_y sin phi),
-    //   |dg/dt| <= L = |D_xy| + |k D_z| max(rho_a, rho_b)     (rho is convex along the segment).
-    // So if |g(t_j)| > |g(t_i)| - L |t_j - t_i| exceeds the rounding error eps of an evaluated
-    // sample, g(t_j) has the sign of g(t_i) and need not be evaluated. eps is taken a million
-    // times the worst rounding of side() (a few ulp of the coordinates, of phi times rho, and of
-    // the sample point times |grad g| <= 1 + |k| rho).
+    // first. Along p(t) = pa + t D with u = (cos phi, sin phi), n = (sin phi, -cos phi) and
+    // w = k D_z (the strip's turn over the segment), g = p . n and
+    //   g'  = D . n + w (p . u),                  |g'|  <= L = |D_xy| + |w| rho_max,
+    //   g'' = 2 w (D . u) - w^2 g,                |g''| <= M = 2 |w| |D_xy| + w^2 rho_max,
+    // rho_max = max(rho_a, rho_b) (rho is convex along the segment). From an evaluated sample i,
+    // with h = sign(g_i) g, h(t_i + d) >= |g_i| - L d and >= |g_i| + h'_i d - M d^2 / 2; while
+    // that stays above the rounding error eps of an evaluated sample, the samples there have the
+    // sign of sample i and are not evaluated. eps and eps_slope are a million times the worst
+    // rounding of g and g' (a few ulp of the coordinates, of phi times rho, and of the sample
+    // point times |grad g| <= 1 + |k| rho). The next sample no bound settles is evaluated, as the
+    // dense sampling evaluates it, until one differs in sign or none is left.
     const Vec3 D = s.pb - s.pa;
-    const double k = b.twist_rate();
+    const double k = b.twist_rate(), w = k * D.z();
     const double rho_max = std::max(s.rho_a, s.rho_b);
-    const double L = std::sqrt(D.x() * D.x() + D.y() * D.y()) + std::abs(k * D.z()) * rho_max;
+    const double d_xy = std::sqrt(D.x() * D.x() + D.y() * D.y());
+    const double L = d_xy + std::abs(w) * rho_max;
+    const double M = 2.0 * std::abs(w) * d_xy + w * w * rho_max;
     const double reach = s.pa.cwiseAbs().maxCoeff() + D.cwiseAbs().maxCoeff();
     const double phi_scale = std::abs(b.angle(0.0)) + std::abs(k) * (std::abs(s.pa.z()) + std::abs(s.pb.z()));
     const double eps = 1e-9 * (reach * (1.0 + std::abs(k) * rho_max) + rho_max * (1.0 + phi_scale));
-    const double first = side_at(b, s, 0);
-    const bool positive = first > 0.0;
-    double g = first;
-    for (int i = 0; i < s.n;) {
-        // Samples i + 1 .. i + m are proven to share the sign of sample i: m / n < (|g| - 2 eps) / L.
+    const double eps_slope = 1e-9 * (L * (1.0 + phi_scale) + std::abs(w) * reach);
+    SideSample g = side_at(b, s, 0);
+    const bool positive = g.g > 0.0;
+    for (int i = 0;;) {
+        // The reach d in t of the two bounds, then the samples i + 1 .. i + m with m / n < d.
+        const double margin = std::abs(g.g) - 2.0 * eps;
         int m = 0;
-        const double margin = std::abs(g) - 2.0 * eps;
         if (margin > 0.0) {
-            const double x = L > 0.0 ? margin / L * s.n : static_cast<double>(s.n);
+            const double slope = (g.g > 0.0 ? g.slope : -g.slope) - eps_slope;  // lower bound of h'
+            double d = L > 0.0 ? margin / L : 1.0;
+            if (M > 0.0) d = std::max(d, (slope + std::sqrt(slope * slope + 2.0 * M * margin)) / M);
+            else if (slope >= 0.0) d = 1.0;
+            const double x = d * s.n;
             m = x >= s.n ? s.n : static_cast<int>(std::ceil(x)) - 1;
         }
         i += m + 1;
         if (i > s.n) return false;
         g = side_at(b, s, i);
-        if ((g > 0.0) != positive) return true;
+        if ((g.g > 0.0) != positive) return true;
     }
-    return false;
 }
 
 Vec3 baffle_image(const geometry::HelicoidBaffle& b, const Vec3& s) {
