@@ -3,6 +3,7 @@
 #include "bench/bench_dem.h"
 #include "bench/bench_scale.h"
 #include "bench/bench_kernels.h"
+#include "bench/bench_near_field.h"
 #include "bench/bench_reduced.h"
 
 #include <memory>
@@ -38,6 +39,21 @@ void add_reduced_command(CLI::App* bench, const Context& ctx, std::function<void
     });
 }
 
+void add_near_field_command(CLI::App* bench, const Context& ctx, std::function<void()>& action) {
+    auto o = std::make_shared<bench::BenchNearFieldOptions>();
+    CLI::App* cmd = bench->add_subcommand(
+        "near-field", "cost of Eq. 22's near field: every sample and the sweep's pitches with and without it, side by side");
+    cmd->add_option("--repeats", o->repeats, "alternating runs with and without per workload (the median is reported)")
+        ->check(CLI::Range(1, 100))
+        ->capture_default_str();
+    cmd->add_flag("--quick", o->quick, "three workloads: ssss-ptfe-1.59, msss-ptfe-pa66, ssss-ptfe-1.59 at 450 deg");
+    cmd->add_option("--only", o->only, "workloads whose name contains one of these (e.g. ssss-ptfe \"at 540\")");
+    cmd->add_flag("--quiet", o->quiet, "no progress on stderr");
+    cmd->callback([o, &ctx, &action] {
+        action = [o, &ctx] { bench::run_bench_near_field(ctx, *o); };
+    });
+}
+
 }  // namespace
 
 void add_bench_commands(CLI::App& app, const Context& ctx, std::function<void()>& action) {
@@ -46,6 +62,7 @@ void add_bench_commands(CLI::App& app, const Context& ctx, std::function<void()>
     bench->require_subcommand(1);
     add_reduced_command(bench, ctx, action);
     add_kernels_command(bench, ctx, action);
+    add_near_field_command(bench, ctx, action);
     CLI::App* dem = bench->add_subcommand("dem", "DEM workloads: particle-steps/s and contacts/s, beside LIGGGHTS if installed");
     dem->add_option("--workload", o->workload, "charger, bed or all")->capture_default_str();
     dem->add_flag("--no-liggghts", o->no_liggghts, "do not run LIGGGHTS even if it is installed");

@@ -9,6 +9,7 @@ target_link_libraries(tribo_contact_samples PUBLIC tribo_dem)
 add_library(tribo_bench STATIC
   bench_dem.cpp
   bench_kernels.cpp
+  bench_near_field.cpp
   bench_reduced.cpp
   bench_scale.cpp
 )

@@ -24,17 +24,22 @@ Vec3 point_charge_field(const Separation& sep, double q) {
 
 Vec3 point_charge_field(const Vec3& x, const Vec3& s, double q) { return point_charge_field(separation(x, s), q); }
 
+StripAngle strip_angle(const geometry::HelicoidBaffle& b, const Vec3& a) {
+    const double phi = b.angle(a.z());
+    return {std::sin(phi), std::cos(phi)};
+}
+
 namespace {
 
-// The part pa-pb of a segment within 0 <= z <= H and its number of sample intervals n.
+// The part pa-pb of a segment a-c within 0 <= z <= H (from_a: pa is a), the distances of its
+// ends from the axis, and its number of sample intervals n (0 until sample_count sets it).
 struct SampledSegment {
-    bool empty = true;
+    bool empty = true, from_a = false;
     Vec3 pa, pb;
-    double rho_a = 0.0, rho_b = 0.0;  // distances of pa and pb from the axis
     int n = 0;
 };
 
-SampledSegment sampled_segment(const geometry::HelicoidBaffle& b, const Vec3& a, const Vec3& c) {
+SampledSegment clipped_segment(const geometry::HelicoidBaffle& b, const Vec3& a, const Vec3& c) {
     const double H = b.height();
     double t0 = 0.0, t1 = 1.0;
     const double dz = c.z() - a.z();
@@ -48,43 +53,60 @@ SampledSegment sampled_segment(const geometry::HelicoidBaffle& b, const Vec3& a,
     } else if (a.z() < 0.0 || a.z() > H) {
         return {};
     }
-    // The strip turns by k dz along the segment, and the azimuth of the segment changes too:
-    // sample so that both change by under 0.05 rad per sample.
     SampledSegment s;
     s.empty = false;
+    s.from_a = t0 == 0.0;
     s.pa = a + t0 * (c - a);
     s.pb = a + t1 * (c - a);
-    const double turn = std::abs(b.twist_rate() * (s.pb.z() - s.pa.z()));
-    s.rho_a = std::hypot(s.pa.x(), s.pa.y());
-    s.rho_b = std::hypot(s.pb.x(), s.pb.y());
-    const double rho = std::max({s.rho_a, s.rho_b, 1e-4});
-    const double sweep = (s.pb - s.pa).norm() / rho;
-    s.n = 2 + static_cast<int>(std::ceil((turn + sweep) / 0.05));
     return s;
 }
 
-// g at sample k of n (as side() computes it) and dg/dt there, t running from pa to pb.
+// The strip turns by k dz along the segment, and the azimuth of the segment changes too:
+// sample so that both change by under 0.05 rad per sample.
+int sample_count(const geometry::HelicoidBaffle& b, const SampledSegment& s) {
+    const double turn = std::abs(b.twist_rate() * (s.pb.z() - s.pa.z()));
+    const double rho = std::max({std::hypot(s.pa.x(), s.pa.y()), std::hypot(s.pb.x(), s.pb.y()), 1e-4});
+    const double sweep = (s.pb - s.pa).norm() / rho;
+    return 2 + static_cast<int>(std::ceil((turn + sweep) / 0.05));
+}
+
+// g at sample k of n, g = p_x sin phi - p_y cos phi, and dg/dt there (t from pa to pb). Sample 0
+// is pa itself (pa + 0 D differs from it at most in the sign of a zero, which changes neither
+// g > 0 nor |g|); `angle`, when given, holds sin and cos of phi at pa.
 struct SideSample {
     double g, slope;
 };
-SideSample side_at(const geometry::HelicoidBaffle& b, const SampledSegment& s, int k) {
+SideSample side_at(const geometry::HelicoidBaffle& b, const SampledSegment& s, int k, const StripAngle* angle = nullptr) {
     const Vec3 D = s.pb - s.pa;
-    const Vec3 p = s.pa + (static_cast<double>(k) / s.n) * D;
-    const double phi = b.angle(p.z());
-    const double sn = std::sin(phi), cs = std::cos(phi);
+    const Vec3 p = k == 0 ? s.pa : Vec3(s.pa + (static_cast<double>(k) / s.n) * D);
+    double sn, cs;
+    if (angle) {
+        sn = angle->sin_phi;
+        cs = angle->cos_phi;
+    } else {
+        const double phi = b.angle(p.z());
+        sn = std::sin(phi);
+        cs = std::cos(phi);
+    }
     const double g = p.x() * sn - p.y() * cs;
     const double slope = D.x() * sn - D.y() * cs + b.twist_rate() * D.z() * (p.x() * cs + p.y() * sn);  // D . n + w p . u
     return {g, slope};
 }
 
+double side(const geometry::HelicoidBaffle& b, const Vec3& p) {
+    const double phi = b.angle(p.z());
+    return p.x() * std::sin(phi) - p.y() * std::cos(phi);
+}
+
 }  // namespace
 
 bool segment_crosses_baffle_sampled(const geometry::HelicoidBaffle& b, const Vec3& a, const Vec3& c) {
-    const SampledSegment s = sampled_segment(b, a, c);
+    const SampledSegment s = clipped_segment(b, a, c);
     if (s.empty) return false;
-    double prev = side_at(b, s, 0).g;
-    for (int k = 1; k <= s.n; ++k) {
-        const double g = side_at(b, s, k).g;
+    const int n = sample_count(b, s);
+    double prev = side(b, s.pa);
+    for (int k = 1; k <= n; ++k) {
+        const double g = side(b, s.pa + (static_cast<double>(k) / n) * (s.pb - s.pa));
         if ((g > 0.0) != (prev > 0.0)) return true;
         prev = g;
     }
@@ -92,7 +114,11 @@ bool segment_crosses_baffle_sampled(const geometry::HelicoidBaffle& b, const Vec
 }
 
 bool segment_crosses_baffle(const geometry::HelicoidBaffle& b, const Vec3& a, const Vec3& c) {
-    const SampledSegment s = sampled_segment(b, a, c);
+    return segment_crosses_baffle(b, a, c, strip_angle(b, a));
+}
+
+bool segment_crosses_baffle(const geometry::HelicoidBaffle& b, const Vec3& a, const Vec3& c, const StripAngle& at_a) {
+    SampledSegment s = clipped_segment(b, a, c);
     if (s.empty) return false;
     // The samples change sign between two neighbours iff one of them differs in sign from the
     // first. Along p(t) = pa + t D with u = (cos phi, sin phi), n = (sin phi, -cos phi) and
@@ -105,10 +131,11 @@ bool segment_crosses_baffle(const geometry::HelicoidBaffle& b, const Vec3& a, co
     // sign of sample i and are not evaluated. eps and eps_slope are a million times the worst
     // rounding of g and g' (a few ulp of the coordinates, of phi times rho, and of the sample
     // point times |grad g| <= 1 + |k| rho). The next sample no bound settles is evaluated, as the
-    // dense sampling evaluates it, until one differs in sign or none is left.
+    // dense sampling evaluates it, until one differs in sign or none is left. The number of
+    // samples is needed only once the first sample does not settle the whole segment.
     const Vec3 D = s.pb - s.pa;
     const double k = b.twist_rate(), w = k * D.z();
-    const double rho_max = std::max(s.rho_a, s.rho_b);
+    const double rho_max = std::sqrt(std::max(s.pa.x() * s.pa.x() + s.pa.y() * s.pa.y(), s.pb.x() * s.pb.x() + s.pb.y() * s.pb.y()));
     const double d_xy = std::sqrt(D.x() * D.x() + D.y() * D.y());
     const double L = d_xy + std::abs(w) * rho_max;
     const double M = 2.0 * std::abs(w) * d_xy + w * w * rho_max;
@@ -116,24 +143,30 @@ bool segment_crosses_baffle(const geometry::HelicoidBaffle& b, const Vec3& a, co
     const double phi_scale = std::abs(b.angle(0.0)) + std::abs(k) * (std::abs(s.pa.z()) + std::abs(s.pb.z()));
     const double eps = 1e-9 * (reach * (1.0 + std::abs(k) * rho_max) + rho_max * (1.0 + phi_scale));
     const double eps_slope = 1e-9 * (L * (1.0 + phi_scale) + std::abs(w) * reach);
-    SideSample g = side_at(b, s, 0);
-    const bool positive = g.g > 0.0;
-    for (int i = 0;;) {
-        // The reach d in t of the two bounds, then the samples i + 1 .. i + m with m / n < d.
+    // The reach in t of the two bounds from a sample of value g and slope g'.
+    const auto settled_reach = [&](const SideSample& g) {
         const double margin = std::abs(g.g) - 2.0 * eps;
-        int m = 0;
-        if (margin > 0.0) {
-            const double slope = (g.g > 0.0 ? g.slope : -g.slope) - eps_slope;  // lower bound of h'
-            double d = L > 0.0 ? margin / L : 1.0;
-            if (M > 0.0) d = std::max(d, (slope + std::sqrt(slope * slope + 2.0 * M * margin)) / M);
-            else if (slope >= 0.0) d = 1.0;
-            const double x = d * s.n;
-            m = x >= s.n ? s.n : static_cast<int>(std::ceil(x)) - 1;
-        }
+        if (margin <= 0.0) return 0.0;
+        const double slope = (g.g > 0.0 ? g.slope : -g.slope) - eps_slope;  // lower bound of h'
+        double d = L > 0.0 ? margin / L : 1.0;
+        if (M > 0.0) d = std::max(d, (slope + std::sqrt(slope * slope + 2.0 * M * margin)) / M);
+        else if (slope >= 0.0) d = 1.0;
+        return d;
+    };
+    SideSample g = side_at(b, s, 0, s.from_a ? &at_a : nullptr);
+    const bool positive = g.g > 0.0;
+    double d = settled_reach(g);
+    if (d >= 1.0) return false;
+    s.n = sample_count(b, s);
+    for (int i = 0;;) {
+        // Samples i + 1 .. i + m, with m / n < d, share the sign of sample i.
+        const double x = d * s.n;
+        const int m = x >= s.n ? s.n : (x > 0.0 ? static_cast<int>(std::ceil(x)) - 1 : 0);
         i += m + 1;
         if (i > s.n) return false;
         g = side_at(b, s, i);
         if ((g.g > 0.0) != positive) return true;
+        d = settled_reach(g);
     }
 }
 
@@ -157,12 +190,14 @@ std::vector<NearFieldTerm> near_field_terms(const Vec3& x, const std::vector<Vec
                                             const std::vector<Vec3>* images, const std::vector<Vec3>* tube_images) {
     std::vector<NearFieldTerm> terms;
     const double cut2 = s.cutoff_m * s.cutoff_m;
+    const bool screening = baffle && s.baffle_screening;
+    const StripAngle at_x = screening ? strip_angle(*baffle, x) : StripAngle{};
     for (int k : candidates) {
         if (k == skip_self) continue;
         if ((pos[k] - x).squaredNorm() > cut2) continue;
         NearFieldTerm t;
         t.source = k;
-        t.in_view = !(baffle && s.baffle_screening && segment_crosses_baffle(*baffle, x, pos[k]));  // Fig. 3
+        t.in_view = !(screening && segment_crosses_baffle(*baffle, x, pos[k], at_x));  // Fig. 3
         t.charge = separation(x, pos[k]);
         if (baffle && s.baffle_images) {
             t.has_baffle_image = true;

@@ -51,6 +51,14 @@ Vec3 point_charge_field(const Vec3& x, const Vec3& s, double q);
 bool segment_crosses_baffle(const geometry::HelicoidBaffle& baffle, const Vec3& a, const Vec3& b);
 bool segment_crosses_baffle_sampled(const geometry::HelicoidBaffle& baffle, const Vec3& a, const Vec3& b);
 
+// sin and cos of the strip's angle phi(z) at the height of a: computed once for the screening
+// tests of every segment from a (the same answer as without it).
+struct StripAngle {
+    double sin_phi = 0.0, cos_phi = 1.0;
+};
+StripAngle strip_angle(const geometry::HelicoidBaffle& baffle, const Vec3& a);
+bool segment_crosses_baffle(const geometry::HelicoidBaffle& baffle, const Vec3& a, const Vec3& b, const StripAngle& at_a);
+
 // Image of a charge at s in the tangent plane of the baffle's face nearest to it.
 Vec3 baffle_image(const geometry::HelicoidBaffle& baffle, const Vec3& s);
 
