@@ -141,6 +141,11 @@ if(TRIBO_HAVE_LIGGGHTS AND NOT TRIBO_SANITIZE)
     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 endif()
 
+tribo_test_executable(test_near_field
+  SOURCES physics/test_near_field.cpp
+  LIBS tribo_charging
+  SUITES near_field_sources screening_test)
+
 tribo_test_executable(test_regression
   SOURCES regression/test_regression.cpp
   LIBS tribo_study
