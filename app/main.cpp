@@ -8,7 +8,6 @@
 #include "app/cli_dem_results.h"
 #include "app/cli_feed.h"
 #include "app/cli_separate.h"
-#include "app/cli_design.h"
 
 #include "app/cli_crosscheck.h"
 #include "app/cli_fit.h"
@@ -62,7 +61,6 @@ int run(int argc, char** argv) {
     add_reduced_command(app, ctx, action);
     add_feed_command(app, ctx, action);
     add_separate_command(app, ctx, action);
-    add_design_command(app, ctx, action);
     add_dem_results_command(app, ctx, action);
     add_bench_commands(app, ctx, action);
     add_paper_command(app, ctx, action);

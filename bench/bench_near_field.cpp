@@ -1,11 +1,11 @@
 #include "bench/bench_near_field.h"
 
-#include "cases/dem_case.h"
-#include "cases/unpublished.h"
-#include "io/output.h"
-#include "study/dem_job.h"
-#include "study/samples.h"
-#include "study/sweep.h"
+#include "input/dem_case.h"
+#include "input/unpublished.h"
+#include "io/table.h"
+#include "study/campaigns/sweep.h"
+#include "study/core/samples.h"
+#include "study/job/dem_job.h"
 
 #include <fmt/format.h>
 
@@ -57,14 +57,14 @@ Run run_once(model::DemCase c, bool near_field) {
 std::vector<Workload> workloads(const study::Context& ctx, const BenchNearFieldOptions& o) {
     std::vector<Workload> all;
     for (const std::string& f : study::sample_case_files(ctx.cases_dir)) {
-        model::DemCase c = cases::load_dem_case(f, ctx.materials_default());
+        model::DemCase c = input::load_dem_case(f, ctx.materials_default());
         all.push_back({std::filesystem::path(f).stem().string(), c});
     }
-    const model::DemCase base = cases::load_dem_case(ctx.cases_dir + "/samples/ssss-ptfe-1.59.toml", ctx.materials_default());
+    const model::DemCase base = input::load_dem_case(ctx.cases_dir + "/samples/ssss-ptfe-1.59.toml", ctx.materials_default());
     for (double p : study::SweepSettings{}.pitches_deg) {
         model::DemCase c = base;
         c.charger.pitch_angle_deg = p;
-        cases::validate(c, cases::case_library(c));
+        input::validate(c, input::case_library(c));
         all.push_back({fmt::format("ssss-ptfe-1.59 at {:g} deg", p), c});
     }
     std::vector<std::string> only = o.only;

@@ -6,7 +6,7 @@
 // and the near field's effect on the bulk charge. The sweep's own case has no [charging] section
 // (the near field does nothing there), so its pitches are applied to the charged sample
 // ssss-ptfe-1.59. Figures only, no asserts.
-#include "study/context.h"
+#include "study/core/context.h"
 
 #include <string>
 #include <vector>
