@@ -28,7 +28,7 @@ void add_sweep_command(CLI::App& app, const Context& ctx, std::function<void()>&
     cmd->add_option("--pitches", o->s.pitches_deg, "pitch angles [deg]")->capture_default_str();
     cmd->add_option("--replicates", o->s.replicates, "seeds per design")->capture_default_str()->check(CLI::Range(2, 1000));
     cmd->add_option("--jobs", o->s.jobs, "worker threads (default: all cores)");
-    cmd->add_option("--out", o->s.out, "result folder (sweep.csv, welch.csv, sweep.txt, runs/...)");
+    cmd->add_option("--out", o->s.out, "result folder (sweep.csv, welch.csv, sweep.txt, sweep_outcomes.csv and .txt, runs/...)");
     cmd->add_flag("--quiet", o->s.quiet, "no progress on stderr");
     cmd->add_option("--inputs", o->inputs_file,
                     "declared input values for every run (tribo fit's calibrated_inputs.toml); a calibrated feed is "
@@ -78,11 +78,14 @@ void add_sweep_command(CLI::App& app, const Context& ctx, std::function<void()>&
             }
             io::throw_if_interrupted("interrupted");
             const std::string report = sweep_report(results);
-            std::cout << report;
+            const std::string outcomes = sweep_outcomes_report(results);
+            std::cout << report << outcomes;
             if (dir) {
                 dir->write("sweep.txt", report);
                 dir->write("sweep.csv", sweep_csv(results));
                 dir->write("welch.csv", welch_csv(results));
+                dir->write("sweep_outcomes.txt", outcomes);
+                dir->write("sweep_outcomes.csv", sweep_outcomes_csv(results));
                 dir->write("case.toml", input::resolved_toml(base));
                 dir->write("run.toml", sweep_provenance(ctx, base.seed, s.replicates));
                 dir->commit();

@@ -50,6 +50,12 @@ tribo_test_executable(test_limits
   SUITES step_budget case_ranges unit_slips case_materials verify_options shipped_cases)
 add_dependencies(test_limits tribo)
 
+tribo_test_executable(test_run_outcomes
+  SOURCES unit/test_run_outcomes.cpp
+  LIBS tribo_test_support tribo_study GSL::gsl
+  SUITES run_outcomes)
+add_dependencies(test_run_outcomes tribo)
+
 tribo_test_executable(test_unpublished
   SOURCES unit/test_unpublished.cpp
   LIBS tribo_input tribo_charging

@@ -196,6 +196,8 @@ void produce_dem_results(const Context& ctx, const DemResultsOptions& o, const s
         dir.write("sweep/sweep.txt", sweep_report(sweep));
         dir.write("sweep/sweep.csv", sweep_csv(sweep));
         dir.write("sweep/welch.csv", welch_csv(sweep));
+        dir.write("sweep/sweep_outcomes.txt", sweep_outcomes_report(sweep));
+        dir.write("sweep/sweep_outcomes.csv", sweep_outcomes_csv(sweep));
         dir.write("sweep/case.toml", input::resolved_toml(base));
         dir.write("sweep/run.toml", sweep_provenance(ctx, base.seed, s.replicates));
 

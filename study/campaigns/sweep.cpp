@@ -5,6 +5,7 @@
 #include "input/unpublished.h"
 #include "study/job/input_runs.h"
 
+#include "io/progress.h"
 #include "io/table.h"
 #include "numerics/statistics.h"
 #include "study/core/parallel.h"
@@ -13,8 +14,10 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <iostream>
+#include <mutex>
 
 namespace tribo::study {
 
@@ -86,10 +89,34 @@ std::vector<DesignResult> run_sweep(const model::DemCase& base, const SweepSetti
         out[d].pitch_deg = s.pitches_deg[d];
         out[d].runs.resize(s.replicates);
         out[d].wall_seconds.resize(s.replicates);
+        out[d].outcomes.resize(s.replicates);
         for (int r = 0; r < s.replicates; ++r) out[d].seeds.push_back(base.seed + static_cast<std::uint64_t>(r));
-        for (int r = 0; r < s.replicates; ++r) jobs.push_back({d, r});
     }
+    // Replicate by replicate, every pitch in each: the runs' lengths grow with the pitch (the
+    // residence does), so this order makes the progress below advance at the sweep's mean pace
+    // and its ETA hold from the start; a stopped sweep keeps runs of every pitch.
+    for (int r = 0; r < s.replicates; ++r)
+        for (std::size_t d = 0; d < s.pitches_deg.size(); ++d) jobs.push_back({d, r});
     const int threads = worker_count(s.jobs);
+    // The sweep's progress as tribo dem shows a run's (io/progress.h): the fraction of all the
+    // sweep's particles out, each running run's counted as it goes, so the ETA is there from the
+    // first exits of the first runs rather than after the first whole run.
+    std::mutex progress_mutex;
+    std::vector<double> fraction(jobs.size(), 0.0);
+    std::size_t finished = 0;
+    const auto start = std::chrono::steady_clock::now();
+    auto report_progress = [&](std::size_t k, double f, bool done) {
+        const std::lock_guard<std::mutex> lock(progress_mutex);
+        fraction[k] = f;
+        finished += done ? 1 : 0;
+        if (s.quiet) return;
+        double sum = 0.0;
+        for (double x : fraction) sum += x;
+        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        std::cerr << progress_line(sum / static_cast<double>(jobs.size()), elapsed,
+                                   fmt::format("sweep: {}/{} runs done ({} threads)", finished, jobs.size(), threads))
+                  << std::flush;
+    };
     parallel_for(
         jobs.size(), s.jobs,
         [&](std::size_t k) {
@@ -103,14 +130,16 @@ std::vector<DesignResult> run_sweep(const model::DemCase& base, const SweepSetti
             o.stop = stop;
             o.command_line = s.command_line;
             if (!s.out.empty()) o.out = fmt::format("{}/runs/pitch-{}-seed-{}", s.out, c.charger.pitch_angle_deg, c.seed);
+            o.on_progress = [&, k](const run::RunProgress& p) {
+                report_progress(k, static_cast<double>(p.exited) / std::max(1, p.total), false);
+            };
             const DemJobResult r = run_dem_job(c, o);
             out[j.design].runs[j.replicate] = r.summary;
             out[j.design].wall_seconds[j.replicate] = r.run.wall_seconds;
+            out[j.design].outcomes[j.replicate] = run_outcomes(records_of(c, r));
+            report_progress(k, 1.0, true);
         },
-        stop,
-        [&](std::size_t done, std::size_t n) {
-            if (!s.quiet) std::cerr << fmt::format("\r  sweep: {}/{} runs done ({} threads)   ", done, n, threads) << std::flush;
-        });
+        stop);
     if (!s.quiet) std::cerr << "\n";
     return out;
 }
@@ -226,6 +255,95 @@ std::string welch_csv(const std::vector<DesignResult>& d) {
                                  csv_number(t.dof, "{:.3f}"), csv_number(t.p_value, "{:.6g}"));
             }
     return s;
+}
+
+namespace {
+// "-" or the mean +- CI of an outcome in a unit for people (scale: SI -> that unit).
+std::string cell_ci(const MeanCI& m, double scale, int digits) {
+    if (!std::isfinite(m.mean)) return "-";
+    return fixed(m.mean * scale, digits) + (std::isfinite(m.half_width) ? " +- " + fixed(m.half_width * scale, digits) : "");
+}
+
+std::vector<ReplicateOutcomes> design_outcomes(const std::vector<DesignResult>& d) {
+    std::vector<ReplicateOutcomes> out;
+    for (const DesignResult& r : d) out.push_back(aggregate_replicates(r.outcomes));
+    return out;
+}
+}  // namespace
+
+std::string sweep_outcomes_report(const std::vector<DesignResult>& d) {
+    const std::vector<ReplicateOutcomes> a = design_outcomes(d);
+    const RunOutcomes* first = nullptr;
+    for (const DesignResult& r : d)
+        if (!r.outcomes.empty()) first = &r.outcomes.front();
+    if (!first) return "";
+    std::string s = "Charge and throughput per design (study/job/run_outcomes.h): means over the complete runs, +- 95% CI over\n"
+                    "runs; clogged and other incomplete runs counted, never averaged. Throughput and hold-up in steady state\n"
+                    "(the first and last 10% of exits left out); q/m = charge / mass of the particle.\n";
+    std::vector<std::string> sets;
+    for (const ChargeOutcome& c : first->charges) sets.push_back(c.channel);
+    if (sets.empty()) sets.push_back("");  // no charging: the flow columns only
+    for (const std::string& set : sets) {
+        Table t;
+        t.title = set.empty() ? "Without charging" : "Parameter set " + set;
+        t.text.header = {"pitch [deg]", "runs", "clogged", "averaged"};
+        if (!set.empty()) {
+            t.text.header.push_back("bulk charge [nC]");
+            for (const std::string& sp : first->species) t.text.header.push_back(sp + " q/m [uC/kg]");
+            if (first->species.size() == 2) t.text.header.insert(t.text.header.end(), {"q/m contrast [uC/kg]", "q/m overlap"});
+        }
+        t.text.header.insert(t.text.header.end(), {"throughput [1/s]", "throughput [kg/h]", "hold-up"});
+        for (std::size_t k = 0; k < d.size(); ++k) {
+            const ReplicateOutcomes& o = a[k];
+            std::vector<std::string> row{fixed(d[k].pitch_deg, 0), std::to_string(o.runs), std::to_string(o.clogged),
+                                         std::to_string(o.complete)};
+            if (!set.empty()) {
+                row.push_back(cell_ci(o.of(set + "_bulk_charge"), 1e9, 3));
+                for (const std::string& sp : first->species)
+                    row.push_back(cell_ci(o.of(set + "_" + outcome_token(sp) + "_mean_charge_to_mass"), 1e6, 3));
+                if (first->species.size() == 2) {
+                    row.push_back(cell_ci(o.of(set + "_charge_to_mass_contrast"), 1e6, 3));
+                    row.push_back(cell_ci(o.of(set + "_charge_to_mass_overlap"), 1.0, 3));
+                }
+            }
+            row.push_back(cell_ci(o.of("throughput"), 1.0, 1));
+            row.push_back(cell_ci(o.of("mass_throughput"), 1.0, 3));
+            row.push_back(cell_ci(o.of("holdup"), 1.0, 1));
+            t.text.rows.push_back(row);
+        }
+        s += "\n" + print(t);
+    }
+    return s;
+}
+
+std::string sweep_outcomes_csv(const std::vector<DesignResult>& d) {
+    const std::vector<ReplicateOutcomes> a = design_outcomes(d);
+    CsvRows csv;
+    csv.comment = "pitch sweep outcomes (study/job/run_outcomes.h): per design, mean over its complete runs and 95% CI "
+                  "half-width over them; clogged and other incomplete runs counted (clog_fraction = clogged_runs / runs), "
+                  "never averaged; SI units except kg_h";
+    csv.columns = {"pitch_deg", "runs", "runs_averaged", "clogged_runs", "incomplete_runs", "clog_fraction"};
+    std::vector<std::string> names, units;
+    for (const ReplicateOutcomes& o : a)
+        if (names.empty()) names = o.names, units = o.units;
+    for (std::size_t k = 0; k < names.size(); ++k) {
+        const std::string u = units[k] == "1" ? "" : "_" + units[k];
+        csv.columns.push_back(names[k] + "_mean" + u);
+        csv.columns.push_back(names[k] + "_ci95" + u);
+    }
+    for (std::size_t i = 0; i < d.size(); ++i) {
+        const ReplicateOutcomes& o = a[i];
+        std::vector<std::string> row{fmt::format("{}", d[i].pitch_deg), std::to_string(o.runs), std::to_string(o.complete),
+                                     std::to_string(o.clogged), std::to_string(o.runs - o.complete),
+                                     csv_number(o.clog_fraction, "{:.6g}")};
+        for (const std::string& n : names) {
+            const MeanCI m = o.of(n);
+            row.push_back(csv_number(m.mean, "{:.6e}"));
+            row.push_back(csv_number(m.half_width, "{:.6e}"));
+        }
+        csv.rows.push_back(row);
+    }
+    return csv.str();
 }
 
 std::string sweep_provenance(const Context& ctx, std::uint64_t first_seed, int replicates) {

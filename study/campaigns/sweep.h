@@ -5,6 +5,7 @@
 // deterministic, so the number of threads does not change any number.
 #include "study/core/context.h"
 #include "study/job/dem_job.h"
+#include "study/job/run_outcomes.h"
 
 #include <cstdint>
 #include <map>
@@ -31,6 +32,7 @@ struct DesignResult {
     std::vector<records::RunSummary> runs;
     std::vector<double> wall_seconds;
     std::vector<std::uint64_t> seeds;  // of each run
+    std::vector<RunOutcomes> outcomes;  // of each run: charge, throughput, hold-up (study/job/run_outcomes.h)
     int complete_runs() const;
     int clogged_runs() const;
 };
@@ -52,6 +54,13 @@ std::vector<DesignResult> run_sweep(const model::DemCase& base, const SweepSetti
 std::string sweep_report(const std::vector<DesignResult>& d);
 std::string sweep_csv(const std::vector<DesignResult>& d);
 std::string welch_csv(const std::vector<DesignResult>& d);
+// The design outcomes per design (study/job/run_outcomes.h): bulk charge, per-species mean q/m,
+// the q/m contrast and overlap of a two-species mixture, throughput and hold-up in steady state,
+// each as mean +- 95% CI over the complete runs, with the clogged runs counted. As text for
+// people (one table per parameter set; nC, uC/kg) and as CSV (every outcome, SI units and kg/h).
+// Beside sweep.txt and sweep.csv, which they leave as they are.
+std::string sweep_outcomes_report(const std::vector<DesignResult>& d);
+std::string sweep_outcomes_csv(const std::vector<DesignResult>& d);
 // run.toml of a sweep: program, version, command line and the seeds used.
 std::string sweep_provenance(const Context& ctx, std::uint64_t first_seed, int replicates);
 

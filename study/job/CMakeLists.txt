@@ -1,5 +1,5 @@
 tribo_study_library(job
-  SOURCES dem_job.cpp dem_job_liggghts.cpp dem_restart.cpp input_runs.cpp
+  SOURCES dem_job.cpp dem_job_liggghts.cpp dem_restart.cpp input_runs.cpp run_outcomes.cpp
   LIBS tribo_study_calibration tribo_study_core tribo_run tribo_records tribo_charging tribo_liggghts_deck)
 if(TRIBO_HAVE_LIGGGHTS)
   target_link_libraries(tribo_study_job PUBLIC tribo_liggghts)

@@ -259,6 +259,11 @@ DemJobResult run_dem_job(const model::DemCase& given, const DemJobOptions& o) {
                       << std::flush;
         };
     }
+    if (o.on_progress)
+        ro.progress = [shown = std::move(ro.progress), also = o.on_progress](const run::RunProgress& p) {
+            if (shown) shown(p);
+            also(p);
+        };
     std::unique_ptr<charging::ChargeTracker> tracker;
     if (c.charging.enabled) {
         tracker = std::make_unique<charging::ChargeTracker>(charging::load_channels(c), true, near_field_of(c));

@@ -7,6 +7,7 @@
 #include "model/dem_case.h"
 
 #include <atomic>
+#include <functional>
 #include <string>
 
 namespace tribo::study {
@@ -25,6 +26,7 @@ struct DemJobOptions {
     std::string command_line;
     const std::atomic<bool>* stop = nullptr;
     std::string progress_label;   // prefix of the progress line
+    std::function<void(const run::RunProgress&)> on_progress;  // also when quiet: the run's progress, about twice a second
     double checkpoint_every_s = 0.0;  // > 0: write OUT.checkpoint every this many wall seconds (and when stopped)
     bool resume = false;              // continue from OUT.checkpoint (case_of_restart gives its case)
 };
