@@ -1,24 +1,37 @@
 #include "study/job/run_outcomes.h"
 
+#include "input/csv_table.h"
 #include "input/unpublished.h"
+#include "model/dem_result_files.h"
+#include "model/input_error.h"
+#include "reduced/dem_files.h"
 #include "study/job/dem_job.h"
 
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <filesystem>
 #include <map>
 #include <numbers>
 
 namespace tribo::study {
 
-RunRecords records_of(const model::DemCase& c, const DemJobResult& r) {
+namespace {
+// The case's part of the records: species and the mass of one particle of each.
+RunRecords case_records(const model::DemCase& c) {
     const input::MaterialLibrary lib = input::case_library(c);  // the declared inputs in force
     RunRecords out;
     for (const model::SpeciesSpec& s : c.species) {
         out.species.push_back(s.name);
-        const double radius = s.radius_m;
-        out.species_mass_kg.push_back(lib.material(s.material).density_kg_m3 * 4.0 / 3.0 * std::numbers::pi * radius * radius * radius);
+        const double r = s.radius_m;
+        out.species_mass_kg.push_back(lib.material(s.material).density_kg_m3 * 4.0 / 3.0 * std::numbers::pi * r * r * r);
     }
+    return out;
+}
+}  // namespace
+
+RunRecords records_of(const model::DemCase& c, const DemJobResult& r) {
+    RunRecords out = case_records(c);
     for (const ChargeResult& ch : r.charges) out.channels.push_back(ch.channel);
     for (std::size_t k = 0; k < r.run.particles.size(); ++k) {
         const engine::ParticleStats& p = r.run.particles[k];
@@ -29,6 +42,40 @@ RunRecords records_of(const model::DemCase& c, const DemJobResult& r) {
     out.holdup = r.run.holdup;
     out.clogged = r.run.clogged;
     out.incomplete = r.summary.incomplete;
+    return out;
+}
+
+RunRecords records_from_folder(const model::DemCase& c, const std::string& dir) {
+    const std::filesystem::path d(dir);
+    RunRecords out = case_records(c);
+    if (c.charging.enabled) out.channels = c.charging.channels;
+    const input::CsvTable p = reduced::load_particles((d / model::particles_file).string(), c);
+    for (std::size_t k = 0; k < p.rows(); ++k) {
+        RunRecords::Particle q{reduced::species_of(p, k, "species", c), p.empty(k, "t_exit_s") ? -1.0 : p.number(k, "t_exit_s"), {}};
+        for (const std::string& ch : out.channels)
+            q.exit_charge_C.push_back(p.optional_number(k, "q_exit_" + ch + "_C").value_or(no_value));
+        out.particles.push_back(std::move(q));
+    }
+    const input::CsvTable h = input::CsvTable::load((d / "holdup.csv").string());
+    for (std::size_t k = 0; k < h.rows(); ++k)
+        out.holdup.push_back({h.number(k, "t_s", input::range::non_negative), static_cast<int>(h.count(k, "particles"))});
+    // summary.csv's key,value rows: the counts and flags that make run::incomplete_reason's sentence.
+    const input::CsvTable s = input::CsvTable::load((d / model::summary_file).string());
+    auto count = [&](const std::string& key) -> long long {
+        for (std::size_t k = 0; k < s.rows(); ++k)
+            if (s.text(k, "key") == key) return s.count(k, "value");
+        throw InputError(s.path(), key, "", "missing: a run's summary.csv always has this row");
+    };
+    run::RunResult r;
+    r.total = static_cast<int>(c.total_particles());
+    r.inserted = static_cast<int>(count("particles_inserted"));
+    r.exited = static_cast<int>(count("particles_exited"));
+    r.escaped = static_cast<int>(count("particles_escaped"));
+    r.clogged = count("clogged") != 0;
+    r.time_limit_reached = count("time_limit_reached") != 0;
+    r.interrupted = count("interrupted") != 0;
+    out.clogged = r.clogged;
+    out.incomplete = run::incomplete_reason(r);
     return out;
 }
 

@@ -67,6 +67,10 @@ struct RunRecords {
 
 // The records of a finished job of case `c` (the case it ran: its species, materials and declared inputs).
 RunRecords records_of(const model::DemCase& c, const DemJobResult& r);
+// The same from the result folder such a job wrote (particles.csv, holdup.csv, summary.csv), for a
+// study that continues from runs done before; an InputError naming the file and cell for one
+// missing or out of range (reduced/dem_files.h checks particles.csv).
+RunRecords records_from_folder(const model::DemCase& c, const std::string& dir);
 
 constexpr double no_value = std::numeric_limits<double>::quiet_NaN();
 

@@ -7,6 +7,8 @@
 #include <boost/test/unit_test.hpp>
 
 #include "study/campaigns/sweep.h"
+#include "input/dem_case.h"
+#include "study/job/dem_job.h"
 #include "study/job/run_outcomes.h"
 #include "tests/support/run_tribo.h"
 #include "tests/support/scratch.h"
@@ -38,6 +40,14 @@ study::RunRecords two_species_records() {
     r.particles = {{0, 0.5, {-1e-12}}, {0, 0.6, {-2e-12}}, {1, 0.7, {2e-12}}, {0, 0.8, {-3e-12}},
                    {1, 0.9, {6e-12}},  {0, -1.0, {nan}}};
     return r;
+}
+
+// Twelve 1.59 mm PTFE spheres with charging (the paper's tables) through the default charger.
+std::string small_charging_case() {
+    return "[case]\nname = \"small charging run\"\nseed = 1\nmaterials = \"" + cases_dir +
+           "/materials.toml\"\n\n[[species]]\nname = \"PTFE-1.59\"\nmaterial = \"PTFE\"\nradius_mm = 1.59\ncount = 12\n\n"
+           "[charger]\npitch_angle_deg = 270\n\n[feed]\nrate_per_s = 46\n\n[charging]\nspecies_parameters = \"" +
+           cases_dir + "/paper/species_params.csv\"\npair_parameters = \"" + cases_dir + "/paper/pair_params.csv\"\n\n[run]\nmax_time_s = 5\n";
 }
 
 // The rows of a CSV with '#' comments, by column name.
@@ -189,12 +199,7 @@ BOOST_AUTO_TEST_CASE(a_clogged_run_is_counted_never_averaged) {
 BOOST_AUTO_TEST_CASE(tribo_sweep_writes_the_charge_columns) {
     const fs::path d = test::scratch_dir("tribo-test-run-outcomes");
     const fs::path case_file = d / "charging.toml";
-    test::write_file(case_file, "[case]\nname = \"small charging sweep\"\nseed = 1\nmaterials = \"" + cases_dir +
-                                    "/materials.toml\"\n\n[[species]]\nname = \"PTFE-1.59\"\nmaterial = \"PTFE\"\n"
-                                    "radius_mm = 1.59\ncount = 12\n\n[charger]\npitch_angle_deg = 270\n\n[feed]\n"
-                                    "rate_per_s = 46\n\n[charging]\nspecies_parameters = \"" + cases_dir +
-                                    "/paper/species_params.csv\"\npair_parameters = \"" + cases_dir +
-                                    "/paper/pair_params.csv\"\n\n[run]\nmax_time_s = 5\n");
+    test::write_file(case_file, small_charging_case());
     const fs::path out = d / "sweep";
     const auto r = test::run_tribo({"sweep", "--case", case_file.string(), "--pitches", "270", "360", "--replicates", "2",
                                     "--jobs", "2", "--quiet", "--no-near-field", "--out", out.string()},
@@ -219,6 +224,35 @@ BOOST_AUTO_TEST_CASE(tribo_sweep_writes_the_charge_columns) {
         }
         BOOST_TEST(std::stod(row.at("throughput_mean_per_s")) > 0.0);
     }
+    fs::remove_all(d);
+}
+
+// A run's outcomes from its result folder equal those from the job itself (the design study
+// continues from folders of runs done before): particles.csv and holdup.csv keep exit times
+// and charges to 10 significant digits, so each outcome agrees within 1e-7 relative (a time
+// difference over the steady window, ~0.2 s, of times ~0.4 s rounded at 1e-10 relative; the
+// hold-up samples, rounded at 1e-6, fall on the same side of the window's edges).
+BOOST_AUTO_TEST_CASE(outcomes_from_the_result_folder_equal_the_jobs) {
+    const fs::path d = test::scratch_dir("tribo-test-run-outcomes");
+    const fs::path case_file = d / "folder.toml";
+    test::write_file(case_file, small_charging_case());
+    model::DemCase c = input::load_dem_case(case_file.string());
+    c.charging.near_field = false;
+    study::DemJobOptions o;
+    o.quiet = true;
+    o.out = (d / "folder-run").string();
+    const study::DemJobResult job = study::run_dem_job(c, o);
+    const auto a = study::outcome_values(study::run_outcomes(study::records_of(c, job)));
+    const study::RunRecords from_folder = study::records_from_folder(c, o.out);
+    const auto b = study::outcome_values(study::run_outcomes(from_folder));
+    BOOST_TEST(from_folder.incomplete == job.summary.incomplete);
+    BOOST_TEST(from_folder.clogged == job.run.clogged);
+    BOOST_REQUIRE(a.size() == b.size());
+    for (std::size_t k = 0; k < a.size(); ++k) {
+        BOOST_TEST(a[k].name == b[k].name);
+        BOOST_TEST_CONTEXT(a[k].name) { BOOST_TEST(a[k].value == b[k].value, tolerance(1e-7)); }
+    }
+    fs::remove_all(d);
 }
 
 BOOST_AUTO_TEST_SUITE_END()
