@@ -7,6 +7,7 @@
 #include <boost/test/unit_test.hpp>
 
 #include "study/campaigns/sweep.h"
+#include "input/csv_table.h"
 #include "input/dem_case.h"
 #include "study/job/dem_job.h"
 #include "study/job/run_outcomes.h"
@@ -17,9 +18,7 @@
 
 #include <cmath>
 #include <filesystem>
-#include <map>
 #include <numbers>
-#include <sstream>
 
 using namespace tribo;
 namespace fs = std::filesystem;
@@ -48,34 +47,6 @@ std::string small_charging_case() {
            "/materials.toml\"\n\n[[species]]\nname = \"PTFE-1.59\"\nmaterial = \"PTFE\"\nradius_mm = 1.59\ncount = 12\n\n"
            "[charger]\npitch_angle_deg = 270\n\n[feed]\nrate_per_s = 46\n\n[charging]\nspecies_parameters = \"" +
            cases_dir + "/paper/species_params.csv\"\npair_parameters = \"" + cases_dir + "/paper/pair_params.csv\"\n\n[run]\nmax_time_s = 5\n";
-}
-
-// The rows of a CSV with '#' comments, by column name.
-std::vector<std::map<std::string, std::string>> csv_rows(const std::string& text) {
-    std::istringstream in(text);
-    std::string line;
-    std::vector<std::string> header;
-    std::vector<std::map<std::string, std::string>> rows;
-    auto split = [](const std::string& s) {
-        std::vector<std::string> cells;
-        std::string cell;
-        std::istringstream c(s);
-        while (std::getline(c, cell, ',')) cells.push_back(cell);
-        if (!s.empty() && s.back() == ',') cells.push_back("");
-        return cells;
-    };
-    while (std::getline(in, line)) {
-        if (line.empty() || line[0] == '#') continue;
-        if (header.empty()) {
-            header = split(line);
-            continue;
-        }
-        const auto cells = split(line);
-        std::map<std::string, std::string> row;
-        for (std::size_t k = 0; k < header.size(); ++k) row[header[k]] = k < cells.size() ? cells[k] : "";
-        rows.push_back(row);
-    }
-    return rows;
 }
 
 }  // namespace
@@ -182,12 +153,12 @@ BOOST_AUTO_TEST_CASE(a_clogged_run_is_counted_never_averaged) {
     BOOST_TEST(a.clog_fraction == 0.25);
     BOOST_TEST(a.of("throughput").mean == 50.0, tolerance(1e-12));
     BOOST_TEST(a.of("throughput").half_width == 4.302653 * 10.0 / std::sqrt(3.0), tolerance(1e-6));
-    const auto rows = csv_rows(study::sweep_outcomes_csv({d}));
-    BOOST_REQUIRE(rows.size() == 1u);
-    BOOST_TEST(rows[0].at("clogged_runs") == "1");
-    BOOST_TEST(rows[0].at("runs_averaged") == "3");
-    BOOST_TEST(std::stod(rows[0].at("clog_fraction")) == 0.25);
-    BOOST_TEST(std::stod(rows[0].at("throughput_mean_per_s")) == 50.0, tolerance(1e-6));
+    const auto rows = input::CsvTable::parse(study::sweep_outcomes_csv({d}), "sweep_outcomes.csv");
+    BOOST_REQUIRE(rows.rows() == 1u);
+    BOOST_TEST(rows.text(0, "clogged_runs") == "1");
+    BOOST_TEST(rows.text(0, "runs_averaged") == "3");
+    BOOST_TEST(rows.number(0, "clog_fraction") == 0.25);
+    BOOST_TEST(rows.number(0, "throughput_mean_per_s") == 50.0, tolerance(1e-6));
 }
 
 // tribo sweep --no-near-field on twelve charging 1.59 mm PTFE spheres, two pitches, two seeds:
@@ -207,22 +178,21 @@ BOOST_AUTO_TEST_CASE(tribo_sweep_writes_the_charge_columns) {
     BOOST_TEST_MESSAGE(r.output);
     BOOST_REQUIRE(r.exit_code == 0);
     BOOST_TEST(test::contains(test::read_file(out / "case.toml"), "near_field = false"));
-    const auto rows = csv_rows(test::read_file(out / "sweep_outcomes.csv"));
-    BOOST_REQUIRE(rows.size() == 2u);
+    const auto rows = input::CsvTable::parse(test::read_file(out / "sweep_outcomes.csv"), "sweep_outcomes.csv");
+    BOOST_REQUIRE(rows.rows() == 2u);
     const double r_m = 1.59e-3, rho = 2200.0, m = rho * 4.0 / 3.0 * std::numbers::pi * r_m * r_m * r_m;
-    for (const auto& row : rows) {
-        BOOST_TEST(row.at("runs") == "2");
-        if (row.at("runs_averaged") == "0") continue;  // nothing averaged: no means to compare
-        for (const char* set : {"min", "avg", "max"}) {
-            const std::string p = set;
-            const double bulk = std::stod(row.at(p + "_bulk_charge_mean_C"));
-            const double mean = std::stod(row.at(p + "_mean_charge_mean_C"));
-            const double qm = std::stod(row.at(p + "_ptfe_1_59_mean_charge_to_mass_mean_C_kg"));
+    for (std::size_t k = 0; k < rows.rows(); ++k) {
+        BOOST_TEST(rows.text(k, "runs") == "2");
+        if (rows.text(k, "runs_averaged") == "0") continue;  // nothing averaged: no means to compare
+        for (const std::string set : {"min", "avg", "max"}) {
+            const double bulk = rows.number(k, set + "_bulk_charge_mean_C");
+            const double mean = rows.number(k, set + "_mean_charge_mean_C");
+            const double qm = rows.number(k, set + "_ptfe_1_59_mean_charge_to_mass_mean_C_kg");
             BOOST_TEST(bulk == 12.0 * mean, tolerance(1e-5));
             BOOST_TEST(qm == mean / m, tolerance(1e-5));
             BOOST_TEST(mean != 0.0);  // the particles charged on the way
         }
-        BOOST_TEST(std::stod(row.at("throughput_mean_per_s")) > 0.0);
+        BOOST_TEST(rows.number(k, "throughput_mean_per_s") > 0.0);
     }
     fs::remove_all(d);
 }
