@@ -432,6 +432,7 @@ BOOST_AUTO_TEST_CASE(thread_count_does_not_change_the_sweep) {
     };
     BOOST_TEST(strip_wall(study::sweep_csv(one)) == strip_wall(study::sweep_csv(two)));
     BOOST_TEST(study::welch_csv(one) == study::welch_csv(two));
+    BOOST_TEST(study::sweep_outcomes_csv(one) == study::sweep_outcomes_csv(two));  // no wall time in it
 }
 
 BOOST_AUTO_TEST_SUITE_END()
