@@ -200,6 +200,8 @@ private:
         dir_.write("sweep/sweep.txt", sweep_report(sweep));
         dir_.write("sweep/sweep.csv", sweep_csv(sweep));
         dir_.write("sweep/welch.csv", welch_csv(sweep));
+        dir_.write("sweep/sweep_outcomes.txt", sweep_outcomes_report(sweep));
+        dir_.write("sweep/sweep_outcomes.csv", sweep_outcomes_csv(sweep));
         dir_.write("sweep/case.toml", input::resolved_toml(base));
         dir_.write("sweep/run.toml", sweep_provenance(ctx_, base.seed, s.replicates));
     }
