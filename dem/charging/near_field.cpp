@@ -184,11 +184,11 @@ Vec3 tube_image(const geometry::Tube& tube, const Vec3& s) {
     return s + 2.0 * (tube.radius() - rho) * radial;
 }
 
-std::vector<NearFieldTerm> near_field_terms(const Vec3& x, const std::vector<Vec3>& pos, const std::vector<int>& candidates,
-                                            int skip_self, const geometry::HelicoidBaffle* baffle,
-                                            const NearFieldSettings& s, const geometry::Tube* tube,
-                                            const std::vector<Vec3>* images, const std::vector<Vec3>* tube_images) {
-    std::vector<NearFieldTerm> terms;
+void near_field_terms(const Vec3& x, const std::vector<Vec3>& pos, const std::vector<int>& candidates, int skip_self,
+                      const geometry::HelicoidBaffle* baffle, const NearFieldSettings& s, const geometry::Tube* tube,
+                      const std::vector<Vec3>* images, const std::vector<Vec3>* tube_images,
+                      std::vector<NearFieldTerm>& terms) {
+    terms.clear();
     const double cut2 = s.cutoff_m * s.cutoff_m;
     const bool screening = baffle && s.baffle_screening;
     const StripAngle at_x = screening ? strip_angle(*baffle, x) : StripAngle{};
@@ -209,7 +209,6 @@ std::vector<NearFieldTerm> near_field_terms(const Vec3& x, const std::vector<Vec
         }
         terms.push_back(t);
     }
-    return terms;
 }
 
 Vec3 near_field_sum(const std::vector<NearFieldTerm>& terms, const std::vector<double>& q, int skip_partner) {
@@ -230,7 +229,9 @@ Vec3 near_field(const Vec3& x, const std::vector<Vec3>& pos, const std::vector<d
     if (!s.enabled) return Vec3::Zero();
     std::vector<int> all(pos.size());
     for (std::size_t k = 0; k < pos.size(); ++k) all[k] = static_cast<int>(k);
-    return near_field_sum(near_field_terms(x, pos, all, skip_self, baffle, s, tube), q, skip_partner);
+    std::vector<NearFieldTerm> terms;
+    near_field_terms(x, pos, all, skip_self, baffle, s, tube, nullptr, nullptr, terms);
+    return near_field_sum(terms, q, skip_partner);
 }
 
 }  // namespace tribo::charging

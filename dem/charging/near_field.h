@@ -75,14 +75,12 @@ struct NearFieldTerm {
 };
 
 // The terms at x of the sources `candidates` (indices into positions, ascending; skip_self left
-// out) that lie within r_cutoff. The images of source k are images[k] and tube_images[k] when
-// those are given, else computed here. baffle and tube may be null.
-std::vector<NearFieldTerm> near_field_terms(const Vec3& x, const std::vector<Vec3>& positions,
-                                            const std::vector<int>& candidates, int skip_self,
-                                            const geometry::HelicoidBaffle* baffle, const NearFieldSettings& s,
-                                            const geometry::Tube* tube = nullptr,
-                                            const std::vector<Vec3>* images = nullptr,
-                                            const std::vector<Vec3>* tube_images = nullptr);
+// out) that lie within r_cutoff, into `terms` (replaced). The images of source k are images[k] and
+// tube_images[k] when those are given, else computed here. baffle and tube may be null.
+void near_field_terms(const Vec3& x, const std::vector<Vec3>& positions, const std::vector<int>& candidates,
+                      int skip_self, const geometry::HelicoidBaffle* baffle, const NearFieldSettings& s,
+                      const geometry::Tube* tube, const std::vector<Vec3>* images,
+                      const std::vector<Vec3>* tube_images, std::vector<NearFieldTerm>& terms);
 
 // Eq. 22 from the terms, with charges[k] the charge of source k [C]: the charges in view except
 // skip_partner's (whose field is E_ij, Eq. 21), and the images of all.

@@ -122,7 +122,7 @@ const std::vector<NearFieldTerm>& NearFieldSources::terms_at(int self) {
     const Vec3& x = (*positions_)[self];
     sources_near(x, self, candidates_);
     ensure_images(candidates_);
-    terms_[self] = near_field_terms(x, *positions_, candidates_, self, baffle_, settings_, tube_, &images_, &tube_images_);
+    near_field_terms(x, *positions_, candidates_, self, baffle_, settings_, tube_, &images_, &tube_images_, terms_[self]);
     return terms_[self];
 }
 
