@@ -1,12 +1,12 @@
 #pragma once
-// The sources of Eq. 22 for one configuration of the particles (one DEM step: the centres do not
-// move between the contacts of a step). A cell list of cells at least r_cutoff wide gives the
-// candidates within r_cutoff of a point (built at the first query, and only above a few dozen
-// sources: below that, testing every source is cheaper than building it); they are taken in
-// ascending index, the order of the all-particle loop of near_field(), so the sums are
-// bit-identical to it. The images of a source
-// and the terms seen from a particle's centre are computed once, when first asked for, and then
-// shared by every charge channel and every contact of that particle until the next reset.
+// The sources of Eq. 22 (Section 2.3) for one configuration of the particles (one DEM step: the
+// centres do not move between the contacts of a step). A cell list of cells at least r_cutoff
+// wide gives the candidates within r_cutoff of a point (built at the first query, and only above
+// cell_list_from sources: below that, testing every source is cheaper than building it); they
+// are taken in ascending index, the order of the all-particle loop of near_field(), so the sums
+// are bit-identical to it. The images of a source and the terms seen from a particle's centre
+// are computed once, when first asked for, and then shared by every charge channel and every
+// contact of that particle until the next reset.
 #include "dem/charging/near_field.h"
 
 #include <vector>
