@@ -14,6 +14,7 @@ add_executable(tribo
   cli_reduced.cpp
   cli_feed.cpp
   cli_separate.cpp
+  cli_design.cpp
   cli_dem_results.cpp
 )
 target_include_directories(tribo PRIVATE ${PROJECT_SOURCE_DIR})

@@ -7,6 +7,7 @@
 #include "app/cli_dem.h"
 #include "app/cli_dem_results.h"
 #include "app/cli_feed.h"
+#include "app/cli_design.h"
 #include "app/cli_separate.h"
 
 #include "app/cli_crosscheck.h"
@@ -61,6 +62,7 @@ int run(int argc, char** argv) {
     add_reduced_command(app, ctx, action);
     add_feed_command(app, ctx, action);
     add_separate_command(app, ctx, action);
+    add_design_command(app, ctx, action);
     add_dem_results_command(app, ctx, action);
     add_bench_commands(app, ctx, action);
     add_paper_command(app, ctx, action);
