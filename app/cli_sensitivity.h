@@ -7,6 +7,6 @@
 
 namespace tribo::app {
 // `sensitivity`: Morris screening of the declared unpublished inputs on a named subset of the
-// samples (issue 15, item 4), resumable from the runs already done.
+// samples, resumable from the runs already done.
 void add_sensitivity_command(CLI::App& app, const study::Context& ctx, std::function<void()>& action);
 }

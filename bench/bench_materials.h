@@ -1,6 +1,6 @@
 #pragma once
-// The benchmarks' own materials and contact settings (issue 3's workload numbers), independent
-// of cases/: PTFE spheres of radius 1.59 mm on PTFE and on aluminium, mu = 0.3 and e = 0.5 for
+// The benchmarks' own materials and contact settings (a fixed workload, so figures compare
+// across versions), independent of cases/: PTFE spheres of radius 1.59 mm on PTFE and on aluminium, mu = 0.3 and e = 0.5 for
 // every pair, dt = 3.76e-6 s. Shared by `tribo bench dem` and `tribo bench kernels`.
 #include "model/material.h"
 

@@ -1,5 +1,5 @@
 #pragma once
-// `tribo bench scale` (issue 16, item 3): how cost grows with size, reported, never a target.
+// `tribo bench scale`: how cost grows with size, reported, never a target.
 //   (a) our engine on the dense-bed workload of `tribo bench dem` (PTFE r = 1.59 mm, mu 0.3,
 //       e 0.5, dt 3.76e-6 s) at about 3e3, 3e4 and 1e5 particles: hexagonal layers in a cylinder
 //       whose radius grows as sqrt(N / 3000) from 9.5 mm (the same bed height), released onto its

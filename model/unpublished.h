@@ -1,5 +1,5 @@
 #pragma once
-// The inputs the paper does not publish (issue 15, item 1): each declared once, in one file
+// The inputs the paper does not publish: each declared once, in one file
 // (cases/unpublished.toml), with its default, a plausible range and the source of both. A case
 // names that file; every value a run used is recorded in its run.toml with where it came from.
 // Plain data: input/unpublished.h loads, validates and applies it.

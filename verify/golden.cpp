@@ -87,7 +87,8 @@ std::vector<GoldenCase> golden_cases(bool oblique) {
         {"ptfe_on_pa66_unequal", ptfe, 0.794, false, pa66, 3.18, 0.3, 0.2, 0.5, 0.0, 0.0, 0.0},
     };
     const std::vector<Spec> oblique_specs{
-        // The 45 degree case (gross sliding was returned) and its wall counterpart.
+        // 45 degrees, where the contact passes from sliding to sticking (an event handling that misses
+        // the transition returns gross sliding), and its wall counterpart.
         {"aluminium_pair_45deg", aluminium, 100.0, false, aluminium, 100.0, 0.5, 0.4, v45, v45, 0.0, 0.0},
         {"aluminium_wall_45deg", aluminium, 100.0, true, aluminium, 0.0, 0.5, 0.4, v45, v45, 0.0, 0.0},
         // Gross sliding throughout (closed forms hold), and sticking with transitions.

@@ -1,5 +1,5 @@
 #pragma once
-// The bare tube of Table 8 with a lateral spread at the inlet (issue 15): the paper's inlet moves
+// The bare tube of Table 8 with a lateral spread at the inlet: the paper's inlet moves
 // straight down, so a sphere falls through the tube without baffle touching nothing and the
 // neutralised PTFE samples never charge, while Table 8 measures -0.14 to -1.36 nC. Each
 // no-baffle sample runs again with the declared input inlet_lateral_speed at the low end, the

@@ -1,5 +1,5 @@
 #pragma once
-// The honest interval (issue 15, item 6): the range of the bulk charge compared with the
+// The honest interval: the range of the bulk charge compared with the
 // experiments widened by the uncertainty of the calibrated unpublished inputs. Per sample the
 // DEM runs at the calibrated values and, one input at a time, at each end of that input's 95% CI
 // (the others at their calibrated values): 1 + 2k runs. The honest range runs from the lowest to

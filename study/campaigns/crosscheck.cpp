@@ -136,7 +136,7 @@ std::vector<RunValues> read_cache(const std::string& path, const std::vector<mod
         int ci = -1;
         for (std::size_t c = 0; c < cases.size(); ++c)
             if (cases[c].name == t.text(k, "case")) ci = static_cast<int>(c);
-        if (ci < 0) continue;  // a case no longer asked for
+        if (ci < 0) continue;  // a case this cross-check does not run
         int e = -1;
         for (int k2 = 0; k2 < engines; ++k2)
             if (t.text(k, "engine") == engine_name[k2]) e = k2;

@@ -1,5 +1,5 @@
 #pragma once
-// The cross-check of our whole DEM by LIGGGHTS (issue 16, item 2): the same case in three series
+// The cross-check of our whole DEM by LIGGGHTS: the same case in three series
 // over seeds (ours on the exact helicoid, LIGGGHTS on its baffle mesh, ours on the same mesh),
 // until every quantity's 95% CI half-width is under the target fraction of its mean (or the seed
 // limit), then per quantity the means and three differences with their combined half-widths
@@ -60,8 +60,8 @@ struct CrosscheckRow {
     Difference mesh_effect() const { return difference(tribo, tribo_mesh); }         // mesh alone
 };
 
-// The counts a cross-check is judged by (issue 16: at least 9 of 10 agree, every half-width under
-// the target), over the comparable rows of the cases with (or without) a baffle: agreeing
+// The counts a cross-check is judged by (its acceptance: at least 9 of 10 agree, every half-width
+// under the target), over the comparable rows of the cases with (or without) a baffle: agreeing
 // quantities for the headline and on the same surface, and quantities whose every series is
 // under the target fraction.
 struct CrosscheckCounts {

@@ -133,7 +133,7 @@ namespace {
 // The command line's choices checked before any file is read: how many inputs, which method.
 void check_fit_method(const FitSettings& s, const std::string& cli) {
     if (s.inputs.empty() || s.inputs.size() > 4)
-        throw InputError(cli, "--inputs", fmt::format("{} inputs", s.inputs.size()), "fit one to four declared inputs (issue 15)");
+        throw InputError(cli, "--inputs", fmt::format("{} inputs", s.inputs.size()), "fit one to four declared inputs");
     if (s.method != "surface" && s.method != "direct")
         throw InputError(cli, "--method", s.method, "expected surface or direct");
 }

@@ -2,7 +2,7 @@
 // `tribo fit --targets FILE`: at most four declared unpublished inputs calibrated against the
 // paper's own simulation outputs (simulation_calibration.csv: per case the sorted ends of the
 // simulated bulk-charge range over the min/max parameter sets, and PP/PW with its 95% CI) —
-// never against experiments (issue 15, item 5).
+// never against experiments, so that they stay an independent test of the model.
 //
 // Per case and point the model is one DEM run of that sample at those input values: its outputs
 // are the sorted ends of [bulk(min set), bulk(max set)] and PP/PW. The default method fits a
@@ -52,10 +52,11 @@ struct FitRow {  // one target case at the fitted values (the check run)
     double low_C = 0.0, high_C = 0.0, pp_over_pw = 0.0, pp_over_pw_se = 0.0;
     bool pp_inside_ci() const;          // |PP/PW - target| <= the target's CI half-width
     double end_error(bool high) const;  // relative error of a sorted end: (model - paper) / |paper|
-    bool ends_within_25pct() const;     // both sorted ends within 25% (issue 15's figure)
+    bool ends_within_25pct() const;     // both sorted ends within 25% (the calibration's acceptance figure)
 };
 
-// The rows as fit.txt tables them, with the two counts of issue 15; and as targets_check.csv
+// The rows as fit.txt tables them, with the two acceptance counts (PP/PW inside its CI, ends
+// within 25%); and as targets_check.csv
 // (read by tribo paper), whose comment says what the values were (`at`).
 std::string targets_rows_text(const std::vector<FitRow>& rows);
 std::string targets_check_csv(const std::vector<FitRow>& rows, const std::string& at);
@@ -87,8 +88,8 @@ CaseModel dem_case_model(const std::string& cases_dir, const std::atomic<bool>* 
 // leave_one_out.csv, correlation.csv, design_runs.csv, calibrated_inputs.toml, fit.txt, run.toml).
 void write_fit(const Context& ctx, const FitSettings& s, const std::atomic<bool>* stop);
 
-// fit.txt: the fitted values with CIs, residuals, leave-one-out, correlation and the figures of
-// issue 15 (PP/PW inside its CI, ends within 25%).
+// fit.txt: the fitted values with CIs, residuals, leave-one-out, correlation and the two
+// acceptance counts (PP/PW inside its CI, ends within 25%).
 std::string fit_text(const FitOutcome& o);
 
 // `tribo fit --check FILE`: no fit; every target case once at the declared input values of FILE

@@ -1,5 +1,5 @@
 #pragma once
-// `tribo sensitivity` (issue 15, item 4): Morris elementary-effects screening (numerics/morris.h)
+// `tribo sensitivity`: Morris elementary-effects screening (numerics/morris.h)
 // of the declared unpublished inputs (cases/unpublished.toml) over their declared ranges, on a
 // named subset of the samples. Each design point is one DEM run per sample (case_at +
 // run_figures, study/job/input_runs.h), run on a pool of threads and kept in a resumable

@@ -11,7 +11,7 @@
 
 namespace tribo::study {
 
-// The engine a job runs on: ours, or LIGGGHTS in-process under MPI (dem/liggghts, issue 16).
+// The engine a job runs on: ours, or LIGGGHTS in-process under MPI (dem/liggghts).
 enum class DemEngine { tribo, liggghts };
 
 struct DemJobOptions {

@@ -1,4 +1,4 @@
-// A DEM job on the LIGGGHTS engine (issue 16): the same case, time step and records as our
+// A DEM job on the LIGGGHTS engine: the same case, time step and records as our
 // engine's job (dem_job.cpp), the run itself in dem/liggghts under MPI. Rank 0 alone writes.
 #include "study/job/dem_job_steps.h"
 #include "study/job/dem_restart.h"

@@ -2,7 +2,8 @@
 // Part of section 6 of `tribo paper`: the alternatives tried against the calibration targets
 // (RESULTS/alternatives/<name>/, each made by `tribo fit --check cases/alternatives/<name>.toml`),
 // tabled beside one another on the fit's scale: what each changes (the first comment line of its
-// inputs), its two counts of issue 15 and its chi^2. Read from the shipped folders, nothing rerun.
+// inputs), its two acceptance counts (PP/PW inside its CI, both ends within 25%) and its chi^2.
+// Read from the shipped folders, nothing rerun.
 #include "io/table.h"
 
 #include <string>

@@ -1,5 +1,5 @@
 #pragma once
-// Section 6 of `tribo paper`: what the paper does not publish (issue 15, item 8). Read from the
+// Section 6 of `tribo paper`: what the paper does not publish. Read from the
 // shipped results folder (nothing is rerun): the declared inputs (cases/unpublished.toml), kappa_c
 // consistent with our contact areas, the screening (RESULTS/sensitivity, tribo sensitivity), the
 // fit against the paper's own simulation (RESULTS/fit, tribo fit), and the comparison with the

@@ -1,4 +1,4 @@
-// tribo paper end to end (issue 6): the report with every section, valid figures whose drawn data
+// tribo paper end to end: the report with every section, valid figures whose drawn data
 // equal the CSV beside them, identical CSVs for the same seed, clear errors with nothing written;
 // and the shipped DEM results against a fresh DEM run.
 #define BOOST_TEST_MODULE paper

@@ -452,7 +452,7 @@ using population::two_species_channel;
 
 BOOST_AUTO_TEST_CASE(wall_only_limit_is_the_closed_form) {
     // No particle events and one dA: the moment equations are exact, so they must reproduce
-    // the closed-form mean and variance of issue 5 at every age (CVODE rtol 1e-10; the
+    // the closed-form mean and variance of reduced/wall_only.h at every age (CVODE rtol 1e-10; the
     // quantile-midpoint expectation is exact for a point mass: 1e-8 relative).
     SpeciesStatistics s = stats(1.59e-3, 120.0, {});
     s.wall_dA = EmpiricalDistribution::from_quantiles({1e-6});

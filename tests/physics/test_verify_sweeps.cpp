@@ -17,8 +17,9 @@ using namespace tribo::verify;
 namespace bdata = boost::unit_test::data;
 
 namespace {
-// The case: aluminium spheres of 100 mm, 0.4 m/s, mu = 0.4, e = 0.5 (at exactly 45 deg
-// the old event handling returned gross sliding, e_t = 0.400 instead of 0.684).
+// Aluminium spheres of 100 mm, 0.4 m/s, mu = 0.4, e = 0.5: at exactly 45 deg the contact passes
+// from sliding to sticking, e_t = 0.684, and an event handling that misses the transition returns
+// gross sliding, e_t = 0.400.
 const model::Material aluminium{"Al", 7e10, 0.3, 2699.0};
 constexpr double radius = 0.1, speed = 0.4, friction = 0.4, restitution = 0.5;
 

@@ -29,14 +29,14 @@ const std::string inline_pair = " --particle Y=5e8,nu=0.3,rho=2000 --restitution
 BOOST_AUTO_TEST_SUITE(verify_input_validity)
 
 BOOST_AUTO_TEST_CASE(out_of_range_inputs_are_refused) {
-    refused("verify oblique --speed-m-s 1e-7", "--speed-m-s", "1e-7");        // overlap below 1 nm (used to hang)
+    refused("verify oblique --speed-m-s 1e-7", "--speed-m-s", "1e-7");        // overlap below 1 nm (the run would not end)
     refused("verify oblique --speed-m-s 1e6", "--speed-m-s", "1e6");       // overlap 543 R
     refused("verify normal --dt-s 1", "--dt-s", "1");                           // 6e-5 steps per contact
     refused("verify oblique --restitution nan", "--restitution", "nan");
     refused("verify oblique --friction nan", "--friction", "nan");
     refused("verify oblique --spin-rad-s inf", "--spin-rad-s", "inf");
     // Materials outside the validity ranges of input/material_library.cpp are refused before any
-    // collision is set up (a featherweight used to hang, a Y of 1e-300 to fail inside CVODE).
+    // collision is set up (with a featherweight the run would not end, with a Y of 1e-300 it would fail inside CVODE).
     refused("verify oblique" + std::string(" --particle Y=5e8,nu=0.3,rho=1e-20 --restitution 0.5 --friction 0.3"),
             "--particle rho", "1e-20");
     refused("verify oblique --particle Y=1e-300,nu=0.3,rho=2000 --restitution 0.5 --friction 0.3", "--particle Y",
