@@ -105,7 +105,8 @@ std::string area_consistent_part(const Context& ctx, const model::DeclaredInputs
                                                             ratio, verify::ApparatusSettings{}, wall.factor);
     std::string factors;
     for (const auto& [m, f] : wall.factor) factors += fmt::format(", times {:.4g} for {}", f, m);
-    std::string s = fmt::format("### 6.2 kappa_c consistent with our contact areas\n\nTable 3's kappa_c was fitted through the paper's own "
+    std::string s;
+    s += fmt::format("### 6.2 kappa_c consistent with our contact areas\n\nTable 3's kappa_c was fitted through the paper's own "
                      "contact areas (kappa_c proportional to 1/dA, Eqs. 16-19). Particle-particle: rescaled by the paper's area "
                      "(Eq. 19) over ours (the apparatus collision, CVODE); particle-wall: by the declared wall_area_ratio, here "
                      "{:.4g}{} ({}). The calibrated DEM runs use the paper's particle-particle kappa_c with the fitted "
