@@ -68,6 +68,16 @@ def is_digit_separator(text, i):
     return j < i and text[j].isdigit()
 
 
+def without_angles(text):
+    """The text without its <...> parts, so that `template <class T>` does not read as a class."""
+    out, depth = [], 0
+    for ch in text:
+        if ch == "<": depth += 1
+        elif ch == ">" and depth: depth -= 1
+        elif depth == 0: out.append(ch)
+    return "".join(out)
+
+
 def name_of(header):
     """The function's name: the identifier (with its qualifiers) before the first top-level '('."""
     depth = 0
@@ -110,7 +120,7 @@ def functions(code):
             stmt_start = None
         elif ch == "{" and paren == 0:
             header = code[stmt_start:i] if stmt_start is not None else ""
-            if SCOPE_KEYWORDS.search(header.split("(")[0]) or re.match(r'\s*extern\s+""\s*$', header):
+            if SCOPE_KEYWORDS.search(without_angles(header.split("(")[0])) or re.match(r'\s*extern\s+""\s*$', header):
                 scopes.append(header); stmt_start = None; i += 1; continue
             depth, j = 1, i + 1
             while j < n and depth:
