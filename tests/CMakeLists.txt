@@ -77,6 +77,12 @@ tribo_test_executable(test_separate
   SUITES separator_files separation)
 add_dependencies(test_separate tribo)
 
+tribo_test_executable(test_design
+  SOURCES unit/test_design.cpp
+  LIBS tribo_test_support tribo_study
+  SUITES design_files constraints resume)
+add_dependencies(test_design tribo)
+
 add_subdirectory(physics/geometry)
 add_subdirectory(unit/plots)
 
