@@ -69,9 +69,9 @@ void run_single_contact(const Context& ctx, const KappaOptions& o, const std::st
     for (const io::Table& t : cal.tables) std::cout << io::print(t) << "\n";
     if (o.out.empty()) return;
     write_out(ctx, o,
-              {{"single_contact_fits.csv", cal.tables[0].csv.str()},
-               {"species_params.csv", cal.tables[1].csv.str()},
-               {"pair_params.csv", cal.tables[2].csv.str()}},
+              {{"single_contact_fits.csv", cal.tables[0].csv_rows().str()},
+               {"species_params.csv", cal.tables[1].csv_rows().str()},
+               {"pair_params.csv", cal.tables[2].csv_rows().str()}},
               o.single_contact);
 }
 
@@ -89,8 +89,8 @@ void run_area_consistent(const Context& ctx, const KappaOptions& o) {
     write_out(ctx, o,
               {{"species_params.csv", t.species_csv.str()},
                {"pair_params.csv", t.pair_csv.str()},
-               {"area_consistent_species.csv", t.tables[0].csv.str()},
-               {"area_consistent_pairs.csv", t.tables[1].csv.str()}},
+               {"area_consistent_species.csv", t.tables[0].csv_rows().str()},
+               {"area_consistent_pairs.csv", t.tables[1].csv_rows().str()}},
               ctx.paper_data(""));
 }
 
@@ -143,7 +143,7 @@ void add_calibrate_command(CLI::App& app, const Context& ctx, std::function<void
                 }
                 const io::Table t = calibrate_user(o->saturation, radii, o->wall_cup);
                 std::cout << io::print(t);
-                if (!o->csv.empty()) io::write_file_atomically(o->csv, t.csv.str());
+                if (!o->csv.empty()) io::write_file_atomically(o->csv, t.csv_rows().str());
                 return;
             }
             const Calibration cal = calibrate_paper(ctx.cases_dir + "/paper");
@@ -155,7 +155,7 @@ void add_calibrate_command(CLI::App& app, const Context& ctx, std::function<void
                                      pass, cal.checks.size());
             for (const auto& c : cal.checks)
                 if (!c.passes()) std::cout << "  outside tolerance: " << c.what << fmt::format(" ({:.4f})\n", c.rel_diff);
-            if (!o->csv.empty()) io::write_file_atomically(o->csv, cal.tables.back().csv.str());
+            if (!o->csv.empty()) io::write_file_atomically(o->csv, cal.tables.back().csv_rows().str());
         };
     });
 }

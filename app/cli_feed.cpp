@@ -39,8 +39,8 @@ void add_feed_command(CLI::App& app, const Context& ctx, std::function<void()>& 
             std::cout << io::print(r.runs_table) << "\n" << io::print(r.fit_table) << "\n" << io::print(r.prediction_table);
             if (o->out.empty()) return;
             io::StagedDirectory dir(o->out, replace_policy(ctx));
-            dir.write("feed_runs.csv", r.runs_table.csv.str());
-            dir.write("feed_prediction.csv", r.prediction_table.csv.str());
+            dir.write("feed_runs.csv", r.runs_table.csv_rows().str());
+            dir.write("feed_prediction.csv", r.prediction_table.csv_rows().str());
             dir.write("run.toml", input::TomlLines()
                                       .comment("resolved configuration")
                                       .add("program", "tribo")

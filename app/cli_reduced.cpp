@@ -104,10 +104,10 @@ void add_reduced_command(CLI::App& app, const Context& ctx, std::function<void()
                 std::cout << io::print(r.surrogate) << "\n" << io::print(r.interval) << "\n" << io::print(r.assumptions) << "\n" << io::print(r.predictor);
                 std::cout << "Speed against the DEM: tribo bench reduced.\n";
                 if (dir) {
-                    dir->write("surrogate.csv", r.surrogate.csv.str());
-                    dir->write("interval.csv", r.interval.csv.str());
-                    dir->write("assumptions.csv", r.assumptions.csv.str());
-                    dir->write("predictor.csv", r.predictor.csv.str());
+                    dir->write("surrogate.csv", r.surrogate.csv_rows().str());
+                    dir->write("interval.csv", r.interval.csv_rows().str());
+                    dir->write("assumptions.csv", r.assumptions.csv_rows().str());
+                    dir->write("predictor.csv", r.predictor.csv_rows().str());
                     dir->write("exit_charges.csv", exit_distribution_csv(r.samples).str());
                     for (const auto& s : r.samples) dir->write("bands-" + s.c.name + ".csv", bands_csv(s).str());
                 }
@@ -124,7 +124,7 @@ void add_reduced_command(CLI::App& app, const Context& ctx, std::function<void()
                                               o->r.replicates, o->r.interval_draws));
                 std::cout << io::print(t);
                 if (dir) {
-                    dir->write("bulk.csv", t.csv.str());
+                    dir->write("bulk.csv", t.csv_rows().str());
                     dir->write("bands.csv", bands_csv(s).str());
                     dir->write("exit_charges.csv", exit_distribution_csv({s}).str());
                 }

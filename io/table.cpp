@@ -65,14 +65,95 @@ std::string TextTable::markdown() const {
     return s;
 }
 
+Format sci_format(int digits) { return {fmt::format("{{:.{}e}}", digits), "nan", std::nullopt}; }
+Format fixed_format(int digits) { return {fmt::format("{{:.{}f}}", digits), "nan", std::nullopt}; }
+Format spec_format(std::string spec) { return {std::move(spec), std::nullopt, std::nullopt}; }
+Format finite_or(Format f, std::string instead) {
+    f.nonfinite = std::move(instead);
+    return f;
+}
+
+std::string Format::operator()(double v) const {
+    if (nonfinite && !std::isfinite(v)) return *nonfinite;
+    if (nan && std::isnan(v)) return *nan;
+    return fmt::format(fmt::runtime(spec), v);
+}
+
+Cell differ(Cell text, Cell csv) {
+    csv.text = std::move(text.csv);
+    return csv;
+}
+
+namespace {
+bool in_csv(const Column& c) { return c.shown != Shown::text_only; }
+bool in_text(const Column& c) { return c.shown != Shown::csv_only; }
+
+std::string written(const Value& v, const Format& f, double scale) {
+    if (const double* x = std::get_if<double>(&v)) return f(*x * scale);
+    if (const std::int64_t* i = std::get_if<std::int64_t>(&v)) return fmt::format("{}", *i);
+    if (const std::string* s = std::get_if<std::string>(&v)) return *s;
+    return "";
+}
+
+std::vector<std::string> csv_cells(const std::vector<Column>& columns, const std::vector<Cell>& cells) {
+    std::vector<std::string> out;
+    for (std::size_t i = 0; i < columns.size() && i < cells.size(); ++i)
+        if (in_csv(columns[i])) out.push_back(written(cells[i].csv, columns[i].csv_format, 1.0));
+    return out;
+}
+}  // namespace
+
+CsvRows Table::csv_rows() const {
+    if (columns.empty()) return csv;
+    CsvRows c;
+    c.comment = comment;
+    for (const Column& col : columns)
+        if (in_csv(col)) c.columns.push_back(col.name);
+    for (const Row& r : rows)
+        if (!r.text_only) c.rows.push_back(csv_cells(columns, r.cells));
+    return c;
+}
+
+TextTable Table::text_table() const {
+    if (columns.empty()) return text;
+    TextTable t;
+    for (const Column& col : columns)
+        if (in_text(col)) t.header.push_back(col.header);
+    for (const Row& r : rows) {
+        std::vector<std::string> cells;
+        for (std::size_t i = 0; i < columns.size() && i < r.cells.size(); ++i) {
+            if (!in_text(columns[i])) continue;
+            const Cell& c = r.cells[i];
+            cells.push_back(c.text ? written(*c.text, columns[i].text_format, 1.0)
+                                   : written(c.csv, columns[i].text_format, columns[i].text_scale));
+        }
+        t.rows.push_back(std::move(cells));
+    }
+    return t;
+}
+
+std::string Table::csv_header() const {
+    CsvRows c;
+    for (const Column& col : columns)
+        if (in_csv(col)) c.columns.push_back(col.name);
+    return c.str();
+}
+
+std::string Table::csv_line(const std::vector<Cell>& cells) const {
+    std::string s;
+    bool first = true;
+    for (const std::string& x : csv_cells(columns, cells)) s += (first ? "" : ",") + x, first = false;
+    return s + "\n";
+}
+
 std::string print(const Table& t) {
-    std::string s = t.title + "\n" + t.text.str();
+    std::string s = t.title + "\n" + t.text_table().str();
     for (const auto& n : t.notes) s += "  " + n + "\n";
     return s;
 }
 
 std::string markdown(const Table& t) {
-    std::string s = "### " + t.title + "\n\n" + t.text.markdown() + "\n";
+    std::string s = "### " + t.title + "\n\n" + t.text_table().markdown() + "\n";
     for (const auto& n : t.notes) s += n + "\n\n";
     return s;
 }

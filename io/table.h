@@ -1,13 +1,17 @@
 #pragma once
 // Tables of results: CSV rows with their units in the column names, aligned text and Markdown.
 
+#include <cstdint>
+#include <concepts>
+#include <optional>
 #include <string>
+#include <variant>
 #include <vector>
 
 namespace tribo::io {
 
-// Rows to write as CSV: header of column names with units, rows of numbers or text (the reader of
-// CSV files is input::CsvTable).
+// Rows to write as CSV: header of column names with units, rows of numbers or text, each cell
+// written as it is (no quoting; the reader of CSV files is input::CsvTable).
 struct CsvRows {
     std::vector<std::string> columns;
     std::vector<std::vector<std::string>> rows;
@@ -23,12 +27,84 @@ struct TextTable {
     std::string markdown() const;  // | a | b |
 };
 
-// A titled table as text, Markdown and CSV, with findings printed under it.
+// How a number is written: a fmt format of one double, and what is written instead for a NaN
+// or for any value that is not finite (when set).
+struct Format {
+    std::string spec = "{}";
+    std::optional<std::string> nan, nonfinite;
+    std::string operator()(double v) const;
+};
+Format sci_format(int digits);    // as sci(): 1.2345e-05, "nan" for NaN
+Format fixed_format(int digits);  // as fixed(): 12.345, "nan" for NaN
+Format spec_format(std::string spec);  // fmt's own, e.g. "{:.6e}" (NaN as fmt writes it)
+Format finite_or(Format f, std::string instead);  // `instead` for NaN and infinities
+
+// One value of a cell: empty, a number written by its column's format, an integer, or text
+// written as it is.
+using Value = std::variant<std::monostate, double, std::int64_t, std::string>;
+
+// A cell: one value for both text and CSV, or a text value of its own (e.g. "PW (aluminium)" in
+// text, "PW" in CSV; a value in mm in text and in m in CSV).
+struct Cell {
+    Value csv;
+    std::optional<Value> text;
+    Cell() = default;
+    Cell(double v) : csv(v) {}
+    template <std::integral I>
+        requires(!std::same_as<I, bool> && !std::same_as<I, char>)
+    Cell(I v) : csv(static_cast<std::int64_t>(v)) {}
+    Cell(std::string v) : csv(std::move(v)) {}
+    Cell(const char* v) : csv(std::string(v)) {}
+};
+Cell differ(Cell text, Cell csv);  // a cell written as `text` in text and Markdown, as `csv` in CSV
+
+// A column: its CSV name with the unit (e.g. "bulk_C"), its header in text and Markdown (e.g.
+// "bulk [C]"), the formats of its numbers in each, and whether it is in both outputs.
+enum class Shown { both, csv_only, text_only };
+struct Column {
+    std::string name;
+    std::string header;
+    Format csv_format;
+    Format text_format;
+    Shown shown = Shown::both;
+    double text_scale = 1.0;  // a number is multiplied by it for text (e.g. 1e3: m in CSV, mm in text)
+
+    Column(std::string name_, std::string header_, Format both = {})  // one format for CSV and text
+        : name(std::move(name_)), header(std::move(header_)), csv_format(both), text_format(std::move(both)) {}
+    Column(std::string name_, std::string header_, Format csv, Format text)
+        : name(std::move(name_)), header(std::move(header_)), csv_format(std::move(csv)), text_format(std::move(text)) {}
+    Column& csv_only() { return shown = Shown::csv_only, *this; }
+    Column& text_only() { return shown = Shown::text_only, *this; }
+    Column& scaled_in_text(double s) { return text_scale = s, *this; }
+};
+
+// A column of a file written only as CSV: its name is its header.
+inline Column csv_column(std::string name, Format f = {}) { return Column(name, name, std::move(f)); }
+
+// A row: one cell per column (cells of columns an output does not show are skipped there);
+// a text-only row (e.g. fitted orders under a convergence table) is not written to CSV.
+struct Row {
+    std::vector<Cell> cells;
+    bool text_only = false;
+};
+
+// A titled table: columns declared once, rows pushed once, written as CSV, aligned text and
+// Markdown, with findings printed under it.
 struct Table {
     std::string title;
-    TextTable text;
-    CsvRows csv;
+    std::vector<Column> columns;
+    std::vector<Row> rows;
     std::vector<std::string> notes;
+    std::string comment;  // the CSV's leading '# ' lines
+    TextTable text;  // a table not yet declared by columns: its text and CSV side by side
+    CsvRows csv;
+
+    void add(std::vector<Cell> cells) { rows.push_back({std::move(cells), false}); }
+    void add_text_row(std::vector<Cell> cells) { rows.push_back({std::move(cells), true}); }
+    CsvRows csv_rows() const;
+    TextTable text_table() const;
+    std::string csv_header() const;                          // column names and a newline
+    std::string csv_line(const std::vector<Cell>& cells) const;  // one row and a newline
 };
 std::string print(const Table& t);     // title, aligned table, notes
 std::string markdown(const Table& t);  // ### title, Markdown table, notes

@@ -214,3 +214,8 @@ tribo_test_executable(test_vtu
   SOURCES unit/test_vtu.cpp
   LIBS tribo_records
   SUITES vtu_output)
+
+tribo_test_executable(test_tables
+  SOURCES unit/test_tables.cpp
+  LIBS tribo_io
+  SUITES column_tables)

@@ -154,7 +154,7 @@ void write_all_samples(const Context& ctx, const std::string& out, int jobs, boo
                                               worst_ratio, wall, worker_count(jobs));
     std::cout << text;
     dir.write("comparison.txt", text);
-    dir.write("comparison.csv", t.csv.str());
+    dir.write("comparison.csv", t.csv_rows().str());
     dir.write("run.toml", input::TomlLines()
                               .comment("provenance: every sample's own folder holds its resolved case and seed")
                               .add("program", "tribo")

@@ -150,7 +150,7 @@ void produce_dem_results(const Context& ctx, const DemResultsOptions& o, const s
         keep_finished(raw / "samples", root / "samples");
         stop_if_asked("the samples (tribo dem --all)");
         const Table t = comparison_table(samples);
-        dir.write("samples/comparison.csv", t.csv.str());
+        dir.write("samples/comparison.csv", t.csv_rows().str());
         dir.write("samples/comparison.txt", print(t));
         if (overlay && !overlay->ci95_low.empty()) {
             if (!o.quiet) std::cerr << "dem-results: the honest interval (calibrated inputs at their 95% CI ends)\n";
@@ -159,7 +159,7 @@ void produce_dem_results(const Context& ctx, const DemResultsOptions& o, const s
             const auto ranges = ci_widened_ranges(samples, *overlay, o.jobs, o.quiet, stop);
             stop_if_asked("the honest interval");
             const Table h = ci_widened_table(ranges);
-            dir.write("samples/comparison_honest.csv", h.csv.str());
+            dir.write("samples/comparison_honest.csv", h.csv_rows().str());
             dir.write("samples/comparison_honest.txt", print(h));
         }
 
@@ -172,7 +172,7 @@ void produce_dem_results(const Context& ctx, const DemResultsOptions& o, const s
         keep_finished(raw / "bare-tube", root / "bare-tube");
         stop_if_asked("the bare tube");
         const Table bt = bare_tube_table(bare);
-        dir.write("bare-tube/bare_tube.csv", bt.csv.str());
+        dir.write("bare-tube/bare_tube.csv", bt.csv_rows().str());
         dir.write("bare-tube/bare_tube.txt", print(bt));
 
         if (!o.quiet) std::cerr << "dem-results: the pitch sweep (tribo sweep)\n";

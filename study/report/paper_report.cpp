@@ -48,7 +48,7 @@ std::string tables_markdown(const std::vector<const Table*>& tables) {
 }
 
 void write_csv(const StagedDirectory& dir, const std::string& name, const Table& t) {
-    CsvRows c = t.csv;
+    CsvRows c = t.csv_rows();
     c.comment = t.title + "; SI units";
     dir.write(name, c.str());
 }
@@ -108,7 +108,7 @@ PaperSummary write_paper(StagedDirectory& dir, const PaperOptions& o, const Cont
     std::string cal_csv;
     for (const Table& t : cal.tables) {
         body += markdown(t);
-        CsvRows c = t.csv;
+        CsvRows c = t.csv_rows();
         c.comment = t.title;
         cal_csv += c.str() + "\n";
     }

@@ -94,7 +94,7 @@ std::string unpublished_section(const Context& ctx, const std::string& results, 
                     "four mixtures) only; the experiments were never used to choose or fit anything.\n\n";
     const Table declared = declared_table(decl);
     s += "### 6.1 The declared inputs\n\n" + markdown(declared);
-    CsvRows dc = declared.csv;
+    CsvRows dc = declared.csv_rows();
     dc.comment = declared.title;
     dir.write("unpublished_inputs.csv", dc.str());
 
@@ -181,7 +181,7 @@ std::string unpublished_section(const Context& ctx, const std::string& results, 
         const Table at = alternatives_table(alternatives);
         s += "Alternatives tried against the same targets, each one change from the calibrated values (`tribo fit --check "
              "cases/alternatives/NAME.toml`; every row in `alternatives/NAME/check.txt`):\n\n" + markdown(at);
-        CsvRows ac = at.csv;
+        CsvRows ac = at.csv_rows();
         ac.comment = at.title;
         dir.write("alternatives.csv", ac.str());
     }
@@ -300,7 +300,7 @@ std::string unpublished_section(const Context& ctx, const std::string& results, 
                                       "were computed: {} of {} inside, {} of {} with its uncertainty.",
                                       counts.holdup_inside, counts.n, counts.holdup_honest_inside, counts.n));
     s += markdown(t);
-    CsvRows tc = t.csv;
+    CsvRows tc = t.csv_rows();
     tc.comment = t.title + "; SI units";
     dir.write("experiments_three_columns.csv", tc.str());
 

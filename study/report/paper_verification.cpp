@@ -102,7 +102,7 @@ std::string verification_section(const input::MaterialLibrary& lib, const Contex
         std::string csv;
         for (const Table& t : tables) {
             report += markdown(t);
-            CsvRows c = t.csv;
+            CsvRows c = t.csv_rows();
             c.comment = t.title;
             csv += c.str() + "\n";
         }

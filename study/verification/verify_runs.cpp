@@ -19,7 +19,7 @@ namespace {
 void emit(const std::vector<io::Table>& tables, const std::string& csv) {
     for (const io::Table& t : tables) std::cout << io::print(t) << "\n";
     if (!csv.empty()) {
-        io::CsvRows out = tables.back().csv;
+        io::CsvRows out = tables.back().csv_rows();
         out.comment = tables.back().title;
         io::write_file_atomically(csv, out.str());
         std::cout << "wrote " << csv << "\n";

@@ -158,7 +158,7 @@ BOOST_AUTO_TEST_CASE(written_tables_load_as_a_case_s_charging_parameters) {
     const std::string path = write("synthetic-load.csv", synthetic_file());
     const study::SingleContactCalibration cal = study::calibrate_single_contact(library(), path, options());
     fs::remove(path);
-    const std::string sp = write("species.csv", cal.tables[1].csv.str()), pp = write("pairs.csv", cal.tables[2].csv.str());
+    const std::string sp = write("species.csv", cal.tables[1].csv_rows().str()), pp = write("pairs.csv", cal.tables[2].csv_rows().str());
     model::DemCase c;
     c.path = "test case";
     c.species = {{"ptfe", "PTFE", r1, 10, false, 0.0}, {"pa66", "PA66", r1, 10, false, 0.0}};
