@@ -6,4 +6,4 @@ add_library(tribo_records
   contact_stats.cpp
 )
 target_include_directories(tribo_records PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(tribo_records PUBLIC tribo_numerics tribo_dem tribo_run GSL::gsl fmt::fmt)
+target_link_libraries(tribo_records PUBLIC tribo_numerics tribo_io tribo_dem tribo_run GSL::gsl fmt::fmt)

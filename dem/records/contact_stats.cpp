@@ -1,14 +1,14 @@
 #include "dem/records/contact_stats.h"
 
+#include "io/table.h"
+
 #include <fmt/format.h>
-#include <fmt/ranges.h>
 #include <gsl/gsl_sort.h>
 #include <gsl/gsl_statistics_double.h>
 
 #include <algorithm>
 #include <cmath>
 #include <map>
-#include <ranges>
 
 namespace tribo::records {
 
@@ -53,6 +53,8 @@ EventSamples collect(const run::RunResult& run, const std::vector<engine::Contac
     }
     return es;
 }
+
+const io::Format e6 = io::spec_format("{:.6e}");
 }  // namespace
 
 model::ContactStatistics contact_statistics(const run::RunResult& run, const std::vector<engine::ContactEventRecord>& events,
@@ -101,19 +103,20 @@ model::ContactStatistics contact_statistics(const run::RunResult& run, const std
 }
 
 std::string contact_stats_csv(const model::ContactStatistics& stats) {
-    std::string s = "# contact statistics per species and partner: events per second of residence and dA per event,\n"
-                    "# in bins of time since entry (last row of each group: all times, t_hi_s = inf); SI units\n" +
-                    fmt::format("{}\n", fmt::join(model::contact_stats_columns, ","));
-    auto e6 = [](double x) { return fmt::format("{:.6e}", x); };
+    io::Table t;
+    t.comment = "contact statistics per species and partner: events per second of residence and dA per event,\n"
+                "in bins of time since entry (last row of each group: all times, t_hi_s = inf); SI units";
+    const std::vector<io::Format> formats{{}, {}, io::spec_format("{:.4f}"), io::spec_format("{:.4f}"), e6, {}, e6};
+    for (std::size_t i = 0; i < model::contact_stats_columns.size(); ++i)
+        t.columns.push_back(io::csv_column(model::contact_stats_columns[i], i < formats.size() ? formats[i] : e6));
     for (const model::ContactStatisticsRow& r : stats.rows) {
-        std::string dA = ",,,,,";
-        if (r.dA_m2) dA = fmt::format("{}", fmt::join(*r.dA_m2 | std::views::transform(e6), ","));
-        s += fmt::format("{},{},{:.4f},{},{:.6e},{},{},{}\n", stats.species[r.species],
-                         r.partner < 0 ? "wall" : stats.species[r.partner], r.t_lo_s,
-                         r.all_times() ? "inf" : fmt::format("{:.4f}", r.t_hi_s), r.exposure_particle_s, r.events,
-                         r.rate_per_s ? e6(*r.rate_per_s) : "", dA);
+        std::vector<io::Cell> cells{stats.species[r.species], r.partner < 0 ? "wall" : stats.species[r.partner], r.t_lo_s,
+                                    r.all_times() ? io::Cell("inf") : io::Cell(r.t_hi_s), r.exposure_particle_s, r.events,
+                                    r.rate_per_s ? io::Cell(*r.rate_per_s) : io::Cell()};
+        for (std::size_t q = 0; q < 6; ++q) cells.push_back(r.dA_m2 ? io::Cell((*r.dA_m2)[q]) : io::Cell());
+        t.add(std::move(cells));
     }
-    return s;
+    return t.csv_rows().str();
 }
 
 }  // namespace tribo::records
@@ -123,10 +126,12 @@ namespace tribo::records {
 std::string dA_distribution_csv(const run::RunResult& run, const std::vector<engine::ContactEventRecord>& events,
                                 const std::vector<std::string>& names, int levels) {
     EventSamples es = collect(run, events, 1.0);
-    std::string s = fmt::format("# dA per contact event over all times, per species and partner (particles that left), as the\n"
-                                "# quantile function at {} evenly spaced levels (GSL quantiles of the sorted sample); SI units\n"
-                                "species,partner,events,level,dA_m2\n",
-                                levels);
+    io::Table t;
+    t.comment = fmt::format("dA per contact event over all times, per species and partner (particles that left), as the\n"
+                            "quantile function at {} evenly spaced levels (GSL quantiles of the sorted sample); SI units",
+                            levels);
+    t.columns = {io::csv_column("species"), io::csv_column("partner"), io::csv_column("events"),
+                 io::csv_column("level", io::spec_format("{:.2f}")), io::csv_column("dA_m2", e6)};
     for (auto& [key, samples] : es.dA) {
         std::vector<double>& v = samples[es.bins];
         if (v.empty()) continue;
@@ -134,11 +139,10 @@ std::string dA_distribution_csv(const run::RunResult& run, const std::vector<eng
         const std::string partner = key.second == 0 ? "wall" : names[key.second - 1];
         for (int k = 0; k < levels; ++k) {
             const double level = double(k) / (levels - 1);
-            s += fmt::format("{},{},{},{:.2f},{:.6e}\n", names[key.first], partner, v.size(), level,
-                             gsl_stats_quantile_from_sorted_data(v.data(), 1, v.size(), level));
+            t.add({names[key.first], partner, v.size(), level, gsl_stats_quantile_from_sorted_data(v.data(), 1, v.size(), level)});
         }
     }
-    return s;
+    return t.csv_rows().str();
 }
 
 }  // namespace tribo::records

@@ -4,6 +4,7 @@
 //   t_start_s,t_end_s,dA_sum_m2,A_max_m2,impact_speed_m_s,relative_speed_m_s
 // kind is PW (particle-wall) or PP; particle_j and species_j are -1 for PW, wall_part is "-" for PP.
 #include "dem/engine/engine.h"
+#include "io/table.h"
 
 #include <fstream>
 #include <string>
@@ -18,13 +19,13 @@ public:
     void on_contact_end(const engine::ContactEventRecord& r) override;
     void flush();
     long events() const { return events_; }
-    static const char* header();
 
 private:
     std::ofstream out_;
     std::string path_;
     std::vector<std::string> species_;
     const engine::WallSet* walls_;
+    io::Table columns_;  // the file's columns and their formats
     long events_ = 0;
 };
 

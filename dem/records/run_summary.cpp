@@ -1,5 +1,7 @@
 #include "dem/records/run_summary.h"
 
+#include "io/table.h"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -79,10 +81,10 @@ std::string ci(const MeanCI& m, const char* fmtspec = "{:.4e}") {
 }  // namespace
 
 std::string summary_csv(const RunSummary& s, const run::RunResult& r) {
-    std::string o = "# run summary: means over particles that left through the bottom, +- 95% CI half-widths\nkey,value\n";
-    auto kv = [&](const std::string& k, double v) {
-        o += k + "," + (std::isfinite(v) ? fmt::format("{:.9g}", v) : std::string()) + "\n";
-    };
+    io::Table t;
+    t.comment = "run summary: means over particles that left through the bottom, +- 95% CI half-widths";
+    t.columns = {io::csv_column("key"), io::csv_column("value", io::finite_or(io::spec_format("{:.9g}"), ""))};
+    auto kv = [&](const std::string& k, double v) { t.add({k, v}); };
     kv("particles_inserted", r.inserted);
     kv("particles_exited", r.exited);
     kv("particles_escaped", r.escaped);
@@ -116,7 +118,7 @@ std::string summary_csv(const RunSummary& s, const run::RunResult& r) {
     kv("time_limit_reached", r.time_limit_reached ? 1 : 0);
     kv("clogged", r.clogged ? 1 : 0);
     kv("particles_left_inside", r.inserted - r.exited - r.escaped);
-    return o;
+    return t.csv_rows().str();
 }
 
 std::string summary_text(const RunSummary& s, const run::RunResult& r) {
@@ -160,27 +162,32 @@ std::string summary_text(const RunSummary& s, const run::RunResult& r) {
 
 std::string particles_csv(const run::RunResult& r, const std::vector<std::string>& names,
                           const std::vector<std::string>& extra_columns, const std::vector<std::vector<double>>& extra) {
-    std::string o = "# one line per particle; t_exit_s empty for a particle still inside; SI units\n"
-                    "id,species,t_insert_s,t_exit_s,residence_s,n_pw_contacts,n_pp_contacts,dA_pw_m2,dA_pp_m2,"
-                    "max_impact_speed_m_s";
-    for (const auto& c : extra_columns) o += "," + c;
-    o += "\n";
+    const io::Format e9 = io::spec_format("{:.9e}"), e6 = io::spec_format("{:.6e}");
+    io::Table t;
+    t.comment = "one line per particle; t_exit_s empty for a particle still inside; SI units";
+    t.columns = {io::csv_column("id"), io::csv_column("species"), io::csv_column("t_insert_s", e9),
+                 io::csv_column("t_exit_s", e9), io::csv_column("residence_s", e9), io::csv_column("n_pw_contacts"),
+                 io::csv_column("n_pp_contacts"), io::csv_column("dA_pw_m2", e6), io::csv_column("dA_pp_m2", e6),
+                 io::csv_column("max_impact_speed_m_s", e6)};
+    for (const auto& c : extra_columns) t.columns.push_back(io::csv_column(c, {"{:.9e}", "", std::nullopt}));  // NaN: empty
     for (std::size_t k = 0; k < r.particles.size(); ++k) {
         const engine::ParticleStats& p = r.particles[k];
         const bool out = p.t_exit >= 0.0;
-        o += fmt::format("{},{},{:.9e},{},{},{},{},{:.6e},{:.6e},{:.6e}", p.id, names[p.species], p.t_insert,
-                         out ? fmt::format("{:.9e}", p.t_exit) : "", out ? fmt::format("{:.9e}", p.t_exit - p.t_insert) : "",
-                         p.n_wall_contacts, p.n_particle_contacts, p.area_wall, p.area_particle, p.max_impact_speed);
-        for (const auto& col : extra) o += std::isnan(col[k]) ? std::string(",") : fmt::format(",{:.9e}", col[k]);
-        o += "\n";
+        std::vector<io::Cell> cells{p.id, names[p.species], p.t_insert, out ? io::Cell(p.t_exit) : io::Cell(),
+                                    out ? io::Cell(p.t_exit - p.t_insert) : io::Cell(), p.n_wall_contacts,
+                                    p.n_particle_contacts, p.area_wall, p.area_particle, p.max_impact_speed};
+        for (const auto& col : extra) cells.push_back(col[k]);
+        t.add(std::move(cells));
     }
-    return o;
+    return t.csv_rows().str();
 }
 
 std::string holdup_csv(const run::RunResult& r) {
-    std::string o = "# particles in the charger over time\nt_s,particles\n";
-    for (const run::HoldupSample& h : r.holdup) o += fmt::format("{:.6e},{}\n", h.t_s, h.particles);
-    return o;
+    io::Table t;
+    t.comment = "particles in the charger over time";
+    t.columns = {io::csv_column("t_s", io::spec_format("{:.6e}")), io::csv_column("particles")};
+    for (const run::HoldupSample& h : r.holdup) t.add({h.t_s, h.particles});
+    return t.csv_rows().str();
 }
 
 }  // namespace tribo::records
