@@ -63,20 +63,25 @@ AreaConsistentTables area_consistent_tables(const input::MaterialLibrary& lib, c
                            "by Eq. 19, dA_ours = same-species collision at {} m, {} deg, CVODE; PW: declared "
                            "wall_area_ratio = {})",
                            species_path, s.pp_drop_height_m, s.pp_impact_angle_deg, wall_area_ratio);
-    ts.text.header = {"species [mm]", "dA paper [m2]", "dA ours [m2]", "ratio", "kappa_pp_self paper min/avg/max",
-                      "consistent min/avg/max", "kappa_pw paper avg", "consistent avg"};
-    ts.csv.columns = {"material", "radius_mm", "dA_paper_m2", "dA_ours_m2", "area_ratio", "kappa_pp_self_paper_avg",
-                      "kappa_pp_self_consistent_avg", "kappa_pw_paper_avg", "kappa_pw_consistent_avg"};
+    const io::Format g9 = io::spec_format("{:.9g}"), e9 = io::spec_format("{:.9e}");
+    ts.columns = {io::Column("", "species [mm]").text_only(),
+                  io::Column("material", "").csv_only(),
+                  io::Column("radius_mm", "", g9).csv_only(),
+                  io::Column("dA_paper_m2", "dA paper [m2]", e9, io::sci_format(3)),
+                  io::Column("dA_ours_m2", "dA ours [m2]", e9, io::sci_format(3)),
+                  io::Column("area_ratio", "ratio", io::Format{}, io::fixed_format(4)),
+                  io::Column("", "kappa_pp_self paper min/avg/max").text_only(),
+                  io::Column("kappa_pp_self_paper_avg", "").csv_only(),
+                  io::Column("", "consistent min/avg/max").text_only(),
+                  io::Column("kappa_pp_self_consistent_avg", "").csv_only(),
+                  io::Column("kappa_pw_paper_avg", "kappa_pw paper avg", io::Format{}, io::fixed_format(3)),
+                  io::Column("kappa_pw_consistent_avg", "consistent avg", io::Format{}, io::fixed_format(3))};
     std::vector<SpeciesRow> consistent_species_rows;
     for (const AreaConsistentSpecies& a : out.species) {
-        ts.text.rows.push_back({name(a.paper.material, a.paper.radius_m), sci(a.paper_area_m2, 3), sci(a.our_area_m2, 3),
-                                fixed(a.self_ratio, 4), trio(a.paper.kappa_pp_self), trio(a.consistent.kappa_pp_self),
-                                fixed(a.paper.kappa_pw.avg, 3), fixed(a.consistent.kappa_pw.avg, 3)});
-        ts.csv.rows.push_back({a.paper.material, fmt::format("{:.9g}", a.paper.radius_m * 1e3),
-                               fmt::format("{:.9e}", a.paper_area_m2), fmt::format("{:.9e}", a.our_area_m2),
-                               fmt::format("{}", a.self_ratio), fmt::format("{}", a.paper.kappa_pp_self.avg),
-                               fmt::format("{}", a.consistent.kappa_pp_self.avg), fmt::format("{}", a.paper.kappa_pw.avg),
-                               fmt::format("{}", a.consistent.kappa_pw.avg)});
+        ts.add({name(a.paper.material, a.paper.radius_m), a.paper.material, a.paper.radius_m * 1e3, a.paper_area_m2,
+                a.our_area_m2, a.self_ratio, trio(a.paper.kappa_pp_self), a.paper.kappa_pp_self.avg,
+                trio(a.consistent.kappa_pp_self), a.consistent.kappa_pp_self.avg, a.paper.kappa_pw.avg,
+                a.consistent.kappa_pw.avg});
         consistent_species_rows.push_back(a.consistent);
     }
     ts.notes.push_back("One ratio per species scales min, avg and max alike (the area belongs to the collision, the "
@@ -85,16 +90,22 @@ AreaConsistentTables area_consistent_tables(const input::MaterialLibrary& lib, c
     io::Table tp;
     tp.title = "Area-consistent kappa_pp of " + pair_path + ": ratio = sqrt(ratio_a * ratio_b) of the two species' "
                "self ratios";
-    tp.text.header = {"pair [mm]", "source", "ratio", "kappa_pp paper min/avg/max", "consistent min/avg/max"};
-    tp.csv.columns = {"material_a", "radius_a_mm", "material_b", "radius_b_mm", "area_ratio", "kappa_pp_paper_avg",
-                      "kappa_pp_consistent_avg"};
+    tp.columns = {io::Column("", "pair [mm]").text_only(),
+                  io::Column("material_a", "").csv_only(),
+                  io::Column("radius_a_mm", "", g9).csv_only(),
+                  io::Column("material_b", "").csv_only(),
+                  io::Column("radius_b_mm", "", g9).csv_only(),
+                  io::Column("", "source").text_only(),
+                  io::Column("area_ratio", "ratio", io::Format{}, io::fixed_format(4)),
+                  io::Column("", "kappa_pp paper min/avg/max").text_only(),
+                  io::Column("kappa_pp_paper_avg", "").csv_only(),
+                  io::Column("", "consistent min/avg/max").text_only(),
+                  io::Column("kappa_pp_consistent_avg", "").csv_only()};
     std::vector<PairRow> consistent_pair_rows;
     for (const AreaConsistentPair& p : out.pairs) {
-        tp.text.rows.push_back({name(p.paper.material_a, p.paper.radius_a_m) + " / " + name(p.paper.material_b, p.paper.radius_b_m),
-                                p.paper.source, fixed(p.ratio, 4), trio(p.paper.kappa_pp), trio(p.consistent.kappa_pp)});
-        tp.csv.rows.push_back({p.paper.material_a, fmt::format("{:.9g}", p.paper.radius_a_m * 1e3), p.paper.material_b,
-                               fmt::format("{:.9g}", p.paper.radius_b_m * 1e3), fmt::format("{}", p.ratio),
-                               fmt::format("{}", p.paper.kappa_pp.avg), fmt::format("{}", p.consistent.kappa_pp.avg)});
+        tp.add({name(p.paper.material_a, p.paper.radius_a_m) + " / " + name(p.paper.material_b, p.paper.radius_b_m),
+                p.paper.material_a, p.paper.radius_a_m * 1e3, p.paper.material_b, p.paper.radius_b_m * 1e3, p.paper.source,
+                p.ratio, trio(p.paper.kappa_pp), p.paper.kappa_pp.avg, trio(p.consistent.kappa_pp), p.consistent.kappa_pp.avg});
         consistent_pair_rows.push_back(p.consistent);
     }
     tp.notes.push_back("Dissimilar pairs: the paper publishes neither their charges nor their areas; the geometric mean "

@@ -125,28 +125,37 @@ ParameterRange gamma_pw_range(const SingleContactFit& f) {
 io::Table fits_table(const std::string& csv, const std::vector<SingleContactFit>& fits, bool with_stepper) {
     io::Table t;
     t.title = "kappa_c of each single-contact row of " + csv + " through this code's contact area of its apparatus";
-    t.text.header = {"row", "contact", "particle", "partner", "v_n [m/s]", "dA CVODE [m2]", "dA stepper [m2]", "Eq.",
-                     "kappa min", "kappa avg", "kappa max", "kappa avg (stepper dA)"};
-    t.csv.columns = {"row", "contact", "material", "radius_mm", "partner_material", "partner_radius_mm", "normal_speed_m_s",
-                     "dA_cvode_m2", "dA_stepper_m2", "stepper_dt_s", "equation", "q_sat_C", "partner_q_sat_C",
-                     "kappa_min", "kappa_avg", "kappa_max", "kappa_avg_stepper"};
+    const io::Format g9 = io::spec_format("{:.9g}"), e9 = io::spec_format("{:.9e}"), f3 = io::fixed_format(3);
+    t.columns = {io::Column("row", "row"),
+                 io::Column("contact", "contact"),
+                 io::Column("", "particle").text_only(),
+                 io::Column("material", "").csv_only(),
+                 io::Column("radius_mm", "", g9).csv_only(),
+                 io::Column("", "partner").text_only(),
+                 io::Column("partner_material", "").csv_only(),
+                 io::Column("partner_radius_mm", "", g9).csv_only(),
+                 io::Column("normal_speed_m_s", "v_n [m/s]", e9, f3),
+                 io::Column("dA_cvode_m2", "dA CVODE [m2]", e9, io::sci_format(4)),
+                 io::Column("dA_stepper_m2", "dA stepper [m2]", e9, io::sci_format(4)),
+                 io::Column("stepper_dt_s", "", io::spec_format("{:.6e}")).csv_only(),
+                 io::Column("equation", "Eq."),
+                 io::Column("q_sat_C", "").csv_only(),
+                 io::Column("partner_q_sat_C", "").csv_only(),
+                 io::Column("kappa_min", "kappa min", io::Format{}, f3),
+                 io::Column("kappa_avg", "kappa avg", io::Format{}, f3),
+                 io::Column("kappa_max", "kappa max", io::Format{}, f3),
+                 io::Column("kappa_avg_stepper", "kappa avg (stepper dA)", io::Format{}, f3)};
+    // Without the stepper's areas: "-" in text, an empty cell in CSV.
+    auto stepper = [&](double v) { return with_stepper ? io::Cell(v) : io::differ("-", io::Cell()); };
     for (const SingleContactFit& f : fits) {
         const SingleContactRow& r = f.in;
         const std::string partner = r.wall ? r.partner_material : species_name(r.partner_material, r.partner_radius_m);
-        const std::string step = with_stepper ? sci(f.areas.stepper_m2, 4) : "-";
-        t.text.rows.push_back({std::to_string(r.row), r.wall ? "PW" : "PP", species_name(r.material, r.radius_m), partner,
-                               fixed(f.normal_speed_m_s, 3), sci(f.areas.cvode_m2, 4), step, f.equation,
-                               fixed(f.kappa.min, 3), fixed(f.kappa.avg, 3), fixed(f.kappa.max, 3),
-                               with_stepper ? fixed(f.kappa_avg_stepper, 3) : "-"});
-        t.csv.rows.push_back({std::to_string(r.row), r.wall ? "PW" : "PP", r.material, fmt::format("{:.9g}", r.radius_m * 1e3),
-                              r.partner_material, r.wall ? "" : fmt::format("{:.9g}", r.partner_radius_m * 1e3),
-                              fmt::format("{:.9e}", f.normal_speed_m_s), fmt::format("{:.9e}", f.areas.cvode_m2),
-                              with_stepper ? fmt::format("{:.9e}", f.areas.stepper_m2) : "",
-                              with_stepper ? fmt::format("{:.6e}", f.areas.dt_s) : "", f.equation,
-                              f.q_sat_C != 0.0 ? fmt::format("{}", f.q_sat_C) : "",
-                              f.partner_q_sat_C != 0.0 ? fmt::format("{}", f.partner_q_sat_C) : "",
-                              fmt::format("{}", f.kappa.min), fmt::format("{}", f.kappa.avg), fmt::format("{}", f.kappa.max),
-                              with_stepper ? fmt::format("{}", f.kappa_avg_stepper) : ""});
+        t.add({r.row, r.wall ? "PW" : "PP", species_name(r.material, r.radius_m), r.material, r.radius_m * 1e3, partner,
+               r.partner_material, r.wall ? io::Cell() : io::Cell(r.partner_radius_m * 1e3), f.normal_speed_m_s,
+               f.areas.cvode_m2, stepper(f.areas.stepper_m2), with_stepper ? io::Cell(f.areas.dt_s) : io::Cell(),
+               f.equation, f.q_sat_C != 0.0 ? io::Cell(f.q_sat_C) : io::Cell(),
+               f.partner_q_sat_C != 0.0 ? io::Cell(f.partner_q_sat_C) : io::Cell(), f.kappa.min, f.kappa.avg, f.kappa.max,
+               stepper(f.kappa_avg_stepper)});
     }
     t.notes.push_back("kappa_c uses the CVODE area (pi r* delta_max, independent of dt); the stepper's area at its dt "
                       "and the kappa_c it would give are shown beside it. min/max: kappa_c at the ends of the 95% CI "

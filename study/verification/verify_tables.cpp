@@ -18,9 +18,16 @@ using namespace tribo::verify;
 namespace {
 std::string rel_diff(double a, double b) { return b != 0.0 ? sci(std::abs(a - b) / std::abs(b), 2) : "-"; }
 
+const Format e6 = spec_format("{:.6e}"), e9 = spec_format("{:.9e}"), e12 = spec_format("{:.12e}");
+
+// A quantity of CVODE and of the stepper side by side, with their relative difference in text.
+void comparison_columns(Table& t) {
+    t.columns = {Column("quantity_unit", "quantity"), Column("cvode", "CVODE", e12, sci_format(6)),
+                 Column("stepper", "stepper", e12, sci_format(6)), Column("", "rel. diff.").text_only()};
+}
+
 void add_row(Table& t, const std::string& name, const std::string& unit, double cvode, double stepper) {
-    t.text.rows.push_back({name + " [" + unit + "]", sci(cvode, 6), sci(stepper, 6), rel_diff(stepper, cvode)});
-    t.csv.rows.push_back({name + "_" + unit, fmt::format("{:.12e}", cvode), fmt::format("{:.12e}", stepper)});
+    t.add({differ(name + " [" + unit + "]", name + "_" + unit), cvode, stepper, rel_diff(stepper, cvode)});
 }
 
 double chosen_dt(const StepperCollisionInput& c, double dt) { return dt > 0.0 ? dt : largest_safe_dt(c).dt_s; }
@@ -33,13 +40,12 @@ std::string dashpot_name(contact::DashpotVelocity v) {
 Table pair_parameters_table(const StepperCollisionInput& c) {
     Table t;
     t.title = "Pair parameters (Eqs. 3, 4, 8, 10; beta from e)";
-    t.text.header = {"r* [m]", "m* [kg]", "Y* [Pa]", "G* [Pa]", "mu", "beta", "e"};
+    t.columns = {Column("r_eff_m", "r* [m]", sci_format(4)),       Column("m_eff_kg", "m* [kg]", sci_format(4)),
+                 Column("Y_eff_Pa", "Y* [Pa]", sci_format(4)),      Column("G_eff_Pa", "G* [Pa]", sci_format(4)),
+                 Column("friction", "mu", fixed_format(3)),         Column("damping_ratio", "beta", fixed_format(5)),
+                 Column("restitution", "e", fixed_format(4))};
     const auto& p = c.pair;
-    const std::vector<std::string> row{sci(p.r_eff), sci(p.m_eff), sci(p.Y_eff), sci(p.G_eff), fixed(p.friction),
-                                       fixed(p.beta, 5), fixed(contact::restitution_from_damping_ratio(p.beta), 4)};
-    t.text.rows.push_back(row);
-    t.csv.columns = {"r_eff_m", "m_eff_kg", "Y_eff_Pa", "G_eff_Pa", "friction", "damping_ratio", "restitution"};
-    t.csv.rows.push_back(row);
+    t.add({p.r_eff, p.m_eff, p.Y_eff, p.G_eff, p.friction, p.beta, contact::restitution_from_damping_ratio(p.beta)});
     return t;
 }
 
@@ -56,8 +62,7 @@ Table normal_table(const StepperCollisionInput& c0, double dt) {
     Table t;
     t.title = fmt::format("Normal impact: CVODE (rtol 1e-12) against the DEM stepper (dt = {} s, {:.1f} steps per contact, {} dashpot velocity)",
                           sci(c.dt, 4), r.contact_time_s / c.dt, dashpot_name(c.dashpot_velocity));
-    t.text.header = {"quantity", "CVODE", "stepper", "rel. diff."};
-    t.csv.columns = {"quantity_unit", "cvode", "stepper"};
+    comparison_columns(t);
     add_row(t, "delta_max", "m", r.max_overlap_m, s.max_overlap_m);
     add_row(t, "F_max", "N", r.max_force_N, s.max_force_m);
     add_row(t, "t_contact", "s", r.contact_time_s, s.contact_time_s);
@@ -78,8 +83,7 @@ Table oblique_table(const StepperCollisionInput& c0, double dt) {
     Table t;
     t.title = fmt::format("Oblique impact at {:.2f} deg: CVODE against the DEM stepper (dt = {} s)",
                           r.incidence_angle_deg, sci(c.dt, 4));
-    t.text.header = {"quantity", "CVODE", "stepper", "rel. diff."};
-    t.csv.columns = {"quantity_unit", "cvode", "stepper"};
+    comparison_columns(t);
     add_row(t, "delta_max", "m", r.max_overlap_m, s.max_overlap_m);
     add_row(t, "t_contact", "s", r.contact_time_s, s.contact_time_s);
     add_row(t, "e_n", "1", r.normal_restitution, s.normal_restitution);
@@ -109,31 +113,26 @@ Table convergence_table(const StepperCollisionInput& c0, double dt0, int levels,
     Table t;
     t.title = fmt::format("Convergence of the DEM stepper ({} dashpot velocity) to CVODE, phase of first touch {:.3f}",
                           dashpot_name(c.dashpot_velocity), phase);
-    t.text.header = {"dt [s]", "steps/contact", "err delta_max", "err t_c", "err e_n", "err sum dA"};
-    t.csv.columns = {"dt_s", "steps_per_contact", "rel_err_delta_max", "rel_err_contact_time", "rel_err_e_n",
-                     "rel_err_sum_dA"};
-    if (oblique) {
-        t.text.header.insert(t.text.header.end(), {"err e_t", "err spin"});
-        t.csv.columns.insert(t.csv.columns.end(), {"rel_err_e_t", "rel_err_spin"});
-    }
+    t.columns = {Column("dt_s", "dt [s]", e12, sci_format(4)),
+                 Column("steps_per_contact", "steps/contact", spec_format("{:.6f}"), fixed_format(1))};
+    std::vector<std::pair<const char*, const char*>> errors{{"rel_err_delta_max", "err delta_max"},
+                                                            {"rel_err_contact_time", "err t_c"},
+                                                            {"rel_err_e_n", "err e_n"},
+                                                            {"rel_err_sum_dA", "err sum dA"}};
+    if (oblique) errors.insert(errors.end(), {{"rel_err_e_t", "err e_t"}, {"rel_err_spin", "err spin"}});
+    for (const auto& [name, header] : errors) t.columns.push_back(Column(name, header, e6, sci_format(3)));
     const ConvergenceStudy s = convergence_study(c, dt0, levels, std::min(3, levels));
     for (const ConvergenceLevel& l : s.levels) {
-        std::vector<std::string> row{sci(l.dt_s, 4), fixed(l.steps_per_contact, 1), sci(l.err_max_overlap, 3),
-                                     sci(l.err_contact_time, 3), sci(l.err_restitution, 3), sci(l.err_delta_area_sum, 3)};
-        if (oblique) row.insert(row.end(), {sci(l.err_tangential_restitution, 3), sci(l.err_rebound_spin, 3)});
-        t.text.rows.push_back(row);
-        std::vector<std::string> csv{fmt::format("{:.12e}", l.dt_s), fmt::format("{:.6f}", l.steps_per_contact)};
-        for (double v : {l.err_max_overlap, l.err_contact_time, l.err_restitution, l.err_delta_area_sum})
-            csv.push_back(fmt::format("{:.6e}", v));
-        if (oblique)
-            for (double v : {l.err_tangential_restitution, l.err_rebound_spin}) csv.push_back(fmt::format("{:.6e}", v));
-        t.csv.rows.push_back(csv);
+        std::vector<Cell> row{l.dt_s, l.steps_per_contact, l.err_max_overlap, l.err_contact_time, l.err_restitution,
+                              l.err_delta_area_sum};
+        if (oblique) row.insert(row.end(), {l.err_tangential_restitution, l.err_rebound_spin});
+        t.add(std::move(row));
     }
-    std::vector<std::string> orders{"observed order", "(fit, 3 finest)", fixed(s.order_max_overlap, 2),
+    std::vector<Cell> orders{"observed order", "(fit, 3 finest)", fixed(s.order_max_overlap, 2),
                                     fixed(s.order_contact_time, 2), fixed(s.order_restitution, 2),
                                     fixed(s.order_delta_area_sum, 2)};
     if (oblique) orders.insert(orders.end(), {fixed(s.order_tangential_restitution, 2), fixed(s.order_rebound_spin, 2)});
-    t.text.rows.push_back(orders);
+    t.add_text_row(std::move(orders));
     const SafeTimeStep safe = largest_safe_dt(c);
     t.notes.push_back(fmt::format("Largest dt keeping the summed dA within 1% of CVODE for every phase of first touch "
                                   "(24 phases): {} s = t_c / {:.1f} (worst error there {:.4f}).",
@@ -146,10 +145,13 @@ Table timestep_table(const input::MaterialLibrary& lib, const TimestepSettings& 
     t.title = fmt::format("Largest safe time step: summed dA within {:.0f}% of CVODE for every phase, r = {:.3f} mm, "
                           "impact speed {} m/s",
                           100 * s.tolerance, s.radius_m * 1e3, s.speed_m_s);
-    t.text.header = {"material", "contact", "t_c [s]", "safe dt half-step [s]", "safe dt full-step [s]",
-                     "t_c/dt (full)", "0.2 T_Rayleigh [s]"};
-    t.csv.columns = {"material", "contact", "contact_time_s", "safe_dt_half_step_s", "safe_dt_full_step_s",
-                     "steps_per_contact_full_step", "rayleigh_fifth_s"};
+    t.columns = {Column("material", "material"),
+                 Column("contact", "contact"),
+                 Column("contact_time_s", "t_c [s]", e6, sci_format(3)),
+                 Column("safe_dt_half_step_s", "safe dt half-step [s]", e6, sci_format(3)),
+                 Column("safe_dt_full_step_s", "safe dt full-step [s]", e6, sci_format(3)),
+                 Column("steps_per_contact_full_step", "t_c/dt (full)", spec_format("{:.3f}"), fixed_format(1)),
+                 Column("rayleigh_fifth_s", "0.2 T_Rayleigh [s]", e6, sci_format(3))};
     double overall = INFINITY;
     for (const std::string& mat : s.materials) {
         for (const bool wall : {true, false}) {
@@ -169,11 +171,8 @@ Table timestep_table(const input::MaterialLibrary& lib, const TimestepSettings& 
             const double tr = 0.2 * rayleigh_time(s.radius_m, m.density_kg_m3, m.shear_modulus_Pa(), m.poisson_ratio);
             overall = std::min(overall, full.dt_s);
             const std::string kind = wall ? "PW (aluminium)" : "PP (" + mat + ")";
-            t.text.rows.push_back({mat, kind, sci(full.contact_time_s, 3), sci(half.dt_s, 3), sci(full.dt_s, 3),
-                                   fixed(full.contact_time_s / full.dt_s, 1), sci(tr, 3)});
-            t.csv.rows.push_back({mat, wall ? "PW" : "PP", fmt::format("{:.6e}", full.contact_time_s),
-                                  fmt::format("{:.6e}", half.dt_s), fmt::format("{:.6e}", full.dt_s),
-                                  fmt::format("{:.3f}", full.contact_time_s / full.dt_s), fmt::format("{:.6e}", tr)});
+            t.add({mat, differ(kind, wall ? "PW" : "PP"), full.contact_time_s, half.dt_s, full.dt_s,
+                   full.contact_time_s / full.dt_s, tr});
         }
     }
     t.notes.push_back(fmt::format("The DEM's default dt must not exceed {} s for these particles (full-step dashpot "
@@ -190,24 +189,23 @@ Table apparatus_rows_table(const input::MaterialLibrary& lib, const std::vector<
                           "dropped {} m onto a free {:.2f} mm target at {} deg",
                           s.pw_drop_height_m, s.pw_plate_angle_deg, s.impactor_radius_m * 1e3, s.pp_drop_height_m,
                           s.target_radius_m * 1e3, s.pp_impact_angle_deg);
-    t.text.header = {"contact", "material", "r [mm]", "v_n [m/s]", "dt [s]", "dA CVODE [m2]", "dA stepper [m2]",
-                     "kc(step)/kc(CVODE)", "Eq.19 kc (CVODE)", "Eq.19 kc (step)"};
-    t.csv.columns = {"contact", "material", "radius_m", "partner_radius_m", "normal_speed_m_s", "tangential_speed_m_s",
-                     "dt_s", "delta_max_m", "dA_cvode_m2", "dA_stepper_m2", "kappa_ratio_stepper_over_cvode",
-                     "kappa_eq19_cvode", "kappa_eq19_stepper"};
-    for (const ApparatusRow& r : rows) {
-        t.text.rows.push_back({r.contact, r.material, fixed(r.radius_m * 1e3, 2), fixed(r.normal_speed_m_s, 3),
-                               sci(r.dt_s, 3), sci(r.delta_area_cvode_m2, 4), sci(r.delta_area_stepper_m2, 4),
-                               fixed(r.kappa_ratio_stepper_over_cvode, 5), fixed(r.kappa_eq19_cvode, 1),
-                               fixed(r.kappa_eq19_stepper, 1)});
-        t.csv.rows.push_back({r.contact, r.material, fmt::format("{:.6e}", r.radius_m),
-                              fmt::format("{:.6e}", r.partner_radius_m), fmt::format("{:.6e}", r.normal_speed_m_s),
-                              fmt::format("{:.6e}", r.tangential_speed_m_s), fmt::format("{:.6e}", r.dt_s),
-                              fmt::format("{:.9e}", r.max_overlap_m), fmt::format("{:.9e}", r.delta_area_cvode_m2),
-                              fmt::format("{:.9e}", r.delta_area_stepper_m2),
-                              fmt::format("{:.9f}", r.kappa_ratio_stepper_over_cvode),
-                              fmt::format("{:.6f}", r.kappa_eq19_cvode), fmt::format("{:.6f}", r.kappa_eq19_stepper)});
-    }
+    t.columns = {Column("contact", "contact"),
+                 Column("material", "material"),
+                 Column("radius_m", "r [mm]", e6, fixed_format(2)).scaled_in_text(1e3),
+                 Column("partner_radius_m", "", e6).csv_only(),
+                 Column("normal_speed_m_s", "v_n [m/s]", e6, fixed_format(3)),
+                 Column("tangential_speed_m_s", "", e6).csv_only(),
+                 Column("dt_s", "dt [s]", e6, sci_format(3)),
+                 Column("delta_max_m", "", e9).csv_only(),
+                 Column("dA_cvode_m2", "dA CVODE [m2]", e9, sci_format(4)),
+                 Column("dA_stepper_m2", "dA stepper [m2]", e9, sci_format(4)),
+                 Column("kappa_ratio_stepper_over_cvode", "kc(step)/kc(CVODE)", spec_format("{:.9f}"), fixed_format(5)),
+                 Column("kappa_eq19_cvode", "Eq.19 kc (CVODE)", spec_format("{:.6f}"), fixed_format(1)),
+                 Column("kappa_eq19_stepper", "Eq.19 kc (step)", spec_format("{:.6f}"), fixed_format(1))};
+    for (const ApparatusRow& r : rows)
+        t.add({r.contact, r.material, r.radius_m, r.partner_radius_m, r.normal_speed_m_s, r.tangential_speed_m_s, r.dt_s,
+               r.max_overlap_m, r.delta_area_cvode_m2, r.delta_area_stepper_m2, r.kappa_ratio_stepper_over_cvode,
+               r.kappa_eq19_cvode, r.kappa_eq19_stepper});
     t.notes.push_back("kappa_c from Eqs. 16-18 is proportional to 1/dA for a measured charge, so the ratio column is "
                       "the factor by which the stepper's dA would bias a kappa_c fitted to it. The PP drop height and "
                       "angle are not published (documented defaults).");
@@ -219,23 +217,23 @@ Table table3_table(const input::MaterialLibrary& lib, const std::string& csv, co
     Table t;
     t.title = "Table 3's kappa_c,PP through Eq. 19 (dA = 4 pi r^2 / kappa) against the dA of a same-species collision "
               "at the apparatus impact (CVODE)";
-    t.text.header = {"material", "r [mm]", "kappa_PP avg", "implied dA [m2]", "implied range [m2]", "computed dA [m2]",
-                     "computed/implied"};
-    t.csv.columns = {"material", "radius_m", "kappa_pp_min", "kappa_pp_avg", "kappa_pp_max", "implied_dA_avg_m2",
-                     "implied_dA_low_m2", "implied_dA_high_m2", "computed_dA_m2", "computed_over_implied"};
+    t.columns = {Column("material", "material"),
+                 Column("radius_m", "r [mm]", e6, fixed_format(3)).scaled_in_text(1e3),
+                 Column("kappa_pp_min", "").csv_only(),
+                 Column("kappa_pp_avg", "kappa_PP avg", Format{}, fixed_format(1)),
+                 Column("kappa_pp_max", "").csv_only(),
+                 Column("implied_dA_avg_m2", "implied dA [m2]", e6, sci_format(3)),
+                 Column("implied_dA_low_m2", "", e6).csv_only(),
+                 Column("implied_dA_high_m2", "", e6).csv_only(),
+                 Column("", "implied range [m2]").text_only(),
+                 Column("computed_dA_m2", "computed dA [m2]", e6, sci_format(3)),
+                 Column("computed_over_implied", "computed/implied", spec_format("{:.6f}"), fixed_format(2))};
     double lo = INFINITY, hi = 0.0;
     for (const Table3Row& r : rows) {
-        t.text.rows.push_back({r.material, fixed(r.radius_m * 1e3, 3), fixed(r.kappa_pp_avg, 1),
-                               sci(r.implied_delta_area_avg_m2, 3),
-                               sci(r.implied_delta_area_range_m2[0], 2) + ".." + sci(r.implied_delta_area_range_m2[1], 2),
-                               sci(r.computed_delta_area_m2, 3), fixed(r.ratio_computed_over_implied, 2)});
-        t.csv.rows.push_back({r.material, fmt::format("{:.6e}", r.radius_m), fmt::format("{}", r.kappa_pp_min),
-                              fmt::format("{}", r.kappa_pp_avg), fmt::format("{}", r.kappa_pp_max),
-                              fmt::format("{:.6e}", r.implied_delta_area_avg_m2),
-                              fmt::format("{:.6e}", r.implied_delta_area_range_m2[0]),
-                              fmt::format("{:.6e}", r.implied_delta_area_range_m2[1]),
-                              fmt::format("{:.6e}", r.computed_delta_area_m2),
-                              fmt::format("{:.6f}", r.ratio_computed_over_implied)});
+        t.add({r.material, r.radius_m, r.kappa_pp_min, r.kappa_pp_avg, r.kappa_pp_max, r.implied_delta_area_avg_m2,
+               r.implied_delta_area_range_m2[0], r.implied_delta_area_range_m2[1],
+               sci(r.implied_delta_area_range_m2[0], 2) + ".." + sci(r.implied_delta_area_range_m2[1], 2),
+               r.computed_delta_area_m2, r.ratio_computed_over_implied});
         lo = std::min(lo, r.ratio_computed_over_implied);
         hi = std::max(hi, r.ratio_computed_over_implied);
     }
