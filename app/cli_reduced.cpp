@@ -47,18 +47,22 @@ io::Table sample_table(const SampleSurrogate& s, int replicates) {
     t.title = fmt::format("Bulk charge at the exit of {}: population balance ({} replicates, +- standard error) beside the "
                           "DEM run in {} and the experiment",
                           s.c.name, replicates, s.dem_dir);
-    t.text.header = {"set", "population balance [C]", "moment equations [C]", "DEM [C]", "difference / sigma", "experiment [C]"};
-    t.csv.columns = {"set", "population_mean_C", "population_se_C", "moments_C", "dem_C"};
+    const io::Format e6 = io::spec_format("{:.6e}");
+    t.columns = {io::Column("set", "set"),
+                 io::Column("", "population balance [C]").text_only(),
+                 io::Column("population_mean_C", "", e6).csv_only(),
+                 io::Column("population_se_C", "", e6).csv_only(),
+                 io::Column("moments_C", "moment equations [C]", e6, io::sci_format(4)),
+                 io::Column("dem_C", "DEM [C]", e6, io::sci_format(4)),
+                 io::Column("", "difference / sigma").text_only(),
+                 io::Column("", "experiment [C]").text_only()};
     const std::string e = s.experiment.has ? fmt::format("{:.3e} +- {:.2e}", s.experiment.value_C, s.experiment.ci95_C) : "not published";
     for (std::size_t k = 0; k < s.prediction.sets.size(); ++k) {
         const auto& set = s.prediction.sets[k];
         const double dem_value = s.dem.of(set.channel);
         const double sigma = std::hypot(set.bulk_se_C, set.bulk_sd_C);
-        t.text.rows.push_back({set.channel, io::sci(set.bulk_mean_C, 4) + " +- " + io::sci(set.bulk_se_C, 2), io::sci(s.moments_bulk_C.at(k), 4),
-                               io::sci(dem_value, 4),
-                               sigma > 0 ? io::fixed((set.bulk_mean_C - dem_value) / sigma, 1) : "-", e});
-        t.csv.rows.push_back({set.channel, fmt::format("{:.6e}", set.bulk_mean_C), fmt::format("{:.6e}", set.bulk_se_C),
-                              fmt::format("{:.6e}", s.moments_bulk_C.at(k)), fmt::format("{:.6e}", dem_value)});
+        t.add({set.channel, io::sci(set.bulk_mean_C, 4) + " +- " + io::sci(set.bulk_se_C, 2), set.bulk_mean_C, set.bulk_se_C,
+               s.moments_bulk_C.at(k), dem_value, sigma > 0 ? io::fixed((set.bulk_mean_C - dem_value) / sigma, 1) : "-", e});
     }
     t.notes.push_back("sigma = sqrt(SE^2 + SD^2): the Monte Carlo standard error and one replicate's spread (the DEM value is one "
                       "run, and the surrogate is driven by that run's statistics: an in-sample check).");

@@ -113,7 +113,9 @@ std::string contact_stats_csv(const model::ContactStatistics& stats) {
         std::vector<io::Cell> cells{stats.species[r.species], r.partner < 0 ? "wall" : stats.species[r.partner], r.t_lo_s,
                                     r.all_times() ? io::Cell("inf") : io::Cell(r.t_hi_s), r.exposure_particle_s, r.events,
                                     r.rate_per_s ? io::Cell(*r.rate_per_s) : io::Cell()};
-        for (std::size_t q = 0; q < 6; ++q) cells.push_back(r.dA_m2 ? io::Cell((*r.dA_m2)[q]) : io::Cell());
+        for (std::size_t q = 0; q < 6; ++q)
+            if (r.dA_m2) cells.emplace_back((*r.dA_m2)[q]);
+            else cells.emplace_back();
         t.add(std::move(cells));
     }
     return t.csv_rows().str();

@@ -44,25 +44,28 @@ FeedStudyResult feed_study(const std::string& case_file, const FeedStudyOptions&
 
     Table& rt = r.runs_table;
     rt.title = fmt::format("DEM runs of {} at several feed rates", c.name);
-    rt.text.header = {"feed [1/s]", "hold-up", "residence [s]", "wall events [1/s]", "particle events [1/s]", "DEM bulk (avg) [C]", "folder"};
-    rt.csv.columns = {"feed_per_s", "holdup", "residence_mean_s", "wall_rate_per_s", "pair_rate_per_s", "dem_bulk_avg_C"};
+    const Format e6 = spec_format("{:.6e}");
+    rt.columns = {Column("feed_per_s", "feed [1/s]", Format{}, fixed_format(0)),
+                  Column("holdup", "hold-up", e6, fixed_format(2)),
+                  Column("residence_mean_s", "residence [s]", e6, fixed_format(4)),
+                  Column("wall_rate_per_s", "wall events [1/s]", e6, fixed_format(1)),
+                  Column("pair_rate_per_s", "particle events [1/s]", e6, fixed_format(2)),
+                  Column("dem_bulk_avg_C", "DEM bulk (avg) [C]", e6, sci_format(4)),
+                  Column("", "folder").text_only()};
     for (const auto& run : r.runs) {
         double pair = 0.0;
         for (double x : run.pair_rate_per_s[0]) pair += x;
         const int k_avg = reduced::channel_index(run.channels, "avg");
         const double avg = k_avg >= 0 ? run.dem_bulk_C[k_avg] : std::nan("");
-        rt.text.rows.push_back({fixed(run.feed_rate_per_s, 0), fixed(run.holdup, 2), fixed(run.residence_mean_s[0], 4),
-                                fixed(run.wall_rate_per_s[0], 1), fixed(pair, 2), sci(avg, 4), run.dir});
-        rt.csv.rows.push_back({fmt::format("{}", run.feed_rate_per_s), fmt::format("{:.6e}", run.holdup),
-                               fmt::format("{:.6e}", run.residence_mean_s[0]), fmt::format("{:.6e}", run.wall_rate_per_s[0]),
-                               fmt::format("{:.6e}", pair), fmt::format("{:.6e}", avg)});
+        rt.add({run.feed_rate_per_s, run.holdup, run.residence_mean_s[0], run.wall_rate_per_s[0], pair, avg, run.dir});
     }
     Table& ft = r.fit_table;
     ft.title = "Least-squares lines against the hold-up H (GSL): y = c0 + c1 H, +- standard errors";
-    ft.text.header = {"quantity", "species", "c0", "c1 (per particle inside)"};
+    ft.columns = {Column("", "quantity").text_only(), Column("", "species").text_only(), Column("", "c0").text_only(),
+                  Column("", "c1 (per particle inside)").text_only()};
     for (std::size_t s = 0; s < c.species.size(); ++s) {
         auto row = [&](const std::string& q, const reduced::LinearFit& f) {
-            ft.text.rows.push_back({q, c.species[s].name, sci(f.c0, 4) + " +- " + sci(f.se0, 1), sci(f.c1, 4) + " +- " + sci(f.se1, 1)});
+            ft.add({q, c.species[s].name, sci(f.c0, 4) + " +- " + sci(f.se0, 1), sci(f.c1, 4) + " +- " + sci(f.se1, 1)});
         };
         row("residence [s]", r.model.residence_s[s]);
         row("wall events [1/s]", r.model.wall_rate[s]);
@@ -77,8 +80,13 @@ FeedStudyResult feed_study(const std::string& case_file, const FeedStudyOptions&
 
     Table& pt = r.prediction_table;
     pt.title = fmt::format("Population balance: bulk charge of {} at the exit versus feed rate ({} replicates, +- SE)", c.name, o.replicates);
-    pt.text.header = {"feed [1/s]", "hold-up", "min [C]", "avg [C]", "max [C]", "experiment [C]"};
-    pt.csv.columns = {"feed_per_s", "holdup", "min_C", "min_se_C", "avg_C", "avg_se_C", "max_C", "max_se_C"};
+    // Per set (min, avg, max: checked above): "mean +- SE" in text, mean and SE in CSV.
+    pt.columns = {Column("feed_per_s", "feed [1/s]", Format{}, fixed_format(0)), Column("holdup", "hold-up", e6, fixed_format(2))};
+    for (const char* set : {"min", "avg", "max"})
+        pt.columns.insert(pt.columns.end(), {Column("", std::string(set) + " [C]").text_only(),
+                                             Column(std::string(set) + "_C", "", e6).csv_only(),
+                                             Column(std::string(set) + "_se_C", "", e6).csv_only()});
+    pt.columns.push_back(Column("", "experiment [C]").text_only());
     for (double F : feeds) {
         FeedPoint pnt;
         pnt.feed_per_s = F;
@@ -91,17 +99,14 @@ FeedStudyResult feed_study(const std::string& case_file, const FeedStudyOptions&
         po.replicates = o.replicates;
         po.seed = static_cast<std::uint64_t>(o.seed);
         const auto pred = reduced::predict_sample(reduced::input_at_feed(r.model, base, F), channels, po);
-        std::vector<std::string> text = {fixed(F, 0), fixed(pnt.holdup, 2)}, csv = {fmt::format("{}", F), fmt::format("{:.6e}", pnt.holdup)};
+        std::vector<Cell> row{F, pnt.holdup};
         for (const auto& set : pred.sets) {
             pnt.mean_C.push_back(set.bulk_mean_C);
             pnt.se_C.push_back(set.bulk_se_C);
-            text.push_back(sci(set.bulk_mean_C, 3) + " +- " + sci(set.bulk_se_C, 1));
-            csv.push_back(fmt::format("{:.6e}", set.bulk_mean_C));
-            csv.push_back(fmt::format("{:.6e}", set.bulk_se_C));
+            row.insert(row.end(), {sci(set.bulk_mean_C, 3) + " +- " + sci(set.bulk_se_C, 1), set.bulk_mean_C, set.bulk_se_C});
         }
-        text.push_back(e.has && F == c.feed.rate_per_s ? sci(e.value_C, 3) + " +- " + sci(e.ci95_C, 1) : "");
-        pt.text.rows.push_back(text);
-        pt.csv.rows.push_back(csv);
+        row.push_back(e.has && F == c.feed.rate_per_s ? sci(e.value_C, 3) + " +- " + sci(e.ci95_C, 1) : "");
+        pt.add(std::move(row));
         r.points.push_back(pnt);
     }
     auto at = [&](double F) {

@@ -13,9 +13,16 @@ DemComparison dem_comparison(const std::string& samples_dir) {
     DemComparison d;
     Table& t = d.table;
     t.title = "Bulk charge at the exit: DEM (min / avg / max parameter sets) against the experiments (Tables 8-9)";
-    t.text.header = {"sample", "condition", "DEM min [C]", "DEM avg [C]", "DEM max [C]", "experiment [C]", "+- 95% CI [C]",
-                     "avg inside", "CI intersects"};
-    t.csv.columns = {"sample", "condition", "dem_min_C", "dem_avg_C", "dem_max_C", "experiment_C", "experiment_ci95_C"};
+    const Format e6 = spec_format("{:.6e}");
+    t.columns = {Column("sample", "sample"),
+                 Column("condition", "condition"),
+                 Column("dem_min_C", "DEM min [C]", e6, sci_format(3)),
+                 Column("dem_avg_C", "DEM avg [C]", e6, sci_format(3)),
+                 Column("dem_max_C", "DEM max [C]", e6, sci_format(3)),
+                 Column("experiment_C", "experiment [C]"),  // CSV: as read
+                 Column("experiment_ci95_C", "+- 95% CI [C]"),
+                 Column("", "avg inside").text_only(),
+                 Column("", "CI intersects").text_only()};
     for (std::size_t k = 0; k < c.rows(); ++k) {
         const std::string id = c.text(k, "sample"), cond = c.text(k, "condition");
         const std::array<double, 3> r{c.number(k, "dem_min_C"), c.number(k, "dem_avg_C"), c.number(k, "dem_max_C")};
@@ -27,11 +34,10 @@ DemComparison dem_comparison(const std::string& samples_dir) {
         if (cond == "no-baffle") d.no_baffle_range[id] = r;
         if (has && cond == "baffle") d.baffle.add(g);
         if (has && cond == "no-baffle") d.no_baffle.add(g);
-        t.text.rows.push_back({id, cond, sci(r[0], 3), sci(r[1], 3), sci(r[2], 3), has ? sci(c.number(k, "experiment_C"), 3) : "not published",
-                               has ? sci(c.number(k, "experiment_ci95_C"), 2) : "-", has ? (in ? "yes" : "no") : "-",
-                               has ? (x ? "yes" : "no") : "-"});
-        t.csv.rows.push_back({id, cond, fmt::format("{:.6e}", r[0]), fmt::format("{:.6e}", r[1]), fmt::format("{:.6e}", r[2]),
-                              c.text(k, "experiment_C"), c.text(k, "experiment_ci95_C")});
+        t.add({id, cond, r[0], r[1], r[2],
+               differ(has ? sci(c.number(k, "experiment_C"), 3) : "not published", c.text(k, "experiment_C")),
+               differ(has ? sci(c.number(k, "experiment_ci95_C"), 2) : "-", c.text(k, "experiment_ci95_C")),
+               has ? (in ? "yes" : "no") : "-", has ? (x ? "yes" : "no") : "-"});
     }
     t.notes.push_back(fmt::format("Experimental average inside the DEM's min-max range: {} of {}. Experimental 95% CI "
                                   "intersecting the range, the criterion of the paper's \"12 of 15\": {} of {} (the paper's "

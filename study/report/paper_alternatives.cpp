@@ -52,19 +52,26 @@ std::vector<AlternativeCheck> alternative_checks(const std::string& alternatives
 io::Table alternatives_table(const std::vector<AlternativeCheck>& checks) {
     io::Table t;
     t.title = "Alternatives against the calibration targets (tribo fit --check; the fit's weights; lowest chi^2 first)";
-    t.text.header = {"alternative", "PP/PW inside its CI", "both ends within 25%", "chi^2", "chi^2 by case", "what it changes"};
-    t.csv.columns = {"alternative", "rows", "pp_inside_ci", "ends_within_25pct", "chi2"};
+    const io::Format g6 = io::spec_format("{:.6g}");
+    t.columns = {io::Column("alternative", "alternative"),
+                 io::Column("rows", "").csv_only(),
+                 io::Column("pp_inside_ci", "").csv_only(),
+                 io::Column("", "PP/PW inside its CI").text_only(),
+                 io::Column("ends_within_25pct", "").csv_only(),
+                 io::Column("", "both ends within 25%").text_only(),
+                 io::Column("chi2", "chi^2", g6, io::spec_format("{:.4g}")),
+                 io::Column("", "chi^2 by case").text_only(),
+                 io::Column("", "what it changes").text_only()};
     if (!checks.empty())
-        for (const auto& [id, v] : checks.front().case_chi2) t.csv.columns.push_back("chi2_" + id);
+        for (const auto& [id, v] : checks.front().case_chi2) t.columns.push_back(io::Column("chi2_" + id, "", g6).csv_only());
     for (const AlternativeCheck& a : checks) {
         std::string by_case;
         for (const auto& [id, v] : a.case_chi2) by_case += fmt::format("{}{} {:.3g}", by_case.empty() ? "" : ", ", id, v);
-        t.text.rows.push_back({a.name, fmt::format("{} of {}", a.pp_inside, a.rows), fmt::format("{} of {}", a.ends_within, a.rows),
-                               fmt::format("{:.4g}", a.chi2), by_case, a.what});
-        std::vector<std::string> row{a.name, std::to_string(a.rows), std::to_string(a.pp_inside), std::to_string(a.ends_within),
-                                     fmt::format("{:.6g}", a.chi2)};
-        for (const auto& [id, v] : a.case_chi2) row.push_back(fmt::format("{:.6g}", v));
-        t.csv.rows.push_back(row);
+        std::vector<io::Cell> row{a.name,           a.rows, a.pp_inside, fmt::format("{} of {}", a.pp_inside, a.rows),
+                                  a.ends_within,    fmt::format("{} of {}", a.ends_within, a.rows),
+                                  a.chi2,           by_case, a.what};
+        for (const auto& [id, v] : a.case_chi2) row.push_back(v);
+        t.add(std::move(row));
     }
     return t;
 }

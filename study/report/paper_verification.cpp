@@ -21,8 +21,12 @@ namespace {
 Table restitution_sweep(const input::MaterialLibrary& lib) {
     Table t;
     t.title = "Restitution in against restitution out (CVODE), PTFE r = 1.59 mm on aluminium";
-    t.text.header = {"e input", "v [m/s]", "e_n (zero-overlap end)", "|e_n - e|", "e_n (no tension)"};
-    t.csv.columns = {"restitution_input", "speed_m_s", "restitution_zero_overlap_end", "restitution_no_tension"};
+    const Format f12 = spec_format("{:.12f}");
+    t.columns = {Column("restitution_input", "e input", Format{}, fixed_format(2)),
+                 Column("speed_m_s", "v [m/s]", Format{}, fixed_format(2)),
+                 Column("restitution_zero_overlap_end", "e_n (zero-overlap end)", f12, fixed_format(9)),
+                 Column("", "|e_n - e|", Format{}, sci_format(2)).text_only(),
+                 Column("restitution_no_tension", "e_n (no tension)", f12, fixed_format(6))};
     for (double e : {0.1, 0.3, 0.5, 0.7, 0.9}) {
         for (double v : {0.1, 1.0, 5.0}) {
             CollisionChoice ch;
@@ -36,9 +40,7 @@ Table restitution_sweep(const input::MaterialLibrary& lib) {
             const double e_zero = verify::cvode_normal_impact(in).restitution;
             in.contact_end = contact::ContactEnd::no_tension;
             const double e_nt = verify::cvode_normal_impact(in).restitution;
-            t.text.rows.push_back({fixed(e, 2), fixed(v, 2), fixed(e_zero, 9), sci(std::abs(e_zero - e), 2), fixed(e_nt, 6)});
-            t.csv.rows.push_back({fmt::format("{}", e), fmt::format("{}", v), fmt::format("{:.12f}", e_zero),
-                                  fmt::format("{:.12f}", e_nt)});
+            t.add({e, v, e_zero, std::abs(e_zero - e), e_nt});
         }
     }
     t.notes.push_back("With the contact ending at zero overlap the damped Hertz law returns the input restitution at "
