@@ -17,6 +17,11 @@ namespace tribo::study {
 using namespace tribo::io;  // tables
 
 namespace {
+// An agreement flag: "yes" / "no" in text, 1 / 0 in CSV.
+Cell yes_no(bool b) { return differ(b ? "yes" : "no", b ? "1" : "0"); }
+}  // namespace
+
+namespace {
 constexpr const char* kInput = "inlet_lateral_speed";
 }  // namespace
 
@@ -59,10 +64,17 @@ std::vector<BareTubeRun> run_bare_tube(const std::vector<SampleResult>& samples,
 Table bare_tube_table(const std::vector<BareTubeRun>& runs) {
     Table t;
     t.title = "The bare tube (Table 8, neutralised PTFE, no baffle) with the inlet's lateral spread across its declared range";
-    t.text.header = {"sample", "inlet lateral sd [m/s]", "role", "DEM min [C]", "DEM avg [C]", "DEM max [C]", "experiment [C]",
-                     "+- 95% CI [C]", "avg inside", "PW area rate [m^2/s]"};
-    t.csv.columns = {"sample", "inlet_lateral_speed_m_s", "role", "dem_min_C", "dem_avg_C", "dem_max_C", "experiment_C",
-                     "experiment_ci95_C", "experiment_avg_inside_range", "pw_area_rate_m2_s"};
+    const Format e6 = spec_format("{:.6e}");
+    t.columns = {Column("sample", "sample"),
+                 Column("inlet_lateral_speed_m_s", "inlet lateral sd [m/s]", spec_format("{:.6g}"), spec_format("{:.3f}")),
+                 Column("role", "role"),
+                 Column("dem_min_C", "DEM min [C]", e6, sci_format(3)),
+                 Column("dem_avg_C", "DEM avg [C]", e6, sci_format(3)),
+                 Column("dem_max_C", "DEM max [C]", e6, sci_format(3)),
+                 Column("experiment_C", "experiment [C]", e6, sci_format(3)),
+                 Column("experiment_ci95_C", "+- 95% CI [C]", e6, sci_format(2)),
+                 Column("experiment_avg_inside_range", "avg inside"),
+                 Column("pw_area_rate_m2_s", "PW area rate [m^2/s]", e6, sci_format(3))};
     AgreementCount at_report;
     for (const BareTubeRun& b : runs) {
         const auto q = bulk_by_set(b.s.r);
@@ -70,15 +82,9 @@ Table bare_tube_table(const std::vector<BareTubeRun>& runs) {
         const bool report = b.role.rfind("report", 0) == 0;
         if (report && b.s.has_experiment) at_report.add(g);
         const double pw = b.s.r.summary.pw_area_rate_m2_s.mean;
-        const std::string in = b.s.has_experiment ? (g.inside ? "yes" : "no") : "-";
-        t.text.rows.push_back({b.s.id, fmt::format("{:.3f}", b.lateral_speed), b.role, sci(q[0], 3), sci(q[1], 3), sci(q[2], 3),
-                               b.s.has_experiment ? sci(b.s.experiment_C, 3) : "not published",
-                               b.s.has_experiment ? sci(b.s.ci95_C, 2) : "-", in, sci(pw, 3)});
-        t.csv.rows.push_back({b.s.id, fmt::format("{:.6g}", b.lateral_speed), b.role, fmt::format("{:.6e}", q[0]),
-                              fmt::format("{:.6e}", q[1]), fmt::format("{:.6e}", q[2]),
-                              b.s.has_experiment ? fmt::format("{:.6e}", b.s.experiment_C) : "",
-                              b.s.has_experiment ? fmt::format("{:.6e}", b.s.ci95_C) : "",
-                              b.s.has_experiment ? (g.inside ? "1" : "0") : "", fmt::format("{:.6e}", pw)});
+        const bool has = b.s.has_experiment;
+        t.add({b.s.id, b.lateral_speed, b.role, q[0], q[1], q[2], has ? Cell(b.s.experiment_C) : differ("not published", Cell()),
+               has ? Cell(b.s.ci95_C) : differ("-", Cell()), has ? yes_no(g.inside) : differ("-", Cell()), pw});
     }
     t.notes.push_back(fmt::format("At the report value of the spread (the middle of its declared range, chosen before any run): "
                                   "experimental average inside the DEM range {} of {}. The ends are shown, not chosen.",

@@ -13,6 +13,11 @@ namespace tribo::study {
 using namespace tribo::io;  // tables
 
 namespace {
+// An agreement flag: "yes" / "no" in text, 1 / 0 in CSV.
+Cell yes_no(bool b) { return differ(b ? "yes" : "no", b ? "1" : "0"); }
+}  // namespace
+
+namespace {
 void widen(CiWidenedRange& h, const DemJobResult& r) {
     const auto q = bulk_by_set(r);
     h.widened_low_C = std::min({h.widened_low_C, q[0], q[2]});
@@ -72,23 +77,27 @@ Table ci_widened_table(const std::vector<CiWidenedRange>& r) {
     Table t;
     t.title = "Bulk charge at the exit with calibrated inputs: the paper's narrow range (min/max sets) and the honest one "
               "(also over the 95% CIs of the calibrated inputs)";
-    t.text.header = {"sample", "condition", "narrow low [C]", "narrow high [C]", "honest low [C]", "honest high [C]", "runs",
-                     "experiment [C]", "avg inside narrow", "avg inside honest", "CI intersects honest"};
-    t.csv.columns = {"sample", "condition", "narrow_low_C", "narrow_high_C", "honest_low_C", "honest_high_C", "runs",
-                     "experiment_C", "experiment_ci95_C", "avg_inside_narrow", "avg_inside_honest", "ci_intersects_honest"};
+    const Format e6 = spec_format("{:.6e}");
+    t.columns = {Column("sample", "sample"),
+                 Column("condition", "condition"),
+                 Column("narrow_low_C", "narrow low [C]", e6, sci_format(3)),
+                 Column("narrow_high_C", "narrow high [C]", e6, sci_format(3)),
+                 Column("honest_low_C", "honest low [C]", e6, sci_format(3)),
+                 Column("honest_high_C", "honest high [C]", e6, sci_format(3)),
+                 Column("runs", "runs"),
+                 Column("experiment_C", "experiment [C]", e6, sci_format(3)),
+                 Column("experiment_ci95_C", "", e6).csv_only(),
+                 Column("avg_inside_narrow", "avg inside narrow"),
+                 Column("avg_inside_honest", "avg inside honest"),
+                 Column("ci_intersects_honest", "CI intersects honest")};
     AgreementCount narrow, honest;
     for (const CiWidenedRange& h : r) {
         if (!h.has_experiment) continue;
         const Agreement n = agreement(h.experiment_C, h.ci95_C, h.narrow_low_C, h.narrow_high_C);
         const Agreement w = agreement(h.experiment_C, h.ci95_C, h.widened_low_C, h.widened_high_C);
         if (h.condition == "baffle") narrow.add(n), honest.add(w);
-        t.text.rows.push_back({h.id, h.condition, sci(h.narrow_low_C, 3), sci(h.narrow_high_C, 3), sci(h.widened_low_C, 3),
-                               sci(h.widened_high_C, 3), std::to_string(h.runs), sci(h.experiment_C, 3), n.inside ? "yes" : "no",
-                               w.inside ? "yes" : "no", w.intersects ? "yes" : "no"});
-        t.csv.rows.push_back({h.id, h.condition, fmt::format("{:.6e}", h.narrow_low_C), fmt::format("{:.6e}", h.narrow_high_C),
-                              fmt::format("{:.6e}", h.widened_low_C), fmt::format("{:.6e}", h.widened_high_C), std::to_string(h.runs),
-                              fmt::format("{:.6e}", h.experiment_C), fmt::format("{:.6e}", h.ci95_C), n.inside ? "1" : "0",
-                              w.inside ? "1" : "0", w.intersects ? "1" : "0"});
+        t.add({h.id, h.condition, h.narrow_low_C, h.narrow_high_C, h.widened_low_C, h.widened_high_C, h.runs,
+               h.experiment_C, h.ci95_C, yes_no(n.inside), yes_no(w.inside), yes_no(w.intersects)});
     }
     t.notes.push_back(fmt::format("With baffle: experimental average inside the narrow range {} of {}, inside the honest range "
                                   "{} of {} (average inside: stricter than the paper's criterion, CI intersecting).",

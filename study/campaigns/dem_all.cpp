@@ -25,6 +25,11 @@ namespace tribo::study {
 
 using namespace tribo::io;  // result folders, interruption, progress
 
+namespace {
+// An agreement flag: "yes" / "no" in text, 1 / 0 in CSV.
+Cell yes_no(bool b) { return differ(b ? "yes" : "no", b ? "1" : "0"); }
+}  // namespace
+
 namespace fs = std::filesystem;
 
 std::vector<SampleResult> run_all_samples(const std::string& cases_dir, const AllOptions& o, const std::atomic<bool>* stop) {
@@ -101,10 +106,17 @@ std::array<double, 3> bulk_by_set(const DemJobResult& r) {
 Table comparison_table(const std::vector<SampleResult>& results) {
     Table t;
     t.title = "Bulk charge at the exit: DEM (min / avg / max parameter sets) against the experiments (Tables 8-9)";
-    t.text.header = {"sample", "condition", "DEM min [C]", "DEM avg [C]", "DEM max [C]", "experiment [C]", "+- 95% CI [C]",
-                     "avg inside", "CI intersects", "run"};
-    t.csv.columns = {"sample", "condition", "dem_min_C", "dem_avg_C", "dem_max_C", "experiment_C", "experiment_ci95_C",
-                     "experiment_avg_inside_range", "experiment_ci_intersects_range", "clogged_or_time_limit"};
+    const Format e6 = spec_format("{:.6e}");
+    t.columns = {Column("sample", "sample"),
+                 Column("condition", "condition"),
+                 Column("dem_min_C", "DEM min [C]", e6, sci_format(3)),
+                 Column("dem_avg_C", "DEM avg [C]", e6, sci_format(3)),
+                 Column("dem_max_C", "DEM max [C]", e6, sci_format(3)),
+                 Column("experiment_C", "experiment [C]", e6, sci_format(3)),
+                 Column("experiment_ci95_C", "+- 95% CI [C]", e6, sci_format(2)),
+                 Column("experiment_avg_inside_range", "avg inside"),
+                 Column("experiment_ci_intersects_range", "CI intersects"),
+                 Column("clogged_or_time_limit", "run")};
     AgreementCount baffle, no_baffle;
     for (const SampleResult& s : results) {
         const auto [lo, av, hi] = bulk_by_set(s.r);
@@ -112,14 +124,10 @@ Table comparison_table(const std::vector<SampleResult>& results) {
         const bool in = s.has_experiment && g.inside, cross = s.has_experiment && g.intersects;
         const bool bad_run = s.r.run.clogged || s.r.run.time_limit_reached;
         if (s.has_experiment) (s.condition == "baffle" ? baffle : no_baffle).add(g);
-        t.text.rows.push_back({s.id, s.condition, sci(lo, 3), sci(av, 3), sci(hi, 3),
-                               s.has_experiment ? sci(s.experiment_C, 3) : "not published",
-                               s.has_experiment ? sci(s.ci95_C, 2) : "-", s.has_experiment ? (in ? "yes" : "no") : "-",
-                               s.has_experiment ? (cross ? "yes" : "no") : "-", bad_run ? "CLOGGED/LIMIT" : "ok"});
-        t.csv.rows.push_back({s.id, s.condition, fmt::format("{:.6e}", lo), fmt::format("{:.6e}", av), fmt::format("{:.6e}", hi),
-                              s.has_experiment ? fmt::format("{:.6e}", s.experiment_C) : "",
-                              s.has_experiment ? fmt::format("{:.6e}", s.ci95_C) : "", s.has_experiment ? (in ? "1" : "0") : "",
-                              s.has_experiment ? (cross ? "1" : "0") : "", bad_run ? "1" : "0"});
+        const bool has = s.has_experiment;
+        t.add({s.id, s.condition, lo, av, hi, has ? Cell(s.experiment_C) : differ("not published", Cell()),
+               has ? Cell(s.ci95_C) : differ("-", Cell()), has ? yes_no(in) : differ("-", Cell()),
+               has ? yes_no(cross) : differ("-", Cell()), differ(bad_run ? "CLOGGED/LIMIT" : "ok", bad_run ? "1" : "0")});
     }
     t.notes.push_back(fmt::format("Samples with a published number: {}. Experimental average inside the DEM's min-max "
                                   "range (stricter than the paper's criterion): {} of {}. Experimental 95% CI intersecting the range "
