@@ -55,6 +55,17 @@ tribo_test_executable(test_unpublished
   LIBS tribo_input tribo_charging
   SUITES declared_inputs)
 
+tribo_test_executable(test_separator
+  SOURCES physics/test_separator.cpp
+  LIBS tribo_separator
+  SUITES free_fall grade_recovery)
+
+tribo_test_executable(test_separate
+  SOURCES unit/test_separate.cpp
+  LIBS tribo_test_support tribo_input
+  SUITES separator_files separation)
+add_dependencies(test_separate tribo)
+
 add_subdirectory(physics/geometry)
 add_subdirectory(unit/plots)
 
@@ -219,3 +230,10 @@ tribo_test_executable(test_tables
   SOURCES unit/test_tables.cpp
   LIBS tribo_io
   SUITES column_tables)
+
+# Structural facts of the source tree: one-way includes between the layers, and the size limits of
+# functions in study/ and of folders (tools/layout-check.py). Either fails on a violation.
+add_test(NAME layout.include_graph COMMAND python3 ${PROJECT_SOURCE_DIR}/tools/include-graph.py WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+add_test(NAME layout.sizes COMMAND python3 ${PROJECT_SOURCE_DIR}/tools/layout-check.py WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+# Every repository path README.md and docs/*.md name exists (tools/doc-paths.py).
+add_test(NAME layout.doc_paths COMMAND python3 ${PROJECT_SOURCE_DIR}/tools/doc-paths.py WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
