@@ -81,17 +81,23 @@ std::string Format::operator()(double v) const {
 
 Cell differ(Cell text, Cell csv) {
     csv.text = std::move(text.csv);
+    csv.own_text = true;
     return csv;
 }
+
+Cell yes_no(bool b) { return differ(b ? "yes" : "no", b ? "1" : "0"); }
 
 namespace {
 bool in_csv(const Column& c) { return c.shown != Shown::text_only; }
 bool in_text(const Column& c) { return c.shown != Shown::csv_only; }
 
 std::string written(const Value& v, const Format& f, double scale) {
-    if (const double* x = std::get_if<double>(&v)) return f(*x * scale);
-    if (const std::int64_t* i = std::get_if<std::int64_t>(&v)) return fmt::format("{}", *i);
-    if (const std::string* s = std::get_if<std::string>(&v)) return *s;
+    switch (v.kind) {
+        case Value::Kind::number: return f(v.number * scale);
+        case Value::Kind::integer: return fmt::format("{}", v.integer);
+        case Value::Kind::text: return v.text;
+        case Value::Kind::empty: break;
+    }
     return "";
 }
 
@@ -124,8 +130,8 @@ TextTable Table::text_table() const {
         for (std::size_t i = 0; i < columns.size() && i < r.cells.size(); ++i) {
             if (!in_text(columns[i])) continue;
             const Cell& c = r.cells[i];
-            cells.push_back(c.text ? written(*c.text, columns[i].text_format, 1.0)
-                                   : written(c.csv, columns[i].text_format, columns[i].text_scale));
+            cells.push_back(c.own_text ? written(c.text, columns[i].text_format, 1.0)
+                                       : written(c.csv, columns[i].text_format, columns[i].text_scale));
         }
         t.rows.push_back(std::move(cells));
     }

@@ -5,7 +5,6 @@
 #include <concepts>
 #include <optional>
 #include <string>
-#include <variant>
 #include <vector>
 
 namespace tribo::io {
@@ -40,23 +39,33 @@ Format spec_format(std::string spec);  // fmt's own, e.g. "{:.6e}" (NaN as fmt w
 Format finite_or(Format f, std::string instead);  // `instead` for NaN and infinities
 
 // One value of a cell: empty, a number written by its column's format, an integer, or text
-// written as it is.
-using Value = std::variant<std::monostate, double, std::int64_t, std::string>;
+// written as it is. (Plain members rather than a std::variant: GCC 12 warns falsely of an
+// uninitialised string when a variant holding one is moved.)
+struct Value {
+    enum class Kind { empty, number, integer, text } kind = Kind::empty;
+    double number = 0.0;
+    std::int64_t integer = 0;
+    std::string text;
+};
 
 // A cell: one value for both text and CSV, or a text value of its own (e.g. "PW (aluminium)" in
-// text, "PW" in CSV; a value in mm in text and in m in CSV).
+// text, "PW" in CSV).
 struct Cell {
     Value csv;
-    std::optional<Value> text;
+    Value text;
+    bool own_text = false;  // text holds the text value; else text and CSV show csv
     Cell() = default;
-    Cell(double v) : csv(v) {}
+    Cell(double v) { csv.kind = Value::Kind::number, csv.number = v; }
     template <std::integral I>
         requires(!std::same_as<I, bool> && !std::same_as<I, char>)
-    Cell(I v) : csv(static_cast<std::int64_t>(v)) {}
-    Cell(std::string v) : csv(std::move(v)) {}
-    Cell(const char* v) : csv(std::string(v)) {}
+    Cell(I v) {
+        csv.kind = Value::Kind::integer, csv.integer = static_cast<std::int64_t>(v);
+    }
+    Cell(std::string v) { csv.kind = Value::Kind::text, csv.text = std::move(v); }
+    Cell(const char* v) : Cell(std::string(v)) {}
 };
 Cell differ(Cell text, Cell csv);  // a cell written as `text` in text and Markdown, as `csv` in CSV
+Cell yes_no(bool b);               // a flag: "yes" / "no" in text, 1 / 0 in CSV
 
 // A column: its CSV name with the unit (e.g. "bulk_C"), its header in text and Markdown (e.g.
 // "bulk [C]"), the formats of its numbers in each, and whether it is in both outputs.

@@ -75,10 +75,11 @@ BOOST_AUTO_TEST_CASE(formats_of_missing_and_non_finite_numbers) {
     BOOST_TEST(finite_or(spec_format("{:.9g}"), "")(1.0 / 3.0) == "0.333333333");
     Table t;
     t.columns = {Column("kind", "kind"), Column("x_m", "x [m]", spec_format("{:.3e}"), sci_format(1))};
-    t.add({differ("PW (aluminium)", "PW"), Cell()});
-    BOOST_TEST(t.csv_header() == "kind,x_m\n");
-    BOOST_TEST(t.csv_line(t.rows[0].cells) == "PW,\n");
-    BOOST_TEST(t.text_table().rows[0] == (std::vector<std::string>{"PW (aluminium)", ""}));
+    t.columns.push_back(Column("inside", "inside"));
+    t.add({differ("PW (aluminium)", "PW"), Cell(), yes_no(true)});
+    BOOST_TEST(t.csv_header() == "kind,x_m,inside\n");
+    BOOST_TEST(t.csv_line(t.rows[0].cells) == "PW,,1\n");
+    BOOST_TEST(t.text_table().rows[0] == (std::vector<std::string>{"PW (aluminium)", "", "yes"}));
 }
 
 BOOST_AUTO_TEST_SUITE_END()
