@@ -3,6 +3,7 @@
 #include "input/unpublished.h"
 #include "model/input_error.h"
 #include "study/core/agreement.h"
+#include "study/core/bulk_columns.h"
 #include "study/core/parallel.h"
 #include "study/core/samples.h"
 
@@ -15,11 +16,6 @@
 namespace tribo::study {
 
 using namespace tribo::io;  // tables
-
-namespace {
-// An agreement flag: "yes" / "no" in text, 1 / 0 in CSV.
-Cell yes_no(bool b) { return differ(b ? "yes" : "no", b ? "1" : "0"); }
-}  // namespace
 
 namespace {
 constexpr const char* kInput = "inlet_lateral_speed";
@@ -64,17 +60,12 @@ std::vector<BareTubeRun> run_bare_tube(const std::vector<SampleResult>& samples,
 Table bare_tube_table(const std::vector<BareTubeRun>& runs) {
     Table t;
     t.title = "The bare tube (Table 8, neutralised PTFE, no baffle) with the inlet's lateral spread across its declared range";
-    const Format e6 = spec_format("{:.6e}");
     t.columns = {Column("sample", "sample"),
                  Column("inlet_lateral_speed_m_s", "inlet lateral sd [m/s]", spec_format("{:.6g}"), spec_format("{:.3f}")),
-                 Column("role", "role"),
-                 Column("dem_min_C", "DEM min [C]", e6, sci_format(3)),
-                 Column("dem_avg_C", "DEM avg [C]", e6, sci_format(3)),
-                 Column("dem_max_C", "DEM max [C]", e6, sci_format(3)),
-                 Column("experiment_C", "experiment [C]", e6, sci_format(3)),
-                 Column("experiment_ci95_C", "+- 95% CI [C]", e6, sci_format(2)),
-                 Column("experiment_avg_inside_range", "avg inside"),
-                 Column("pw_area_rate_m2_s", "PW area rate [m^2/s]", e6, sci_format(3))};
+                 Column("role", "role")};
+    for (const Column& c : bulk_columns()) t.columns.push_back(c);
+    t.columns.insert(t.columns.end(), {Column("experiment_avg_inside_range", "avg inside"),
+                                       Column("pw_area_rate_m2_s", "PW area rate [m^2/s]", spec_format("{:.6e}"), sci_format(3))});
     AgreementCount at_report;
     for (const BareTubeRun& b : runs) {
         const auto q = bulk_by_set(b.s.r);
@@ -83,8 +74,10 @@ Table bare_tube_table(const std::vector<BareTubeRun>& runs) {
         if (report && b.s.has_experiment) at_report.add(g);
         const double pw = b.s.r.summary.pw_area_rate_m2_s.mean;
         const bool has = b.s.has_experiment;
-        t.add({b.s.id, b.lateral_speed, b.role, q[0], q[1], q[2], has ? Cell(b.s.experiment_C) : differ("not published", Cell()),
-               has ? Cell(b.s.ci95_C) : differ("-", Cell()), has ? yes_no(g.inside) : differ("-", Cell()), pw});
+        std::vector<Cell> row{b.s.id, b.lateral_speed, b.role};
+        for (const Cell& c : bulk_cells(q, has, b.s.experiment_C, b.s.ci95_C)) row.push_back(c);
+        row.insert(row.end(), {has ? yes_no(g.inside) : differ("-", Cell()), pw});
+        t.add(std::move(row));
     }
     t.notes.push_back(fmt::format("At the report value of the spread (the middle of its declared range, chosen before any run): "
                                   "experimental average inside the DEM range {} of {}. The ends are shown, not chosen.",

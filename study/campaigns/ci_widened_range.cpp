@@ -13,11 +13,6 @@ namespace tribo::study {
 using namespace tribo::io;  // tables
 
 namespace {
-// An agreement flag: "yes" / "no" in text, 1 / 0 in CSV.
-Cell yes_no(bool b) { return differ(b ? "yes" : "no", b ? "1" : "0"); }
-}  // namespace
-
-namespace {
 void widen(CiWidenedRange& h, const DemJobResult& r) {
     const auto q = bulk_by_set(r);
     h.widened_low_C = std::min({h.widened_low_C, q[0], q[2]});

@@ -1,6 +1,7 @@
 #include "study/campaigns/dem_all.h"
 #include "input/dem_case.h"
 #include "study/core/agreement.h"
+#include "study/core/bulk_columns.h"
 #include "study/core/samples.h"
 #include "study/job/input_runs.h"
 
@@ -24,11 +25,6 @@
 namespace tribo::study {
 
 using namespace tribo::io;  // result folders, interruption, progress
-
-namespace {
-// An agreement flag: "yes" / "no" in text, 1 / 0 in CSV.
-Cell yes_no(bool b) { return differ(b ? "yes" : "no", b ? "1" : "0"); }
-}  // namespace
 
 namespace fs = std::filesystem;
 
@@ -106,17 +102,12 @@ std::array<double, 3> bulk_by_set(const DemJobResult& r) {
 Table comparison_table(const std::vector<SampleResult>& results) {
     Table t;
     t.title = "Bulk charge at the exit: DEM (min / avg / max parameter sets) against the experiments (Tables 8-9)";
-    const Format e6 = spec_format("{:.6e}");
-    t.columns = {Column("sample", "sample"),
-                 Column("condition", "condition"),
-                 Column("dem_min_C", "DEM min [C]", e6, sci_format(3)),
-                 Column("dem_avg_C", "DEM avg [C]", e6, sci_format(3)),
-                 Column("dem_max_C", "DEM max [C]", e6, sci_format(3)),
-                 Column("experiment_C", "experiment [C]", e6, sci_format(3)),
-                 Column("experiment_ci95_C", "+- 95% CI [C]", e6, sci_format(2)),
-                 Column("experiment_avg_inside_range", "avg inside"),
+    t.columns = {Column("sample", "sample"), Column("condition", "condition")};
+    for (const Column& c : bulk_columns()) t.columns.push_back(c);
+    t.columns.insert(t.columns.end(),
+                {Column("experiment_avg_inside_range", "avg inside"),
                  Column("experiment_ci_intersects_range", "CI intersects"),
-                 Column("clogged_or_time_limit", "run")};
+                 Column("clogged_or_time_limit", "run")});
     AgreementCount baffle, no_baffle;
     for (const SampleResult& s : results) {
         const auto [lo, av, hi] = bulk_by_set(s.r);
@@ -125,9 +116,11 @@ Table comparison_table(const std::vector<SampleResult>& results) {
         const bool bad_run = s.r.run.clogged || s.r.run.time_limit_reached;
         if (s.has_experiment) (s.condition == "baffle" ? baffle : no_baffle).add(g);
         const bool has = s.has_experiment;
-        t.add({s.id, s.condition, lo, av, hi, has ? Cell(s.experiment_C) : differ("not published", Cell()),
-               has ? Cell(s.ci95_C) : differ("-", Cell()), has ? yes_no(in) : differ("-", Cell()),
-               has ? yes_no(cross) : differ("-", Cell()), differ(bad_run ? "CLOGGED/LIMIT" : "ok", bad_run ? "1" : "0")});
+        std::vector<Cell> row{s.id, s.condition};
+        for (const Cell& c : bulk_cells({lo, av, hi}, has, s.experiment_C, s.ci95_C)) row.push_back(c);
+        row.insert(row.end(), {has ? yes_no(in) : differ("-", Cell()), has ? yes_no(cross) : differ("-", Cell()),
+                               differ(bad_run ? "CLOGGED/LIMIT" : "ok", bad_run ? "1" : "0")});
+        t.add(std::move(row));
     }
     t.notes.push_back(fmt::format("Samples with a published number: {}. Experimental average inside the DEM's min-max "
                                   "range (stricter than the paper's criterion): {} of {}. Experimental 95% CI intersecting the range "

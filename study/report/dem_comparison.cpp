@@ -1,5 +1,7 @@
 #include "study/report/dem_comparison.h"
 
+#include "study/core/bulk_columns.h"
+
 #include "input/csv_table.h"
 
 #include <fmt/format.h>
@@ -13,16 +15,9 @@ DemComparison dem_comparison(const std::string& samples_dir) {
     DemComparison d;
     Table& t = d.table;
     t.title = "Bulk charge at the exit: DEM (min / avg / max parameter sets) against the experiments (Tables 8-9)";
-    const Format e6 = spec_format("{:.6e}");
-    t.columns = {Column("sample", "sample"),
-                 Column("condition", "condition"),
-                 Column("dem_min_C", "DEM min [C]", e6, sci_format(3)),
-                 Column("dem_avg_C", "DEM avg [C]", e6, sci_format(3)),
-                 Column("dem_max_C", "DEM max [C]", e6, sci_format(3)),
-                 Column("experiment_C", "experiment [C]"),  // CSV: as read
-                 Column("experiment_ci95_C", "+- 95% CI [C]"),
-                 Column("", "avg inside").text_only(),
-                 Column("", "CI intersects").text_only()};
+    t.columns = {Column("sample", "sample"), Column("condition", "condition")};
+    for (const Column& c : bulk_columns()) t.columns.push_back(c);  // the experiment's CSV cells: as read
+    t.columns.insert(t.columns.end(), {Column("", "avg inside").text_only(), Column("", "CI intersects").text_only()});
     for (std::size_t k = 0; k < c.rows(); ++k) {
         const std::string id = c.text(k, "sample"), cond = c.text(k, "condition");
         const std::array<double, 3> r{c.number(k, "dem_min_C"), c.number(k, "dem_avg_C"), c.number(k, "dem_max_C")};
