@@ -40,8 +40,13 @@ struct PairRow {
 std::vector<SpeciesRow> species_rows(const input::CsvTable& t);
 std::vector<PairRow> pair_rows(const input::CsvTable& t);
 
-// The CSV formats, numbers written so that they read back exactly; `comment` goes into '#' lines.
+// The tables in these formats: CSV numbers written so that they read back exactly, `comment` in
+// its '#' lines; text with the main figures of each row (a pair named "PTFE 1.59 mm / PA66 1.59 mm").
+io::Table species_table(const std::vector<SpeciesRow>& rows, const std::string& comment);
+io::Table pair_table(const std::vector<PairRow>& rows, const std::string& comment);
 io::CsvRows species_csv(const std::vector<SpeciesRow>& rows, const std::string& comment);
 io::CsvRows pair_csv(const std::vector<PairRow>& rows, const std::string& comment);
+
+std::string species_name(const std::string& material, double radius_m);  // "PTFE 1.59 mm"
 
 }  // namespace tribo::study

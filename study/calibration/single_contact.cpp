@@ -104,7 +104,6 @@ SingleContactFit fit_row(const input::MaterialLibrary& lib, const SingleContactR
     return f;
 }
 
-std::string species_name(const std::string& m, double r) { return fmt::format("{} {:g} mm", m, r * 1e3); }
 bool same_species(const std::string& ma, double ra, const std::string& mb, double rb) {
     return ma == mb && std::abs(ra - rb) <= 1e-12 * std::max(ra, rb);
 }
@@ -255,25 +254,13 @@ SingleContactCalibration calibrate_single_contact(const input::MaterialLibrary& 
                             "are not propagated).");
 
     cal.tables.push_back(fits_table(csv, cal.fits, o.with_stepper));
-    io::Table sp;
+    io::Table sp = species_table(cal.species, "Species parameters (Table 3 format) by tribo calibrate --single-contact " +
+                                                  csv + "\nkappa_c through this code's contact areas (CVODE); q0_avg_C = 0: set "
+                                                        "initial charges in the case");
     sp.title = "Species parameters (Table 3 format) from " + csv;
-    sp.text.header = {"material", "r [mm]", "kappa_pp_self min", "avg", "max", "kappa_pw min", "avg", "max", "gamma_pw avg [V/m]"};
-    for (const SpeciesRow& s : cal.species)
-        sp.text.rows.push_back({s.material, fixed(s.radius_m * 1e3, 3), fixed(s.kappa_pp_self.min, 3),
-                                fixed(s.kappa_pp_self.avg, 3), fixed(s.kappa_pp_self.max, 3), fixed(s.kappa_pw.min, 3),
-                                fixed(s.kappa_pw.avg, 3), fixed(s.kappa_pw.max, 3), sci(s.gamma_pw.avg, 3)});
-    sp.csv = species_csv(cal.species, "Species parameters (Table 3 format) by tribo calibrate --single-contact " + csv +
-                                          "\nkappa_c through this code's contact areas (CVODE); q0_avg_C = 0: set "
-                                          "initial charges in the case");
-    io::Table pp;
+    io::Table pp = pair_table(cal.pairs, "Pair parameters (Tables 4-6 format) by tribo calibrate --single-contact " + csv +
+                                             "\nkappa_c through this code's contact areas (CVODE)");
     pp.title = "Pair parameters (Tables 4-6 format) from " + csv;
-    pp.text.header = {"pair", "kappa_pp min", "avg", "max", "gamma_pp [V/m]", "source"};
-    for (const PairRow& p : cal.pairs)
-        pp.text.rows.push_back({species_name(p.material_a, p.radius_a_m) + " / " + species_name(p.material_b, p.radius_b_m),
-                                fixed(p.kappa_pp.min, 3), fixed(p.kappa_pp.avg, 3), fixed(p.kappa_pp.max, 3),
-                                sci(p.gamma_pp.avg, 3), p.source});
-    pp.csv = pair_csv(cal.pairs, "Pair parameters (Tables 4-6 format) by tribo calibrate --single-contact " + csv +
-                                     "\nkappa_c through this code's contact areas (CVODE)");
     pp.notes = cal.notes;
     cal.tables.push_back(sp);
     cal.tables.push_back(pp);

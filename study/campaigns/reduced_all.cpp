@@ -148,16 +148,38 @@ void reduce_samples(const ReducedAllOptions& o, const std::vector<std::string>& 
                     ReducedAllResult& out, SsssChange& change, Misfit& misfit) {
     Table& t = out.surrogate;
     t.title = fmt::format("Population balance (mean +- SE over {} seeds) against the DEM, bulk charge at the exit [C]", o.replicates);
-    t.text.header = {"sample", "set", "population [C]", "moments [C]", "DEM [C]", "(pop - DEM)/sigma", "experiment [C]"};
-    t.csv.columns = {"sample", "set", "population_mean_C", "population_se_C", "moments_C", "dem_C", "experiment_C", "experiment_ci95_C"};
+    const Format e6 = spec_format("{:.6e}");
+    t.columns = {Column("sample", "sample"),
+                 Column("set", "set"),
+                 Column("", "population [C]").text_only(),
+                 Column("population_mean_C", "", e6).csv_only(),
+                 Column("population_se_C", "", e6).csv_only(),
+                 Column("moments_C", "moments [C]", e6, sci_format(3)),
+                 Column("dem_C", "DEM [C]", e6, sci_format(3)),
+                 Column("", "(pop - DEM)/sigma", Format{}, fixed_format(1)).text_only(),
+                 Column("", "experiment [C]").text_only(),
+                 Column("experiment_C", "", e6).csv_only(),
+                 Column("experiment_ci95_C", "", e6).csv_only()};
     Table& iv = out.interval;
     iv.title = "Prediction interval of the population balance with the parameters drawn within their 95% confidence intervals";
-    iv.text.header = {"sample", "min-max corners [C]", "95% prediction interval [C]", "median [C]", "experiment [C]", "avg inside"};
-    iv.csv.columns = {"sample", "interval_low_C", "interval_median_C", "interval_high_C", "draws"};
+    iv.columns = {Column("sample", "sample"),
+                  Column("", "min-max corners [C]").text_only(),
+                  Column("", "95% prediction interval [C]").text_only(),
+                  Column("interval_low_C", "", e6).csv_only(),
+                  Column("interval_median_C", "median [C]", e6, sci_format(3)),
+                  Column("interval_high_C", "", e6).csv_only(),
+                  Column("", "experiment [C]").text_only(),
+                  Column("", "avg inside").text_only(),
+                  Column("draws", "").csv_only()};
     Table& as = out.assumptions;
     as.title = "Assumption check: particle-wall dA summed over a particle's residence, DEM against the surrogate";
-    as.text.header = {"sample", "DEM mean [m^2]", "surrogate mean [m^2]", "ratio", "DEM CV", "surrogate CV", "CV ratio"};
-    as.csv.columns = {"sample", "dem_mean_m2", "population_mean_m2", "dem_cv", "population_cv"};
+    as.columns = {Column("sample", "sample"),
+                  Column("dem_mean_m2", "DEM mean [m^2]", e6, sci_format(3)),
+                  Column("population_mean_m2", "surrogate mean [m^2]", e6, sci_format(3)),
+                  Column("", "ratio", Format{}, fixed_format(3)).text_only(),
+                  Column("dem_cv", "DEM CV", spec_format("{:.4f}"), fixed_format(2)),
+                  Column("population_cv", "surrogate CV", spec_format("{:.4f}"), fixed_format(2)),
+                  Column("", "CV ratio", Format{}, fixed_format(2)).text_only()};
     for (const std::string& f : files) {
         const model::DemCase c = input::load_dem_case(f);
         const std::string dir = o.dem_dir + "/" + sample_folder_name(c);
@@ -177,11 +199,8 @@ void reduce_samples(const ReducedAllOptions& o, const std::vector<std::string>& 
             if (std::abs(z) > std::abs(misfit.z)) misfit.z = z, misfit.row = c.name + " " + set.channel;
             const double mom = s.moments_bulk_C.at(ch);
             if (set.bulk_mean_C != 0.0) misfit.moment = std::max(misfit.moment, std::abs(mom - set.bulk_mean_C) / std::abs(set.bulk_mean_C));
-            t.text.rows.push_back({c.name, set.channel, sci(set.bulk_mean_C, 3) + " +- " + sci(set.bulk_se_C, 1), sci(mom, 3),
-                                   sci(d, 3), fixed(z, 1), e_text});
-            t.csv.rows.push_back({c.name, set.channel, fmt::format("{:.6e}", set.bulk_mean_C), fmt::format("{:.6e}", set.bulk_se_C),
-                                  fmt::format("{:.6e}", mom), fmt::format("{:.6e}", d), e.has ? fmt::format("{:.6e}", e.value_C) : "",
-                                  e.has ? fmt::format("{:.6e}", e.ci95_C) : ""});
+            t.add({c.name, set.channel, sci(set.bulk_mean_C, 3) + " +- " + sci(set.bulk_se_C, 1), set.bulk_mean_C, set.bulk_se_C,
+                   mom, d, z, e_text, e.has ? Cell(e.value_C) : Cell(), e.has ? Cell(e.ci95_C) : Cell()});
             if (c.species.size() == 1 && ch < 3 && reduced::are_corners(set_names(s))) {
                 const auto& sp = c.species[0];
                 change[{sp.material, sp.radius_m}][ch] = d / sp.count - sp.initial_charge_C;
@@ -191,16 +210,12 @@ void reduce_samples(const ReducedAllOptions& o, const std::vector<std::string>& 
             const auto& sets = s.prediction.sets;
             const bool in = e.inside(s.interval.low_C, s.interval.high_C);
             if (e.has) ++out.interval_with_experiment, out.interval_inside += in;
-            iv.text.rows.push_back({c.name, range_text(sets.front().bulk_mean_C, sets.back().bulk_mean_C),
-                                    range_text(s.interval.low_C, s.interval.high_C), sci(s.interval.median_C, 3), e_text,
-                                    e.has ? (in ? "yes" : "no") : "-"});
-            iv.csv.rows.push_back({c.name, fmt::format("{:.6e}", s.interval.low_C), fmt::format("{:.6e}", s.interval.median_C),
-                                   fmt::format("{:.6e}", s.interval.high_C), std::to_string(s.interval.draws)});
+            iv.add({c.name, range_text(sets.front().bulk_mean_C, sets.back().bulk_mean_C),
+                    range_text(s.interval.low_C, s.interval.high_C), s.interval.low_C, s.interval.median_C, s.interval.high_C,
+                    e_text, e.has ? (in ? "yes" : "no") : "-", s.interval.draws});
         }
-        as.text.rows.push_back({c.name, sci(s.dem_pw_dA_mean, 3), sci(s.pop_pw_dA_mean, 3), fixed(s.pop_pw_dA_mean / s.dem_pw_dA_mean, 3),
-                                fixed(s.dem_pw_dA_cv, 2), fixed(s.pop_pw_dA_cv, 2), fixed(s.pop_pw_dA_cv / s.dem_pw_dA_cv, 2)});
-        as.csv.rows.push_back({c.name, fmt::format("{:.6e}", s.dem_pw_dA_mean), fmt::format("{:.6e}", s.pop_pw_dA_mean),
-                               fmt::format("{:.4f}", s.dem_pw_dA_cv), fmt::format("{:.4f}", s.pop_pw_dA_cv)});
+        as.add({c.name, s.dem_pw_dA_mean, s.pop_pw_dA_mean, s.pop_pw_dA_mean / s.dem_pw_dA_mean, s.dem_pw_dA_cv, s.pop_pw_dA_cv,
+                s.pop_pw_dA_cv / s.dem_pw_dA_cv});
         out.samples.push_back(std::move(s));
     }
 }
@@ -252,8 +267,19 @@ void add_predictor(const ReducedAllOptions& o, const std::vector<std::string>& f
                    const SsssChange& change, ReducedAllResult& out) {
     Table& p = out.predictor;
     p.title = "Linear-combination predictor (Section 5.2) from the DEM's SSSS results, against Table 9";
-    p.text.header = {"mixture", "predicted min [C]", "predicted max [C]", "experiment [C]", "avg inside", "CI intersects"};
-    p.csv.columns = {"mixture", "predicted_min_C", "predicted_avg_C", "predicted_max_C", "experiment_C", "experiment_ci95_C"};
+    const Format e6 = spec_format("{:.6e}");
+    // Text: the range's ends (low_C, high_C); CSV: the three sets' predictions.
+    p.columns = {Column("mixture", "mixture"),
+                 Column("", "predicted min [C]", Format{}, sci_format(3)).text_only(),
+                 Column("", "predicted max [C]", Format{}, sci_format(3)).text_only(),
+                 Column("predicted_min_C", "", e6).csv_only(),
+                 Column("predicted_avg_C", "", e6).csv_only(),
+                 Column("predicted_max_C", "", e6).csv_only(),
+                 Column("", "experiment [C]").text_only(),
+                 Column("experiment_C", "", e6).csv_only(),
+                 Column("experiment_ci95_C", "", e6).csv_only(),
+                 Column("", "avg inside").text_only(),
+                 Column("", "CI intersects").text_only()};
     std::vector<std::string> mixtures = files;
     mixtures.push_back((fs::path(o.cases_dir) / "predictor" / "five-part.toml").string());
     for (const std::string& f : mixtures) {
@@ -280,12 +306,10 @@ void add_predictor(const ReducedAllOptions& o, const std::vector<std::string>& f
         const bool in = e.inside(m.prediction.low_C(), m.prediction.high_C());
         const bool x = e.intersects(m.prediction.low_C(), m.prediction.high_C());
         if (e.has) ++out.mixtures_with_experiment, out.mixtures_inside += in, out.mixtures_intersect += x;
-        p.text.rows.push_back({c.name, sci(m.prediction.low_C(), 3), sci(m.prediction.high_C(), 3),
-                               e.has ? sci(e.value_C, 3) + " +- " + sci(e.ci95_C, 1) : "no published number",
-                               e.has ? (in ? "yes" : "no") : "-", e.has ? (x ? "yes" : "no") : "-"});
-        p.csv.rows.push_back({c.name, fmt::format("{:.6e}", m.prediction.bulk_C[0]), fmt::format("{:.6e}", m.prediction.bulk_C[1]),
-                              fmt::format("{:.6e}", m.prediction.bulk_C[2]), e.has ? fmt::format("{:.6e}", e.value_C) : "",
-                              e.has ? fmt::format("{:.6e}", e.ci95_C) : ""});
+        p.add({c.name, m.prediction.low_C(), m.prediction.high_C(), m.prediction.bulk_C[0], m.prediction.bulk_C[1],
+               m.prediction.bulk_C[2], e.has ? sci(e.value_C, 3) + " +- " + sci(e.ci95_C, 1) : "no published number",
+               e.has ? Cell(e.value_C) : Cell(), e.has ? Cell(e.ci95_C) : Cell(), e.has ? (in ? "yes" : "no") : "-",
+               e.has ? (x ? "yes" : "no") : "-"});
         out.mixtures.push_back(std::move(m));
     }
     p.notes.push_back(fmt::format("Mixtures with a published number: {}. Experimental average inside the predicted range: "

@@ -27,8 +27,16 @@ std::string short_text(const std::string& s, std::size_t n) { return s.size() <=
 Table declared_table(const model::DeclaredInputs& decl) {
     Table t;
     t.title = "The declared unpublished inputs (cases/unpublished.toml): default, plausible range and sources";
-    t.text.header = {"input", "target", "unit", "default", "range", "scale", "range source"};
-    t.csv.columns = {"input", "target", "unit", "default", "low", "high", "scale", "default_source", "range_source"};
+    t.columns = {Column("input", "input"),
+                 Column("target", "target"),
+                 Column("unit", "unit"),
+                 Column("default", "default"),
+                 Column("", "range").text_only(),
+                 Column("low", "").csv_only(),
+                 Column("high", "").csv_only(),
+                 Column("scale", "scale"),
+                 Column("default_source", "").csv_only(),
+                 Column("range_source", "range source")};
     for (const auto& d : decl.inputs) {
         const std::string def = d.default_value ? input::input_value_text(d, *d.default_value) : "where it lives (" + short_text(d.default_source, 40) + ")";
         const std::string range = d.categorical() ? [&] {
@@ -36,11 +44,10 @@ Table declared_table(const model::DeclaredInputs& decl) {
             for (const auto& x : d.choices) c += (c.empty() ? "" : " | ") + x;
             return c;
         }() : fmt::format("{:.4g} .. {:.4g}", d.low, d.high);
-        t.text.rows.push_back({d.name, d.target, d.unit, def, range, d.categorical() ? "reading" : (d.log_scale ? "log" : "linear"),
-                               short_text(d.range_source, 90)});
-        t.csv.rows.push_back({d.name, d.target, d.unit, d.default_value ? fmt::format("{}", *d.default_value) : "",
-                              d.categorical() ? "" : fmt::format("{}", d.low), d.categorical() ? "" : fmt::format("{}", d.high),
-                              d.categorical() ? "reading" : (d.log_scale ? "log" : "linear"), d.default_source, d.range_source});
+        t.add({d.name, d.target, d.unit, differ(def, d.default_value ? Cell(*d.default_value) : Cell()), range,
+               d.categorical() ? Cell() : Cell(d.low), d.categorical() ? Cell() : Cell(d.high),
+               d.categorical() ? "reading" : (d.log_scale ? "log" : "linear"), d.default_source,
+               differ(short_text(d.range_source, 90), d.range_source)});
     }
     return t;
 }
@@ -246,14 +253,18 @@ Table three_columns_table(const input::CsvTable& exp, const DemComparison& lit, 
     Table t;
     t.title = "Bulk charge [nC]: the experiments against the DEM with literature inputs, calibrated inputs, and calibrated "
               "inputs with their uncertainty (ranges sorted low : high)";
-    t.text.header = {"sample", "experiment +- 95% CI", "literature", "inside", "calibrated", "inside", "calibrated + uncertainty",
-                     "inside"};
-    t.csv.columns = {"sample", "experiment_C", "experiment_ci95_C", "literature_low_C", "literature_high_C", "literature_inside",
-                     "calibrated_low_C", "calibrated_high_C", "calibrated_inside", "honest_low_C", "honest_high_C", "honest_inside"};
-    for (const ExtraColumn& x : extra) {
-        t.text.header.insert(t.text.header.end(), {x.header, "inside"});
-        t.csv.columns.insert(t.csv.columns.end(), {x.csv_prefix + "_low_C", x.csv_prefix + "_high_C", x.csv_prefix + "_inside"});
-    }
+    // Each range: its text "low : high" in nC, its ends in C in CSV, and whether the experiment lies inside.
+    const Format e6 = spec_format("{:.6e}");
+    auto range_columns = [&](const std::string& header, const std::string& prefix) {
+        t.columns.insert(t.columns.end(), {Column("", header).text_only(), Column(prefix + "_low_C", "", e6).csv_only(),
+                                           Column(prefix + "_high_C", "", e6).csv_only(), Column(prefix + "_inside", "inside")});
+    };
+    t.columns = {Column("sample", "sample"), Column("", "experiment +- 95% CI").text_only(),
+                 Column("experiment_C", "", e6).csv_only(), Column("experiment_ci95_C", "", e6).csv_only()};
+    range_columns("literature", "literature");
+    range_columns("calibrated", "calibrated");
+    range_columns("calibrated + uncertainty", "honest");
+    for (const ExtraColumn& x : extra) range_columns(x.header, x.csv_prefix);
     for (std::size_t k = 0; k < exp.rows(); ++k) {
         if (exp.text(k, "condition") != "baffle") continue;
         const std::string id = exp.text(k, "case_id");
@@ -267,29 +278,28 @@ Table three_columns_table(const input::CsvTable& exp, const DemComparison& lit, 
         const bool hi = h != honest.end() && agreement(e, ci, h->second[0], h->second[1]).inside;
         ++counts.n;
         counts.literature_inside += li, counts.calibrated_inside += ci_in, counts.honest_inside += hi;
-        t.text.rows.push_back({id, fmt::format("{:.2f} +- {:.2f}", e * 1e9, ci * 1e9), range_text(l->second), li ? "yes" : "no",
-                               range_text(c->second), ci_in ? "yes" : "no",
-                               h != honest.end() ? fmt::format("{:.2f} : {:.2f}", h->second[0] * 1e9, h->second[1] * 1e9) : "-",
-                               h != honest.end() ? (hi ? "yes" : "no") : "-"});
-        auto sorted = [](const std::array<double, 3>& r) {
-            return std::array<std::string, 2>{fmt::format("{:.6e}", std::min(r[0], r[2])), fmt::format("{:.6e}", std::max(r[0], r[2]))};
+        // A range's cells: its text, its ends sorted low : high, inside (text "-" and empty CSV when missing).
+        std::vector<Cell> row{id, fmt::format("{:.2f} +- {:.2f}", e * 1e9, ci * 1e9), e, ci};
+        auto add_range = [&](const std::string& text, double lo, double hi, bool inside) {
+            row.insert(row.end(), {text, lo, hi, yes_no(inside)});
         };
-        const auto ls = sorted(l->second), cs = sorted(c->second);
-        t.csv.rows.push_back({id, fmt::format("{:.6e}", e), fmt::format("{:.6e}", ci), ls[0], ls[1], li ? "1" : "0", cs[0], cs[1],
-                              ci_in ? "1" : "0", h != honest.end() ? fmt::format("{:.6e}", h->second[0]) : "",
-                              h != honest.end() ? fmt::format("{:.6e}", h->second[1]) : "", h != honest.end() ? (hi ? "1" : "0") : ""});
+        add_range(range_text(l->second), std::min(l->second[0], l->second[2]), std::max(l->second[0], l->second[2]), li);
+        add_range(range_text(c->second), std::min(c->second[0], c->second[2]), std::max(c->second[0], c->second[2]), ci_in);
+        const Cell none = differ("-", Cell());
+        auto add_measured = [&](const HonestRanges::const_iterator& it, bool found, bool inside) {
+            if (found)
+                add_range(fmt::format("{:.2f} : {:.2f}", it->second[0] * 1e9, it->second[1] * 1e9), it->second[0], it->second[1], inside);
+            else
+                row.insert(row.end(), {none, Cell(), Cell(), none});
+        };
+        add_measured(h, h != honest.end(), hi);
         for (const ExtraColumn& x : extra) {
             const auto sc = x.range.find(id);
             const bool si = sc != x.range.end() && agreement(e, ci, sc->second[0], sc->second[1]).inside;
             *x.inside += si;
-            const bool has = sc != x.range.end();
-            t.text.rows.back().push_back(has ? fmt::format("{:.2f} : {:.2f}", sc->second[0] * 1e9, sc->second[1] * 1e9) : "-");
-            t.text.rows.back().push_back(has ? (si ? "yes" : "no") : "-");
-            for (const std::string& v : {has ? fmt::format("{:.6e}", sc->second[0]) : std::string(),
-                                         has ? fmt::format("{:.6e}", sc->second[1]) : std::string(),
-                                         has ? std::string(si ? "1" : "0") : std::string()})
-                t.csv.rows.back().push_back(v);
+            add_measured(sc, sc != x.range.end(), si);
         }
+        t.add(std::move(row));
     }
     return t;
 }
