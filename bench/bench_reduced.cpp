@@ -85,7 +85,10 @@ void run_bench_reduced(const study::Context& ctx, const BenchReducedOptions& o) 
     t.title = fmt::format("Population balance, one replicate of the min/avg/max sets per sample, one thread "
                           "(fastest of {} repetitions per sample), against the DEM's recorded wall time",
                           o.repeats);
-    t.text.header = {"sample", "events", "surrogate [ms]", "DEM [s]", "DEM / surrogate"};
+    t.columns = {Column("", "sample").text_only(), Column("", "events").text_only(),
+                 Column("", "surrogate [ms]", Format{}, fixed_format(3)).text_only().scaled_in_text(1e3),
+                 Column("", "DEM [s]", Format{}, fixed_format(1)).text_only(),
+                 Column("", "DEM / surrogate", Format{}, spec_format("{:.3g}")).text_only()};
     double dem_total = 0.0, worst = 1e300;
     long events = 0;
     for (const auto& s : samples) {
@@ -93,8 +96,7 @@ void run_bench_reduced(const study::Context& ctx, const BenchReducedOptions& o) 
         worst = std::min(worst, ratio);
         dem_total += s.dem_wall_s;
         events += s.events;
-        t.text.rows.push_back({s.name, std::to_string(s.events), fixed(1e3 * s.surrogate_s, 3), fixed(s.dem_wall_s, 1),
-                               fmt::format("{:.3g}", ratio)});
+        t.add({s.name, s.events, s.surrogate_s, s.dem_wall_s, ratio});
     }
     t.notes.push_back(fmt::format("All {} samples x 3 sets, bulk charge: {:.4f} s (median of {} repetitions; {:.3g} "
                                   "events/s); with the per-species exit-charge quantiles: {:.4f} s; reading the "
