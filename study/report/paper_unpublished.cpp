@@ -334,7 +334,8 @@ std::string calibrated_bare_tube_part(const input::CsvTable& exp, const DemCompa
                                       const std::string& calibrated, UnpublishedCounts& counts) {
     Table nb;
     nb.title = "The bare tube (Table 8, neutralised PTFE) with calibrated inputs [nC]";
-    nb.text.header = {"sample", "experiment +- 95% CI", "literature", "calibrated", "inside (calibrated)"};
+    for (const char* h : {"sample", "experiment +- 95% CI", "literature", "calibrated", "inside (calibrated)"})
+        nb.columns.push_back(Column("", h).text_only());  // the report's text only
     for (std::size_t k = 0; k < exp.rows(); ++k) {
         if (exp.text(k, "condition") != "no-baffle") continue;
         const std::string id = exp.text(k, "case_id");
@@ -344,8 +345,8 @@ std::string calibrated_bare_tube_part(const input::CsvTable& exp, const DemCompa
         const double e = exp.number(k, "bulk_charge_C"), ci = exp.number(k, "ci95_C");
         const bool in = agreement(e, ci, c->second[0], c->second[2]).inside;
         ++counts.bare_tube_n, counts.bare_tube_inside_calibrated += in;
-        nb.text.rows.push_back({id, fmt::format("{:.2f} +- {:.2f}", e * 1e9, ci * 1e9),
-                                l != lit.no_baffle_range.end() ? range_text(l->second) : "-", range_text(c->second), in ? "yes" : "no"});
+        nb.add({id, fmt::format("{:.2f} +- {:.2f}", e * 1e9, ci * 1e9), l != lit.no_baffle_range.end() ? range_text(l->second) : "-",
+                range_text(c->second), in ? "yes" : "no"});
     }
     std::string s = "### 6.6 The bare tube and the pitch sweep with calibrated inputs\n\n" + markdown(nb);
     // The bare tube with the inlet's lateral spread over its declared range (study/campaigns/bare_tube.h).
