@@ -248,6 +248,11 @@ tribo_test_executable(test_vtu
   LIBS tribo_records
   SUITES vtu_output)
 
+tribo_test_executable(test_tables
+  SOURCES unit/test_tables.cpp
+  LIBS tribo_io
+  SUITES column_tables)
+
 # Structural facts of the source tree: one-way includes between the layers, and the size limits of
 # functions in study/ and of folders (tools/layout-check.py). Either fails on a violation.
 add_test(NAME layout.include_graph COMMAND python3 ${PROJECT_SOURCE_DIR}/tools/include-graph.py WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

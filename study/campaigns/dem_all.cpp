@@ -1,6 +1,7 @@
 #include "study/campaigns/dem_all.h"
 #include "input/dem_case.h"
 #include "study/core/agreement.h"
+#include "study/core/bulk_columns.h"
 #include "study/core/samples.h"
 #include "study/job/input_runs.h"
 
@@ -101,10 +102,12 @@ std::array<double, 3> bulk_by_set(const DemJobResult& r) {
 Table comparison_table(const std::vector<SampleResult>& results) {
     Table t;
     t.title = "Bulk charge at the exit: DEM (min / avg / max parameter sets) against the experiments (Tables 8-9)";
-    t.text.header = {"sample", "condition", "DEM min [C]", "DEM avg [C]", "DEM max [C]", "experiment [C]", "+- 95% CI [C]",
-                     "avg inside", "CI intersects", "run"};
-    t.csv.columns = {"sample", "condition", "dem_min_C", "dem_avg_C", "dem_max_C", "experiment_C", "experiment_ci95_C",
-                     "experiment_avg_inside_range", "experiment_ci_intersects_range", "clogged_or_time_limit"};
+    t.columns = {Column("sample", "sample"), Column("condition", "condition")};
+    for (const Column& c : bulk_columns()) t.columns.push_back(c);
+    t.columns.insert(t.columns.end(),
+                {Column("experiment_avg_inside_range", "avg inside"),
+                 Column("experiment_ci_intersects_range", "CI intersects"),
+                 Column("clogged_or_time_limit", "run")});
     AgreementCount baffle, no_baffle;
     for (const SampleResult& s : results) {
         const auto [lo, av, hi] = bulk_by_set(s.r);
@@ -112,14 +115,12 @@ Table comparison_table(const std::vector<SampleResult>& results) {
         const bool in = s.has_experiment && g.inside, cross = s.has_experiment && g.intersects;
         const bool bad_run = s.r.run.clogged || s.r.run.time_limit_reached;
         if (s.has_experiment) (s.condition == "baffle" ? baffle : no_baffle).add(g);
-        t.text.rows.push_back({s.id, s.condition, sci(lo, 3), sci(av, 3), sci(hi, 3),
-                               s.has_experiment ? sci(s.experiment_C, 3) : "not published",
-                               s.has_experiment ? sci(s.ci95_C, 2) : "-", s.has_experiment ? (in ? "yes" : "no") : "-",
-                               s.has_experiment ? (cross ? "yes" : "no") : "-", bad_run ? "CLOGGED/LIMIT" : "ok"});
-        t.csv.rows.push_back({s.id, s.condition, fmt::format("{:.6e}", lo), fmt::format("{:.6e}", av), fmt::format("{:.6e}", hi),
-                              s.has_experiment ? fmt::format("{:.6e}", s.experiment_C) : "",
-                              s.has_experiment ? fmt::format("{:.6e}", s.ci95_C) : "", s.has_experiment ? (in ? "1" : "0") : "",
-                              s.has_experiment ? (cross ? "1" : "0") : "", bad_run ? "1" : "0"});
+        const bool has = s.has_experiment;
+        std::vector<Cell> row{s.id, s.condition};
+        for (const Cell& c : bulk_cells({lo, av, hi}, has, s.experiment_C, s.ci95_C)) row.push_back(c);
+        row.insert(row.end(), {has ? yes_no(in) : differ("-", Cell()), has ? yes_no(cross) : differ("-", Cell()),
+                               differ(bad_run ? "CLOGGED/LIMIT" : "ok", bad_run ? "1" : "0")});
+        t.add(std::move(row));
     }
     t.notes.push_back(fmt::format("Samples with a published number: {}. Experimental average inside the DEM's min-max "
                                   "range (stricter than the paper's criterion): {} of {}. Experimental 95% CI intersecting the range "
@@ -154,7 +155,7 @@ void write_all_samples(const Context& ctx, const std::string& out, int jobs, boo
                                               worst_ratio, wall, worker_count(jobs));
     std::cout << text;
     dir.write("comparison.txt", text);
-    dir.write("comparison.csv", t.csv.str());
+    dir.write("comparison.csv", t.csv_rows().str());
     dir.write("run.toml", input::TomlLines()
                               .comment("provenance: every sample's own folder holds its resolved case and seed")
                               .add("program", "tribo")

@@ -147,7 +147,7 @@ private:
         keep_finished(raw_ / "samples", root_ / "samples");
         stop_if_asked("the samples (tribo dem --all)");
         const Table t = comparison_table(samples);
-        dir_.write("samples/comparison.csv", t.csv.str());
+        dir_.write("samples/comparison.csv", t.csv_rows().str());
         dir_.write("samples/comparison.txt", print(t));
         return samples;
     }
@@ -160,7 +160,7 @@ private:
         const auto ranges = ci_widened_ranges(samples, *overlay_, o_.jobs, o_.quiet, stop_);
         stop_if_asked("the honest interval");
         const Table h = ci_widened_table(ranges);
-        dir_.write("samples/comparison_honest.csv", h.csv.str());
+        dir_.write("samples/comparison_honest.csv", h.csv_rows().str());
         dir_.write("samples/comparison_honest.txt", print(h));
     }
 
@@ -174,7 +174,7 @@ private:
         keep_finished(raw_ / "bare-tube", root_ / "bare-tube");
         stop_if_asked("the bare tube");
         const Table bt = bare_tube_table(bare);
-        dir_.write("bare-tube/bare_tube.csv", bt.csv.str());
+        dir_.write("bare-tube/bare_tube.csv", bt.csv_rows().str());
         dir_.write("bare-tube/bare_tube.txt", print(bt));
     }
 

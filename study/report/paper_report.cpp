@@ -48,7 +48,7 @@ std::string tables_markdown(const std::vector<const Table*>& tables) {
 }
 
 void write_csv(const StagedDirectory& dir, const std::string& name, const Table& t) {
-    CsvRows c = t.csv;
+    CsvRows c = t.csv_rows();
     c.comment = t.title + "; SI units";
     dir.write(name, c.str());
 }
@@ -96,7 +96,7 @@ std::string calibration_section(const Context& ctx, const StagedDirectory& dir, 
     std::string cal_csv;
     for (const Table& t : cal.tables) {
         body += markdown(t);
-        CsvRows c = t.csv;
+        CsvRows c = t.csv_rows();
         c.comment = t.title;
         cal_csv += c.str() + "\n";
     }
