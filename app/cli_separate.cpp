@@ -37,10 +37,10 @@ void add_separate_command(CLI::App& app, const Context& ctx, std::function<void(
             const SeparationResult r = separate_dem_result(ctx, o->case_file, o->dem_dir, s);
             std::cout << io::print(r.grade_recovery);
             if (!dir) return;
-            dir->write("landings.csv", r.landings.csv.str());
-            dir->write("grade_recovery.csv", r.grade_recovery.csv.str());
+            dir->write("landings.csv", r.landings.csv_rows().str());
+            dir->write("grade_recovery.csv", r.grade_recovery.csv_rows().str());
             dir->write("grade_recovery.txt", io::print(r.grade_recovery));
-            dir->write("bins.csv", r.bins.csv.str());
+            dir->write("bins.csv", r.bins.csv_rows().str());
             std::vector<double> edges_mm;
             for (const double e : s.bin_edges_m) edges_mm.push_back(e * 1e3);
             dir->write("run.toml", input::TomlLines()

@@ -110,7 +110,6 @@ std::vector<std::string> csv_cells(const std::vector<Column>& columns, const std
 }  // namespace
 
 CsvRows Table::csv_rows() const {
-    if (columns.empty()) return csv;
     CsvRows c;
     c.comment = comment;
     for (const Column& col : columns)
@@ -121,7 +120,6 @@ CsvRows Table::csv_rows() const {
 }
 
 TextTable Table::text_table() const {
-    if (columns.empty()) return text;
     TextTable t;
     for (const Column& col : columns)
         if (in_text(col)) t.header.push_back(col.header);

@@ -105,8 +105,6 @@ struct Table {
     std::vector<Row> rows;
     std::vector<std::string> notes;
     std::string comment;  // the CSV's leading '# ' lines
-    TextTable text;  // a table not yet declared by columns: its text and CSV side by side
-    CsvRows csv;
 
     void add(std::vector<Cell> cells) { rows.push_back({std::move(cells), false}); }
     void add_text_row(std::vector<Cell> cells) { rows.push_back({std::move(cells), true}); }

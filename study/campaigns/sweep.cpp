@@ -284,15 +284,15 @@ std::string sweep_outcomes_report(const std::vector<DesignResult>& d) {
     for (const ChargeOutcome& c : first->charges) sets.push_back(c.channel);
     if (sets.empty()) sets.push_back("");  // no charging: the flow columns only
     for (const std::string& set : sets) {
-        Table t;
-        t.title = set.empty() ? "Without charging" : "Parameter set " + set;
-        t.text.header = {"pitch [deg]", "runs", "clogged", "averaged"};
+        const std::string title = set.empty() ? "Without charging" : "Parameter set " + set;
+        TextTable t;  // text only: the CSV is sweep_outcomes_csv, in SI units
+        t.header = {"pitch [deg]", "runs", "clogged", "averaged"};
         if (!set.empty()) {
-            t.text.header.push_back("bulk charge [nC]");
-            for (const std::string& sp : first->species) t.text.header.push_back(sp + " q/m [uC/kg]");
-            if (first->species.size() == 2) t.text.header.insert(t.text.header.end(), {"q/m contrast [uC/kg]", "q/m overlap"});
+            t.header.push_back("bulk charge [nC]");
+            for (const std::string& sp : first->species) t.header.push_back(sp + " q/m [uC/kg]");
+            if (first->species.size() == 2) t.header.insert(t.header.end(), {"q/m contrast [uC/kg]", "q/m overlap"});
         }
-        t.text.header.insert(t.text.header.end(), {"throughput [1/s]", "throughput [kg/h]", "hold-up"});
+        t.header.insert(t.header.end(), {"throughput [1/s]", "throughput [kg/h]", "hold-up"});
         for (std::size_t k = 0; k < d.size(); ++k) {
             const ReplicateOutcomes& o = a[k];
             std::vector<std::string> row{fixed(d[k].pitch_deg, 0), std::to_string(o.runs), std::to_string(o.clogged),
@@ -309,9 +309,9 @@ std::string sweep_outcomes_report(const std::vector<DesignResult>& d) {
             row.push_back(cell_ci(o.of("throughput"), 1.0, 1));
             row.push_back(cell_ci(o.of("mass_throughput"), 1.0, 3));
             row.push_back(cell_ci(o.of("holdup"), 1.0, 1));
-            t.text.rows.push_back(row);
+            t.rows.push_back(row);
         }
-        s += "\n" + print(t);
+        s += "\n" + title + "\n" + t.str();
     }
     return s;
 }

@@ -179,8 +179,10 @@ std::string summary_text(const Study& st, const Outcome& out, const io::Table& c
     else
         s += fmt::format("Chosen design: {} (confirmed by {} fresh replicates, none clogged).\n",
                          point_text(out.confirmations[static_cast<std::size_t>(out.chosen)].values), st.spec.confirmation_replicates);
-    s += "\n" + io::print(surface_table(out.surfaces)) + "\n" + io::print(candidates_table(st.spec, out.candidates)) + "\n" +
-         io::print(confirmation);
+    for (const io::Table& t : {surface_table(out.surfaces), candidates_table(st.spec, out.candidates), confirmation}) {
+        s += '\n';
+        s += io::print(t);
+    }
     return s;
 }
 
@@ -189,10 +191,10 @@ void write_results(const Context& ctx, const Study& st, const Outcome& out, cons
     const io::Table conf = confirmation_table(st.spec, out.confirmations);
     dir.write("design.csv", runs_csv(st.spec, st.outcomes, out.runs).str());
     dir.write("points.csv", points_csv(st.spec, st.outcomes, out.points).str());
-    dir.write("surface.csv", surface_table(out.surfaces).csv.str());
-    dir.write("candidates.csv", candidates_table(st.spec, out.candidates).csv.str());
+    dir.write("surface.csv", surface_table(out.surfaces).csv_rows().str());
+    dir.write("candidates.csv", candidates_table(st.spec, out.candidates).csv_rows().str());
     if (st.spec.objectives.size() == 2) dir.write("pareto.csv", front_csv(st.spec, out.front).str());
-    dir.write("confirmation.csv", conf.csv.str());
+    dir.write("confirmation.csv", conf.csv_rows().str());
     dir.write("design.txt", summary_text(st, out, conf));
     if (out.chosen >= 0) {
         std::filesystem::create_directories(dir.file("chosen"));

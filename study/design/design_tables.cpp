@@ -87,15 +87,17 @@ io::CsvRows points_csv(const model::DesignSpec& s, const std::vector<std::string
 io::Table surface_table(const std::vector<OutcomeSurface>& surfaces) {
     io::Table t;
     t.title = "Response surfaces (Kriging, Matern 5/2, constant trend, noise = pooled replicate variance / replicates)";
-    t.text.header = {"outcome", "points", "replicates", "run SD", "point SE", "LOO RMSE", "LOO / SE", "unit"};
-    t.csv.columns = {"outcome", "points", "replicates", "replicate_sd", "point_se", "loo_rmse", "loo_over_se"};
+    const io::Format e9 = io::finite_or(io::spec_format("{:.9e}"), ""), g4 = io::finite_or(io::spec_format("{:.4g}"), "-");
+    t.columns = {io::Column("outcome", "outcome"), io::Column("points", "points"),
+                 io::Column("replicates", "replicates", io::spec_format("{:.3f}"), io::spec_format("{:.2f}")),
+                 io::Column("replicate_sd", "run SD", e9, g4), io::Column("point_se", "point SE", e9, g4),
+                 io::Column("loo_rmse", "LOO RMSE", e9, g4), io::Column("loo_over_se", "LOO / SE", e9, io::spec_format("{:.2f}")),
+                 io::Column("unit", "unit").text_only()};
     for (const auto& s : surfaces) {
         const double se = s.replicate_sd / std::sqrt(s.replicates);
         const auto [unit, f] = display_unit(s.outcome);
-        t.text.rows.push_back({s.outcome, std::to_string(s.points), fmt::format("{:.2f}", s.replicates), people(s.outcome, s.replicate_sd),
-                               people(s.outcome, se), people(s.outcome, s.loo_rmse), fmt::format("{:.2f}", s.loo_rmse / se), unit});
-        t.csv.rows.push_back({s.outcome, std::to_string(s.points), fmt::format("{:.3f}", s.replicates), num(s.replicate_sd), num(se),
-                              num(s.loo_rmse), num(s.loo_rmse / se)});
+        t.add({s.outcome, s.points, s.replicates, io::differ(people(s.outcome, s.replicate_sd), s.replicate_sd),
+               io::differ(people(s.outcome, se), se), io::differ(people(s.outcome, s.loo_rmse), s.loo_rmse), s.loo_rmse / se, unit});
     }
     t.notes.push_back("LOO / SE near 1: the surface predicts a left-out point as well as its own replicates measure it; "
                       "well above 1: the surface misses structure (or the design is too sparse there).");
@@ -107,24 +109,19 @@ io::Table candidates_table(const model::DesignSpec& s, const std::vector<Candida
     const std::string& obj = s.objectives.front().outcome;
     t.title = fmt::format("Best designs by the surfaces ({} {}), one per combination of the discrete variables",
                           s.objectives.front().maximise ? "maximise" : "minimise", obj);
-    t.text.header = {"rank"};
-    t.csv.columns = {"rank"};
-    for (const auto& v : s.variables) t.text.header.push_back(v.name), t.csv.columns.push_back(variable_column(v.name));
-    for (const char* h : {"predicted", "predicted SD", "predicted clog fraction"}) t.text.header.push_back(h);
-    for (const char* h : {"predicted", "predicted_sd", "predicted_clog_fraction"}) t.csv.columns.push_back(h);
+    const io::Format e9 = io::finite_or(io::spec_format("{:.9e}"), ""), g4 = io::finite_or(io::spec_format("{:.4g}"), "-");
+    t.columns.push_back(io::Column("rank", "rank"));
+    for (const auto& v : s.variables)
+        t.columns.push_back(io::Column(variable_column(v.name), v.name, e9, g4).scaled_in_text(v.name.find("_mm") != std::string::npos ? 1e3 : 1.0));
+    const auto [unit, f] = display_unit(obj);
+    t.columns.push_back(io::Column("predicted", "predicted" + (unit.empty() ? "" : " [" + unit + "]"), e9, g4).scaled_in_text(f));
+    t.columns.push_back(io::Column("predicted_sd", "predicted SD", e9, g4).scaled_in_text(f));
+    t.columns.push_back(io::Column("predicted_clog_fraction", "predicted clog fraction", e9, io::spec_format("{:.3f}")));
     for (std::size_t k = 0; k < c.size(); ++k) {
-        std::vector<std::string> text{std::to_string(k + 1)}, csv{std::to_string(k + 1)};
-        for (const auto& v : s.variables) {
-            const double x = c[k].values.at(v.name);
-            text.push_back(fmt::format("{:.4g}", v.name.find("_mm") != std::string::npos ? x * 1e3 : x));
-            csv.push_back(num(x));
-        }
-        text.push_back(people(obj, c[k].predicted));
-        text.push_back(people(obj, c[k].predicted_sd));
-        text.push_back(fmt::format("{:.3f}", c[k].predicted_clog));
-        for (const double v : {c[k].predicted, c[k].predicted_sd, c[k].predicted_clog}) csv.push_back(num(v));
-        t.text.rows.push_back(text);
-        t.csv.rows.push_back(csv);
+        std::vector<io::Cell> row{static_cast<int>(k + 1)};
+        for (const auto& v : s.variables) row.push_back(c[k].values.at(v.name));
+        for (const double v : {c[k].predicted, c[k].predicted_sd, c[k].predicted_clog}) row.push_back(v);
+        t.add(row);
     }
     return t;
 }
@@ -147,13 +144,20 @@ io::CsvRows front_csv(const model::DesignSpec& s, const std::vector<FrontPoint>&
 io::Table confirmation_table(const model::DesignSpec& s, const std::vector<Confirmation>& c) {
     const std::string& obj = s.objectives.front().outcome;
     const auto [unit, f] = display_unit(obj);
+    const io::Format e9 = io::finite_or(io::spec_format("{:.9e}"), ""), g4 = io::finite_or(io::spec_format("{:.4g}"), "-");
+    const std::string u = unit.empty() ? "" : " [" + unit + "]";
     io::Table t;
     t.title = fmt::format("Confirmation: fresh replicates ({}) at the proposed designs and the paper's", obj);
-    t.text.header = {"design", "runs", "clogged", "mean", "95% CI +-", "predicted", "pred. SD", "predicted inside CI", "vs paper",
-                     "diff 95% CI", "Welch p", "unit"};
-    t.csv.columns = {"design", "runs", "complete", "clogged", "rejected", "mean", "ci95_half_width", "predicted", "predicted_sd",
-                     "predicted_inside_ci", "difference_vs_paper", "difference_ci95_low", "difference_ci95_high", "welch_t", "welch_dof",
-                     "welch_p"};
+    t.columns = {io::Column("design", "design"), io::Column("runs", "runs"), io::Column("complete", "complete").csv_only(),
+                 io::Column("clogged", "clogged"), io::Column("rejected", "rejected").csv_only(),
+                 io::Column("mean", "mean" + u, e9, g4).scaled_in_text(f), io::Column("ci95_half_width", "95% CI +-", e9, g4).scaled_in_text(f),
+                 io::Column("predicted", "predicted", e9, g4).scaled_in_text(f), io::Column("predicted_sd", "pred. SD", e9, g4).scaled_in_text(f),
+                 io::Column("predicted_inside_ci", "predicted inside CI"),
+                 io::Column("difference_vs_paper", "vs paper", e9, g4).scaled_in_text(f),
+                 io::Column("difference_ci95_low", "diff 95% CI low", e9, g4).scaled_in_text(f),
+                 io::Column("difference_ci95_high", "diff 95% CI high", e9, g4).scaled_in_text(f),
+                 io::Column("welch_t", "Welch t", e9, g4).csv_only(), io::Column("welch_dof", "Welch dof", e9, g4).csv_only(),
+                 io::Column("welch_p", "Welch p", e9, io::finite_or(io::spec_format("{:.3g}"), "-"))};
     const Confirmation* paper = nullptr;
     for (const auto& x : c)
         if (x.design == "paper") paper = &x;
@@ -171,16 +175,10 @@ io::Table confirmation_table(const model::DesignSpec& s, const std::vector<Confi
             const double tq = gsl_cdf_tdist_Pinv(0.975, w.dof);
             lo = diff - tq * se, hi = diff + tq * se;
         }
-        t.text.rows.push_back({x.design + (x.rejected ? " (rejected: a replicate clogged)" : ""), std::to_string(x.runs),
-                               std::to_string(x.clogged), people(obj, m.mean), people(obj, m.half_width), people(obj, x.predicted),
-                               people(obj, x.predicted_sd), inside ? "yes" : "no", people(obj, diff),
-                               std::isfinite(lo) ? fmt::format("[{}, {}]", people(obj, lo), people(obj, hi)) : "-",
-                               std::isfinite(w.p_value) ? fmt::format("{:.3g}", w.p_value) : "-", unit});
-        t.csv.rows.push_back({x.design, std::to_string(x.runs), std::to_string(x.complete), std::to_string(x.clogged),
-                              x.rejected ? "1" : "0", num(m.mean), num(m.half_width), num(x.predicted), num(x.predicted_sd),
-                              inside ? "1" : "0", num(diff), num(lo), num(hi), num(w.t), num(w.dof), num(w.p_value)});
+        t.add({io::differ(x.design + (x.rejected ? " (rejected: a replicate clogged or stopped)" : ""), x.design), x.runs, x.complete,
+               x.clogged, x.rejected ? 1 : 0, m.mean, m.half_width, x.predicted, x.predicted_sd, io::yes_no(inside), diff, lo, hi, w.t, w.dof,
+               w.p_value});
     }
-    (void)f;
     return t;
 }
 

@@ -91,15 +91,30 @@ SeparationResult separate_dem_result(const Context& ctx, const std::string& case
     const separator::Air air = air_of(s);
     SeparationResult r;
     r.particles = static_cast<int>(parts.size());
+    const io::Format e9 = io::finite_or(io::spec_format("{:.9e}"), ""), f3 = io::finite_or(io::spec_format("{:.3f}"), "-");
     r.landings.title = fmt::format("Landings in the separator ({} particles, {} parameter sets)", parts.size(), c.charging.channels.size());
-    r.landings.csv.columns = {"set", "id", "species", "mass_kg", "charge_C", "charge_to_mass_C_kg", "entry_x_m", "where", "bin", "x_m", "t_s"};
+    r.landings.comment = "one row per particle that left the charger and parameter set; SI units; where: bin, positive_plate, negative_plate or outside_bins";
+    for (const char* n : {"set", "id", "species"}) r.landings.columns.push_back(io::csv_column(n));
+    for (const char* n : {"mass_kg", "charge_C", "charge_to_mass_C_kg", "entry_x_m"}) r.landings.columns.push_back(io::csv_column(n, e9));
+    for (const char* n : {"where", "bin"}) r.landings.columns.push_back(io::csv_column(n));
+    for (const char* n : {"x_m", "t_s"}) r.landings.columns.push_back(io::csv_column(n, e9));
     r.grade_recovery.title = "Grade and recovery per species on each electrode's side (mass fractions)";
-    r.grade_recovery.text.header = {"set", "species", "particles", "mean q/m [uC/kg]", "recovery +side", "grade +side",
-                                    "recovery -side", "grade -side", "on plates"};
-    r.grade_recovery.csv.columns = {"set", "species", "particles", "fed_kg", "mean_charge_to_mass_C_kg", "positive_side_kg",
-                                    "negative_side_kg", "on_plates_kg", "outside_bins_kg", "recovery_positive_side",
-                                    "grade_positive_side", "recovery_negative_side", "grade_negative_side"};
-    r.bins.csv.columns = {"set", "bin", "x_lo_m", "x_hi_m", "species", "mass_kg"};
+    r.grade_recovery.comment = "grade and recovery of a free-fall separation (mass fractions); SI units";
+    r.grade_recovery.columns = {io::Column("set", "set"), io::Column("species", "species"), io::Column("particles", "particles"),
+                                io::Column("fed_kg", "fed [kg]", e9).csv_only(),
+                                io::Column("mean_charge_to_mass_C_kg", "mean q/m [uC/kg]", e9, f3).scaled_in_text(1e6),
+                                io::Column("positive_side_kg", "+side [kg]", e9).csv_only(),
+                                io::Column("negative_side_kg", "-side [kg]", e9).csv_only(),
+                                io::Column("on_plates_kg", "on plates [kg]", e9).csv_only(),
+                                io::Column("outside_bins_kg", "outside [kg]", e9).csv_only(),
+                                io::Column("recovery_positive_side", "recovery +side", e9, f3),
+                                io::Column("grade_positive_side", "grade +side", e9, f3),
+                                io::Column("recovery_negative_side", "recovery -side", e9, f3),
+                                io::Column("grade_negative_side", "grade -side", e9, f3),
+                                io::Column("on_plates_fraction", "on plates", e9, f3).text_only()};
+    r.bins.comment = "mass per collection bin (edges x_lo_m, x_hi_m across the gap), parameter set and species; SI units";
+    r.bins.columns = {io::csv_column("set"), io::csv_column("bin"), io::csv_column("x_lo_m", e9), io::csv_column("x_hi_m", e9),
+                      io::csv_column("species"), io::csv_column("mass_kg", e9)};
     const int n_species = static_cast<int>(c.species.size());
     for (std::size_t ch = 0; ch < c.charging.channels.size(); ++ch) {
         const std::string& set = c.charging.channels[ch];
@@ -116,42 +131,29 @@ SeparationResult separate_dem_result(const Context& ctx, const std::string& case
             landings.push_back(l);
             qm_sum[static_cast<std::size_t>(p.species)] += q.charge_C / q.mass_kg;
             ++count[static_cast<std::size_t>(p.species)];
-            r.landings.csv.rows.push_back({set, p.id, c.species[static_cast<std::size_t>(p.species)].name, fmt::format("{:.9e}", p.mass_kg),
-                                           fmt::format("{:.9e}", q.charge_C), fmt::format("{:.9e}", q.charge_C / q.mass_kg),
-                                           fmt::format("{:.9e}", p.x0_m), where_name(l.where), std::to_string(l.bin),
-                                           fmt::format("{:.9e}", l.x_m), fmt::format("{:.9e}", l.t_s)});
+            r.landings.add({set, p.id, c.species[static_cast<std::size_t>(p.species)].name, p.mass_kg, q.charge_C, q.charge_C / q.mass_kg,
+                            p.x0_m, where_name(l.where), l.bin, l.x_m, l.t_s});
         }
         const auto split = separator::split_by_species(n_species, species, mass, landings, s.bin_edges_m);
         for (int sp = 0; sp < n_species; ++sp) {
             const auto& x = split[static_cast<std::size_t>(sp)];
             const std::string& name = c.species[static_cast<std::size_t>(sp)].name;
             const int n = count[static_cast<std::size_t>(sp)];
-            const double qm = n > 0 ? qm_sum[static_cast<std::size_t>(sp)] / n : std::nan("");
-            const double rp = separator::recovery(split, sp, Side::positive_electrode, s.bin_edges_m);
-            const double gp = separator::grade(split, sp, Side::positive_electrode, s.bin_edges_m);
-            const double rn = separator::recovery(split, sp, Side::negative_electrode, s.bin_edges_m);
-            const double gn = separator::grade(split, sp, Side::negative_electrode, s.bin_edges_m);
             const double plates_kg = x.positive_plate_kg + x.negative_plate_kg;
-            r.grade_recovery.text.rows.push_back({set, name, std::to_string(n), fmt::format("{:.3f}", qm * 1e6), fmt::format("{:.3f}", rp),
-                                                  fmt::format("{:.3f}", gp), fmt::format("{:.3f}", rn), fmt::format("{:.3f}", gn),
-                                                  fmt::format("{:.3f}", x.fed_kg > 0.0 ? plates_kg / x.fed_kg : std::nan(""))});
-            r.grade_recovery.csv.rows.push_back(
-                {set, name, std::to_string(n), fmt::format("{:.9e}", x.fed_kg), fmt::format("{:.9e}", qm),
-                 fmt::format("{:.9e}", x.product_kg(Side::positive_electrode, s.bin_edges_m)),
-                 fmt::format("{:.9e}", x.product_kg(Side::negative_electrode, s.bin_edges_m)), fmt::format("{:.9e}", plates_kg),
-                 fmt::format("{:.9e}", x.outside_kg), fmt::format("{:.9e}", rp), fmt::format("{:.9e}", gp), fmt::format("{:.9e}", rn),
-                 fmt::format("{:.9e}", gn)});
+            r.grade_recovery.add({set, name, n, x.fed_kg, n > 0 ? qm_sum[static_cast<std::size_t>(sp)] / n : std::nan(""),
+                                  x.product_kg(Side::positive_electrode, s.bin_edges_m), x.product_kg(Side::negative_electrode, s.bin_edges_m),
+                                  plates_kg, x.outside_kg, separator::recovery(split, sp, Side::positive_electrode, s.bin_edges_m),
+                                  separator::grade(split, sp, Side::positive_electrode, s.bin_edges_m),
+                                  separator::recovery(split, sp, Side::negative_electrode, s.bin_edges_m),
+                                  separator::grade(split, sp, Side::negative_electrode, s.bin_edges_m),
+                                  x.fed_kg > 0.0 ? plates_kg / x.fed_kg : std::nan("")});
             for (std::size_t b = 0; b < x.bin_kg.size(); ++b)
-                r.bins.csv.rows.push_back({set, std::to_string(b), fmt::format("{:.9e}", s.bin_edges_m[b]),
-                                           fmt::format("{:.9e}", s.bin_edges_m[b + 1]), name, fmt::format("{:.9e}", x.bin_kg[b])});
+                r.bins.add({set, static_cast<int>(b), s.bin_edges_m[b], s.bin_edges_m[b + 1], name, x.bin_kg[b]});
         }
     }
     r.grade_recovery.notes.push_back(
         "+side: the bins centred at x > 0, on the positive electrode's side, where negative particles are pushed; -side: x < 0. "
         "Recovery: the species' mass there / its mass fed; grade: the species' mass there / all mass there.");
-    r.grade_recovery.csv.comment = "grade and recovery of a free-fall separation (mass fractions); SI units";
-    r.landings.csv.comment = "one row per particle that left the charger and parameter set; SI units; where: bin, positive_plate, negative_plate or outside_bins";
-    r.bins.csv.comment = "mass per collection bin (edges x_lo_m, x_hi_m across the gap), parameter set and species; SI units";
     return r;
 }
 
