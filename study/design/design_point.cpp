@@ -54,7 +54,10 @@ void set_variable(model::DemCase& c, const std::string& name, double x, const st
 
 std::string point_text(const DesignPoint& p) {
     std::string t;
-    for (const auto& [name, x] : p) t += fmt::format("{}{} = {}", t.empty() ? "" : ", ", name, x);
+    for (const auto& [name, x] : p) {
+        const bool mm = name.size() > 3 && name.compare(name.size() - 3, 3, "_mm") == 0;  // held in metres
+        t += fmt::format("{}{} = {:.4g}", t.empty() ? "" : ", ", name, mm ? x * 1e3 : x);
+    }
     return t;
 }
 

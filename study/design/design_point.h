@@ -30,7 +30,7 @@ std::vector<DesignPoint> design_points(const model::DesignSpec& s, int n, int sk
 // InputError names the design file, the variable and the value for a case the loader refuses.
 model::DemCase case_at_point(const model::DemCase& base, const model::DesignSpec& s, const DesignPoint& p, std::uint64_t seed);
 
-// "name = value, ..." in model units, for messages and tables.
+// "name = value, ..." in the design file's units (mm for the *_mm variables), 4 digits, for people.
 std::string point_text(const DesignPoint& p);
 
 // The tube's bore over the largest particle diameter of the case (the constraint

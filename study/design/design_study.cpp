@@ -79,12 +79,23 @@ std::vector<OutcomeSurface> fit_surfaces(const Study& st, const std::vector<Poin
     return out;
 }
 
+bool outside_ranges(const model::DesignSpec& s, const DesignPoint& p) {
+    for (const auto& v : s.variables) {
+        const double x = p.at(v.name);
+        if (v.kind == model::VariableKind::choice ? std::find(v.values.begin(), v.values.end(), x) == v.values.end()
+                                                  : (x < v.min || x > v.max))
+            return true;
+    }
+    return false;
+}
+
 Confirmation confirmation_of(const Study& st, const std::string& design, const DesignPoint& p, const std::vector<DesignRun>& runs,
-                             const OutcomeSurface& objective) {
+                             const std::vector<const OutcomeSurface*>& objectives) {
     Confirmation c;
     c.design = design;
     c.values = p;
-    const std::size_t k = outcome_index(st, st.spec.objectives.front().outcome);
+    c.outside_ranges = outside_ranges(st.spec, p);
+    c.objective_values.resize(st.spec.objectives.size());
     for (const DesignRun& r : runs) {
         ++c.runs;
         if (!r.complete()) {
@@ -93,11 +104,17 @@ Confirmation confirmation_of(const Study& st, const std::string& design, const D
             continue;
         }
         ++c.complete;
-        if (std::isfinite(r.outcome.values[k])) c.objective_values.push_back(r.outcome.values[k]);
+        for (std::size_t k = 0; k < st.spec.objectives.size(); ++k) {
+            const double v = r.outcome.values[outcome_index(st, st.spec.objectives[k].outcome)];
+            if (std::isfinite(v)) c.objective_values[k].push_back(v);
+        }
     }
-    if (objective.surface) {
-        const auto pr = objective.predict(unit_of(st.spec, p));
-        c.predicted = pr.mean, c.predicted_sd = std::sqrt(pr.variance);
+    // The surfaces' predictions, clamped into the unit cube for a design outside the ranges.
+    std::vector<double> u = unit_of(st.spec, p);
+    for (double& x : u) x = std::clamp(x, 0.0, 1.0);
+    for (const OutcomeSurface* o : objectives) {
+        const auto pr = o->predict(u);
+        c.predicted.push_back(pr.mean), c.predicted_sd.push_back(std::sqrt(pr.variance));
     }
     return c;
 }
@@ -127,9 +144,10 @@ std::vector<DesignRun> run_or_stop(const Study& st, const std::vector<DesignJob>
 }
 
 void confirm(const Study& st, const DesignRunSettings& rs, const std::string& cache_file, int max_candidates, Outcome& out) {
-    const OutcomeSurface* obj = nullptr;
-    for (const auto& s : out.surfaces)
-        if (s.outcome == st.spec.objectives.front().outcome) obj = &s;
+    std::vector<const OutcomeSurface*> obj;
+    for (const auto& o : st.spec.objectives)
+        for (const auto& s : out.surfaces)
+            if (s.outcome == o.outcome) obj.push_back(&s);
     const DesignPoint paper = paper_design(st.base, st.spec);
     const auto paper_runs = run_or_stop(st, confirmation_jobs(st, "confirm-paper", paper), rs, out, cache_file);
     out.runs.insert(out.runs.end(), paper_runs.begin(), paper_runs.end());
@@ -137,13 +155,13 @@ void confirm(const Study& st, const DesignRunSettings& rs, const std::string& ca
         const std::string role = fmt::format("confirm-chosen-{}", k + 1);
         const auto runs = run_or_stop(st, confirmation_jobs(st, role, out.candidates[k].values), rs, out, cache_file);
         out.runs.insert(out.runs.end(), runs.begin(), runs.end());
-        out.confirmations.push_back(confirmation_of(st, fmt::format("chosen-{}", k + 1), out.candidates[k].values, runs, *obj));
+        out.confirmations.push_back(confirmation_of(st, fmt::format("chosen-{}", k + 1), out.candidates[k].values, runs, obj));
         if (!out.confirmations.back().rejected) {
             out.chosen = static_cast<int>(out.confirmations.size()) - 1;
             break;
         }
     }
-    out.confirmations.push_back(confirmation_of(st, "paper", paper, paper_runs, *obj));
+    out.confirmations.push_back(confirmation_of(st, "paper", paper, paper_runs, obj));
 }
 
 Outcome analyse(const Study& st, const DesignStudyOptions& o, const std::atomic<bool>* stop) {

@@ -142,43 +142,45 @@ io::CsvRows front_csv(const model::DesignSpec& s, const std::vector<FrontPoint>&
 }
 
 io::Table confirmation_table(const model::DesignSpec& s, const std::vector<Confirmation>& c) {
-    const std::string& obj = s.objectives.front().outcome;
-    const auto [unit, f] = display_unit(obj);
     const io::Format e9 = io::finite_or(io::spec_format("{:.9e}"), ""), g4 = io::finite_or(io::spec_format("{:.4g}"), "-");
-    const std::string u = unit.empty() ? "" : " [" + unit + "]";
     io::Table t;
-    t.title = fmt::format("Confirmation: fresh replicates ({}) at the proposed designs and the paper's", obj);
-    t.columns = {io::Column("design", "design"), io::Column("runs", "runs"), io::Column("complete", "complete").csv_only(),
-                 io::Column("clogged", "clogged"), io::Column("rejected", "rejected").csv_only(),
-                 io::Column("mean", "mean" + u, e9, g4).scaled_in_text(f), io::Column("ci95_half_width", "95% CI +-", e9, g4).scaled_in_text(f),
-                 io::Column("predicted", "predicted", e9, g4).scaled_in_text(f), io::Column("predicted_sd", "pred. SD", e9, g4).scaled_in_text(f),
-                 io::Column("predicted_inside_ci", "predicted inside CI"),
-                 io::Column("difference_vs_paper", "vs paper", e9, g4).scaled_in_text(f),
-                 io::Column("difference_ci95_low", "diff 95% CI low", e9, g4).scaled_in_text(f),
-                 io::Column("difference_ci95_high", "diff 95% CI high", e9, g4).scaled_in_text(f),
+    t.title = "Confirmation: fresh replicates at the proposed designs and the paper's, each objective";
+    t.columns = {io::Column("design", "design"), io::Column("objective", "objective"), io::Column("runs", "runs"),
+                 io::Column("complete", "complete").csv_only(), io::Column("clogged", "clogged"), io::Column("rejected", "rejected").csv_only(),
+                 io::Column("mean", "mean", e9, g4), io::Column("ci95_half_width", "95% CI +-", e9, g4),
+                 io::Column("predicted", "predicted", e9, g4), io::Column("predicted_sd", "pred. SD", e9, g4),
+                 io::Column("predicted_inside_ci", "pred. inside CI"), io::Column("difference_vs_paper", "vs paper", e9, g4),
+                 io::Column("difference_ci95_low", "diff CI low", e9, g4), io::Column("difference_ci95_high", "diff CI high", e9, g4),
                  io::Column("welch_t", "Welch t", e9, g4).csv_only(), io::Column("welch_dof", "Welch dof", e9, g4).csv_only(),
-                 io::Column("welch_p", "Welch p", e9, io::finite_or(io::spec_format("{:.3g}"), "-"))};
+                 io::Column("welch_p", "Welch p", e9, io::finite_or(io::spec_format("{:.3g}"), "-")), io::Column("unit", "unit").text_only()};
     const Confirmation* paper = nullptr;
     for (const auto& x : c)
         if (x.design == "paper") paper = &x;
-    for (const auto& x : c) {
-        const numerics::MeanCI m = numerics::mean_ci95(x.objective_values);
-        const bool inside = std::abs(x.predicted - m.mean) <= m.half_width;
-        double diff = std::nan(""), lo = std::nan(""), hi = std::nan("");
-        numerics::WelchTest w{std::nan(""), std::nan(""), std::nan("")};
-        if (paper && &x != paper && x.objective_values.size() > 1 && paper->objective_values.size() > 1) {
-            const numerics::MeanCI p = numerics::mean_ci95(paper->objective_values);
-            w = numerics::welch_t_test(x.objective_values, paper->objective_values);
-            diff = m.mean - p.mean;
-            // Welch's interval: diff +- t_{0.975, dof} sqrt(s_a^2/n_a + s_b^2/n_b).
-            const double se = std::sqrt(m.stddev * m.stddev / m.n + p.stddev * p.stddev / p.n);
-            const double tq = gsl_cdf_tdist_Pinv(0.975, w.dof);
-            lo = diff - tq * se, hi = diff + tq * se;
+    for (const auto& x : c)
+        for (std::size_t k = 0; k < s.objectives.size(); ++k) {
+            const std::string& obj = s.objectives[k].outcome;
+            const auto [unit, f] = display_unit(obj);
+            const std::vector<double>& v = x.objective_values[k];
+            const numerics::MeanCI m = numerics::mean_ci95(v);
+            const bool inside = std::abs(x.predicted[k] - m.mean) <= m.half_width;
+            double diff = std::nan(""), lo = std::nan(""), hi = std::nan("");
+            numerics::WelchTest w{std::nan(""), std::nan(""), std::nan("")};
+            if (paper && &x != paper && v.size() > 1 && paper->objective_values[k].size() > 1) {
+                const numerics::MeanCI p = numerics::mean_ci95(paper->objective_values[k]);
+                w = numerics::welch_t_test(v, paper->objective_values[k]);
+                diff = m.mean - p.mean;
+                // Welch's interval: diff +- t_{0.975, dof} sqrt(s_a^2/n_a + s_b^2/n_b).
+                const double se = std::sqrt(m.stddev * m.stddev / m.n + p.stddev * p.stddev / p.n);
+                const double tq = gsl_cdf_tdist_Pinv(0.975, w.dof);
+                lo = diff - tq * se, hi = diff + tq * se;
+            }
+            const std::string label = x.design + (x.rejected ? " (rejected: a replicate clogged or stopped)" : "") +
+                                      (x.outside_ranges ? " (outside the design's ranges: the surface extrapolates)" : "");
+            auto shown = [&](double y) { return io::differ(people(obj, y), y); };
+            t.add({io::differ(label, x.design), obj, x.runs, x.complete, x.clogged, x.rejected ? 1 : 0, shown(m.mean), shown(m.half_width),
+                   shown(x.predicted[k]), shown(x.predicted_sd[k]), io::yes_no(inside), shown(diff), shown(lo), shown(hi), w.t, w.dof,
+                   w.p_value, unit});
         }
-        t.add({io::differ(x.design + (x.rejected ? " (rejected: a replicate clogged or stopped)" : ""), x.design), x.runs, x.complete,
-               x.clogged, x.rejected ? 1 : 0, m.mean, m.half_width, x.predicted, x.predicted_sd, io::yes_no(inside), diff, lo, hi, w.t, w.dof,
-               w.p_value});
-    }
     return t;
 }
 

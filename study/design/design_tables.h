@@ -26,15 +26,16 @@ io::Table surface_table(const std::vector<OutcomeSurface>& surfaces);
 io::Table candidates_table(const model::DesignSpec& s, const std::vector<Candidate>& c);
 io::CsvRows front_csv(const model::DesignSpec& s, const std::vector<FrontPoint>& front);
 
-// A confirmed design beside the paper's: runs, clogged, the objective's mean and 95% CI, the
-// surface's prediction, Welch's test on the difference.
+// A confirmed design beside the paper's: runs, clogged, each objective's mean and 95% CI, its
+// surface's prediction, Welch's test on the difference from the paper's design.
 struct Confirmation {
     std::string design;  // "chosen-1", ..., "paper"
     DesignPoint values;
     int runs = 0, complete = 0, clogged = 0;
     bool rejected = false;
-    std::vector<double> objective_values;  // the first objective over its complete runs
-    double predicted = 0.0, predicted_sd = 0.0;
+    std::vector<std::vector<double>> objective_values;  // per objective, over the complete runs
+    std::vector<double> predicted, predicted_sd;        // per objective, by its surface
+    bool outside_ranges = false;                        // a variable outside the design's range (the paper's may be)
 };
 io::Table confirmation_table(const model::DesignSpec& s, const std::vector<Confirmation>& c);
 
