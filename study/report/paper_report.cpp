@@ -5,6 +5,7 @@
 #include "study/core/paper_agreement.h"
 #include "study/core/samples.h"
 #include "study/report/paper_crosscheck.h"
+#include "study/report/paper_design.h"
 
 #include "input/toml_lines.h"
 #include "io/interrupt.h"
@@ -390,6 +391,9 @@ PaperSummary write_paper(StagedDirectory& dir, const PaperOptions& o, const Cont
     // 7. The cross-check of our DEM by LIGGGHTS (shipped).
     ShippedCrosscheck xc;
     body += crosscheck_section(results, dir, xc);
+
+    // 8. The design study (shipped).
+    body += design_section(results);
 
     progress("report");
     sum.wall_s = elapsed();
