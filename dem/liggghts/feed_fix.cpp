@@ -1,6 +1,8 @@
 #include "dem/liggghts/feed_fix.h"
 
+#include "dem/engine/engine.h"
 #include "dem/engine/state_io.h"
+#include "dem/engine/verlet.h"
 
 #include "dem/liggghts/deck.h"
 #include "dem/liggghts/properties.h"
@@ -58,7 +60,7 @@ void FeedFix::load_state(const std::string& bytes) {
 }
 
 void FeedFix::setup_pre_exchange() {
-    if (update->ntimestep == 0 && next_ == 0) insert_due(0.0);  // t = 0: the region sample, or the first of a stream
+    if (update->ntimestep == 0 && next_ == 0) insert_due(0.0, false);  // t = 0: the region sample, or the first of a stream
 }
 
 void FeedFix::pre_exchange() {
@@ -66,7 +68,7 @@ void FeedFix::pre_exchange() {
     if (exits_pending_) delete_exited();
     exits_pending_ = false;
     // Due at the end of the step before (end_of_step): our engine inserts before a step.
-    insert_due(static_cast<double>(update->ntimestep - 1) * s_.dt_s);
+    insert_due(static_cast<double>(update->ntimestep - 1) * s_.dt_s, true);
 }
 
 void FeedFix::end_of_step() {
@@ -80,8 +82,20 @@ void FeedFix::end_of_step() {
     if (want) next_reneighbor = update->ntimestep + 1;
 }
 
-void FeedFix::create(int id, const Eigen::Vector3d& x, const Eigen::Vector3d& v, double t) {
-    double xi[3] = {x.x(), x.y(), x.z()};
+void FeedFix::create(int id, const Eigen::Vector3d& x, const Eigen::Vector3d& v, double t, bool in_step) {
+    // A particle due at t enters our engine before its step to t + dt. Inside that step
+    // (in_step) LIGGGHTS reaches pre_exchange with the others already moved to t + dt: the new
+    // one gets the same first half step, steps 2 and 3 of Fig. 1 under gravity alone, with our
+    // engine's code (engine/verlet.h); LIGGGHTS' forces and second half kick complete the step.
+    // (At the set-up before the first step, t = 0, nothing has moved yet.)
+    engine::SphereMotion start;
+    start.position = x;
+    start.velocity = v;
+    if (in_step) {
+        start.acceleration = engine::EngineSettings{}.gravity;  // free flight until its first contact, as in the deck
+        engine::drift_and_half_kick(start, s_.dt_s);
+    }
+    double xi[3] = {start.position.x(), start.position.y(), start.position.z()};
     const double* lo = domain->sublo;
     const double* hi = domain->subhi;
     if (!(xi[0] >= lo[0] && xi[0] < hi[0] && xi[1] >= lo[1] && xi[1] < hi[1] && xi[2] >= lo[2] && xi[2] < hi[2]))
@@ -92,7 +106,7 @@ void FeedFix::create(int id, const Eigen::Vector3d& x, const Eigen::Vector3d& v,
     const int k = atom->nlocal - 1;
     atom->mask[k] = 1 | groupbit;
     atom->tag[k] = id + 1;
-    atom->v[k][0] = v.x(), atom->v[k][1] = v.y(), atom->v[k][2] = v.z();
+    atom->v[k][0] = start.velocity.x(), atom->v[k][1] = start.velocity.y(), atom->v[k][2] = start.velocity.z();
     atom->omega[k][0] = atom->omega[k][1] = atom->omega[k][2] = 0.0;
     atom->radius[k] = s.radius_m;
     atom->rmass[k] = s.mass_kg;
@@ -109,14 +123,14 @@ void FeedFix::create(int id, const Eigen::Vector3d& x, const Eigen::Vector3d& v,
     w[L.stats() + AtomLayout::t_insert] = t;
 }
 
-void FeedFix::insert_due(double t) {
+void FeedFix::insert_due(double t, bool in_step) {
     const bool region = c_.feed.mode == model::FeedMode::region;
     if (region ? next_ != 0 : !due(t)) return;
     for (int j = 0; j < modify->nfix; ++j)
         if (modify->fix[j]->create_attribute) modify->fix[j]->pre_set_arrays();
     const int before = next_;
     if (region) {
-        for (int id = 0; id < total(); ++id) create(id, region_x_[id], Eigen::Vector3d::Zero(), t);
+        for (int id = 0; id < total(); ++id) create(id, region_x_[id], Eigen::Vector3d::Zero(), t, in_step);
         next_ = total();
     } else {
         // The spheres that a sphere at the inlet plane or in the slab above could touch, from
@@ -156,7 +170,7 @@ void FeedFix::insert_due(double t) {
                 ++s_.delayed_insertions;  // tried again at the next step (end_of_step)
                 break;
             }
-            create(next_, *x, run::inlet_velocity(rng_, c_.feed), t);
+            create(next_, *x, run::inlet_velocity(rng_, c_.feed), t, in_step);
             near.insert(near.end(), {x->x(), x->y(), x->z(), r});
             ++next_;
         }

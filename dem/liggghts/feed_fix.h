@@ -6,6 +6,10 @@
 // in the slab above it, the same inlet velocity, with the occupied places taken from every
 // rank (each rank draws the same numbers and reaches the same decisions). A particle gets the
 // LIGGGHTS tag id + 1 (never reused). A particle that left is deleted at the next step.
+// A particle due at t is created inside LIGGGHTS' step to t + dt, after the others moved: it
+// starts with that step's first half (our engine's Verlet under gravity), so a free-falling
+// sphere is where ours has it at every step. Its place is tested against the others at t + dt
+// (ours: at t), one step's movement (microns) later.
 #include "dem/liggghts/run_state.h"
 #include "dem/run/charger_setup.h"
 
@@ -46,9 +50,10 @@ private:
     int next_ = 0;
     bool exits_pending_ = false;
     int gone_seen_ = 0;  // exited + escaped when last looked at
-    void insert_due(double t_s);
+    void insert_due(double t_s, bool in_step);
     void delete_exited();
-    void create(int id, const Eigen::Vector3d& x, const Eigen::Vector3d& v, double t_s);
+    // in_step: inside the step to t_s + dt (pre_exchange), else at the set-up before the first step.
+    void create(int id, const Eigen::Vector3d& x, const Eigen::Vector3d& v, double t_s, bool in_step);
     bool due(double t_s) const;
 };
 

@@ -2,8 +2,9 @@
 // particle-particle exchanges conserve charge to round-off on any rank count; a particle that
 // changes rank keeps its charge and its contact history (the tallies that migrate with the atom
 // equal the sums over the contact events, whose areas live in LIGGGHTS' contact history); one
-// and two ranks give the same statistics within their CIs; and the records of both engines pass
-// the same reader with the same columns.
+// and two ranks give the same statistics within their CIs; the records of both engines pass the
+// same reader with the same columns; and a sphere fed during a run starts on the same step on
+// both engines.
 #define BOOST_TEST_MODULE liggghts_mpi
 #include <boost/test/unit_test.hpp>
 
@@ -291,6 +292,58 @@ BOOST_AUTO_TEST_CASE(the_records_of_both_engines_pass_the_same_reader) {
     }
     BOOST_TEST(lr.run.exited == 60);
     fs::remove_all(folder);
+}
+
+// A sphere the feed inserts while the run goes starts its fall at its insertion time on both
+// engines. In the bare tube without lateral spread, three spheres fed 1/46 s apart fall straight
+// down, touching neither the tube nor each other: velocity Verlet under a constant force is
+// exact, so each leaves on the first step k after its insertion with z_inlet - v0 t - g t^2 / 2
+// + r < z_exit (t = k dt), on our engine and on LIGGGHTS alike. The first sphere enters at t = 0
+// (before LIGGGHTS' first step), the other two during the run.
+BOOST_AUTO_TEST_CASE(free_falling_spheres_leave_on_the_same_step_on_both_engines) {
+    model::DemCase c = cases::load_dem_case(std::string(TRIBO_TEST_CASES_DIR) + "/samples/ssss-ptfe-1.59.toml");
+    c.species[0].count = 3;
+    c.charger.baffle = false;
+    c.feed.inlet_lateral_speed_m_s = 0.0;
+    c.charging.near_field = false;
+    const std::string folder = shared_folder(MPI_COMM_WORLD, "free-fall");
+    study::DemJobOptions o;
+    o.quiet = true;
+    o.engine = study::DemEngine::liggghts;
+    o.out = folder + "/liggghts";
+    const study::DemJobResult lg = study::run_dem_job(c, o);
+    if (rank_of(MPI_COMM_WORLD) != 0) return;
+    o.engine = study::DemEngine::tribo;
+    o.out = folder + "/tribo";
+    const study::DemJobResult ours = study::run_dem_job(c, o);
+    fs::remove_all(folder);
+    BOOST_REQUIRE(lg.run.exited == 3);
+    BOOST_REQUIRE(ours.run.exited == 3);
+    BOOST_REQUIRE(lg.run.dt_s == ours.run.dt_s);  // the same rule chose the step on both
+    const run::ChargerModel m = run::build_charger(c, cases::case_library(c));
+    const double dt = ours.run.dt_s, g = -engine::EngineSettings{}.gravity.z(), v0 = c.feed.inlet_speed_m_s;
+    const double r = m.species[0].radius_m;
+    const auto bottom_above_exit = [&](long k) {  // z + r - z_exit after k steps of free fall [m]
+        const double t = static_cast<double>(k) * dt;
+        return m.z_inlet - v0 * t - 0.5 * g * t * t + r - m.z_exit;
+    };
+    long k = 0;
+    while (bottom_above_exit(k) >= 0.0) ++k;
+    // The two integrators round differently (about 1e-16 m on centres 0.1 m from the origin): the
+    // exit step is theirs to agree on only where the fall crosses the plane far from a step's
+    // end; 1e-9 m is seven orders above that round-off and 1/1000 of a step's 2.5 um.
+    BOOST_REQUIRE(bottom_above_exit(k - 1) > 1e-9);
+    BOOST_REQUIRE(bottom_above_exit(k) < -1e-9);
+    const auto step = [dt](double t) { return std::lround(t / dt); };
+    for (int id = 0; id < 3; ++id) {
+        BOOST_TEST_CONTEXT("sphere " << id) {
+            const engine::ParticleStats &a = lg.run.particles[id], &b = ours.run.particles[id];
+            BOOST_TEST(step(a.t_insert) == step(b.t_insert));  // the feed's decisions agree
+            BOOST_TEST(step(b.t_exit) - step(b.t_insert) == k);  // ours
+            BOOST_TEST(step(a.t_exit) - step(a.t_insert) == k);  // LIGGGHTS
+        }
+    }
+    BOOST_TEST(step(lg.run.particles[2].t_insert) > 0);  // two of the three were fed during the run
 }
 
 BOOST_AUTO_TEST_SUITE_END()
