@@ -8,15 +8,20 @@
 
 namespace tribo::engine {
 
-struct ContactState {
-    contact::ContactHistory history;  // shear spring, last overlap (the per-contact history)
-    bool touching = false;
+// What an event records from first touch on (event_booking.h keeps it, for both engines).
+struct EventTally {
     double t_start = 0.0;       // [s]
     double area_sum = 0.0;      // accumulated dA over the event [m^2]
     double area_max = 0.0;      // largest A = pi r* delta [m^2]
     double impact_speed = 0.0;  // normal approach speed at first touch [m/s]
     double relative_speed = 0.0;  // full speed of the contact points relative to each other then [m/s]
     double overlap_max = 0.0;   // [m]
+};
+
+struct ContactState {
+    contact::ContactHistory history;  // shear spring, last overlap (the per-contact history)
+    bool touching = false;
+    EventTally event;
     bool isolated = true;       // neither body touched anything else during the event
 };
 

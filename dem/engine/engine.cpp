@@ -1,5 +1,6 @@
 #include "dem/engine/engine.h"
 
+#include "dem/engine/event_booking.h"
 #include "dem/engine/pair_batch.h"
 
 #include <algorithm>
@@ -125,12 +126,10 @@ void Engine::end_event(ContactState& st, int i, int j, int wall, int part) {
     --p_.contacts_now[i];
     if (j >= 0) --p_.contacts_now[j];
     if (observer_)
-        observer_->on_contact_end({.wall = wall >= 0, .particle_i = p_.stats[i].id, .particle_j = j >= 0 ? p_.stats[j].id : -1,
-                                   .species_i = p_.species[i], .species_j = j >= 0 ? p_.species[j] : -1,
-                                   .wall_index = wall, .wall_part = part, .t_start_s = st.t_start, .t_end_s = time_,
-                                   .area_sum_m2 = st.area_sum, .area_max_m2 = st.area_max,
-                                   .impact_speed_m_s = st.impact_speed, .relative_speed_m_s = st.relative_speed,
-                                   .overlap_max_m = st.overlap_max, .isolated = st.isolated});
+        observer_->on_contact_end(event_record({.particle_i = p_.stats[i].id, .species_i = p_.species[i],
+                                                .particle_j = j >= 0 ? p_.stats[j].id : -1,
+                                                .species_j = j >= 0 ? p_.species[j] : -1, .wall_index = wall, .wall_part = part},
+                                               st.event, time_, st.isolated));
     st = ContactState{};
 }
 
@@ -160,32 +159,19 @@ void Engine::begin_or_continue(ContactState& st, const ContactBooking& c, int i,
     ParticleStats& si = p_.stats[i];
     if (!st.touching) {
         st.touching = true;
-        st.t_start = time_;
-        st.impact_speed = c.approach_speed;
-        st.relative_speed = c.relative_velocity.norm();
+        begin_event(st.event, time_, c.approach_speed, c.relative_velocity.norm());
         ++p_.contacts_now[i];
-        si.max_impact_speed = std::max(si.max_impact_speed, c.approach_speed);
-        if constexpr (Wall) {
-            ++si.n_wall_contacts;
-        } else {
-            ParticleStats& sj = p_.stats[j];
+        count_contact(si, Wall, c.approach_speed);
+        if constexpr (!Wall) {
             ++p_.contacts_now[j];
-            ++si.n_particle_contacts;
-            ++sj.n_particle_contacts;
-            sj.max_impact_speed = std::max(sj.max_impact_speed, c.approach_speed);
+            count_contact(p_.stats[j], false, c.approach_speed);
         }
     }
     // (Once shared, a contact stays so: the counts need not be read again.)
     if (st.isolated && (p_.contacts_now[i] > 1 || (!Wall && p_.contacts_now[j] > 1))) st.isolated = false;
-    st.area_sum += c.area_increase;
-    st.area_max = std::max(st.area_max, c.area);
-    st.overlap_max = std::max(st.overlap_max, c.overlap);
-    if constexpr (Wall) {
-        si.area_wall += c.area_increase;
-    } else {
-        si.area_particle += c.area_increase;
-        p_.stats[j].area_particle += c.area_increase;
-    }
+    add_step(st.event, c.overlap, c.area, c.area_increase);
+    add_area(si, Wall, c.area_increase);
+    if constexpr (!Wall) add_area(p_.stats[j], false, c.area_increase);
     work.damping += c.damping_work;
     work.friction += c.friction_work;
     work.stiffness += c.stiffness_work;

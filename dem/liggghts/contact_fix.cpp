@@ -1,6 +1,10 @@
 #include "dem/liggghts/contact_fix.h"
 
 #include "dem/charging/transfer.h"
+#include "dem/contact/contact_area.h"
+#include "dem/contact/effective.h"
+#include "dem/contact/kinematics.h"
+#include "dem/engine/event_booking.h"
 #include "dem/liggghts/deck.h"
 #include "dem/liggghts/properties.h"
 
@@ -19,7 +23,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
+#include <limits>
 #include <stdexcept>
 #include <vector>
 
@@ -49,6 +53,48 @@ void for_each_pair(LAMMPS* lmp, Fix* fix, F&& f) {
 // The rule of compute pair/gran/local for newton off: a pair with a ghost is handled on one
 // rank only, the one holding the atom of larger tag.
 bool handles(int i, int j, int nlocal, const int* tag) { return j < nlocal || tag[i] > tag[j]; }
+
+// Atom k as the contact geometry reads a body (dem/contact/kinematics.h). In post_force LIGGGHTS
+// holds x(t + dt) and v, omega(t + dt/2), our engine's bodies between steps 3 and 5 of Fig. 1;
+// their accelerations are not read with DashpotVelocity::half_step.
+contact::BodyKinematics body(const Atom* a, int k) {
+    const contact::V3<double> zero{0.0, 0.0, 0.0};
+    return {{a->x[k][0], a->x[k][1], a->x[k][2]},
+            {a->v[k][0], a->v[k][1], a->v[k][2]},
+            {a->omega[k][0], a->omega[k][1], a->omega[k][2]},
+            zero,
+            zero,
+            a->radius[k]};
+}
+constexpr contact::DashpotVelocity velocities = contact::DashpotVelocity::half_step;
+
+// The overlap kept in a contact's first slot, whose 0 means "not touching": positive while
+// touching, also where the geometry's overlap rounds to 0 beside a test that found it touching.
+double kept_overlap(double overlap) { return std::max(overlap, std::numeric_limits<double>::denorm_min()); }
+
+// One evaluated step of a touching contact, booked as our engine books it (event_booking.h) in
+// the event's tally at `tally` and the tallies of the local bodies (stats slots; nullptr for a
+// ghost); first touch if the contact was not touching at the step before.
+struct StepBooking {
+    double t;                      // [s]
+    bool wall, first_touch;
+    const contact::ContactGeometry<double>& g;
+    double area, area_increase;    // [m^2]
+};
+void book_step(const StepBooking& c, double* tally, double* stats_i, double* stats_j) {
+    engine::EventTally e = read_tally(tally);
+    const double approach = -contact::dot(c.g.relative_velocity, c.g.normal);  // as contact_law gives it
+    if (c.first_touch) engine::begin_event(e, c.t, approach, std::sqrt(contact::squared_norm(c.g.relative_velocity)));
+    engine::add_step(e, c.g.overlap, c.area, c.area_increase);
+    write_tally(e, tally);
+    for (double* st : {stats_i, stats_j}) {
+        if (!st) continue;
+        engine::ParticleStats p = read_stats(st);
+        if (c.first_touch) engine::count_contact(p, c.wall, approach);
+        engine::add_area(p, c.wall, c.area_increase);
+        write_stats(p, st);
+    }
+}
 }  // namespace
 
 void add_fix(LAMMPS* lmp, Fix* f) {
@@ -108,36 +154,23 @@ void ContactFix::end_pair_event(int i, int j, double* h, double t) {
     double** q = charges_->array_atom;
     if (handles(i, j, a->nlocal, a->tag)) {
         const int id = s_.layout.id();
-        engine::ContactEventRecord r{};
-        r.wall = false;
-        r.particle_i = static_cast<int>(q[i][id]), r.particle_j = static_cast<int>(q[j][id]);
-        r.species_i = a->type[i] - 1, r.species_j = a->type[j] - 1;
-        if (r.particle_i > r.particle_j) {  // the smaller id first, whichever rank saw the pair
-            std::swap(r.particle_i, r.particle_j);
-            std::swap(r.species_i, r.species_j);
+        engine::EventBodies b{.particle_i = static_cast<int>(q[i][id]), .species_i = a->type[i] - 1,
+                              .particle_j = static_cast<int>(q[j][id]), .species_j = a->type[j] - 1};
+        if (b.particle_i > b.particle_j) {  // the smaller id first, whichever rank saw the pair
+            std::swap(b.particle_i, b.particle_j);
+            std::swap(b.species_i, b.species_j);
         }
-        r.wall_index = -1, r.wall_part = 0;
-        r.t_start_s = h[pp_t_start], r.t_end_s = t, r.area_sum_m2 = h[pp_area_sum], r.area_max_m2 = h[pp_area_max];
-        r.impact_speed_m_s = h[pp_impact_speed], r.relative_speed_m_s = h[pp_relative_speed];
-        r.overlap_max_m = h[pp_overlap_max];
-        r.isolated = false;  // not tracked on this engine (the overlap check is our engine's)
-        s_.events.push_back(r);
+        // isolated: not tracked on this engine (the overlap check is our engine's)
+        s_.events.push_back(engine::event_record(b, read_tally(h + pp_tally), t, false));
     }
     std::fill(h, h + pair_slots, 0.0);
 }
 
 void ContactFix::end_wall_event(int i, int w, double* b, double t) {
     double** q = charges_->array_atom;
-    engine::ContactEventRecord r{};
-    r.wall = true;
-    r.particle_i = static_cast<int>(q[i][s_.layout.id()]), r.particle_j = -1;
-    r.species_i = atom->type[i] - 1, r.species_j = -1;
-    r.wall_index = w, r.wall_part = static_cast<int>(b[AtomLayout::part]);
-    r.t_start_s = b[AtomLayout::t_start], r.t_end_s = t, r.area_sum_m2 = b[AtomLayout::area_sum];
-    r.area_max_m2 = b[AtomLayout::area_max], r.impact_speed_m_s = b[AtomLayout::impact_speed];
-    r.relative_speed_m_s = b[AtomLayout::relative_speed], r.overlap_max_m = b[AtomLayout::overlap_max];
-    r.isolated = false;
-    s_.events.push_back(r);
+    const engine::EventBodies bodies{.particle_i = static_cast<int>(q[i][s_.layout.id()]), .species_i = atom->type[i] - 1,
+                                     .wall_index = w, .wall_part = static_cast<int>(b[AtomLayout::part])};
+    s_.events.push_back(engine::event_record(bodies, read_tally(b + AtomLayout::tally), t, false));
     for (int k = AtomLayout::overlap; k <= AtomLayout::part; ++k) b[k] = 0.0;
 }
 
@@ -150,13 +183,12 @@ void ContactFix::post_force(int) {
     const double t = static_cast<double>(update->ntimestep) * s_.dt_s;
     Atom* a = atom;
     const int nlocal = a->nlocal;
-    double **x = a->x, **v = a->v, **omega = a->omega, *radius = a->radius;
+    double **x = a->x, *radius = a->radius;
     const int* type = a->type;
     double** q = charges_->array_atom;
     double** wl = wall_->array_atom;
     std::vector<double>& dq = dq_;  // charge moved this step [local atom * C + channel]
     dq.assign(static_cast<std::size_t>(nlocal) * C, 0.0);
-    const double pi = std::numbers::pi;
 
     // Particle-particle contacts, over LIGGGHTS' neighbour list (half list, newton off).
     for_each_pair(lmp, this, [&](int i, int j, double* h) {
@@ -167,36 +199,15 @@ void ContactFix::post_force(int) {
             if (h[pp_overlap] > 0.0) end_pair_event(i, j, h, t);
             return;
         }
-        const double dist = std::sqrt(rsq), delta = rs - dist;
-        const double r_star = radius[i] * radius[j] / rs;                   // Eq. 3
-        const double area = pi * r_star * delta;                            // Eq. 11
-        const double dA = pi * r_star * std::max(0.0, delta - h[pp_overlap]);  // growth this step
+        // The geometry, Eq. 3 and Eq. 11 as our engine's contact law has them (dem/contact/).
+        const contact::ContactGeometry<double> g = contact::sphere_sphere_geometry(body(a, i), body(a, j), s_.dt_s, velocities);
+        const double r_eff = contact::effective_radius(radius[i], radius[j]);
+        const double area = contact::contact_area(r_eff, g.overlap);
+        const double dA = contact::contact_area_increase(contact::contact_area(r_eff, h[pp_overlap]), area);
         const bool local_j = j < nlocal;
-        if (h[pp_overlap] == 0.0) {  // first touch
-            const double nx = dx / dist, ny = dy / dist, nz = dz / dist;  // from j to i
-            const double vx = v[i][0] - v[j][0], vy = v[i][1] - v[j][1], vz = v[i][2] - v[j][2];
-            const double approach = -(vx * nx + vy * ny + vz * nz);
-            // Contact points: x_i - r_i n and x_j + r_j n; their velocities v + omega x (point - centre).
-            const double ri = radius[i], rj = radius[j];
-            const double cx = vx - ri * (omega[i][1] * nz - omega[i][2] * ny) - rj * (omega[j][1] * nz - omega[j][2] * ny);
-            const double cy = vy - ri * (omega[i][2] * nx - omega[i][0] * nz) - rj * (omega[j][2] * nx - omega[j][0] * nz);
-            const double cz = vz - ri * (omega[i][0] * ny - omega[i][1] * nx) - rj * (omega[j][0] * ny - omega[j][1] * nx);
-            h[pp_t_start] = t;
-            h[pp_impact_speed] = approach;
-            h[pp_relative_speed] = std::sqrt(cx * cx + cy * cy + cz * cz);
-            for (int k : {i, j}) {
-                if (k >= nlocal) continue;
-                double* st = wl[k] + L.stats();
-                st[AtomLayout::n_particle] += 1.0;
-                st[AtomLayout::max_impact] = std::max(st[AtomLayout::max_impact], approach);
-            }
-        }
-        h[pp_overlap] = delta;
-        h[pp_area_sum] += dA;
-        h[pp_area_max] = std::max(h[pp_area_max], area);
-        h[pp_overlap_max] = std::max(h[pp_overlap_max], delta);
-        wl[i][L.stats() + AtomLayout::area_particle] += dA;
-        if (local_j) wl[j][L.stats() + AtomLayout::area_particle] += dA;
+        book_step({t, false, h[pp_overlap] == 0.0, g, area, dA}, h + pp_tally, wl[i] + L.stats(),
+                  local_j ? wl[j] + L.stats() : nullptr);
+        h[pp_overlap] = kept_overlap(g.overlap);
         if (dA <= 0.0) return;
         if (handles(i, j, nlocal, a->tag)) ++s_.transfers;
         const int si = type[i] - 1, sj = type[j] - 1;
@@ -235,24 +246,16 @@ void ContactFix::post_force(int) {
                 b[AtomLayout::clearance] = -delta;
                 continue;
             }
-            double* st = wl[i] + L.stats();
-            const double area = pi * r * delta;                                       // Eq. 11, r* = r (Eq. 3)
-            const double dA = pi * r * std::max(0.0, delta - b[AtomLayout::overlap]);
-            if (b[AtomLayout::overlap] == 0.0) {  // first touch; the normal points from the wall to the centre
-                const Vec3 vi(v[i][0], v[i][1], v[i][2]), wi(omega[i][0], omega[i][1], omega[i][2]);
-                b[AtomLayout::t_start] = t;
-                b[AtomLayout::impact_speed] = -vi.dot(wq.normal);
-                b[AtomLayout::relative_speed] = (vi + wi.cross(-r * wq.normal)).norm();
-                b[AtomLayout::part] = wq.part;
-                st[AtomLayout::n_wall] += 1.0;
-                st[AtomLayout::max_impact] = std::max(st[AtomLayout::max_impact], b[AtomLayout::impact_speed]);
-            }
-            b[AtomLayout::overlap] = delta;
-            b[AtomLayout::area_sum] += dA;
-            b[AtomLayout::area_max] = std::max(b[AtomLayout::area_max], area);
-            b[AtomLayout::overlap_max] = std::max(b[AtomLayout::overlap_max], delta);
+            const contact::ContactGeometry<double> g = contact::sphere_wall_geometry(
+                body(a, i), contact::to_v3(wq.point), contact::to_v3(wq.normal), s_.dt_s, velocities);
+            const double r_eff = contact::effective_radius_wall(r);  // the flat reading (check_liggghts_case)
+            const double area = contact::contact_area(r_eff, g.overlap);
+            const double dA = contact::contact_area_increase(contact::contact_area(r_eff, b[AtomLayout::overlap]), area);
+            const bool first_touch = b[AtomLayout::overlap] == 0.0;
+            if (first_touch) b[AtomLayout::part] = wq.part;
+            book_step({t, true, first_touch, g, area, dA}, b + AtomLayout::tally, wl[i] + L.stats(), nullptr);
+            b[AtomLayout::overlap] = kept_overlap(g.overlap);
             b[AtomLayout::clearance] = 0.0;
-            st[AtomLayout::area_wall] += dA;
             if (dA <= 0.0 || !s_.walls_charge) continue;
             ++s_.transfers;
             const int si = type[i] - 1;
@@ -290,16 +293,10 @@ void ContactFix::end_of_step() {
             if (b[AtomLayout::overlap] > 0.0) end_wall_event(i, w, b, t);
         }
         FinishedParticle f;
-        const double* st = wl[i] + L.stats();
+        f.stats = read_stats(wl[i] + L.stats());
         f.stats.id = static_cast<int>(q[i][L.id()]);
         f.stats.species = a->type[i] - 1;
-        f.stats.t_insert = st[AtomLayout::t_insert];
         f.stats.t_exit = left ? t : -1.0;
-        f.stats.n_wall_contacts = static_cast<int>(st[AtomLayout::n_wall]);
-        f.stats.n_particle_contacts = static_cast<int>(st[AtomLayout::n_particle]);
-        f.stats.area_wall = st[AtomLayout::area_wall];
-        f.stats.area_particle = st[AtomLayout::area_particle];
-        f.stats.max_impact_speed = st[AtomLayout::max_impact];
         f.escaped = escaped;
         if (left) f.exit_charge.assign(q[i], q[i] + L.channels);
         s_.finished.push_back(std::move(f));

@@ -6,6 +6,10 @@
 // with our own wall queries (the exact helicoid) per particle and wall; the charge moved by
 // each dA > 0 with the kernels of dem/charging/transfer.h (Eqs. 12-19) in every channel; the
 // contact events; and, at the end of a step, the particles that left through the open bottom.
+// The geometry, r* and A, dA are our engine's functions (dem/contact/: kinematics.h with the
+// velocities at t + dt/2 that LIGGGHTS holds here, effective.h, contact_area.h), and the events
+// and tallies are booked by our engine's code (dem/engine/event_booking.h): the two engines
+// differ in the forces and the motion only.
 //
 // Across ranks (newton off): a pair that straddles two ranks is seen on both; each rank
 // updates only its own atom, from the charges both had at the start of the step, so the two

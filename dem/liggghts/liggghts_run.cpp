@@ -313,15 +313,9 @@ LiggghtsResult run_liggghts(const model::DemCase& c, const run::ChargerModel& m,
         for (int i = 0; i < a->nlocal; ++i) {
             if (q[i][L.exited()] != 0.0) continue;
             FinishedParticle f;
-            const double* st = w[i] + L.stats();
+            f.stats = read_stats(w[i] + L.stats());
             f.stats.id = static_cast<int>(q[i][L.id()]);
             f.stats.species = a->type[i] - 1;
-            f.stats.t_insert = st[AtomLayout::t_insert];
-            f.stats.n_wall_contacts = static_cast<int>(st[AtomLayout::n_wall]);
-            f.stats.n_particle_contacts = static_cast<int>(st[AtomLayout::n_particle]);
-            f.stats.area_wall = st[AtomLayout::area_wall];
-            f.stats.area_particle = st[AtomLayout::area_particle];
-            f.stats.max_impact_speed = st[AtomLayout::max_impact];
             s.finished.push_back(std::move(f));
         }
     }

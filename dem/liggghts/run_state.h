@@ -1,6 +1,7 @@
 #pragma once
 // What the LIGGGHTS run's two fixes (contact_fix.h, feed_fix.h) and its driver (liggghts_run.h)
-// share on one rank: the case's fixed data, and the records made on this rank. Plain data.
+// share on one rank: the case's fixed data, the layout of our doubles in LIGGGHTS' per-atom and
+// per-contact arrays (with their readers), and the records made on this rank.
 #include "dem/engine/contact_event.h"
 #include "dem/engine/particle_store.h"
 #include "dem/engine/walls.h"
@@ -14,6 +15,10 @@
 
 namespace tribo::liggghts {
 
+// An event's tally in LIGGGHTS' doubles (a pair's history slots, a wall block), in EventTally's order.
+enum TallySlot { tally_t_start = 0, tally_area_sum, tally_area_max, tally_impact_speed, tally_relative_speed,
+                 tally_overlap_max, tally_slots };
+
 // Layout of the per-atom arrays (deck.h: charge_property, wall_property).
 struct AtomLayout {
     int channels = 0;
@@ -22,19 +27,48 @@ struct AtomLayout {
     int id() const { return channels; }          // our particle id (LIGGGHTS tag = id + 1)
     int exited() const { return channels + 1; }  // 1 once the particle has left (or escaped)
     int charge_size() const { return channels + 2; }
-    // wall_property: per wall a block of wall_block doubles, then the particle's tallies.
+    // wall_property: per wall a block of wall_block doubles (the overlap, 0 while not touching;
+    // the event's tally; ...), then the particle's tallies.
     static constexpr int wall_block = 12;
-    enum WallSlot { overlap = 0, t_start, area_sum, area_max, impact_speed, relative_speed, overlap_max, part,
-                    check_x, check_y, check_z, clearance };
+    enum WallSlot { overlap = 0, tally, part = tally + tally_slots, check_x, check_y, check_z, clearance };
     int stats() const { return walls * wall_block; }
     enum StatSlot { t_insert = 0, n_wall, n_particle, area_wall, area_particle, max_impact, rank_plus_one, stat_count };
     int wall_size() const { return stats() + stat_count; }
 };
 
 // The per-contact history slots of a particle-particle contact (fix contacthistory keeps them
-// with the pair through re-neighbouring and migration).
-enum PairSlot { pp_overlap = 0, pp_t_start, pp_area_sum, pp_area_max, pp_impact_speed, pp_relative_speed,
-                pp_overlap_max, pair_slots };
+// with the pair through re-neighbouring and migration): the overlap (0 while not touching),
+// then the event's tally.
+enum PairSlot { pp_overlap = 0, pp_tally, pair_slots = pp_tally + tally_slots };
+
+// An event's tally (engine::EventTally) in tally_slots doubles from `at`, and back.
+inline engine::EventTally read_tally(const double* at) {
+    return {at[tally_t_start], at[tally_area_sum],       at[tally_area_max],
+            at[tally_impact_speed], at[tally_relative_speed], at[tally_overlap_max]};
+}
+inline void write_tally(const engine::EventTally& e, double* at) {
+    at[tally_t_start] = e.t_start, at[tally_area_sum] = e.area_sum, at[tally_area_max] = e.area_max;
+    at[tally_impact_speed] = e.impact_speed, at[tally_relative_speed] = e.relative_speed, at[tally_overlap_max] = e.overlap_max;
+}
+
+// A particle's tallies (engine::ParticleStats without id, species and exit time) in its stats
+// slots (AtomLayout::stats(), from `st`), and back.
+inline engine::ParticleStats read_stats(const double* st) {
+    engine::ParticleStats p;
+    p.t_insert = st[AtomLayout::t_insert];
+    p.n_wall_contacts = static_cast<int>(st[AtomLayout::n_wall]);
+    p.n_particle_contacts = static_cast<int>(st[AtomLayout::n_particle]);
+    p.area_wall = st[AtomLayout::area_wall];
+    p.area_particle = st[AtomLayout::area_particle];
+    p.max_impact_speed = st[AtomLayout::max_impact];
+    return p;
+}
+inline void write_stats(const engine::ParticleStats& p, double* st) {
+    st[AtomLayout::t_insert] = p.t_insert;
+    st[AtomLayout::n_wall] = p.n_wall_contacts, st[AtomLayout::n_particle] = p.n_particle_contacts;
+    st[AtomLayout::area_wall] = p.area_wall, st[AtomLayout::area_particle] = p.area_particle;
+    st[AtomLayout::max_impact] = p.max_impact_speed;
+}
 
 // A particle that left (or escaped) on this rank, or one still inside at the end.
 struct FinishedParticle {
