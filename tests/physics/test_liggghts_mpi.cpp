@@ -107,6 +107,25 @@ Run run_small(MPI_Comm comm, bool walls_charge, const std::string& what, long sn
     return out;
 }
 
+// A case run as `tribo dem` runs it, on LIGGGHTS (every rank) into folder/liggghts and on our
+// engine (rank 0 only) into folder/tribo.
+struct BothEngines {
+    study::DemJobResult liggghts, ours;
+};
+BothEngines run_both_engines(const model::DemCase& c, const std::string& folder) {
+    BothEngines r;
+    study::DemJobOptions o;
+    o.quiet = true;
+    o.engine = study::DemEngine::liggghts;
+    o.out = folder + "/liggghts";
+    r.liggghts = study::run_dem_job(c, o);
+    if (rank_of(MPI_COMM_WORLD) != 0) return r;
+    o.engine = study::DemEngine::tribo;
+    o.out = folder + "/tribo";
+    r.ours = study::run_dem_job(c, o);
+    return r;
+}
+
 }  // namespace
 
 BOOST_TEST_GLOBAL_FIXTURE(Mpi);
@@ -269,15 +288,8 @@ BOOST_AUTO_TEST_CASE(a_checkpointed_run_resumes_with_its_charges_and_contact_his
 BOOST_AUTO_TEST_CASE(the_records_of_both_engines_pass_the_same_reader) {
     const model::DemCase c = small_case();
     const std::string folder = shared_folder(MPI_COMM_WORLD, "records");
-    study::DemJobOptions o;
-    o.quiet = true;
-    o.engine = study::DemEngine::liggghts;
-    o.out = folder + "/liggghts";
-    const study::DemJobResult lr = study::run_dem_job(c, o);
+    const BothEngines both = run_both_engines(c, folder);
     if (rank_of(MPI_COMM_WORLD) != 0) return;
-    o.engine = study::DemEngine::tribo;
-    o.out = folder + "/tribo";
-    study::run_dem_job(c, o);
     const reduced::PopulationInput a = reduced::read_dem_statistics(folder + "/liggghts", c);
     const reduced::PopulationInput b = reduced::read_dem_statistics(folder + "/tribo", c);
     BOOST_TEST(a.species.size() == b.species.size());
@@ -290,7 +302,7 @@ BOOST_AUTO_TEST_CASE(the_records_of_both_engines_pass_the_same_reader) {
             BOOST_TEST(lx == ly, "file " << f << " line " << line + 1);
         }
     }
-    BOOST_TEST(lr.run.exited == 60);
+    BOOST_TEST(both.liggghts.run.exited == 60);
     fs::remove_all(folder);
 }
 
@@ -307,16 +319,10 @@ BOOST_AUTO_TEST_CASE(free_falling_spheres_leave_on_the_same_step_on_both_engines
     c.feed.inlet_lateral_speed_m_s = 0.0;
     c.charging.near_field = false;
     const std::string folder = shared_folder(MPI_COMM_WORLD, "free-fall");
-    study::DemJobOptions o;
-    o.quiet = true;
-    o.engine = study::DemEngine::liggghts;
-    o.out = folder + "/liggghts";
-    const study::DemJobResult lg = study::run_dem_job(c, o);
+    const BothEngines both = run_both_engines(c, folder);
     if (rank_of(MPI_COMM_WORLD) != 0) return;
-    o.engine = study::DemEngine::tribo;
-    o.out = folder + "/tribo";
-    const study::DemJobResult ours = study::run_dem_job(c, o);
     fs::remove_all(folder);
+    const study::DemJobResult &lg = both.liggghts, &ours = both.ours;
     BOOST_REQUIRE(lg.run.exited == 3);
     BOOST_REQUIRE(ours.run.exited == 3);
     BOOST_REQUIRE(lg.run.dt_s == ours.run.dt_s);  // the same rule chose the step on both
