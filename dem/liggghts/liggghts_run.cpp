@@ -244,15 +244,27 @@ LiggghtsResult run_liggghts(const model::DemCase& c, const run::ChargerModel& m,
         last_checkpoint = clock::now();
     };
     const bool checkpoints = o.checkpoint_every_s > 0.0 && !o.restart_base.empty();
-    long chunk = std::max(1L, std::lround(c.run.holdup_interval_s / o.dt_s));
-    if (o.max_steps > 0) chunk = std::min(chunk, o.max_steps);
+    // The hold-up is sampled as our engine's run samples it (dem/run/charger_run.cpp), so that the
+    // two engines' samples fall on the same steps: after the first step whose time, summed step
+    // by step as our engine sums it, reaches the next sample time 0, h, 2 h, ... (h the case's
+    // holdup_interval_s, summed likewise), and never after the step on which the last particle left.
+    double next_holdup = 0.0, t_summed = 0.0;  // at the current step (resumed: the steps and samples so far)
+    for (std::size_t k = 0; k < r.holdup.size(); ++k) next_holdup += c.run.holdup_interval_s;
+    for (long n = 0; n < static_cast<long>(lg.lmp()->update->ntimestep); ++n) t_summed += o.dt_s;
     const long every = std::max(0L, o.snapshot_every);  // on every rank (the gather is collective)
     auto last_report = start, loop_start = start;
     long long loop_first_step = 0;
     bool first = true;
     for (;;) {
-        // Up to the next hold-up sample, stopping on the way at every snapshot step.
-        const long step0 = static_cast<long>(lg.lmp()->update->ntimestep), sample = step0 + chunk;
+        // Up to the next hold-up sample (or max_steps), stopping on the way at every snapshot step.
+        const long step0 = static_cast<long>(lg.lmp()->update->ntimestep);
+        long sample = step0;
+        bool due = false;
+        while (!due && (o.max_steps <= 0 || sample < o.max_steps)) {
+            ++sample;
+            t_summed += o.dt_s;
+            due = t_summed >= next_holdup;
+        }
         for (long now = step0; now < sample;) {
             const long next = every > 0 ? std::min(sample, (now / every + 1) * every) : sample;
             lg.command(fmt::format("run {}{}", next - now, first ? "" : " pre no post no"));
@@ -269,7 +281,11 @@ LiggghtsResult run_liggghts(const model::DemCase& c, const run::ChargerModel& m,
         }
         const double t = static_cast<double>(lg.lmp()->update->ntimestep) * o.dt_s;
         const int inside = s.inserted - s.exited - s.escaped;
-        r.holdup.push_back({t, inside});
+        const bool ended_before = feed->next() == total && inside == 0 && s.last_exit_s < t;  // ours stopped there
+        if (due && !ended_before) {
+            r.holdup.push_back({t, inside});
+            next_holdup += c.run.holdup_interval_s;
+        }
         if (rank == 0 && o.progress && std::chrono::duration<double>(clock::now() - last_report).count() > 0.5) {
             last_report = clock::now();
             o.progress({t, s.inserted, s.exited + s.escaped, total, std::chrono::duration<double>(last_report - start).count()});

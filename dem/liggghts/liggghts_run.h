@@ -1,7 +1,8 @@
 #pragma once
 // One charger run on LIGGGHTS, in-process through its library interface, on an MPI
 // communicator (issue 16): the deck of deck.h, our two fixes (contact_fix.h, feed_fix.h), and a
-// driver that runs LIGGGHTS in chunks of one hold-up interval, samples the hold-up, reports
+// driver that runs LIGGGHTS in chunks from one hold-up sample to the next (on our engine's
+// steps), samples the hold-up, reports
 // progress, and stops as our engine's run does (all left, clogged, time limit, a signal). The
 // records made on each rank are gathered on rank 0, which alone gets a complete result.
 #include "cases/material_library.h"

@@ -107,6 +107,17 @@ Run run_small(MPI_Comm comm, bool walls_charge, const std::string& what, long sn
     return out;
 }
 
+// Three spheres of the SSSS sample fed 1/46 s apart into the bare tube without lateral spread:
+// each falls freely through the tube, touching neither the tube nor another.
+model::DemCase free_fall_case() {
+    model::DemCase c = cases::load_dem_case(std::string(TRIBO_TEST_CASES_DIR) + "/samples/ssss-ptfe-1.59.toml");
+    c.species[0].count = 3;
+    c.charger.baffle = false;
+    c.feed.inlet_lateral_speed_m_s = 0.0;
+    c.charging.near_field = false;
+    return c;
+}
+
 // A case run as `tribo dem` runs it, on LIGGGHTS (every rank) into folder/liggghts and on our
 // engine (rank 0 only) into folder/tribo.
 struct BothEngines {
@@ -313,11 +324,7 @@ BOOST_AUTO_TEST_CASE(the_records_of_both_engines_pass_the_same_reader) {
 // + r < z_exit (t = k dt), on our engine and on LIGGGHTS alike. The first sphere enters at t = 0
 // (before LIGGGHTS' first step), the other two during the run.
 BOOST_AUTO_TEST_CASE(free_falling_spheres_leave_on_the_same_step_on_both_engines) {
-    model::DemCase c = cases::load_dem_case(std::string(TRIBO_TEST_CASES_DIR) + "/samples/ssss-ptfe-1.59.toml");
-    c.species[0].count = 3;
-    c.charger.baffle = false;
-    c.feed.inlet_lateral_speed_m_s = 0.0;
-    c.charging.near_field = false;
+    const model::DemCase c = free_fall_case();
     const std::string folder = shared_folder(MPI_COMM_WORLD, "free-fall");
     const BothEngines both = run_both_engines(c, folder);
     if (rank_of(MPI_COMM_WORLD) != 0) return;
@@ -350,6 +357,26 @@ BOOST_AUTO_TEST_CASE(free_falling_spheres_leave_on_the_same_step_on_both_engines
         }
     }
     BOOST_TEST(step(lg.run.particles[2].t_insert) > 0);  // two of the three were fed during the run
+}
+
+// The hold-up (particles inside) is sampled on the same steps on both engines: with the spheres
+// of the test above on the same steps on both, every sample holds the same count, and the series
+// end on the same step, the one on which the last sphere left.
+BOOST_AUTO_TEST_CASE(both_engines_sample_the_hold_up_on_the_same_steps) {
+    const std::string folder = shared_folder(MPI_COMM_WORLD, "hold-up");
+    const BothEngines both = run_both_engines(free_fall_case(), folder);
+    if (rank_of(MPI_COMM_WORLD) != 0) return;
+    fs::remove_all(folder);
+    const std::vector<run::HoldupSample>&a = both.liggghts.run.holdup, &b = both.ours.run.holdup;
+    const double dt = both.ours.run.dt_s;
+    BOOST_REQUIRE(b.size() > 100u);  // 0.14 s at 1 ms
+    BOOST_REQUIRE_EQUAL(a.size(), b.size());
+    for (std::size_t k = 0; k < a.size(); ++k) {
+        BOOST_TEST_CONTEXT("sample " << k) {
+            BOOST_TEST(std::lround(a[k].t_s / dt) == std::lround(b[k].t_s / dt));
+            BOOST_TEST(a[k].particles == b[k].particles);
+        }
+    }
 }
 
 BOOST_AUTO_TEST_SUITE_END()
