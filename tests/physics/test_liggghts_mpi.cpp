@@ -2,8 +2,9 @@
 // particle-particle exchanges conserve charge to round-off on any rank count; a particle that
 // changes rank keeps its charge and its contact history (the tallies that migrate with the atom
 // equal the sums over the contact events, whose areas live in LIGGGHTS' contact history); one
-// and two ranks give the same statistics within their CIs; and the records of both engines pass
-// the same reader with the same columns.
+// and two ranks give the same statistics within their CIs; the records of both engines pass the
+// same reader with the same columns; and a sphere fed during a run starts on the same step on
+// both engines.
 #define BOOST_TEST_MODULE liggghts_mpi
 #include <boost/test/unit_test.hpp>
 
@@ -104,6 +105,36 @@ Run run_small(MPI_Comm comm, bool walls_charge, const std::string& what, long sn
     MPI_Barrier(comm);
     if (rank_of(comm) == 0) fs::remove_all(o.work_dir);  // LIGGGHTS' log and mesh
     return out;
+}
+
+// Three spheres of the SSSS sample fed 1/46 s apart into the bare tube without lateral spread:
+// each falls freely through the tube, touching neither the tube nor another.
+model::DemCase free_fall_case() {
+    model::DemCase c = cases::load_dem_case(std::string(TRIBO_TEST_CASES_DIR) + "/samples/ssss-ptfe-1.59.toml");
+    c.species[0].count = 3;
+    c.charger.baffle = false;
+    c.feed.inlet_lateral_speed_m_s = 0.0;
+    c.charging.near_field = false;
+    return c;
+}
+
+// A case run as `tribo dem` runs it, on LIGGGHTS (every rank) into folder/liggghts and on our
+// engine (rank 0 only) into folder/tribo.
+struct BothEngines {
+    study::DemJobResult liggghts, ours;
+};
+BothEngines run_both_engines(const model::DemCase& c, const std::string& folder) {
+    BothEngines r;
+    study::DemJobOptions o;
+    o.quiet = true;
+    o.engine = study::DemEngine::liggghts;
+    o.out = folder + "/liggghts";
+    r.liggghts = study::run_dem_job(c, o);
+    if (rank_of(MPI_COMM_WORLD) != 0) return r;
+    o.engine = study::DemEngine::tribo;
+    o.out = folder + "/tribo";
+    r.ours = study::run_dem_job(c, o);
+    return r;
 }
 
 }  // namespace
@@ -268,15 +299,8 @@ BOOST_AUTO_TEST_CASE(a_checkpointed_run_resumes_with_its_charges_and_contact_his
 BOOST_AUTO_TEST_CASE(the_records_of_both_engines_pass_the_same_reader) {
     const model::DemCase c = small_case();
     const std::string folder = shared_folder(MPI_COMM_WORLD, "records");
-    study::DemJobOptions o;
-    o.quiet = true;
-    o.engine = study::DemEngine::liggghts;
-    o.out = folder + "/liggghts";
-    const study::DemJobResult lr = study::run_dem_job(c, o);
+    const BothEngines both = run_both_engines(c, folder);
     if (rank_of(MPI_COMM_WORLD) != 0) return;
-    o.engine = study::DemEngine::tribo;
-    o.out = folder + "/tribo";
-    study::run_dem_job(c, o);
     const reduced::PopulationInput a = reduced::read_dem_statistics(folder + "/liggghts", c);
     const reduced::PopulationInput b = reduced::read_dem_statistics(folder + "/tribo", c);
     BOOST_TEST(a.species.size() == b.species.size());
@@ -289,8 +313,70 @@ BOOST_AUTO_TEST_CASE(the_records_of_both_engines_pass_the_same_reader) {
             BOOST_TEST(lx == ly, "file " << f << " line " << line + 1);
         }
     }
-    BOOST_TEST(lr.run.exited == 60);
+    BOOST_TEST(both.liggghts.run.exited == 60);
     fs::remove_all(folder);
+}
+
+// A sphere the feed inserts while the run goes starts its fall at its insertion time on both
+// engines. In the bare tube without lateral spread, three spheres fed 1/46 s apart fall straight
+// down, touching neither the tube nor each other: velocity Verlet under a constant force is
+// exact, so each leaves on the first step k after its insertion with z_inlet - v0 t - g t^2 / 2
+// + r < z_exit (t = k dt), on our engine and on LIGGGHTS alike. The first sphere enters at t = 0
+// (before LIGGGHTS' first step), the other two during the run.
+BOOST_AUTO_TEST_CASE(free_falling_spheres_leave_on_the_same_step_on_both_engines) {
+    const model::DemCase c = free_fall_case();
+    const std::string folder = shared_folder(MPI_COMM_WORLD, "free-fall");
+    const BothEngines both = run_both_engines(c, folder);
+    if (rank_of(MPI_COMM_WORLD) != 0) return;
+    fs::remove_all(folder);
+    const study::DemJobResult &lg = both.liggghts, &ours = both.ours;
+    BOOST_REQUIRE(lg.run.exited == 3);
+    BOOST_REQUIRE(ours.run.exited == 3);
+    BOOST_REQUIRE(lg.run.dt_s == ours.run.dt_s);  // the same rule chose the step on both
+    const run::ChargerModel m = run::build_charger(c, cases::case_library(c));
+    const double dt = ours.run.dt_s, g = -engine::EngineSettings{}.gravity.z(), v0 = c.feed.inlet_speed_m_s;
+    const double r = m.species[0].radius_m;
+    const auto bottom_above_exit = [&](long k) {  // z + r - z_exit after k steps of free fall [m]
+        const double t = static_cast<double>(k) * dt;
+        return m.z_inlet - v0 * t - 0.5 * g * t * t + r - m.z_exit;
+    };
+    long k = 0;
+    while (bottom_above_exit(k) >= 0.0) ++k;
+    // The two integrators round differently (about 1e-16 m on centres 0.1 m from the origin): the
+    // exit step is theirs to agree on only where the fall crosses the plane far from a step's
+    // end; 1e-9 m is seven orders above that round-off and 1/1000 of a step's 2.5 um.
+    BOOST_REQUIRE(bottom_above_exit(k - 1) > 1e-9);
+    BOOST_REQUIRE(bottom_above_exit(k) < -1e-9);
+    const auto step = [dt](double t) { return std::lround(t / dt); };
+    for (int id = 0; id < 3; ++id) {
+        BOOST_TEST_CONTEXT("sphere " << id) {
+            const engine::ParticleStats &a = lg.run.particles[id], &b = ours.run.particles[id];
+            BOOST_TEST(step(a.t_insert) == step(b.t_insert));  // the feed's decisions agree
+            BOOST_TEST(step(b.t_exit) - step(b.t_insert) == k);  // ours
+            BOOST_TEST(step(a.t_exit) - step(a.t_insert) == k);  // LIGGGHTS
+        }
+    }
+    BOOST_TEST(step(lg.run.particles[2].t_insert) > 0);  // two of the three were fed during the run
+}
+
+// The hold-up (particles inside) is sampled on the same steps on both engines: with the spheres
+// of the test above on the same steps on both, every sample holds the same count, and the series
+// end on the same step, the one on which the last sphere left.
+BOOST_AUTO_TEST_CASE(both_engines_sample_the_hold_up_on_the_same_steps) {
+    const std::string folder = shared_folder(MPI_COMM_WORLD, "hold-up");
+    const BothEngines both = run_both_engines(free_fall_case(), folder);
+    if (rank_of(MPI_COMM_WORLD) != 0) return;
+    fs::remove_all(folder);
+    const std::vector<run::HoldupSample>&a = both.liggghts.run.holdup, &b = both.ours.run.holdup;
+    const double dt = both.ours.run.dt_s;
+    BOOST_REQUIRE(b.size() > 100u);  // 0.14 s at 1 ms
+    BOOST_REQUIRE_EQUAL(a.size(), b.size());
+    for (std::size_t k = 0; k < a.size(); ++k) {
+        BOOST_TEST_CONTEXT("sample " << k) {
+            BOOST_TEST(std::lround(a[k].t_s / dt) == std::lround(b[k].t_s / dt));
+            BOOST_TEST(a[k].particles == b[k].particles);
+        }
+    }
 }
 
 BOOST_AUTO_TEST_SUITE_END()
