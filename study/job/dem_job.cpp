@@ -215,6 +215,25 @@ model::DemCase case_of_restart(const std::string& out, double& dt_s, const input
     return c;
 }
 
+// The run's progress: the progress line (unless quiet), then the caller's own callback, if any.
+decltype(run::RunOptions::progress) progress_of(const DemJobOptions& o) {
+    decltype(run::RunOptions::progress) shown;
+    if (!o.quiet) {
+        const std::string label = o.progress_label;
+        shown = [label](const run::RunProgress& p) {
+            std::cerr << label
+                      << progress_line(double(p.exited) / std::max(1, p.total), p.wall_seconds,
+                                       fmt::format("{}/{} out, t = {:.3f} s", p.exited, p.total, p.sim_time_s))
+                      << std::flush;
+        };
+    }
+    if (!o.on_progress) return shown;
+    return [shown = std::move(shown), also = o.on_progress](const run::RunProgress& p) {
+        if (shown) shown(p);
+        also(p);
+    };
+}
+
 DemJobResult run_dem_job(const model::DemCase& given, const DemJobOptions& o) {
     const input::MaterialLibrary lib = input::case_library(given);  // the declared inputs in force
     const model::DemCase c = with_pp_area_ratios(given, lib);       // the PP reading's ratios, if any
@@ -250,20 +269,7 @@ DemJobResult run_dem_job(const model::DemCase& given, const DemJobOptions& o) {
         ro.resume = &saved.run_state;
         result.dt_rule = saved.dt_rule;  // the rule that chose the time step when the run began
     }
-    if (!o.quiet) {
-        const std::string label = o.progress_label;
-        ro.progress = [label](const run::RunProgress& p) {
-            std::cerr << label
-                      << progress_line(double(p.exited) / std::max(1, p.total), p.wall_seconds,
-                                       fmt::format("{}/{} out, t = {:.3f} s", p.exited, p.total, p.sim_time_s))
-                      << std::flush;
-        };
-    }
-    if (o.on_progress)
-        ro.progress = [shown = std::move(ro.progress), also = o.on_progress](const run::RunProgress& p) {
-            if (shown) shown(p);
-            also(p);
-        };
+    ro.progress = progress_of(o);
     std::unique_ptr<charging::ChargeTracker> tracker;
     if (c.charging.enabled) {
         tracker = std::make_unique<charging::ChargeTracker>(charging::load_channels(c), true, near_field_of(c));

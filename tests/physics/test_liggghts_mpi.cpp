@@ -110,7 +110,7 @@ Run run_small(MPI_Comm comm, bool walls_charge, const std::string& what, long sn
 // Three spheres of the SSSS sample fed 1/46 s apart into the bare tube without lateral spread:
 // each falls freely through the tube, touching neither the tube nor another.
 model::DemCase free_fall_case() {
-    model::DemCase c = cases::load_dem_case(std::string(TRIBO_TEST_CASES_DIR) + "/samples/ssss-ptfe-1.59.toml");
+    model::DemCase c = input::load_dem_case(std::string(TRIBO_TEST_CASES_DIR) + "/samples/ssss-ptfe-1.59.toml");
     c.species[0].count = 3;
     c.charger.baffle = false;
     c.feed.inlet_lateral_speed_m_s = 0.0;
@@ -333,7 +333,7 @@ BOOST_AUTO_TEST_CASE(free_falling_spheres_leave_on_the_same_step_on_both_engines
     BOOST_REQUIRE(lg.run.exited == 3);
     BOOST_REQUIRE(ours.run.exited == 3);
     BOOST_REQUIRE(lg.run.dt_s == ours.run.dt_s);  // the same rule chose the step on both
-    const run::ChargerModel m = run::build_charger(c, cases::case_library(c));
+    const run::ChargerModel m = run::build_charger(c, input::case_library(c));
     const double dt = ours.run.dt_s, g = -engine::EngineSettings{}.gravity.z(), v0 = c.feed.inlet_speed_m_s;
     const double r = m.species[0].radius_m;
     const auto bottom_above_exit = [&](long k) {  // z + r - z_exit after k steps of free fall [m]
