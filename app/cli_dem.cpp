@@ -59,6 +59,9 @@ struct GeometryOptions {
     double pitch_deg = 270.0;
     double thickness_mm = 1.0;
     double step_deg = 3.0;
+    int segments = 1;
+    double segment_angle_deg = 0.0;
+    double segment_gap_mm = 0.0;
 };
 }  // namespace
 
@@ -154,8 +157,14 @@ void add_dem_commands(CLI::App& app, const Context& ctx, std::function<void()>& 
     geo->add_option("--pitch", g->pitch_deg, "pitch angle: twist of the 45 mm baffle [deg]")->capture_default_str();
     geo->add_option("--thickness-mm", g->thickness_mm, "baffle thickness [mm]")->capture_default_str();
     geo->add_option("--angle-step-deg", g->step_deg, "mesh resolution: twist per slice [deg]")->capture_default_str();
+    geo->add_option("--segments", g->segments, "baffle segments in series (1-10)")->capture_default_str();
+    geo->add_option("--segment-angle-deg", g->segment_angle_deg, "turn of each segment from the one above [deg]")->capture_default_str();
+    geo->add_option("--segment-gap-mm", g->segment_gap_mm, "bare tube between segments [mm]")->capture_default_str();
     geo->callback([g, &action] {
-        action = [g] { write_geometry_stl(g->stl, g->pitch_deg, g->thickness_mm, g->step_deg); };
+        action = [g] {
+            write_geometry_stl(g->stl, g->pitch_deg, g->thickness_mm, g->step_deg, g->segments, g->segment_angle_deg,
+                               g->segment_gap_mm);
+        };
     });
 }
 

@@ -38,6 +38,7 @@ constexpr double min_radius_m = 10e-6;
 // A baffle thinner than this is not a part that can be made (sheet metal starts at about 0.1 mm)
 // and its walls' contact normals flip within one overlap.
 constexpr double min_baffle_thickness_m = 10e-6;
+constexpr int max_baffle_segments = 10;  // the multi-segment chargers of Trigwell et al. and Quinn et al. have a few
 // Air breaks down at about 3 MV/m (Paschen, near atmospheric pressure): a sphere cannot hold more
 // than q = 4 pi eps0 r^2 E_b (Gauss's law at its surface); a larger initial charge means nothing.
 constexpr double air_breakdown_V_m = 3e6;
@@ -116,6 +117,11 @@ void validate(const model::DemCase& c, const MaterialLibrary& lib) {
     length(ch.tube_length_below_baffle_m, "charger.tube_length_below_baffle_mm", true);
     length(ch.inlet_height_above_baffle_m, "charger.inlet_height_above_baffle_mm", false);
     length(ch.collar_height_above_inlet_m, "charger.collar_height_above_inlet_mm", true);
+    length(ch.segment_gap_m, "charger.segment_gap_mm", true);
+    if (ch.baffle_segments < 1 || ch.baffle_segments > max_baffle_segments)
+        throw InputError(f, "charger.baffle_segments", fmt::format("{}", ch.baffle_segments),
+                         fmt::format("must be a whole number from 1 to {}", max_baffle_segments));
+    require_range(f, "charger.segment_angle_deg", ch.segment_angle_deg, 0.0, 360.0, 1.0, "[deg]");
     if (ch.baffle) {
         // Ten full turns over the baffle's height is far beyond any charger (the paper: 180-540 deg).
         if (ch.pitch_angle_deg == 0.0 || !std::isfinite(ch.pitch_angle_deg) || std::abs(ch.pitch_angle_deg) > 3600.0)
@@ -310,7 +316,8 @@ model::DemCase load_dem_case(const std::string& path, const MaterialsDefault& ma
         reject_unknown_keys(doc, t, "charger",
                             {"baffle", "pitch_angle_deg", "baffle_height_mm", "baffle_thickness_mm", "tube_inner_diameter_mm",
                              "tube_length_below_baffle_mm", "inlet_height_above_baffle_mm", "collar_height_above_inlet_mm",
-                             "wall_material", "baffle_surface", "baffle_mesh_step_deg"});
+                             "wall_material", "baffle_surface", "baffle_mesh_step_deg", "baffle_segments",
+                             "segment_angle_deg", "segment_gap_mm"});
         model::ChargerSpec& ch = c.charger;
         ch.baffle = optional_bool(doc, t, "charger", "baffle", ch.baffle);
         ch.pitch_angle_deg = optional_number(doc, t, "charger", "pitch_angle_deg", ch.pitch_angle_deg);
@@ -323,6 +330,10 @@ model::DemCase load_dem_case(const std::string& path, const MaterialsDefault& ma
         mm("tube_length_below_baffle_mm", ch.tube_length_below_baffle_m);
         mm("inlet_height_above_baffle_mm", ch.inlet_height_above_baffle_m);
         mm("collar_height_above_inlet_mm", ch.collar_height_above_inlet_m);
+        mm("segment_gap_mm", ch.segment_gap_m);
+        if (has_key(t, "baffle_segments"))
+            ch.baffle_segments = static_cast<int>(require_integer(doc, t, "charger", "baffle_segments", 1, max_baffle_segments));
+        ch.segment_angle_deg = optional_number(doc, t, "charger", "segment_angle_deg", ch.segment_angle_deg);
         if (has_key(t, "wall_material")) ch.wall_material = require_string(doc, t, "charger", "wall_material");
         if (has_key(t, "baffle_surface")) {
             ch.baffle_surface = require_string(doc, t, "charger", "baffle_surface");
@@ -486,11 +497,13 @@ std::string resolved_toml(const model::DemCase& dem_case) {
     const model::ChargerSpec& c = charger;
     s += fmt::format("[charger]\nbaffle = {}\npitch_angle_deg = {}\nbaffle_height_mm = {}\nbaffle_thickness_mm = {}\n"
                      "tube_inner_diameter_mm = {}\ntube_length_below_baffle_mm = {}\ninlet_height_above_baffle_mm = {}\n"
-                     "collar_height_above_inlet_mm = {}\nwall_material = {}\nbaffle_surface = {}\nbaffle_mesh_step_deg = {}\n\n",
+                     "collar_height_above_inlet_mm = {}\nwall_material = {}\nbaffle_surface = {}\nbaffle_mesh_step_deg = {}\n"
+                     "baffle_segments = {}\nsegment_angle_deg = {}\nsegment_gap_mm = {}\n\n",
                      c.baffle, c.pitch_angle_deg, c.baffle_height_m * 1e3, c.baffle_thickness_m * 1e3,
                      c.tube_inner_diameter_m * 1e3, c.tube_length_below_baffle_m * 1e3,
                      c.inlet_height_above_baffle_m * 1e3, c.collar_height_above_inlet_m * 1e3, toml_string(c.wall_material),
-                     toml_string(c.baffle_surface), c.baffle_mesh_step_deg);
+                     toml_string(c.baffle_surface), c.baffle_mesh_step_deg, c.baffle_segments, c.segment_angle_deg,
+                     c.segment_gap_m * 1e3);
     s += fmt::format("[feed]\nmode = {}\nrate_per_s = {}\ninlet_speed_m_s = {}\ninlet_lateral_speed_m_s = {}\n"
                      "inlet_position = {}\nstream_height_mm = {}\ntarget_holdup = {}\nregion_solid_fraction = {}\n\n",
                      toml_string(model::feed_mode_name(feed.mode)), feed.rate_per_s, feed.inlet_speed_m_s,

@@ -63,8 +63,14 @@ struct ChargerSpec {
     double pitch_angle_deg = 270.0;         // twist of the baffle over its height (Section 3.2)
     double baffle_height_m = 45e-3;         // Section 3.1
     double baffle_thickness_m = 1e-3;       // not published: 1 mm (reading notes)
+    // Baffle segments in series (dem/geometry/baffle_stack.h): each a helicoid of the pitch over
+    // baffle_height_m, segment k below segment k - 1 with its top edge turned by segment_angle_deg
+    // from the bottom edge of the one above and segment_gap_m of bare tube between them.
+    int baffle_segments = 1;
+    double segment_angle_deg = 0.0;         // [deg]
+    double segment_gap_m = 0.0;             // [m]
     double tube_inner_diameter_m = 19e-3;   // Section 3.1
-    double tube_length_below_baffle_m = 0;  // not published: the tube ends at the baffle's bottom
+    double tube_length_below_baffle_m = 0;  // not published: the tube ends at the (lowest) baffle's bottom
     double inlet_height_above_baffle_m = 10e-3;   // Section 3.2
     double collar_height_above_inlet_m = 20e-3;   // not published (reading notes)
     std::string wall_material = "Aluminium";

@@ -85,6 +85,11 @@ tribo_test_executable(test_engine
   LIBS tribo_study tribo_run tribo_records tribo_verify
   SUITES engine_physics charger_run case_validation parallel_runs contact_statistics)
 
+tribo_test_executable(test_baffle_segments
+  SOURCES physics/test_baffle_segments.cpp
+  LIBS tribo_run tribo_input
+  SUITES segment_run segment_case_keys)
+
 tribo_test_executable(test_insertion
   SOURCES physics/test_insertion.cpp
   LIBS tribo_run tribo_input GSL::gsl

@@ -61,7 +61,7 @@ void ChargeTracker::refresh_sources() {
     const auto& p = engine_->particles();
     positions_.resize(p.motion.size());
     for (int s : p.active_slots) positions_[s] = p.motion[s].position;
-    const geometry::HelicoidBaffle* baffle = engine_->walls().baffle ? &*engine_->walls().baffle : nullptr;
+    const geometry::BaffleStack* baffle = engine_->walls().baffle ? &*engine_->walls().baffle : nullptr;
     const geometry::Tube* tube = engine_->walls().tube ? &*engine_->walls().tube : nullptr;
     sources_.reset(positions_, p.active_slots, baffle, tube, near_);
     sources_step_ = engine_->steps();

@@ -177,6 +177,26 @@ Vec3 baffle_image(const geometry::HelicoidBaffle& b, const Vec3& s) {
     return s - 2.0 * d * c.normal;
 }
 
+bool segment_crosses_baffle(const geometry::BaffleStack& b, const Vec3& a, const Vec3& c) {
+    if (b.size() == 1) return segment_crosses_baffle(b.segment(0), a, c);
+    const double H = b.segment(0).height(), z_lo = std::min(a.z(), c.z()), z_hi = std::max(a.z(), c.z());
+    for (int k = 0; k < b.size(); ++k) {
+        const double z0 = b.z_offset(k);
+        if (z_hi < z0 || z_lo > z0 + H) continue;  // the segment misses this one's height
+        const Vec3 shift(0.0, 0.0, z0);
+        if (segment_crosses_baffle(b.segment(k), a - shift, c - shift)) return true;
+    }
+    return false;
+}
+
+Vec3 baffle_image(const geometry::BaffleStack& b, const Vec3& s) {
+    if (b.size() == 1) return baffle_image(b.segment(0), s);
+    const geometry::StackClosestPoint c = b.closest_point(s);
+    const Vec3 surface = c.point + 0.5 * b.thickness() * c.normal;  // the nearest segment's face
+    const double d = (s - surface).dot(c.normal);
+    return s - 2.0 * d * c.normal;
+}
+
 Vec3 tube_image(const geometry::Tube& tube, const Vec3& s) {
     const double rho = std::hypot(s.x(), s.y());
     if (rho == 0.0) return s + Vec3(2.0 * tube.radius(), 0.0, 0.0);
@@ -185,19 +205,23 @@ Vec3 tube_image(const geometry::Tube& tube, const Vec3& s) {
 }
 
 void near_field_terms(const Vec3& x, const std::vector<Vec3>& pos, const std::vector<int>& candidates, int skip_self,
-                      const geometry::HelicoidBaffle* baffle, const NearFieldSettings& s, const geometry::Tube* tube,
+                      const geometry::BaffleStack* baffle, const NearFieldSettings& s, const geometry::Tube* tube,
                       const std::vector<Vec3>* images, const std::vector<Vec3>* tube_images,
                       std::vector<NearFieldTerm>& terms) {
     terms.clear();
     const double cut2 = s.cutoff_m * s.cutoff_m;
     const bool screening = baffle && s.baffle_screening;
-    const StripAngle at_x = screening ? strip_angle(*baffle, x) : StripAngle{};
+    // One segment: its strip angle at x once for every source; a stack tests each segment.
+    const geometry::HelicoidBaffle* single = baffle && baffle->size() == 1 ? &baffle->segment(0) : nullptr;
+    const StripAngle at_x = screening && single ? strip_angle(*single, x) : StripAngle{};
     for (int k : candidates) {
         if (k == skip_self) continue;
         if ((pos[k] - x).squaredNorm() > cut2) continue;
         NearFieldTerm t;
         t.source = k;
-        t.in_view = !(screening && segment_crosses_baffle(*baffle, x, pos[k], at_x));  // Fig. 3
+        const bool hidden = screening && (single ? segment_crosses_baffle(*single, x, pos[k], at_x)
+                                                 : segment_crosses_baffle(*baffle, x, pos[k]));
+        t.in_view = !hidden;  // Fig. 3
         t.charge = separation(x, pos[k]);
         if (baffle && s.baffle_images) {
             t.has_baffle_image = true;
@@ -224,7 +248,7 @@ Vec3 near_field_sum(const std::vector<NearFieldTerm>& terms, const std::vector<d
 }
 
 Vec3 near_field(const Vec3& x, const std::vector<Vec3>& pos, const std::vector<double>& q, int skip_self,
-                int skip_partner, const geometry::HelicoidBaffle* baffle, const NearFieldSettings& s,
+                int skip_partner, const geometry::BaffleStack* baffle, const NearFieldSettings& s,
                 const geometry::Tube* tube) {
     if (!s.enabled) return Vec3::Zero();
     std::vector<int> all(pos.size());

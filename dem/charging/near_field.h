@@ -11,6 +11,7 @@
 // near_field_sum dots them with one channel's charges. The sum visits the sources in the
 // order given (ascending index) and evaluates each term with the same arithmetic as
 // point_charge_field, so the field is bit-identical to the one-loop form near_field.
+#include "dem/geometry/baffle_stack.h"
 #include "dem/geometry/helicoid_baffle.h"
 #include "dem/geometry/tube.h"
 
@@ -59,8 +60,14 @@ struct StripAngle {
 StripAngle strip_angle(const geometry::HelicoidBaffle& baffle, const Vec3& a);
 bool segment_crosses_baffle(const geometry::HelicoidBaffle& baffle, const Vec3& a, const Vec3& b, const StripAngle& at_a);
 
-// Image of a charge at s in the tangent plane of the baffle's face nearest to it.
+// A stack of segments: the segment a-b crosses ANY segment (each tested as above in its own
+// frame; one segment: exactly the test above).
+bool segment_crosses_baffle(const geometry::BaffleStack& baffle, const Vec3& a, const Vec3& b);
+
+// Image of a charge at s in the tangent plane of the baffle's face nearest to it (of a stack:
+// the nearest segment's face).
 Vec3 baffle_image(const geometry::HelicoidBaffle& baffle, const Vec3& s);
+Vec3 baffle_image(const geometry::BaffleStack& baffle, const Vec3& s);
 
 // Image of a charge at s in the tangent plane of the tube wall nearest to it: s + 2 (R - rho) rho_hat.
 Vec3 tube_image(const geometry::Tube& tube, const Vec3& s);
@@ -78,7 +85,7 @@ struct NearFieldTerm {
 // out) that lie within r_cutoff, into `terms` (replaced). The images of source k are images[k] and
 // tube_images[k] when those are given, else computed here. baffle and tube may be null.
 void near_field_terms(const Vec3& x, const std::vector<Vec3>& positions, const std::vector<int>& candidates,
-                      int skip_self, const geometry::HelicoidBaffle* baffle, const NearFieldSettings& s,
+                      int skip_self, const geometry::BaffleStack* baffle, const NearFieldSettings& s,
                       const geometry::Tube* tube, const std::vector<Vec3>* images,
                       const std::vector<Vec3>* tube_images, std::vector<NearFieldTerm>& terms);
 
@@ -90,7 +97,7 @@ Vec3 near_field_sum(const std::vector<NearFieldTerm>& terms, const std::vector<d
 // is E_ij); images of all sources except skip_self. baffle and tube may be null. Every source is
 // a candidate (the reference the cell list of near_field_sources.h is checked against).
 Vec3 near_field(const Vec3& x, const std::vector<Vec3>& positions, const std::vector<double>& charges, int skip_self,
-                int skip_partner, const geometry::HelicoidBaffle* baffle, const NearFieldSettings& s,
+                int skip_partner, const geometry::BaffleStack* baffle, const NearFieldSettings& s,
                 const geometry::Tube* tube = nullptr);
 
 }  // namespace tribo::charging

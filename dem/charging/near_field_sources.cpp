@@ -16,7 +16,7 @@ int NearFieldSources::cell_coordinate(double v, double lo, int n) const {
 }
 
 void NearFieldSources::reset(const std::vector<Vec3>& positions, const std::vector<int>& active,
-                             const geometry::HelicoidBaffle* baffle, const geometry::Tube* tube,
+                             const geometry::BaffleStack* baffle, const geometry::Tube* tube,
                              const NearFieldSettings& settings) {
     baffle_ = baffle;
     tube_ = tube;

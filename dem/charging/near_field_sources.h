@@ -21,7 +21,7 @@ public:
     // positions[k] for every index k (e.g. engine slot); only `active` (ascending) are sources.
     // positions, baffle and tube (which may be null) must outlive the next reset, unchanged.
     void reset(const std::vector<Vec3>& positions, const std::vector<int>& active,
-               const geometry::HelicoidBaffle* baffle, const geometry::Tube* tube, const NearFieldSettings& settings);
+               const geometry::BaffleStack* baffle, const geometry::Tube* tube, const NearFieldSettings& settings);
 
     // Active indices other than skip within r_cutoff of x, ascending (cell list; the same set as
     // testing every active index).
@@ -32,7 +32,7 @@ public:
 
 private:
     std::size_t cell_list_from_;
-    const geometry::HelicoidBaffle* baffle_ = nullptr;
+    const geometry::BaffleStack* baffle_ = nullptr;
     const geometry::Tube* tube_ = nullptr;
     NearFieldSettings settings_;
     const std::vector<Vec3>* positions_ = nullptr;

@@ -1,8 +1,8 @@
 #pragma once
 // The static walls of a DEM run, all of one material: an optional tube (the charger's tube and
-// collar), any number of planes, and an optional helicoid baffle. Each wall answers one query:
+// collar), any number of planes, and an optional helicoid baffle (one or more segments in series). Each wall answers one query:
 // where is its contact surface nearest to a sphere centre.
-#include "dem/geometry/helicoid_baffle.h"
+#include "dem/geometry/baffle_stack.h"
 #include "dem/geometry/mesh_distance.h"
 #include "dem/geometry/plane.h"
 #include "dem/geometry/tube.h"
@@ -46,7 +46,7 @@ class WallSet {
 public:
     std::optional<geometry::Tube> tube;
     std::vector<geometry::Plane> planes;
-    std::optional<geometry::HelicoidBaffle> baffle;
+    std::optional<geometry::BaffleStack> baffle;  // one wall: the nearest segment answers
     // If set, the baffle's contact surface is this triangle mesh of it (charger.baffle_surface =
     // "mesh"): distance, point and normal come from the mesh, the part from the helicoid.
     std::shared_ptr<const geometry::MeshDistance> baffle_mesh;

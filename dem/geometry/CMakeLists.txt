@@ -3,6 +3,7 @@
 add_library(tribo_geometry
   helicoid_baffle.cpp
   helicoid_closest_point.cpp
+  baffle_stack.cpp
   tube.cpp
   plane.cpp
   baffle_mesh.cpp

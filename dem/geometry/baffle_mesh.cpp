@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
@@ -177,6 +178,27 @@ TriangleMesh mesh_baffle(const HelicoidBaffle& baffle, const BaffleMeshOptions& 
     add_cap(mesh, baffle, loop, std::move(ring), H, +1.0, n_s, n_m);
     add_cap(mesh, baffle, loop, std::move(bottom_ring), 0.0, -1.0, n_s, n_m);
     return mesh;
+}
+
+TriangleMesh mesh_baffle_stack(const BaffleStack& stack, const BaffleMeshOptions& options) {
+    TriangleMesh all = mesh_baffle(stack.segment(0), options);
+    for (int k = 1; k < stack.size(); ++k) {
+        const TriangleMesh m = mesh_baffle(stack.segment(k), options);
+        const auto base = static_cast<std::uint32_t>(all.vertices.size());
+        for (const Eigen::Vector3d& v : m.vertices) all.vertices.push_back(v + Eigen::Vector3d(0.0, 0.0, stack.z_offset(k)));
+        for (const auto& t : m.triangles) all.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+    }
+    return all;
+}
+
+void clip_to_bore(TriangleMesh& mesh, double radius) {
+    for (Eigen::Vector3d& v : mesh.vertices) {
+        const double rho = std::hypot(v.x(), v.y());
+        if (rho > radius) {
+            v.x() *= radius / rho;
+            v.y() *= radius / rho;
+        }
+    }
 }
 
 }  // namespace tribo::geometry

@@ -1,6 +1,7 @@
 #pragma once
 // Closed triangle mesh of the solid helicoid baffle's surface; every vertex lies exactly (to
 // rounding) on the surface at distance t/2 from the mid-surface.
+#include "dem/geometry/baffle_stack.h"
 #include "dem/geometry/helicoid_baffle.h"
 #include "dem/geometry/triangle_mesh.h"
 
@@ -38,5 +39,14 @@ BaffleMeshResolution baffle_mesh_resolution(const HelicoidBaffle& baffle,
 // the last ring collapses onto the ridge line X(s, end) +- (t/2) T. The mesh is watertight and
 // outward oriented, with 2 n_z M + 2 (2 M (n_m - 1) + 4 n_s + 2 n_e) triangles.
 TriangleMesh mesh_baffle(const HelicoidBaffle& baffle, const BaffleMeshOptions& options = {});
+
+// The meshes of the stack's segments (mesh_baffle, each moved to its z offset) in one mesh of N
+// closed shells; with one segment, mesh_baffle of it.
+TriangleMesh mesh_baffle_stack(const BaffleStack& stack, const BaffleMeshOptions& options = {});
+
+// Moves every vertex farther than `radius` from the axis radially onto that radius (same azimuth
+// and z). The rounded side edges of a baffle as wide as the bore reach R + t/2, into the tube
+// wall; this cuts them to the bore, as the part that is built is cut.
+void clip_to_bore(TriangleMesh& mesh, double radius);
 
 }  // namespace tribo::geometry

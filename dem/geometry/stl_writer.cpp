@@ -109,9 +109,16 @@ void write_stl_ascii(const std::filesystem::path& path, const TriangleMesh& mesh
     write_atomically(path, stl_text(mesh, solid_name));
 }
 
+void write_baffle_stl(const std::filesystem::path& path, const BaffleStack& baffle,
+                      const BaffleMeshOptions& options) {
+    TriangleMesh mesh = mesh_baffle_stack(baffle, options);
+    clip_to_bore(mesh, baffle.radius());
+    write_stl_ascii(path, mesh, "baffle");
+}
+
 void write_baffle_stl(const std::filesystem::path& path, const HelicoidBaffle& baffle,
                       const BaffleMeshOptions& options) {
-    write_stl_ascii(path, mesh_baffle(baffle, options), "baffle");
+    write_baffle_stl(path, BaffleStack(baffle.params()), options);
 }
 
 void write_tube_stl(const std::filesystem::path& path, const Tube& tube, double angle_step_deg) {

@@ -17,7 +17,10 @@ namespace tribo::geometry {
 void write_stl_ascii(const std::filesystem::path& path, const TriangleMesh& mesh,
                      std::string_view solid_name);
 
-// The solid baffle (mesh_baffle) as solid "baffle".
+// The solid baffle, all its segments (mesh_baffle_stack) cut to the bore (clip_to_bore at the
+// segments' radius, the tube's inner radius), as solid "baffle".
+void write_baffle_stl(const std::filesystem::path& path, const BaffleStack& baffle,
+                      const BaffleMeshOptions& options = {});
 void write_baffle_stl(const std::filesystem::path& path, const HelicoidBaffle& baffle,
                       const BaffleMeshOptions& options = {});
 

@@ -54,7 +54,11 @@ ChargerModel build_charger(const model::DemCase& c, const input::MaterialLibrary
     // The region feed generates the sample inside the collar; a collar too short for it at the
     // stated solid fraction is extended upwards (insertion.h).
     if (c.feed.mode == model::FeedMode::region) m.z_top = std::max(m.z_top, region_of(c).z_top);
-    m.z_exit = -ch.tube_length_below_baffle_m;
+    // The tube runs on below the lowest segment, whose bottom edge is at -(N - 1)(H + g)
+    // (dem/geometry/baffle_stack.h): the exit plane follows the stack, the inlet stays above its top.
+    const int n_seg = ch.baffle_segments;
+    m.z_exit = n_seg == 1 ? -ch.tube_length_below_baffle_m
+                          : -(n_seg - 1) * (ch.baffle_height_m + ch.segment_gap_m) - ch.tube_length_below_baffle_m;
     m.walls.tube.emplace(m.tube_radius, m.z_exit, m.z_top);  // tube and collar: one aluminium cylinder
     if (ch.baffle) {
         geometry::HelicoidBaffleParams b;
@@ -62,7 +66,16 @@ ChargerModel build_charger(const model::DemCase& c, const input::MaterialLibrary
         b.radius = m.tube_radius;
         b.height = ch.baffle_height_m;
         b.thickness = ch.baffle_thickness_m;
-        m.walls.baffle.emplace(b);
+        if (n_seg == 1) {
+            m.walls.baffle.emplace(b);
+        } else {
+            geometry::BaffleStackParams stack;
+            stack.segment = b;
+            stack.segments = n_seg;
+            stack.segment_angle = ch.segment_angle_deg * std::numbers::pi / 180.0;
+            stack.gap = ch.segment_gap_m;
+            m.walls.baffle.emplace(stack);
+        }
         if (ch.baffle_surface == "mesh") m.walls.baffle_mesh = baffle_mesh_distance(m, ch);
     }
     return m;
@@ -76,7 +89,7 @@ geometry::BaffleMeshOptions baffle_mesh_options(const model::ChargerSpec& ch) {
 }
 
 geometry::TriangleMesh baffle_mesh_of(const ChargerModel& m, const model::ChargerSpec& ch) {
-    return geometry::mesh_baffle(*m.walls.baffle, baffle_mesh_options(ch));
+    return geometry::mesh_baffle_stack(*m.walls.baffle, baffle_mesh_options(ch));
 }
 
 std::shared_ptr<const geometry::MeshDistance> baffle_mesh_distance(const ChargerModel& m, const model::ChargerSpec& ch) {

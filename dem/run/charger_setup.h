@@ -26,7 +26,7 @@ struct ChargerModel {
 // With charger.baffle_surface = "mesh", walls.baffle_mesh is the baffle's mesh (baffle_mesh_of).
 ChargerModel build_charger(const model::DemCase& c, const input::MaterialLibrary& lib);
 
-// The baffle's triangle mesh at charger.baffle_mesh_step_deg (slices and face segments) and 30-degree
+// The baffle's triangle mesh (all its segments) at charger.baffle_mesh_step_deg (slices and face segments) and 30-degree
 // steps round its rounded edges: the one the LIGGGHTS engine gives LIGGGHTS, and the contact surface
 // of ours with baffle_surface = "mesh".
 geometry::BaffleMeshOptions baffle_mesh_options(const model::ChargerSpec& ch);

@@ -180,23 +180,34 @@ void write_all_samples(const Context& ctx, const std::string& out, int jobs, boo
     if (!incomplete.empty()) throw RunIncomplete("incomplete runs (their summary.txt says so):" + incomplete);
 }
 
-void write_geometry_stl(const std::string& stl, double pitch_deg, double thickness_mm, double step_deg) {
+void write_geometry_stl(const std::string& stl, double pitch_deg, double thickness_mm, double step_deg, int segments,
+                        double segment_angle_deg, double segment_gap_mm) {
     if (pitch_deg == 0.0) throw InputError("command line", "--pitch", "0", "the baffle needs a nonzero twist");
     if (!(thickness_mm > 0.0 && thickness_mm < 9.5))
         throw InputError("command line", "--thickness-mm", fmt::format("{}", thickness_mm), "must lie in (0, 9.5)");
     if (!(step_deg > 0.0 && step_deg <= 90.0))
         throw InputError("command line", "--angle-step-deg", fmt::format("{}", step_deg), "must lie in (0, 90]");
-    geometry::HelicoidBaffleParams p;
-    p.twist = pitch_deg * std::numbers::pi / 180.0;
-    p.thickness = thickness_mm * 1e-3;
-    const geometry::HelicoidBaffle baffle(p);
+    if (segments < 1 || segments > 10)
+        throw InputError("command line", "--segments", fmt::format("{}", segments), "must be a whole number from 1 to 10");
+    if (!(segment_angle_deg >= 0.0 && segment_angle_deg <= 360.0))
+        throw InputError("command line", "--segment-angle-deg", fmt::format("{}", segment_angle_deg), "must lie in [0, 360]");
+    if (!(segment_gap_mm >= 0.0 && segment_gap_mm <= 1000.0))
+        throw InputError("command line", "--segment-gap-mm", fmt::format("{}", segment_gap_mm), "must lie in [0, 1000]");
+    geometry::BaffleStackParams p;
+    p.segment.twist = pitch_deg * std::numbers::pi / 180.0;
+    p.segment.thickness = thickness_mm * 1e-3;
+    p.segments = segments;
+    p.segment_angle = segment_angle_deg * std::numbers::pi / 180.0;
+    p.gap = segment_gap_mm * 1e-3;
+    const geometry::BaffleStack baffle(p);
     geometry::BaffleMeshOptions mesh;
     mesh.angle_step_deg = step_deg;
     try {
         geometry::write_baffle_stl(stl, baffle, mesh);
         std::filesystem::path tube = stl;
         tube.replace_filename(tube.stem().string() + "-tube.stl");
-        geometry::write_tube_stl(tube, geometry::Tube(9.5e-3, 0.0, 75e-3), step_deg);
+        // The tube from the lowest segment's bottom edge to the collar's top (the case defaults).
+        geometry::write_tube_stl(tube, geometry::Tube(9.5e-3, baffle.z_bottom(), 75e-3), step_deg);
         std::cout << "wrote " << stl << " and " << tube.string() << "\n";
     } catch (const std::runtime_error& e) {
         throw InputError(stl, "--stl", stl, e.what());

@@ -46,6 +46,7 @@ void write_all_samples(const Context& ctx, const std::string& out, int jobs, boo
 
 // `tribo geometry --stl FILE`: the baffle (pitch [deg], thickness [mm], slices of step [deg]) and
 // the tube (FILE with -tube before .stl) as ASCII STL in metres.
-void write_geometry_stl(const std::string& stl, double pitch_deg, double thickness_mm, double step_deg);
+void write_geometry_stl(const std::string& stl, double pitch_deg, double thickness_mm, double step_deg, int segments = 1,
+                        double segment_angle_deg = 0.0, double segment_gap_mm = 0.0);
 
 }  // namespace tribo::study

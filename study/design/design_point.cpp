@@ -41,13 +41,14 @@ void set_variable(model::DemCase& c, const std::string& name, double x, const st
     else if (name == "baffle_length_mm") c.charger.baffle_height_m = x;
     else if (name == "baffle_thickness_mm") c.charger.baffle_thickness_m = x;
     else if (name == "inlet_height_mm") c.charger.inlet_height_above_baffle_m = x;
+    else if (name == "baffle_segments") c.charger.baffle_segments = static_cast<int>(x);  // a whole number (design_file.cpp)
+    else if (name == "segment_angle_deg") c.charger.segment_angle_deg = x;
     else if (name == "feed_rate_per_s") {
         if (c.feed.mode != model::FeedMode::plane)
             throw InputError(source, "variables.feed_rate_per_s", fmt::format("{}", x), "the sample's feed is not a stream at a rate (feed.mode = plane)");
         c.feed.rate_per_s = x;
     } else
-        throw InputError(source, "variables." + name, fmt::format("{}", x),
-                         "this design variable needs the multi-segment baffle, which this build does not have yet");
+        throw InputError(source, "variables." + name, fmt::format("{}", x), "not a design variable");
 }
 
 }  // namespace

@@ -171,6 +171,7 @@ BOOST_AUTO_TEST_CASE(a_charge_behind_the_baffle_contributes_nothing) {
     geometry::HelicoidBaffleParams bp;
     bp.twist = 270.0 * M_PI / 180.0;
     const geometry::HelicoidBaffle baffle(bp);
+    const geometry::BaffleStack stack(bp);
     // Two points 2 mm either side of the strip's face at mid-height, 4 mm from the axis.
     const double z = 0.02, phi = baffle.angle(z);
     const Vec3 u(std::cos(phi), std::sin(phi), 0.0), n = baffle.face_normal(4e-3, z);
@@ -178,10 +179,10 @@ BOOST_AUTO_TEST_CASE(a_charge_behind_the_baffle_contributes_nothing) {
     const Vec3 a = on + 2e-3 * n, b = on - 2e-3 * n;
     NearFieldSettings s;
     s.baffle_images = false;
-    const Vec3 screened = near_field(a, {b}, {1e-12}, -1, -1, &baffle, s);
+    const Vec3 screened = near_field(a, {b}, {1e-12}, -1, -1, &stack, s);
     BOOST_TEST(screened.norm() == 0.0);  // the grounded strip hides it completely (Fig. 3)
     s.baffle_screening = false;
-    const Vec3 open = near_field(a, {b}, {1e-12}, -1, -1, &baffle, s);
+    const Vec3 open = near_field(a, {b}, {1e-12}, -1, -1, &stack, s);
     BOOST_TEST(open.norm() == 1e-12 / (4 * M_PI * 8.8541878128e-12 * 16e-6), tt::tolerance(1e-12));  // Coulomb, 4 mm
     BOOST_TEST(!segment_crosses_baffle(baffle, a, a + 1e-3 * u));  // a segment on one side does not cross
 }
@@ -194,6 +195,7 @@ BOOST_AUTO_TEST_CASE(point_charge_near_a_grounded_plane_has_the_image_field) {
     geometry::HelicoidBaffleParams bp;
     bp.twist = 1.0 * M_PI / 180.0;
     const geometry::HelicoidBaffle baffle(bp);
+    const geometry::BaffleStack stack(bp);
     const double z = 0.02, d = 1e-3, q = 2e-12;
     const Vec3 n = baffle.face_normal(0.0, z);
     const Vec3 face = Vec3(0, 0, z) + 0.5 * baffle.thickness() * n;
@@ -201,7 +203,7 @@ BOOST_AUTO_TEST_CASE(point_charge_near_a_grounded_plane_has_the_image_field) {
     NearFieldSettings s;
     s.baffle_screening = false;
     // The source and its image together, at the face point below the source.
-    const Vec3 e = near_field(face + 1e-12 * n, {source}, {q}, -1, -1, &baffle, s);
+    const Vec3 e = near_field(face + 1e-12 * n, {source}, {q}, -1, -1, &stack, s);
     const double expected = -2.0 * q / (4 * M_PI * 8.8541878128e-12 * d * d);
     BOOST_TEST(e.dot(n) == expected, tt::tolerance(1e-3));
     BOOST_TEST(std::abs(e.cross(n).norm()) < 1e-3 * std::abs(expected));  // no tangential field

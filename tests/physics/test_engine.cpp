@@ -259,7 +259,7 @@ BOOST_AUTO_TEST_CASE(the_mesh_baffle_answers_within_its_facets_and_holds_the_sph
     // The facets' largest deviation from the solid: the chord of the outer helix over one slice's
     // twist dtheta, R (1 - cos(dtheta / 2)), plus the bilinear patch's twist k ds dz / 4 (k = twist / H,
     // ds and dz one segment and one slice), the two parts of a ruled surface's interpolation error.
-    const geometry::BaffleMeshResolution res = geometry::baffle_mesh_resolution(*m.walls.baffle, run::baffle_mesh_options(c.charger));
+    const geometry::BaffleMeshResolution res = geometry::baffle_mesh_resolution(m.walls.baffle->segment(0), run::baffle_mesh_options(c.charger));
     const double twist = c.charger.pitch_angle_deg * std::numbers::pi / 180.0, k = twist / H;
     const double dtheta = twist / res.z_slices, ds = 2.0 * R / res.s_segments, dz = H / res.z_slices;
     const double bound = R * (1.0 - std::cos(dtheta / 2.0)) + k * ds * dz / 4.0;

@@ -49,7 +49,7 @@ BOOST_AUTO_TEST_CASE(cell_list_sources_and_fields_equal_the_all_particle_loop) {
     const geometry::Tube tube(9.5e-3, -30e-3, 75e-3);
     long compared = 0, sources_seen = 0, screened_seen = 0;
     for (const double pitch : {270.0, 540.0}) {
-        const geometry::HelicoidBaffle baffle = baffle_of(pitch, 0.3);
+        const geometry::BaffleStack baffle(baffle_of(pitch, 0.3).params());
         for (const int n : {6, 60, 200}) {
             for (int options = 0; options < 8; ++options) {
                 NearFieldSettings s;

@@ -703,10 +703,19 @@ std::size_t expected_baffle_triangles(int n_z, int n_s, int n_e, int n_m) {
     return 2 * n_z * M + 2 * (2 * M * (n_m - 1) + 4 * n_s + 2 * n_e);
 }
 
+// How far an STL vertex is from where it belongs: inside the bore, at distance t/2 from the
+// mid-surface; on the bore (the STL cuts the rounded side edges to it, clip_to_bore), inside the
+// solid. Vertices within 1e-12 R of the bore count as on it (the radial scaling's rounding).
+double stl_vertex_error(const HelicoidBaffle& baffle, const Vector3d& v, double distance) {
+    const double half_t = 0.5 * baffle.thickness();
+    if (std::hypot(v.x(), v.y()) < baffle.radius() * (1.0 - 1e-12)) return std::abs(distance - half_t);
+    return std::max(0.0, distance - half_t);
+}
+
 }  // namespace
 
 // (e) The baffle's STL: expected triangle count, every vertex at distance t/2 from the
-// mid-surface, closed and outward oriented.
+// mid-surface (or inside the solid where the STL is cut to the bore), closed and outward oriented.
 BOOST_AUTO_TEST_CASE(baffle_stl) {
     const fs::path dir = scratch_dir("baffle");
     const HelicoidBaffleParams prm = params_for(360.0);
@@ -736,13 +745,19 @@ BOOST_AUTO_TEST_CASE(baffle_stl) {
     for (std::size_t f = 0; f < stl.vertices.size(); ++f) {
         const auto& tri = stl.vertices[f];
         for (const Vector3d& v : tri)
-            worst = std::max(worst, std::abs(baffle.closest_point(v).distance - 0.5 * kT));
+            worst = std::max(worst, stl_vertex_error(baffle, v, baffle.closest_point(v).distance));
         // Facet normal as printed: unit and along (b - a) x (c - a). Tolerance 1e-12: shortest
         // round-trip printing is exact, so only the rounding of the cross product remains.
         const Vector3d n = (tri[1] - tri[0]).cross(tri[2] - tri[0]).normalized();
         BOOST_TEST((stl.normals[f] - n).norm() <= 1e-12);
         const Vector3d c = (tri[0] + tri[1] + tri[2]) / 3.0;
-        if (n.dot(c - baffle.closest_point(c).point) > 0.0) ++outward;
+        // A facet cut to the bore faces out of the solid radially, any other one away from the
+        // mid-surface.
+        const bool on_bore = std::all_of(tri.begin(), tri.end(), [&](const Vector3d& v) {
+            return std::hypot(v.x(), v.y()) >= baffle.radius() * (1.0 - 1e-12);
+        });
+        const Vector3d away = on_bore ? Vector3d(c.x(), c.y(), 0.0) : Vector3d(c - baffle.closest_point(c).point);
+        if (n.dot(away) > 0.0) ++outward;
     }
     // Tolerance 1e-9 m (the requirement): vertices are built from the exact offset surface and
     // printed in round-trip form, so only ~1e-18 m rounding is expected.
@@ -753,7 +768,7 @@ BOOST_AUTO_TEST_CASE(baffle_stl) {
     // Independent check of a sample of vertices with the brute-force search. Tolerance 1e-9 m as in (a).
     for (std::size_t f = 0; f < stl.vertices.size(); f += 211) {
         const Vector3d& v = stl.vertices[f][0];
-        BOOST_TEST(std::abs(brute_force_closest(prm, v).distance - 0.5 * kT) <= 1e-9);
+        BOOST_TEST(stl_vertex_error(baffle, v, brute_force_closest(prm, v).distance) <= 1e-9);
     }
 
     // Exactly one file left in the directory: no temporary file behind.
@@ -785,7 +800,7 @@ BOOST_AUTO_TEST_CASE(baffle_stl_flat_edges) {
     double worst = 0.0;
     for (const auto& tri : stl.vertices)
         for (const Vector3d& v : tri)
-            worst = std::max(worst, std::abs(baffle.closest_point(v).distance - 0.5 * kT));
+            worst = std::max(worst, stl_vertex_error(baffle, v, baffle.closest_point(v).distance));
     BOOST_TEST(worst <= 1e-9);  // as in baffle_stl
     fs::remove_all(dir);
 }
