@@ -87,8 +87,8 @@ tribo_test_executable(test_engine
 
 tribo_test_executable(test_baffle_segments
   SOURCES physics/test_baffle_segments.cpp
-  LIBS tribo_run tribo_input
-  SUITES segment_run segment_case_keys)
+  LIBS tribo_run tribo_charging tribo_input
+  SUITES segment_run segment_near_field segment_case_keys)
 
 tribo_test_executable(test_insertion
   SOURCES physics/test_insertion.cpp

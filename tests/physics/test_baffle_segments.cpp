@@ -3,6 +3,7 @@
 #define BOOST_TEST_MODULE baffle_segments
 #include <boost/test/unit_test.hpp>
 
+#include "dem/charging/near_field.h"
 #include "dem/engine/engine.h"
 #include "dem/run/charger_run.h"
 #include "dem/run/charger_setup.h"
@@ -13,6 +14,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <string>
 
 using namespace tribo;
@@ -67,6 +69,58 @@ BOOST_AUTO_TEST_CASE(particles_pass_both_segments_and_leave) {
     BOOST_TEST(!r.clogged);
     BOOST_TEST(violations == 0);
     BOOST_TEST(below_upper > 0);  // particles were seen in the lower segment's section
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(segment_near_field)
+
+namespace {
+geometry::BaffleStackParams two_segments() {
+    geometry::BaffleStackParams p;
+    p.segment.twist = 270.0 * std::numbers::pi / 180.0;
+    p.segments = 2;
+    p.segment_angle = 1.2;
+    p.gap = 3e-3;
+    return p;
+}
+}  // namespace
+
+// Two centres 2 mm either side of the LOWER segment's face at its mid-height: that segment hides
+// one from the other (Fig. 3), as the upper segment alone does not; a pair on one side is in view.
+BOOST_AUTO_TEST_CASE(the_lower_segment_screens) {
+    const geometry::BaffleStack stack(two_segments());
+    const geometry::BaffleStack upper_only(two_segments().segment);
+    const geometry::HelicoidBaffle& lower = stack.segment(1);
+    const double z_local = 0.5 * lower.height(), z = stack.z_offset(1) + z_local;
+    const Eigen::Vector3d u = lower.strip_direction(z_local), n = lower.face_normal(4e-3, z_local);
+    const Eigen::Vector3d on = 4e-3 * u + Eigen::Vector3d(0.0, 0.0, z);
+    const Eigen::Vector3d a = on + 2e-3 * n, b = on - 2e-3 * n;
+    BOOST_TEST(charging::segment_crosses_baffle(stack, a, b));
+    BOOST_TEST(!charging::segment_crosses_baffle(upper_only, a, b));
+    BOOST_TEST(!charging::segment_crosses_baffle(stack, a, Eigen::Vector3d(a + 1e-3 * u)));
+    // A pair across the upper segment's face is hidden by the stack as by the upper one alone.
+    const geometry::HelicoidBaffle& top = stack.segment(0);
+    const Eigen::Vector3d on_top = 4e-3 * top.strip_direction(0.02) + Eigen::Vector3d(0.0, 0.0, 0.02);
+    const Eigen::Vector3d nt = top.face_normal(4e-3, 0.02);
+    BOOST_TEST(charging::segment_crosses_baffle(stack, on_top + 2e-3 * nt, on_top - 2e-3 * nt));
+}
+
+// The image of a charge near the lower segment lies in that segment's face plane mirrored: the
+// midpoint of charge and image is on the face (distance t/2 from the mid-surface) and the line
+// between them is along the face normal there.
+BOOST_AUTO_TEST_CASE(the_image_is_in_the_nearest_segments_face) {
+    const geometry::BaffleStack stack(two_segments());
+    const geometry::HelicoidBaffle& lower = stack.segment(1);
+    const double z_local = 0.3 * lower.height();
+    const Eigen::Vector3d n = lower.face_normal(-3e-3, z_local);
+    const Eigen::Vector3d face = lower.point(-3e-3, z_local) + Eigen::Vector3d(0.0, 0.0, stack.z_offset(1)) +
+                                 0.5 * lower.thickness() * n;
+    const Eigen::Vector3d q = face + 1.5e-3 * n;
+    const Eigen::Vector3d image = charging::baffle_image(stack, q);
+    // 1e-12 m: reflection in the tangent plane at the exact closest point (rounding only).
+    BOOST_TEST((0.5 * (q + image) - face).norm() <= 1e-12);
+    BOOST_TEST((q - image - 3e-3 * n).norm() <= 1e-12);
 }
 
 BOOST_AUTO_TEST_SUITE_END()
