@@ -87,7 +87,7 @@ tribo_test_executable(test_engine
 
 tribo_test_executable(test_baffle_segments
   SOURCES physics/test_baffle_segments.cpp
-  LIBS tribo_run tribo_charging tribo_input
+  LIBS tribo_run tribo_charging tribo_input tribo_study_design
   SUITES segment_run segment_near_field segment_case_keys)
 
 tribo_test_executable(test_insertion

@@ -14,13 +14,12 @@ BaffleStack::BaffleStack(const BaffleStackParams& p) {
     if (!std::isfinite(p.segment_angle)) reject_parameter("BaffleStack", "segment_angle", p.segment_angle, "finite [rad]");
     if (!std::isfinite(p.gap) || p.gap < 0.0) reject_parameter("BaffleStack", "gap", p.gap, "finite and >= 0 [m]");
     HelicoidBaffleParams s = p.segment;
-    double z = 0.0;
     for (int k = 0; k < p.segments; ++k) {
         segments_.emplace_back(s);
-        offsets_.push_back(z);
+        // z_k = -k (H + g), written as run::build_charger writes the exit plane below the lowest.
+        offsets_.push_back(k == 0 ? 0.0 : -k * (s.height + p.gap));
         // The next segment's top edge is this one's bottom edge turned by alpha (header).
         s.phi0 = s.phi0 + p.segment_angle - s.twist;
-        z -= s.height + p.gap;
     }
 }
 

@@ -10,6 +10,7 @@
 #include "input/dem_case.h"
 #include "input/toml_access.h"
 #include "model/input_error.h"
+#include "study/design/design_point.h"
 
 #include <cmath>
 #include <filesystem>
@@ -40,7 +41,7 @@ BOOST_AUTO_TEST_CASE(particles_pass_both_segments_and_leave) {
     BOOST_REQUIRE(m.walls.baffle);
     BOOST_TEST(m.walls.baffle->size() == 2);
     // The lower segment's bottom edge at -(H + g) = -50 mm, where the tube now ends (no length
-    // below the baffle in this case); the same sums in double, so exact.
+    // below the baffle in this case); the same arithmetic in both, so equal to the last bit.
     BOOST_TEST(m.walls.baffle->z_bottom() == -(45e-3 + 5e-3));
     BOOST_TEST(m.z_exit == m.walls.baffle->z_bottom());
     BOOST_TEST(m.walls.tube->z_bottom() == m.z_exit);
@@ -157,6 +158,18 @@ BOOST_AUTO_TEST_CASE(bad_segment_keys_are_refused_by_key_and_value) {
     BOOST_TEST(refusal("segment_angle_deg = -1\n").first == "charger.segment_angle_deg");
     BOOST_TEST(refusal("segment_gap_mm = -2\n").first == "charger.segment_gap_mm");
     BOOST_TEST(refusal("baffle_segments = 3\nsegment_angle_deg = 120\nsegment_gap_mm = 4\n").first.empty());
+}
+
+// A design study's variables baffle_segments and segment_angle_deg set the case's charger.
+BOOST_AUTO_TEST_CASE(design_variables_set_the_segments) {
+    const model::DemCase base = input::load_dem_case(cases_dir + "/dem/ptfe-1.59-mechanics.toml");
+    model::DesignSpec spec;
+    spec.source_file = "design.toml";
+    spec.variables = {{"baffle_segments", model::VariableKind::integer, 1.0, 10.0, {}},
+                      {"segment_angle_deg", model::VariableKind::continuous, 0.0, 180.0, {}}};
+    const model::DemCase c = study::case_at_point(base, spec, {{"baffle_segments", 3.0}, {"segment_angle_deg", 45.0}}, 9);
+    BOOST_TEST(c.charger.baffle_segments == 3);
+    BOOST_TEST(c.charger.segment_angle_deg == 45.0);
 }
 
 // The resolved case a run folder records (case.toml) carries the keys with their values.
