@@ -13,7 +13,7 @@ inline double effective_radius(double r_i, double r_j) { return r_i * r_j / (r_i
 inline double effective_radius_wall(double r_i) { return r_i; }
 // Eq. 3 with the wall as a body of radius of curvature R (Hertz: 1/r* = 1/r_i + 1/R): R > 0 for a
 // convex wall (the baffle's rounded edges, R = t/2), R < 0 for a concave one (inside the tube,
-// R = -R_tube, so r* = r_i R_tube / (R_tube - r_i)). The wall-curvature option (issue 15, item 7).
+// R = -R_tube, so r* = r_i R_tube / (R_tube - r_i)). The wall-curvature option (contact.wall_curvature = "curved", a declared reading).
 inline double effective_radius_curved_wall(double r_i, double R) { return r_i * R / (r_i + R); }
 
 // Eq. 8, particle-particle: m* = m_i m_j / (m_i + m_j) [kg].

@@ -1,6 +1,6 @@
 #pragma once
 // Our code inside every LIGGGHTS step (a Fix of ours placed in LIGGGHTS' Modify list, the
-// route measured in docs/spikes/liggghts.md): the contact-area bookkeeping (A = pi r* delta,
+// route measured in docs/architecture.md, "Inside LIGGGHTS"): the contact-area bookkeeping (A = pi r* delta,
 // Eq. 11; per-step positive increments dA) of particle-particle contacts, kept in extra
 // contact-history slots that LIGGGHTS carries with each pair, and of particle-wall contacts,
 // with our own wall queries (the exact helicoid) per particle and wall; the charge moved by
@@ -61,7 +61,7 @@ private:
 };
 
 // Adds a Fix object to LIGGGHTS' list (the style map is private, the list is not); the next
-// `run` initialises it with the others. It must stay until the end (docs/spikes/liggghts.md).
+// `run` initialises it with the others. It must stay until the end (docs/architecture.md, "Inside LIGGGHTS").
 void add_fix(LAMMPS_NS::LAMMPS* lmp, LAMMPS_NS::Fix* fix);
 
 }  // namespace tribo::liggghts

@@ -1,5 +1,5 @@
 #pragma once
-// A case turned into the LIGGGHTS 3.8 input commands of the same charger (issue 16): the
+// A case turned into the LIGGGHTS 3.8 input commands of the same charger: the
 // species and the wall material as atom types, the pair tables, the tube as a primitive
 // cylinder, the baffle as a triangle mesh of our helicoid, gravity, the time step and the
 // neighbour skin of our engine. Pure (no LIGGGHTS header): the program builds the commands and

@@ -1,6 +1,6 @@
 #pragma once
 // One charger run on LIGGGHTS, in-process through its library interface, on an MPI
-// communicator (issue 16): the deck of deck.h, our two fixes (contact_fix.h, feed_fix.h), and a
+// communicator: the deck of deck.h, our two fixes (contact_fix.h, feed_fix.h), and a
 // driver that runs LIGGGHTS in chunks from one hold-up sample to the next (on our engine's
 // steps), samples the hold-up, reports
 // progress, and stops as our engine's run does (all left, clogged, time limit, a signal). The

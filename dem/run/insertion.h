@@ -14,9 +14,9 @@
 //   and higher up; it reaches the plane up to h / v_inlet later than due (less under gravity), so
 //   the mean flux over the feed is the rate while the arrival times at the plane are smeared over
 //   that interval, and its residence time (from t_insert, its time in the slab) includes the fall
-//   through the slab. A run whose plane always has room (the 46/s runs of the paper) draws the
-//   very same random numbers as before and is bit-identical to it; a saturated plane (1500/s at
-//   0.08 m/s would need a solid fraction above 1 in one layer) no longer waits.
+//   through the slab. A run whose plane always has room (the 46/s runs of the paper) never uses the
+//   slab; a saturated plane (1500/s at 0.08 m/s would need a solid fraction above 1 in one layer)
+//   does not hold the feed back.
 // region (the PFC / LIGGGHTS habit of generating the sample, then releasing it): every particle
 //   is generated at t = 0 without overlap by random sequential addition in the cylinder of radius
 //   R above the baffle, from z = baffle top + r_max to the collar top, largest spheres first;

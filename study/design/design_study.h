@@ -1,5 +1,5 @@
 #pragma once
-// `tribo design FILE --out DIR`: a charge-aware, clog-aware design study of a charger (issue 29's
+// `tribo design FILE --out DIR`: a charge-aware, clog-aware design study of a charger (the
 // method). Runs: a quasi-random design of the variables (Sobol), each point with replicates
 // (common seeds across points); a Kriging surface per outcome with its leave-one-out error
 // against the replicate scatter, and one of the clog fraction; the first objective's best
