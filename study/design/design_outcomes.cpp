@@ -1,7 +1,7 @@
 #include "study/design/design_outcomes.h"
 
-#include "io/interrupt.h"
 #include "study/job/dem_job.h"
+#include "study/job/input_runs.h"
 #include "study/job/run_outcomes.h"
 
 namespace tribo::study {
@@ -36,19 +36,13 @@ std::vector<std::string> design_outcome_names(const model::DemCase& c) {
 }
 
 RunOutcome evaluate_design_run(const model::DemCase& c, bool near_field, const std::atomic<bool>* stop) {
-    DemJobOptions o;
-    o.quiet = true;
-    o.stop = stop;
-    model::DemCase run = c;
-    if (!near_field) run.charging.near_field = false;
-    const DemJobResult r = run_dem_job(run, o);
-    if (r.run.interrupted) throw io::Interrupted("interrupted: a run was cut short");
+    const DemJobResult r = run_unwritten(c, stop, near_field);
     const auto& s = r.summary;
     RunOutcome out;
     // The paper's figures (Section 4): area rates per particle and second of residence.
     out.values = {s.pw_area_rate_m2_s.mean, s.pp_area_rate_m2_s.mean, s.pp_area_rate_m2_s.mean / s.pw_area_rate_m2_s.mean,
                   s.residence_s.mean};
-    const RunOutcomes ro = run_outcomes(records_of(run, r));
+    const RunOutcomes ro = run_outcomes(records_of(c, r));
     for (const OutcomeValue& v : outcome_values(ro)) out.values.push_back(v.value);
     out.incomplete = s.incomplete;
     out.wall_s = r.run.wall_seconds;

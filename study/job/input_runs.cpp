@@ -53,16 +53,21 @@ std::vector<double> figure_values(const RunFigures& f) {
     return {f.pw_area_rate, f.pp_area_rate, f.pp_over_pw, f.residence_s, f.holdup, f.bulk_min_C, f.bulk_avg_C, f.bulk_max_C};
 }
 
-RunFigures run_figures(const model::DemCase& c, const std::atomic<bool>* stop, bool near_field) {
+DemJobResult run_unwritten(const model::DemCase& c, const std::atomic<bool>* stop, bool near_field) {
     DemJobOptions o;
     o.quiet = true;
     o.stop = stop;
     model::DemCase run = c;
     if (!near_field) run.charging.near_field = false;
-    const DemJobResult r = run_dem_job(run, o);
+    DemJobResult r = run_dem_job(run, o);
     // A run cut short by a signal has figures of part of the sample: never returned (and so
     // never cached) as a run's.
     if (r.run.interrupted) throw io::Interrupted("interrupted: a run was cut short");
+    return r;
+}
+
+RunFigures run_figures(const model::DemCase& c, const std::atomic<bool>* stop, bool near_field) {
+    const DemJobResult r = run_unwritten(c, stop, near_field);
     RunFigures f;
     const auto& s = r.summary;
     f.pw_area_rate = s.pw_area_rate_m2_s.mean;

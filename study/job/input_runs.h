@@ -45,4 +45,9 @@ std::vector<double> figure_values(const RunFigures& f);
 // studies may leave it out when they say so; their results state it.
 RunFigures run_figures(const model::DemCase& c, const std::atomic<bool>* stop, bool near_field = true);
 
+// The DEM job behind run_figures, nothing written; a run cut short by a signal throws
+// io::Interrupted (its figures would be of part of the sample).
+struct DemJobResult;
+DemJobResult run_unwritten(const model::DemCase& c, const std::atomic<bool>* stop, bool near_field);
+
 }  // namespace tribo::study

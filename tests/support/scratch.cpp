@@ -2,6 +2,7 @@
 
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 #include <unistd.h>
 
 namespace fs = std::filesystem;
@@ -24,6 +25,12 @@ std::string read_file(const fs::path& p) {
 void write_file(const fs::path& p, const std::string& text) {
     if (p.has_parent_path()) fs::create_directories(p.parent_path());
     std::ofstream(p, std::ios::binary) << text;
+}
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+    const auto at = text.find(from);
+    if (at == std::string::npos) throw std::invalid_argument("replaced: '" + from + "' is not in the text");
+    return text.replace(at, from.size(), to);
 }
 
 }  // namespace tribo::test

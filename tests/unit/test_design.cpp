@@ -42,12 +42,6 @@ std::string tiny_design(const fs::path& sample) {
            "[[objective]]\noutcome = \"avg_charge_to_mass_contrast_C_kg\"\nsense = \"minimise\"\n";
 }
 
-std::string replaced(std::string text, const std::string& from, const std::string& to) {
-    const auto at = text.find(from);
-    BOOST_REQUIRE(at != std::string::npos);
-    return text.replace(at, from.size(), to);
-}
-
 // A CSV file without the columns whose name holds "wall_time" (they differ between any two runs).
 std::string without_wall_times(const std::string& text) {
     std::istringstream in(text);

@@ -24,12 +24,6 @@ const std::string dem = cases + "/dem-results/samples/msss-ptfe-pa66-baffle";
 
 std::string good_file() { return read_file(cases + "/separator/bench-plates.toml"); }
 
-std::string replaced(std::string text, const std::string& from, const std::string& to) {
-    const auto at = text.find(from);
-    BOOST_REQUIRE(at != std::string::npos);
-    return text.replace(at, from.size(), to);
-}
-
 TriboRun separate(const std::string& file, const fs::path& out) {
     return run_tribo({"separate", sample, "--dem", dem, "--separator", file, "--out", out.string()}, scratch_dir("tribo-separate").string());
 }
