@@ -46,6 +46,22 @@ std::string confirmation_text(const input::CsvTable& c) {
     return s;
 }
 
+// The confirmed candidate's variables (design "chosen-K" is rank K of candidates.csv), in SI.
+std::string chosen_text(const input::CsvTable& conf, const input::CsvTable& cand) {
+    for (std::size_t k = 0; k < conf.rows(); ++k) {
+        const std::string d = conf.text(k, "design");
+        if (d.rfind("chosen-", 0) != 0 || conf.number(k, "rejected") != 0.0) continue;
+        for (std::size_t r = 0; r < cand.rows(); ++r) {
+            if (cand.text(r, "rank") != d.substr(7)) continue;
+            std::string s = "The chosen design (" + d + ", SI units): ";
+            for (const std::string& c : cand.columns())
+                if (c != "rank" && c.rfind("predicted", 0) != 0) s += fmt::format("{} = {:.4g}; ", c, cand.number(r, c));
+            return s + "\n\n";
+        }
+    }
+    return "No proposed design was confirmed (each had a clogged or stopped replicate, or none was feasible).\n\n";
+}
+
 std::string surface_text(const input::CsvTable& t) {
     std::string s = "| outcome | points | replicates | LOO RMSE / replicate SE |\n|---|---:|---:|---:|\n";
     for (std::size_t k = 0; k < t.rows(); ++k)
@@ -66,7 +82,16 @@ std::string design_section(const std::string& results) {
          "): a Sobol design of the charger's variables for the PTFE/PA66 mixture at the calibrated inputs, replicates at common "
          "seeds, a Kriging surface per outcome, the best design under the constraints (no clogging), then fresh replicates at "
          "it and at the paper's design (270 deg, 19 mm, 45 mm, one segment, the calibrated feed).\n\n";
-    s += confirmation_text(input::CsvTable::load((d / "confirmation.csv").string())) + "\n";
+    const input::CsvTable conf = input::CsvTable::load((d / "confirmation.csv").string());
+    s += chosen_text(conf, input::CsvTable::load((d / "candidates.csv").string()));
+    s += confirmation_text(conf) + "\n";
+    for (std::size_t k = 0; k < conf.rows(); ++k)
+        if (conf.text(k, "design") != "paper" && conf.number(k, "predicted_inside_ci") == 0.0) {
+            s += "Where the surface's prediction lies outside the confirmation's CI, the confirmation runs decide: a design at the "
+                 "edge of the ranges is where a surface extrapolates from the design's points, and a leave-one-out error well "
+                 "above the replicate scatter (below) says it misses structure there.\n\n";
+            break;
+        }
     s += "The surfaces' leave-one-out error against the scatter of a point's replicate mean (near 1: the surface predicts a "
          "left-out point as well as its replicates measure it):\n\n" +
          surface_text(input::CsvTable::load((d / "surface.csv").string())) + "\n";
