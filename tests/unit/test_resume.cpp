@@ -87,7 +87,8 @@ toml::value parse_toml(const fs::path& p) {
 struct Interrupted {
     fs::path work, full, part, restart;
 };
-Interrupted interrupted_run(const std::string& name, const std::vector<std::string>& flags, const std::string& case_text) {
+Interrupted interrupted_run(const std::string& name, const std::vector<std::string>& flags, const std::string& case_text,
+                            double signal_after_s = 0.5) {
     Interrupted r;
     r.work = scratch() / name;
     write_file(r.work / "case.toml", case_text);
@@ -97,7 +98,7 @@ Interrupted interrupted_run(const std::string& name, const std::vector<std::stri
     BOOST_TEST_REQUIRE(done.exit_code == 0, done.output);
     std::vector<std::string> part = {"dem", "case.toml", "--out", "part", "--quiet", "--checkpoint-every-s", "0.2"};
     part.insert(part.end(), flags.begin(), flags.end());
-    const Run stopped = run_in(r.work, part, 0.5);
+    const Run stopped = run_in(r.work, part, signal_after_s);
     BOOST_TEST_REQUIRE(stopped.exit_code == 128 + SIGTERM, stopped.output);
     r.full = r.work / "full", r.part = r.work / "part", r.restart = r.work / "part.checkpoint";
     BOOST_TEST_REQUIRE(fs::exists(r.restart));
@@ -392,8 +393,17 @@ BOOST_AUTO_TEST_CASE(an_input_file_changed_since_the_checkpoint_is_refused_by_na
 // A restart file with a valid checksum whose counts or indices do not fit the case: refused with
 // exit 2 naming the restart file, never a crash (exit >= 128) and never a result.
 BOOST_AUTO_TEST_CASE(hostile_restart_files_with_valid_checksums_are_refused_cleanly) {
-    const Interrupted r = interrupted_run("hostile", {}, charged_case(cases_dir + "/paper/species_params.csv"));
-    const std::string good = read_file(r.restart);
+    // The checkpoint must hold particles and finished contact events, so that every hostile change
+    // has a field to act on: a machine too busy to end a contact before the first checkpoint
+    // (the signal comes after a wall time) gets a later signal.
+    Interrupted r;
+    std::string good;
+    for (const double after_s : {0.5, 1.5, 4.0}) {
+        r = interrupted_run("hostile-" + std::to_string(static_cast<int>(after_s * 10)), {},
+                            charged_case(cases_dir + "/paper/species_params.csv"), after_s);
+        good = read_file(r.restart);
+        if (tribo_layout(good).fields.at("events").n > 0) break;
+    }
     const Layout layout = tribo_layout(good);
     BOOST_TEST_REQUIRE(layout.fields.at("active_slots").n > 0);  // particles inside at the checkpoint
     BOOST_TEST_REQUIRE(layout.fields.at("events").n > 0);
