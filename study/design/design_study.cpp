@@ -18,6 +18,7 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <set>
 
 namespace tribo::study {
@@ -204,16 +205,15 @@ std::string summary_text(const Study& st, const Outcome& out, const io::Table& c
     return s;
 }
 
-void write_results(const Context& ctx, const Study& st, const Outcome& out, const DesignStudyOptions& o) {
-    io::StagedDirectory dir(o.out, replace_policy(ctx));
-    const io::Table conf = confirmation_table(st.spec, out.confirmations);
+void write_results(io::StagedDirectory& dir, const Context& ctx, const Study& st, const Outcome& out, const DesignStudyOptions& o,
+                   const io::Table& conf, const std::string& summary) {
     dir.write("design.csv", runs_csv(st.spec, st.outcomes, out.runs).str());
     dir.write("points.csv", points_csv(st.spec, st.outcomes, out.points).str());
     dir.write("surface.csv", surface_table(out.surfaces).csv_rows().str());
     dir.write("candidates.csv", candidates_table(st.spec, out.candidates).csv_rows().str());
     if (st.spec.objectives.size() == 2) dir.write("pareto.csv", front_csv(st.spec, out.front).str());
     dir.write("confirmation.csv", conf.csv_rows().str());
-    dir.write("design.txt", summary_text(st, out, conf));
+    dir.write("design.txt", summary);
     if (out.chosen >= 0) {
         std::filesystem::create_directories(dir.file("chosen"));
         const auto& c = out.confirmations[static_cast<std::size_t>(out.chosen)];
@@ -242,11 +242,16 @@ void write_results(const Context& ctx, const Study& st, const Outcome& out, cons
 
 void run_design_study(const Context& ctx, const DesignStudyOptions& o, const std::atomic<bool>* stop) {
     const Study st = load_study(ctx, o.design_file);
+    // The result folder is claimed before any run: a second study writing to the same --out (and
+    // so to the same cache) is refused at once, not after its runs.
+    std::unique_ptr<io::StagedDirectory> dir;
+    if (!o.out.empty()) dir = std::make_unique<io::StagedDirectory>(o.out, replace_policy(ctx));
     const Outcome out = analyse(st, o, stop);
     const io::Table conf = confirmation_table(st.spec, out.confirmations);
-    std::cout << summary_text(st, out, conf);
-    if (!o.out.empty()) {
-        write_results(ctx, st, out, o);
+    const std::string summary = summary_text(st, out, conf);
+    std::cout << summary;
+    if (dir) {
+        write_results(*dir, ctx, st, out, o, conf, summary);
         std::cout << "wrote " << o.out << "\n";
     }
 }
